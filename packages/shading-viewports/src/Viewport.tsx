@@ -1,0 +1,129 @@
+import { Canvas } from '@react-three/fiber';
+import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
+import { Quaternion, Vector3 } from 'three';
+import type { ShadingStore } from './createShadingStore';
+import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
+import type { ShadingUniforms } from './shadingUniforms';
+import { CAMERA, DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from './viewConstants';
+import { ViewportScene } from './ViewportScene';
+
+/** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */
+export interface ViewportProps {
+  /** The shading model of this viewport. */
+  model: ShadingModel;
+  /** The viewport's position from the left. */
+  slot: number;
+  /** The instance's store. */
+  store: ShadingStore;
+  /** The instance's shared uniforms. */
+  uniforms: ShadingUniforms;
+  /** Called after each frame with the store version it showed. */
+  onDrawn: (slot: number, version: number) => void;
+  /** Multisample antialiasing of the canvas. */
+  antialias: boolean;
+  /** CSS background shown before the first frame. */
+  background: string;
+}
+
+const X_AXIS = new Vector3(1, 0, 0);
+const Y_AXIS = new Vector3(0, 1, 0);
+
+/** The rotation, in view space, for a turn of `yaw` about the screen's vertical and `pitch` about its horizontal. */
+function viewRotation(yaw: number, pitch: number): Quaternion {
+  const about = new Quaternion().setFromAxisAngle(Y_AXIS, yaw);
+  return new Quaternion().setFromAxisAngle(X_AXIS, pitch).multiply(about);
+}
+
+const ARROW_KEYS: Record<string, readonly [number, number]> = {
+  ArrowLeft: [-1, 0],
+  ArrowRight: [1, 0],
+  ArrowUp: [0, -1],
+  ArrowDown: [0, 1],
+};
+
+const cellStyle: CSSProperties = {
+  position: 'relative',
+  minWidth: 0,
+  minHeight: 0,
+  aspectRatio: '1 / 1',
+  height: '100%',
+  overflow: 'hidden',
+  touchAction: 'none',
+  cursor: 'grab',
+};
+
+const labelStyle: CSSProperties = {
+  position: 'absolute',
+  left: 8,
+  top: 6,
+  font: '600 12px/1.2 system-ui, sans-serif',
+  color: '#f2f2f2',
+  textShadow: '0 1px 2px #000',
+  pointerEvents: 'none',
+  userSelect: 'none',
+};
+
+/**
+ * One viewport: a `[data-shading]` element holding exactly one canvas. Dragging in it (or the arrow keys while
+ * its canvas has focus) rotates the model in this viewport only, unless the instance is linked; a double-click
+ * resets the view.
+ */
+export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, background }: ViewportProps) {
+  const drag = useRef<{ pointerId: number; x: number; y: number } | null>(null);
+  const label = `${SHADING_MODEL_LABELS[model]} shading`;
+
+  const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
+    if (event.button !== 0) return;
+    event.currentTarget.setPointerCapture(event.pointerId);
+    drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
+  };
+  const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
+    const last = drag.current;
+    if (!last || last.pointerId !== event.pointerId) return;
+    const radiansPerPixel = DRAG_RADIANS_PER_WIDTH / Math.max(1, event.currentTarget.clientWidth);
+    const dx = event.clientX - last.x;
+    const dy = event.clientY - last.y;
+    drag.current = { ...last, x: event.clientX, y: event.clientY };
+    if (dx !== 0 || dy !== 0) store.rotate(slot, viewRotation(dx * radiansPerPixel, dy * radiansPerPixel));
+  };
+  const endDrag = (event: PointerEvent<HTMLDivElement>) => {
+    if (drag.current?.pointerId === event.pointerId) drag.current = null;
+  };
+  const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
+    const direction = ARROW_KEYS[event.key];
+    if (!direction) return;
+    event.preventDefault();
+    store.rotate(slot, viewRotation(direction[0] * KEY_ROTATION_RADIANS, direction[1] * KEY_ROTATION_RADIANS));
+  };
+
+  return (
+    <div
+      data-shading={model}
+      style={{ ...cellStyle, background }}
+      onPointerDown={onPointerDown}
+      onPointerMove={onPointerMove}
+      onPointerUp={endDrag}
+      onPointerCancel={endDrag}
+      onDoubleClick={() => store.resetRotation(slot)}
+      onKeyDown={onKeyDown}
+    >
+      <Canvas
+        frameloop="demand"
+        flat
+        linear
+        gl={{ antialias }}
+        camera={{ fov: CAMERA.fov, near: CAMERA.near, far: CAMERA.far, position: [0, 0, CAMERA.distance] }}
+        style={{ position: 'absolute', inset: 0 }}
+        onCreated={({ gl }) => {
+          gl.domElement.tabIndex = 0;
+          gl.domElement.setAttribute('aria-label', `${label} viewport: drag or use the arrow keys to rotate, double-click to reset`);
+        }}
+      >
+        <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} />
+      </Canvas>
+      <span style={labelStyle} aria-hidden="true">
+        {SHADING_MODEL_LABELS[model]}
+      </span>
+    </div>
+  );
+}

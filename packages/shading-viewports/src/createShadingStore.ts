@@ -1,0 +1,78 @@
+import { createStore } from 'zustand/vanilla';
+import { Quaternion, Vector3, type BufferGeometry } from 'three';
+import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from './materialPresets';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from './viewConstants';
+import { parseColor } from './parseColor';
+
+/** The geometry every viewport draws, with the transform that centres it and scales it to a unit bounding sphere. */
+export interface NormalizedMesh {
+  geometry: BufferGeometry;
+  center: Vector3;
+  scale: number;
+}
+
+/** What all viewports of one instance draw; `version` counts every change, so a frame can say what it showed. */
+export interface ShadingState {
+  lightPosition: Vector3;
+  lightColor: Rgb;
+  material: PhongMaterial;
+  zoom: number;
+  background: Rgb;
+  linked: boolean;
+  mesh: NormalizedMesh | null;
+  /** True while the current `mesh` prop has not been shown yet (loading, or failed). */
+  meshPending: boolean;
+  /** One rotation per viewport slot (left to right). */
+  rotations: Quaternion[];
+  version: number;
+}
+
+/** The visual fields a caller may change; each change bumps `version`. */
+export type ShadingChange = Partial<Omit<ShadingState, 'version' | 'rotations'>>;
+
+/** One instance's store and the operations on it. */
+export interface ShadingStore {
+  getState(): ShadingState;
+  subscribe(listener: (state: ShadingState, previous: ShadingState) => void): () => void;
+  /** Applies a change and bumps the version. */
+  change(values: ShadingChange): void;
+  /** Rotates viewport `slot` by `delta` (applied in view space); every viewport follows when linked. */
+  rotate(slot: number, delta: Quaternion): void;
+  /** Puts viewport `slot` (all of them when linked) back to the initial view. */
+  resetRotation(slot: number): void;
+}
+
+const MAX_SLOTS = 16;
+
+/** Creates the store shared by the canvases of one `<ShadingViewports>` instance. */
+export function createShadingStore(): ShadingStore {
+  const store = createStore<ShadingState>(() => ({
+    lightPosition: new Vector3(...DEFAULT_LIGHT.position),
+    lightColor: parseColor(DEFAULT_LIGHT.color) ?? [1, 1, 1],
+    material: MATERIAL_PRESETS.gold,
+    zoom: 1,
+    background: parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0],
+    linked: false,
+    mesh: null,
+    meshPending: true,
+    rotations: Array.from({ length: MAX_SLOTS }, () => new Quaternion()),
+    version: 0,
+  }));
+
+  const setRotations = (slot: number, next: (current: Quaternion) => Quaternion) => {
+    const { rotations, linked, version } = store.getState();
+    const updated = rotations.slice();
+    const rotated = next(rotations[slot] ?? new Quaternion());
+    if (linked) updated.fill(rotated);
+    else updated[slot] = rotated;
+    store.setState({ rotations: updated, version: version + 1 });
+  };
+
+  return {
+    getState: store.getState,
+    subscribe: store.subscribe,
+    change: (values) => store.setState({ ...values, version: store.getState().version + 1 }),
+    rotate: (slot, delta) => setRotations(slot, (current) => delta.clone().multiply(current).normalize()),
+    resetRotation: (slot) => setRotations(slot, () => new Quaternion()),
+  };
+}

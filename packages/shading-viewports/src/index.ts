@@ -1,0 +1,15 @@
+'use client';
+export { ShadingViewports, InvalidPropError } from './ShadingViewports';
+export type { ShadingViewportsProps } from './ShadingViewports';
+export { SHADING_MODELS } from './shadingModels';
+export type { ShadingModel } from './shadingModels';
+export { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES } from './materialPresets';
+export type { MaterialPresetName, PhongMaterial, Rgb } from './materialPresets';
+export type { LightInput, MaterialInput } from './resolveProps';
+export type { ColorInput } from './parseColor';
+export { UNIFORM_TABLE } from './uniformTable';
+export type { UniformRow } from './uniformTable';
+export { phongLighting } from './lightingEquation';
+export { MeshError } from './mesh/MeshError';
+export type { MeshErrorCode } from './mesh/MeshError';
+export type { CourseMesh } from './mesh/parseCourseMesh';

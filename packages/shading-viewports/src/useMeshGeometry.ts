@@ -1,0 +1,81 @@
+import { useEffect, useLayoutEffect, useRef, useState } from 'react';
+import type { ShadingStore } from './createShadingStore';
+import { loadMesh, type LoadMeshOptions, type MeshSource } from './mesh/loadMesh';
+import { MeshError } from './mesh/MeshError';
+
+/** Where the instance's mesh stands: still coming, shown, or refused with an error. */
+export type MeshStatus = { state: 'loading' } | { state: 'ready' } | { state: 'error'; error: Error };
+
+/**
+ * Loads `source` into one geometry for all viewports of the instance and puts it, normalised, into the store.
+ * A newer `source` cancels the load in flight (the last one wins); the previous geometry stays on screen until the
+ * new one is ready and is disposed once, by this hook, when replaced or on unmount.
+ */
+export function useMeshGeometry(
+  source: MeshSource | undefined,
+  store: ShadingStore,
+  options: Omit<LoadMeshOptions, 'signal'>,
+  onError: (error: Error) => void,
+): MeshStatus {
+  const [status, setStatus] = useState<MeshStatus>({ state: 'loading' });
+  const onErrorRef = useRef(onError);
+  onErrorRef.current = onError;
+  const optionsKey = JSON.stringify(options, (_key, value: unknown) => (typeof value === 'function' ? undefined : value));
+  const optionsRef = useRef(options);
+  optionsRef.current = options;
+
+  // Marks the picture stale in the same commit as the prop change, before any frame can report it as current.
+  useLayoutEffect(() => {
+    store.change({ meshPending: true });
+  }, [source, optionsKey, store]);
+
+  useEffect(() => {
+    const controller = new AbortController();
+    setStatus({ state: 'loading' });
+    if (source === undefined || source === null) {
+      const error = new MeshError('MESH_EMPTY', 'No mesh given: pass a URL, a course-JSON object or a THREE.BufferGeometry as the `mesh` prop');
+      setStatus({ state: 'error', error });
+      onErrorRef.current(error);
+      return;
+    }
+    loadMesh(source, { ...optionsRef.current, signal: controller.signal }).then(
+      (geometry) => {
+        if (controller.signal.aborted) {
+          geometry.dispose();
+          return;
+        }
+        geometry.computeBoundingSphere();
+        const sphere = geometry.boundingSphere;
+        if (!sphere || !(sphere.radius > 0) || !Number.isFinite(sphere.radius)) {
+          geometry.dispose();
+          const error = new MeshError('MESH_EMPTY', 'The mesh has no extent: all its vertices are at one point');
+          setStatus({ state: 'error', error });
+          onErrorRef.current(error);
+          return;
+        }
+        const previous = store.getState().mesh;
+        store.change({ mesh: { geometry, center: sphere.center.clone(), scale: 1 / sphere.radius }, meshPending: false });
+        previous?.geometry.dispose();
+        setStatus({ state: 'ready' });
+      },
+      (reason: unknown) => {
+        if (controller.signal.aborted) return;
+        const error = reason instanceof Error ? reason : new Error(String(reason));
+        setStatus({ state: 'error', error });
+        onErrorRef.current(error);
+      },
+    );
+    return () => controller.abort();
+  }, [source, optionsKey, store]);
+
+  // The geometry belongs to this instance: free it, in every canvas at once, when the instance goes away.
+  useEffect(
+    () => () => {
+      const { mesh } = store.getState();
+      mesh?.geometry.dispose();
+    },
+    [store],
+  );
+
+  return status;
+}

@@ -1,0 +1,122 @@
+import { useControls, type useCreateStore } from 'leva';
+import { Vector3 } from 'three';
+import type { ShadingStore } from './createShadingStore';
+import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type PhongMaterial, type Rgb } from './materialPresets';
+import { parseColor, toHex } from './parseColor';
+
+/** The values the panel shows, as leva holds them. */
+export interface ControlValues {
+  lightX: number;
+  lightY: number;
+  lightZ: number;
+  lightColor: string;
+  zoom: number;
+  material: string;
+  ambient: string;
+  diffuse: string;
+  specular: string;
+  shininess: number;
+  linked: boolean;
+}
+
+/** The panel values that show a given light, material, zoom and linking. */
+export function controlValuesFor(
+  light: readonly [number, number, number],
+  lightColor: Rgb,
+  material: PhongMaterial,
+  materialName: string,
+  zoom: number,
+  linked: boolean,
+): ControlValues {
+  return {
+    lightX: light[0],
+    lightY: light[1],
+    lightZ: light[2],
+    lightColor: toHex(lightColor),
+    zoom,
+    material: materialName,
+    ambient: toHex(material.ambient),
+    diffuse: toHex(material.diffuse),
+    specular: toHex(material.specular),
+    shininess: material.shininess,
+    linked,
+  };
+}
+
+/** A leva store, as `useCreateStore` makes one per instance. */
+export type LevaStore = ReturnType<typeof useCreateStore>;
+
+interface ChangeContext {
+  fromPanel?: boolean;
+}
+
+/**
+ * The instance's leva controls, bound to its store. A change made in the panel goes straight into the store (which
+ * writes the uniforms and asks the canvases for one frame) through leva's transient `onChange`, so moving a slider
+ * never re-renders React. Returns leva's `set`, with which the component makes the panel follow its props.
+ */
+export function useShadingControls(store: ShadingStore, levaStore: LevaStore, initial: ControlValues) {
+  const fromPanel = <T,>(apply: (value: T) => void) => (value: T, _path: string, context: ChangeContext) => {
+    // Values that the component sets from its props are already in the store.
+    if (context.fromPanel) apply(value);
+  };
+  const moveLight = (axis: 0 | 1 | 2) =>
+    fromPanel((value: number) => {
+      const position = new Vector3().copy(store.getState().lightPosition).setComponent(axis, value);
+      store.change({ lightPosition: position });
+    });
+  const setColour = (key: 'ambient' | 'diffuse' | 'specular') =>
+    fromPanel((value: string) => {
+      const colour = parseColor(value);
+      const { material } = store.getState();
+      // A colour picked in the panel is exact to 1/255; keep the preset's own value when it rounds to the same.
+      if (!colour || toHex(material[key]) === toHex(colour)) return;
+      store.change({ material: { ...material, [key]: colour } });
+      setControls({ material: 'custom' });
+    });
+
+  const [, setControls] = useControls(
+    () => ({
+      lightX: { value: initial.lightX, min: -20, max: 20, step: 0.1, label: 'light x', onChange: moveLight(0) },
+      lightY: { value: initial.lightY, min: -20, max: 20, step: 0.1, label: 'light y', onChange: moveLight(1) },
+      lightZ: { value: initial.lightZ, min: -20, max: 20, step: 0.1, label: 'light z', onChange: moveLight(2) },
+      lightColor: {
+        value: initial.lightColor,
+        label: 'light color',
+        onChange: fromPanel((value: string) => {
+          const colour = parseColor(value);
+          if (colour && toHex(colour) !== toHex(store.getState().lightColor)) store.change({ lightColor: colour });
+        }),
+      },
+      zoom: { value: initial.zoom, min: 0.25, max: 4, step: 0.01, label: 'zoom', onChange: fromPanel((zoom: number) => store.change({ zoom })) },
+      material: {
+        value: initial.material,
+        options: [...MATERIAL_PRESET_NAMES, 'custom'],
+        label: 'material',
+        onChange: fromPanel((name: string) => {
+          if (!isMaterialPresetName(name)) return;
+          const material = MATERIAL_PRESETS[name];
+          store.change({ material });
+          setControls({ ambient: toHex(material.ambient), diffuse: toHex(material.diffuse), specular: toHex(material.specular), shininess: material.shininess });
+        }),
+      },
+      ambient: { value: initial.ambient, label: 'ambient', onChange: setColour('ambient') },
+      diffuse: { value: initial.diffuse, label: 'diffuse', onChange: setColour('diffuse') },
+      specular: { value: initial.specular, label: 'specular', onChange: setColour('specular') },
+      shininess: {
+        value: initial.shininess,
+        min: 1,
+        max: 256,
+        step: 0.1,
+        label: 'shininess',
+        onChange: fromPanel((shininess: number) => {
+          store.change({ material: { ...store.getState().material, shininess } });
+          setControls({ material: 'custom' });
+        }),
+      },
+      linked: { value: initial.linked, label: 'linked', onChange: fromPanel((linked: boolean) => store.change({ linked })) },
+    }),
+    { store: levaStore },
+  );
+  return setControls as (values: Partial<ControlValues>) => void;
+}

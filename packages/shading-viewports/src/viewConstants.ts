@@ -1,0 +1,14 @@
+/** The perspective camera every viewport uses: on +Z looking at the origin, up +Y. */
+export const CAMERA = { fov: 45, distance: 3, near: 0.1, far: 100 } as const;
+
+/** Radians of rotation for a drag across a whole viewport's width. */
+export const DRAG_RADIANS_PER_WIDTH = Math.PI;
+
+/** Radians of rotation for one arrow-key press. */
+export const KEY_ROTATION_RADIANS = Math.PI / 18;
+
+/** The default clear colour: a dark grey that lets dark materials still show. */
+export const DEFAULT_BACKGROUND = '#262626';
+
+/** The default point light: world-space position and colour. */
+export const DEFAULT_LIGHT = { position: [3, 4, 5] as const, color: '#ffffff' };

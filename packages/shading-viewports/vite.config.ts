@@ -1,0 +1,26 @@
+import { defineConfig } from 'vite';
+
+// Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies left as imports so the
+// user's single copy of three, React, r3f and leva is the one used.
+const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/];
+
+export default defineConfig({
+  build: {
+    outDir: 'dist',
+    emptyOutDir: true,
+    sourcemap: true,
+    minify: false,
+    target: 'es2022',
+    lib: {
+      entry: { index: 'src/index.ts' },
+      formats: ['es'],
+    },
+    rollupOptions: {
+      external,
+      output: {
+        // The entry is a client component for React Server Components frameworks (Next.js App Router).
+        banner: (chunk) => (chunk.isEntry ? "'use client';" : ''),
+      },
+    },
+  },
+});

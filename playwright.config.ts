@@ -1,0 +1,52 @@
+import { existsSync } from 'node:fs';
+import { defineConfig } from '@playwright/test';
+
+// Debian's Chromium unless CHROMIUM_PATH names another; without either, Playwright's own browser if it has one.
+const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+
+// Real WebGL2 on the CPU (ANGLE on SwiftShader). Baselines are made with exactly these flags.
+export const CHROMIUM_ARGS = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+
+export const DEMO_URL = 'http://127.0.0.1:5173';
+export const HARNESS_URL = 'http://127.0.0.1:5174';
+
+export default defineConfig({
+  testDir: 'tests/visual',
+  snapshotPathTemplate: '{testDir}/__screenshots__/{testFileName}/{arg}{ext}',
+  timeout: 90_000,
+  expect: { timeout: 30_000 },
+  fullyParallel: false,
+  workers: 1,
+  retries: 0,
+  reporter: [['list']],
+  use: {
+    browserName: 'chromium',
+    viewport: { width: 1280, height: 800 },
+    deviceScaleFactor: 1,
+    launchOptions: { executablePath, args: CHROMIUM_ARGS },
+  },
+  webServer: [
+    {
+      command: 'npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port 5173 --strictPort',
+      cwd: 'apps/demo',
+      url: DEMO_URL,
+      reuseExistingServer: false,
+      timeout: 120_000,
+    },
+    {
+      command:
+        'npx vite build --logLevel warn --config tests/visual/harness/vite.config.ts && npx vite preview --config tests/visual/harness/vite.config.ts --host 127.0.0.1 --port 5174 --strictPort',
+      url: HARNESS_URL,
+      reuseExistingServer: false,
+      timeout: 120_000,
+    },
+  ],
+});

@@ -1,0 +1,21 @@
+/** Geometries the harness can build by name. */
+export const HARNESS_GEOMETRIES = ['sphere', 'cube'] as const;
+
+/** One instance a test asks the harness to render. */
+export interface HarnessInstance {
+  id: string;
+  /** Props of `<ShadingViewports>` that survive JSON (no callbacks, no geometry objects). */
+  props: Record<string, unknown>;
+  /** Instead of `props.mesh`: a geometry built in the page. */
+  geometry?: (typeof HARNESS_GEOMETRIES)[number];
+  width?: number;
+  height?: number;
+}
+
+/** A callback the harness saw. */
+export interface HarnessEvent {
+  id: string;
+  type: 'ready' | 'error';
+  message?: string;
+  code?: string;
+}

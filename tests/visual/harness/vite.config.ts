@@ -1,0 +1,11 @@
+import { fileURLToPath } from 'node:url';
+import react from '@vitejs/plugin-react';
+import { defineConfig } from 'vite';
+
+// The page the Playwright checks drive: it imports the built package by name and renders the instances a test asks for.
+export default defineConfig({
+  root: fileURLToPath(new URL('.', import.meta.url)),
+  publicDir: fileURLToPath(new URL('../../fixtures', import.meta.url)),
+  plugins: [react()],
+  build: { outDir: fileURLToPath(new URL('../../../node_modules/.cache/harness-dist', import.meta.url)), emptyOutDir: true },
+});
