@@ -1,0 +1,76 @@
+import * as THREE from 'three';
+import { MeshError } from './MeshError';
+import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { computeCreasedNormals } from './computeCreasedNormals';
+import { readFloats } from './readFloats';
+
+/**
+ * A new geometry for a user's BufferGeometry, which is never mutated: the new one shares the user's attribute
+ * objects (and index when no triangle is dropped) and adds computed normals as a new attribute when the user's has
+ * none. Only when a crease must split a vertex that the user's index shares are position and uv copied.
+ */
+export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
+  const label = 'The BufferGeometry';
+  const position = source.getAttribute('position') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
+  if (!position) throw new MeshError('MESH_FORMAT', `${label} has no "position" attribute.`);
+  if (position.itemSize !== 3) {
+    throw new MeshError('MESH_LENGTH', `${label}'s "position" attribute has itemSize ${position.itemSize}; it must be 3 (x, y, z).`);
+  }
+  const vertexCount = position.count;
+  const sourceIndex = source.getIndex();
+  const triangles = sourceIndex ? Math.floor(sourceIndex.count / 3) : Math.floor(vertexCount / 3);
+  checkTriangleCount(triangles, options.maxTriangles, label);
+
+  const positions = readFloats(position);
+  const normal = source.getAttribute('normal') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
+  const uv = source.getAttribute('uv') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
+  if (normal && (normal.itemSize !== 3 || normal.count !== vertexCount)) {
+    throw new MeshError('MESH_LENGTH', `${label}'s "normal" attribute has ${normal.count} items of size ${normal.itemSize}; it needs ${vertexCount} of size 3.`);
+  }
+  if (uv && (uv.itemSize !== 2 || uv.count !== vertexCount)) {
+    throw new MeshError('MESH_LENGTH', `${label}'s "uv" attribute has ${uv.count} items of size ${uv.itemSize}; it needs ${vertexCount} of size 2.`);
+  }
+  const uvs = uv ? readFloats(uv) : null;
+  const index = sourceIndex ? Array.from({ length: sourceIndex.count }, (_, i) => sourceIndex.getX(i)) : null;
+  const useGivenNormals = normal !== undefined && !options.recomputeNormals;
+
+  // Validate everything (finite, lengths, index range, at least one real triangle) on copies, sharing nothing yet.
+  const checked = buildGeometry(
+    { positions, normals: useGivenNormals && normal ? readFloats(normal) : null, uvs, index, label },
+    options,
+  );
+
+  const result = new THREE.BufferGeometry();
+  result.name = source.name;
+  if (useGivenNormals && normal) {
+    checked.dispose();
+    result.setAttribute('position', position);
+    result.setAttribute('normal', normal);
+    if (uv) result.setAttribute('uv', uv);
+    const checkedIndex = checked.getIndex();
+    const dropped = checkedIndex !== null && checkedIndex.count !== (sourceIndex ? sourceIndex.count : vertexCount);
+    if (sourceIndex && !dropped) result.setIndex(sourceIndex);
+    else if (checkedIndex) result.setIndex(checkedIndex);
+    return result;
+  }
+
+  // Normals computed: share position (and uv) when every new vertex maps to its own source vertex.
+  const creased = computeCreasedNormals(positions, uvs, index, options.creaseAngle ?? 60);
+  if (!creased.sourceIsInjective) return checked;
+  checked.dispose();
+  const normals = new Float32Array(vertexCount * 3);
+  for (let v = 0; v < vertexCount; v++) normals[3 * v + 2] = 1; // unused vertices still get a unit normal
+  const remapped = new Uint32Array(creased.index.length);
+  for (let n = 0; n < creased.source.length; n++) {
+    const s = creased.source[n] as number;
+    normals[3 * s] = creased.normals[3 * n] as number;
+    normals[3 * s + 1] = creased.normals[3 * n + 1] as number;
+    normals[3 * s + 2] = creased.normals[3 * n + 2] as number;
+  }
+  for (let i = 0; i < remapped.length; i++) remapped[i] = creased.source[creased.index[i] as number] as number;
+  result.setAttribute('position', position);
+  result.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
+  if (uv) result.setAttribute('uv', uv);
+  result.setIndex(new THREE.BufferAttribute(vertexCount <= 65535 ? Uint16Array.from(remapped) : remapped, 1));
+  return result;
+}

@@ -1,0 +1,74 @@
+import type * as THREE from 'three';
+import { MeshError } from './MeshError';
+import type { MeshFormat } from './MeshFormat';
+import type { BuildGeometryOptions } from './buildGeometry';
+import { formatFromName } from './formatFromName';
+import { sniffFormat } from './sniffFormat';
+import { parseCourseMesh } from './parseCourseMesh';
+import { parseThreeJson } from './parseThreeJson';
+
+/** Where the bytes came from and what the caller said they are. */
+export interface ParseMeshBytesContext {
+  /** The `format` option: wins over the name and the content. */
+  format?: MeshFormat;
+  /** URL or file name, for the extension and for messages. */
+  name?: string;
+}
+
+/**
+ * Parses the bytes of a mesh file into a geometry. The format is the `format` option, else the name's extension,
+ * else sniffed from the content; JSON is told apart by its keys. Throws (or rejects with) MeshError.
+ */
+export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytesContext, options: BuildGeometryOptions): Promise<THREE.BufferGeometry> {
+  const view = new Uint8Array(bytes);
+  const where = context.name ? ` "${context.name}"` : '';
+  if (view.length === 0) throw new MeshError('MESH_EMPTY', `The mesh file${where} is empty (0 bytes).`);
+  let format: MeshFormat | 'json' | undefined = context.format ?? (context.name ? formatFromName(context.name) : undefined);
+  if (format === undefined) format = sniffFormat(view);
+  if (format === undefined) {
+    throw new MeshError(
+      'MESH_FORMAT',
+      `The format of the mesh file${where} is not recognised; use a .obj, .stl, .ply, .gltf, .glb or .json file, or pass the \`format\` option.`,
+    );
+  }
+  if (format === 'json' || format === 'course-json' || format === 'three-json') {
+    const json = parseJson(view, where);
+    const kind = format === 'json' ? jsonKind(json) : format;
+    if (kind === undefined) {
+      throw new MeshError(
+        'MESH_FORMAT',
+        `The JSON file${where} is not a mesh this loader knows: expected course JSON ("vertexPositions", …), three.js geometry JSON ("type": "BufferGeometry") or glTF ("asset").`,
+      );
+    }
+    if (kind === 'course-json') return parseCourseMesh(json, options);
+    if (kind === 'three-json') return parseThreeJson(json, options);
+    format = kind;
+  }
+  throw new MeshError('MESH_FORMAT', `Reading ${format} files is not available yet.`);
+}
+
+function parseJson(view: Uint8Array, where: string): unknown {
+  let text: string;
+  try {
+    text = new TextDecoder('utf-8', { fatal: true }).decode(view);
+  } catch (error) {
+    throw new MeshError('MESH_PARSE', `The JSON file${where} is not valid UTF-8 text.`, { cause: error });
+  }
+  try {
+    return JSON.parse(text) as unknown;
+  } catch (error) {
+    throw new MeshError('MESH_PARSE', `The JSON file${where} is not valid JSON: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+  }
+}
+
+function jsonKind(json: unknown): 'course-json' | 'three-json' | 'gltf' | undefined {
+  if (typeof json !== 'object' || json === null || Array.isArray(json)) return undefined;
+  const has = (key: string): boolean => Object.prototype.hasOwnProperty.call(json, key);
+  const record = json as Record<string, unknown>;
+  if (has('vertexPositions')) return 'course-json';
+  if ((has('type') && record.type === 'BufferGeometry') || (has('data') && typeof record.data === 'object' && record.data !== null && Object.prototype.hasOwnProperty.call(record.data, 'attributes'))) {
+    return 'three-json';
+  }
+  if (has('asset')) return 'gltf';
+  return undefined;
+}

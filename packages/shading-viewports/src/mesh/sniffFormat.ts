@@ -1,0 +1,31 @@
+import type { MeshFormat } from './MeshFormat';
+
+/**
+ * Recognises a mesh file by its content: 'glTF' magic, a binary STL's exact size (84 + 50 × n bytes, checked before
+ * the text tests because binary headers often start with "solid"), "ply", "solid", a JSON object ('json': the keys
+ * decide later) or OBJ "v " lines. Undefined when nothing matches.
+ */
+export function sniffFormat(bytes: Uint8Array): MeshFormat | 'json' | undefined {
+  if (bytes.length >= 12 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46) return 'glb';
+  if (bytes.length >= 84) {
+    const count = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(80, true);
+    if (84 + 50 * count === bytes.length) return 'stl';
+  }
+  let head = latin1(bytes, 0, Math.min(bytes.length, 4096));
+  if (head.startsWith('\u00ef\u00bb\u00bf')) head = head.slice(3); // UTF-8 byte order mark
+  head = head.trimStart();
+  if (/^ply\s/.test(head)) return 'ply';
+  if (head.startsWith('{')) return 'json';
+  if (/^solid(\s|$)/.test(head)) return 'stl';
+  const text = latin1(bytes, 0, Math.min(bytes.length, 65536));
+  if (/^[ \t]*v[ \t]+[-+.\d]/m.test(text) && !/[\u0000-\u0008\u000e-\u001f]/.test(text)) return 'obj';
+  return undefined;
+}
+
+function latin1(bytes: Uint8Array, start: number, end: number): string {
+  let out = '';
+  for (let i = start; i < end; i += 8192) {
+    out += String.fromCharCode(...bytes.subarray(i, Math.min(end, i + 8192)));
+  }
+  return out;
+}
