@@ -123,7 +123,7 @@ describe('URL input', () => {
 describe('BufferGeometry input', () => {
   it('returns a new geometry sharing the attributes, and never mutates the input', async () => {
     const source = new THREE.SphereGeometry(1, 8, 6);
-    const before = { attributes: { ...source.attributes }, index: source.getIndex(), version: source.getAttribute('position').version };
+    const before = { attributes: { ...source.attributes }, index: source.getIndex(), version: (source.getAttribute('position') as THREE.BufferAttribute).version };
     const geometry = await loadMesh(source);
     expect(geometry).not.toBe(source);
     expect(geometry.getAttribute('position')).toBe(source.getAttribute('position'));
@@ -132,7 +132,7 @@ describe('BufferGeometry input', () => {
     expect(geometry.getIndex()).toBe(source.getIndex());
     expect(source.attributes).toEqual(before.attributes);
     expect(source.getIndex()).toBe(before.index);
-    expect(source.getAttribute('position').version).toBe(before.version);
+    expect((source.getAttribute('position') as THREE.BufferAttribute).version).toBe(before.version);
   });
 
   it('adds computed normals as a new attribute when the input has none', async () => {

@@ -46,10 +46,12 @@ export function expectContract(geometry: THREE.BufferGeometry): void {
   expect(position.array).toBeInstanceOf(Float32Array);
   expect(normal.array).toBeInstanceOf(Float32Array);
   expect(normal.count).toBe(position.count);
+  let worstLength = 0;
   for (let i = 0; i < normal.count; i++) {
-    expect(Math.hypot(normal.getX(i), normal.getY(i), normal.getZ(i))).toBeCloseTo(1, 4);
+    worstLength = Math.max(worstLength, Math.abs(Math.hypot(normal.getX(i), normal.getY(i), normal.getZ(i)) - 1));
   }
-  for (const c of corners(geometry)) expect(c).toBeLessThan(position.count);
+  expect(worstLength, 'largest |normal length - 1|').toBeLessThan(1e-4);
+  expect(Math.max(...corners(geometry))).toBeLessThan(position.count);
   expect(triangleCount(geometry) % 1).toBe(0);
 }
 
