@@ -70,7 +70,9 @@ const viewportsStyle: CSSProperties = {
   height: '100%',
   position: 'relative',
 };
-const panelStyle: CSSProperties = { flex: '0 0 260px', position: 'relative', minHeight: 0 };
+const panelStyle: CSSProperties = { flex: '0 0 280px', position: 'relative', minHeight: 0 };
+// Narrower inputs than leva's default leave room for labels such as "light color".
+const panelTheme = { sizes: { controlWidth: '150px' } };
 const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto' };
 const overlayStyle: CSSProperties = {
   position: 'absolute',
@@ -204,7 +206,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       {controls && (
         <div style={panelStyle}>
           <div style={panelScrollStyle}>
-            <LevaPanel store={levaStore} fill flat titleBar={{ title: 'Shading', drag: false, filter: false }} />
+            <LevaPanel store={levaStore} fill flat theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />
           </div>
         </div>
       )}

@@ -1,4 +1,3 @@
-'use client';
 export { ShadingViewports, InvalidPropError } from './ShadingViewports';
 export type { ShadingViewportsProps } from './ShadingViewports';
 export { SHADING_MODELS } from './shadingModels';

@@ -1,13 +1,12 @@
-/** Geometries the harness can build by name. */
-export const HARNESS_GEOMETRIES = ['sphere', 'cube'] as const;
+import type { TestGeometryName } from './testGeometries';
 
 /** One instance a test asks the harness to render. */
 export interface HarnessInstance {
   id: string;
   /** Props of `<ShadingViewports>` that survive JSON (no callbacks, no geometry objects). */
   props: Record<string, unknown>;
-  /** Instead of `props.mesh`: a geometry built in the page. */
-  geometry?: (typeof HARNESS_GEOMETRIES)[number];
+  /** Instead of `props.mesh`: a geometry built in the page, or `'teapot'` for the course file as a JSON object. */
+  geometry?: TestGeometryName | 'teapot';
   width?: number;
   height?: number;
 }

@@ -1,14 +1,11 @@
 import { StrictMode } from 'react';
+import { flushSync } from 'react-dom';
 import { createRoot } from 'react-dom/client';
 import { ShadingViewports, type ShadingViewportsProps } from 'shading-viewports';
-import { BoxGeometry, SphereGeometry, type BufferGeometry } from 'three';
-import { HARNESS_GEOMETRIES, type HarnessInstance, type HarnessEvent } from './harnessTypes';
-
-// Geometries a test names instead of passing a URL; the test builds the same ones in Node to compute expectations.
-const makeGeometry: Record<(typeof HARNESS_GEOMETRIES)[number], () => BufferGeometry> = {
-  sphere: () => new SphereGeometry(1, 64, 32),
-  cube: () => new BoxGeometry(1, 1, 1),
-};
+import type { BufferGeometry } from 'three';
+import teapot from '../../../../apps/demo/public/teapot.json';
+import type { HarnessEvent, HarnessInstance } from './harnessTypes';
+import { TEST_GEOMETRIES } from './testGeometries';
 
 declare global {
   interface Window {
@@ -21,11 +18,13 @@ const geometries = new Map<string, BufferGeometry>();
 const events: HarnessEvent[] = [];
 
 function meshFor(instance: HarnessInstance): ShadingViewportsProps['mesh'] {
+  if (instance.geometry === 'teapot') return teapot;
   if (instance.geometry) {
+    // One geometry object per instance and name, so re-rendering with new props does not count as a new mesh.
     const key = `${instance.id}:${instance.geometry}`;
     let geometry = geometries.get(key);
     if (!geometry) {
-      geometry = makeGeometry[instance.geometry]();
+      geometry = TEST_GEOMETRIES[instance.geometry]();
       geometries.set(key, geometry);
     }
     return geometry;
@@ -33,27 +32,23 @@ function meshFor(instance: HarnessInstance): ShadingViewportsProps['mesh'] {
   return instance.props.mesh as ShadingViewportsProps['mesh'];
 }
 
+// Renders in one synchronous commit, so a test can read the DOM of that very commit right after.
 function render(instances: HarnessInstance[]) {
-  root.render(
-    <StrictMode>
-      {instances.map((instance) => (
-        <div
-          key={instance.id}
-          id={instance.id}
-          className="instance"
-          style={{ width: instance.width ?? 1100, height: instance.height }}
-        >
-          <ShadingViewports
-            {...(instance.props as Omit<ShadingViewportsProps, 'mesh'>)}
-            mesh={meshFor(instance)}
-            onReady={() => events.push({ id: instance.id, type: 'ready' })}
-            onError={(error) =>
-              events.push({ id: instance.id, type: 'error', message: error.message, code: (error as { code?: string }).code })
-            }
-          />
-        </div>
-      ))}
-    </StrictMode>,
+  flushSync(() =>
+    root.render(
+      <StrictMode>
+        {instances.map((instance) => (
+          <div key={instance.id} id={instance.id} className="instance" style={{ width: instance.width ?? 1100, height: instance.height }}>
+            <ShadingViewports
+              {...(instance.props as Omit<ShadingViewportsProps, 'mesh'>)}
+              mesh={meshFor(instance)}
+              onReady={() => events.push({ id: instance.id, type: 'ready' })}
+              onError={(error) => events.push({ id: instance.id, type: 'error', message: error.message, code: (error as { code?: string }).code })}
+            />
+          </div>
+        ))}
+      </StrictMode>,
+    ),
   );
 }
 
