@@ -6,6 +6,10 @@ import { formatFromName } from './formatFromName';
 import { sniffFormat } from './sniffFormat';
 import { parseCourseMesh } from './parseCourseMesh';
 import { parseThreeJson } from './parseThreeJson';
+import { parseObj } from './parseObj';
+import { parseStl } from './parseStl';
+import { parsePly } from './parsePly';
+import { parseGltf } from './parseGltf';
 
 /** Where the bytes came from and what the caller said they are. */
 export interface ParseMeshBytesContext {
@@ -44,7 +48,30 @@ export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytes
     if (kind === 'three-json') return parseThreeJson(json, options);
     format = kind;
   }
-  throw new MeshError('MESH_FORMAT', `Reading ${format} files is not available yet.`);
+  switch (format) {
+    case 'obj':
+      return parseObj(decodeText(view, 'OBJ', where), options);
+    case 'stl':
+      return parseStl(bytes, options);
+    case 'ply':
+      return parsePly(bytes, options);
+    case 'gltf':
+    case 'glb': {
+      // External buffers resolve against the URL's folder, as GLTFLoader.load would.
+      const name = context.name ?? '';
+      const path = /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') ? name.slice(0, name.lastIndexOf('/') + 1) : '';
+      return parseGltf(bytes, path, options);
+    }
+  }
+}
+
+function decodeText(view: Uint8Array, kind: string, where: string): string {
+  // Not fatal: comments in old files are often Latin-1. Control characters, though, mean binary data.
+  const text = new TextDecoder('utf-8').decode(view);
+  if (/[\u0000-\u0008\u000e-\u001a]/.test(text)) {
+    throw new MeshError('MESH_PARSE', `The ${kind} file${where} contains binary data, not text; is it really a .${kind.toLowerCase()} file?`);
+  }
+  return text;
 }
 
 function parseJson(view: Uint8Array, where: string): unknown {

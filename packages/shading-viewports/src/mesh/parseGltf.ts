@@ -1,0 +1,232 @@
+import * as THREE from 'three';
+import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { MeshError } from './MeshError';
+import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { mergeSceneMeshes } from './mergeSceneMeshes';
+import { rawMeshFromGeometry } from './rawMeshFromGeometry';
+
+const GLB_MAGIC = 0x46546c67; // 'glTF'
+const CHUNK_JSON = 0x4e4f534a;
+const CHUNK_BIN = 0x004e4942;
+
+/**
+ * Reads glTF 2.0 (.gltf JSON or .glb) with three's GLTFLoader.parse, with no DOM needed: materials, textures and
+ * images are removed from the JSON first (only geometry is used, and image decoding needs a browser). Triangles
+ * are counted from the accessors before the loader runs. All meshes of the default scene are merged with their
+ * world transforms. `path` resolves external buffers (a URL's folder; '' for files and bytes).
+ */
+export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}): Promise<THREE.BufferGeometry> {
+  const view = new DataView(bytes);
+  const isGlb = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
+  const label = isGlb ? 'The GLB file' : 'The glTF file';
+  let json: Record<string, unknown>;
+  let bin: Uint8Array | null = null;
+  if (isGlb) {
+    if (bytes.byteLength < 20) throw new MeshError('MESH_PARSE', `${label} is truncated: ${bytes.byteLength} bytes is shorter than a GLB header.`);
+    const version = view.getUint32(4, true);
+    const length = view.getUint32(8, true);
+    if (version !== 2) throw new MeshError('MESH_PARSE', `${label} is GLB version ${version}; only glTF 2.0 is supported.`);
+    if (length > bytes.byteLength) throw new MeshError('MESH_PARSE', `${label} is truncated: its header says ${length} bytes but it has ${bytes.byteLength}.`);
+    const jsonLength = view.getUint32(12, true);
+    if (view.getUint32(16, true) !== CHUNK_JSON || 20 + jsonLength > length) {
+      throw new MeshError('MESH_PARSE', `${label} is damaged: its first chunk is not a complete JSON chunk.`);
+    }
+    json = parseJsonObject(new Uint8Array(bytes, 20, jsonLength), label);
+    const binStart = 20 + jsonLength + ((4 - (jsonLength % 4)) % 4);
+    if (binStart + 8 <= length) {
+      const binLength = view.getUint32(binStart, true);
+      if (view.getUint32(binStart + 4, true) === CHUNK_BIN) {
+        if (binStart + 8 + binLength > length) throw new MeshError('MESH_PARSE', `${label} is truncated: its binary chunk is cut short.`);
+        bin = new Uint8Array(bytes, binStart + 8, binLength);
+      }
+    }
+  } else {
+    json = parseJsonObject(new Uint8Array(bytes), label);
+  }
+  const asset = field(json, 'asset');
+  const version = field(asset, 'version');
+  if (typeof version !== 'string' || !version.startsWith('2')) {
+    throw new MeshError('MESH_PARSE', `${label} has asset.version ${JSON.stringify(version)}; only glTF 2.0 is supported.`);
+  }
+  checkTriangleCount(countTriangles(json), options.maxTriangles, label);
+
+  const cleaned = withoutMaterials(json);
+  // Embedded buffers (the GLB chunk, data: URIs) become one GLB chunk, so the loader never fetches anything for them.
+  const packed = packBuffers(cleaned, isGlb ? bin : null, label);
+  const input: string | ArrayBuffer = packed ? makeGlb(JSON.stringify(packed.json), packed.bin) : isGlb ? makeGlb(JSON.stringify(cleaned), bin) : JSON.stringify(cleaned);
+  const gltf = await new Promise<GLTF>((resolve, reject) => {
+    try {
+      new GLTFLoader().parse(input, path, resolve, (error: unknown) => reject(error));
+    } catch (error) {
+      reject(error);
+    }
+  }).catch((error: unknown) => {
+    const message = error instanceof Error ? error.message : String(error);
+    throw new MeshError('MESH_PARSE', `${label} could not be read: ${message}`, { cause: error });
+  });
+
+  let root: THREE.Object3D | undefined = gltf.scene ?? gltf.scenes?.[0];
+  if (!root) {
+    const meshes = (await gltf.parser.getDependencies('mesh')) as THREE.Object3D[];
+    root = new THREE.Group();
+    for (const mesh of meshes) root.add(mesh);
+  }
+  const merged = mergeSceneMeshes(root, label);
+  root.traverse((object) => (object as THREE.Mesh).geometry?.dispose());
+  if (!merged) throw new MeshError('MESH_EMPTY', `${label} has no triangle meshes in its scene.`);
+  try {
+    return buildGeometry(rawMeshFromGeometry(merged, label), options);
+  } finally {
+    merged.dispose();
+  }
+}
+
+function parseJsonObject(bytes: Uint8Array, label: string): Record<string, unknown> {
+  let value: unknown;
+  try {
+    value = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(bytes));
+  } catch (error) {
+    throw new MeshError('MESH_PARSE', `${label} does not contain valid JSON: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+  }
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) throw new MeshError('MESH_PARSE', `${label}'s JSON is not an object.`);
+  return value as Record<string, unknown>;
+}
+
+function field(object: unknown, key: string | number): unknown {
+  if (typeof object !== 'object' || object === null) return undefined;
+  return Object.prototype.hasOwnProperty.call(object, key) ? (object as Record<string, unknown>)[key] : undefined;
+}
+
+function list(value: unknown): unknown[] {
+  return Array.isArray(value) ? value : [];
+}
+
+/** Triangles drawn by the nodes that reference meshes (or by every mesh once when no node does). */
+function countTriangles(json: Record<string, unknown>): number {
+  const accessors = list(field(json, 'accessors'));
+  const meshes = list(field(json, 'meshes'));
+  const perMesh = meshes.map((mesh) =>
+    list(field(mesh, 'primitives')).reduce<number>((sum, primitive) => {
+      const mode = field(primitive, 'mode') ?? 4;
+      const indices = field(primitive, 'indices');
+      const accessorIndex = typeof indices === 'number' ? indices : field(field(primitive, 'attributes'), 'POSITION');
+      const count = typeof accessorIndex === 'number' ? field(accessors[accessorIndex], 'count') : 0;
+      if (typeof count !== 'number' || !(count > 0)) return sum;
+      if (mode === 4) return sum + Math.floor(count / 3);
+      if (mode === 5 || mode === 6) return sum + Math.max(0, count - 2);
+      return sum;
+    }, 0),
+  );
+  const nodes = list(field(json, 'nodes'));
+  const referencing = nodes.map((node) => field(node, 'mesh')).filter((m): m is number => typeof m === 'number');
+  if (referencing.length === 0) return perMesh.reduce((a, b) => a + b, 0);
+  return referencing.reduce((sum, m) => sum + (perMesh[m] ?? 0), 0);
+}
+
+const MATERIAL_EXTENSION = /^(KHR_materials_|KHR_texture_|EXT_texture_|MSFT_texture_)/;
+
+/** A copy of the JSON without materials, textures, images and samplers (and the extensions that need them). */
+function withoutMaterials(json: Record<string, unknown>): Record<string, unknown> {
+  const cleaned: Record<string, unknown> = {};
+  for (const key of Object.keys(json)) {
+    if (key === 'materials' || key === 'textures' || key === 'images' || key === 'samplers') continue;
+    cleaned[key] = json[key];
+  }
+  for (const key of ['extensionsUsed', 'extensionsRequired']) {
+    const names = field(json, key);
+    if (Array.isArray(names)) cleaned[key] = names.filter((n) => typeof n !== 'string' || !MATERIAL_EXTENSION.test(n));
+  }
+  const meshes = field(json, 'meshes');
+  if (Array.isArray(meshes)) {
+    cleaned.meshes = meshes.map((mesh) => {
+      if (typeof mesh !== 'object' || mesh === null) return mesh;
+      const primitives = field(mesh, 'primitives');
+      return {
+        ...(mesh as object),
+        primitives: Array.isArray(primitives)
+          ? primitives.map((p) => {
+              if (typeof p !== 'object' || p === null) return p;
+              const { material: _material, ...rest } = p as Record<string, unknown>;
+              const extensions = field(p, 'extensions');
+              if (typeof extensions === 'object' && extensions !== null) {
+                const { KHR_materials_variants: _variants, ...others } = extensions as Record<string, unknown>;
+                rest.extensions = others;
+              }
+              return rest;
+            })
+          : primitives,
+      };
+    });
+  }
+  return cleaned;
+}
+
+/**
+ * When every buffer is embedded (buffer 0 of a GLB without uri is its binary chunk; others are data: URIs), one
+ * binary chunk holding them all, with the buffer views moved onto it. Null when a buffer is an external file.
+ */
+function packBuffers(json: Record<string, unknown>, glbBin: Uint8Array | null, label: string): { json: Record<string, unknown>; bin: Uint8Array } | null {
+  const buffers = list(field(json, 'buffers'));
+  if (buffers.length === 0) return null;
+  const parts: Uint8Array[] = [];
+  for (let i = 0; i < buffers.length; i++) {
+    const uri = field(buffers[i], 'uri');
+    if (uri === undefined && i === 0 && glbBin) parts.push(glbBin);
+    else if (typeof uri === 'string' && uri.startsWith('data:')) parts.push(decodeDataUri(uri, label, i));
+    else return null;
+  }
+  const offsets: number[] = [];
+  let total = 0;
+  for (const part of parts) {
+    offsets.push(total);
+    total += part.length + ((4 - (part.length % 4)) % 4);
+  }
+  const bin = new Uint8Array(total);
+  parts.forEach((part, i) => bin.set(part, offsets[i]));
+  const bufferViews = list(field(json, 'bufferViews')).map((view) => {
+    if (typeof view !== 'object' || view === null) return view;
+    const buffer = field(view, 'buffer');
+    const byteOffset = field(view, 'byteOffset') ?? 0;
+    if (typeof buffer !== 'number' || typeof byteOffset !== 'number' || offsets[buffer] === undefined) return view;
+    return { ...(view as object), buffer: 0, byteOffset: byteOffset + (offsets[buffer] as number) };
+  });
+  return { json: { ...json, buffers: [{ byteLength: total }], bufferViews }, bin };
+}
+
+function decodeDataUri(uri: string, label: string, index: number): Uint8Array {
+  const comma = uri.indexOf(',');
+  const meta = comma === -1 ? '' : uri.slice(5, comma);
+  const payload = comma === -1 ? '' : uri.slice(comma + 1);
+  try {
+    const text = /;base64$/i.test(meta) ? atob(payload) : decodeURIComponent(payload);
+    const bytes = new Uint8Array(text.length);
+    for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i) & 0xff;
+    return bytes;
+  } catch (error) {
+    throw new MeshError('MESH_PARSE', `${label}: buffer ${index} has a data: URI that cannot be decoded.`, { cause: error });
+  }
+}
+
+/** A GLB with the given JSON text and binary chunk. */
+function makeGlb(jsonText: string, bin: Uint8Array | null): ArrayBuffer {
+  const jsonBytes = new TextEncoder().encode(jsonText);
+  const jsonPadded = jsonBytes.length + ((4 - (jsonBytes.length % 4)) % 4);
+  const binPadded = bin ? bin.length + ((4 - (bin.length % 4)) % 4) : 0;
+  const total = 12 + 8 + jsonPadded + (bin ? 8 + binPadded : 0);
+  const out = new Uint8Array(total);
+  const view = new DataView(out.buffer);
+  view.setUint32(0, GLB_MAGIC, true);
+  view.setUint32(4, 2, true);
+  view.setUint32(8, total, true);
+  view.setUint32(12, jsonPadded, true);
+  view.setUint32(16, CHUNK_JSON, true);
+  out.set(jsonBytes, 20);
+  out.fill(0x20, 20 + jsonBytes.length, 20 + jsonPadded);
+  if (bin) {
+    const at = 20 + jsonPadded;
+    view.setUint32(at, binPadded, true);
+    view.setUint32(at + 4, CHUNK_BIN, true);
+    out.set(bin, at + 8);
+  }
+  return out.buffer;
+}
