@@ -38,7 +38,10 @@ export function computeCreasedNormals(
   const vertexCount = Math.floor(positions.length / 3);
   const cornerCount = index ? index.length - (index.length % 3) : vertexCount - (vertexCount % 3);
   const triangleCount = cornerCount / 3;
-  const cornerVertex = (c: number): number => (index ? (index[c] as number) : c);
+  // Corner → vertex as one typed array, so the hot loops below index memory instead of calling a closure.
+  const cornerVertices = new Uint32Array(cornerCount);
+  for (let c = 0; c < cornerCount; c++) cornerVertices[c] = index ? (index[c] as number) : c;
+  const cornerVertex = (c: number): number => cornerVertices[c] as number;
 
   // (1) position ids on a grid relative to the bounding box.
   let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
@@ -129,6 +132,39 @@ export function computeCreasedNormals(
 
   // (4) + (5): corner normals, then one new vertex per distinct (welded vertex, normal).
   const creaseDot = creaseAngleDegrees >= 180 ? -Infinity : Math.cos((Math.max(0, creaseAngleDegrees) * Math.PI) / 180);
+  // Fast path: where every pair of faces around a position is within the crease, every corner there sums all of
+  // them (in bucket order, so bit-identical to the general loop): compute that sum once per position.
+  const smoothNormals = new Float64Array(positionCount * 3);
+  const isSmooth = new Uint8Array(positionCount);
+  for (let p = 0; p < positionCount; p++) {
+    const start = bucketStart[p] as number, end = bucketStart[p + 1] as number;
+    let smooth = true;
+    if (creaseDot > -Infinity) {
+      for (let i = start; i < end && smooth; i++) {
+        const i3 = 3 * (bucketFaces[i] as number);
+        const ix = faceUnit[i3] as number, iy = faceUnit[i3 + 1] as number, iz = faceUnit[i3 + 2] as number;
+        for (let j = i + 1; j < end; j++) {
+          const j3 = 3 * (bucketFaces[j] as number);
+          if (ix * (faceUnit[j3] as number) + iy * (faceUnit[j3 + 1] as number) + iz * (faceUnit[j3 + 2] as number) < creaseDot) {
+            smooth = false;
+            break;
+          }
+        }
+      }
+    }
+    if (!smooth) continue;
+    let sx = 0, sy = 0, sz = 0;
+    for (let b = start; b < end; b++) {
+      const f3 = 3 * (bucketFaces[b] as number);
+      sx += faceNormals[f3] as number;
+      sy += faceNormals[f3 + 1] as number;
+      sz += faceNormals[f3 + 2] as number;
+    }
+    isSmooth[p] = 1;
+    smoothNormals[3 * p] = sx;
+    smoothNormals[3 * p + 1] = sy;
+    smoothNormals[3 * p + 2] = sz;
+  }
   const outIndex = new Uint32Array(keptCount * 3);
   let source = new Uint32Array(Math.max(16, Math.min(vertexCount, keptCount * 3)));
   let normals = new Float32Array(source.length * 3);
@@ -146,7 +182,11 @@ export function computeCreasedNormals(
       const v = cornerVertex(t3 + k);
       const p = positionIds[v] as number;
       let sx = 0, sy = 0, sz = 0;
-      for (let b = bucketStart[p] as number, end = bucketStart[p + 1] as number; b < end; b++) {
+      if (isSmooth[p] === 1) {
+        sx = smoothNormals[3 * p] as number;
+        sy = smoothNormals[3 * p + 1] as number;
+        sz = smoothNormals[3 * p + 2] as number;
+      } else for (let b = bucketStart[p] as number, end = bucketStart[p + 1] as number; b < end; b++) {
         const f3 = 3 * (bucketFaces[b] as number);
         if (f3 === t3 || ux * (faceUnit[f3] as number) + uy * (faceUnit[f3 + 1] as number) + uz * (faceUnit[f3 + 2] as number) >= creaseDot) {
           sx += faceNormals[f3] as number;
@@ -221,7 +261,12 @@ class TripleTable {
   }
 
   idOf(a: number, b: number, c: number): number {
-    let slot = (Math.imul(a, 73856093) ^ Math.imul(b, 19349663) ^ Math.imul(c, 83492791)) & this.mask;
+    // Multiply-xor mixing: the plain xor of three products clusters badly on grid-like data under linear probing.
+    let h = Math.imul(a, 0x9e3779b1) ^ Math.imul(b ^ (b >>> 16), 0x85ebca77) ^ Math.imul(c ^ (c >>> 13), 0xc2b2ae3d);
+    h ^= h >>> 15;
+    h = Math.imul(h, 0x2c1b3c6d);
+    h ^= h >>> 12;
+    let slot = h & this.mask;
     for (;;) {
       const entry = this.slots[slot] as number;
       if (entry === 0) {
