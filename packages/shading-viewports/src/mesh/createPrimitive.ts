@@ -3,12 +3,34 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { MeshError } from './MeshError';
 import { PRIMITIVE_NAMES } from './primitives';
 import { parseCourseMesh } from './parseCourseMesh';
+import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 
 /**
  * Builds one of PRIMITIVE_NAMES with three's geometries (about 2 units across, centred at the origin); `teapot` is
- * the course file, loaded as a separate chunk so it is not in the main bundle. Rejects with MESH_UNKNOWN_PRIMITIVE.
+ * the course file, loaded as a separate chunk so it is not in the main bundle. maxTriangles applies; with
+ * recomputeNormals the analytic normals are replaced like a file's. Rejects with MESH_UNKNOWN_PRIMITIVE.
  */
-export async function createPrimitive(name: string): Promise<THREE.BufferGeometry> {
+export async function createPrimitive(name: string, options: BuildGeometryOptions = {}): Promise<THREE.BufferGeometry> {
+  if (name === 'teapot') {
+    const module = await import('./teapot.json');
+    return parseCourseMesh(module.default, options);
+  }
+  const geometry = threePrimitive(name);
+  const index = geometry.getIndex();
+  try {
+    checkTriangleCount((index ? index.count : geometry.getAttribute('position').count) / 3, options.maxTriangles, `The "${name}" primitive`);
+  } catch (error) {
+    geometry.dispose();
+    throw error;
+  }
+  if (!options.recomputeNormals) return geometry;
+  const rebuilt = buildGeometry(rawMeshFromGeometry(geometry, `The "${name}" primitive`), options);
+  geometry.dispose();
+  return rebuilt;
+}
+
+function threePrimitive(name: string): THREE.BufferGeometry {
   switch (name) {
     case 'sphere-low':
       return new THREE.SphereGeometry(1, 16, 8);
@@ -23,10 +45,6 @@ export async function createPrimitive(name: string): Promise<THREE.BufferGeometr
       return hollowCylinder(1, 0.6, 2, 64);
     case 'torus':
       return new THREE.TorusGeometry(1, 0.4, 32, 96);
-    case 'teapot': {
-      const module = await import('./teapot.json');
-      return parseCourseMesh(module.default);
-    }
     default:
       throw new MeshError('MESH_UNKNOWN_PRIMITIVE', `"${name}" is not a built-in mesh; use one of ${PRIMITIVE_NAMES.map((n) => `"${n}"`).join(', ')}, or a URL.`);
   }

@@ -42,7 +42,13 @@ export async function loadMesh(source: MeshSource, options: LoadMeshOptions = {}
   try {
     return await load(source, options ?? {});
   } catch (error) {
-    throw toMeshError(error, options?.signal);
+    let signal: AbortSignal | undefined;
+    try {
+      signal = options?.signal;
+    } catch {
+      // An options object whose getter throws: the error itself is what gets reported.
+    }
+    throw toMeshError(error, signal);
   }
 }
 
@@ -64,7 +70,7 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   };
 
   if (typeof source === 'string') {
-    if (isPrimitiveName(source)) return afterParse(await createPrimitive(source), signal);
+    if (isPrimitiveName(source)) return afterParse(await createPrimitive(source, build), signal);
     if (!source.includes('/') && !source.includes('.')) {
       throw new MeshError(
         'MESH_UNKNOWN_PRIMITIVE',
