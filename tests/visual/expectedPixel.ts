@@ -19,8 +19,8 @@ export interface ExpectedPixelInput {
 
 const tuple = (v: Vector3): Vec3 => [v.x, v.y, v.z];
 
-/** The 8-bit RGB that pixel (x, y) should have, or null when its centre misses the mesh. */
-export function expectedPixel(input: ExpectedPixelInput): [number, number, number] | null {
+/** The 8-bit RGB that pixel (x, y) should have and the triangle its centre hits, or null when it misses the mesh. */
+export function expectedPixel(input: ExpectedPixelInput): { rgb: [number, number, number]; face: number } | null {
   const { geometry, width, height } = input;
   // Contract: centred on its bounding box, scaled to a unit bounding sphere; camera on +Z at distance 3, fov 45.
   geometry.computeBoundingSphere();
@@ -66,5 +66,5 @@ export function expectedPixel(input: ExpectedPixelInput): [number, number, numbe
     const n = normalEye.reduce((sum, nk, k) => sum.addScaledVector(nk, w[k]!), new Vector3()).normalize();
     colour = shade(n, hitEye);
   }
-  return colour.map((c) => Math.round(c * 255)) as [number, number, number];
+  return { rgb: colour.map((c) => Math.round(c * 255)) as [number, number, number], face: hit.faceIndex ?? -1 };
 }

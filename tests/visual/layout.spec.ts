@@ -31,7 +31,7 @@ test('a 380 px high container: the viewports share its height and the panel sits
   await waitReady(page, 'a');
   const root = (await page.locator('#a [data-shading-viewports]').boundingBox())!;
   expect(root.height).toBeCloseTo(380, 0);
-  const panel = (await page.locator('#a').getByText('Shading', { exact: true }).boundingBox())!;
+  const panel = (await page.locator('#a [data-shading-panel]').boundingBox())!;
   for (const model of ['flat', 'gouraud', 'phong']) {
     const box = (await page.locator(`#a [data-shading="${model}"] canvas`).boundingBox())!;
     expect(box.height, model).toBeCloseTo(380, 0);
@@ -54,9 +54,14 @@ test('the panel collapses to its title bar; controls={false} renders no inputs',
   await waitReady(page, 'b');
   const lightX = page.locator('#a').getByLabel('light x', { exact: true });
   await expect(lightX).toBeVisible();
-  await page.locator('#a').getByText('Shading', { exact: true }).click();
-  await expect(lightX).toBeHidden();
+  const panelContent = page.locator('#a [data-shading-panel] > div > div');
+  expect((await panelContent.boundingBox())!.height).toBeGreaterThan(200);
+  // leva's collapse chevron is the first icon of its title bar; the content folds away, the title stays.
+  await page.locator('#a [data-shading-panel] svg').first().click();
+  await expect.poll(async () => (await panelContent.boundingBox())!.height).toBeLessThan(60);
   await expect(page.locator('#a').getByText('Shading', { exact: true })).toBeVisible();
+  // Collapsing the panel changes nothing in the pictures' layout.
+  await expect(page.locator('#a [data-shading="phong"] canvas')).toBeVisible();
   await expect(page.locator('#b input, #b select, #b button')).toHaveCount(0);
 });
 

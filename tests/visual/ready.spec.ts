@@ -5,12 +5,12 @@ import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/materialP
 import { expectedPixel } from './expectedPixel';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import type { HarnessInstance } from './harness/src/harnessTypes';
-import { canvasOf, expect, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';
+import { canvasOf, countDifferent, expect, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';
 
 const base = (props: Record<string, unknown>): HarnessInstance => ({
   id: 'a',
   geometry: 'sphere',
-  width: 960,
+  width: 964,
   props: { antialias: false, controls: false, ...props },
 });
 
@@ -30,9 +30,9 @@ test('data-ready turns false in the commit of each prop change and true once the
     ['light', { light: { position: [-3, 2, 6] } }],
     ['light colour', { light: { position: [-3, 2, 6], color: '#40ff80' } }],
     ['material', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper' }],
-    ['zoom', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.7 }],
-    ['background', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.7, background: '#805533' }],
-    ['models', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.7, background: '#805533', models: ['phong', 'flat'] }],
+    ['zoom', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3 }],
+    ['background', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3, background: '#805533' }],
+    ['models', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3, background: '#805533', models: ['phong', 'flat'] }],
   ];
   let expectedReady = 1;
   for (const [what, props] of changes) {
@@ -42,7 +42,7 @@ test('data-ready turns false in the commit of each prop change and true once the
     expectedReady++;
     expect(await readyCount(), `onReady after the ${what} change`).toBe(expectedReady);
     const after = await centre(page, 'phong');
-    if (what !== 'background' && what !== 'models') expect(after.rgb, `${what} changed the picture`).not.toEqual(before.rgb);
+    expect(countDifferent(before.image, after.image, 2), `${what} changed the picture`).toBeGreaterThan(100);
   }
 
   // The frame that made it ready shows the latest props: centre pixel from the equation, corner = background.
@@ -59,7 +59,7 @@ test('data-ready turns false in the commit of each prop change and true once the
     y: Math.floor(image.height / 2),
   });
   // zoom changes the projection but not what the centre ray hits on a sphere (same point, same normal).
-  expect(Math.max(...rgb.map((c, i) => Math.abs(c - expected![i]!)))).toBeLessThanOrEqual(2);
+  expect(Math.max(...rgb.map((c, i) => Math.abs(c - expected!.rgb[i]!)))).toBeLessThanOrEqual(2);
   expect(rgbAt(image, 2, 2), 'background taken as written').toEqual([128, 85, 51]);
   await expect(page.locator('#a [data-shading]')).toHaveCount(2);
   await expect(page.locator('#a [data-shading]').first()).toHaveAttribute('data-shading', 'phong');

@@ -8,6 +8,8 @@ import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeomet
 import { canvasOf, countDifferent, expect, expectShaded, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
+// Three 320 px canvases and two 2 px gaps: whole pixels, so each screenshot pixel is one canvas pixel.
+const WIDTH = 964;
 const shiny: PhongMaterial = { ambient: [0.05, 0.05, 0.1], diffuse: [0.2, 0.4, 0.8], specular: [0.9, 0.9, 0.9], shininess: 20 };
 
 interface Scene {
@@ -42,7 +44,7 @@ for (const scene of SCENES) {
       {
         id: 'a',
         geometry: scene.geometry,
-        width: 960,
+        width: WIDTH,
         props: {
           antialias: false,
           controls: false,
@@ -64,15 +66,16 @@ for (const scene of SCENES) {
         const y = Math.floor(image.height * fy);
         const expected = expectAt(x, y);
         expect(expected, `${model} (${x}, ${y}) should be on the mesh`).not.toBeNull();
-        // Flat shading jumps at triangle edges: only judge pixels whose neighbours lie in the same face colour.
+        // Flat shading jumps at triangle edges: only judge pixels whose neighbours lie on the same triangle.
         const neighbours = [expectAt(x - 1, y), expectAt(x + 1, y), expectAt(x, y - 1), expectAt(x, y + 1)];
-        if (model === 'flat' && neighbours.some((n) => JSON.stringify(n) !== JSON.stringify(expected))) {
-          expect([fx, fy], 'the centre pixel must be inside a face').not.toEqual([0.5, 0.5]);
+        if (model === 'flat' && neighbours.some((n) => n?.face !== expected!.face)) {
+          // The sphere is built so that its centre pixel is inside a face; the cube's diagonal runs through it.
+          if (scene.geometry === 'sphere') expect([fx, fy], 'the centre pixel must be inside a face').not.toEqual([0.5, 0.5]);
           continue;
         }
         const actual = rgbAt(image, x, y);
-        const worst = Math.max(...actual.map((c, i) => Math.abs(c - expected![i]!)));
-        expect(worst, `${model} at (${x}, ${y}): got ${actual}, equation gives ${expected}`).toBeLessThanOrEqual(2);
+        const worst = Math.max(...actual.map((c, i) => Math.abs(c - expected!.rgb[i]!)));
+        expect(worst, `${model} at (${x}, ${y}): got ${actual}, equation gives ${expected!.rgb}`).toBeLessThanOrEqual(2);
         checked++;
       }
     }
@@ -82,7 +85,7 @@ for (const scene of SCENES) {
 
 test('the three models give different pictures of the same sphere', async ({ page }) => {
   await openHarness(page);
-  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 960, props: { antialias: false, controls: false } }]);
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: WIDTH, props: { antialias: false, controls: false } }]);
   await waitReady(page, 'a');
   const [flat, gouraud, phong] = await Promise.all(MODELS.map((model) => pixelsOf(canvasOf(page, 'a', model))));
   const total = flat!.width * flat!.height;

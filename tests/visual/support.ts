@@ -44,15 +44,21 @@ export function rgbAt(image: Pixels, x: number, y: number): [number, number, num
   return [image.data[i] as number, image.data[i + 1] as number, image.data[i + 2] as number];
 }
 
-/** How many pixels differ by more than `tolerance` in some channel. */
+/**
+ * How many pixels differ by more than `tolerance` in some channel, over the area both images cover (viewports of one
+ * instance can differ by a pixel in width when the container does not divide evenly).
+ */
 export function countDifferent(a: Pixels, b: Pixels, tolerance = 0): number {
-  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  const width = Math.min(a.width, b.width);
+  const height = Math.min(a.height, b.height);
   let count = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
+  for (let p = 0; p < width * height; p++) {
+    const i = (Math.floor(p / width) * a.width + (p % width)) * 4;
+    const j = (Math.floor(p / width) * b.width + (p % width)) * 4;
     if (
-      Math.abs((a.data[i] as number) - (b.data[i] as number)) > tolerance ||
-      Math.abs((a.data[i + 1] as number) - (b.data[i + 1] as number)) > tolerance ||
-      Math.abs((a.data[i + 2] as number) - (b.data[i + 2] as number)) > tolerance
+      Math.abs((a.data[i] as number) - (b.data[j] as number)) > tolerance ||
+      Math.abs((a.data[i + 1] as number) - (b.data[j + 1] as number)) > tolerance ||
+      Math.abs((a.data[i + 2] as number) - (b.data[j + 2] as number)) > tolerance
     ) {
       count++;
     }

@@ -204,7 +204,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
         )}
       </div>
       {controls && (
-        <div style={panelStyle}>
+        <div style={panelStyle} data-shading-panel="">
           <div style={panelScrollStyle}>
             <LevaPanel store={levaStore} fill flat theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />
           </div>

@@ -45,7 +45,9 @@ const cellStyle: CSSProperties = {
   position: 'relative',
   minWidth: 0,
   minHeight: 0,
+  // Square from the column width, unless the container fixes the height (then both are set and it is ignored).
   aspectRatio: '1 / 1',
+  width: '100%',
   height: '100%',
   overflow: 'hidden',
   touchAction: 'none',

@@ -1,4 +1,5 @@
 import { useControls, type useCreateStore } from 'leva';
+import { useCallback, useId } from 'react';
 import { Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
 import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type PhongMaterial, type Rgb } from './materialPresets';
@@ -56,6 +57,9 @@ interface ChangeContext {
  * never re-renders React. Returns leva's `set`, with which the component makes the panel follow its props.
  */
 export function useShadingControls(store: ShadingStore, levaStore: LevaStore, initial: ControlValues) {
+  // leva uses each key as the id of its input: a per-instance suffix keeps labels pointing at their own panel's
+  // inputs when a page holds several instances.
+  const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
   const fromPanel = <T,>(apply: (value: T) => void) => (value: T, _path: string, context: ChangeContext) => {
     // Values that the component sets from its props are already in the store.
     if (context.fromPanel) apply(value);
@@ -75,12 +79,12 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
       setControls({ material: 'custom' });
     });
 
-  const [, setControls] = useControls(
+  const [, setSuffixed] = useControls(
     () => ({
-      lightX: { value: initial.lightX, min: -20, max: 20, step: 0.1, label: 'light x', onChange: moveLight(0) },
-      lightY: { value: initial.lightY, min: -20, max: 20, step: 0.1, label: 'light y', onChange: moveLight(1) },
-      lightZ: { value: initial.lightZ, min: -20, max: 20, step: 0.1, label: 'light z', onChange: moveLight(2) },
-      lightColor: {
+      [`lightX${suffix}`]: { value: initial.lightX, min: -20, max: 20, step: 0.1, label: 'light x', onChange: moveLight(0) },
+      [`lightY${suffix}`]: { value: initial.lightY, min: -20, max: 20, step: 0.1, label: 'light y', onChange: moveLight(1) },
+      [`lightZ${suffix}`]: { value: initial.lightZ, min: -20, max: 20, step: 0.1, label: 'light z', onChange: moveLight(2) },
+      [`lightColor${suffix}`]: {
         value: initial.lightColor,
         label: 'light color',
         onChange: fromPanel((value: string) => {
@@ -88,8 +92,8 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
           if (colour && toHex(colour) !== toHex(store.getState().lightColor)) store.change({ lightColor: colour });
         }),
       },
-      zoom: { value: initial.zoom, min: 0.25, max: 4, step: 0.01, label: 'zoom', onChange: fromPanel((zoom: number) => store.change({ zoom })) },
-      material: {
+      [`zoom${suffix}`]: { value: initial.zoom, min: 0.25, max: 4, step: 0.01, label: 'zoom', onChange: fromPanel((zoom: number) => store.change({ zoom })) },
+      [`material${suffix}`]: {
         value: initial.material,
         options: [...MATERIAL_PRESET_NAMES, 'custom'],
         label: 'material',
@@ -100,10 +104,10 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
           setControls({ ambient: toHex(material.ambient), diffuse: toHex(material.diffuse), specular: toHex(material.specular), shininess: material.shininess });
         }),
       },
-      ambient: { value: initial.ambient, label: 'ambient', onChange: setColour('ambient') },
-      diffuse: { value: initial.diffuse, label: 'diffuse', onChange: setColour('diffuse') },
-      specular: { value: initial.specular, label: 'specular', onChange: setColour('specular') },
-      shininess: {
+      [`ambient${suffix}`]: { value: initial.ambient, label: 'ambient', onChange: setColour('ambient') },
+      [`diffuse${suffix}`]: { value: initial.diffuse, label: 'diffuse', onChange: setColour('diffuse') },
+      [`specular${suffix}`]: { value: initial.specular, label: 'specular', onChange: setColour('specular') },
+      [`shininess${suffix}`]: {
         value: initial.shininess,
         min: 1,
         max: 256,
@@ -114,9 +118,17 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
           setControls({ material: 'custom' });
         }),
       },
-      linked: { value: initial.linked, label: 'linked', onChange: fromPanel((linked: boolean) => store.change({ linked })) },
+      [`linked${suffix}`]: { value: initial.linked, label: 'linked', onChange: fromPanel((linked: boolean) => store.change({ linked })) },
     }),
     { store: levaStore },
   );
-  return setControls as (values: Partial<ControlValues>) => void;
+  const setControls = useCallback(
+    (values: Partial<ControlValues>) => {
+      const suffixed: Record<string, unknown> = {};
+      for (const [key, value] of Object.entries(values)) suffixed[`${key}${suffix}`] = value;
+      (setSuffixed as (values: Record<string, unknown>) => void)(suffixed);
+    },
+    [setSuffixed, suffix],
+  );
+  return setControls;
 }

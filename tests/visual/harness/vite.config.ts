@@ -6,6 +6,8 @@ import { defineConfig } from 'vite';
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   publicDir: fileURLToPath(new URL('../../fixtures', import.meta.url)),
+  // No single-page fallback: a missing file is a 404, as on a plain static server.
+  appType: 'mpa',
   plugins: [react()],
   build: { outDir: fileURLToPath(new URL('../../../node_modules/.cache/harness-dist', import.meta.url)), emptyOutDir: true },
 });
