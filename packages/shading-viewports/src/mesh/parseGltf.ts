@@ -48,6 +48,7 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   if (typeof version !== 'string' || !version.startsWith('2')) {
     throw new MeshError('MESH_PARSE', `${label} has asset.version ${JSON.stringify(version)}; only glTF 2.0 is supported.`);
   }
+  if (list(field(json, 'meshes')).length === 0) throw new MeshError('MESH_EMPTY', `${label} has no meshes (it may hold only a scene graph, cameras or animations).`);
   checkTriangleCount(countTriangles(json), options.maxTriangles, label);
 
   const cleaned = withoutMaterials(json);
