@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { MeshError } from './MeshError';
-import { computeCreasedNormals } from './computeCreasedNormals';
+import { computeCreasedNormals, type CreasedNormals } from './computeCreasedNormals';
 
 /** Flat arrays of one triangle mesh, as a parser produced them; buildGeometry validates and owns them. */
 export interface RawMesh {
@@ -33,7 +33,12 @@ const DEFAULT_MAX_TRIANGLES = 5_000_000;
  * Turns validated-or-not flat arrays into the geometry loadMesh promises: position + normal (+ uv), Float32,
  * indexed, triangles only, degenerate triangles dropped, normals computed when missing. Throws MeshError.
  */
-export function buildGeometry(raw: RawMesh, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
+export function buildGeometry(
+  raw: RawMesh,
+  options: BuildGeometryOptions = {},
+  /** Receives the computed normals (when they are computed), so a caller can reuse them without a second pass. */
+  onCreased?: (creased: CreasedNormals) => void,
+): THREE.BufferGeometry {
   const { positions, label } = raw;
   const normals = raw.normals ?? null;
   const uvs = raw.uvs ?? null;
@@ -86,6 +91,7 @@ export function buildGeometry(raw: RawMesh, options: BuildGeometryOptions = {}):
 
   const result = computeCreasedNormals(positions, uvs, index, options.creaseAngle ?? 60);
   if (result.index.length === 0) throw emptyError(label);
+  onCreased?.(result);
   const { source } = result;
   const outPositions = new Float32Array(source.length * 3);
   const outUvs = uvs ? new Float32Array(source.length * 2) : null;

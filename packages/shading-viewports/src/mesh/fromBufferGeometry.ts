@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { MeshError } from './MeshError';
 import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
-import { computeCreasedNormals } from './computeCreasedNormals';
+import type { CreasedNormals } from './computeCreasedNormals';
 import { readFloats } from './readFloats';
 
 /**
@@ -35,9 +35,13 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   const useGivenNormals = normal !== undefined && !options.recomputeNormals;
 
   // Validate everything (finite, lengths, index range, at least one real triangle) on copies, sharing nothing yet.
+  let creased: CreasedNormals | undefined;
   const checked = buildGeometry(
     { positions, normals: useGivenNormals && normal ? readFloats(normal) : null, uvs, index, label },
     options,
+    (result) => {
+      creased = result;
+    },
   );
 
   const result = new THREE.BufferGeometry();
@@ -55,8 +59,7 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   }
 
   // Normals computed: share position (and uv) when every new vertex maps to its own source vertex.
-  const creased = computeCreasedNormals(positions, uvs, index, options.creaseAngle ?? 60);
-  if (!creased.sourceIsInjective) return checked;
+  if (!creased || !creased.sourceIsInjective) return checked;
   checked.dispose();
   const normals = new Float32Array(vertexCount * 3);
   for (let v = 0; v < vertexCount; v++) normals[3 * v + 2] = 1; // unused vertices still get a unit normal

@@ -6,10 +6,6 @@ import { formatFromName } from './formatFromName';
 import { sniffFormat } from './sniffFormat';
 import { parseCourseMesh } from './parseCourseMesh';
 import { parseThreeJson } from './parseThreeJson';
-import { parseObj } from './parseObj';
-import { parseStl } from './parseStl';
-import { parsePly } from './parsePly';
-import { parseGltf } from './parseGltf';
 
 /** Where the bytes came from and what the caller said they are. */
 export interface ParseMeshBytesContext {
@@ -49,17 +45,25 @@ export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytes
     format = kind;
   }
   switch (format) {
-    case 'obj':
+    // three's loaders are imported on first use, so they stay out of the bundle of apps that never need them.
+    case 'obj': {
+      const { parseObj } = await import('./parseObj');
       return parseObj(decodeText(view, 'OBJ', where), options);
-    case 'stl':
+    }
+    case 'stl': {
+      const { parseStl } = await import('./parseStl');
       return parseStl(bytes, options);
-    case 'ply':
+    }
+    case 'ply': {
+      const { parsePly } = await import('./parsePly');
       return parsePly(bytes, options);
+    }
     case 'gltf':
     case 'glb': {
       // External buffers resolve against the URL's folder, as GLTFLoader.load would.
       const name = context.name ?? '';
       const path = /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') ? name.slice(0, name.lastIndexOf('/') + 1) : '';
+      const { parseGltf } = await import('./parseGltf');
       return parseGltf(bytes, path, options);
     }
   }
