@@ -42,6 +42,8 @@ describe('every code', () => {
     await expectMeshError(loadMesh(triangle, { format: 'fbx' as never }), 'MESH_FORMAT', /format "fbx" is not one of "course-json"/);
     await expectMeshError(loadMesh(textBytes('{"hello": 1}')), 'MESH_FORMAT', /expected course JSON \("vertexPositions", …\)/);
     await expectMeshError(loadMesh(42 as unknown as MeshSource), 'MESH_FORMAT', /cannot read number/);
+    const parametric = JSON.stringify(new THREE.BoxGeometry(1, 1, 1).toJSON());
+    await expectMeshError(loadMesh(textBytes(parametric)), 'MESH_FORMAT', /parametric BoxGeometry.*new THREE\.BufferGeometry\(\)\.copy\(geometry\)\.toJSON\(\)/);
     await expectMeshError(loadMesh({ positions: [0, 0, 0] } as unknown as MeshSource), 'MESH_FORMAT', /needs a "vertexPositions" array/);
     await expectMeshError(loadMesh({ vertexPositions: 'abc' } as unknown as MeshSource), 'MESH_FORMAT', /"vertexPositions" must be an array of numbers, but it is the string "abc"/);
   });

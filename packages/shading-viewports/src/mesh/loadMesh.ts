@@ -84,8 +84,8 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   if (isBufferGeometry(source)) {
     return afterParse(await parsePhase(1, () => fromBufferGeometry(source, build)), signal);
   }
-  if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)) {
-    const bytes = source instanceof ArrayBuffer ? source : copyView(source);
+  if (isArrayBuffer(source) || ArrayBuffer.isView(source)) {
+    const bytes = isArrayBuffer(source) ? source : copyView(source as ArrayBufferView);
     return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)), signal);
   }
   if (typeof Blob !== 'undefined' && source instanceof Blob) {
@@ -121,6 +121,11 @@ function afterParse(geometry: THREE.BufferGeometry, signal: AbortSignal | undefi
 function isBufferGeometry(value: unknown): value is THREE.BufferGeometry {
   // Duck-typed: a second copy of three in the app would fail an instanceof check.
   return typeof value === 'object' && value !== null && (value as { isBufferGeometry?: unknown }).isBufferGeometry === true;
+}
+
+function isArrayBuffer(value: unknown): value is ArrayBuffer {
+  // The tag also matches buffers from another realm (an iframe, a worker's transfer), which fail instanceof.
+  return value instanceof ArrayBuffer || Object.prototype.toString.call(value) === '[object ArrayBuffer]';
 }
 
 function copyView(view: ArrayBufferView): ArrayBuffer {

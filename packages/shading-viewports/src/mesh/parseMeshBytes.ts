@@ -97,7 +97,7 @@ function jsonKind(json: unknown): 'course-json' | 'three-json' | 'gltf' | undefi
   const has = (key: string): boolean => Object.prototype.hasOwnProperty.call(json, key);
   const record = json as Record<string, unknown>;
   if (has('vertexPositions')) return 'course-json';
-  if ((has('type') && record.type === 'BufferGeometry') || (has('data') && typeof record.data === 'object' && record.data !== null && Object.prototype.hasOwnProperty.call(record.data, 'attributes'))) {
+  if ((has('type') && typeof record.type === 'string' && record.type.endsWith('Geometry')) || (has('data') && typeof record.data === 'object' && record.data !== null && Object.prototype.hasOwnProperty.call(record.data, 'attributes'))) {
     return 'three-json';
   }
   if (has('asset')) return 'gltf';

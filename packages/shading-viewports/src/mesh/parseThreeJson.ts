@@ -15,6 +15,13 @@ export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}
   const attributes = field(data, 'attributes');
   const position = field(attributes, 'position');
   if (position === undefined) {
+    const type = field(json, 'type');
+    if (typeof type === 'string' && type !== 'BufferGeometry' && data === undefined) {
+      throw new MeshError(
+        'MESH_FORMAT',
+        `${LABEL} describes a parametric ${type} (its parameters, not its vertices); save the vertices instead: new THREE.BufferGeometry().copy(geometry).toJSON().`,
+      );
+    }
     throw new MeshError('MESH_FORMAT', `${LABEL} needs data.attributes.position; this JSON has none.`);
   }
   const index = field(data, 'index');
