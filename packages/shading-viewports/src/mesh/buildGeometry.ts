@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { MeshError } from './MeshError';
 import { computeCreasedNormals, type CreasedNormals } from './computeCreasedNormals';
+import { checkTriangleCount } from './checkTriangleCount';
 
 /** Flat arrays of one triangle mesh, as a parser produced them; buildGeometry validates and owns them. */
 export interface RawMesh {
@@ -26,8 +27,6 @@ export interface BuildGeometryOptions {
   maxTriangles?: number;
 }
 
-/** Default of `maxTriangles`. */
-const DEFAULT_MAX_TRIANGLES = 5_000_000;
 
 /**
  * Turns validated-or-not flat arrays into the geometry loadMesh promises: position + normal (+ uv), Float32,
@@ -43,7 +42,6 @@ export function buildGeometry(
   const normals = raw.normals ?? null;
   const uvs = raw.uvs ?? null;
   const index = raw.index ?? null;
-  const maxTriangles = options.maxTriangles ?? DEFAULT_MAX_TRIANGLES;
 
   if (positions.length % 3 !== 0) {
     throw new MeshError('MESH_LENGTH', `${label}: the positions have ${positions.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`);
@@ -63,7 +61,7 @@ export function buildGeometry(
     throw new MeshError('MESH_LENGTH', `${label}: without an index the vertices are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`);
   }
   const triangleCount = index ? index.length / 3 : vertexCount / 3;
-  checkTriangleCount(triangleCount, maxTriangles, label);
+  checkTriangleCount(triangleCount, options.maxTriangles, label);
   if (triangleCount === 0) throw new MeshError('MESH_EMPTY', `${label} has no triangles.`);
 
   assertFinite(positions, 3, label, 'position');
@@ -110,17 +108,6 @@ export function buildGeometry(
   if (outUvs) geometry.setAttribute('uv', new THREE.BufferAttribute(outUvs, 2));
   geometry.setIndex(indexAttribute(result.index, source.length));
   return geometry;
-}
-
-/** Throws MESH_TOO_LARGE when a count (known before any big allocation) exceeds the limit. */
-export function checkTriangleCount(triangles: number, maxTriangles: number | undefined, label: string): void {
-  const limit = maxTriangles ?? DEFAULT_MAX_TRIANGLES;
-  if (triangles > limit) {
-    throw new MeshError(
-      'MESH_TOO_LARGE',
-      `${label} has ${triangles.toLocaleString('en-US')} triangles, more than maxTriangles = ${limit.toLocaleString('en-US')}; simplify the mesh (e.g. Blender's Decimate modifier) or raise maxTriangles.`,
-    );
-  }
 }
 
 function emptyError(label: string): MeshError {

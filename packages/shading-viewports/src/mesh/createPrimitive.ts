@@ -3,7 +3,8 @@ import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js
 import { MeshError } from './MeshError';
 import { PRIMITIVE_NAMES } from './primitives';
 import { parseCourseMesh } from './parseCourseMesh';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 
 /**

@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { MeshError } from './MeshError';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 import type { CreasedNormals } from './computeCreasedNormals';
 import { readFloats } from './readFloats';
 

@@ -1,6 +1,7 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 
 /** The course's JSON mesh: flat number arrays; normals, texture coordinates and indices are optional. */
 export interface CourseMesh {

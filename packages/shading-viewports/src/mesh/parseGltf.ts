@@ -1,7 +1,8 @@
 import * as THREE from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { MeshError } from './MeshError';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 import { mergeSceneMeshes } from './mergeSceneMeshes';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 

@@ -1,7 +1,8 @@
 import type * as THREE from 'three';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { MeshError } from './MeshError';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 import { mergeSceneMeshes } from './mergeSceneMeshes';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 
@@ -66,7 +67,7 @@ function scanObj(text: string, maxTriangles: number | undefined): ObjScan {
       }
       if (cornerTexts.length >= 3) {
         triangles += cornerTexts.length - 2;
-        if (triangles > (maxTriangles ?? 5_000_000)) checkTriangleCount(triangles, maxTriangles, `${LABEL} (counted up to line ${lineNumber})`);
+        checkTriangleCount(triangles, maxTriangles, `${LABEL} (counted up to line ${lineNumber})`);
       }
     }
   }

@@ -1,7 +1,8 @@
 import type * as THREE from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { MeshError } from './MeshError';
-import { buildGeometry, checkTriangleCount, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { checkTriangleCount } from './checkTriangleCount';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 
 const LABEL = 'The PLY file';
