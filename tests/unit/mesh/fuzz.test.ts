@@ -155,6 +155,11 @@ const CASES: Case[] = [
   ['three JSON with null in position', () => threeJson((j) => (j.data.attributes.position!.array[5] = null)), undefined, 'MESH_NAN'],
   ['three JSON index out of range', () => threeJson((j) => (j.data.index!.array[0] = 1000)), undefined, 'MESH_INDEX_RANGE'],
   ['three JSON unknown array type', () => threeJson((j) => (j.data.attributes.position!.type = 'Float99Array')), undefined, 'MESH_PARSE'],
+  // random bytes behind other good extensions
+  ['random bytes named .ply', () => new File([garbage(400)], 'mesh.ply'), undefined, 'MESH_PARSE'],
+  ['random bytes named .glb', () => new File([garbage(400)], 'mesh.glb'), undefined, 'MESH_PARSE'],
+  ['random bytes named .gltf', () => new File([garbage(400)], 'mesh.gltf'), undefined, 'MESH_PARSE'],
+  ['random bytes named .json', () => new File([garbage(400)], 'mesh.json'), undefined, 'MESH_PARSE'],
   // anything else
   ['unrecognisable bytes', () => garbage(64).buffer as ArrayBuffer, undefined, 'MESH_FORMAT'],
   ['plain prose', () => text('hello, this is not a mesh'), undefined, 'MESH_FORMAT'],
