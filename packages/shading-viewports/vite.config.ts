@@ -9,7 +9,7 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     sourcemap: true,
-    minify: false,
+    minify: true,
     target: 'es2022',
     lib: {
       entry: { index: 'src/index.ts' },

@@ -49,6 +49,8 @@ describe('uniform table', () => {
       const stages = ['vert', 'frag'].map((stage) => resolveIncludes(sources[`${model}.${stage}.glsl`] as string, {
         'lighting.glsl': sources['lighting.glsl'] as string,
         'light.glsl': sources['light.glsl'] as string,
+        'normal.glsl': sources['normal.glsl'] as string,
+        'point.glsl': sources['point.glsl'] as string,
       }));
       const used = stages.join('\n');
       expect(used).not.toMatch(/#include\s+"/);

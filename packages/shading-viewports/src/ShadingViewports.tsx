@@ -1,21 +1,42 @@
 import { LevaPanel, useCreateStore } from 'leva';
 import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState, type CSSProperties } from 'react';
-import { Vector3, type BufferGeometry } from 'three';
+import { Vector3 } from 'three';
 import { createShadingStore, type ShadingStore } from './createShadingStore';
 import type { MaterialPresetName } from './materialPresets';
-import type { CourseMesh } from './mesh/parseCourseMesh';
+import type { LoadMeshOptions, MeshFormat, MeshSource } from './mesh/loadMesh';
+import { buildEdgeGeometry, buildPointGeometry, type RenderMode } from './modeGeometry';
 import { toHex } from './parseColor';
-import { resolveProps, type LightInput, type MaterialInput } from './resolveProps';
+import { resolveProps, type LightInput, type MaterialInput, type NormalMatrixMode } from './resolveProps';
 import type { ShadingModel } from './shadingModels';
 import { createShadingUniforms, writeShadingUniforms } from './shadingUniforms';
 import { controlValuesFor, useShadingControls } from './useShadingControls';
-import { useMeshGeometry } from './useMeshGeometry';
+import { useMeshGeometry, type MeshProgress } from './useMeshGeometry';
 import { Viewport } from './Viewport';
 
 /** Props of `<ShadingViewports>`. */
 export interface ShadingViewportsProps {
-  /** The one mesh all viewports show: a URL of a course-JSON file, a course-JSON object, or a `THREE.BufferGeometry`. Required. */
-  mesh: string | CourseMesh | BufferGeometry;
+  /**
+   * The one mesh all viewports show, required: a built-in name (`'teapot'`, `'sphere'`, …), a URL (course JSON, OBJ,
+   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
+   * Objects are compared by identity: keep the same object to keep the same mesh.
+   */
+  mesh: MeshSource;
+  /** File format, when neither the URL's extension nor the content tells it, default: detected. */
+  format?: MeshFormat;
+  /** How the mesh is drawn: `'triangles'`, `'lines'` (each edge once) or `'points'` (each vertex once), default: `'triangles'`. */
+  mode?: RenderMode;
+  /** Size of a point in `'points'` mode, in CSS pixels, default: 4. */
+  pointSize?: number;
+  /** Non-uniform scale `[sx, sy, sz]` of the normalised model (for the normal-matrix lesson), default: `[1, 1, 1]`. */
+  scale?: readonly [number, number, number];
+  /** Matrix for normals: `'inverse-transpose'` (right) or `'model-view'` (the classic mistake), default: `'inverse-transpose'`. */
+  normalMatrix?: NormalMatrixMode;
+  /** Faces meeting at more than this angle (degrees) keep a hard edge when normals are computed, default: 60. */
+  creaseAngle?: number;
+  /** Compute normals even when the file has them, default: false. */
+  recomputeNormals?: boolean;
+  /** A mesh with more triangles is refused (`MESH_TOO_LARGE`) before it is read into memory, default: 5 000 000. */
+  maxTriangles?: number;
   /** One viewport per entry, left to right, default: `['flat', 'gouraud', 'phong']`. */
   models?: readonly ShadingModel[];
   /** Point light in world space, default: `{ position: [3, 4, 5], color: '#ffffff' }`. */
@@ -87,12 +108,25 @@ const overlayStyle: CSSProperties = {
 const alertStyle: CSSProperties = { ...overlayStyle, background: '#5c1a1a', color: '#ffe9e9', border: '1px solid #e06666' };
 const statusStyle: CSSProperties = { ...overlayStyle, background: 'rgba(0, 0, 0, 0.6)', color: '#eee', pointerEvents: 'none' };
 
+function megabytes(bytes: number): string {
+  return `${(bytes / 1e6).toFixed(bytes < 1e7 ? 1 : 0)} MB`;
+}
+
+/** The loading line: bytes while downloading, then the parsing step. */
+function describeProgress(progress: MeshProgress | undefined): string {
+  if (!progress) return 'Loading mesh…';
+  if (progress.phase === 'parse') return 'Reading the mesh…';
+  if (progress.total) return `Downloading mesh: ${megabytes(progress.loaded)} of ${megabytes(progress.total)} (${Math.round((100 * progress.loaded) / progress.total)} %)`;
+  return `Downloading mesh: ${megabytes(progress.loaded)}`;
+}
+
 /**
  * One triangle mesh in one canvas per shading model, side by side (flat, Gouraud and Phong by default), lit by one
  * point light with the course's Phong lighting model, with its own leva panel bound to the shader uniforms.
  */
 export function ShadingViewports(props: ShadingViewportsProps) {
   const { mesh, linked = false, controls = true, antialias = true, onReady, onError, className, style } = props;
+  const { format, creaseAngle, recomputeNormals, maxTriangles } = props;
   const { resolved, errors: propErrors } = resolveProps(props);
   const modelsKey = resolved.models.join(',');
 
@@ -107,7 +141,15 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     if (handler) handler(error);
     else console.warn(`shading-viewports: ${error.message}`);
   }, []);
-  const meshStatus = useMeshGeometry(mesh, store, {}, reportError);
+  const loadOptions = useMemo(() => {
+    const options: Omit<LoadMeshOptions, 'signal'> = {};
+    if (format !== undefined) options.format = format;
+    if (creaseAngle !== undefined) options.creaseAngle = creaseAngle;
+    if (recomputeNormals !== undefined) options.recomputeNormals = recomputeNormals;
+    if (maxTriangles !== undefined) options.maxTriangles = maxTriangles;
+    return options;
+  }, [format, creaseAngle, recomputeNormals, maxTriangles]);
+  const meshStatus = useMeshGeometry(mesh, store, loadOptions, reportError);
 
   // Readiness: each canvas reports the store version of its last frame; the root is ready when all of them have
   // drawn the latest version of a mesh that is not pending.
@@ -131,25 +173,31 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     [updateReady],
   );
   useLayoutEffect(() => {
+    // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
+    const provideModeGeometry = () => {
+      const { mesh: current, mode } = store.getState();
+      if (!current || mode === 'triangles' || current[mode]) return;
+      const built = mode === 'lines' ? buildEdgeGeometry(current.geometry) : buildPointGeometry(current.geometry);
+      store.change({ mesh: { ...current, [mode]: built } });
+    };
     writeShadingUniforms(uniforms, store.getState());
+    provideModeGeometry();
     return store.subscribe((state, previous) => {
       if (state.version === previous.version) return;
       writeShadingUniforms(uniforms, state);
+      provideModeGeometry();
       updateReady();
     });
   }, [store, uniforms, updateReady]);
 
   const levaStore = useCreateStore();
-  const setControls = useShadingControls(
-    store,
-    levaStore,
-    controlValuesFor(resolved.lightPosition, resolved.lightColor, resolved.material, resolved.materialName, resolved.zoom, linked),
-  );
+  const setControls = useShadingControls(store, levaStore, controlValuesFor(resolved, linked));
 
   // Props flow into the store (and the panel follows) in the commit that changes them, so `data-ready` is
   // "false" before any frame of the old props can be taken for the new ones.
-  const { lightPosition, lightColor, material, materialName, zoom, background } = resolved;
+  const { lightPosition, lightColor, material, materialName, zoom, background, mode, normalMatrix, pointSize } = resolved;
   const [lx, ly, lz] = lightPosition;
+  const [sx, sy, sz] = resolved.scale;
   const backgroundHex = toHex(background);
   const lightColorHex = toHex(lightColor);
   const materialKey = JSON.stringify(material);
@@ -163,12 +211,16 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       zoom,
       background,
       linked,
+      mode,
+      pointSize,
+      normalMatrix,
+      scale: new Vector3(sx, sy, sz),
     });
-    if (!firstCommit.current) setControls(controlValuesFor([lx, ly, lz], lightColor, material, materialName, zoom, linked));
+    if (!firstCommit.current) setControls(controlValuesFor(resolved, linked));
     firstCommit.current = false;
     // `material`, `lightColor` and `background` are new objects each render; their keys say when they changed.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, setControls]);
+  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, mode, pointSize, normalMatrix, sx, sy, sz, setControls]);
 
   const propErrorText = propErrors.join('\n');
   useEffect(() => {
@@ -198,8 +250,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
           </div>
         )}
         {!alert && meshStatus.state === 'loading' && (
-          <div role="status" style={statusStyle}>
-            Loading mesh…
+          <div role="status" style={statusStyle} data-shading-progress="">
+            {describeProgress(meshStatus.progress)}
           </div>
         )}
       </div>

@@ -1,9 +1,10 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useLayoutEffect, useMemo } from 'react';
-import { Color, GLSL3, Group, Mesh, PerspectiveCamera, ShaderMaterial } from 'three';
+import { BufferGeometry, Color, GLSL3, Group, LineSegments, Mesh, PerspectiveCamera, Points, ShaderMaterial } from 'three';
 import type { ShadingState, ShadingStore } from './createShadingStore';
 import { SHADER_SOURCES } from './shaderSources';
 import type { ShadingModel } from './shadingModels';
+import { RENDER_MODES, type RenderMode } from './modeGeometry';
 import type { ShadingUniforms } from './shadingUniforms';
 
 /** Props of the scene inside one viewport's canvas. */
@@ -30,16 +31,26 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   const camera = useThree((three) => three.camera);
   const invalidate = useThree((three) => three.invalidate);
 
-  const { group, mesh, material } = useMemo(() => {
+  const { group, scaleGroup, drawables, material } = useMemo(() => {
     const shaderMaterial = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
     shaderMaterial.name = `shading-viewports/${model}`;
     // The shaders write final colours: no tone mapping and no output colour conversion.
     shaderMaterial.toneMapped = false;
-    const shadedMesh = new Mesh(undefined, shaderMaterial);
-    shadedMesh.visible = false;
+    // One object per render mode, all drawing the shared geometries with this canvas's material.
+    const byMode: Record<RenderMode, Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>> = {
+      triangles: new Mesh(new BufferGeometry(), shaderMaterial),
+      lines: new LineSegments(new BufferGeometry(), shaderMaterial),
+      points: new Points(new BufferGeometry(), shaderMaterial),
+    };
+    // rotation (per viewport) ∘ scale (the `scale` prop) ∘ normalisation (on each drawable)
     const rotationGroup = new Group();
-    rotationGroup.add(shadedMesh);
-    return { group: rotationGroup, mesh: shadedMesh, material: shaderMaterial };
+    const userScale = new Group();
+    rotationGroup.add(userScale);
+    for (const drawable of Object.values(byMode)) {
+      drawable.visible = false;
+      userScale.add(drawable);
+    }
+    return { group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial };
   }, [model, uniforms]);
 
   // The material is this canvas's own; the shared geometry is disposed by its owner, once, for all canvases.
@@ -47,15 +58,27 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
 
   useLayoutEffect(() => {
     const clearColor = new Color();
+    let defines = '';
     const sync = (state: ShadingState) => {
-      if (state.mesh) {
-        mesh.geometry = state.mesh.geometry;
-        mesh.scale.setScalar(state.mesh.scale);
-        mesh.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
-        mesh.visible = true;
-      } else {
-        mesh.visible = false;
+      for (const mode of RENDER_MODES) {
+        const drawable = drawables[mode];
+        const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : state.mesh[mode]);
+        drawable.visible = mode === state.mode && !!geometry;
+        if (!geometry || !state.mesh) continue;
+        drawable.geometry = geometry;
+        drawable.scale.setScalar(state.mesh.scale);
+        drawable.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
       }
+      const wanted: Record<string, string> = {};
+      if (state.mode !== 'triangles') wanted.NO_FACES = '';
+      if (state.normalMatrix === 'model-view') wanted.NAIVE_NORMAL_MATRIX = '';
+      const key = Object.keys(wanted).join(',');
+      if (key !== defines) {
+        defines = key;
+        material.defines = wanted;
+        material.needsUpdate = true;
+      }
+      scaleGroup.scale.copy(state.scale);
       group.quaternion.copy(state.rotations[slot] ?? group.quaternion.identity());
       if (camera instanceof PerspectiveCamera && camera.zoom !== state.zoom) {
         camera.zoom = state.zoom;
@@ -71,7 +94,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       sync(state);
       invalidate();
     });
-  }, [store, slot, mesh, group, camera, gl, invalidate]);
+  }, [store, slot, drawables, scaleGroup, group, material, camera, gl, invalidate]);
 
   // Priority 1 takes over rendering, so the frame can report which version of the store it drew.
   useFrame((three) => {

@@ -1,7 +1,9 @@
 import { createStore } from 'zustand/vanilla';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
 import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from './materialPresets';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from './viewConstants';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewConstants';
+import type { RenderMode } from './modeGeometry';
+import type { NormalMatrixMode } from './resolveProps';
 import { parseColor } from './parseColor';
 
 /** The geometry every viewport draws, with the transform that centres it and scales it to a unit bounding sphere. */
@@ -9,6 +11,16 @@ export interface NormalizedMesh {
   geometry: BufferGeometry;
   center: Vector3;
   scale: number;
+  /** The same vertices drawn as lines (each edge once) or points (each vertex once), built when first needed. */
+  lines?: BufferGeometry;
+  points?: BufferGeometry;
+}
+
+/** Frees a mesh's geometries, in every canvas at once. */
+export function disposeNormalizedMesh(mesh: NormalizedMesh): void {
+  mesh.geometry.dispose();
+  mesh.lines?.dispose();
+  mesh.points?.dispose();
 }
 
 /** What all viewports of one instance draw; `version` counts every change, so a frame can say what it showed. */
@@ -19,6 +31,11 @@ export interface ShadingState {
   zoom: number;
   background: Rgb;
   linked: boolean;
+  /** Non-uniform scale applied to the normalised model, before the rotation. */
+  scale: Vector3;
+  normalMatrix: NormalMatrixMode;
+  mode: RenderMode;
+  pointSize: number;
   mesh: NormalizedMesh | null;
   /** True while the current `mesh` prop has not been shown yet (loading, or failed). */
   meshPending: boolean;
@@ -51,6 +68,10 @@ export function createShadingStore(): ShadingStore {
     lightColor: parseColor(DEFAULT_LIGHT.color) ?? [1, 1, 1],
     material: MATERIAL_PRESETS.gold,
     zoom: 1,
+    scale: new Vector3(1, 1, 1),
+    normalMatrix: 'inverse-transpose',
+    mode: 'triangles',
+    pointSize: DEFAULT_POINT_SIZE,
     background: parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0],
     linked: false,
     mesh: null,

@@ -12,3 +12,8 @@ export { phongLighting } from './lightingEquation';
 export { MeshError } from './mesh/MeshError';
 export type { MeshErrorCode } from './mesh/MeshError';
 export type { CourseMesh } from './mesh/parseCourseMesh';
+export type { RenderMode } from './modeGeometry';
+export type { NormalMatrixMode } from './resolveProps';
+export { loadMesh } from './mesh/loadMesh';
+export type { LoadMeshOptions, MeshFormat, MeshSource } from './mesh/loadMesh';
+export { PRIMITIVE_NAMES } from './mesh/primitives';

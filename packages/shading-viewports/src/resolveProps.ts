@@ -1,7 +1,14 @@
 import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type MaterialPresetName, type PhongMaterial, type Rgb } from './materialPresets';
 import { parseColor, type ColorInput } from './parseColor';
 import { SHADING_MODELS, isShadingModel, type ShadingModel } from './shadingModels';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from './viewConstants';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewConstants';
+import { RENDER_MODES, type RenderMode } from './modeGeometry';
+
+/** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
+export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
+
+/** The normal-matrix choices. */
+export const NORMAL_MATRIX_MODES: readonly NormalMatrixMode[] = ['inverse-transpose', 'model-view'];
 
 /** A material as a user may write it: coefficients as CSS colours or RGB triples in [0, 1], and a positive exponent. */
 export interface MaterialInput {
@@ -29,6 +36,10 @@ export interface ResolvedProps {
   lightColor: Rgb;
   zoom: number;
   background: Rgb;
+  mode: RenderMode;
+  scale: readonly [number, number, number];
+  normalMatrix: NormalMatrixMode;
+  pointSize: number;
 }
 
 /** The raw props that `resolveProps` reads. */
@@ -38,6 +49,10 @@ export interface RawVisualProps {
   light?: unknown;
   zoom?: unknown;
   background?: unknown;
+  mode?: unknown;
+  scale?: unknown;
+  normalMatrix?: unknown;
+  pointSize?: unknown;
 }
 
 const DEFAULT_MODELS: ShadingModel[] = [...SHADING_MODELS];
@@ -141,5 +156,32 @@ export function resolveProps(props: RawVisualProps): { resolved: ResolvedProps; 
     else errors.push(`background must be a CSS colour such as '#262626', got ${describe(props.background)}`);
   }
 
-  return { resolved: { models, material, materialName, lightPosition, lightColor, zoom, background }, errors };
+  let mode: RenderMode = 'triangles';
+  if (props.mode !== undefined) {
+    if ((RENDER_MODES as readonly unknown[]).includes(props.mode)) mode = props.mode as RenderMode;
+    else errors.push(`mode must be one of ${RENDER_MODES.map((m) => `'${m}'`).join(', ')}, got ${describe(props.mode)}`);
+  }
+
+  let scale: readonly [number, number, number] = [1, 1, 1];
+  if (props.scale !== undefined) {
+    if (isVector3(props.scale) && props.scale.every((s) => s > 0)) scale = props.scale;
+    else errors.push(`scale must be three positive numbers [sx, sy, sz], got ${describe(props.scale)}`);
+  }
+
+  let normalMatrix: NormalMatrixMode = 'inverse-transpose';
+  if (props.normalMatrix !== undefined) {
+    if ((NORMAL_MATRIX_MODES as readonly unknown[]).includes(props.normalMatrix)) normalMatrix = props.normalMatrix as NormalMatrixMode;
+    else errors.push(`normalMatrix must be 'inverse-transpose' or 'model-view', got ${describe(props.normalMatrix)}`);
+  }
+
+  let pointSize = DEFAULT_POINT_SIZE;
+  if (props.pointSize !== undefined) {
+    if (typeof props.pointSize === 'number' && Number.isFinite(props.pointSize) && props.pointSize > 0) pointSize = props.pointSize;
+    else errors.push(`pointSize must be a positive number of pixels, got ${describe(props.pointSize)}`);
+  }
+
+  return {
+    resolved: { models, material, materialName, lightPosition, lightColor, zoom, background, mode, scale, normalMatrix, pointSize },
+    errors,
+  };
 }

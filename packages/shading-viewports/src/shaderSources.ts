@@ -1,5 +1,7 @@
 import lighting from '../../../shaders/lighting.glsl?raw';
 import light from '../../../shaders/light.glsl?raw';
+import normal from '../../../shaders/normal.glsl?raw';
+import point from '../../../shaders/point.glsl?raw';
 import flatVertex from '../../../shaders/flat.vert.glsl?raw';
 import flatFragment from '../../../shaders/flat.frag.glsl?raw';
 import gouraudVertex from '../../../shaders/gouraud.vert.glsl?raw';
@@ -12,6 +14,8 @@ import type { ShadingModel } from './shadingModels';
 const INCLUDES: Record<string, string> = {
   'lighting.glsl': lighting,
   'light.glsl': light,
+  'normal.glsl': normal,
+  'point.glsl': point,
 };
 
 const OWN_INCLUDE = /^[ \t]*#include[ \t]+"([\w.-]+)"[ \t]*$/gm;

@@ -10,6 +10,7 @@ export interface ShadingUniforms {
   uDiffuse: IUniform<Vector3>;
   uSpecular: IUniform<Vector3>;
   uShininess: IUniform<number>;
+  uPointSize: IUniform<number>;
 }
 
 /** Creates one instance's uniform objects; every viewport's material holds these very objects. */
@@ -21,6 +22,7 @@ export function createShadingUniforms(): ShadingUniforms {
     uDiffuse: { value: new Vector3() },
     uSpecular: { value: new Vector3() },
     uShininess: { value: 1 },
+    uPointSize: { value: 1 },
   };
 }
 
@@ -32,4 +34,5 @@ export function writeShadingUniforms(uniforms: ShadingUniforms, state: ShadingSt
   uniforms.uDiffuse.value.set(...state.material.diffuse);
   uniforms.uSpecular.value.set(...state.material.specular);
   uniforms.uShininess.value = state.material.shininess;
+  uniforms.uPointSize.value = state.pointSize;
 }

@@ -22,4 +22,5 @@ export const UNIFORM_TABLE: readonly UniformRow[] = [
   { name: 'uDiffuse', type: 'vec3', default: [0.75164, 0.60648, 0.22648], control: 'diffuse', meaning: 'material diffuse colour kd' },
   { name: 'uSpecular', type: 'vec3', default: [0.628281, 0.555802, 0.366065], control: 'specular', meaning: 'material specular colour ks' },
   { name: 'uShininess', type: 'float', default: 51.2, control: 'shininess', meaning: 'specular exponent' },
+  { name: 'uPointSize', type: 'float', default: 4, control: 'point size', meaning: 'vertex size in pixels, points mode' },
 ];

@@ -1,10 +1,17 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
-import type { ShadingStore } from './createShadingStore';
+import { disposeNormalizedMesh, type ShadingStore } from './createShadingStore';
 import { loadMesh, type LoadMeshOptions, type MeshSource } from './mesh/loadMesh';
 import { MeshError } from './mesh/MeshError';
 
+/** How far a load has come: bytes downloaded, then parsing. */
+export interface MeshProgress {
+  phase: 'download' | 'parse';
+  loaded: number;
+  total?: number;
+}
+
 /** Where the instance's mesh stands: still coming, shown, or refused with an error. */
-export type MeshStatus = { state: 'loading' } | { state: 'ready' } | { state: 'error'; error: Error };
+export type MeshStatus = { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
 
 /**
  * Loads `source` into one geometry for all viewports of the instance and puts it, normalised, into the store.
@@ -38,7 +45,18 @@ export function useMeshGeometry(
       onErrorRef.current(error);
       return;
     }
-    loadMesh(source, { ...optionsRef.current, signal: controller.signal }).then(
+    // Progress reaches React at most once per animation frame, so a fast download does not flood it with renders.
+    let pending: MeshProgress | null = null;
+    let frame = 0;
+    const onProgress = (progress: MeshProgress) => {
+      pending = { ...progress };
+      if (frame) return;
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        if (pending && !controller.signal.aborted) setStatus((s) => (s.state === 'loading' ? { state: 'loading', progress: pending ?? undefined } : s));
+      });
+    };
+    loadMesh(source, { ...optionsRef.current, signal: controller.signal, onProgress }).then(
       (geometry) => {
         if (controller.signal.aborted) {
           geometry.dispose();
@@ -55,7 +73,7 @@ export function useMeshGeometry(
         }
         const previous = store.getState().mesh;
         store.change({ mesh: { geometry, center: sphere.center.clone(), scale: 1 / sphere.radius }, meshPending: false });
-        previous?.geometry.dispose();
+        if (previous) disposeNormalizedMesh(previous);
         setStatus({ state: 'ready' });
       },
       (reason: unknown) => {
@@ -65,14 +83,17 @@ export function useMeshGeometry(
         onErrorRef.current(error);
       },
     );
-    return () => controller.abort();
+    return () => {
+      controller.abort();
+      cancelAnimationFrame(frame);
+    };
   }, [source, optionsKey, store]);
 
   // The geometry belongs to this instance: free it, in every canvas at once, when the instance goes away.
   useEffect(
     () => () => {
       const { mesh } = store.getState();
-      mesh?.geometry.dispose();
+      if (mesh) disposeNormalizedMesh(mesh);
     },
     [store],
   );

@@ -2,7 +2,9 @@ import { useControls, type useCreateStore } from 'leva';
 import { useCallback, useId } from 'react';
 import { Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
-import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type PhongMaterial, type Rgb } from './materialPresets';
+import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName } from './materialPresets';
+import { RENDER_MODES, type RenderMode } from './modeGeometry';
+import { NORMAL_MATRIX_MODES, type NormalMatrixMode, type ResolvedProps } from './resolveProps';
 import { parseColor, toHex } from './parseColor';
 
 /** The values the panel shows, as leva holds them. */
@@ -18,29 +20,35 @@ export interface ControlValues {
   specular: string;
   shininess: number;
   linked: boolean;
+  mode: RenderMode;
+  pointSize: number;
+  scaleX: number;
+  scaleY: number;
+  scaleZ: number;
+  normalMatrix: NormalMatrixMode;
 }
 
-/** The panel values that show a given light, material, zoom and linking. */
-export function controlValuesFor(
-  light: readonly [number, number, number],
-  lightColor: Rgb,
-  material: PhongMaterial,
-  materialName: string,
-  zoom: number,
-  linked: boolean,
-): ControlValues {
+/** The panel values that show the given (resolved) props. */
+export function controlValuesFor(props: ResolvedProps, linked: boolean): ControlValues {
+  const { lightPosition: light, material, scale } = props;
   return {
     lightX: light[0],
     lightY: light[1],
     lightZ: light[2],
-    lightColor: toHex(lightColor),
-    zoom,
-    material: materialName,
+    lightColor: toHex(props.lightColor),
+    zoom: props.zoom,
+    material: props.materialName,
     ambient: toHex(material.ambient),
     diffuse: toHex(material.diffuse),
     specular: toHex(material.specular),
     shininess: material.shininess,
     linked,
+    mode: props.mode,
+    pointSize: props.pointSize,
+    scaleX: scale[0],
+    scaleY: scale[1],
+    scaleZ: scale[2],
+    normalMatrix: props.normalMatrix,
   };
 }
 
@@ -68,6 +76,11 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
     fromPanel((value: number) => {
       const position = new Vector3().copy(store.getState().lightPosition).setComponent(axis, value);
       store.change({ lightPosition: position });
+    });
+  const scaleAxis = (axis: 0 | 1 | 2) =>
+    fromPanel((value: number) => {
+      if (!(value > 0)) return;
+      store.change({ scale: new Vector3().copy(store.getState().scale).setComponent(axis, value) });
     });
   const setColour = (key: 'ambient' | 'diffuse' | 'specular') =>
     fromPanel((value: string) => {
@@ -119,6 +132,29 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
         }),
       },
       [`linked${suffix}`]: { value: initial.linked, label: 'linked', onChange: fromPanel((linked: boolean) => store.change({ linked })) },
+      [`mode${suffix}`]: {
+        value: initial.mode,
+        options: [...RENDER_MODES],
+        label: 'draw as',
+        onChange: fromPanel((mode: RenderMode) => store.change({ mode })),
+      },
+      [`pointSize${suffix}`]: {
+        value: initial.pointSize,
+        min: 1,
+        max: 16,
+        step: 0.5,
+        label: 'point size',
+        onChange: fromPanel((pointSize: number) => store.change({ pointSize })),
+      },
+      [`scaleX${suffix}`]: { value: initial.scaleX, min: 0.1, max: 3, step: 0.05, label: 'scale x', onChange: scaleAxis(0) },
+      [`scaleY${suffix}`]: { value: initial.scaleY, min: 0.1, max: 3, step: 0.05, label: 'scale y', onChange: scaleAxis(1) },
+      [`scaleZ${suffix}`]: { value: initial.scaleZ, min: 0.1, max: 3, step: 0.05, label: 'scale z', onChange: scaleAxis(2) },
+      [`normalMatrix${suffix}`]: {
+        value: initial.normalMatrix,
+        options: [...NORMAL_MATRIX_MODES],
+        label: 'normals by',
+        onChange: fromPanel((normalMatrix: NormalMatrixMode) => store.change({ normalMatrix })),
+      },
     }),
     { store: levaStore },
   );

@@ -10,5 +10,8 @@ export const KEY_ROTATION_RADIANS = Math.PI / 18;
 /** The default clear colour: a dark grey that lets dark materials still show. */
 export const DEFAULT_BACKGROUND = '#262626';
 
+/** The default size of a point in points mode, in pixels. */
+export const DEFAULT_POINT_SIZE = 4;
+
 /** The default point light: world-space position and colour. */
 export const DEFAULT_LIGHT = { position: [3, 4, 5] as const, color: '#ffffff' };
