@@ -1,0 +1,50 @@
+import type { BufferGeometry } from 'three';
+import type { MaterialPresetName, PhongMaterial } from '../materialPresets';
+import type { ColorInput } from '../parseColor';
+import type { ShadingModel } from '../shadingModels';
+
+/** Which matrix turns object-space normals into eye space: the correct inverse transpose, or the naive model-view. */
+export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
+
+/** How the rasteriser blends vertex values across a triangle: perspective-correct (the GPU) or affine (the classic bug). */
+export type InterpolationMode = 'perspective' | 'affine';
+
+/** What `renderReference` draws: the same inputs as one viewport of `<ShadingViewports>`. */
+export interface ReferenceOptions {
+  /** The raw mesh as loaded (position + normal, indexed or not); it is normalised exactly as the component does. Required. */
+  geometry: BufferGeometry;
+  /** The shading model. Required. */
+  model: ShadingModel;
+  /** Point light in world space; `color` an RGB triple in [0, 1] or a CSS colour, default: `{ position: [3, 4, 5], color: [1, 1, 1] }`. */
+  light?: { position: readonly [number, number, number]; color?: ColorInput };
+  /** A `PhongMaterial` or a preset name, default: `'gold'`. */
+  material?: PhongMaterial | MaterialPresetName;
+  /** Camera zoom as in `THREE.PerspectiveCamera.zoom` (2 = twice as large), default: 1. */
+  zoom?: number;
+  /** The viewport's rotation as a quaternion `[x, y, z, w]`, default: `[0, 0, 0, 1]` (none). */
+  rotation?: readonly [number, number, number, number];
+  /** Non-uniform scale applied after normalisation and before the rotation, default: `[1, 1, 1]`. */
+  scale?: readonly [number, number, number];
+  /** The matrix that brings normals into eye space, default: `'inverse-transpose'`. */
+  normalMatrix?: NormalMatrixMode;
+  /** Perspective-correct or affine interpolation of vertex values, default: `'perspective'` (what a GPU does). */
+  interpolation?: InterpolationMode;
+  /** Image width in pixels. Required. */
+  width: number;
+  /** Image height in pixels. Required. */
+  height: number;
+  /** Colour where no triangle is drawn, an RGB triple in [0, 1] or a CSS colour, default: `'#262626'`. */
+  background?: ColorInput;
+}
+
+/** A rendered image together with the buffers behind it, row 0 at the top. */
+export interface ReferenceFrame {
+  width: number;
+  height: number;
+  /** RGBA, 8 bits per channel, `width * height * 4` bytes. */
+  pixels: Uint8ClampedArray;
+  /** The triangle (its number in the geometry's triangle list) that won each pixel, or -1 where the background shows. */
+  triangle: Int32Array;
+  /** Window depth of each pixel in [0, 1] (0 = near plane), 1 where the background shows. */
+  depth: Float64Array;
+}
