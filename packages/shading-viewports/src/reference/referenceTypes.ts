@@ -1,10 +1,10 @@
 import type { BufferGeometry } from 'three';
 import type { MaterialPresetName, PhongMaterial } from '../materialPresets';
 import type { ColorInput } from '../parseColor';
+import type { NormalMatrixMode } from '../resolveProps';
 import type { ShadingModel } from '../shadingModels';
 
-/** Which matrix turns object-space normals into eye space: the correct inverse transpose, or the naive model-view. */
-export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
+export type { NormalMatrixMode };
 
 /** How the rasteriser blends vertex values across a triangle: perspective-correct (the GPU) or affine (the classic bug). */
 export type InterpolationMode = 'perspective' | 'affine';
