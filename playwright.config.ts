@@ -15,8 +15,11 @@ export const CHROMIUM_ARGS = [
   '--disable-quic',
 ];
 
-export const DEMO_URL = 'http://127.0.0.1:5173';
-export const HARNESS_URL = 'http://127.0.0.1:5174';
+// Ports can be moved (SV_DEMO_PORT, SV_HARNESS_PORT) so that two runs on one machine do not collide.
+const demoPort = Number(process.env.SV_DEMO_PORT ?? 5173);
+const harnessPort = Number(process.env.SV_HARNESS_PORT ?? 5174);
+const DEMO_URL = `http://127.0.0.1:${demoPort}`;
+const HARNESS_URL = `http://127.0.0.1:${harnessPort}`;
 
 export default defineConfig({
   testDir: 'tests/visual',
@@ -35,7 +38,7 @@ export default defineConfig({
   },
   webServer: [
     {
-      command: 'npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port 5173 --strictPort',
+      command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${demoPort} --strictPort`,
       cwd: 'apps/demo',
       url: DEMO_URL,
       reuseExistingServer: false,
@@ -43,7 +46,8 @@ export default defineConfig({
     },
     {
       command:
-        'npx vite build --logLevel warn --config tests/visual/harness/vite.config.ts && npx vite preview --config tests/visual/harness/vite.config.ts --host 127.0.0.1 --port 5174 --strictPort',
+        'npx vite build --logLevel warn --config tests/visual/harness/vite.config.ts && ' +
+        `npx vite preview --config tests/visual/harness/vite.config.ts --host 127.0.0.1 --port ${harnessPort} --strictPort`,
       url: HARNESS_URL,
       reuseExistingServer: false,
       timeout: 120_000,

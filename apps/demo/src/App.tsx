@@ -1,14 +1,19 @@
-import { useMemo, useState } from 'react';
-import { ShadingViewports } from 'shading-viewports';
-import { BoxGeometry, SphereGeometry, TorusKnotGeometry, type BufferGeometry } from 'three';
+import { useMemo, useState, type DragEvent } from 'react';
+import { ShadingViewports, type ShadingViewportsProps } from 'shading-viewports';
+import { TorusKnotGeometry } from 'three';
 
-/** The meshes the demo offers: the course teapot (a course-JSON file) and a few of three's geometries. */
-const MESHES: Record<string, { label: string; make: () => string | BufferGeometry }> = {
-  teapot: { label: 'Teapot (course JSON)', make: () => '/teapot.json' },
-  sphere: { label: 'Sphere', make: () => new SphereGeometry(1, 48, 24) },
-  'sphere-low': { label: 'Sphere, low resolution', make: () => new SphereGeometry(1, 12, 6) },
-  cube: { label: 'Cube', make: () => new BoxGeometry(1.4, 1.4, 1.4) },
-  'torus-knot': { label: 'Torus knot', make: () => new TorusKnotGeometry(0.8, 0.28, 160, 24) },
+type MeshChoice = { label: string; make: () => ShadingViewportsProps['mesh'] };
+
+/** The meshes the demo offers: the course teapot as a file, the package's built-in meshes, and a three geometry. */
+const MESHES: Record<string, MeshChoice> = {
+  teapot: { label: 'Teapot (course JSON file)', make: () => '/teapot.json' },
+  sphere: { label: 'Sphere', make: () => 'sphere' },
+  'sphere-low': { label: 'Sphere, low resolution', make: () => 'sphere-low' },
+  cube: { label: 'Cube', make: () => 'cube' },
+  cylinder: { label: 'Cylinder', make: () => 'cylinder' },
+  'hollow-cylinder': { label: 'Hollow cylinder', make: () => 'hollow-cylinder' },
+  torus: { label: 'Torus', make: () => 'torus' },
+  'torus-knot': { label: 'Torus knot (a THREE.BufferGeometry)', make: () => new TorusKnotGeometry(0.8, 0.28, 160, 24) },
 };
 
 function initialMesh(): string {
@@ -16,21 +21,48 @@ function initialMesh(): string {
   return asked && asked in MESHES ? asked : 'teapot';
 }
 
-/** The demo page: the course teapot in three shaded viewports, a mesh picker and the instance's panel. */
+/** The demo page: the course teapot in three shaded viewports, a mesh picker, a file drop and the instance's panel. */
 export function App() {
   const [choice, setChoice] = useState(initialMesh);
-  const mesh = useMemo(() => MESHES[choice]?.make() ?? '/teapot.json', [choice]);
+  const [file, setFile] = useState<File | null>(null);
+  const [dragging, setDragging] = useState(false);
+  const mesh = useMemo(() => file ?? MESHES[choice]?.make() ?? '/teapot.json', [choice, file]);
+
+  const onDrop = (event: DragEvent<HTMLElement>) => {
+    event.preventDefault();
+    setDragging(false);
+    const dropped = event.dataTransfer.files[0];
+    if (dropped) setFile(dropped);
+  };
+
   return (
-    <main>
+    <main
+      onDragOver={(event) => {
+        event.preventDefault();
+        setDragging(true);
+      }}
+      onDragLeave={() => setDragging(false)}
+      onDrop={onDrop}
+      className={dragging ? 'dragging' : undefined}
+    >
       <h1>Flat · Gouraud · Phong</h1>
       <p>
         One mesh, one point light, the Phong lighting model evaluated per face, per vertex and per fragment. Drag a
-        viewport to turn its model; double-click to reset. The panel moves the light and changes the material.
+        viewport to turn its model (arrow keys too); double-click to reset. The panel moves the light, zooms, changes the
+        material and draws the mesh as lines or points.
       </p>
       <div className="toolbar">
         <span>
           <label htmlFor="mesh">Mesh</label>
-          <select id="mesh" value={choice} onChange={(event) => setChoice(event.target.value)}>
+          <select
+            id="mesh"
+            value={file ? '' : choice}
+            onChange={(event) => {
+              setFile(null);
+              setChoice(event.target.value);
+            }}
+          >
+            {file && <option value="">{file.name}</option>}
             {Object.entries(MESHES).map(([key, { label }]) => (
               <option key={key} value={key}>
                 {label}
@@ -38,6 +70,16 @@ export function App() {
             ))}
           </select>
         </span>
+        <span>
+          <label htmlFor="file">Your own mesh</label>
+          <input
+            id="file"
+            type="file"
+            accept=".json,.obj,.stl,.ply,.gltf,.glb"
+            onChange={(event) => setFile(event.target.files?.[0] ?? null)}
+          />
+        </span>
+        <span className="hint">or drop a file (course JSON, OBJ, STL, PLY, glTF/GLB) anywhere on the page</span>
       </div>
       <ShadingViewports mesh={mesh} />
     </main>
