@@ -127,7 +127,7 @@ describe('renderReference', () => {
         for (let x = 0; x < width / 2; x++) {
           const left = rgbAt(pixels, width, x, y);
           const right = rgbAt(pixels, width, width - 1 - x, y);
-          if (left.some((c, i) => Math.abs(c - right[i]!) > 1)) asymmetric++;
+          if (left.some((c, i) => c !== right[i])) asymmetric++;
         }
       }
       expect(asymmetric, model).toBe(0);
