@@ -3,3 +3,9 @@ declare module '*.glsl?raw' {
   const source: string;
   export default source;
 }
+
+// A Web Worker module, inlined by the build (`?worker&inline`): constructing it starts the worker.
+declare module '*?worker&inline' {
+  const WorkerConstructor: new () => Worker;
+  export default WorkerConstructor;
+}

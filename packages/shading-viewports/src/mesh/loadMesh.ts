@@ -105,8 +105,10 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   );
 }
 
-function formatContext(options: LoadMeshOptions): { format?: MeshFormat } {
-  return options.format ? { format: options.format } : {};
+function formatContext(options: LoadMeshOptions): { format?: MeshFormat; signal?: AbortSignal } {
+  const context: { format?: MeshFormat; signal?: AbortSignal } = options.format ? { format: options.format } : {};
+  if (options.signal) context.signal = options.signal;
+  return context;
 }
 
 /** A geometry finished after the signal fired is disposed, and the call rejects as aborted. */

@@ -1,6 +1,6 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
-import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions, type RawMesh } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 
 /** The course's JSON mesh: flat number arrays; normals, texture coordinates and indices are optional. */
@@ -17,9 +17,17 @@ export interface CourseMesh {
 
 /**
  * Validates a parsed course JSON mesh (the object, not the text) and builds its geometry. Synchronous and pure
- * (no DOM, no three loaders), so it can run in a worker. Throws MeshError; never reads a bad entry as 0.
+ * (no DOM, no three loaders). Throws MeshError; never reads a bad entry as 0.
  */
 export function parseCourseMesh(data: unknown, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
+  return buildGeometry(readCourseMesh(data, options), options);
+}
+
+/**
+ * The validating half of parseCourseMesh: checks every field and converts it to typed arrays, without three, so the
+ * course-JSON worker can run it and hand the arrays over. Throws MeshError.
+ */
+export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions, 'maxTriangles'> = {}): RawMesh {
   if (typeof data !== 'object' || data === null || Array.isArray(data)) {
     throw new MeshError('MESH_FORMAT', `A course mesh must be a JSON object with a "vertexPositions" array, but got ${describe(data)}.`);
   }
@@ -74,10 +82,7 @@ export function parseCourseMesh(data: unknown, options: BuildGeometryOptions = {
       indexArray[i] = k;
     }
   }
-  return buildGeometry(
-    { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh' },
-    options,
-  );
+  return { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh' };
 }
 
 function ownField(object: object, key: string): unknown {

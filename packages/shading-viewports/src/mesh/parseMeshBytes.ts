@@ -1,10 +1,12 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
 import type { MeshFormat } from './MeshFormat';
-import type { BuildGeometryOptions } from './buildGeometry';
+import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
+import { OFF_THREAD_BYTES, readCourseJsonOffThread } from './readCourseJsonOffThread';
 import { formatFromName } from './formatFromName';
 import { sniffFormat } from './sniffFormat';
 import { parseCourseMesh } from './parseCourseMesh';
+import { decodeText, jsonKind, parseJson } from './readJson';
 import { parseThreeJson } from './parseThreeJson';
 
 /** Where the bytes came from and what the caller said they are. */
@@ -13,6 +15,8 @@ export interface ParseMeshBytesContext {
   format?: MeshFormat;
   /** URL or file name, for the extension and for messages. */
   name?: string;
+  /** Cancels a parse running in the worker. */
+  signal?: AbortSignal;
 }
 
 /**
@@ -31,6 +35,27 @@ export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytes
       `The format of the mesh file${where} is not recognised; use a .obj, .stl, .ply, .gltf, .glb or .json file, or pass the \`format\` option.`,
     );
   }
+  if ((format === 'json' || format === 'course-json') && bytes.byteLength >= OFF_THREAD_BYTES) {
+    // A big course-JSON file is parsed and validated in a worker; the main thread only wraps the arrays.
+    const result = await readCourseJsonOffThread(
+      { bytes, where, format, ...(options.maxTriangles !== undefined ? { maxTriangles: options.maxTriangles } : {}) },
+      context.signal,
+    );
+    if ('raw' in result) return buildGeometry(result.raw, options);
+    return parseOnThisThread(result.bytes, format, context, where, options);
+  }
+  return parseOnThisThread(bytes, format, context, where, options);
+}
+
+async function parseOnThisThread(
+  bytes: ArrayBuffer,
+  detected: MeshFormat | 'json',
+  context: ParseMeshBytesContext,
+  where: string,
+  options: BuildGeometryOptions,
+): Promise<THREE.BufferGeometry> {
+  const view = new Uint8Array(bytes);
+  let format = detected;
   if (format === 'json' || format === 'course-json' || format === 'three-json') {
     const json = parseJson(view, where);
     const kind = format === 'json' ? jsonKind(json) : format;
@@ -67,39 +92,4 @@ export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytes
       return parseGltf(bytes, path, options);
     }
   }
-}
-
-function decodeText(view: Uint8Array, kind: string, where: string): string {
-  // Not fatal: comments in old files are often Latin-1. Control characters, though, mean binary data.
-  const text = new TextDecoder('utf-8').decode(view);
-  if (/[\u0000-\u0008\u000e-\u001a]/.test(text)) {
-    throw new MeshError('MESH_PARSE', `The ${kind} file${where} contains binary data, not text; is it really a .${kind.toLowerCase()} file?`);
-  }
-  return text;
-}
-
-function parseJson(view: Uint8Array, where: string): unknown {
-  let text: string;
-  try {
-    text = new TextDecoder('utf-8', { fatal: true }).decode(view);
-  } catch (error) {
-    throw new MeshError('MESH_PARSE', `The JSON file${where} is not valid UTF-8 text.`, { cause: error });
-  }
-  try {
-    return JSON.parse(text) as unknown;
-  } catch (error) {
-    throw new MeshError('MESH_PARSE', `The JSON file${where} is not valid JSON: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
-  }
-}
-
-function jsonKind(json: unknown): 'course-json' | 'three-json' | 'gltf' | undefined {
-  if (typeof json !== 'object' || json === null || Array.isArray(json)) return undefined;
-  const has = (key: string): boolean => Object.prototype.hasOwnProperty.call(json, key);
-  const record = json as Record<string, unknown>;
-  if (has('vertexPositions')) return 'course-json';
-  if ((has('type') && typeof record.type === 'string' && record.type.endsWith('Geometry')) || (has('data') && typeof record.data === 'object' && record.data !== null && Object.prototype.hasOwnProperty.call(record.data, 'attributes'))) {
-    return 'three-json';
-  }
-  if (has('asset')) return 'gltf';
-  return undefined;
 }

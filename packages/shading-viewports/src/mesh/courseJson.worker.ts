@@ -1,0 +1,32 @@
+// The course-JSON worker: decodes, parses and validates a large course-JSON file off the main thread, so the page
+// stays responsive, and hands the typed arrays back without copying them. It never builds three objects.
+import { MeshError } from './MeshError';
+import { readCourseMesh } from './parseCourseMesh';
+import { jsonKind, parseJson } from './readJson';
+import type { CourseJsonReply, CourseJsonRequest } from './courseJsonMessages';
+
+const scope = self as unknown as {
+  onmessage: ((event: MessageEvent<CourseJsonRequest>) => void) | null;
+  postMessage(message: CourseJsonReply, transfer?: Transferable[]): void;
+};
+
+scope.onmessage = ({ data: request }) => {
+  try {
+    const json = parseJson(new Uint8Array(request.bytes), request.where);
+    if (request.format !== 'course-json' && jsonKind(json) !== 'course-json') {
+      // Another JSON format: the main thread reads it, from the bytes it gets back.
+      scope.postMessage({ kind: 'other', bytes: request.bytes }, [request.bytes]);
+      return;
+    }
+    const raw = readCourseMesh(json, { maxTriangles: request.maxTriangles });
+    const transfer: Transferable[] = [raw.positions.buffer];
+    if (raw.normals) transfer.push(raw.normals.buffer);
+    if (raw.uvs) transfer.push(raw.uvs.buffer);
+    if (raw.index instanceof Uint32Array) transfer.push(raw.index.buffer);
+    scope.postMessage({ kind: 'mesh', raw }, transfer);
+  } catch (error) {
+    const code = error instanceof MeshError ? error.code : 'MESH_PARSE';
+    const message = error instanceof Error ? error.message : String(error);
+    scope.postMessage({ kind: 'error', code, message });
+  }
+};
