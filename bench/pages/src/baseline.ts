@@ -1,0 +1,174 @@
+// The bare three.js page, no React: the same three ShaderMaterials from the package's GLSL (SHADER_SOURCES), the
+// uniform defaults of UNIFORM_TABLE, GLSL3, the camera of viewConstants, three 400×400 canvases with the renderer
+// options r3f gives the component (antialias on, alpha, high-performance, linear output, no tone mapping), the mesh
+// centred and scaled to a unit bounding sphere as the component does. It draws on demand, like frameloop="demand":
+// once when mounted, and once per arrow key in one animation frame for all three canvases.
+import './instrumentWebGL';
+import './countGeometries';
+import {
+  Color,
+  GLSL3,
+  Group,
+  LinearSRGBColorSpace,
+  Mesh,
+  NoToneMapping,
+  PerspectiveCamera,
+  Quaternion,
+  Scene,
+  ShaderMaterial,
+  Vector3,
+  WebGLRenderer,
+  type BufferGeometry,
+  type IUniform,
+} from 'three';
+import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/shaderSources';
+import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/uniformTable';
+import { CAMERA, DEFAULT_BACKGROUND, KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/viewConstants';
+import { parseColor } from '../../../packages/shading-viewports/src/parseColor';
+import { SHADING_MODELS } from '../../../packages/shading-viewports/src/shadingModels';
+import { benchSphere, triangleCount } from './benchMeshes';
+import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
+import { geometryCounters, resetGeometryCounts } from './countGeometries';
+import { resetDraws, webglCounters } from './instrumentWebGL';
+import { whenReadyAndDrawn } from './syncFrame';
+
+interface View {
+  renderer: WebGLRenderer;
+  scene: Scene;
+  camera: PerspectiveCamera;
+  group: Group;
+  material: ShaderMaterial;
+}
+
+const host = document.getElementById('root') as HTMLElement;
+host.style.display = 'flex';
+host.style.gap = '2px';
+let geometry: BufferGeometry | null = null;
+let views: View[] = [];
+let readyCount = 0;
+let pending = false;
+const readyWaiters: (() => void)[] = [];
+
+/** One uniforms object shared by the three materials, from the table's defaults. */
+function tableUniforms(): Record<string, IUniform> {
+  const uniforms: Record<string, IUniform> = {};
+  for (const row of UNIFORM_TABLE) {
+    uniforms[row.name] = { value: typeof row.default === 'number' ? row.default : new Vector3(...row.default) };
+  }
+  return uniforms;
+}
+
+function renderAll(): void {
+  for (const view of views) view.renderer.render(view.scene, view.camera);
+  host.setAttribute('data-ready', 'true');
+  readyCount++;
+  for (const wake of readyWaiters.splice(0)) wake();
+}
+
+const Y_AXIS = new Vector3(0, 1, 0);
+
+function onKeyDown(event: KeyboardEvent): void {
+  if (event.key !== 'ArrowRight') return;
+  event.preventDefault();
+  // The component's store: delta · current, normalised, the same for every view when linked.
+  const delta = new Quaternion().setFromAxisAngle(Y_AXIS, KEY_ROTATION_RADIANS);
+  for (const view of views) view.group.quaternion.premultiply(delta).normalize();
+  host.setAttribute('data-ready', 'false');
+  if (pending) return;
+  pending = true;
+  requestAnimationFrame(() => {
+    pending = false;
+    renderAll();
+  });
+}
+
+const bench: BenchPage = {
+  kind: 'baseline',
+  makeMesh(triangles) {
+    geometry = benchSphere(triangles);
+    return { triangles: triangleCount(geometry), vertices: geometry.getAttribute('position').count };
+  },
+  async mount(): Promise<MountResult> {
+    if (!geometry) throw new Error('makeMesh first');
+    const mesh = geometry;
+    const start = performance.now();
+    host.setAttribute('data-ready', 'false');
+    const drawn = whenReadyAndDrawn(host, start);
+    mesh.computeBoundingSphere();
+    const sphere = mesh.boundingSphere;
+    if (!sphere) throw new Error('no bounding sphere');
+    const scale = 1 / sphere.radius;
+    const uniforms = tableUniforms();
+    const background = parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0];
+    views = SHADING_MODELS.map((model) => {
+      const canvas = document.createElement('canvas');
+      canvas.style.width = `${CANVAS_SIZE}px`;
+      canvas.style.height = `${CANVAS_SIZE}px`;
+      canvas.tabIndex = 0;
+      host.appendChild(canvas);
+      const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
+      renderer.setPixelRatio(window.devicePixelRatio);
+      renderer.setSize(CANVAS_SIZE, CANVAS_SIZE, false);
+      renderer.outputColorSpace = LinearSRGBColorSpace;
+      renderer.toneMapping = NoToneMapping;
+      renderer.setClearColor(new Color().setRGB(...background), 1);
+      const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
+      camera.position.set(0, 0, CAMERA.distance);
+      camera.lookAt(0, 0, 0);
+      const material = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
+      material.toneMapped = false;
+      const object = new Mesh(mesh, material);
+      object.scale.setScalar(scale);
+      object.position.copy(sphere.center).multiplyScalar(-scale);
+      const group = new Group();
+      group.add(object);
+      const scene = new Scene();
+      scene.add(group);
+      canvas.addEventListener('keydown', onKeyDown);
+      return { renderer, scene, camera, group, material };
+    });
+    renderAll();
+    const frame = await drawn;
+    return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })) };
+  },
+  frame() {
+    const canvas = host.querySelector('canvas');
+    if (!canvas) throw new Error('mount first');
+    const start = performance.now();
+    const drawn = whenReadyAndDrawn(host, start);
+    canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
+    return drawn;
+  },
+  async idle(ms) {
+    resetDraws();
+    await new Promise((wake) => setTimeout(wake, ms));
+    return webglCounters.draws;
+  },
+  unmount() {
+    for (const view of views) {
+      view.material.dispose();
+      view.renderer.dispose();
+      view.renderer.forceContextLoss();
+      view.renderer.domElement.remove();
+    }
+    views = [];
+  },
+  counters() {
+    return { webgl: { ...webglCounters }, geometries: geometryCounters(), profilerCommits: 0, readyCount };
+  },
+  resetCounters() {
+    resetDraws();
+    resetGeometryCounts();
+  },
+  waitReadyCount(count, timeoutMs) {
+    if (readyCount > count) return Promise.resolve(readyCount);
+    return new Promise((resolve, reject) => {
+      const timer = setTimeout(() => reject(new Error(`no frame within ${timeoutMs} ms`)), timeoutMs);
+      readyWaiters.push(() => {
+        clearTimeout(timer);
+        resolve(readyCount);
+      });
+    });
+  },
+};
+window.bench = bench;

@@ -1,0 +1,99 @@
+// Counts what the pages ask of WebGL: draw calls, and the bytes handed to bufferData (uploaded in all, and still
+// held by live buffers). Imported first by every page, so the wrappers are in place before any context exists.
+// Both pages carry the same wrappers, so their small cost falls on both sides of every ratio.
+
+/** What the wrappers have counted since the page loaded (draws: since the last `resetDraws`). */
+export interface WebGLCounters {
+  draws: number;
+  contexts: number;
+  bufferBytesUploaded: number;
+  bufferBytesLive: number;
+}
+
+export const webglCounters: WebGLCounters = { draws: 0, contexts: 0, bufferBytesUploaded: 0, bufferBytesLive: 0 };
+
+const liveBuffers = new Map<WebGLBuffer, number>();
+const bound = new WeakMap<WebGL2RenderingContext, Map<number, WebGLBuffer | null>>();
+const seenContexts = new WeakSet<WebGL2RenderingContext>();
+
+function boundOf(gl: WebGL2RenderingContext): Map<number, WebGLBuffer | null> {
+  let map = bound.get(gl);
+  if (!map) {
+    map = new Map();
+    bound.set(gl, map);
+  }
+  if (!seenContexts.has(gl)) {
+    seenContexts.add(gl);
+    webglCounters.contexts++;
+  }
+  return map;
+}
+
+function byteSize(data: unknown, srcOffset?: number, length?: number): number {
+  if (typeof data === 'number') return data;
+  if (ArrayBuffer.isView(data)) {
+    const bytesPerElement = 'BYTES_PER_ELEMENT' in data ? (data as unknown as { BYTES_PER_ELEMENT: number }).BYTES_PER_ELEMENT : 1;
+    if (length !== undefined && length > 0) return length * bytesPerElement;
+    return data.byteLength - (srcOffset ?? 0) * bytesPerElement;
+  }
+  if (data instanceof ArrayBuffer) return data.byteLength;
+  return 0;
+}
+
+const proto = WebGL2RenderingContext.prototype;
+type DrawName = 'drawElements' | 'drawArrays' | 'drawElementsInstanced' | 'drawArraysInstanced' | 'drawRangeElements';
+for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced', 'drawRangeElements'] as DrawName[]) {
+  const original = proto[name] as (...args: unknown[]) => void;
+  (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+    webglCounters.draws++;
+    return original.apply(this, args);
+  };
+}
+
+const bindBuffer = proto.bindBuffer;
+proto.bindBuffer = function (this: WebGL2RenderingContext, target: number, buffer: WebGLBuffer | null) {
+  boundOf(this).set(target, buffer);
+  return bindBuffer.call(this, target, buffer);
+};
+
+const bufferData = proto.bufferData as (...args: unknown[]) => void;
+(proto as unknown as Record<string, unknown>).bufferData = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+  const [target, data, , srcOffset, length] = args as [number, unknown, number, number | undefined, number | undefined];
+  const buffer = boundOf(this).get(target);
+  const size = byteSize(data, srcOffset, length);
+  webglCounters.bufferBytesUploaded += size;
+  if (buffer) {
+    webglCounters.bufferBytesLive += size - (liveBuffers.get(buffer) ?? 0);
+    liveBuffers.set(buffer, size);
+  }
+  return bufferData.apply(this, args);
+};
+
+const deleteBuffer = proto.deleteBuffer;
+proto.deleteBuffer = function (this: WebGL2RenderingContext, buffer: WebGLBuffer | null) {
+  if (buffer && liveBuffers.has(buffer)) {
+    webglCounters.bufferBytesLive -= liveBuffers.get(buffer) ?? 0;
+    liveBuffers.delete(buffer);
+  }
+  return deleteBuffer.call(this, buffer);
+};
+
+// The start of the animation-frame callback now running, so a frame's time can be split into the wait for the
+// frame and the work in it. Every rAF callback on the page (r3f's loop included) goes through this wrapper.
+let rafStart = 0;
+const requestFrame = window.requestAnimationFrame.bind(window);
+window.requestAnimationFrame = (callback: FrameRequestCallback): number =>
+  requestFrame((time) => {
+    rafStart = performance.now();
+    callback(time);
+  });
+
+/** When the animation-frame callback that is running (or ran last) started, in performance.now() time. */
+export function lastFrameCallbackStart(): number {
+  return rafStart;
+}
+
+/** Starts counting draw calls from zero. */
+export function resetDraws(): void {
+  webglCounters.draws = 0;
+}
