@@ -128,7 +128,7 @@ export function compareImages(gpu: Pixels, reference: Uint8ClampedArray, mask: U
 
 /**
  * A PNG of three panels side by side: the GPU picture, the reference, and their difference (×16, red where more
- * than 2 levels off; dark blue where the mask leaves the pixel out).
+ * than 2 levels off; blue where the mask leaves the pixel out).
  */
 export function diffPng(gpu: Pixels, reference: Uint8ClampedArray, mask: Uint8Array): Buffer {
   const { width, height } = gpu;
@@ -148,7 +148,7 @@ export function diffPng(gpu: Pixels, reference: Uint8ClampedArray, mask: Uint8Ar
       put(0, a);
       put(1, b);
       const error = Math.max(...a.map((v, c) => Math.abs(v - b[c]!)));
-      if (!mask[p]) put(2, [0, 0, 64]);
+      if (!mask[p]) put(2, [0, 0, 150]);
       else if (error > 2) put(2, [255, 0, 0]);
       else put(2, [Math.min(255, error * 16), Math.min(255, error * 16), Math.min(255, error * 16)]);
     }

@@ -1,11 +1,11 @@
 // Proves the reference renderer draws what the course's equations say: pixels against phongLighting worked out by
 // hand and against an independent ray caster, the depth test, no culling, the output format, symmetry, and the
 // normal-matrix lesson. It does not prove the GPU agrees (tests/visual/reference.spec.ts compares the two).
-import { BoxGeometry, IcosahedronGeometry, SphereGeometry } from 'three';
+import { BoxGeometry, IcosahedronGeometry, SphereGeometry, Vector3, Vector4 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { phongLighting } from '../../../packages/shading-viewports/src/lightingEquation';
 import { MATERIAL_PRESETS, type PhongMaterial } from '../../../packages/shading-viewports/src/materialPresets';
-import { renderReference, renderReferenceFrame } from '../../../packages/shading-viewports/src/reference';
+import { rasterizeTriangle, readMesh, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
 import { expectedPixel } from '../../visual/expectedPixel';
 import { countDifferent, maxDifference, rgbAt, trianglesGeometry } from './helpers';
 
@@ -169,5 +169,39 @@ describe('renderReference', () => {
     noNormals.deleteAttribute('normal');
     expect(() => renderReference({ geometry: noNormals, model: 'phong', width: 8, height: 8 })).toThrow(/normal/);
     expect(renderReference({ geometry: noNormals, model: 'flat', width: 8, height: 8 }).length).toBe(256);
+  });
+});
+
+describe('flat shading normal', () => {
+  it("equals normalize(cross(dFdx(posEye), dFdy(posEye))), the GPU's, for either winding of a tilted triangle", () => {
+    // Differences of the interpolated eye position to the right neighbour (dFdx) and to the pixel above (dFdy: GL's
+    // window y points up), taken from the rasteriser itself, give the normal the flat fragment shader computes.
+    const width = 64;
+    const height = 64;
+    for (const corners of [
+      [-1, -0.8, 0.6, 1, -0.6, -0.4, -0.2, 1, 0.1],
+      [-1, -0.8, 0.6, -0.2, 1, 0.1, 1, -0.6, -0.4],
+    ]) {
+      const geometry = trianglesGeometry([corners]);
+      const mesh = readMesh(geometry);
+      const m = referenceMatrices({ center: mesh.center, radius: mesh.radius, scale: [1, 1, 1], rotation: [0, 0, 0, 1], zoom: 1, aspect: 1, normalMatrix: 'inverse-transpose' });
+      const clip = [0, 1, 2].map((k): ClipVertex => {
+        const eye = new Vector3(corners[3 * k]!, corners[3 * k + 1]!, corners[3 * k + 2]!).applyMatrix4(m.modelView);
+        const c = new Vector4(eye.x, eye.y, eye.z, 1).applyMatrix4(m.projection);
+        return { position: [c.x, c.y, c.z, c.w], varyings: [eye.x, eye.y, eye.z] };
+      });
+      const eyeAt = new Map<number, Vector3>();
+      rasterizeTriangle(clip[0]!, clip[1]!, clip[2]!, width, height, 'perspective', (x, y, _d, v) => eyeAt.set(y * width + x, new Vector3(v[0], v[1], v[2])));
+      const [x, y] = [32, 32];
+      const here = eyeAt.get(y * width + x)!;
+      const dFdx = eyeAt.get(y * width + x + 1)!.clone().sub(here);
+      const dFdy = eyeAt.get((y - 1) * width + x)!.clone().sub(here);
+      const normal = new Vector3().crossVectors(dFdx, dFdy).normalize();
+      // It faces the camera, which sits at the eye-space origin.
+      expect(normal.dot(here)).toBeLessThan(0);
+      const frame = renderReferenceFrame({ geometry, model: 'flat', material: 'pearl', width, height });
+      const expected = toBytes(phongLighting([normal.x, normal.y, normal.z], [here.x, here.y, here.z], [3, 4, 2], MATERIAL_PRESETS.pearl, white));
+      expect(rgbAt(frame.pixels, width, x, y)).toEqual(expected);
+    }
   });
 });
