@@ -1,6 +1,6 @@
-import { Vector3 } from 'three';
+import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../lightingEquation';
-import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from '../materialPresets';
+import { MATERIAL_PRESETS, isMaterialPresetName, type PhongMaterial, type Rgb } from '../materialPresets';
 import { parseColor, type ColorInput } from '../parseColor';
 import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from '../viewConstants';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
@@ -19,9 +19,8 @@ function colour(input: ColorInput | undefined, fallback: ColorInput, what: strin
 function resolveMaterial(material: ReferenceOptions['material']): PhongMaterial {
   if (material === undefined) return MATERIAL_PRESETS.gold;
   if (typeof material !== 'string') return material;
-  const preset = (MATERIAL_PRESETS as Record<string, PhongMaterial>)[material];
-  if (!Object.prototype.hasOwnProperty.call(MATERIAL_PRESETS, material) || !preset) throw new Error(`renderReference: no material preset "${material}"`);
-  return preset;
+  if (!isMaterialPresetName(material)) throw new Error(`renderReference: no material preset "${String(material)}"`);
+  return MATERIAL_PRESETS[material];
 }
 
 /** An 8-bit channel from a colour in [0, 1]: the nearest of the 256 levels, as the GPU writes a UNORM8 target. */
@@ -67,6 +66,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   const vertices: ClipVertex[] = new Array(vertexCount);
   const p = new Vector3();
   const n = new Vector3();
+  const clip = new Vector4();
   for (let i = 0; i < vertexCount; i++) {
     p.set(mesh.positions[3 * i] as number, mesh.positions[3 * i + 1] as number, mesh.positions[3 * i + 2] as number);
     p.applyMatrix4(matrices.modelView); // positionEye = modelViewMatrix * vec4(position, 1.0)
@@ -75,15 +75,9 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
       n.set(mesh.normals[3 * i] as number, mesh.normals[3 * i + 1] as number, mesh.normals[3 * i + 2] as number);
       n.applyMatrix3(matrices.normalMatrix); // normalMatrix * normal
     }
-    // gl_Position = projectionMatrix * positionEye (w = −z_eye for a perspective camera).
-    const e = matrices.projection.elements; // column-major, as in GLSL
-    const position: ClipVertex['position'] = [
-      e[0]! * p.x + e[4]! * p.y + e[8]! * p.z + e[12]!,
-      e[1]! * p.x + e[5]! * p.y + e[9]! * p.z + e[13]!,
-      e[2]! * p.x + e[6]! * p.y + e[10]! * p.z + e[14]!,
-      e[3]! * p.x + e[7]! * p.y + e[11]! * p.z + e[15]!,
-    ];
-    vertices[i] = { position, varyings: shader.vertex([p.x, p.y, p.z], [n.x, n.y, n.z], uniforms) };
+    // gl_Position = projectionMatrix * positionEye; for a perspective camera w = −z_eye, the distance in front.
+    clip.set(p.x, p.y, p.z, 1).applyMatrix4(matrices.projection);
+    vertices[i] = { position: [clip.x, clip.y, clip.z, clip.w], varyings: shader.vertex([p.x, p.y, p.z], [n.x, n.y, n.z], uniforms) };
   }
 
   // The framebuffer: colour cleared to the background, depth to the far plane (1), no triangle anywhere.
@@ -113,7 +107,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
       // default LessEqualDepth), 5. fragment stage for the pixels that pass.
       rasterizeTriangle(polygon[0]!, polygon[k]!, polygon[k + 1]!, width, height, interpolation, (x, y, depth, varyings) => {
         const i = y * width + x;
-        if (!(depth <= depthBuffer[i]!) || depth < 0) return;
+        if (depth > depthBuffer[i]!) return;
         depthBuffer[i] = depth;
         triangleBuffer[i] = t;
         const rgb = shader.fragment(varyings, faceNormal, uniforms);
