@@ -22,7 +22,7 @@ test('the demo switches meshes', async ({ page }) => {
   await page.goto(DEMO_URL);
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   const before = await pixelsOf(page.locator('[data-shading="phong"] canvas'));
-  await page.getByLabel('Mesh').selectOption('torus-knot');
+  await page.getByLabel('Mesh', { exact: true }).selectOption('torus-knot');
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   const after = await pixelsOf(page.locator('[data-shading="phong"] canvas'));
   expectShaded(after, 'torus knot');
