@@ -30,8 +30,8 @@ const MAX_FRACTION_OFF = 0.005;
 
 const rows: string[] = [];
 const row = (scene: string, model: string, c: Comparison) =>
-  `${scene.padEnd(36)} ${model.padEnd(8)} ${c.meanError.toFixed(3).padStart(6)} ${(100 * c.fractionOff).toFixed(3).padStart(7)} % ${String(c.worstError).padStart(4)} ${String(c.compared).padStart(7)}`;
-const HEADER = `${'scene'.padEnd(36)} ${'model'.padEnd(8)} ${'mean'.padStart(6)} ${'off'.padStart(9)} ${'max'.padStart(4)} ${'pixels'.padStart(7)}`;
+  `${scene.padEnd(40)} ${model.padEnd(8)} ${c.meanError.toFixed(3).padStart(6)} ${(100 * c.fractionOff).toFixed(3).padStart(7)} % ${String(c.worstError).padStart(4)} ${String(c.compared).padStart(7)}`;
+const HEADER = `${'scene'.padEnd(40)} ${'model'.padEnd(8)} ${'mean'.padStart(6)} ${'off'.padStart(9)} ${'max'.padStart(4)} ${'pixels'.padStart(7)}`;
 
 /** Renders `scene` under `light` in the harness and returns each model's screenshot. */
 async function gpuPictures(page: Page, scene: ReferenceScene, light: ReferenceLight, normalMatrix: NormalMatrixMode, id = 'a'): Promise<Record<string, Pixels>> {
