@@ -7,6 +7,10 @@ import { defineConfig } from 'vite';
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   appType: 'mpa',
+  mode: 'production',
+  // React's production builds whatever NODE_ENV the calling process has (Vite's module runner, used by run.mjs to
+  // read playwright.config.ts, sets it to "development", which would otherwise give React's development build).
+  define: { 'process.env.NODE_ENV': JSON.stringify('production') },
   plugins: [react()],
   build: {
     outDir: fileURLToPath(new URL('../../node_modules/.cache/shading-viewports-bench', import.meta.url)),
@@ -15,10 +19,12 @@ export default defineConfig({
     sourcemap: true,
     target: 'es2022',
     rollupOptions: {
+      checks: { pluginTimings: false },
       input: {
         component: fileURLToPath(new URL('component.html', import.meta.url)),
         profiling: fileURLToPath(new URL('profiling.html', import.meta.url)),
         baseline: fileURLToPath(new URL('baseline.html', import.meta.url)),
+        parse: fileURLToPath(new URL('parse.html', import.meta.url)),
       },
     },
   },

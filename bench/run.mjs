@@ -1,0 +1,599 @@
+#!/usr/bin/env node
+// The benchmark of issue 6: <ShadingViewports> against a bare three.js page drawing the same shaders, in Chromium
+// with the Playwright suite's own launch options (flags and executable read from playwright.config.ts).
+//
+//   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 6–9 minutes here)
+//   node --expose-gc bench/run.mjs --quick    10k only, few repeats (the smoke test; well under a minute)
+//   options: --out FILE (default bench/results.json), --profile (CPU profiles of frames and first frames),
+//            --port N (first port tried, default 5180), --no-build (reuse the built pages)
+//
+// Needs the package built (`npm run build`). Prints a table and writes the results as JSON. Every timing is a set of
+// samples from pages measured alternately in the same run; a ratio is component median / baseline median.
+import { copyFileSync, existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
+import { basename, dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+import { chromium } from 'playwright';
+import { build, preview, runnerImport } from 'vite';
+import { summariseProfile } from './lib/profile.mjs';
+import { summary } from './lib/stats.mjs';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+const PAGES_CONFIG = join(ROOT, 'bench/pages/vite.config.ts');
+const OUT_DIR = join(ROOT, 'node_modules/.cache/shading-viewports-bench');
+const DATA_CACHE = join(ROOT, 'node_modules/.cache/shading-viewports-bench-data');
+const PROFILE_DIR = join(ROOT, 'node_modules/.cache/shading-viewports-bench-profiles');
+const DIST = join(ROOT, 'packages/shading-viewports/dist');
+const TEAPOT = join(ROOT, 'apps/demo/public/teapot.json');
+const MILLION_FILE = 'sphere-1m-v1.json';
+
+const { values: options } = parseArgs({
+  options: {
+    quick: { type: 'boolean', default: false },
+    profile: { type: 'boolean', default: false },
+    out: { type: 'string', default: join(ROOT, 'bench/results.json') },
+    port: { type: 'string', default: '5180' },
+    'no-build': { type: 'boolean', default: false },
+  },
+});
+
+/** How much of everything: repeats sized so the full run stays under ~10 minutes at ~1.2–3 s per 1M frame. */
+const PLAN = options.quick
+  ? {
+      sizes: [{ triangles: 10_000, mounts: 2, frames: 6, warmFrames: 1 }],
+      warmMount: false,
+      idleMs: 3000,
+      dragSteps: 20,
+      parse: [{ name: 'teapot', file: 'teapot.json', rounds: 5, perRound: 10 }],
+    }
+  : {
+      sizes: [
+        { triangles: 10_000, mounts: 5, frames: 30, warmFrames: 3 },
+        { triangles: 100_000, mounts: 3, frames: 12, warmFrames: 2 },
+        { triangles: 1_000_000, mounts: 3, frames: 5, warmFrames: 1 },
+      ],
+      warmMount: true,
+      idleMs: 3000,
+      dragSteps: 60,
+      parse: [
+        { name: 'teapot', file: 'teapot.json', rounds: 15, perRound: 20 },
+        { name: '1M triangles', file: MILLION_FILE, rounds: 4, perRound: 1 },
+      ],
+    };
+
+const TARGETS = {
+  frameRatio: 1.05,
+  firstFrameRatio: 1.2,
+  idleDraws: 0,
+  dragCommits: 0,
+  dragDrawsPerStep: 3,
+  parseRatio: 1.5,
+  geometriesPerMesh: 1,
+};
+
+const started = Date.now();
+const results = {
+  meta: {
+    command: `node bench/run.mjs ${process.argv.slice(2).join(' ')}`.trim(),
+    date: new Date().toISOString(),
+    quick: options.quick,
+    node: process.version,
+    cpus: cpus().length,
+    loadAverageStart: loadavg().map((l) => Math.round(l * 100) / 100),
+  },
+  targets: TARGETS,
+  frames: {},
+  firstFrame: {},
+  memory: {},
+  geometries: {},
+  idle: null,
+  drag: null,
+  parse: { node: [], browser: [] },
+  size: null,
+  profile: null,
+  pageErrors: [],
+  checks: [],
+};
+
+const log = (...parts) => console.error(`[bench ${((Date.now() - started) / 1000).toFixed(0).padStart(3)} s]`, ...parts);
+
+// ---------------------------------------------------------------------------------------------------------------
+// Set-up: launch options from playwright.config.ts, the pages built and served, the data files in place.
+
+async function launchOptions() {
+  const { module } = await runnerImport(join(ROOT, 'playwright.config.ts'));
+  const launch = module.default?.use?.launchOptions ?? {};
+  const args = module.CHROMIUM_ARGS ?? launch.args;
+  if (!Array.isArray(args)) throw new Error('playwright.config.ts exports no CHROMIUM_ARGS');
+  return { executablePath: launch.executablePath, args, headless: true };
+}
+
+async function servePages() {
+  if (!existsSync(join(DIST, 'index.js'))) throw new Error('packages/shading-viewports/dist is missing: run `npm run build` first');
+  if (!options['no-build'] || !existsSync(join(OUT_DIR, 'component.html'))) {
+    log('building the bench pages');
+    await build({ configFile: PAGES_CONFIG, logLevel: 'warn' });
+  }
+  mkdirSync(join(OUT_DIR, 'data'), { recursive: true });
+  copyFileSync(TEAPOT, join(OUT_DIR, 'data/teapot.json'));
+  if (PLAN.parse.some((p) => p.file === MILLION_FILE)) copyFileSync(join(DATA_CACHE, MILLION_FILE), join(OUT_DIR, 'data', MILLION_FILE));
+  const server = await preview({
+    configFile: PAGES_CONFIG,
+    logLevel: 'warn',
+    preview: { host: '127.0.0.1', port: Number(options.port), strictPort: false, open: false },
+  });
+  const url = server.resolvedUrls?.local?.[0];
+  if (!url) throw new Error('vite preview did not report a URL');
+  return { server, base: url.replace(/\/$/, '') };
+}
+
+async function ensureMillionFile(parseModule) {
+  if (!PLAN.parse.some((p) => p.file === MILLION_FILE)) return;
+  const path = join(DATA_CACHE, MILLION_FILE);
+  if (existsSync(path)) return;
+  log('generating the 1M-triangle course-JSON file (once; cached in node_modules/.cache)');
+  parseModule.writeMillionTriangleFile(path);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Pages: one browser per page kind, so neither page is ever a background tab (background tabs get their animation
+// frames throttled, which showed up as 1-second frames).
+
+class BenchPage {
+  constructor(kind, browser, base) {
+    this.kind = kind;
+    this.browser = browser;
+    this.base = base;
+    this.page = null;
+    this.cdp = null;
+  }
+
+  async open(path) {
+    if (!this.page) {
+      const context = await this.browser.newContext({ viewport: { width: 1600, height: 900 }, deviceScaleFactor: 1 });
+      this.page = await context.newPage();
+      this.page.on('pageerror', (error) => results.pageErrors.push(`${this.kind}: ${error.message}`));
+      this.page.on('console', (message) => {
+        if (message.type() === 'error') results.pageErrors.push(`${this.kind}: console.error: ${message.text()}`);
+      });
+      this.cdp = await context.newCDPSession(this.page);
+    }
+    await this.page.goto(`${this.base}/${path}`);
+    await this.page.waitForFunction(() => window.bench !== undefined || window.parseBench !== undefined);
+  }
+
+  evaluate(fn, arg) {
+    return this.page.evaluate(fn, arg);
+  }
+
+  async heap() {
+    await this.cdp.send('HeapProfiler.collectGarbage');
+    await this.cdp.send('HeapProfiler.collectGarbage');
+    const usage = await this.cdp.send('Runtime.getHeapUsage');
+    return { usedSize: usage.usedSize, backingStorageSize: usage.backingStorageSize ?? null, totalSize: usage.totalSize };
+  }
+
+  async startProfile() {
+    await this.cdp.send('Profiler.enable');
+    await this.cdp.send('Profiler.setSamplingInterval', { interval: 250 });
+    await this.cdp.send('Profiler.start');
+  }
+
+  async stopProfile(name) {
+    const { profile } = await this.cdp.send('Profiler.stop');
+    mkdirSync(PROFILE_DIR, { recursive: true });
+    const file = join(PROFILE_DIR, `${name}.cpuprofile`);
+    writeFileSync(file, JSON.stringify(profile));
+    const fileOf = (url) => {
+      const local = join(OUT_DIR, 'assets', basename(new URL(url, this.base).pathname));
+      return url.startsWith(this.base) && existsSync(local) ? local : null;
+    };
+    return { file, ...summariseProfile(profile, fileOf, ROOT) };
+  }
+}
+
+const pageFor = { component: 'component.html', baseline: 'baseline.html' };
+
+// ---------------------------------------------------------------------------------------------------------------
+// Measurements.
+
+/** First frames (fresh page each, alternating which page goes first), then memory, geometries and frames. */
+async function measureSize(pages, size) {
+  const { triangles } = size;
+  const key = String(triangles);
+  const firstFrame = { component: [], baseline: [] };
+  let last = {};
+  for (let repeat = 0; repeat < size.mounts; repeat++) {
+    const order = repeat % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'];
+    for (const kind of order) {
+      const page = pages[kind];
+      await page.open(pageFor[kind]);
+      const mesh = await page.evaluate((n) => window.bench.makeMesh(n), triangles);
+      const heapBefore = repeat === size.mounts - 1 ? await page.heap() : null;
+      await page.evaluate(() => window.bench.resetCounters());
+      const mount = await page.evaluate(() => window.bench.mount());
+      firstFrame[kind].push(mount.ms);
+      log(`${key} triangles: ${kind} first frame ${mount.ms.toFixed(0)} ms`);
+      if (repeat === size.mounts - 1) {
+        const heapAfter = await page.heap();
+        const counters = await page.evaluate(() => window.bench.counters());
+        last[kind] = { mesh, mount, heapBefore, heapAfter, counters };
+      }
+    }
+  }
+  results.firstFrame[key] = compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio);
+  results.memory[key] = Object.fromEntries(
+    ['component', 'baseline'].map((kind) => {
+      const { heapBefore, heapAfter, counters } = last[kind];
+      return [
+        kind,
+        {
+          jsHeapUsed: heapAfter.usedSize,
+          jsHeapUsedByMount: heapAfter.usedSize - heapBefore.usedSize,
+          backingStore: heapAfter.backingStorageSize,
+          backingStoreByMount: heapAfter.backingStorageSize === null ? null : heapAfter.backingStorageSize - heapBefore.backingStorageSize,
+          gpuBufferBytes: counters.webgl.bufferBytesLive,
+          gpuBufferBytesUploaded: counters.webgl.bufferBytesUploaded,
+          contexts: counters.webgl.contexts,
+        },
+      ];
+    }),
+  );
+  results.geometries[key] = {
+    mesh: last.component.mesh,
+    component: last.component.counters.geometries,
+    baseline: last.baseline.counters.geometries,
+    canvases: { component: last.component.mount.canvases, baseline: last.baseline.mount.canvases },
+  };
+
+  // Frames: both pages are mounted with the same mesh and turned the same number of steps, so their pixels agree.
+  for (let i = 0; i < size.warmFrames; i++) {
+    for (const kind of ['component', 'baseline']) await pages[kind].evaluate(() => window.bench.frame());
+  }
+  for (const kind of ['component', 'baseline']) await pages[kind].evaluate(() => window.bench.resetCounters());
+  const frames = { component: [], baseline: [] };
+  let pixelMismatches = 0;
+  for (let i = 0; i < size.frames; i++) {
+    const order = i % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'];
+    const pair = {};
+    for (const kind of order) pair[kind] = await pages[kind].evaluate(() => window.bench.frame());
+    for (const kind of order) frames[kind].push(pair[kind]);
+    if (JSON.stringify(pair.component.pixels) !== JSON.stringify(pair.baseline.pixels)) pixelMismatches++;
+  }
+  const draws = {};
+  for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  const ms = (kind) => frames[kind].map((f) => f.ms);
+  results.frames[key] = {
+    ...compare(ms('component'), ms('baseline'), TARGETS.frameRatio),
+    waitForFrameMs: { component: summary(frames.component.map((f) => f.waitMs)), baseline: summary(frames.baseline.map((f) => f.waitMs)) },
+    readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
+    drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
+    pixelMismatches,
+  };
+  log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
+}
+
+function compare(component, baseline, target) {
+  const c = summary(component);
+  const b = summary(baseline);
+  const ratio = c.median / b.median;
+  return { component: c, baseline: b, ratio, target, pass: ratio <= target, samples: { component, baseline } };
+}
+
+async function measureIdle(pages) {
+  const [component, baseline] = await Promise.all(['component', 'baseline'].map((kind) => pages[kind].evaluate((ms) => window.bench.idle(ms), PLAN.idleMs)));
+  results.idle = { ms: PLAN.idleMs, component, baseline, target: TARGETS.idleDraws, pass: component <= TARGETS.idleDraws };
+}
+
+/** The light-x slider drag, on the profiling page (React's profiling build, so <Profiler onRender> runs). */
+async function measureDrag(pages) {
+  const page = pages.component;
+  await page.open('profiling.html');
+  await page.evaluate(() => window.bench.makeMesh(10_000));
+  await page.evaluate(() => window.bench.mount());
+  const slider = await page.evaluate(() => {
+    const label = [...document.querySelectorAll('label')].find((l) => l.textContent?.trim() === 'light x');
+    const input = label && document.getElementById(label.htmlFor);
+    const track = input?.parentElement?.previousElementSibling;
+    if (!(input instanceof HTMLInputElement) || !track) return null;
+    const r = track.getBoundingClientRect();
+    return { left: r.left, width: r.width, y: r.top + r.height / 2, value: input.value, id: input.id };
+  });
+  if (!slider) throw new Error("the panel's 'light x' slider was not found");
+  const mouse = page.page.mouse;
+  const value = () => page.evaluate((id) => document.getElementById(id).value, slider.id);
+
+  const drag = async (paced) => {
+    const startX = slider.left + slider.width * 0.15;
+    const stepX = (slider.width * 0.7) / PLAN.dragSteps;
+    await mouse.move(startX, slider.y);
+    let ready = (await page.evaluate(() => window.bench.counters())).readyCount;
+    await mouse.down();
+    ready = await page.evaluate(([n]) => window.bench.waitReadyCount(n, 15_000).catch(() => n), [ready]);
+    await page.evaluate(() => window.bench.resetCounters());
+    const commitsBefore = (await page.evaluate(() => window.bench.commits())).length;
+    const valueBefore = await value();
+    let stalled = 0;
+    const t0 = Date.now();
+    for (let step = 1; step <= PLAN.dragSteps; step++) {
+      await mouse.move(startX + step * stepX, slider.y);
+      if (paced) {
+        const next = await page.evaluate(([n]) => window.bench.waitReadyCount(n, 10_000).catch(() => -1), [ready]);
+        if (next < 0) stalled++;
+        else ready = next;
+      }
+    }
+    await mouse.up();
+    // Let any frame still asked for land, then a little more: extra frames would show up here.
+    await page.evaluate(() => new Promise((done) => setTimeout(done, 200)));
+    await page.page.waitForFunction(() => document.querySelector('[data-shading-viewports]')?.getAttribute('data-ready') === 'true');
+    await page.evaluate(() => new Promise((done) => setTimeout(done, 500)));
+    const wallMs = Date.now() - t0;
+    const counters = await page.evaluate(() => window.bench.counters());
+    const commits = (await page.evaluate(() => window.bench.commits())).slice(commitsBefore);
+    const dom = commits.filter((c) => c.renderer === 1);
+    const componentCommits = dom.filter((c) => c.other.length > 0);
+    const names = {};
+    for (const c of componentCommits) for (const n of c.other) names[n] = (names[n] ?? 0) + 1;
+    return {
+      paced,
+      steps: PLAN.dragSteps,
+      stalledSteps: stalled,
+      wallMs,
+      valueBefore,
+      valueAfter: await value(),
+      draws: counters.webgl.draws,
+      drawsPerStep: counters.webgl.draws / PLAN.dragSteps,
+      profilerCommits: counters.profilerCommits,
+      reactDomCommits: dom.length,
+      componentTreeCommits: componentCommits.length,
+      panelOnlyCommits: dom.length - componentCommits.length,
+      canvasRendererCommits: commits.length - dom.length,
+      componentTreeRendered: names,
+    };
+  };
+  const paced = await drag(true);
+  const fast = await drag(false);
+  results.drag = {
+    paced,
+    fast,
+    targets: { componentTreeCommits: TARGETS.dragCommits, drawsPerStep: TARGETS.dragDrawsPerStep },
+    pass:
+      paced.componentTreeCommits <= TARGETS.dragCommits &&
+      fast.componentTreeCommits <= TARGETS.dragCommits &&
+      paced.drawsPerStep <= TARGETS.dragDrawsPerStep &&
+      fast.drawsPerStep <= TARGETS.dragDrawsPerStep,
+  };
+}
+
+async function measureParseInBrowser(page) {
+  await page.open('parse.html');
+  for (const item of PLAN.parse) {
+    const s = await page.evaluate(([url, rounds, perRound]) => window.parseBench.run(url, rounds, perRound), [`/data/${item.file}`, item.rounds, item.perRound]);
+    const j = summary(s.jsonParse);
+    const l = summary(s.loadMeshBytes);
+    results.parse.browser.push({
+      name: item.name,
+      bytes: s.bytes,
+      jsonParse: j,
+      loadMeshBytes: l,
+      ratio: l.median / j.median,
+      target: TARGETS.parseRatio,
+      pass: l.median / j.median <= TARGETS.parseRatio,
+      geometriesPerLoad: s.geometriesPerLoad,
+    });
+    log(`browser parse ${item.name}: loadMesh ${l.median.toFixed(1)} ms vs JSON.parse ${j.median.toFixed(1)} ms`);
+  }
+}
+
+async function measureParseInNode(parseModule) {
+  for (const item of PLAN.parse) {
+    const path = item.file === MILLION_FILE ? join(DATA_CACHE, MILLION_FILE) : TEAPOT;
+    const s = await parseModule.benchParseFile(item.name, path, item.rounds, item.perRound);
+    const j = summary(s.jsonParse);
+    const p = summary(s.parseCourseMesh);
+    const l = summary(s.loadMeshBytes);
+    results.parse.node.push({
+      name: item.name,
+      bytes: s.bytes,
+      triangles: s.triangles,
+      jsonParse: j,
+      parseCourseMesh: p,
+      loadMeshBytes: l,
+      ratioParseCourseMesh: p.median / j.median,
+      ratioLoadMesh: l.median / j.median,
+      target: TARGETS.parseRatio,
+      pass: p.median / j.median <= TARGETS.parseRatio && l.median / j.median <= TARGETS.parseRatio,
+      geometriesPerLoad: s.geometriesPerLoad,
+    });
+    log(`node parse ${item.name}: parseCourseMesh ${p.median.toFixed(1)} / loadMesh ${l.median.toFixed(1)} vs JSON.parse ${j.median.toFixed(1)} ms`);
+  }
+}
+
+async function measureProfiles(pages) {
+  const triangles = 10_000;
+  const out = {};
+  for (const kind of ['component', 'baseline']) {
+    const page = pages[kind];
+    await page.open(pageFor[kind]);
+    await page.evaluate((n) => window.bench.makeMesh(n), triangles);
+    await page.startProfile();
+    await page.evaluate(() => window.bench.mount());
+    out[`${kind}FirstFrame`] = await page.stopProfile(`${kind}-first-frame-10k`);
+    for (let i = 0; i < 3; i++) await page.evaluate(() => window.bench.frame());
+    await page.startProfile();
+    for (let i = 0; i < 20; i++) await page.evaluate(() => window.bench.frame());
+    out[`${kind}Frames`] = await page.stopProfile(`${kind}-20-frames-10k`);
+  }
+  // The course-JSON load of the teapot, many times over, against JSON.parse alone.
+  const page = pages.baseline;
+  await page.open('parse.html');
+  await page.startProfile();
+  await page.evaluate(() => window.parseBench.run('/data/teapot.json', 20, 20));
+  out.parseTeapot = await page.stopProfile('parse-teapot-browser');
+  results.profile = out;
+}
+
+async function rendererString(browser) {
+  const page = await browser.newPage();
+  const name = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    const text = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl?.getParameter(gl.RENDERER);
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    return text;
+  });
+  await page.close();
+  return name;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Report.
+
+const fmt = (v, digits = 1) => (v === null || v === undefined || Number.isNaN(v) ? '–' : Number(v).toFixed(digits));
+const spread = (s) => `${fmt(s.min)} / ${fmt(s.median)} / ${fmt(s.p95)} / ${fmt(s.max)}`;
+const kB = (bytes) => (bytes === null ? '–' : `${(bytes / 1000).toFixed(1)} kB`);
+const MB = (bytes) => (bytes === null ? '–' : `${(bytes / 1e6).toFixed(1)} MB`);
+const label = (n) => (Number(n) >= 1e6 ? `${Number(n) / 1e6}M` : `${Number(n) / 1e3}k`);
+
+function check(name, value, target, pass) {
+  results.checks.push({ name, value, target, pass });
+}
+
+function report() {
+  const rows = [];
+  const row = (metric, component, baseline, ratio, target, pass) => rows.push([metric, component, baseline, ratio, target, pass === undefined ? '' : pass ? 'pass' : 'FAIL']);
+  for (const [n, f] of Object.entries(results.frames)) {
+    row(`frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    check(`frame time ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
+    row(`  of which wait for rAF (median)`, fmt(f.waitForFrameMs.component.median), fmt(f.waitForFrameMs.baseline.median), '', '', undefined);
+    row(`  of which read-back/GPU (median)`, fmt(f.readBackMs.component.median), fmt(f.readBackMs.baseline.median), '', '', undefined);
+    row(`  draws per frame; pixel mismatches`, `${fmt(f.drawsPerFrame.component, 2)}`, `${fmt(f.drawsPerFrame.baseline, 2)}`, `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+  }
+  for (const [n, f] of Object.entries(results.firstFrame)) {
+    row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    check(`first frame ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
+  }
+  if (results.idle) {
+    row(`idle draws in ${results.idle.ms / 1000} s`, String(results.idle.component), String(results.idle.baseline), '', `${results.idle.target}`, results.idle.pass);
+    check('idle draws', results.idle.component, `${results.idle.target}`, results.idle.pass);
+  }
+  if (results.drag) {
+    for (const d of [results.drag.paced, results.drag.fast]) {
+      const what = d.paced ? 'paced (waits for each frame)' : 'fast (no waiting)';
+      const passCommits = d.componentTreeCommits <= TARGETS.dragCommits;
+      const passDraws = d.drawsPerStep <= TARGETS.dragDrawsPerStep;
+      row(`drag ${d.steps} steps ${what}: component-tree commits`, String(d.componentTreeCommits), '', '', `${TARGETS.dragCommits}`, passCommits);
+      row(`  Profiler onRender calls / panel-only commits / r3f commits`, `${d.profilerCommits} / ${d.panelOnlyCommits} / ${d.canvasRendererCommits}`, '', '', '', undefined);
+      row(`  draws (per step); stalled steps`, `${d.draws} (${fmt(d.drawsPerStep, 2)}); ${d.stalledSteps}`, '', '', `≤ ${TARGETS.dragDrawsPerStep}/step`, passDraws);
+      check(`drag ${d.paced ? 'paced' : 'fast'} component-tree commits`, d.componentTreeCommits, `${TARGETS.dragCommits}`, passCommits);
+      check(`drag ${d.paced ? 'paced' : 'fast'} draws per step`, d.drawsPerStep, `≤ ${TARGETS.dragDrawsPerStep}`, passDraws);
+    }
+  }
+  for (const p of results.parse.node) {
+    row(`parse (Node) ${p.name}: JSON.parse ms`, '', spread(p.jsonParse), '', '', undefined);
+    row(`  parseCourseMesh(JSON.parse) ms`, spread(p.parseCourseMesh), '', fmt(p.ratioParseCourseMesh, 3), `≤ ${p.target}`, p.ratioParseCourseMesh <= p.target);
+    row(`  loadMesh(bytes) ms; geometries per load`, `${spread(p.loadMeshBytes)}; ${p.geometriesPerLoad}`, '', fmt(p.ratioLoadMesh, 3), `≤ ${p.target}; 1`, p.ratioLoadMesh <= p.target && p.geometriesPerLoad === 1);
+    check(`parse Node ${p.name} parseCourseMesh ratio`, p.ratioParseCourseMesh, `≤ ${p.target}`, p.ratioParseCourseMesh <= p.target);
+    check(`parse Node ${p.name} loadMesh ratio`, p.ratioLoadMesh, `≤ ${p.target}`, p.ratioLoadMesh <= p.target);
+  }
+  for (const p of results.parse.browser) {
+    row(`parse (browser) ${p.name}: loadMesh(bytes) vs JSON.parse ms`, spread(p.loadMeshBytes), spread(p.jsonParse), fmt(p.ratio, 3), `≤ ${p.target}`, p.pass);
+    check(`parse browser ${p.name} loadMesh ratio`, p.ratio, `≤ ${p.target}`, p.pass);
+  }
+  for (const [n, g] of Object.entries(results.geometries)) {
+    const pass = g.component.rendered === TARGETS.geometriesPerMesh;
+    row(`CPU geometries ${label(n)}: drawn by the 3 canvases (created)`, `${g.component.rendered} (${g.component.createdLarge} large)`, `${g.baseline.rendered} (${g.baseline.createdLarge} large)`, '', '1', pass);
+    check(`geometries drawn ${label(n)}`, g.component.rendered, '1', pass);
+  }
+  for (const [n, m] of Object.entries(results.memory)) {
+    const c = m.component;
+    const b = m.baseline;
+    row(`memory ${label(n)}: JS heap after mount (added by mount)`, `${MB(c.jsHeapUsed)} (${MB(c.jsHeapUsedByMount)})`, `${MB(b.jsHeapUsed)} (${MB(b.jsHeapUsedByMount)})`, fmt(c.jsHeapUsed / b.jsHeapUsed, 2), '', undefined);
+    row(`  array buffers (added by mount)`, `${MB(c.backingStore)} (${MB(c.backingStoreByMount)})`, `${MB(b.backingStore)} (${MB(b.backingStoreByMount)})`, c.backingStore && b.backingStore ? fmt(c.backingStore / b.backingStore, 2) : '', '', undefined);
+    row(`  GPU buffer bytes (live, 3 contexts)`, MB(c.gpuBufferBytes), MB(b.gpuBufferBytes), fmt(c.gpuBufferBytes / b.gpuBufferBytes, 3), '', undefined);
+  }
+  if (results.size) {
+    const s = results.size;
+    row(`size: dist/*.js gzip, peers excluded, teapot chunk excluded`, kB(s.packageGzip), '', '', `≤ ${kB(s.budgets.package)}`, s.packageGzip <= s.budgets.package);
+    for (const f of s.files) row(`  ${f.file}${f.counted ? '' : ` (not counted: ${f.note})`}`, kB(f.gzip), '', '', '', undefined);
+    row(`size: standalone element bundle gzip`, s.standaloneGzip === null ? 'not built yet' : kB(s.standaloneGzip), '', '', `≤ ${kB(s.budgets.standalone)}`, s.standaloneGzip === null ? undefined : s.standaloneGzip <= s.budgets.standalone);
+    check('size dist gzip', s.packageGzip, `≤ ${s.budgets.package}`, s.packageGzip <= s.budgets.package);
+    if (s.standaloneGzip !== null) check('size standalone gzip', s.standaloneGzip, `≤ ${s.budgets.standalone}`, s.standaloneGzip <= s.budgets.standalone);
+  }
+  const header = ['metric', 'component', 'baseline', 'ratio', 'target', ''];
+  const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => String(r[i]).length)));
+  const line = (r) => r.map((c, i) => String(c).padEnd(widths[i])).join(' | ');
+  console.log(`\n${results.meta.command} — ${results.meta.renderer}`);
+  console.log(`load average ${results.meta.loadAverageStart.join(' ')} → ${results.meta.loadAverageEnd.join(' ')} on ${results.meta.cpus} cores; ${results.meta.durationS} s\n`);
+  console.log(line(header));
+  console.log(widths.map((w) => '-'.repeat(w)).join('-|-'));
+  for (const r of rows) console.log(line(r));
+  if (results.profile) {
+    for (const [name, p] of Object.entries(results.profile)) {
+      console.log(`\nprofile ${name} (${p.totalMs} ms sampled; ${p.file})`);
+      for (const m of p.modules.slice(0, 8)) console.log(`  ${fmt(m.ms).padStart(8)} ms  ${m.what}`);
+      console.log('  top functions (self time):');
+      for (const f of p.functions.slice(0, 12)) console.log(`  ${fmt(f.ms).padStart(8)} ms  ${f.what}`);
+    }
+  }
+  if (results.pageErrors.length > 0) console.log(`\npage errors:\n  ${results.pageErrors.join('\n  ')}`);
+  const failed = results.checks.filter((c) => !c.pass);
+  console.log(`\n${results.checks.length - failed.length} of ${results.checks.length} targets met${failed.length ? `; not met: ${failed.map((c) => c.name).join(', ')}` : ''}`);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+async function main() {
+  const launch = await launchOptions();
+  const { module: parseModule } = await runnerImport(join(ROOT, 'bench/parseBench.ts'));
+  const { module: sizeModule } = await runnerImport(join(ROOT, 'bench/distSizes.ts'));
+  await ensureMillionFile(parseModule);
+  const { server, base } = await servePages();
+  const browsers = { component: await chromium.launch(launch), baseline: await chromium.launch(launch) };
+  try {
+    results.meta.browser = `${browsers.component.version()} (${launch.executablePath ?? "Playwright's own"})`;
+    results.meta.args = launch.args;
+    results.meta.renderer = await rendererString(browsers.component);
+    log(results.meta.renderer);
+    const pages = { component: new BenchPage('component', browsers.component, base), baseline: new BenchPage('baseline', browsers.baseline, base) };
+
+    if (PLAN.warmMount) {
+      // One discarded first frame per page: compiles the shaders once (the GPU process caches programs for the run).
+      for (const kind of ['component', 'baseline']) {
+        await pages[kind].open(pageFor[kind]);
+        await pages[kind].evaluate(() => window.bench.makeMesh(10_000));
+        await pages[kind].evaluate(() => window.bench.mount());
+      }
+    }
+    for (const size of PLAN.sizes) {
+      await measureSize(pages, size);
+      if (size.triangles === 10_000) {
+        await measureIdle(pages);
+        log(`idle: ${results.idle.component} draws (component), ${results.idle.baseline} (baseline)`);
+        await measureDrag(pages);
+        log(`drag: ${results.drag.paced.componentTreeCommits} component-tree commits, ${results.drag.paced.draws} draws (paced)`);
+      }
+    }
+    await measureParseInBrowser(pages.baseline);
+    if (options.profile) await measureProfiles(pages);
+  } finally {
+    await Promise.all(Object.values(browsers).map((b) => b.close()));
+    await new Promise((done) => server.httpServer.close(done));
+  }
+  await measureParseInNode(parseModule);
+  const sizes = sizeModule.measureDist(DIST);
+  results.size = { ...sizes, budgets: sizeModule.SIZE_BUDGETS, tolerance: sizeModule.SIZE_TOLERANCE };
+  results.meta.loadAverageEnd = loadavg().map((l) => Math.round(l * 100) / 100);
+  results.meta.durationS = Math.round((Date.now() - started) / 1000);
+  report();
+  mkdirSync(dirname(options.out), { recursive: true });
+  writeFileSync(options.out, `${JSON.stringify(results, null, 2)}\n`);
+  log(`wrote ${options.out}`);
+}
+
+main().catch((error) => {
+  console.error(error);
+  process.exit(1);
+});
