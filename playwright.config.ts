@@ -38,7 +38,7 @@ export default defineConfig({
   },
   webServer: [
     {
-      command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${demoPort} --strictPort`,
+      command: `npx vite build --logLevel warn && npx vite preview --host 127.0.0.1 --port ${demoPort} --strictPort --bypass-lock`,
       cwd: 'apps/demo',
       url: DEMO_URL,
       reuseExistingServer: false,
@@ -47,7 +47,7 @@ export default defineConfig({
     {
       command:
         'npx vite build --logLevel warn --config tests/visual/harness/vite.config.ts && ' +
-        `npx vite preview --config tests/visual/harness/vite.config.ts --host 127.0.0.1 --port ${harnessPort} --strictPort`,
+        `npx vite preview --config tests/visual/harness/vite.config.ts --host 127.0.0.1 --port ${harnessPort} --strictPort --bypass-lock`,
       url: HARNESS_URL,
       reuseExistingServer: false,
       timeout: 120_000,
