@@ -9,7 +9,8 @@
 //
 // Needs the package built (`npm run build`). Prints a table and writes the results as JSON. Every timing is a set of
 // samples from pages measured alternately in the same run; a ratio is component median / baseline median.
-import { copyFileSync, existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { copyFileSync, existsSync, mkdirSync, statSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -18,6 +19,10 @@ import { chromium } from 'playwright';
 import { build, preview, runnerImport } from 'vite';
 import { summariseProfile } from './lib/profile.mjs';
 import { summary } from './lib/stats.mjs';
+
+// Production builds of React for the pages: Vite's module runner (used below to read TypeScript) would otherwise set
+// NODE_ENV to "development", and the React plugin would then emit development JSX calls.
+process.env.NODE_ENV = 'production';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const PAGES_CONFIG = join(ROOT, 'bench/pages/vite.config.ts');
@@ -72,10 +77,20 @@ const TARGETS = {
   geometriesPerMesh: 1,
 };
 
+function gitHead() {
+  try {
+    return execFileSync('git', ['rev-parse', '--short', 'HEAD'], { cwd: ROOT, encoding: 'utf8' }).trim();
+  } catch {
+    return null;
+  }
+}
+
 const started = Date.now();
 const results = {
   meta: {
     command: `node bench/run.mjs ${process.argv.slice(2).join(' ')}`.trim(),
+    gitHead: gitHead(),
+    distBuilt: existsSync(join(ROOT, 'packages/shading-viewports/dist/index.js')) ? statSync(join(ROOT, 'packages/shading-viewports/dist/index.js')).mtime.toISOString() : null,
     date: new Date().toISOString(),
     quick: options.quick,
     node: process.version,
@@ -319,9 +334,11 @@ async function measureDrag(pages) {
     for (let step = 1; step <= PLAN.dragSteps; step++) {
       await mouse.move(startX + step * stepX, slider.y);
       if (paced) {
-        const next = await page.evaluate(([n]) => window.bench.waitReadyCount(n, 10_000).catch(() => -1), [ready]);
+        const next = await page.evaluate(([n]) => window.bench.waitReadyCount(n, 5_000).catch(() => -1), [ready]);
         if (next < 0) stalled++;
         else ready = next;
+        // A step that brings no frame within 5 s means the slider no longer reaches the canvases: stop, and say so.
+        if (stalled >= 3 && stalled === step) break;
       }
     }
     await mouse.up();
