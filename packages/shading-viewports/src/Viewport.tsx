@@ -1,5 +1,6 @@
-import { Canvas } from '@react-three/fiber';
-import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
+import { Canvas, type RootState } from '@react-three/fiber';
+import { useEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
+import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
@@ -54,6 +55,11 @@ const cellStyle: CSSProperties = {
   cursor: 'grab',
 };
 
+const stillStyle: CSSProperties = { position: 'absolute', inset: 0, width: '100%', height: '100%', pointerEvents: 'none' };
+
+/** A context lost for another reason than our own release is replaced by a new canvas after this long. */
+const RESTORE_AFTER_MS = 400;
+
 const labelStyle: CSSProperties = {
   position: 'absolute',
   left: 8,
@@ -73,6 +79,56 @@ const labelStyle: CSSProperties = {
 export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, background }: ViewportProps) {
   const drag = useRef<{ pointerId: number; x: number; y: number } | null>(null);
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
+  const cellRef = useRef<HTMLDivElement>(null);
+  const three = useRef<RootState | null>(null);
+  // live: the canvas is mounted. still: the last frame, shown under the canvas (and instead of it when released).
+  const [live, setLive] = useState(false);
+  const [still, setStill] = useState<string | null>(null);
+  // Bumped to replace a canvas whose context was lost and not restored.
+  const [generation, setGeneration] = useState(0);
+
+  useEffect(() => {
+    const cell = cellRef.current;
+    if (!cell) return;
+    const holder: ContextHolder = {
+      visible: false,
+      lastVisible: performance.now(),
+      release: () => {
+        const state = three.current;
+        if (state) {
+          // Draw once more and read it in the same task: the drawing buffer is not preserved between frames.
+          state.gl.render(state.scene, state.camera);
+          setStill(state.gl.domElement.toDataURL('image/png'));
+        }
+        three.current = null;
+        setLive(false);
+      },
+      grant: () => setLive(true),
+    };
+    if (typeof IntersectionObserver === 'undefined') {
+      holder.visible = true;
+      if (acquireContext(holder)) setLive(true);
+      return () => releaseContext(holder);
+    }
+    // Only viewports on or near the screen hold a context; the margin starts them before they scroll in.
+    const observer = new IntersectionObserver(
+      (entries) => {
+        const entry = entries[entries.length - 1];
+        if (!entry) return;
+        holder.visible = entry.isIntersecting;
+        holder.lastVisible = performance.now();
+        if (holder.visible && acquireContext(holder)) setLive(true);
+        if (!holder.visible) visibilityChanged();
+      },
+      { rootMargin: '50% 0px 50% 0px' },
+    );
+    observer.observe(cell);
+    return () => {
+      observer.disconnect();
+      three.current = null;
+      releaseContext(holder);
+    };
+  }, []);
 
   const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
     if (event.button !== 0) return;
@@ -100,7 +156,9 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
 
   return (
     <div
+      ref={cellRef}
       data-shading={model}
+      data-live={live ? 'true' : 'false'}
       style={{ ...cellStyle, background }}
       onPointerDown={onPointerDown}
       onPointerMove={onPointerMove}
@@ -109,20 +167,39 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       onDoubleClick={() => store.resetRotation(slot)}
       onKeyDown={onKeyDown}
     >
+      {still && <img src={still} alt="" style={stillStyle} draggable={false} />}
+      {live && (
       <Canvas
+        key={generation}
         frameloop="demand"
         flat
         linear
         gl={{ antialias }}
         camera={{ fov: CAMERA.fov, near: CAMERA.near, far: CAMERA.far, position: [0, 0, CAMERA.distance] }}
         style={{ position: 'absolute', inset: 0 }}
-        onCreated={({ gl }) => {
-          gl.domElement.tabIndex = 0;
-          gl.domElement.setAttribute('aria-label', `${label} viewport: drag or use the arrow keys to rotate, double-click to reset`);
+        onCreated={(state) => {
+          three.current = state;
+          const canvas = state.gl.domElement;
+          canvas.tabIndex = 0;
+          canvas.setAttribute('aria-label', `${label} viewport: drag or use the arrow keys to rotate, double-click to reset`);
+          // A context lost while this canvas is still ours (a driver reset, WEBGL_lose_context) is restored by three
+          // when the browser allows; if it is not within RESTORE_AFTER_MS, a fresh canvas replaces this one.
+          let timer = 0;
+          canvas.addEventListener('webglcontextlost', () => {
+            window.clearTimeout(timer);
+            timer = window.setTimeout(() => {
+              if (three.current === state && canvas.isConnected) setGeneration((g) => g + 1);
+            }, RESTORE_AFTER_MS);
+          });
+          canvas.addEventListener('webglcontextrestored', () => {
+            window.clearTimeout(timer);
+            state.invalidate();
+          });
         }}
       >
         <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} />
       </Canvas>
+      )}
       <span style={labelStyle} aria-hidden="true">
         {SHADING_MODEL_LABELS[model]}
       </span>
