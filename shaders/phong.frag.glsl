@@ -1,5 +1,6 @@
 // Phong shading, fragment stage: the lighting equation per fragment, in eye space.
 // The interpolated normal is re-normalised: a blend of unit vectors is shorter than one between vertices.
+// DEBUG_NORMALS (a debug view): that re-normalised normal as a colour, N * 0.5 + 0.5, instead of the lighting.
 
 #include "lighting.glsl"
 #include "light.glsl"
@@ -10,5 +11,9 @@ out vec4 fragColor;
 
 void main() {
   vec3 N = normalize(vNormalEye);
+#ifdef DEBUG_NORMALS
+  fragColor = vec4(N * 0.5 + 0.5, 1.0);
+#else
   fragColor = vec4(phongLighting(N, vPositionEye, lightPositionEye()), 1.0);
+#endif
 }

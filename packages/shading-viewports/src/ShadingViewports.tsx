@@ -1,13 +1,30 @@
 import { LevaPanel, useCreateStore } from 'leva';
-import { useCallback, useEffect, useLayoutEffect, useMemo, useRef, useState, type CSSProperties } from 'react';
+import {
+  useCallback,
+  useEffect,
+  useImperativeHandle,
+  useLayoutEffect,
+  useMemo,
+  useRef,
+  useState,
+  useSyncExternalStore,
+  type CSSProperties,
+  type Ref,
+} from 'react';
+import { createPortal } from 'react-dom';
 import { Vector3 } from 'three';
-import { createShadingStore, type ShadingStore } from './createShadingStore';
+import { createShadingStore, type ShadingChange, type ShadingStore } from './createShadingStore';
+import type { DebugInput } from './debugViews';
+import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './exportPng';
 import type { MaterialPresetName } from './materialPresets';
 import type { LoadMeshOptions, MeshFormat, MeshSource } from './mesh/loadMesh';
 import { buildEdgeGeometry, buildPointGeometry, type RenderMode } from './modeGeometry';
 import { toHex } from './parseColor';
 import { resolveProps, type LightInput, type MaterialInput, type NormalMatrixMode } from './resolveProps';
-import type { ShadingModel } from './shadingModels';
+import { ShaderCompileError } from './ShaderCompileError';
+import type { ShaderPair } from './shaderSources';
+import { SHADING_MODELS, type ShadingModel } from './shadingModels';
+import { prepareStudentShader, type PreparedShader } from './studentShaders';
 import { createShadingUniforms, writeShadingUniforms } from './shadingUniforms';
 import { controlValuesFor, useShadingControls } from './useShadingControls';
 import { useMeshGeometry, type MeshProgress } from './useMeshGeometry';
@@ -53,9 +70,21 @@ export interface ShadingViewportsProps {
   background?: string;
   /** Multisample antialiasing of the canvases, default: true. */
   antialias?: boolean;
+  /**
+   * Debug views per model, e.g. `{ phong: { normals: true, wireframe: true, light: true } }`: the eye-space normal as
+   * colour instead of the lighting, the edges over the mesh, the light as a marker; default: all off.
+   */
+  debug?: DebugInput;
+  /**
+   * The user's own GLSL for some models, e.g. `{ phong: { vertexShader, fragmentShader } }`, compiled with the same
+   * prefix, uniforms and includes as ours (see "Student shaders" in the README), default: the built-in shaders.
+   */
+  shaders?: Partial<Record<ShadingModel, ShaderPair>>;
+  /** Receives the handle with `toPNG(options)`, the export of all viewports as one PNG, default: none. */
+  ref?: Ref<ShadingViewportsHandle>;
   /** Called each time every viewport shows the current props (when `data-ready` turns `"true"`), default: none. */
   onReady?: () => void;
-  /** Called with an `Error` when the mesh cannot be loaded or a prop is invalid, default: none. */
+  /** Called with an `Error` when the mesh cannot be loaded, a prop is invalid or a student shader fails (`error.code`), default: none. */
   onError?: (error: Error) => void;
   /** Class name of the root element, default: none. */
   className?: string;
@@ -106,6 +135,25 @@ const overlayStyle: CSSProperties = {
   zIndex: 1,
 };
 const alertStyle: CSSProperties = { ...overlayStyle, background: '#5c1a1a', color: '#ffe9e9', border: '1px solid #e06666' };
+const shaderErrorStyle: CSSProperties = {
+  position: 'absolute',
+  left: 6,
+  right: 6,
+  top: 26,
+  bottom: 6,
+  margin: 0,
+  padding: '6px 8px',
+  overflow: 'auto',
+  borderRadius: 4,
+  background: 'rgba(60, 12, 12, 0.94)',
+  color: '#ffe9e9',
+  border: '1px solid #e06666',
+  font: '11px/1.35 ui-monospace, SFMono-Regular, Menlo, Consolas, monospace',
+  whiteSpace: 'pre-wrap',
+  overflowWrap: 'anywhere',
+  cursor: 'text',
+  zIndex: 1,
+};
 const statusStyle: CSSProperties = { ...overlayStyle, background: 'rgba(0, 0, 0, 0.6)', color: '#eee', pointerEvents: 'none' };
 
 function megabytes(bytes: number): string {
@@ -125,7 +173,7 @@ function describeProgress(progress: MeshProgress | undefined): string {
  * point light with the course's Phong lighting model, with its own leva panel bound to the shader uniforms.
  */
 export function ShadingViewports(props: ShadingViewportsProps) {
-  const { mesh, linked = false, controls = true, antialias = true, onReady, onError, className, style } = props;
+  const { mesh, linked = false, controls = true, antialias = true, onReady, onError, className, style, ref } = props;
   const { format, creaseAngle, recomputeNormals, maxTriangles } = props;
   const { resolved, errors: propErrors } = resolveProps(props);
   const modelsKey = resolved.models.join(',');
@@ -133,6 +181,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const [store] = useState<ShadingStore>(createShadingStore);
   const uniforms = useMemo(createShadingUniforms, []);
   const rootRef = useRef<HTMLDivElement>(null);
+  const viewportsRef = useRef<HTMLDivElement>(null);
   const callbacks = useRef({ onReady, onError });
   callbacks.current = { onReady, onError };
 
@@ -173,12 +222,18 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     [updateReady],
   );
   useLayoutEffect(() => {
-    // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
+    // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn. The
+    // wireframe overlay draws the lines' index too.
     const provideModeGeometry = () => {
-      const { mesh: current, mode } = store.getState();
-      if (!current || mode === 'triangles' || current[mode]) return;
-      const built = mode === 'lines' ? buildEdgeGeometry(current.geometry) : buildPointGeometry(current.geometry);
-      store.change({ mesh: { ...current, [mode]: built } });
+      const { mesh: current, mode, debug } = store.getState();
+      if (!current) return;
+      const lines = mode === 'lines' || SHADING_MODELS.some((model) => debug[model].wireframe);
+      const points = mode === 'points';
+      if ((!lines || current.lines) && (!points || current.points)) return;
+      const built = { ...current };
+      if (lines && !built.lines) built.lines = buildEdgeGeometry(current.geometry);
+      if (points && !built.points) built.points = buildPointGeometry(current.geometry);
+      store.change({ mesh: built });
     };
     writeShadingUniforms(uniforms, store.getState());
     provideModeGeometry();
@@ -187,11 +242,25 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       writeShadingUniforms(uniforms, state);
       provideModeGeometry();
       updateReady();
+      // A student shader that failed (found by its canvas while drawing, or an unknown include): onError once per
+      // failure, outside three's render.
+      for (const model of SHADING_MODELS) {
+        const error = state.shaderErrors[model];
+        if (error && error !== previous.shaderErrors[model]) queueMicrotask(() => reportError(error));
+      }
     });
-  }, [store, uniforms, updateReady]);
+  }, [store, uniforms, updateReady, reportError]);
+
+  const modelsRef = useRef(resolved.models);
+  modelsRef.current = resolved.models;
+  const toPNG = useCallback((options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options), [store]);
+  useImperativeHandle(ref, () => ({ toPNG }), [toPNG]);
+  const downloadPng = useCallback(() => {
+    toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
+  }, [toPNG, reportError]);
 
   const levaStore = useCreateStore();
-  const setControls = useShadingControls(store, levaStore, controlValuesFor(resolved, linked));
+  const setControls = useShadingControls(store, levaStore, controlValuesFor(resolved, linked), downloadPng);
 
   // Props flow into the store (and the panel follows) in the commit that changes them, so `data-ready` is
   // "false" before any frame of the old props can be taken for the new ones.
@@ -201,6 +270,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const backgroundHex = toHex(background);
   const lightColorHex = toHex(lightColor);
   const materialKey = JSON.stringify(material);
+  const debugKey = JSON.stringify(resolved.debug);
   const firstCommit = useRef(true);
   useLayoutEffect(() => {
     slotCount.current = modelsKey.split(',').length;
@@ -215,12 +285,41 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       pointSize,
       normalMatrix,
       scale: new Vector3(sx, sy, sz),
+      debug: JSON.parse(debugKey) as ShadingChange['debug'],
     });
     if (!firstCommit.current) setControls(controlValuesFor(resolved, linked));
     firstCommit.current = false;
     // `material`, `lightColor` and `background` are new objects each render; their keys say when they changed.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, mode, pointSize, normalMatrix, sx, sy, sz, setControls]);
+  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, mode, pointSize, normalMatrix, sx, sy, sz, debugKey, setControls]);
+
+  // Student shaders: prepared (our includes resolved) when their text changes; a new text clears the old failure, and
+  // an unknown include is a failure at once. Compile and link errors are found by the canvases.
+  const shadersKey = JSON.stringify(resolved.shaders);
+  const prepared = useMemo(() => {
+    const result: Partial<Record<ShadingModel, PreparedShader | ShaderCompileError>> = {};
+    for (const [model, pair] of Object.entries(JSON.parse(shadersKey) as Record<ShadingModel, ShaderPair>)) {
+      result[model as ShadingModel] = prepareStudentShader(model as ShadingModel, pair);
+    }
+    return result;
+  }, [shadersKey]);
+  useLayoutEffect(() => {
+    const studentShaders: Partial<Record<ShadingModel, PreparedShader>> = {};
+    const shaderErrors: Partial<Record<ShadingModel, ShaderCompileError>> = {};
+    for (const [model, result] of Object.entries(prepared) as [ShadingModel, PreparedShader | ShaderCompileError][]) {
+      if (result instanceof ShaderCompileError) shaderErrors[model] = result;
+      else studentShaders[model] = result;
+    }
+    store.change({ studentShaders, shaderErrors });
+  }, [store, prepared]);
+
+  // A failed student shader's message goes inside its own viewport's [data-shading] element.
+  const shaderErrors = useSyncExternalStore(store.subscribe, () => store.getState().shaderErrors);
+  const [cells, setCells] = useState<HTMLElement[]>([]);
+  useLayoutEffect(() => {
+    const found = Array.from(viewportsRef.current?.querySelectorAll<HTMLElement>('[data-shading]') ?? []);
+    setCells((current) => (current.length === found.length && current.every((cell, i) => cell === found[i]) ? current : found));
+  });
 
   const propErrorText = propErrors.join('\n');
   useEffect(() => {
@@ -231,7 +330,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
 
   return (
     <div ref={rootRef} className={className} style={{ ...rootStyle, ...style }} data-shading-viewports="" data-ready="false">
-      <div style={viewportsStyle}>
+      <div ref={viewportsRef} style={viewportsStyle}>
         {resolved.models.map((model, slot) => (
           <Viewport
             key={`${slot}:${model}`}
@@ -244,6 +343,18 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             background={backgroundHex}
           />
         ))}
+        {resolved.models.map((model, slot) => {
+          const error = shaderErrors[model];
+          const cell = cells[slot];
+          if (!error || !cell) return null;
+          return createPortal(
+            <pre role="alert" style={shaderErrorStyle} data-shading-error={error.stage}>
+              {error.message}
+            </pre>,
+            cell,
+            `shader-error:${slot}:${model}`,
+          );
+        })}
         {alert && (
           <div role="alert" style={alertStyle}>
             {alert}

@@ -5,6 +5,10 @@ import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewCon
 import type { RenderMode } from './modeGeometry';
 import type { NormalMatrixMode } from './resolveProps';
 import { parseColor } from './parseColor';
+import { noDebugState, type DebugState } from './debugViews';
+import type { ShaderCompileError } from './ShaderCompileError';
+import type { ShadingModel } from './shadingModels';
+import type { PreparedShader } from './studentShaders';
 
 /** The geometry every viewport draws, with the transform that centres it and scales it to a unit bounding sphere. */
 export interface NormalizedMesh {
@@ -41,8 +45,26 @@ export interface ShadingState {
   meshPending: boolean;
   /** One rotation per viewport slot (left to right). */
   rotations: Quaternion[];
+  /** The debug views of each model's viewports. */
+  debug: DebugState;
+  /** The user's own shaders (the `shaders` prop), ready to compile; a model not listed uses ours. */
+  studentShaders: Partial<Record<ShadingModel, PreparedShader>>;
+  /** Why a model's student shader cannot run; its viewports show this instead of the mesh. */
+  shaderErrors: Partial<Record<ShadingModel, ShaderCompileError>>;
   version: number;
 }
+
+/** A viewport's picture read back: RGBA, 8 bits a channel, the top row first. */
+export interface CapturedImage {
+  width: number;
+  height: number;
+  data: Uint8ClampedArray;
+  /** Image pixels per CSS pixel of the viewport (the canvas's pixel ratio times the capture's scale). */
+  pixelRatio: number;
+}
+
+/** Draws a viewport again, `scale` times its canvas resolution, and reads it back in the same task. */
+export type ViewportCapture = (scale: number) => CapturedImage;
 
 /** The visual fields a caller may change; each change bumps `version`. */
 export type ShadingChange = Partial<Omit<ShadingState, 'version' | 'rotations'>>;
@@ -57,6 +79,10 @@ export interface ShadingStore {
   rotate(slot: number, delta: Quaternion): void;
   /** Puts viewport `slot` (all of them when linked) back to the initial view. */
   resetRotation(slot: number): void;
+  /** Registers the capture function of the canvas showing `slot`; returns the function that unregisters it. */
+  registerCapture(slot: number, capture: ViewportCapture): () => void;
+  /** The capture function of `slot`, or undefined while that viewport has no canvas. */
+  captureOf(slot: number): ViewportCapture | undefined;
 }
 
 const MAX_SLOTS = 16;
@@ -77,6 +103,9 @@ export function createShadingStore(): ShadingStore {
     mesh: null,
     meshPending: true,
     rotations: Array.from({ length: MAX_SLOTS }, () => new Quaternion()),
+    debug: noDebugState(),
+    studentShaders: {},
+    shaderErrors: {},
     version: 0,
   }));
 
@@ -89,11 +118,22 @@ export function createShadingStore(): ShadingStore {
     store.setState({ rotations: updated, version: version + 1 });
   };
 
+  // Not part of the state: a canvas that is mounted again registers again, and nothing is drawn from these.
+  const captures = new Map<number, ViewportCapture>();
+
   return {
     getState: store.getState,
     subscribe: store.subscribe,
     change: (values) => store.setState({ ...values, version: store.getState().version + 1 }),
     rotate: (slot, delta) => setRotations(slot, (current) => delta.clone().multiply(current).normalize()),
     resetRotation: (slot) => setRotations(slot, () => new Quaternion()),
+    registerCapture: (slot, capture) => {
+      captures.set(slot, capture);
+      // A canvas unmounting after its replacement mounted must not remove the replacement's function.
+      return () => {
+        if (captures.get(slot) === capture) captures.delete(slot);
+      };
+    },
+    captureOf: (slot) => captures.get(slot),
   };
 }

@@ -1,5 +1,12 @@
 export { ShadingViewports, InvalidPropError } from './ShadingViewports';
 export type { ShadingViewportsProps } from './ShadingViewports';
+export type { ExportPngOptions, ShadingViewportsHandle } from './exportPng';
+export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './debugViews';
+export type { DebugInput, DebugViews } from './debugViews';
+export { ShaderCompileError } from './ShaderCompileError';
+export type { ShaderStage } from './ShaderCompileError';
+export { BUILT_IN_SHADERS } from './shaderSources';
+export type { ShaderPair } from './shaderSources';
 export { SHADING_MODELS } from './shadingModels';
 export type { ShadingModel } from './shadingModels';
 export { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES } from './materialPresets';

@@ -3,6 +3,8 @@ import { parseColor, type ColorInput } from './parseColor';
 import { SHADING_MODELS, isShadingModel, type ShadingModel } from './shadingModels';
 import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewConstants';
 import { RENDER_MODES, type RenderMode } from './modeGeometry';
+import { DEBUG_VIEW_NAMES, noDebugState, type DebugState, type DebugViews } from './debugViews';
+import type { ShaderPair } from './shaderSources';
 
 /** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
 export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
@@ -40,6 +42,10 @@ export interface ResolvedProps {
   scale: readonly [number, number, number];
   normalMatrix: NormalMatrixMode;
   pointSize: number;
+  /** Debug views of every model (all off unless asked for). */
+  debug: DebugState;
+  /** The user's own shaders, for the models that have them. */
+  shaders: Partial<Record<ShadingModel, ShaderPair>>;
 }
 
 /** The raw props that `resolveProps` reads. */
@@ -53,6 +59,8 @@ export interface RawVisualProps {
   scale?: unknown;
   normalMatrix?: unknown;
   pointSize?: unknown;
+  debug?: unknown;
+  shaders?: unknown;
 }
 
 const DEFAULT_MODELS: ShadingModel[] = [...SHADING_MODELS];
@@ -99,6 +107,79 @@ function resolveMaterial(input: unknown, errors: string[]): { material: PhongMat
   }
   const [ambient, diffuse, specular] = colours as [Rgb, Rgb, Rgb];
   return { material: { ambient, diffuse, specular, shininess }, name: 'custom' };
+}
+
+const MODEL_LIST = SHADING_MODELS.map((m) => `'${m}'`).join(', ');
+
+function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** `debug`: per model, booleans `normals`, `wireframe`, `light`; a bad entry is left off (that view stays off). */
+function resolveDebug(input: unknown, errors: string[]): DebugState {
+  const debug = noDebugState();
+  if (input === undefined) return debug;
+  if (!isRecord(input)) {
+    errors.push(`debug must be an object such as { phong: { normals: true, wireframe: true, light: true } }, got ${describe(input)}`);
+    return debug;
+  }
+  for (const [model, views] of Object.entries(input)) {
+    if (views === undefined) continue;
+    if (!isShadingModel(model)) {
+      errors.push(`debug: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
+      continue;
+    }
+    if (!isRecord(views)) {
+      errors.push(`debug.${model} must be { normals?, wireframe?, light? } with true or false, got ${describe(views)}`);
+      continue;
+    }
+    const resolved: DebugViews = { ...debug[model] };
+    for (const [name, on] of Object.entries(views)) {
+      if (on === undefined) continue;
+      if (!(DEBUG_VIEW_NAMES as readonly string[]).includes(name)) {
+        errors.push(`debug.${model}.${name} is not a debug view; use ${DEBUG_VIEW_NAMES.join(', ')}`);
+      } else if (typeof on !== 'boolean') {
+        errors.push(`debug.${model}.${name} must be true or false, got ${describe(on)}`);
+      } else {
+        resolved[name as keyof DebugViews] = on;
+      }
+    }
+    debug[model] = resolved;
+  }
+  return debug;
+}
+
+/** `shaders`: per model, `{ vertexShader, fragmentShader }` strings of GLSL; a bad entry keeps our shaders. */
+function resolveShaders(input: unknown, errors: string[]): Partial<Record<ShadingModel, ShaderPair>> {
+  const shaders: Partial<Record<ShadingModel, ShaderPair>> = {};
+  if (input === undefined) return shaders;
+  if (!isRecord(input)) {
+    errors.push(`shaders must be an object such as { phong: { vertexShader, fragmentShader } }, got ${describe(input)}`);
+    return shaders;
+  }
+  for (const [model, pair] of Object.entries(input)) {
+    if (pair === undefined) continue;
+    if (!isShadingModel(model)) {
+      errors.push(`shaders: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
+      continue;
+    }
+    if (!isRecord(pair)) {
+      errors.push(`shaders.${model} must be { vertexShader, fragmentShader } (two strings of GLSL), got ${describe(pair)}`);
+      continue;
+    }
+    let ok = true;
+    for (const key of ['vertexShader', 'fragmentShader'] as const) {
+      const source = pair[key];
+      if (typeof source !== 'string' || source.trim() === '') {
+        errors.push(`shaders.${model}.${key} must be a non-empty string of GLSL, got ${describe(source)}; ${model} keeps the built-in shaders`);
+        ok = false;
+      }
+    }
+    const extra = Object.keys(pair).filter((key) => key !== 'vertexShader' && key !== 'fragmentShader');
+    if (extra.length > 0) errors.push(`shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader and fragmentShader are read`);
+    if (ok) shaders[model] = { vertexShader: pair.vertexShader as string, fragmentShader: pair.fragmentShader as string };
+  }
+  return shaders;
 }
 
 /**
@@ -180,8 +261,11 @@ export function resolveProps(props: RawVisualProps): { resolved: ResolvedProps; 
     else errors.push(`pointSize must be a positive number of pixels, got ${describe(props.pointSize)}`);
   }
 
+  const debug = resolveDebug(props.debug, errors);
+  const shaders = resolveShaders(props.shaders, errors);
+
   return {
-    resolved: { models, material, materialName, lightPosition, lightColor, zoom, background, mode, scale, normalMatrix, pointSize },
+    resolved: { models, material, materialName, lightPosition, lightColor, zoom, background, mode, scale, normalMatrix, pointSize, debug, shaders },
     errors,
   };
 }

@@ -11,7 +11,7 @@ import phongFragment from '../../../shaders/phong.frag.glsl?raw';
 import type { ShadingModel } from './shadingModels';
 
 /** Our own include files, by the name used in `#include "name"` (three's chunks use `#include <name>`). */
-const INCLUDES: Record<string, string> = {
+export const INCLUDES: Readonly<Record<string, string>> = {
   'lighting.glsl': lighting,
   'light.glsl': light,
   'normal.glsl': normal,
@@ -21,7 +21,7 @@ const INCLUDES: Record<string, string> = {
 const OWN_INCLUDE = /^[ \t]*#include[ \t]+"([\w.-]+)"[ \t]*$/gm;
 
 /** Replaces each `#include "file.glsl"` line by that file; three's `#include <chunk>` lines are left to three. */
-export function resolveIncludes(source: string, includes: Record<string, string> = INCLUDES): string {
+export function resolveIncludes(source: string, includes: Readonly<Record<string, string>> = INCLUDES): string {
   return source.replace(OWN_INCLUDE, (_line, name: string) => {
     const included = includes[name];
     if (included === undefined) throw new Error(`Unknown GLSL include "${name}"`);
@@ -40,4 +40,14 @@ export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = {
   flat: { vertexShader: resolveIncludes(flatVertex), fragmentShader: resolveIncludes(flatFragment) },
   gouraud: { vertexShader: resolveIncludes(gouraudVertex), fragmentShader: resolveIncludes(gouraudFragment) },
   phong: { vertexShader: resolveIncludes(phongVertex), fragmentShader: resolveIncludes(phongFragment) },
+};
+
+/**
+ * The shaders of each shading model as the files in `shaders/` are written, with their `#include "…"` lines: a starting
+ * point for student shaders (the `shaders` prop resolves the same includes).
+ */
+export const BUILT_IN_SHADERS: Record<ShadingModel, ShaderPair> = {
+  flat: { vertexShader: flatVertex, fragmentShader: flatFragment },
+  gouraud: { vertexShader: gouraudVertex, fragmentShader: gouraudFragment },
+  phong: { vertexShader: phongVertex, fragmentShader: phongFragment },
 };

@@ -1,11 +1,21 @@
-import { useControls, type useCreateStore } from 'leva';
-import { useCallback, useId } from 'react';
+import { button, folder, useControls, type useCreateStore } from 'leva';
+import { useCallback, useId, useRef } from 'react';
 import { Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
 import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName } from './materialPresets';
 import { RENDER_MODES, type RenderMode } from './modeGeometry';
 import { NORMAL_MATRIX_MODES, type NormalMatrixMode, type ResolvedProps } from './resolveProps';
 import { parseColor, toHex } from './parseColor';
+import { DEBUG_VIEW_NAMES, type DebugViews } from './debugViews';
+import { SHADING_MODELS, type ShadingModel } from './shadingModels';
+
+/** The key of a debug checkbox in `ControlValues`, e.g. `phongNormals`. */
+export type DebugControlKey = `${ShadingModel}${Capitalize<keyof DebugViews>}`;
+
+/** The key of the checkbox for one model's debug view. */
+export function debugControlKey(model: ShadingModel, view: keyof DebugViews): DebugControlKey {
+  return `${model}${view[0]!.toUpperCase()}${view.slice(1)}` as DebugControlKey;
+}
 
 /** The values the panel shows, as leva holds them. */
 export interface ControlValues {
@@ -26,6 +36,8 @@ export interface ControlValues {
   scaleY: number;
   scaleZ: number;
   normalMatrix: NormalMatrixMode;
+  /** One checkbox per model and debug view: `flatNormals`, `flatWireframe`, `flatLight`, `gouraudNormals`, … */
+  debug: Record<DebugControlKey, boolean>;
 }
 
 /** The panel values that show the given (resolved) props. */
@@ -49,7 +61,16 @@ export function controlValuesFor(props: ResolvedProps, linked: boolean): Control
     scaleY: scale[1],
     scaleZ: scale[2],
     normalMatrix: props.normalMatrix,
+    debug: Object.fromEntries(
+      SHADING_MODELS.flatMap((model) => DEBUG_VIEW_NAMES.map((view) => [debugControlKey(model, view), props.debug[model][view]])),
+    ) as Record<DebugControlKey, boolean>,
   };
+}
+
+/** The panel's values in the flat form leva's `set` takes (debug checkboxes at the top level). */
+function flatValues(values: Partial<ControlValues>): Record<string, unknown> {
+  const { debug, ...rest } = values;
+  return { ...rest, ...debug };
 }
 
 /** A leva store, as `useCreateStore` makes one per instance. */
@@ -62,9 +83,12 @@ interface ChangeContext {
 /**
  * The instance's leva controls, bound to its store. A change made in the panel goes straight into the store (which
  * writes the uniforms and asks the canvases for one frame) through leva's transient `onChange`, so moving a slider
- * never re-renders React. Returns leva's `set`, with which the component makes the panel follow its props.
+ * never re-renders React. A folder per model holds its debug views; the last button downloads the PNG export
+ * (`onExport`). Returns leva's `set`, with which the component makes the panel follow its props.
  */
-export function useShadingControls(store: ShadingStore, levaStore: LevaStore, initial: ControlValues) {
+export function useShadingControls(store: ShadingStore, levaStore: LevaStore, initial: ControlValues, onExport: () => void) {
+  const exportRef = useRef(onExport);
+  exportRef.current = onExport;
   // leva uses each key as the id of its input: a per-instance suffix keeps labels pointing at their own panel's
   // inputs when a page holds several instances.
   const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
@@ -91,6 +115,27 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
       store.change({ material: { ...material, [key]: colour } });
       setControls({ material: 'custom' });
     });
+
+  const setDebug = (model: ShadingModel, view: keyof DebugViews) =>
+    fromPanel((on: boolean) => {
+      const { debug } = store.getState();
+      if (debug[model][view] !== on) store.change({ debug: { ...debug, [model]: { ...debug[model], [view]: on } } });
+    });
+  // Folder titles are shown as written; leva keys them by title within this instance's own store.
+  const debugFolders = Object.fromEntries(
+    SHADING_MODELS.map((model) => [
+      `debug ${model}`,
+      folder(
+        Object.fromEntries(
+          DEBUG_VIEW_NAMES.map((view) => {
+            const key = debugControlKey(model, view);
+            return [`${key}${suffix}`, { value: initial.debug[key], label: view, onChange: setDebug(model, view) }];
+          }),
+        ),
+        { collapsed: true },
+      ),
+    ]),
+  );
 
   const [, setSuffixed] = useControls(
     () => ({
@@ -155,13 +200,16 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
         label: 'normals by',
         onChange: fromPanel((normalMatrix: NormalMatrixMode) => store.change({ normalMatrix })),
       },
+      ...debugFolders,
+      // leva labels a button with its key unless told otherwise.
+      [`exportPng${suffix}`]: { ...button(() => exportRef.current()), label: 'export PNG' },
     }),
     { store: levaStore },
   );
   const setControls = useCallback(
     (values: Partial<ControlValues>) => {
       const suffixed: Record<string, unknown> = {};
-      for (const [key, value] of Object.entries(values)) suffixed[`${key}${suffix}`] = value;
+      for (const [key, value] of Object.entries(flatValues(values))) suffixed[`${key}${suffix}`] = value;
       (setSuffixed as (values: Record<string, unknown>) => void)(suffixed);
     },
     [setSuffixed, suffix],

@@ -1,0 +1,28 @@
+import type { ShadingModel } from './shadingModels';
+
+/** Which step of building a shader program failed. */
+export type ShaderStage = 'vertex' | 'fragment' | 'link' | 'include';
+
+/**
+ * A student shader (the `shaders` prop) that did not compile or link; `code` is always `'SHADER_COMPILE'`. The
+ * message is what the viewport shows: the driver's log, line numbers counted in the user's own source, and the lines
+ * it points at.
+ */
+export class ShaderCompileError extends Error {
+  /** Stable error code. */
+  readonly code = 'SHADER_COMPILE' as const;
+  override readonly name = 'ShaderCompileError';
+  /** The viewport's shading model. */
+  readonly model: ShadingModel;
+  /** The step that failed. */
+  readonly stage: ShaderStage;
+  /** The driver's info log as it came (for `include`, the missing file). */
+  readonly log: string;
+
+  constructor(model: ShadingModel, stage: ShaderStage, log: string, message: string) {
+    super(message);
+    this.model = model;
+    this.stage = stage;
+    this.log = log;
+  }
+}

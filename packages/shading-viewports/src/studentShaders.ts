@@ -1,0 +1,114 @@
+import { ShaderCompileError } from './ShaderCompileError';
+import { INCLUDES, type ShaderPair } from './shaderSources';
+import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
+
+/** The `shaders` prop: a viewport's own vertex and fragment shader, per shading model. */
+export type StudentShaders = Partial<Record<ShadingModel, ShaderPair>>;
+
+/** A student shader as handed to the material: our includes resolved, `#line` directives keeping the user's numbering. */
+export type PreparedShader = ShaderPair & {
+  /** The sources the user wrote, for the excerpts of an error message. */
+  original: ShaderPair;
+};
+
+const INCLUDE_LINE = /^[ \t]*#include[ \t]+"([^"]*)"[ \t]*$/;
+const MAX_INCLUDE_DEPTH = 16;
+
+/** The GLSL source-string number of each include: 0 is the user's own file, 1… our include files in this order. */
+export const INCLUDE_NAMES: readonly string[] = Object.keys(INCLUDES);
+
+class MissingInclude extends Error {
+  constructor(
+    readonly include: string,
+    readonly line: number,
+  ) {
+    super(`unknown include "${include}"`);
+  }
+}
+
+/**
+ * Replaces each `#include "file.glsl"` line by that file, between `#line` directives: the included lines count as
+ * lines of their own source string (1, 2, … in `INCLUDE_NAMES` order), and the line after the include gets its own
+ * number back, so a driver's "ERROR: 0:12" is line 12 of what the user wrote.
+ */
+export function resolveIncludesKeepingLines(source: string, file = 0, depth = 0): string {
+  if (depth > MAX_INCLUDE_DEPTH) throw new Error(`includes nested more than ${MAX_INCLUDE_DEPTH} deep`);
+  const lines = source.split('\n');
+  const out: string[] = [];
+  lines.forEach((line, index) => {
+    const match = INCLUDE_LINE.exec(line);
+    if (!match) {
+      out.push(line);
+      return;
+    }
+    const name = match[1] as string;
+    const included = INCLUDES[name];
+    if (included === undefined) throw new MissingInclude(name, index + 1);
+    const number = INCLUDE_NAMES.indexOf(name) + 1;
+    out.push(`#line 1 ${number}`, resolveIncludesKeepingLines(included, number, depth + 1), `#line ${index + 2} ${file}`);
+  });
+  return out.join('\n');
+}
+
+function stageName(stage: 'vertex' | 'fragment'): 'vertexShader' | 'fragmentShader' {
+  return stage === 'vertex' ? 'vertexShader' : 'fragmentShader';
+}
+
+/** Turns the user's shaders into what the material compiles, or the error that an unknown include gives. */
+export function prepareStudentShader(model: ShadingModel, pair: ShaderPair): PreparedShader | ShaderCompileError {
+  const prepared: Partial<ShaderPair> = {};
+  for (const stage of ['vertex', 'fragment'] as const) {
+    const key = stageName(stage);
+    try {
+      // `#line 1 0`: line 1 of source string 0 is the user's first line, whatever three puts in front of it.
+      prepared[key] = `#line 1 0\n${resolveIncludesKeepingLines(pair[key])}`;
+    } catch (error) {
+      const what = error instanceof MissingInclude ? `line ${error.line}: ${error.message}` : String((error as Error).message);
+      const log = `${key} ${what}; the includes are ${INCLUDE_NAMES.map((n) => `"${n}"`).join(', ')}`;
+      return new ShaderCompileError(model, 'include', log, `${SHADING_MODEL_LABELS[model]} shading: your ${log}`);
+    }
+  }
+  return { vertexShader: prepared.vertexShader as string, fragmentShader: prepared.fragmentShader as string, original: pair };
+}
+
+const LOG_LINE = /^(ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$/;
+
+/** The lines around `line` (1-based) of `source`, numbered, the line itself marked with `>`. */
+export function sourceExcerpt(source: string, line: number, around = 1): string {
+  const lines = source.split('\n');
+  const first = Math.max(1, line - around);
+  const last = Math.min(lines.length, line + around);
+  const width = String(last).length;
+  const out: string[] = [];
+  for (let n = first; n <= last; n++) out.push(`${n === line ? '>' : ' '} ${String(n).padStart(width)} | ${lines[n - 1] ?? ''}`);
+  return out.join('\n');
+}
+
+/**
+ * The message a failed student shader shows in its viewport: what failed, the driver's log as it came (its line
+ * numbers are the user's, thanks to the `#line` directives), and the lines each error points at.
+ */
+export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fragment' | 'link', log: string, original: ShaderPair): string {
+  const what = stage === 'link' ? 'the vertex and fragment shaders did not link' : `your ${stageName(stage)} did not compile`;
+  const parts = [`${SHADING_MODEL_LABELS[model]} shading: ${what}.`, log.trim() || '(the driver gave no log)'];
+  if (stage !== 'link') {
+    const excerpts: string[] = [];
+    const seen = new Set<string>();
+    for (const entry of log.split('\n')) {
+      const match = LOG_LINE.exec(entry.trim());
+      if (!match) continue;
+      const file = Number(match[2]);
+      const line = Number(match[3]);
+      const key = `${file}:${line}`;
+      if (seen.has(key) || excerpts.length >= 5) continue;
+      seen.add(key);
+      const name = file === 0 ? stageName(stage) : INCLUDE_NAMES[file - 1];
+      const source = file === 0 ? original[stageName(stage)] : INCLUDES[name ?? ''];
+      if (name === undefined || source === undefined) continue;
+      excerpts.push(`${name}, line ${line}:\n${sourceExcerpt(source, line)}`);
+    }
+    if (excerpts.length > 0) parts.push(excerpts.join('\n\n'));
+    parts.push(`(In "ERROR: s:n", n is the line and s the file: 0 = your ${stageName(stage)}, ${INCLUDE_NAMES.map((n, i) => `${i + 1} = ${n}`).join(', ')}.)`);
+  }
+  return parts.join('\n\n');
+}
