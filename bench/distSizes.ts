@@ -1,8 +1,14 @@
 // Size of what users download: the package's dist JavaScript, gzipped, peers not included (they are imports in the
 // build, not bundled), and the standalone custom-element bundle once the build makes one. Shared by bench/run.mjs
 // and tests/bench/size.test.ts.
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
-import { join } from 'node:path';
+//
+// What counts toward the package budget: every dist file that `import … from 'shading-viewports'` can load, i.e.
+// dist/index.js and the chunks it reaches through static and dynamic imports (the mesh parsers and the course-JSON
+// worker are loaded on first use, and still count), except the teapot chunk, which is the built-in teapot's data.
+// The other entry points of the exports map (./element, ./reference, ./testing) are listed with their own closures
+// but are not in the budget; ./standalone has its own budget.
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 /** Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). */
@@ -14,14 +20,25 @@ export const SIZE_TOLERANCE = 0.1;
 /** The standalone bundle's file name in dist/. */
 export const STANDALONE_FILE = 'shading-viewports.standalone.js';
 
-/** One file of dist/ and whether it counts toward the package budget. */
+const TEAPOT_CHUNK = /^teapot-[\w-]+\.js$/;
+
+/** One file of dist/ that the main entry can load. */
 export interface DistFile {
   file: string;
   bytes: number;
   gzip: number;
+  /** 'entry' (index.js), 'static' (loaded with it), 'lazy' (loaded by a dynamic import on first use). */
+  loaded: 'entry' | 'static' | 'lazy';
   counted: boolean;
   /** Why a file does not count. */
   note?: string;
+}
+
+/** Another entry point of the exports map, with the gzip of everything it loads (static and lazy, teapot aside). */
+export interface OtherEntry {
+  subpath: string;
+  file: string;
+  gzip: number;
 }
 
 /** The sizes of one build. */
@@ -29,38 +46,96 @@ export interface DistSizes {
   files: DistFile[];
   /** gzip bytes of the counted files, each gzipped on its own (as a server sends them). */
   packageGzip: number;
-  /** gzip bytes of index.js alone: what an app loads before any lazy chunk. */
-  entryGzip: number;
+  /** gzip bytes of index.js and its static imports: what an app loads before any lazy chunk. */
+  upFrontGzip: number;
+  others: OtherEntry[];
   /** gzip bytes of the standalone bundle, or null when dist/ has none yet. */
   standaloneGzip: number | null;
 }
 
-function gzipBytes(data: Buffer): number {
-  return gzipSync(data, { level: 9 }).byteLength;
+const gzipCache = new Map<string, number>();
+function gzipOf(path: string): number {
+  let size = gzipCache.get(path);
+  if (size === undefined) {
+    size = gzipSync(readFileSync(path), { level: 9 }).byteLength;
+    gzipCache.set(path, size);
+  }
+  return size;
 }
 
-/**
- * Measures dist/: every .js file except source maps counts, except the lazily loaded teapot chunk (the built-in
- * teapot's data, fetched only when a user asks for "teapot") and the standalone bundle (its own budget).
- */
+/** The relative chunks a dist file imports, statically and dynamically. */
+function importsOf(path: string): { statics: string[]; lazies: string[] } {
+  const code = readFileSync(path, 'utf8');
+  const statics = new Set<string>();
+  const lazies = new Set<string>();
+  for (const match of code.matchAll(/\b(from|import)\s*(\()?\s*["'](\.\/[^"']+\.js)["']/g)) {
+    const file = (match[3] as string).slice(2);
+    (match[2] ? lazies : statics).add(file);
+  }
+  return { statics: [...statics], lazies: [...lazies] };
+}
+
+/** Every file `entry` loads: the entry itself, then static imports, then lazy ones (a file loaded both ways is static). */
+function closure(distDir: string, entry: string): Map<string, DistFile['loaded']> {
+  const loaded = new Map<string, DistFile['loaded']>([[entry, 'entry']]);
+  const queue: [string, 'static' | 'lazy'][] = [];
+  const visit = (file: string, how: 'static' | 'lazy') => {
+    const before = loaded.get(file);
+    if (before === 'entry' || before === 'static' || (before === 'lazy' && how === 'lazy')) return;
+    loaded.set(file, how);
+    queue.push([file, how]);
+  };
+  const expand = (file: string, how: 'static' | 'lazy') => {
+    const path = join(distDir, file);
+    if (!existsSync(path)) return;
+    const { statics, lazies } = importsOf(path);
+    for (const s of statics) visit(s, how === 'lazy' ? 'lazy' : 'static');
+    for (const l of lazies) visit(l, 'lazy');
+  };
+  expand(entry, 'static');
+  while (queue.length > 0) {
+    const [file, how] = queue.shift() as [string, 'static' | 'lazy'];
+    expand(file, how);
+  }
+  return loaded;
+}
+
+/** The `import` target of each subpath of the package's exports map that lies in dist/. */
+function exportEntries(distDir: string): { subpath: string; file: string }[] {
+  const manifest = join(dirname(distDir), 'package.json');
+  if (!existsSync(manifest)) return [{ subpath: '.', file: 'index.js' }];
+  const exports = (JSON.parse(readFileSync(manifest, 'utf8')) as { exports?: Record<string, unknown> }).exports ?? {};
+  const entries: { subpath: string; file: string }[] = [];
+  for (const [subpath, target] of Object.entries(exports)) {
+    const file = typeof target === 'string' ? target : (target as { import?: unknown } | null)?.import;
+    if (typeof file === 'string' && file.startsWith('./dist/') && file.endsWith('.js')) entries.push({ subpath, file: file.slice('./dist/'.length) });
+  }
+  return entries;
+}
+
+/** Measures dist/ (see the header for what counts). Throws when dist/index.js is missing. */
 export function measureDist(distDir: string): DistSizes {
   if (!existsSync(join(distDir, 'index.js'))) throw new Error(`${distDir}/index.js is missing: run \`npm run build\` first`);
   const files: DistFile[] = [];
-  let standaloneGzip: number | null = null;
-  for (const file of readdirSync(distDir).filter((f) => f.endsWith('.js')).sort()) {
-    const data = readFileSync(join(distDir, file));
-    const entry: DistFile = { file, bytes: data.byteLength, gzip: gzipBytes(data), counted: true };
-    if (/^teapot-[\w-]+\.js$/.test(file)) {
+  for (const [file, loaded] of closure(distDir, 'index.js')) {
+    const path = join(distDir, file);
+    if (!existsSync(path)) continue;
+    const entry: DistFile = { file, bytes: readFileSync(path).byteLength, gzip: gzipOf(path), loaded, counted: true };
+    if (TEAPOT_CHUNK.test(file)) {
       entry.counted = false;
-      entry.note = 'lazily loaded teapot data';
-    } else if (file === STANDALONE_FILE) {
-      entry.counted = false;
-      entry.note = 'standalone bundle (own budget)';
-      standaloneGzip = entry.gzip;
+      entry.note = "the built-in teapot's data, loaded only for mesh=\"teapot\"";
     }
     files.push(entry);
   }
   const packageGzip = files.filter((f) => f.counted).reduce((sum, f) => sum + f.gzip, 0);
-  const entryGzip = files.find((f) => f.file === 'index.js')?.gzip ?? 0;
-  return { files, packageGzip, entryGzip, standaloneGzip };
+  const upFrontGzip = files.filter((f) => f.loaded !== 'lazy').reduce((sum, f) => sum + f.gzip, 0);
+  const others: OtherEntry[] = [];
+  for (const { subpath, file } of exportEntries(distDir)) {
+    if (subpath === '.' || file === STANDALONE_FILE || !existsSync(join(distDir, file))) continue;
+    let gzip = 0;
+    for (const f of closure(distDir, file).keys()) if (!TEAPOT_CHUNK.test(f) && existsSync(join(distDir, f))) gzip += gzipOf(join(distDir, f));
+    others.push({ subpath, file, gzip });
+  }
+  const standalone = join(distDir, STANDALONE_FILE);
+  return { files, packageGzip, upFrontGzip, others, standaloneGzip: existsSync(standalone) ? gzipOf(standalone) : null };
 }

@@ -54,9 +54,9 @@ const PLAN = options.quick
     }
   : {
       sizes: [
-        { triangles: 10_000, mounts: 5, frames: 30, warmFrames: 3 },
-        { triangles: 100_000, mounts: 3, frames: 12, warmFrames: 2 },
-        { triangles: 1_000_000, mounts: 3, frames: 5, warmFrames: 1 },
+        { triangles: 10_000, mounts: 6, frames: 60, warmFrames: 3 },
+        { triangles: 100_000, mounts: 4, frames: 20, warmFrames: 2 },
+        { triangles: 1_000_000, mounts: 3, frames: 8, warmFrames: 1 },
       ],
       warmMount: true,
       idleMs: 3000,
@@ -208,7 +208,9 @@ class BenchPage {
   }
 }
 
-const pageFor = { component: 'component.html', baseline: 'baseline.html' };
+const pageFor = { component: 'component.html', baseline: 'baseline.html', componentNoPanel: 'component.html?controls=0' };
+/** The browser each page kind runs in (the panel-less component shares the component's). */
+const browserOf = { component: 'component', baseline: 'baseline', componentNoPanel: 'component' };
 
 // ---------------------------------------------------------------------------------------------------------------
 // Measurements.
@@ -217,27 +219,33 @@ const pageFor = { component: 'component.html', baseline: 'baseline.html' };
 async function measureSize(pages, size) {
   const { triangles } = size;
   const key = String(triangles);
-  const firstFrame = { component: [], baseline: [] };
+  const firstFrame = { component: [], baseline: [], componentNoPanel: [] };
   let last = {};
   for (let repeat = 0; repeat < size.mounts; repeat++) {
-    const order = repeat % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'];
+    // The panel-less variant first, so the component and baseline pages end mounted, ready for the frames.
+    const order = ['componentNoPanel', ...(repeat % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'])];
     for (const kind of order) {
-      const page = pages[kind];
+      const page = pages[browserOf[kind]];
+      const final = repeat === size.mounts - 1 && kind !== 'componentNoPanel';
       await page.open(pageFor[kind]);
       const mesh = await page.evaluate((n) => window.bench.makeMesh(n), triangles);
-      const heapBefore = repeat === size.mounts - 1 ? await page.heap() : null;
+      const heapBefore = final ? await page.heap() : null;
       await page.evaluate(() => window.bench.resetCounters());
       const mount = await page.evaluate(() => window.bench.mount());
       firstFrame[kind].push(mount.ms);
       log(`${key} triangles: ${kind} first frame ${mount.ms.toFixed(0)} ms`);
-      if (repeat === size.mounts - 1) {
+      if (final) {
         const heapAfter = await page.heap();
         const counters = await page.evaluate(() => window.bench.counters());
         last[kind] = { mesh, mount, heapBefore, heapAfter, counters };
       }
     }
   }
-  results.firstFrame[key] = compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio);
+  results.firstFrame[key] = {
+    ...compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio),
+    componentNoPanel: summary(firstFrame.componentNoPanel),
+    samplesNoPanel: firstFrame.componentNoPanel,
+  };
   results.memory[key] = Object.fromEntries(
     ['component', 'baseline'].map((kind) => {
       const { heapBefore, heapAfter, counters } = last[kind];
@@ -260,6 +268,8 @@ async function measureSize(pages, size) {
     component: last.component.counters.geometries,
     baseline: last.baseline.counters.geometries,
     canvases: { component: last.component.mount.canvases, baseline: last.baseline.mount.canvases },
+    contextAttributes: { component: last.component.mount.contextAttributes, baseline: last.baseline.mount.contextAttributes },
+    sameContextAttributes: JSON.stringify(last.component.mount.contextAttributes) === JSON.stringify(last.baseline.mount.contextAttributes),
   };
 
   // Frames: both pages are mounted with the same mesh and turned the same number of steps, so their pixels agree.
@@ -289,11 +299,13 @@ async function measureSize(pages, size) {
   log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
 }
 
+/** Ratio of medians (the figure with the target), and the median of pairwise ratios (robust to slow drift). */
 function compare(component, baseline, target) {
   const c = summary(component);
   const b = summary(baseline);
   const ratio = c.median / b.median;
-  return { component: c, baseline: b, ratio, target, pass: ratio <= target, samples: { component, baseline } };
+  const pairs = component.slice(0, baseline.length).map((v, i) => v / baseline[i]);
+  return { component: c, baseline: b, ratio, pairedRatio: summary(pairs), target, pass: ratio <= target, samples: { component, baseline } };
 }
 
 async function measureIdle(pages) {
@@ -483,6 +495,7 @@ function report() {
   const row = (metric, component, baseline, ratio, target, pass) => rows.push([metric, component, baseline, ratio, target, pass === undefined ? '' : pass ? 'pass' : 'FAIL']);
   for (const [n, f] of Object.entries(results.frames)) {
     row(`frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
     check(`frame time ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
     row(`  of which wait for rAF (median)`, fmt(f.waitForFrameMs.component.median), fmt(f.waitForFrameMs.baseline.median), '', '', undefined);
     row(`  of which read-back/GPU (median)`, fmt(f.readBackMs.component.median), fmt(f.readBackMs.baseline.median), '', '', undefined);
@@ -490,6 +503,8 @@ function report() {
   }
   for (const [n, f] of Object.entries(results.firstFrame)) {
     row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    row(`  component with controls={false} (no panel)`, spread(f.componentNoPanel), '', fmt(f.componentNoPanel.median / f.baseline.median, 3), '', undefined);
+    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
     check(`first frame ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
   }
   if (results.idle) {
@@ -521,6 +536,8 @@ function report() {
   }
   for (const [n, g] of Object.entries(results.geometries)) {
     const pass = g.component.rendered === TARGETS.geometriesPerMesh;
+    row(`context attributes equal (antialias ${g.contextAttributes.component?.antialias}, alpha ${g.contextAttributes.component?.alpha})`, String(g.sameContextAttributes), '', '', 'true', g.sameContextAttributes);
+    check(`same context attributes ${label(n)}`, g.sameContextAttributes, 'true', g.sameContextAttributes);
     row(`CPU geometries ${label(n)}: drawn by the 3 canvases (created)`, `${g.component.rendered} (${g.component.createdLarge} large)`, `${g.baseline.rendered} (${g.baseline.createdLarge} large)`, '', '1', pass);
     check(`geometries drawn ${label(n)}`, g.component.rendered, '1', pass);
   }

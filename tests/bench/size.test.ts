@@ -1,5 +1,6 @@
-// Proves the built package stays within its download budgets (gzip of dist/*.js without peers, teapot data chunk
-// excluded; the standalone element bundle once it is built), failing only beyond 10 % over. It reads the dist that
+// Proves the built package stays within its download budgets, failing only beyond 10 % over: the gzip of every dist
+// file the main entry can load (static and lazy chunks; peers are imports, not bundled; the teapot data chunk
+// excluded — see bench/distSizes.ts), and the standalone element bundle once it is built. It reads the dist that
 // `npm run build` made; it does NOT build, and says nothing about speed (see bench/run.mjs).
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
@@ -8,11 +9,11 @@ import { measureDist, SIZE_BUDGETS, SIZE_TOLERANCE } from '../../bench/distSizes
 const dist = fileURLToPath(new URL('../../packages/shading-viewports/dist', import.meta.url));
 const sizes = measureDist(dist);
 const kB = (bytes: number) => `${(bytes / 1000).toFixed(2)} kB`;
-const listing = sizes.files.map((f) => `  ${f.file}: ${kB(f.gzip)} gzip${f.counted ? '' : ` (not counted: ${f.note})`}`).join('\n');
+const listing = sizes.files.map((f) => `  ${f.file} (${f.loaded}): ${kB(f.gzip)} gzip${f.counted ? '' : ` (not counted: ${f.note})`}`).join('\n');
 
 describe('dist size budgets', () => {
-  it(`package JavaScript ≤ ${kB(SIZE_BUDGETS.package)} gzip (fails above ${kB(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE))})`, () => {
-    expect(sizes.packageGzip, `dist/*.js gzip total ${kB(sizes.packageGzip)}:\n${listing}`).toBeLessThanOrEqual(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE));
+  it(`main entry with all its chunks ≤ ${kB(SIZE_BUDGETS.package)} gzip (fails above ${kB(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE))})`, () => {
+    expect(sizes.packageGzip, `gzip total ${kB(sizes.packageGzip)}:\n${listing}`).toBeLessThanOrEqual(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE));
   });
 
   it.skipIf(sizes.standaloneGzip === null)(`standalone element bundle ≤ ${kB(SIZE_BUDGETS.standalone)} gzip (fails above ${kB(SIZE_BUDGETS.standalone * (1 + SIZE_TOLERANCE))})`, () => {

@@ -30,7 +30,7 @@ import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
 import { resetDraws, webglCounters } from './instrumentWebGL';
-import { whenReadyAndDrawn } from './syncFrame';
+import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 
 interface View {
   renderer: WebGLRenderer;
@@ -129,7 +129,7 @@ const bench: BenchPage = {
     });
     renderAll();
     const frame = await drawn;
-    return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })) };
+    return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })), contextAttributes: contextAttributesOf(host) };
   },
   frame() {
     const canvas = host.querySelector('canvas');

@@ -16,6 +16,8 @@ export interface MeshInfo {
 export interface MountResult extends SyncedFrame {
   /** Drawing-buffer sizes of the canvases. */
   canvases: { width: number; height: number }[];
+  /** The first canvas's WebGL context attributes (antialias, alpha, …). */
+  contextAttributes: WebGLContextAttributes | null;
 }
 
 /** Counters of one page. */

@@ -8,7 +8,7 @@ import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult, type PageCounters } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
 import { resetDraws, webglCounters } from './instrumentWebGL';
-import { whenReadyAndDrawn } from './syncFrame';
+import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 
 const PANEL_WIDTH = 280; // the component's panel column
 const GAP = 2; // the component's gap between viewports
@@ -18,6 +18,8 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
   const host = document.getElementById('root') as HTMLElement;
   host.style.width = `${3 * CANVAS_SIZE + 2 * GAP + PANEL_WIDTH}px`;
   host.style.height = `${CANVAS_SIZE}px`;
+  // `?controls=0` hides the panel, to tell the panel's cost from the canvases' (the runner's panel-less variant).
+  const controls = new URLSearchParams(window.location.search).get('controls') !== '0';
   let root: Root | null = null;
   let geometry: BufferGeometry | null = null;
   let profilerCommits = 0;
@@ -46,12 +48,12 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
       root = createRoot(host);
       root.render(
         <Profiler id="shading-viewports" onRender={onRender}>
-          <ShadingViewports mesh={mesh} linked onReady={onReady} />
+          <ShadingViewports mesh={mesh} linked controls={controls} onReady={onReady} />
         </Profiler>,
       );
       const frame = await drawn;
       const canvases = Array.from(host.querySelectorAll('canvas')).map((c) => ({ width: c.width, height: c.height }));
-      return { ...frame, canvases };
+      return { ...frame, canvases, contextAttributes: contextAttributesOf(host) };
     },
     frame() {
       const canvas = host.querySelector('canvas');

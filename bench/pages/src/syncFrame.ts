@@ -57,3 +57,9 @@ export function whenReadyAndDrawn(host: Element, start: number, timeoutMs = 120_
     observer.observe(host, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
   });
 }
+
+/** The context attributes of the first canvas under `host` (the runner checks both pages asked for the same). */
+export function contextAttributesOf(host: Element): WebGLContextAttributes | null {
+  const canvas = host.querySelector('canvas');
+  return canvas?.getContext('webgl2')?.getContextAttributes() ?? null;
+}
