@@ -18,8 +18,10 @@ export const CHROMIUM_ARGS = [
 // Ports can be moved (SV_DEMO_PORT, SV_HARNESS_PORT) so that two runs on one machine do not collide.
 const demoPort = Number(process.env.SV_DEMO_PORT ?? 5173);
 const harnessPort = Number(process.env.SV_HARNESS_PORT ?? 5174);
+const embedPort = Number(process.env.SV_EMBED_PORT ?? 5175);
 const DEMO_URL = `http://127.0.0.1:${demoPort}`;
 const HARNESS_URL = `http://127.0.0.1:${harnessPort}`;
+const EMBED_URL = `http://127.0.0.1:${embedPort}`;
 
 export default defineConfig({
   testDir: 'tests/visual',
@@ -51,6 +53,13 @@ export default defineConfig({
       url: HARNESS_URL,
       reuseExistingServer: false,
       timeout: 120_000,
+    },
+    {
+      // Plain static files (the built package and HTML pages), as a course website serves them.
+      command: `node tests/embed/server.mjs --port ${embedPort}`,
+      url: `${EMBED_URL}/element.html`,
+      reuseExistingServer: false,
+      timeout: 30_000,
     },
   ],
 });

@@ -12,7 +12,7 @@ export default defineConfig({
     minify: true,
     target: 'es2022',
     lib: {
-      entry: { index: 'src/index.ts', reference: 'src/reference/index.ts', testing: 'src/testing/index.ts' },
+      entry: { index: 'src/index.ts', reference: 'src/reference/index.ts', element: 'src/element.ts', testing: 'src/testing/index.ts' },
       formats: ['es'],
     },
     rollupOptions: {

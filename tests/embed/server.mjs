@@ -1,0 +1,33 @@
+// A plain static file server for the embed pages: no bundler, as on a course website. Serves the built package
+// under /dist, test fixtures under /fixtures, the course teapot at /teapot.json and the pages of tests/embed/pages.
+// Pages named csp-*.html are sent with a strict Content-Security-Policy (script-src 'self', no unsafe-eval).
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { extname, join, normalize, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+const port = Number(process.argv[process.argv.indexOf('--port') + 1] || 5175);
+const mounts = [
+  ['/dist/', join(root, 'packages/shading-viewports/dist')],
+  ['/fixtures/', join(root, 'tests/fixtures')],
+  ['/teapot.json', join(root, 'apps/demo/public/teapot.json')],
+  ['/', join(root, 'tests/embed/pages')],
+];
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.obj': 'text/plain', '.map': 'application/json' };
+
+createServer((request, response) => {
+  const path = decodeURIComponent(new URL(request.url ?? '/', 'http://localhost').pathname);
+  for (const [prefix, folder] of mounts) {
+    if (!path.startsWith(prefix)) continue;
+    const file = prefix.endsWith('/') ? normalize(join(folder, path.slice(prefix.length) || 'index.html')) : folder;
+    if (!file.startsWith(folder) || !existsSync(file) || !statSync(file).isFile()) break;
+    const headers = { 'Content-Type': types[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-store' };
+    if (/\/csp-[^/]*\.html$/.test(path)) headers['Content-Security-Policy'] = "script-src 'self'";
+    response.writeHead(200, headers);
+    createReadStream(file).pipe(response);
+    return;
+  }
+  response.writeHead(404, { 'Content-Type': 'text/plain' });
+  response.end('not found');
+}).listen(port, '127.0.0.1', () => console.log(`embed pages on http://127.0.0.1:${port}/`));
