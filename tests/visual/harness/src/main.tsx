@@ -1,7 +1,7 @@
 import { StrictMode } from 'react';
 import { flushSync } from 'react-dom';
 import { createRoot } from 'react-dom/client';
-import { ShadingViewports, type ShadingViewportsProps } from 'shading-viewports';
+import { ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import type { BufferGeometry } from 'three';
 import teapot from '../../../../apps/demo/public/teapot.json';
 import type { HarnessEvent, HarnessInstance } from './harnessTypes';
@@ -9,13 +9,19 @@ import { TEST_GEOMETRIES } from './testGeometries';
 
 declare global {
   interface Window {
-    harness: { render(instances: HarnessInstance[]): void; events: HarnessEvent[] };
+    harness: {
+      render(instances: HarnessInstance[]): void;
+      events: HarnessEvent[];
+      /** The instance's `toPNG(options)` as base64 of the PNG's bytes, or the rejection's message as `error: …`. */
+      toPNG(id: string, options?: unknown): Promise<string>;
+    };
   }
 }
 
 const root = createRoot(document.getElementById('root') as HTMLElement);
 const geometries = new Map<string, BufferGeometry>();
 const events: HarnessEvent[] = [];
+const handles = new Map<string, ShadingViewportsHandle>();
 
 function meshFor(instance: HarnessInstance): ShadingViewportsProps['mesh'] {
   if (instance.geometry === 'teapot') return teapot;
@@ -42,6 +48,10 @@ function render(instances: HarnessInstance[]) {
             <ShadingViewports
               {...(instance.props as Omit<ShadingViewportsProps, 'mesh'>)}
               mesh={meshFor(instance)}
+              ref={(handle: ShadingViewportsHandle | null) => {
+                if (handle) handles.set(instance.id, handle);
+                else handles.delete(instance.id);
+              }}
               onReady={() => events.push({ id: instance.id, type: 'ready' })}
               onError={(error) => events.push({ id: instance.id, type: 'error', message: error.message, code: (error as { code?: string }).code })}
             />
@@ -52,4 +62,17 @@ function render(instances: HarnessInstance[]) {
   );
 }
 
-window.harness = { render, events };
+async function toPNG(id: string, options?: unknown): Promise<string> {
+  const handle = handles.get(id);
+  if (!handle) return `error: no instance ${id}`;
+  try {
+    const bytes = new Uint8Array(await (await handle.toPNG(options as Parameters<ShadingViewportsHandle['toPNG']>[0])).arrayBuffer());
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(binary);
+  } catch (error) {
+    return `error: ${(error as Error).message}`;
+  }
+}
+
+window.harness = { render, events, toPNG };
