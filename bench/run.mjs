@@ -5,12 +5,13 @@
 //   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 6–9 minutes here)
 //   node --expose-gc bench/run.mjs --quick    10k only, few repeats (the smoke test; well under a minute)
 //   options: --out FILE (default bench/results.json), --profile (CPU profiles of frames and first frames),
-//            --port N (first port tried, default 5180), --no-build (reuse the built pages)
+//            --port N (first port tried, default 5180), --no-build (reuse the built pages),
+//            --report FILE (print the table of an earlier results.json, measuring nothing)
 //
 // Needs the package built (`npm run build`). Prints a table and writes the results as JSON. Every timing is a set of
 // samples from pages measured alternately in the same run; a ratio is component median / baseline median.
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdirSync, statSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -40,6 +41,7 @@ const { values: options } = parseArgs({
     out: { type: 'string', default: join(ROOT, 'bench/results.json') },
     port: { type: 'string', default: '5180' },
     'no-build': { type: 'boolean', default: false },
+    report: { type: 'string' },
   },
 });
 
@@ -86,7 +88,7 @@ function gitHead() {
 }
 
 const started = Date.now();
-const results = {
+let results = {
   meta: {
     command: `node bench/run.mjs ${process.argv.slice(2).join(' ')}`.trim(),
     gitHead: gitHead(),
@@ -397,22 +399,26 @@ async function measureDrag(pages) {
 }
 
 async function measureParseInBrowser(page) {
-  await page.open('parse.html');
-  for (const item of PLAN.parse) {
-    const s = await page.evaluate(([url, rounds, perRound]) => window.parseBench.run(url, rounds, perRound), [`/data/${item.file}`, item.rounds, item.perRound]);
-    const j = summary(s.jsonParse);
-    const l = summary(s.loadMeshBytes);
-    results.parse.browser.push({
-      name: item.name,
-      bytes: s.bytes,
-      jsonParse: j,
-      loadMeshBytes: l,
-      ratio: l.median / j.median,
-      target: TARGETS.parseRatio,
-      pass: l.median / j.median <= TARGETS.parseRatio,
-      geometriesPerLoad: s.geometriesPerLoad,
-    });
-    log(`browser parse ${item.name}: loadMesh ${l.median.toFixed(1)} ms vs JSON.parse ${j.median.toFixed(1)} ms`);
+  for (const worker of [true, false]) {
+    await page.open(worker ? 'parse.html' : 'parse.html?worker=0');
+    for (const item of PLAN.parse) {
+      const s = await page.evaluate(([url, rounds, perRound]) => window.parseBench.run(url, rounds, perRound), [`/data/${item.file}`, item.rounds, item.perRound]);
+      const j = summary(s.jsonParse);
+      const l = summary(s.loadMeshBytes);
+      const name = worker ? item.name : `${item.name}, Worker unavailable`;
+      results.parse.browser.push({
+        name,
+        worker,
+        bytes: s.bytes,
+        jsonParse: j,
+        loadMeshBytes: l,
+        ratio: l.median / j.median,
+        target: TARGETS.parseRatio,
+        pass: l.median / j.median <= TARGETS.parseRatio,
+        geometriesPerLoad: s.geometriesPerLoad,
+      });
+      log(`browser parse ${name}: loadMesh ${l.median.toFixed(1)} ms vs JSON.parse ${j.median.toFixed(1)} ms`);
+    }
   }
 }
 
@@ -532,7 +538,7 @@ function report() {
   }
   for (const p of results.parse.browser) {
     row(`parse (browser) ${p.name}: loadMesh(bytes) vs JSON.parse ms`, spread(p.loadMeshBytes), spread(p.jsonParse), fmt(p.ratio, 3), `≤ ${p.target}`, p.pass);
-    check(`parse browser ${p.name} loadMesh ratio`, p.ratio, `≤ ${p.target}`, p.pass);
+    if (p.worker !== false) check(`parse browser ${p.name} loadMesh ratio`, p.ratio, `≤ ${p.target}`, p.pass);
   }
   for (const [n, g] of Object.entries(results.geometries)) {
     const pass = g.component.rendered === TARGETS.geometriesPerMesh;
@@ -550,8 +556,10 @@ function report() {
   }
   if (results.size) {
     const s = results.size;
-    row(`size: dist/*.js gzip, peers excluded, teapot chunk excluded`, kB(s.packageGzip), '', '', `≤ ${kB(s.budgets.package)}`, s.packageGzip <= s.budgets.package);
-    for (const f of s.files) row(`  ${f.file}${f.counted ? '' : ` (not counted: ${f.note})`}`, kB(f.gzip), '', '', '', undefined);
+    row(`size: gzip of all the main entry loads (peers and teapot data excluded)`, kB(s.packageGzip), '', '', `≤ ${kB(s.budgets.package)}`, s.packageGzip <= s.budgets.package);
+    if (s.upFrontGzip !== undefined) row(`  of which loaded up front (entry + static imports)`, kB(s.upFrontGzip), '', '', '', undefined);
+    for (const f of s.files) row(`  ${f.file}${f.loaded ? ` (${f.loaded})` : ''}${f.counted ? '' : ` (not counted: ${f.note})`}`, kB(f.gzip), '', '', '', undefined);
+    for (const o of s.others ?? []) row(`  other entry ${o.subpath} (${o.file}, with its chunks; not in the budget)`, kB(o.gzip), '', '', '', undefined);
     row(`size: standalone element bundle gzip`, s.standaloneGzip === null ? 'not built yet' : kB(s.standaloneGzip), '', '', `≤ ${kB(s.budgets.standalone)}`, s.standaloneGzip === null ? undefined : s.standaloneGzip <= s.budgets.standalone);
     check('size dist gzip', s.packageGzip, `≤ ${s.budgets.package}`, s.packageGzip <= s.budgets.package);
     if (s.standaloneGzip !== null) check('size standalone gzip', s.standaloneGzip, `≤ ${s.budgets.standalone}`, s.standaloneGzip <= s.budgets.standalone);
@@ -627,7 +635,11 @@ async function main() {
   log(`wrote ${options.out}`);
 }
 
-main().catch((error) => {
+if (options.report) {
+  results = JSON.parse(readFileSync(options.report, 'utf8'));
+  results.checks = [];
+  report();
+} else main().catch((error) => {
   console.error(error);
   process.exit(1);
 });

@@ -59,8 +59,9 @@ export class SourceMap {
   }
 
   /**
-   * The original position of generated (line, column), both 0-based, and the first name mapped at or after it on
-   * that line (a function's own name sits just after its start), or null.
+   * The original position of generated (line, column), both 0-based, and the name mapped nearest before it on that
+   * line (V8 places a function at its parameter list, so its own name is the named segment just before), else the
+   * first name after it, or undefined.
    */
   lookup(line, column) {
     const segments = this.lines[line];
@@ -73,10 +74,12 @@ export class SourceMap {
     found ??= segments[0];
     let name;
     for (const s of segments) {
-      if (s[0] >= column && s.length === 5) {
-        name = this.names[s[4]];
-        break;
-      }
+      if (s[0] >= column) break;
+      if (s.length === 5) name = this.names[s[4]];
+    }
+    if (name === undefined) {
+      const after = segments.find((s) => s[0] >= column && s.length === 5);
+      if (after) name = this.names[after[4]];
     }
     return { source: this.sources[found[1]], line: found[2], column: found[3], name };
   }

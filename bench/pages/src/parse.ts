@@ -1,9 +1,15 @@
 // The browser parse page: loadMesh from the package (by its name, as users call it; files of 1 MB or more are
 // parsed in its worker) on a course-JSON file's bytes, against JSON.parse of the same text alone, on the main thread.
+// Static imports are evaluated first, but Worker is only looked up when loadMesh runs, after the line below.
 import './countGeometries';
 import { loadMesh } from 'shading-viewports';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
 
+// `?worker=0` takes Worker away, so loadMesh parses big files on the main thread, as where no worker can start: the
+// difference from the default run is the cost of the off-thread path (copy to the worker, start-up, copy back).
+if (new URLSearchParams(window.location.search).get('worker') === '0') {
+  (window as unknown as { Worker: undefined }).Worker = undefined;
+}
 /** Timings (ms) per round of each operation, and the geometries one load makes. */
 export interface BrowserParseSamples {
   bytes: number;
