@@ -3,8 +3,8 @@ import { defineConfig } from 'vitest/config';
 // Unit tests: math and data in Node. Pixels are tested in a real browser by Playwright (tests/visual).
 export default defineConfig({
   test: {
-    include: ['tests/unit/**/*.test.ts'],
+    include: ['tests/unit/**/*.test.ts', 'tests/package/**/*.test.{ts,tsx}'],
     environment: 'node',
-    testTimeout: 30_000,
+    testTimeout: 60_000,
   },
 });

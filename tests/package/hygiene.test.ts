@@ -1,0 +1,30 @@
+// Proves the packed package is clean: publint (strict) and arethetypeswrong (ESM-only profile: the package ships ES
+// modules only, on purpose) report nothing, and the tarball holds only dist, the README and package.json.
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+
+const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
+const run = (command: string, args: string[]) => execFileSync(command, args, { cwd: packageDir, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+describe('package hygiene', () => {
+  it('publint --strict reports nothing', () => {
+    const output = run('npx', ['publint', '--strict']);
+    expect(output).toContain('All good!');
+  });
+
+  it('arethetypeswrong finds no problem', () => {
+    // attw exits non-zero (execFileSync throws) on any problem that the profile does not ignore.
+    const output = run('npx', ['attw', '--pack', '.', '--profile', 'esm-only']);
+    const problems = output.split('\n').filter((line) => /🥴|💀|❌|⚠️/.test(line) && !line.includes('(ignored'));
+    expect(problems).toEqual([]);
+  });
+
+  it('ships only dist, the README and package.json', () => {
+    const listing = JSON.parse(run('npm', ['pack', '--dry-run', '--json'])) as Array<{ files: Array<{ path: string }> }>;
+    const files = listing[0]!.files.map((f) => f.path);
+    expect(files.filter((f) => !f.startsWith('dist/') && f !== 'README.md' && f !== 'package.json')).toEqual([]);
+    expect(files).toContain('dist/shading-viewports.standalone.js');
+    expect(files).toContain('README.md');
+  });
+});
