@@ -314,7 +314,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   }, [store, prepared]);
 
   // A failed student shader's message goes inside its own viewport's [data-shading] element.
-  const shaderErrors = useSyncExternalStore(store.subscribe, () => store.getState().shaderErrors);
+  const shaderErrorsNow = useCallback(() => store.getState().shaderErrors, [store]);
+  const shaderErrors = useSyncExternalStore(store.subscribe, shaderErrorsNow, shaderErrorsNow);
   const [cells, setCells] = useState<HTMLElement[]>([]);
   useLayoutEffect(() => {
     const found = Array.from(viewportsRef.current?.querySelectorAll<HTMLElement>('[data-shading]') ?? []);
