@@ -275,8 +275,12 @@ test.describe('debug views', () => {
     const wired = await pictures(page, 'a');
     for (const model of MODELS) {
       const edges = count(wired[model]!, [0, 0, 0]);
-      console.log(`wireframe ${model}: ${edges} black pixels`);
-      expect(edges, model).toBeGreaterThan(3000);
+      const sphere = SIZE * SIZE - count(plain[model]!, [0x26, 0x26, 0x26]);
+      console.log(`wireframe ${model}: ${edges} black pixels, ${((100 * edges) / sphere).toFixed(1)} % of the sphere's`);
+      // Measured: 21 % of the sphere's pixels. Without the polygon offset about half of them lose the depth test to
+      // their own triangles (12 %); drawn without the depth test the back half shows through (47 %).
+      expect(edges / sphere, `${model}: the front edges are drawn whole`).toBeGreaterThan(0.17);
+      expect(edges / sphere, `${model}: the back edges are hidden`).toBeLessThan(0.3);
       // Between the edges the shading is unchanged (the mesh only moved back in depth).
       const changed = countDifferent(wired[model]!, plain[model]!, 0);
       expect(changed - edges, model).toBeLessThan(edges * 0.2);
