@@ -290,6 +290,9 @@ async function measureSize(pages, size) {
   }
   const draws = {};
   for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  // Both pages must send the GPU the same calls per frame (every WebGL2 method counted over two more frames).
+  const census = {};
+  for (const kind of ['component', 'baseline']) census[kind] = await pages[kind].evaluate(() => window.bench.glCensus(2));
   const ms = (kind) => frames[kind].map((f) => f.ms);
   results.frames[key] = {
     ...compare(ms('component'), ms('baseline'), TARGETS.frameRatio),
@@ -297,6 +300,8 @@ async function measureSize(pages, size) {
     readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
     drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
     pixelMismatches,
+    glCallsPer2Frames: census,
+    sameGlCalls: JSON.stringify(census.component) === JSON.stringify(census.baseline),
   };
   log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
 }
@@ -506,6 +511,11 @@ function report() {
     row(`  of which wait for rAF (median)`, fmt(f.waitForFrameMs.component.median), fmt(f.waitForFrameMs.baseline.median), '', '', undefined);
     row(`  of which read-back/GPU (median)`, fmt(f.readBackMs.component.median), fmt(f.readBackMs.baseline.median), '', '', undefined);
     row(`  draws per frame; pixel mismatches`, `${fmt(f.drawsPerFrame.component, 2)}`, `${fmt(f.drawsPerFrame.baseline, 2)}`, `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+    if (f.glCallsPer2Frames) {
+      const calls = (c) => Object.entries(c).map(([k, v]) => `${k} ${v}`).join(', ');
+      row(`  WebGL calls in 2 frames (same on both pages: ${f.sameGlCalls})`, calls(f.glCallsPer2Frames.component), f.sameGlCalls ? 'same' : calls(f.glCallsPer2Frames.baseline), '', 'same', f.sameGlCalls);
+      check(`same WebGL calls per frame ${label(n)}`, f.sameGlCalls, 'true', f.sameGlCalls);
+    }
   }
   for (const [n, f] of Object.entries(results.firstFrame)) {
     row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);

@@ -29,7 +29,7 @@ import { SHADING_MODELS } from '../../../packages/shading-viewports/src/shadingM
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
-import { resetDraws, webglCounters } from './instrumentWebGL';
+import { glCensus, resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 
 interface View {
@@ -138,6 +138,11 @@ const bench: BenchPage = {
     const drawn = whenReadyAndDrawn(host, start);
     canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
     return drawn;
+  },
+  glCensus(frames) {
+    return glCensus(async () => {
+      for (let i = 0; i < frames; i++) await bench.frame();
+    });
   },
   async idle(ms) {
     resetDraws();

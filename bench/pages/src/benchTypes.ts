@@ -49,6 +49,8 @@ export interface BenchPage {
   mount(): Promise<MountResult>;
   /** Turns all three views by one arrow-key step (ArrowRight on the first canvas) and waits for the frame. */
   frame(): Promise<SyncedFrame>;
+  /** Every WebGL2 call, by name, made during `frames` frames. */
+  glCensus(frames: number): Promise<Record<string, number>>;
   /** Waits `ms` with nothing changing and returns the draw calls made meanwhile. */
   idle(ms: number): Promise<number>;
   /** Removes the canvases and frees their contexts. */

@@ -7,7 +7,7 @@ import type { BufferGeometry } from 'three';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult, type PageCounters } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
-import { resetDraws, webglCounters } from './instrumentWebGL';
+import { glCensus, resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 
 const PANEL_WIDTH = 280; // the component's panel column
@@ -62,6 +62,11 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
       const drawn = whenReadyAndDrawn(host, start);
       canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
       return drawn;
+    },
+    glCensus(frames) {
+      return glCensus(async () => {
+        for (let i = 0; i < frames; i++) await bench.frame();
+      });
     },
     async idle(ms) {
       resetDraws();

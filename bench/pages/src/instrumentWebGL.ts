@@ -93,6 +93,32 @@ export function lastFrameCallbackStart(): number {
   return rafStart;
 }
 
+// A census of every WebGL2 call by name, switched on only while `census` runs, so the runner can check that both
+// pages send the GPU the same calls per frame.
+const calls = new Map<string, number>();
+let censusOn = false;
+for (const name of Object.getOwnPropertyNames(proto)) {
+  const descriptor = Object.getOwnPropertyDescriptor(proto, name);
+  if (name === 'constructor' || !descriptor || typeof descriptor.value !== 'function') continue;
+  const original = descriptor.value as (...args: unknown[]) => unknown;
+  (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+    if (censusOn) calls.set(name, (calls.get(name) ?? 0) + 1);
+    return original.apply(this, args);
+  };
+}
+
+/** Counts the WebGL2 calls, by name, made while `run` runs. */
+export async function glCensus(run: () => Promise<unknown>): Promise<Record<string, number>> {
+  calls.clear();
+  censusOn = true;
+  try {
+    await run();
+  } finally {
+    censusOn = false;
+  }
+  return Object.fromEntries([...calls].sort(([a], [b]) => a.localeCompare(b)));
+}
+
 /** Starts counting draw calls from zero. */
 export function resetDraws(): void {
   webglCounters.draws = 0;
