@@ -6,11 +6,16 @@ import { jsonKind, parseJson } from './readJson';
 import type { CourseJsonReply, CourseJsonRequest } from './courseJsonMessages';
 
 const scope = self as unknown as {
-  onmessage: ((event: MessageEvent<CourseJsonRequest>) => void) | null;
-  postMessage(message: CourseJsonReply, transfer?: Transferable[]): void;
+  onmessage: ((event: MessageEvent<CourseJsonRequest | { kind: 'ping' }>) => void) | null;
+  postMessage(message: CourseJsonReply | { kind: 'pong' }, transfer?: Transferable[]): void;
 };
 
 scope.onmessage = ({ data: request }) => {
+  // The main thread checks the worker runs (a CSP can forbid it) before it moves the file's bytes here.
+  if ('kind' in request) {
+    scope.postMessage({ kind: 'pong' });
+    return;
+  }
   try {
     const json = parseJson(new Uint8Array(request.bytes), request.where);
     if (request.format !== 'course-json' && jsonKind(json) !== 'course-json') {
