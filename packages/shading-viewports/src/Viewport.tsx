@@ -1,5 +1,5 @@
 import { Canvas, type RootState } from '@react-three/fiber';
-import { useEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
+import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
 import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
@@ -87,7 +87,8 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
   // Bumped to replace a canvas whose context was lost and not restored.
   const [generation, setGeneration] = useState(0);
 
-  useEffect(() => {
+  // A layout effect: a cell already on screen mounts its canvas in the same commit, before the first paint.
+  useLayoutEffect(() => {
     const cell = cellRef.current;
     if (!cell) return;
     const holder: ContextHolder = {
@@ -110,7 +111,14 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       if (acquireContext(holder)) setLive(true);
       return () => releaseContext(holder);
     }
-    // Only viewports on or near the screen hold a context; the margin starts them before they scroll in.
+    // Only viewports on or near the screen hold a context; the margin (half a screen) starts them before they scroll in.
+    const rect = cell.getBoundingClientRect();
+    const margin = window.innerHeight / 2;
+    if (rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth) {
+      holder.visible = true;
+      holder.lastVisible = performance.now();
+      if (acquireContext(holder)) setLive(true);
+    }
     const observer = new IntersectionObserver(
       (entries) => {
         const entry = entries[entries.length - 1];
