@@ -123,7 +123,21 @@ const viewportsStyle: CSSProperties = {
 const panelStyle: CSSProperties = { flex: '0 0 280px', position: 'relative', minHeight: 0 };
 // Narrower inputs than leva's default leave room for labels such as "light color".
 const panelTheme = { sizes: { controlWidth: '150px' } };
-const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto' };
+const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto', overflowAnchor: 'none' };
+
+/**
+ * leva scrolls its content into view when it opens on mount (`scrollIntoView` in its toggle), which in our scroll box
+ * hides the panel's title bar, and with it the collapse chevron. Until the user touches the panel, keep it at the top.
+ */
+function keepPanelAtTopUntilUsed(box: HTMLDivElement | null) {
+  if (!box) return;
+  let used = false;
+  const markUsed = () => (used = true);
+  for (const type of ['wheel', 'pointerdown', 'keydown', 'touchstart']) box.addEventListener(type, markUsed, { passive: true, once: true });
+  box.addEventListener('scroll', () => {
+    if (!used && box.scrollTop !== 0) box.scrollTop = 0;
+  });
+}
 const overlayStyle: CSSProperties = {
   position: 'absolute',
   left: 8,
@@ -369,7 +383,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       </div>
       {controls && (
         <div style={panelStyle} data-shading-panel="">
-          <div style={panelScrollStyle}>
+          <div style={panelScrollStyle} ref={keepPanelAtTopUntilUsed}>
             <LevaPanel store={levaStore} fill flat theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />
           </div>
         </div>
