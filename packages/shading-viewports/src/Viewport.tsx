@@ -1,11 +1,12 @@
-import { Canvas, type RootState } from '@react-three/fiber';
+import type { RootState } from '@react-three/fiber';
 import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
 import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
 import type { ShadingUniforms } from './shadingUniforms';
-import { CAMERA, DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from './viewConstants';
+import { SceneCanvas } from './SceneCanvas';
+import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from './viewConstants';
 import { ViewportScene } from './ViewportScene';
 
 /** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */
@@ -177,14 +178,9 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
     >
       {still && <img src={still} alt="" style={stillStyle} draggable={false} />}
       {live && (
-      <Canvas
+      <SceneCanvas
         key={generation}
-        frameloop="demand"
-        flat
-        linear
-        gl={{ antialias }}
-        camera={{ fov: CAMERA.fov, near: CAMERA.near, far: CAMERA.far, position: [0, 0, CAMERA.distance] }}
-        style={{ position: 'absolute', inset: 0 }}
+        antialias={antialias}
         onCreated={(state) => {
           three.current = state;
           const canvas = state.gl.domElement;
@@ -206,7 +202,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
         }}
       >
         <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} />
-      </Canvas>
+      </SceneCanvas>
       )}
       <span style={labelStyle} aria-hidden="true">
         {SHADING_MODEL_LABELS[model]}
