@@ -135,6 +135,23 @@ describe('BufferGeometry input', () => {
     expect((source.getAttribute('position') as THREE.BufferAttribute).version).toBe(before.version);
   });
 
+  it('reads the input arrays in place but leaves every number of them as it was, degenerate triangles dropped or not', async () => {
+    for (const withNormals of [true, false]) {
+      const sphere = new THREE.SphereGeometry(1, 12, 6); // its pole rows hold zero-area triangles, which are dropped
+      const source = new THREE.BufferGeometry();
+      for (const name of withNormals ? ['position', 'normal', 'uv'] : ['position', 'uv']) source.setAttribute(name, sphere.getAttribute(name));
+      const index = sphere.getIndex() as THREE.BufferAttribute;
+      index.setX(0, index.getX(1)); // one more degenerate triangle, by its index
+      source.setIndex(index);
+      const copies = Object.fromEntries(Object.entries(source.attributes).map(([name, a]) => [name, Array.from(a.array as Float32Array)]));
+      const indexCopy = Array.from(index.array);
+      const geometry = await loadMesh(source);
+      expect(geometry.getIndex()?.count).toBeLessThan(index.count);
+      for (const [name, values] of Object.entries(copies)) expect(Array.from(source.getAttribute(name).array), `${name}, normals given: ${withNormals}`).toEqual(values);
+      expect(Array.from(index.array)).toEqual(indexCopy);
+    }
+  });
+
   it('adds computed normals as a new attribute when the input has none', async () => {
     const sphere = new THREE.SphereGeometry(1, 16, 8);
     const source = new THREE.BufferGeometry();

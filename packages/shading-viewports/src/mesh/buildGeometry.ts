@@ -15,6 +15,11 @@ export interface RawMesh {
   index?: ArrayLike<number> | null;
   /** How messages name the file, e.g. "the OBJ file" or "vertexPositions". */
   label: string;
+  /**
+   * Set by a reader that has already checked every number is finite and every index is a vertex, and that hands its
+   * arrays over: buildGeometry then skips those checks and may rewrite the index in place.
+   */
+  checked?: boolean;
 }
 
 /** Options of buildGeometry (the subset of LoadMeshOptions that shapes the geometry). */
@@ -64,21 +69,13 @@ export function buildGeometry(
   checkTriangleCount(triangleCount, options.maxTriangles, label);
   if (triangleCount === 0) throw new MeshError('MESH_EMPTY', `${label} has no triangles.`);
 
-  assertFinite(positions, 3, label, 'position');
-  if (normals) assertFinite(normals, 3, label, 'normal');
-  if (uvs) assertFinite(uvs, 2, label, 'texture coordinate');
-  if (index) {
-    for (let i = 0; i < index.length; i++) {
-      const k = index[i] as number;
-      if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
-        throw new MeshError('MESH_INDEX_RANGE', `${label}: index ${i} is ${k} but the mesh has ${vertexCount} vertices (valid: integers 0 to ${vertexCount - 1}).`);
-      }
-    }
-  }
+  if (!raw.checked) assertChecked(positions, normals, uvs, index, vertexCount, label);
 
   const geometry = new THREE.BufferGeometry();
   if (normals && !options.recomputeNormals) {
-    const kept = keptTriangles(positions, index, triangleCount);
+    // An index handed over is filtered in place; the user's own arrays are only read.
+    const into = raw.checked && isIndexArray(index) ? index : vertexCount <= 65535 ? new Uint16Array(triangleCount * 3) : new Uint32Array(triangleCount * 3);
+    const kept = keptTriangles(positions, index, triangleCount, into);
     if (kept.length === 0) throw emptyError(label);
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
     geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
@@ -110,6 +107,28 @@ export function buildGeometry(
   return geometry;
 }
 
+/** Every number finite and every index a vertex of the mesh, else MeshError. */
+function assertChecked(
+  positions: Float32Array,
+  normals: Float32Array | null,
+  uvs: Float32Array | null,
+  index: ArrayLike<number> | null,
+  vertexCount: number,
+  label: string,
+): void {
+  assertFinite(positions, 3, label, 'position');
+  if (normals) assertFinite(normals, 3, label, 'normal');
+  if (uvs) assertFinite(uvs, 2, label, 'texture coordinate');
+  if (index) {
+    for (let i = 0; i < index.length; i++) {
+      const k = index[i] as number;
+      if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
+        throw new MeshError('MESH_INDEX_RANGE', `${label}: index ${i} is ${k} but the mesh has ${vertexCount} vertices (valid: integers 0 to ${vertexCount - 1}).`);
+      }
+    }
+  }
+}
+
 function emptyError(label: string): MeshError {
   return new MeshError('MESH_EMPTY', `${label} has no triangle with a non-zero area; every triangle has two corners at the same place or all three on a line.`);
 }
@@ -122,8 +141,15 @@ function assertFinite(values: Float32Array, itemSize: number, label: string, wha
   }
 }
 
-/** The corners of the triangles whose area is not (nearly) zero. */
-function keptTriangles(positions: Float32Array, index: ArrayLike<number> | null, triangleCount: number): Uint32Array {
+function isIndexArray(index: ArrayLike<number> | null): index is Uint16Array | Uint32Array {
+  return index instanceof Uint16Array || index instanceof Uint32Array;
+}
+
+/**
+ * The corners of the triangles whose area is not (nearly) zero, written into `kept` from its start (which may be
+ * `index` itself: a triangle is read before anything is written over it) and returned as a view of it.
+ */
+function keptTriangles<T extends Uint16Array | Uint32Array>(positions: Float32Array, index: ArrayLike<number> | null, triangleCount: number, kept: T): T {
   let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
   for (let i = 0; i < positions.length; i += 3) {
     const x = positions[i] as number, y = positions[i + 1] as number, z = positions[i + 2] as number;
@@ -136,7 +162,6 @@ function keptTriangles(positions: Float32Array, index: ArrayLike<number> | null,
   }
   const diagonal = Math.hypot(maxX - minX, maxY - minY, maxZ - minZ);
   const minCross = diagonal * diagonal * 1e-12;
-  const kept = new Uint32Array(triangleCount * 3);
   let out = 0;
   for (let t = 0; t < triangleCount; t++) {
     const a = index ? (index[3 * t] as number) : 3 * t;
@@ -152,11 +177,12 @@ function keptTriangles(positions: Float32Array, index: ArrayLike<number> | null,
     kept[out++] = b;
     kept[out++] = c;
   }
-  return kept.subarray(0, out);
+  return kept.subarray(0, out) as T;
 }
 
 /** Uint16 when every index fits below 65535 (WebGL2 always treats 65535 as primitive restart), else Uint32. */
-function indexAttribute(indices: Uint32Array, vertexCount: number): THREE.BufferAttribute {
+function indexAttribute(indices: Uint16Array | Uint32Array, vertexCount: number): THREE.BufferAttribute {
+  if (indices instanceof Uint16Array) return new THREE.BufferAttribute(indices, 1);
   if (vertexCount <= 65535) return new THREE.BufferAttribute(Uint16Array.from(indices), 1);
   return new THREE.BufferAttribute(indices.length === indices.buffer.byteLength / 4 ? indices : indices.slice(), 1);
 }

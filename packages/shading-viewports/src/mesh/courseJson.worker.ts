@@ -27,7 +27,7 @@ scope.onmessage = ({ data: request }) => {
     const transfer: Transferable[] = [raw.positions.buffer];
     if (raw.normals) transfer.push(raw.normals.buffer);
     if (raw.uvs) transfer.push(raw.uvs.buffer);
-    if (raw.index instanceof Uint32Array) transfer.push(raw.index.buffer);
+    if (ArrayBuffer.isView(raw.index)) transfer.push(raw.index.buffer);
     scope.postMessage({ kind: 'mesh', raw }, transfer);
   } catch (error) {
     const code = error instanceof MeshError ? error.code : 'MESH_PARSE';

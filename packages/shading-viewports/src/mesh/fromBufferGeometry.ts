@@ -3,7 +3,7 @@ import { MeshError } from './MeshError';
 import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import type { CreasedNormals } from './computeCreasedNormals';
-import { readFloats } from './readFloats';
+import { viewFloats } from './readFloats';
 
 /**
  * A new geometry for a user's BufferGeometry, which is never mutated: the new one shares the user's attribute
@@ -22,7 +22,8 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   const triangles = sourceIndex ? Math.floor(sourceIndex.count / 3) : Math.floor(vertexCount / 3);
   checkTriangleCount(triangles, options.maxTriangles, label);
 
-  const positions = readFloats(position);
+  // Read where they are, not copied: validation only reads them, and copies of a big mesh cost more than the checks.
+  const positions = viewFloats(position);
   const normal = source.getAttribute('normal') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   const uv = source.getAttribute('uv') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   if (normal && (normal.itemSize !== 3 || normal.count !== vertexCount)) {
@@ -31,14 +32,14 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   if (uv && (uv.itemSize !== 2 || uv.count !== vertexCount)) {
     throw new MeshError('MESH_LENGTH', `${label}'s "uv" attribute has ${uv.count} items of size ${uv.itemSize}; it needs ${vertexCount} of size 2.`);
   }
-  const uvs = uv ? readFloats(uv) : null;
-  const index = sourceIndex ? Array.from({ length: sourceIndex.count }, (_, i) => sourceIndex.getX(i)) : null;
+  const uvs = uv ? viewFloats(uv) : null;
+  const index = sourceIndex ? indexValues(sourceIndex) : null;
   const useGivenNormals = normal !== undefined && !options.recomputeNormals;
 
-  // Validate everything (finite, lengths, index range, at least one real triangle) on copies, sharing nothing yet.
+  // Validate everything (finite, lengths, index range, at least one real triangle), writing nothing into the source.
   let creased: CreasedNormals | undefined;
   const checked = buildGeometry(
-    { positions, normals: useGivenNormals && normal ? readFloats(normal) : null, uvs, index, label },
+    { positions, normals: useGivenNormals && normal ? viewFloats(normal) : null, uvs, index, label },
     options,
     (result) => {
       creased = result;
@@ -77,4 +78,11 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   if (uv) result.setAttribute('uv', uv);
   result.setIndex(new THREE.BufferAttribute(vertexCount <= 65535 ? Uint16Array.from(remapped) : remapped, 1));
   return result;
+}
+
+/** The index's own integer array when it is a plain one (read only), else its values read through getX. */
+function indexValues(index: THREE.BufferAttribute): ArrayLike<number> {
+  const { array } = index;
+  if ((array instanceof Uint16Array || array instanceof Uint32Array) && array.length === index.count) return array;
+  return Array.from({ length: index.count }, (_, i) => index.getX(i));
 }

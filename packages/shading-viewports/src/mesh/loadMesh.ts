@@ -2,12 +2,7 @@ import type * as THREE from 'three';
 import { MeshError } from './MeshError';
 import type { MeshFormat } from './MeshFormat';
 import type { CourseMesh } from './parseCourseMesh';
-import { parseCourseMesh } from './parseCourseMesh';
 import { isPrimitiveName, PRIMITIVE_NAMES } from './primitives';
-import { createPrimitive } from './createPrimitive';
-import { fromBufferGeometry } from './fromBufferGeometry';
-import { fetchMeshBytes } from './fetchMeshBytes';
-import { parseMeshBytes } from './parseMeshBytes';
 import type { BuildGeometryOptions } from './buildGeometry';
 
 export type { MeshFormat } from './MeshFormat';
@@ -32,6 +27,9 @@ export interface LoadMeshOptions {
 }
 
 const FORMATS: readonly string[] = ['course-json', 'obj', 'stl', 'ply', 'gltf', 'glb', 'three-json'];
+
+// Each kind of source loads its own code on first use (bench/README.md, "Size"): an app that passes geometries does
+// not download the file parsers, and one that loads files does not download the primitives.
 
 /**
  * Loads any mesh a user brings into a new THREE.BufferGeometry the caller owns (and disposes): position and normal
@@ -70,22 +68,30 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   };
 
   if (typeof source === 'string') {
-    if (isPrimitiveName(source)) return afterParse(await createPrimitive(source, build), signal);
+    if (isPrimitiveName(source)) {
+      const { createPrimitive } = await import('./createPrimitive');
+      throwIfAborted(signal);
+      return afterParse(await createPrimitive(source, build), signal);
+    }
     if (!source.includes('/') && !source.includes('.')) {
       throw new MeshError(
         'MESH_UNKNOWN_PRIMITIVE',
         `"${source}" is neither a built-in mesh nor a URL; use one of ${PRIMITIVE_NAMES.map((n) => `"${n}"`).join(', ')}, or a URL such as "./models/bunny.obj".`,
       );
     }
+    const [{ fetchMeshBytes }, { parseMeshBytes }] = await Promise.all([import('./fetchMeshBytes'), import('./parseMeshBytes')]);
+    throwIfAborted(signal);
     const bytes = await fetchMeshBytes(source, signal, onProgress);
     throwIfAborted(signal);
     return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, { ...formatContext(options), name: source }, build)), signal);
   }
   if (isBufferGeometry(source)) {
+    const { fromBufferGeometry } = await import('./fromBufferGeometry');
     return afterParse(await parsePhase(1, () => fromBufferGeometry(source, build)), signal);
   }
   if (isArrayBuffer(source) || ArrayBuffer.isView(source)) {
     const bytes = isArrayBuffer(source) ? source : copyView(source as ArrayBufferView);
+    const { parseMeshBytes } = await import('./parseMeshBytes');
     return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)), signal);
   }
   if (typeof Blob !== 'undefined' && source instanceof Blob) {
@@ -94,9 +100,11 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
     onProgress?.({ phase: 'download', loaded: bytes.byteLength, total: bytes.byteLength });
     throwIfAborted(signal);
     const context = name ? { ...formatContext(options), name } : formatContext(options);
+    const { parseMeshBytes } = await import('./parseMeshBytes');
     return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, context, build)), signal);
   }
   if (typeof source === 'object' && source !== null) {
+    const { parseCourseMesh } = await import('./parseCourseMesh');
     return afterParse(await parsePhase(1, () => parseCourseMesh(source, build)), signal);
   }
   throw new MeshError(

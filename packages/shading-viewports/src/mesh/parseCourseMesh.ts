@@ -68,9 +68,10 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   const positionArray = toFloat32(positionList, 'vertexPositions');
   const normalArray = normalList ? toFloat32(normalList, 'vertexNormals') : null;
   const uvArray = uvList ? toFloat32(uvList, 'vertexTextureCoords') : null;
-  let indexArray: Uint32Array | null = null;
+  let indexArray: Uint16Array | Uint32Array | null = null;
   if (indexList) {
-    indexArray = new Uint32Array(indexList.length);
+    // The type the geometry keeps (Uint16 below 65535 vertices), so buildGeometry filters it in place without a copy.
+    indexArray = vertexCount <= 65535 ? new Uint16Array(indexList.length) : new Uint32Array(indexList.length);
     for (let i = 0; i < indexList.length; i++) {
       const k = indexList[i];
       if (typeof k !== 'number' || !Number.isFinite(k)) {
@@ -82,7 +83,7 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
       indexArray[i] = k;
     }
   }
-  return { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh' };
+  return { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh', checked: true };
 }
 
 function ownField(object: object, key: string): unknown {
