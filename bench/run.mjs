@@ -17,7 +17,7 @@ import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import { chromium } from 'playwright';
-import { build, preview, runnerImport } from 'vite';
+import { build, createServer, preview, runnerImport } from 'vite';
 import { summariseProfile } from './lib/profile.mjs';
 import { summary } from './lib/stats.mjs';
 
@@ -42,6 +42,8 @@ const { values: options } = parseArgs({
     port: { type: 'string', default: '5180' },
     'no-build': { type: 'boolean', default: false },
     report: { type: 'string' },
+    // Only these mesh sizes for the frame, first-frame and memory figures, e.g. --triangles 10000 (while iterating).
+    triangles: { type: 'string' },
   },
 });
 
@@ -68,6 +70,11 @@ const PLAN = options.quick
         { name: '1M triangles', file: MILLION_FILE, rounds: 4, perRound: 1 },
       ],
     };
+
+if (options.triangles) {
+  const wanted = options.triangles.split(',').map(Number);
+  PLAN.sizes = PLAN.sizes.filter((size) => wanted.includes(size.triangles));
+}
 
 const TARGETS = {
   frameRatio: 1.05,
@@ -599,7 +606,9 @@ function report() {
 
 async function main() {
   const launch = await launchOptions();
-  const { module: parseModule } = await runnerImport(join(ROOT, 'bench/parseBench.ts'));
+  // A dev server rather than runnerImport: loadMesh imports its parsers on first use, after runnerImport has closed.
+  const nodeModules = await createServer({ root: ROOT, configFile: false, logLevel: 'silent', appType: 'custom', server: { middlewareMode: true, ws: false } });
+  const parseModule = await nodeModules.ssrLoadModule(join(ROOT, 'bench/parseBench.ts'));
   const { module: sizeModule } = await runnerImport(join(ROOT, 'bench/distSizes.ts'));
   await ensureMillionFile(parseModule);
   const { server, base } = await servePages();
@@ -635,6 +644,7 @@ async function main() {
     await new Promise((done) => server.httpServer.close(done));
   }
   await measureParseInNode(parseModule);
+  await nodeModules.close();
   const sizes = sizeModule.measureDist(DIST);
   results.size = { ...sizes, budgets: sizeModule.SIZE_BUDGETS, tolerance: sizeModule.SIZE_TOLERANCE };
   results.meta.loadAverageEnd = loadavg().map((l) => Math.round(l * 100) / 100);
