@@ -104,13 +104,18 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
         }
         three.current = null;
         setLive(false);
+        return state ? state.gl.getContext() : null;
       },
       grant: () => setLive(true),
     };
     if (typeof IntersectionObserver === 'undefined') {
       holder.visible = true;
       if (acquireContext(holder)) setLive(true);
-      return () => releaseContext(holder);
+      return () => {
+        const going = three.current ? three.current.gl.getContext() : null;
+        three.current = null;
+        releaseContext(holder, going);
+      };
     }
     // Only viewports on or near the screen hold a context; the margin (half a screen) starts them before they scroll in.
     const rect = cell.getBoundingClientRect();
@@ -134,8 +139,9 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
     observer.observe(cell);
     return () => {
       observer.disconnect();
+      const going = three.current ? three.current.gl.getContext() : null;
       three.current = null;
-      releaseContext(holder);
+      releaseContext(holder, going);
     };
   }, []);
 

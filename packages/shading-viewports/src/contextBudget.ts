@@ -10,46 +10,76 @@ export interface ContextHolder {
   visible: boolean;
   /** When it was last on screen, for choosing whom to release. */
   lastVisible: number;
-  /** Gives the context up: capture a still image and unmount the canvas. */
-  release(): void;
+  /** Gives the context up: capture a still image and unmount the canvas; returns the context going away, if any. */
+  release(): GoingContext;
   /** The context it waited for is granted: mount the canvas. */
   grant(): void;
 }
 
+/** A WebGL context that its canvas's unmounting will lose (r3f's teardown loses it a little later), or null. */
+export type GoingContext = WebGLRenderingContext | WebGL2RenderingContext | null;
+
 /** Live contexts allowed on one page: one less than Chromium's 16, so a page's own canvas still fits. */
 export const MAX_LIVE_CONTEXTS = 15;
 
+/** A context whose loss has not been seen after this long no longer counts. */
+const CLOSE_TIMEOUT_MS = 2000;
+
 const live = new Set<ContextHolder>();
 const waiting = new Set<ContextHolder>();
+// Released contexts that still exist: they count until they are lost, or the next canvas would make one too many and
+// Chromium would drop the oldest context on the page, wherever it is.
+const closing = new Set<object>();
 
-/** Asks for a context; true when granted, possibly after releasing an off-screen holder. */
+const full = (limit: number) => live.size + closing.size >= limit;
+
+/**
+ * Asks for a context; true when granted. When the budget is full, off-screen holders are released (one per visible
+ * holder waiting) and this one waits: it is granted once enough of their contexts are gone.
+ */
 export function acquireContext(holder: ContextHolder, limit = MAX_LIVE_CONTEXTS): boolean {
   if (live.has(holder)) return true;
-  while (live.size >= limit) {
+  waiting.add(holder);
+  let wanted = 0;
+  for (const other of waiting) if (other.visible || other === holder) wanted++;
+  while (full(limit) && closing.size < wanted) {
     let oldest: ContextHolder | null = null;
     for (const other of live) if (!other.visible && (!oldest || other.lastVisible < oldest.lastVisible)) oldest = other;
     // Every live context is on screen: this one waits (it keeps its still image) until one scrolls away.
-    if (!oldest) {
-      waiting.add(holder);
-      return false;
-    }
+    if (!oldest) break;
     live.delete(oldest);
-    oldest.release();
+    startClosing(oldest.release());
   }
+  if (full(limit)) return false;
   waiting.delete(holder);
   live.add(holder);
   return true;
 }
 
-/** Returns a context to the budget (the holder unmounted its canvas, or left the page). */
-export function releaseContext(holder: ContextHolder): void {
+/** Returns a context to the budget (the holder unmounted its canvas, or left the page), with the context going. */
+export function releaseContext(holder: ContextHolder, going: GoingContext = null): void {
   waiting.delete(holder);
-  if (live.delete(holder)) grantWaiting();
+  if (!live.delete(holder)) return;
+  startClosing(going);
+  grantWaiting();
 }
 
 /** Call when a holder's visibility changed: a visible waiting holder may now take an off-screen one's place. */
 export function visibilityChanged(): void {
   grantWaiting();
+}
+
+function startClosing(going: GoingContext): void {
+  if (!going || going.isContextLost()) return;
+  const key = {};
+  closing.add(key);
+  const done = () => {
+    window.clearTimeout(timer);
+    going.canvas.removeEventListener('webglcontextlost', done);
+    if (closing.delete(key)) grantWaiting();
+  };
+  const timer = window.setTimeout(done, CLOSE_TIMEOUT_MS);
+  going.canvas.addEventListener('webglcontextlost', done);
 }
 
 function grantWaiting() {
