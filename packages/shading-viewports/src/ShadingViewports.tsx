@@ -1,5 +1,5 @@
-import { LevaPanel, useCreateStore } from 'leva';
 import {
+  startTransition,
   useCallback,
   useEffect,
   useImperativeHandle,
@@ -26,7 +26,8 @@ import type { ShaderPair } from './shaderSources';
 import { SHADING_MODELS, type ShadingModel } from './shadingModels';
 import { prepareStudentShader, type PreparedShader } from './studentShaders';
 import { createShadingUniforms, writeShadingUniforms } from './shadingUniforms';
-import { controlValuesFor, useShadingControls } from './useShadingControls';
+import { controlValuesFor } from './useShadingControls';
+import { ShadingPanel } from './ShadingPanel';
 import { useMeshGeometry, type MeshProgress } from './useMeshGeometry';
 import { Viewport } from './Viewport';
 
@@ -121,8 +122,6 @@ const viewportsStyle: CSSProperties = {
   position: 'relative',
 };
 const panelStyle: CSSProperties = { flex: '0 0 280px', position: 'relative', minHeight: 0 };
-// Narrower inputs than leva's default leave room for labels such as "light color".
-const panelTheme = { sizes: { controlWidth: '150px' } };
 const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto', overflowAnchor: 'none' };
 
 /**
@@ -219,6 +218,9 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const drawn = useRef<number[]>([]);
   const slotCount = useRef(resolved.models.length);
   const ready = useRef(false);
+  // The leva panel is rendered after the first picture (bench/README.md: its render came before any GL work and
+  // delayed the first frame); its column is laid out from the start, so nothing moves when it appears.
+  const [panelShown, setPanelShown] = useState(false);
   const updateReady = useCallback(() => {
     const state = store.getState();
     let now = !state.meshPending && state.mesh !== null;
@@ -226,7 +228,10 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     if (now === ready.current) return;
     ready.current = now;
     rootRef.current?.setAttribute('data-ready', String(now));
-    if (now) callbacks.current.onReady?.();
+    if (now) {
+      startTransition(() => setPanelShown(true));
+      callbacks.current.onReady?.();
+    }
   }, [store]);
   const onDrawn = useCallback(
     (slot: number, version: number) => {
@@ -273,8 +278,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
   }, [toPNG, reportError]);
 
-  const levaStore = useCreateStore();
-  const setControls = useShadingControls(store, levaStore, controlValuesFor(resolved, linked), downloadPng);
 
   // Props flow into the store (and the panel follows) in the commit that changes them, so `data-ready` is
   // "false" before any frame of the old props can be taken for the new ones.
@@ -285,7 +288,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const lightColorHex = toHex(lightColor);
   const materialKey = JSON.stringify(material);
   const debugKey = JSON.stringify(resolved.debug);
-  const firstCommit = useRef(true);
   useLayoutEffect(() => {
     slotCount.current = modelsKey.split(',').length;
     store.change({
@@ -301,11 +303,9 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       scale: new Vector3(sx, sy, sz),
       debug: JSON.parse(debugKey) as ShadingChange['debug'],
     });
-    if (!firstCommit.current) setControls(controlValuesFor(resolved, linked));
-    firstCommit.current = false;
     // `material`, `lightColor` and `background` are new objects each render; their keys say when they changed.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, mode, pointSize, normalMatrix, sx, sy, sz, debugKey, setControls]);
+  }, [store, modelsKey, lx, ly, lz, lightColorHex, materialKey, materialName, zoom, backgroundHex, linked, mode, pointSize, normalMatrix, sx, sy, sz, debugKey]);
 
   // Student shaders: prepared (our includes resolved) when their text changes; a new text clears the old failure, and
   // an unknown include is a failure at once. Compile and link errors are found by the canvases.
@@ -342,6 +342,11 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   }, [propErrorText, reportError]);
 
   const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : ''].filter(Boolean).join('\n');
+  // No first picture to wait for (an error), or a download where the page waits anyway: the panel comes now.
+  const panelNow = panelShown || alert !== '' || Object.values(shaderErrors).some(Boolean) || meshStatus.state === 'error' || (meshStatus.state === 'loading' && meshStatus.progress?.phase === 'download');
+  useEffect(() => {
+    if (panelNow && !panelShown) setPanelShown(true);
+  }, [panelNow, panelShown]);
 
   return (
     <div ref={rootRef} className={className} style={{ ...rootStyle, ...style }} data-shading-viewports="" data-ready="false">
@@ -384,7 +389,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       {controls && (
         <div style={panelStyle} data-shading-panel="">
           <div style={panelScrollStyle} ref={keepPanelAtTopUntilUsed}>
-            <LevaPanel store={levaStore} fill flat theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />
+            {panelNow && <ShadingPanel store={store} values={controlValuesFor(resolved, linked)} onExport={downloadPng} />}
           </div>
         </div>
       )}

@@ -36,9 +36,10 @@ export function useMeshGeometry(
     store.change({ meshPending: true });
   }, [source, optionsKey, store]);
 
-  useEffect(() => {
+  // A layout effect, so the load starts before the first paint: a geometry given as such is ready a frame sooner.
+  useLayoutEffect(() => {
     const controller = new AbortController();
-    setStatus({ state: 'loading' });
+    setStatus((s) => (s.state === 'loading' && !s.progress ? s : { state: 'loading' }));
     if (source === undefined || source === null) {
       const error = new MeshError('MESH_EMPTY', 'No mesh given: pass a URL, a course-JSON object or a THREE.BufferGeometry as the `mesh` prop');
       setStatus({ state: 'error', error });

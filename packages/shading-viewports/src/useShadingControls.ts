@@ -78,6 +78,7 @@ export type LevaStore = ReturnType<typeof useCreateStore>;
 
 interface ChangeContext {
   fromPanel?: boolean;
+  initial?: boolean;
 }
 
 /**
@@ -93,8 +94,9 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
   // inputs when a page holds several instances.
   const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
   const fromPanel = <T,>(apply: (value: T) => void) => (value: T, _path: string, context: ChangeContext) => {
-    // Values that the component sets from its props are already in the store.
-    if (context.fromPanel) apply(value);
+    // Values that the component sets from its props are already in the store, and so are the values leva reports
+    // when the panel mounts (leva marks those as from the panel too, with `initial`).
+    if (context.fromPanel && !context.initial) apply(value);
   };
   const moveLight = (axis: 0 | 1 | 2) =>
     fromPanel((value: number) => {

@@ -1,0 +1,35 @@
+import { LevaPanel, useCreateStore } from 'leva';
+import { useLayoutEffect, useRef } from 'react';
+import type { ShadingStore } from './createShadingStore';
+import { useShadingControls, type ControlValues } from './useShadingControls';
+
+/** Props of an instance's leva panel. */
+export interface ShadingPanelProps {
+  /** The instance's store, which the panel writes. */
+  store: ShadingStore;
+  /** What the props say the panel shows; a change of them moves the panel's inputs. */
+  values: ControlValues;
+  /** The panel's export button. */
+  onExport: () => void;
+}
+
+// Narrower inputs than leva's default leave room for labels such as "light color".
+const panelTheme = { sizes: { controlWidth: '150px' } };
+
+/**
+ * The instance's own leva store and panel. Mounted only once the first picture is on screen (ShadingViewports), so
+ * the panel's inputs, like its DOM, cost nothing before the first frame; it starts from the values of that moment.
+ */
+export function ShadingPanel({ store, values, onExport }: ShadingPanelProps) {
+  const levaStore = useCreateStore();
+  const setControls = useShadingControls(store, levaStore, values, onExport);
+  // A prop change moves the panel (the store already has it); the user's own panel changes stay until then.
+  const valuesKey = JSON.stringify(values);
+  const shown = useRef(valuesKey);
+  useLayoutEffect(() => {
+    if (shown.current === valuesKey) return;
+    shown.current = valuesKey;
+    setControls(JSON.parse(valuesKey) as ControlValues);
+  }, [valuesKey, setControls]);
+  return <LevaPanel store={levaStore} fill flat theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />;
+}
