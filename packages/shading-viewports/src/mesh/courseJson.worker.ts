@@ -2,6 +2,7 @@
 // stays responsive, and hands the typed arrays back without copying them. It never builds three objects.
 import { MeshError } from './MeshError';
 import { readCourseMesh } from './parseCourseMesh';
+import { readCourseJsonBytes } from './readCourseJsonBytes';
 import { jsonKind, parseJson } from './readJson';
 import type { CourseJsonReply, CourseJsonRequest } from './courseJsonMessages';
 
@@ -17,13 +18,19 @@ scope.onmessage = ({ data: request }) => {
     return;
   }
   try {
-    const json = parseJson(new Uint8Array(request.bytes), request.where);
-    if (request.format !== 'course-json' && jsonKind(json) !== 'course-json') {
-      // Another JSON format: the main thread reads it, from the bytes it gets back.
-      scope.postMessage({ kind: 'other', bytes: request.bytes }, [request.bytes]);
-      return;
+    const options = { maxTriangles: request.maxTriangles };
+    // A plain course file is read straight from its bytes; anything else (or anything wrong) by the general path,
+    // whose messages say what is wrong.
+    let raw = readCourseJsonBytes(new Uint8Array(request.bytes), options);
+    if (!raw) {
+      const json = parseJson(new Uint8Array(request.bytes), request.where);
+      if (request.format !== 'course-json' && jsonKind(json) !== 'course-json') {
+        // Another JSON format: the main thread reads it, from the bytes it gets back.
+        scope.postMessage({ kind: 'other', bytes: request.bytes }, [request.bytes]);
+        return;
+      }
+      raw = readCourseMesh(json, options);
     }
-    const raw = readCourseMesh(json, { maxTriangles: request.maxTriangles });
     const transfer: Transferable[] = [raw.positions.buffer];
     if (raw.normals) transfer.push(raw.normals.buffer);
     if (raw.uvs) transfer.push(raw.uvs.buffer);

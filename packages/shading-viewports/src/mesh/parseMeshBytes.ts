@@ -6,6 +6,7 @@ import { OFF_THREAD_BYTES, readCourseJsonOffThread } from './readCourseJsonOffTh
 import { formatFromName } from './formatFromName';
 import { sniffFormat } from './sniffFormat';
 import { parseCourseMesh } from './parseCourseMesh';
+import { readCourseJsonBytes } from './readCourseJsonBytes';
 import { decodeText, jsonKind, parseJson } from './readJson';
 import { parseThreeJson } from './parseThreeJson';
 
@@ -56,6 +57,11 @@ async function parseOnThisThread(
 ): Promise<THREE.BufferGeometry> {
   const view = new Uint8Array(bytes);
   let format = detected;
+  if ((format === 'json' || format === 'course-json') && bytes.byteLength >= OFF_THREAD_BYTES) {
+    // A big file that could not go to the worker: the same byte reader the worker uses, else the general path below.
+    const raw = readCourseJsonBytes(view, options.maxTriangles !== undefined ? { maxTriangles: options.maxTriangles } : {});
+    if (raw) return buildGeometry(raw, options);
+  }
   if (format === 'json' || format === 'course-json' || format === 'three-json') {
     const json = parseJson(view, where);
     const kind = format === 'json' ? jsonKind(json) : format;
