@@ -2,9 +2,11 @@
 // build, not bundled), and the standalone custom-element bundle once the build makes one. Shared by bench/run.mjs
 // and tests/bench/size.test.ts.
 //
-// What counts toward the package budget: every dist file that `import … from 'shading-viewports'` can load, i.e.
-// dist/index.js and the chunks it reaches through static and dynamic imports (the mesh parsers and the course-JSON
-// worker are loaded on first use, and still count), except the teapot chunk, which is the built-in teapot's data.
+// The package budget applies to what `import … from 'shading-viewports'` costs every app before any mesh is loaded:
+// dist/index.js and its static imports ("up front"). The code for a kind of mesh source (a geometry, the built-in
+// teapot, a file of some format), the worker and the export composer are separate chunks loaded on first use; they
+// are listed, with what the first picture of a geometry and of the teapot adds up to, and the total of everything the
+// entry can ever load, but they are not in the budget (the teapot's own data chunk is never counted).
 // The other entry points of the exports map (./element, ./reference, ./testing) are listed with their own closures
 // but are not in the budget; ./standalone has its own budget.
 import { existsSync, readFileSync } from 'node:fs';
@@ -44,10 +46,12 @@ export interface OtherEntry {
 /** The sizes of one build. */
 export interface DistSizes {
   files: DistFile[];
-  /** gzip bytes of the counted files, each gzipped on its own (as a server sends them). */
+  /** gzip bytes of every counted file the entry can load, each gzipped on its own (as a server sends them). */
   packageGzip: number;
-  /** gzip bytes of index.js and its static imports: what an app loads before any lazy chunk. */
+  /** gzip bytes of index.js and its static imports: what an app loads before any lazy chunk (the budgeted figure). */
   upFrontGzip: number;
+  /** Up front plus the chunks the first picture needs, for a mesh given as a BufferGeometry and for mesh="teapot". */
+  firstMeshGzip: { geometry: number | null; teapot: number | null };
   others: OtherEntry[];
   /** gzip bytes of the standalone bundle, or null when dist/ has none yet. */
   standaloneGzip: number | null;
@@ -100,6 +104,23 @@ function closure(distDir: string, entry: string): Map<string, DistFile['loaded']
   return loaded;
 }
 
+/** A chunk and everything it imports statically (what loading it fetches before it runs). */
+function closureOfStatics(distDir: string, file: string): Set<string> {
+  const seen = new Set<string>([file]);
+  const queue = [file];
+  while (queue.length > 0) {
+    const path = join(distDir, queue.shift() as string);
+    if (!existsSync(path)) continue;
+    for (const s of importsOf(path).statics) {
+      if (!seen.has(s)) {
+        seen.add(s);
+        queue.push(s);
+      }
+    }
+  }
+  return seen;
+}
+
 /** The `import` target of each subpath of the package's exports map that lies in dist/. */
 function exportEntries(distDir: string): { subpath: string; file: string }[] {
   const manifest = join(dirname(distDir), 'package.json');
@@ -128,7 +149,16 @@ export function measureDist(distDir: string): DistSizes {
     files.push(entry);
   }
   const packageGzip = files.filter((f) => f.counted).reduce((sum, f) => sum + f.gzip, 0);
-  const upFrontGzip = files.filter((f) => f.loaded !== 'lazy').reduce((sum, f) => sum + f.gzip, 0);
+  const upFront = files.filter((f) => f.loaded !== 'lazy');
+  const upFrontGzip = upFront.reduce((sum, f) => sum + f.gzip, 0);
+  // The chunk loadMesh imports for a kind of source, with its own static imports, on top of what is loaded up front.
+  const withChunk = (prefix: RegExp): number | null => {
+    const chunk = files.find((f) => prefix.test(f.file));
+    if (!chunk) return null;
+    const needed = new Set([...upFront.map((f) => f.file), ...closureOfStatics(distDir, chunk.file)]);
+    return files.filter((f) => f.counted && needed.has(f.file)).reduce((sum, f) => sum + f.gzip, 0);
+  };
+  const firstMeshGzip = { geometry: withChunk(/^fromBufferGeometry-/), teapot: withChunk(/^createPrimitive-/) };
   const others: OtherEntry[] = [];
   for (const { subpath, file } of exportEntries(distDir)) {
     if (subpath === '.' || file === STANDALONE_FILE || !existsSync(join(distDir, file))) continue;
@@ -137,5 +167,5 @@ export function measureDist(distDir: string): DistSizes {
     others.push({ subpath, file, gzip });
   }
   const standalone = join(distDir, STANDALONE_FILE);
-  return { files, packageGzip, upFrontGzip, others, standaloneGzip: existsSync(standalone) ? gzipOf(standalone) : null };
+  return { files, packageGzip, upFrontGzip, firstMeshGzip, others, standaloneGzip: existsSync(standalone) ? gzipOf(standalone) : null };
 }

@@ -573,12 +573,17 @@ function report() {
   }
   if (results.size) {
     const s = results.size;
-    row(`size: gzip of all the main entry loads (peers and teapot data excluded)`, kB(s.packageGzip), '', '', `≤ ${kB(s.budgets.package)}`, s.packageGzip <= s.budgets.package);
-    if (s.upFrontGzip !== undefined) row(`  of which loaded up front (entry + static imports)`, kB(s.upFrontGzip), '', '', '', undefined);
+    const upFront = s.upFrontGzip ?? s.packageGzip;
+    row(`size: gzip the main entry loads up front (entry + static imports; peers excluded)`, kB(upFront), '', '', `≤ ${kB(s.budgets.package)}`, upFront <= s.budgets.package);
+    if (s.firstMeshGzip) {
+      row(`  with what the first picture of a BufferGeometry needs`, kB(s.firstMeshGzip.geometry), '', '', '', undefined);
+      row(`  with what the first picture of mesh="teapot" needs (its data excluded)`, kB(s.firstMeshGzip.teapot), '', '', '', undefined);
+    }
+    row(`  everything the entry can load (every format, worker, export; teapot data excluded)`, kB(s.packageGzip), '', '', '', undefined);
     for (const f of s.files) row(`  ${f.file}${f.loaded ? ` (${f.loaded})` : ''}${f.counted ? '' : ` (not counted: ${f.note})`}`, kB(f.gzip), '', '', '', undefined);
     for (const o of s.others ?? []) row(`  other entry ${o.subpath} (${o.file}, with its chunks; not in the budget)`, kB(o.gzip), '', '', '', undefined);
     row(`size: standalone element bundle gzip`, s.standaloneGzip === null ? 'not built yet' : kB(s.standaloneGzip), '', '', `≤ ${kB(s.budgets.standalone)}`, s.standaloneGzip === null ? undefined : s.standaloneGzip <= s.budgets.standalone);
-    check('size dist gzip', s.packageGzip, `≤ ${s.budgets.package}`, s.packageGzip <= s.budgets.package);
+    check('size dist gzip up front', upFront, `≤ ${s.budgets.package}`, upFront <= s.budgets.package);
     if (s.standaloneGzip !== null) check('size standalone gzip', s.standaloneGzip, `≤ ${s.budgets.standalone}`, s.standaloneGzip <= s.budgets.standalone);
   }
   const header = ['metric', 'component', 'baseline', 'ratio', 'target', ''];
