@@ -333,6 +333,8 @@ async function measureDrag(pages) {
   await page.open('profiling.html');
   await page.evaluate(() => window.bench.makeMesh(10_000));
   await page.evaluate(() => window.bench.mount());
+  // The panel mounts once the first picture is on screen.
+  await page.page.waitForFunction(() => [...document.querySelectorAll('label')].some((l) => l.textContent?.trim() === 'light x'));
   const slider = await page.evaluate(() => {
     const label = [...document.querySelectorAll('label')].find((l) => l.textContent?.trim() === 'light x');
     const input = label && document.getElementById(label.htmlFor);
