@@ -37,6 +37,10 @@ const NULL = 'null';
 
 /** Where the last readNumber call stopped (the byte after the number); one module slot instead of a result object. */
 let numberEnd = 0;
+/** Where the last nextItem call found the array's ']'. */
+let listEnd = 0;
+/** nextItem's answer at the closing ']'. */
+const LIST_END = -1;
 
 /** One array being read: its buffer grows by doubling and is cut to `length` at the end. */
 interface Growing<T extends Float32Array | Uint32Array> {
@@ -162,20 +166,14 @@ function readFloats(bytes: Uint8Array, i: number, list: Growing<Float32Array>): 
     }
     data[count++] = value;
     i = numberEnd;
-    let c = bytes[i] as number;
-    while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
-    if (c === COMMA) {
-      c = bytes[++i] as number;
-      while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
-    } else if (c === CLOSE_BRACKET) {
-      break;
-    } else {
-      return -1;
-    }
+    const next = nextItem(bytes, i);
+    if (next === LIST_END) break;
+    if (next < 0) return -1;
+    i = next;
   }
   list.data = data;
   list.length = count;
-  return i + 1;
+  return listEnd + 1;
 }
 
 /**
@@ -217,21 +215,32 @@ function readIndices(bytes: Uint8Array, i: number, list: Growing<Uint32Array>): 
       data = bigger;
     }
     data[count++] = k;
-    c = bytes[i] as number;
-    while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
-    if (c === COMMA) {
-      c = bytes[++i] as number;
-      while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
-    } else if (c === CLOSE_BRACKET) {
-      break;
-    } else {
-      return -1;
-    }
+    const next = nextItem(bytes, i);
+    if (next === LIST_END) break;
+    if (next < 0) return -1;
+    i = next;
   }
   list.data = data;
   list.length = count;
   list.max = max;
-  return i + 1;
+  return listEnd + 1;
+}
+
+/**
+ * After an array item that ends before `i`: the start of the next item (after the comma and white space), LIST_END at
+ * the closing ']' (its position in listEnd), or -2 for anything else.
+ */
+function nextItem(bytes: Uint8Array, i: number): number {
+  let c = bytes[i] as number;
+  while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
+  if (c === CLOSE_BRACKET) {
+    listEnd = i;
+    return LIST_END;
+  }
+  if (c !== COMMA) return -2;
+  c = bytes[++i] as number;
+  while (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) c = bytes[++i] as number;
+  return i;
 }
 
 /**
