@@ -322,6 +322,23 @@ test.describe('debug views', () => {
     expect(MODELS.filter((m) => countDifferent(before[m]!, after[m]!, 0) > 0)).toEqual(['gouraud']);
     expect(rgbAt(after.gouraud!, SIZE / 2, SIZE / 2)[2]).toBeGreaterThanOrEqual(250);
   });
+
+  test("the panel lists debug folders for the instance's own models only, and follows a change of models", async ({ page }) => {
+    await openHarness(page);
+    const withModels = (models: string[]) => ({ ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true, models }, width: 1240 });
+    const folders = page.locator('#a [data-shading-panel]').getByText(/^debug (flat|gouraud|phong)$/);
+    await renderInstances(page, [withModels(['phong'])]);
+    await waitReady(page, 'a');
+    await expect(folders).toHaveText(['debug phong']);
+    // The user's own panel change survives the change of models.
+    const lightX = page.locator('#a [data-shading-panel]').getByLabel('light x', { exact: true });
+    await lightX.fill('-7');
+    await lightX.press('Enter');
+    await renderInstances(page, [withModels(['flat', 'phong'])]);
+    await waitReady(page, 'a');
+    await expect(folders).toHaveText(['debug flat', 'debug phong']);
+    await expect(lightX).toHaveValue('-7.0');
+  });
 });
 
 test.describe('PNG export', () => {

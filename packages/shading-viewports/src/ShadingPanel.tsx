@@ -1,6 +1,7 @@
 import { LevaPanel, useCreateStore } from 'leva';
 import { useLayoutEffect, useRef } from 'react';
 import type { ShadingStore } from './createShadingStore';
+import type { ShadingModel } from './shadingModels';
 import { useShadingControls, type ControlValues } from './useShadingControls';
 
 /** Props of an instance's leva panel. */
@@ -11,6 +12,8 @@ export interface ShadingPanelProps {
   values: ControlValues;
   /** The panel's export button. */
   onExport: () => void;
+  /** The instance's models, left to right: each has a folder of debug views. */
+  models: readonly ShadingModel[];
 }
 
 // Narrower inputs than leva's default leave room for labels such as "light color".
@@ -20,9 +23,9 @@ const panelTheme = { sizes: { controlWidth: '150px' } };
  * The instance's own leva store and panel. Mounted only once the first picture is on screen (ShadingViewports), so
  * the panel's inputs, like its DOM, cost nothing before the first frame; it starts from the values of that moment.
  */
-export function ShadingPanel({ store, values, onExport }: ShadingPanelProps) {
+export function ShadingPanel({ store, values, onExport, models }: ShadingPanelProps) {
   const levaStore = useCreateStore();
-  const setControls = useShadingControls(store, levaStore, values, onExport);
+  const setControls = useShadingControls(store, levaStore, values, onExport, models);
   // A prop change moves the panel (the store already has it); the user's own panel changes stay until then.
   const valuesKey = JSON.stringify(values);
   const shown = useRef(valuesKey);

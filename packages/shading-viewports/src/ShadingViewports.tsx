@@ -389,7 +389,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       {controls && (
         <div style={panelStyle} data-shading-panel="">
           <div style={panelScrollStyle} ref={keepPanelAtTopUntilUsed}>
-            {panelNow && <ShadingPanel store={store} values={controlValuesFor(resolved, linked)} onExport={downloadPng} />}
+            {panelNow && <ShadingPanel store={store} values={controlValuesFor(resolved, linked)} onExport={downloadPng} models={resolved.models} />}
           </div>
         </div>
       )}

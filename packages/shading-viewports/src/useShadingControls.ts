@@ -1,5 +1,5 @@
 import { button, folder, useControls, type useCreateStore } from 'leva';
-import { useCallback, useId, useRef } from 'react';
+import { useCallback, useId, useLayoutEffect, useRef } from 'react';
 import { Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
 import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName } from './materialPresets';
@@ -87,9 +87,18 @@ interface ChangeContext {
  * never re-renders React. A folder per model holds its debug views; the last button downloads the PNG export
  * (`onExport`). Returns leva's `set`, with which the component makes the panel follow its props.
  */
-export function useShadingControls(store: ShadingStore, levaStore: LevaStore, initial: ControlValues, onExport: () => void) {
+export function useShadingControls(
+  store: ShadingStore,
+  levaStore: LevaStore,
+  initial: ControlValues,
+  onExport: () => void,
+  models: readonly ShadingModel[] = SHADING_MODELS,
+) {
   const exportRef = useRef(onExport);
   exportRef.current = onExport;
+  // Only the instance's own models have a debug folder; leva asks each folder's `render` whether to show it.
+  const modelsRef = useRef(models);
+  modelsRef.current = models;
   // leva uses each key as the id of its input: a per-instance suffix keeps labels pointing at their own panel's
   // inputs when a page holds several instances.
   const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
@@ -134,7 +143,7 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
             return [`${key}${suffix}`, { value: initial.debug[key], label: view, onChange: setDebug(model, view) }];
           }),
         ),
-        { collapsed: true },
+        { collapsed: true, render: () => modelsRef.current.includes(model) },
       ),
     ]),
   );
@@ -216,5 +225,13 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, in
     },
     [setSuffixed, suffix],
   );
+  // leva works out which folders show when its store changes: a change of models gives it an (empty) change.
+  const modelsKey = models.join(',');
+  const shownModels = useRef(modelsKey);
+  useLayoutEffect(() => {
+    if (shownModels.current === modelsKey) return;
+    shownModels.current = modelsKey;
+    setControls({});
+  }, [modelsKey, setControls]);
   return setControls;
 }
