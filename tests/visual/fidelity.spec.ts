@@ -409,6 +409,29 @@ test.describe('PNG export', () => {
     for (const model of MODELS) expect(countDifferent(after[model]!, screen[model]!, 0), model).toBe(0);
   });
 
+  test("toPNG shows a failed student shader's message over its viewport, as the page does", async ({ page }) => {
+    await openHarness(page);
+    await renderInstances(page, [instance('a', 'sphere', { shaders: { phong: UNDECLARED } })]);
+    await waitReady(page, 'a');
+    await expect(page.locator('#a [data-shading="phong"] [data-shading-error]')).toBeVisible();
+    const screen = await pictures(page, 'a');
+    const image = await exported(page, 'a', { labels: false });
+    const phong = crop(image, 2 * (SIZE + 2), SIZE, SIZE);
+    // The box (6 px in from the sides and bottom, 26 px from the top): dark red at 0.94 over the 0x262626 background.
+    const expected = [Math.round(60 * 0.94 + 0x26 * 0.06), Math.round(12 * 0.94 + 0x26 * 0.06), Math.round(12 * 0.94 + 0x26 * 0.06)];
+    for (const [x, y] of [[SIZE - 12, SIZE - 12], [12, SIZE - 12]] as const) {
+      rgbAt(phong, x, y).forEach((v, c) => expect(Math.abs(v - expected[c]!), `box at (${x}, ${y})`).toBeLessThanOrEqual(2));
+    }
+    expect(rgbAt(phong, 3, SIZE / 2), 'the background outside the box').toEqual([0x26, 0x26, 0x26]);
+    // The message's text: light pixels inside the box.
+    let light = 0;
+    for (let y = 26; y < 80; y++) for (let x = 6; x < SIZE - 6; x++) if (rgbAt(phong, x, y)[0] > 200) light++;
+    expect(light, 'text in the box').toBeGreaterThan(100);
+    for (const [i, model] of (['flat', 'gouraud'] as const).entries()) {
+      expect(differentOutsideLabel(crop(image, i * (SIZE + 2), SIZE, SIZE), screen[model]!), `${model}: export equals the canvas`).toBe(0);
+    }
+  });
+
   test('toPNG refuses bad options with a sentence; the panel button downloads shading-viewports.png', async ({ page }) => {
     await openHarness(page);
     await renderInstances(page, [{ ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true }, width: 1240 }]);

@@ -48,8 +48,16 @@ export function exportLayout(sizes: readonly { width: number; height: number }[]
   return { width: Math.max(0, x - gap), height: Math.max(0, ...sizes.map((s) => s.height)), gap, cells };
 }
 
-/** Draws the captured viewports side by side into one 2D canvas, with their labels, and encodes it as PNG. */
-export async function composePng(images: readonly CapturedImage[], models: readonly ShadingModel[], labels: boolean): Promise<Blob> {
+/**
+ * Draws the captured viewports side by side into one 2D canvas, with their labels and, over a viewport whose student
+ * shader failed, its message as the page shows it; encodes it as PNG.
+ */
+export async function composePng(
+  images: readonly CapturedImage[],
+  models: readonly ShadingModel[],
+  labels: boolean,
+  errors: readonly (string | null)[] = [],
+): Promise<Blob> {
   const pixelRatio = images[0]?.pixelRatio ?? 1;
   const layout = exportLayout(images, pixelRatio);
   const canvas = document.createElement('canvas');
@@ -62,6 +70,10 @@ export async function composePng(images: readonly CapturedImage[], models: reado
   images.forEach((image, i) => {
     const cell = layout.cells[i] as ExportCell;
     context.putImageData(new ImageData(image.data as Uint8ClampedArray<ArrayBuffer>, image.width, image.height), cell.x, cell.y);
+  });
+  images.forEach((_image, i) => {
+    const message = errors[i];
+    if (message) drawErrorBox(context, layout.cells[i] as ExportCell, message, pixelRatio);
   });
   if (labels) {
     // The on-screen label: semi-bold 12 px, light grey, a soft dark shadow under it.
@@ -78,4 +90,58 @@ export async function composePng(images: readonly CapturedImage[], models: reado
   return new Promise((resolve, reject) => {
     canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('toPNG: the browser could not encode the PNG'))), 'image/png');
   });
+}
+
+// As the page's error box (ShadingViewports.tsx): 6 px from the sides and bottom, 26 px from the top, 6 × 8 px
+// padding, 11 px monospace type with a line height of 1.35, light red on dark red with a red border.
+const BOX = { side: 6, top: 26, paddingX: 8, paddingY: 6, font: 11, line: 1.35 };
+
+/** A failed viewport's message in the box the page shows over it, wrapped to its width and cut at its bottom. */
+function drawErrorBox(context: CanvasRenderingContext2D, cell: ExportCell, message: string, pixelRatio: number): void {
+  const px = (v: number) => v * pixelRatio;
+  const x = cell.x + px(BOX.side);
+  const y = cell.y + px(BOX.top);
+  const width = cell.width - 2 * px(BOX.side);
+  const height = cell.height - px(BOX.top) - px(BOX.side);
+  if (width <= 0 || height <= 0) return;
+  context.save();
+  context.fillStyle = 'rgba(60, 12, 12, 0.94)';
+  context.fillRect(x, y, width, height);
+  context.strokeStyle = '#e06666';
+  context.lineWidth = pixelRatio;
+  context.strokeRect(x + pixelRatio / 2, y + pixelRatio / 2, width - pixelRatio, height - pixelRatio);
+  context.beginPath();
+  context.rect(x, y, width, height);
+  context.clip();
+  context.fillStyle = '#ffe9e9';
+  context.font = `${px(BOX.font)}px ui-monospace, SFMono-Regular, Menlo, Consolas, monospace`;
+  context.textBaseline = 'top';
+  const lineHeight = px(BOX.font * BOX.line);
+  const room = width - 2 * px(BOX.paddingX);
+  let line = 0;
+  for (const text of wrapLines(context, message, room)) {
+    const top = y + px(BOX.paddingY) + line * lineHeight;
+    if (top > y + height) break;
+    context.fillText(text, x + px(BOX.paddingX), top);
+    line++;
+  }
+  context.restore();
+}
+
+/** The message's lines, each broken where it would pass `room` (at a space when there is one, as pre-wrap does). */
+function wrapLines(context: CanvasRenderingContext2D, message: string, room: number): string[] {
+  const out: string[] = [];
+  for (const paragraph of message.split('\n')) {
+    let rest = paragraph;
+    while (rest.length > 0 && context.measureText(rest).width > room) {
+      let cut = rest.length;
+      while (cut > 1 && context.measureText(rest.slice(0, cut)).width > room) cut--;
+      const space = rest.lastIndexOf(' ', cut);
+      if (space > 0) cut = space + 1;
+      out.push(rest.slice(0, cut));
+      rest = rest.slice(cut);
+    }
+    out.push(rest);
+  }
+  return out;
 }

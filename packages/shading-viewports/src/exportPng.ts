@@ -27,7 +27,7 @@ export function resolveExportOptions(options: unknown): { scale: number; labels:
 
 /**
  * The export of one instance: every viewport drawn again by its own canvas at `scale` times its resolution and read
- * back in this very task, then put side by side. Rejects when a viewport has no canvas at the moment (one released
+ * back in this very task, then put side by side, a failed student shader's message over its viewport as on the page. Rejects when a viewport has no canvas at the moment (one released
  * while scrolled off screen, say) or the options are bad.
  */
 export async function exportViewportsPng(store: ShadingStore, models: readonly ShadingModel[], options?: ExportPngOptions): Promise<Blob> {
@@ -38,9 +38,11 @@ export async function exportViewportsPng(store: ShadingStore, models: readonly S
     if (!capture) throw new Error(`toPNG: the ${model} viewport has no canvas right now (not mounted, or released off screen)`);
     images.push(capture(scale));
   });
+  const { shaderErrors } = store.getState();
+  const errors = models.map((model) => shaderErrors[model]?.message ?? null);
   // The composing code loads on the first export; the pixels above were read in this very call.
   const { composePng } = await import('./composePng');
-  return composePng(images, models, labels);
+  return composePng(images, models, labels, errors);
 }
 
 /** Saves a blob as a file through a temporary link (the browser's download). */
