@@ -11,7 +11,6 @@ import {
   type CSSProperties,
   type Ref,
 } from 'react';
-import { createPortal } from 'react-dom';
 import { Vector3 } from 'three';
 import { createShadingStore, type ShadingChange, type ShadingStore } from './createShadingStore';
 import type { DebugInput } from './debugViews';
@@ -194,7 +193,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const [store] = useState<ShadingStore>(createShadingStore);
   const uniforms = useMemo(createShadingUniforms, []);
   const rootRef = useRef<HTMLDivElement>(null);
-  const viewportsRef = useRef<HTMLDivElement>(null);
   const callbacks = useRef({ onReady, onError });
   callbacks.current = { onReady, onError };
 
@@ -330,11 +328,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   // A failed student shader's message goes inside its own viewport's [data-shading] element.
   const shaderErrorsNow = useCallback(() => store.getState().shaderErrors, [store]);
   const shaderErrors = useSyncExternalStore(store.subscribe, shaderErrorsNow, shaderErrorsNow);
-  const [cells, setCells] = useState<HTMLElement[]>([]);
-  useLayoutEffect(() => {
-    const found = Array.from(viewportsRef.current?.querySelectorAll<HTMLElement>('[data-shading]') ?? []);
-    setCells((current) => (current.length === found.length && current.every((cell, i) => cell === found[i]) ? current : found));
-  });
 
   const propErrorText = propErrors.join('\n');
   useEffect(() => {
@@ -350,7 +343,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
 
   return (
     <div ref={rootRef} className={className} style={{ ...rootStyle, ...style }} data-shading-viewports="" data-ready="false">
-      <div ref={viewportsRef} style={viewportsStyle}>
+      <div style={viewportsStyle}>
         {resolved.models.map((model, slot) => (
           <Viewport
             key={`${slot}:${model}`}
@@ -361,20 +354,15 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             onDrawn={onDrawn}
             antialias={antialias}
             background={backgroundHex}
+            overlay={
+              shaderErrors[model] && (
+                <pre role="alert" style={shaderErrorStyle} data-shading-error={shaderErrors[model].stage}>
+                  {shaderErrors[model].message}
+                </pre>
+              )
+            }
           />
         ))}
-        {resolved.models.map((model, slot) => {
-          const error = shaderErrors[model];
-          const cell = cells[slot];
-          if (!error || !cell) return null;
-          return createPortal(
-            <pre role="alert" style={shaderErrorStyle} data-shading-error={error.stage}>
-              {error.message}
-            </pre>,
-            cell,
-            `shader-error:${slot}:${model}`,
-          );
-        })}
         {alert && (
           <div role="alert" style={alertStyle}>
             {alert}

@@ -1,5 +1,5 @@
 import type { RootState } from '@react-three/fiber';
-import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent } from 'react';
+import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
 import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from './createShadingStore';
@@ -25,6 +25,8 @@ export interface ViewportProps {
   antialias: boolean;
   /** CSS background shown before the first frame. */
   background: string;
+  /** Shown over the picture, inside the cell (a failed student shader's message). */
+  overlay?: ReactNode;
 }
 
 const X_AXIS = new Vector3(1, 0, 0);
@@ -77,7 +79,7 @@ const labelStyle: CSSProperties = {
  * its canvas has focus) rotates the model in this viewport only, unless the instance is linked; a double-click
  * resets the view.
  */
-export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, background }: ViewportProps) {
+export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, background, overlay }: ViewportProps) {
   const drag = useRef<{ pointerId: number; x: number; y: number } | null>(null);
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
@@ -213,6 +215,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       <span style={labelStyle} aria-hidden="true">
         {SHADING_MODEL_LABELS[model]}
       </span>
+      {overlay}
     </div>
   );
 }
