@@ -29,8 +29,9 @@ import { SHADING_MODELS } from '../../../packages/shading-viewports/src/shadingM
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
-import { glCensus, resetDraws, webglCounters } from './instrumentWebGL';
+import { resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
+import { sharedDriver } from './sharedDriver';
 
 interface View {
   renderer: WebGLRenderer;
@@ -131,24 +132,7 @@ const bench: BenchPage = {
     const frame = await drawn;
     return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })), contextAttributes: contextAttributesOf(host) };
   },
-  frame() {
-    const canvas = host.querySelector('canvas');
-    if (!canvas) throw new Error('mount first');
-    const start = performance.now();
-    const drawn = whenReadyAndDrawn(host, start);
-    canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
-    return drawn;
-  },
-  glCensus(frames) {
-    return glCensus(async () => {
-      for (let i = 0; i < frames; i++) await bench.frame();
-    });
-  },
-  async idle(ms) {
-    resetDraws();
-    await new Promise((wake) => setTimeout(wake, ms));
-    return webglCounters.draws;
-  },
+  ...sharedDriver(host),
   unmount() {
     for (const view of views) {
       view.material.dispose();

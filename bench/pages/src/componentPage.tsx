@@ -7,8 +7,9 @@ import type { BufferGeometry } from 'three';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult, type PageCounters } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
-import { glCensus, resetDraws, webglCounters } from './instrumentWebGL';
+import { resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
+import { sharedDriver } from './sharedDriver';
 
 const PANEL_WIDTH = 280; // the component's panel column
 const GAP = 2; // the component's gap between viewports
@@ -55,24 +56,7 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
       const canvases = Array.from(host.querySelectorAll('canvas')).map((c) => ({ width: c.width, height: c.height }));
       return { ...frame, canvases, contextAttributes: contextAttributesOf(host) };
     },
-    frame() {
-      const canvas = host.querySelector('canvas');
-      if (!canvas) throw new Error('mount first');
-      const start = performance.now();
-      const drawn = whenReadyAndDrawn(host, start);
-      canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
-      return drawn;
-    },
-    glCensus(frames) {
-      return glCensus(async () => {
-        for (let i = 0; i < frames; i++) await bench.frame();
-      });
-    },
-    async idle(ms) {
-      resetDraws();
-      await new Promise((wake) => setTimeout(wake, ms));
-      return webglCounters.draws;
-    },
+    ...sharedDriver(host),
     unmount() {
       root?.unmount();
       root = null;
