@@ -159,11 +159,7 @@ function readFloats(bytes: Uint8Array, i: number, list: Growing<Float32Array>): 
     const value = readNumber(bytes, i);
     // NaN: not a JSON number. Past FLOAT32_OVERFLOW the general path's float32 is infinite, which it rejects.
     if (!(value < FLOAT32_OVERFLOW && value > -FLOAT32_OVERFLOW)) return -1;
-    if (count === data.length) {
-      const bigger = new Float32Array(data.length * 2);
-      bigger.set(data);
-      data = bigger;
-    }
+    if (count === data.length) data = doubled(data, new Float32Array(data.length * 2));
     data[count++] = value;
     i = numberEnd;
     const next = nextItem(bytes, i);
@@ -209,11 +205,7 @@ function readIndices(bytes: Uint8Array, i: number, list: Growing<Uint32Array>): 
     // NaN fails every comparison.
     if (!(k >= 0 && k < INDEX_LIMIT && Math.floor(k) === k)) return -1;
     if (k > max) max = k;
-    if (count === data.length) {
-      const bigger = new Uint32Array(data.length * 2);
-      bigger.set(data);
-      data = bigger;
-    }
+    if (count === data.length) data = doubled(data, new Uint32Array(data.length * 2));
     data[count++] = k;
     const next = nextItem(bytes, i);
     if (next === LIST_END) break;
@@ -224,6 +216,12 @@ function readIndices(bytes: Uint8Array, i: number, list: Growing<Uint32Array>): 
   list.length = count;
   list.max = max;
   return listEnd + 1;
+}
+
+/** `bigger` with `data` copied to its start: a full buffer grown by doubling. */
+function doubled<T extends Float32Array | Uint32Array>(data: T, bigger: T): T {
+  bigger.set(data);
+  return bigger;
 }
 
 /**
