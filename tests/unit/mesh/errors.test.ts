@@ -163,6 +163,36 @@ describe('never anything but a MeshError, never synchronously', () => {
   });
 });
 
+describe('a BufferGeometry with bad numbers', () => {
+  /** The sphere with one number or one index changed (a copy: the sphere's own arrays are not touched). */
+  function broken(change: { attribute?: string; at?: number; value: number; indexAt?: number }): THREE.BufferGeometry {
+    const sphere = new THREE.SphereGeometry(1, 12, 8);
+    const geometry = new THREE.BufferGeometry();
+    for (const name of ['position', 'normal', 'uv']) geometry.setAttribute(name, (sphere.getAttribute(name) as THREE.BufferAttribute).clone());
+    const index = (sphere.getIndex() as THREE.BufferAttribute).clone();
+    geometry.setIndex(index);
+    if (change.attribute) (geometry.getAttribute(change.attribute).array as Float32Array)[change.at ?? 0] = change.value;
+    if (change.indexAt !== undefined) (index.array as Uint16Array)[change.indexAt] = change.value;
+    return geometry;
+  }
+
+  it('MESH_NAN names the attribute, the vertex and the value, for NaN and both infinities', async () => {
+    await expectMeshError(loadMesh(broken({ attribute: 'position', at: 31, value: NaN })), 'MESH_NAN', /position 10 has a component that is NaN/);
+    await expectMeshError(loadMesh(broken({ attribute: 'normal', at: 3, value: Infinity })), 'MESH_NAN', /normal 1 has a component that is Infinity/);
+    await expectMeshError(loadMesh(broken({ attribute: 'uv', at: 5, value: -Infinity })), 'MESH_NAN', /texture coordinate 2 has a component that is -Infinity/);
+  });
+
+  it('MESH_INDEX_RANGE names the index entry and the vertex count for a Uint16 index past the last vertex', async () => {
+    const vertices = new THREE.SphereGeometry(1, 12, 8).getAttribute('position').count;
+    await expectMeshError(loadMesh(broken({ indexAt: 7, value: vertices })), 'MESH_INDEX_RANGE', new RegExp(`index 7 is ${vertices} but the mesh has ${vertices} vertices`));
+  });
+
+  it('a clean copy of the same sphere loads', async () => {
+    const geometry = await loadMesh(broken({ value: 0 }));
+    expect(triangleCount(geometry)).toBeGreaterThan(0);
+  });
+});
+
 describe('"__proto__" and friends', () => {
   const prototypeKeys = (): string[] => Object.getOwnPropertyNames(Object.prototype).sort();
   const before = prototypeKeys();

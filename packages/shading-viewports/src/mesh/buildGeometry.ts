@@ -119,7 +119,7 @@ function assertChecked(
   assertFinite(positions, 3, label, 'position');
   if (normals) assertFinite(normals, 3, label, 'normal');
   if (uvs) assertFinite(uvs, 2, label, 'texture coordinate');
-  if (index) {
+  if (index && !(isIndexArray(index) && largest(index) < vertexCount)) {
     for (let i = 0; i < index.length; i++) {
       const k = index[i] as number;
       if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
@@ -134,11 +134,22 @@ function emptyError(label: string): MeshError {
 }
 
 function assertFinite(values: Float32Array, itemSize: number, label: string, what: string): void {
+  // x * 0 is 0 for every finite x and NaN for NaN and ±Infinity: one multiply-add per number says whether to look.
+  let probe = 0;
+  for (let i = 0; i < values.length; i++) probe += (values[i] as number) * 0;
+  if (probe === 0) return;
   for (let i = 0; i < values.length; i++) {
     if (!Number.isFinite(values[i])) {
       throw new MeshError('MESH_NAN', `${label}: ${what} ${Math.floor(i / itemSize)} has a component that is ${values[i]}; every number must be finite.`);
     }
   }
+}
+
+/** The largest entry of an integer index (whose entries are whole and not negative by their type). */
+function largest(index: Uint16Array | Uint32Array): number {
+  let max = 0;
+  for (let i = 0; i < index.length; i++) if ((index[i] as number) > max) max = index[i] as number;
+  return max;
 }
 
 function isIndexArray(index: ArrayLike<number> | null): index is Uint16Array | Uint32Array {
