@@ -104,23 +104,6 @@ function closure(distDir: string, entry: string): Map<string, DistFile['loaded']
   return loaded;
 }
 
-/** A chunk and everything it imports statically (what loading it fetches before it runs). */
-function closureOfStatics(distDir: string, file: string): Set<string> {
-  const seen = new Set<string>([file]);
-  const queue = [file];
-  while (queue.length > 0) {
-    const path = join(distDir, queue.shift() as string);
-    if (!existsSync(path)) continue;
-    for (const s of importsOf(path).statics) {
-      if (!seen.has(s)) {
-        seen.add(s);
-        queue.push(s);
-      }
-    }
-  }
-  return seen;
-}
-
 /** The `import` target of each subpath of the package's exports map that lies in dist/. */
 function exportEntries(distDir: string): { subpath: string; file: string }[] {
   const manifest = join(dirname(distDir), 'package.json');
@@ -155,7 +138,9 @@ export function measureDist(distDir: string): DistSizes {
   const withChunk = (prefix: RegExp): number | null => {
     const chunk = files.find((f) => prefix.test(f.file));
     if (!chunk) return null;
-    const needed = new Set([...upFront.map((f) => f.file), ...closureOfStatics(distDir, chunk.file)]);
+    // The chunk and what it imports statically: what loading it fetches before it runs.
+    const statics = [...closure(distDir, chunk.file)].filter(([, how]) => how !== 'lazy').map(([file]) => file);
+    const needed = new Set([...upFront.map((f) => f.file), ...statics]);
     return files.filter((f) => f.counted && needed.has(f.file)).reduce((sum, f) => sum + f.gzip, 0);
   };
   const firstMeshGzip = { geometry: withChunk(/^fromBufferGeometry-/), teapot: withChunk(/^createPrimitive-/) };

@@ -219,6 +219,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   // The leva panel is rendered after the first picture (bench/README.md: its render came before any GL work and
   // delayed the first frame); its column is laid out from the start, so nothing moves when it appears.
   const [panelShown, setPanelShown] = useState(false);
+  const firstPicture = useRef(false);
   const updateReady = useCallback(() => {
     const state = store.getState();
     let now = !state.meshPending && state.mesh !== null;
@@ -227,7 +228,9 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     ready.current = now;
     rootRef.current?.setAttribute('data-ready', String(now));
     if (now) {
-      startTransition(() => setPanelShown(true));
+      // Once: later frames (a drag turns ready off and on each frame) have nothing to ask of React.
+      if (!firstPicture.current) startTransition(() => setPanelShown(true));
+      firstPicture.current = true;
       callbacks.current.onReady?.();
     }
   }, [store]);
@@ -275,7 +278,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const downloadPng = useCallback(() => {
     toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
   }, [toPNG, reportError]);
-
 
   // Props flow into the store (and the panel follows) in the commit that changes them, so `data-ready` is
   // "false" before any frame of the old props can be taken for the new ones.

@@ -110,14 +110,16 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       },
       grant: () => setLive(true),
     };
+    // On unmount: the budget counts this canvas's context until the browser has lost it.
+    const letGo = () => {
+      const going = three.current ? three.current.gl.getContext() : null;
+      three.current = null;
+      releaseContext(holder, going);
+    };
     if (typeof IntersectionObserver === 'undefined') {
       holder.visible = true;
       if (acquireContext(holder)) setLive(true);
-      return () => {
-        const going = three.current ? three.current.gl.getContext() : null;
-        three.current = null;
-        releaseContext(holder, going);
-      };
+      return letGo;
     }
     // Only viewports on or near the screen hold a context; the margin (half a screen) starts them before they scroll in.
     const rect = cell.getBoundingClientRect();
@@ -141,9 +143,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
     observer.observe(cell);
     return () => {
       observer.disconnect();
-      const going = three.current ? three.current.gl.getContext() : null;
-      three.current = null;
-      releaseContext(holder, going);
+      letGo();
     };
   }, []);
 
