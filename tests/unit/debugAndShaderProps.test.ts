@@ -1,8 +1,8 @@
 // Proves that the `debug` and `shaders` props are read as documented: all views off by default, each bad entry named
 // in a sentence and left out while the good ones are kept. It does not render anything.
 import { describe, expect, it } from 'vitest';
-import { resolveProps } from '../../packages/shading-viewports/src/resolveProps';
-import { controlValuesFor, debugControlKey } from '../../packages/shading-viewports/src/useShadingControls';
+import { resolveProps } from '../../packages/shading-viewports/src/props/resolveProps';
+import { controlValuesFor, debugControlKey } from '../../packages/shading-viewports/src/panel/useShadingControls';
 
 const OFF = { normals: false, wireframe: false, light: false };
 const SHADER = { vertexShader: 'void main() { gl_Position = vec4(position, 1.0); }', fragmentShader: 'out vec4 c; void main() { c = vec4(1.0); }' };

@@ -1,8 +1,8 @@
 // Proves the layout maths of the PNG export (sizes, positions, gaps and label places at any pixel ratio) and the
 // checks of toPNG's options. It does not draw or encode anything (the Playwright suite does).
 import { describe, expect, it } from 'vitest';
-import { exportLayout } from '../../packages/shading-viewports/src/composePng';
-import { resolveExportOptions } from '../../packages/shading-viewports/src/exportPng';
+import { exportLayout } from '../../packages/shading-viewports/src/export/composePng';
+import { resolveExportOptions } from '../../packages/shading-viewports/src/export/exportPng';
 
 describe('exportLayout', () => {
   it('three 320 px viewports at pixel ratio 1: side by side, 2 px apart, 964 x 320', () => {

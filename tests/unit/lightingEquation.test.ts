@@ -1,8 +1,8 @@
 // Proves the TypeScript lighting equation (used by the visual tests to compute expected pixels) against values worked
 // out by hand from the course's formula. It does not run the GLSL (the Playwright suite compares pixels to this).
 import { describe, expect, it } from 'vitest';
-import { phongLighting } from '../../packages/shading-viewports/src/lightingEquation';
-import type { PhongMaterial } from '../../packages/shading-viewports/src/materialPresets';
+import { phongLighting } from '../../packages/shading-viewports/src/core/lightingEquation';
+import type { PhongMaterial } from '../../packages/shading-viewports/src/core/materialPresets';
 
 const white = [1, 1, 1] as const;
 const material: PhongMaterial = { ambient: [0.1, 0.2, 0.3], diffuse: [0.5, 0.4, 0.3], specular: [0.2, 0.3, 0.4], shininess: 10 };

@@ -1,9 +1,9 @@
 // Proves that props are read as documented (defaults, colours taken as written, presets) and that every bad value
 // gets a sentence naming the prop. It does not render anything.
 import { describe, expect, it } from 'vitest';
-import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/materialPresets';
-import { parseColor, toHex } from '../../packages/shading-viewports/src/parseColor';
-import { resolveProps } from '../../packages/shading-viewports/src/resolveProps';
+import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
+import { parseColor, toHex } from '../../packages/shading-viewports/src/core/parseColor';
+import { resolveProps } from '../../packages/shading-viewports/src/props/resolveProps';
 
 describe('parseColor', () => {
   it('takes hex colours as written, with no sRGB conversion', () => {

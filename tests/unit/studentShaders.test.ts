@@ -2,9 +2,9 @@
 // GLSL preprocessor does with #line), that an unknown include fails with a sentence, and what an error message holds.
 // It does not compile GLSL (the Playwright suite does, and checks the driver's numbers).
 import { describe, expect, it } from 'vitest';
-import { ShaderCompileError } from '../../packages/shading-viewports/src/ShaderCompileError';
-import { INCLUDES } from '../../packages/shading-viewports/src/shaderSources';
-import { describeShaderFailure, INCLUDE_NAMES, prepareStudentShader, resolveIncludesKeepingLines, sourceExcerpt } from '../../packages/shading-viewports/src/studentShaders';
+import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
+import { INCLUDES } from '../../packages/shading-viewports/src/programs/shaderSources';
+import { describeShaderFailure, INCLUDE_NAMES, prepareStudentShader, resolveIncludesKeepingLines, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
 
 /** Each output line with the (source string, line) a GLSL ES 3.00 compiler gives it: `#line L S` numbers the next line L. */
 function numbered(source: string): { text: string; file: number; line: number }[] {

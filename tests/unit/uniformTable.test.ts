@@ -3,8 +3,8 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { UNIFORM_TABLE } from '../../packages/shading-viewports/src/uniformTable';
-import { resolveIncludes } from '../../packages/shading-viewports/src/shaderSources';
+import { UNIFORM_TABLE } from '../../packages/shading-viewports/src/core/uniformTable';
+import { resolveIncludes } from '../../packages/shading-viewports/src/programs/shaderSources';
 
 const SHADERS = join(import.meta.dirname, '../../shaders');
 const files = readdirSync(SHADERS).filter((name) => name.endsWith('.glsl'));

@@ -2,8 +2,8 @@
 // the same camera and normalisation as the component's contract, a ray through the pixel's centre, and the lighting
 // equation evaluated per face (flat), per vertex then interpolated (Gouraud) or per fragment (Phong).
 import { Matrix3, Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Triangle, Vector2, Vector3, type BufferGeometry } from 'three';
-import { phongLighting, type Vec3 } from '../../packages/shading-viewports/src/lightingEquation';
-import type { PhongMaterial, Rgb } from '../../packages/shading-viewports/src/materialPresets';
+import { phongLighting, type Vec3 } from '../../packages/shading-viewports/src/core/lightingEquation';
+import type { PhongMaterial, Rgb } from '../../packages/shading-viewports/src/core/materialPresets';
 
 export interface ExpectedPixelInput {
   geometry: BufferGeometry;

@@ -1,7 +1,7 @@
 // Proves the `data-ready` contract: "false" in the very commit that changes a visual prop, "true" only once every
 // canvas shows the new props (checked on pixels computed from the equation), and `onReady` once per change.
 // It does not time how long a frame takes.
-import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/materialPresets';
+import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
 import { expectedPixel } from './expectedPixel';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import type { HarnessInstance } from './harness/src/harnessTypes';

@@ -3,9 +3,9 @@
 // (and, for flat shading, triangle edges), and that the naive normal matrix visibly changes the scaled teapot. It
 // does not judge silhouette or edge pixels, nor antialiasing (all canvases here are drawn with antialias off).
 import { writeFileSync } from 'node:fs';
-import { parseColor } from '../../packages/shading-viewports/src/parseColor';
+import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
-import type { NormalMatrixMode } from '../../packages/shading-viewports/src/resolveProps';
+import type { NormalMatrixMode } from '../../packages/shading-viewports/src/props/resolveProps';
 import {
   compareImages,
   comparisonMask,

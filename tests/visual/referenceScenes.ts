@@ -3,10 +3,10 @@
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
-import type { MaterialPresetName } from '../../packages/shading-viewports/src/materialPresets';
+import type { MaterialPresetName } from '../../packages/shading-viewports/src/core/materialPresets';
 import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
 import type { ReferenceFrame } from '../../packages/shading-viewports/src/reference';
-import { KEY_ROTATION_RADIANS } from '../../packages/shading-viewports/src/viewConstants';
+import { KEY_ROTATION_RADIANS } from '../../packages/shading-viewports/src/core/viewConstants';
 import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeometries';
 import type { Pixels } from './support';
 

@@ -1,8 +1,8 @@
 // Proves the pictures are *right*: pixels of every viewport equal the course's lighting equation computed in Node
 // (ray through the pixel centre, per face / per vertex / per fragment), for several lights and materials, and the
 // three models differ. It does not compare whole images to a reference renderer.
-import { MATERIAL_PRESETS, type PhongMaterial } from '../../packages/shading-viewports/src/materialPresets';
-import { parseColor } from '../../packages/shading-viewports/src/parseColor';
+import { MATERIAL_PRESETS, type PhongMaterial } from '../../packages/shading-viewports/src/core/materialPresets';
+import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
 import { expectedPixel } from './expectedPixel';
 import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeometries';
 import { canvasOf, countDifferent, expect, expectShaded, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';

@@ -21,11 +21,11 @@ import {
   type BufferGeometry,
   type IUniform,
 } from 'three';
-import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/shaderSources';
-import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/uniformTable';
-import { CAMERA, DEFAULT_BACKGROUND, KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/viewConstants';
-import { parseColor } from '../../../packages/shading-viewports/src/parseColor';
-import { SHADING_MODELS } from '../../../packages/shading-viewports/src/shadingModels';
+import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs/shaderSources';
+import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/core/uniformTable';
+import { CAMERA, DEFAULT_BACKGROUND, KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/core/viewConstants';
+import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
+import { SHADING_MODELS } from '../../../packages/shading-viewports/src/core/shadingModels';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';

@@ -12,23 +12,23 @@ import {
   type Ref,
 } from 'react';
 import { Vector3 } from 'three';
-import { createShadingStore, type ShadingChange, type ShadingStore } from './createShadingStore';
-import type { DebugInput } from './debugViews';
-import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './exportPng';
-import type { MaterialPresetName } from './materialPresets';
+import { createShadingStore, type ShadingChange, type ShadingStore } from './store/createShadingStore';
+import type { DebugInput } from './core/debugViews';
+import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
+import type { MaterialPresetName } from './core/materialPresets';
 import type { LoadMeshOptions, MeshFormat, MeshSource } from './mesh/loadMesh';
-import { buildEdgeGeometry, buildPointGeometry, type RenderMode } from './modeGeometry';
-import { toHex } from './parseColor';
-import { resolveProps, type LightInput, type MaterialInput, type NormalMatrixMode } from './resolveProps';
-import { ShaderCompileError } from './ShaderCompileError';
-import type { ShaderPair } from './shaderSources';
-import { SHADING_MODELS, type ShadingModel } from './shadingModels';
-import { prepareStudentShader, type PreparedShader } from './studentShaders';
-import { createShadingUniforms, writeShadingUniforms } from './shadingUniforms';
-import { controlValuesFor } from './useShadingControls';
-import { ShadingPanel } from './ShadingPanel';
-import { useMeshGeometry, type MeshProgress } from './useMeshGeometry';
-import { Viewport } from './Viewport';
+import { buildEdgeGeometry, buildPointGeometry, type RenderMode } from './mesh/modeGeometry';
+import { toHex } from './core/parseColor';
+import { resolveProps, type LightInput, type MaterialInput, type NormalMatrixMode } from './props/resolveProps';
+import { ShaderCompileError } from './programs/ShaderCompileError';
+import type { ShaderPair } from './programs/shaderSources';
+import { SHADING_MODELS, type ShadingModel } from './core/shadingModels';
+import { prepareStudentShader, type PreparedShader } from './programs/studentShaders';
+import { createShadingUniforms, writeShadingUniforms } from './store/shadingUniforms';
+import { controlValuesFor } from './panel/useShadingControls';
+import { ShadingPanel } from './panel/ShadingPanel';
+import { useMeshGeometry, type MeshProgress } from './component/useMeshGeometry';
+import { Viewport } from './viewport/Viewport';
 
 /** Props of `<ShadingViewports>`. */
 export interface ShadingViewportsProps {

@@ -4,7 +4,7 @@
 import { Group, Matrix3, Mesh, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { clipTriangle, rasterizeTriangle, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
-import { CAMERA } from '../../../packages/shading-viewports/src/viewConstants';
+import { CAMERA } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { countDifferent, trianglesGeometry } from './helpers';
 
 const expectMatrixClose = (a: { elements: number[] }, b: { elements: number[] }) => a.elements.forEach((e, i) => expect(e).toBeCloseTo(b.elements[i]!, 12));

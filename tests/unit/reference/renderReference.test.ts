@@ -3,8 +3,8 @@
 // normal-matrix lesson. It does not prove the GPU agrees (tests/visual/reference.spec.ts compares the two).
 import { BoxGeometry, IcosahedronGeometry, SphereGeometry, Vector3, Vector4 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { phongLighting } from '../../../packages/shading-viewports/src/lightingEquation';
-import { MATERIAL_PRESETS, type PhongMaterial } from '../../../packages/shading-viewports/src/materialPresets';
+import { phongLighting } from '../../../packages/shading-viewports/src/core/lightingEquation';
+import { MATERIAL_PRESETS, type PhongMaterial } from '../../../packages/shading-viewports/src/core/materialPresets';
 import { rasterizeTriangle, readMesh, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
 import { expectedPixel } from '../../visual/expectedPixel';
 import { countDifferent, maxDifference, rgbAt, trianglesGeometry } from './helpers';

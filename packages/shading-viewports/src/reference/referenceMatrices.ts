@@ -1,5 +1,5 @@
 import { Matrix3, Matrix4, Quaternion, Vector3 } from 'three';
-import { CAMERA } from '../viewConstants';
+import { CAMERA } from '../core/viewConstants';
 import type { NormalMatrixMode } from './referenceTypes';
 
 /** The matrices of one draw call, the same ones three hands to the shaders as uniforms. */

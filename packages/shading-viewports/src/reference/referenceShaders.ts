@@ -1,6 +1,6 @@
-import { phongLighting, type Vec3 } from '../lightingEquation';
-import type { PhongMaterial, Rgb } from '../materialPresets';
-import type { ShadingModel } from '../shadingModels';
+import { phongLighting, type Vec3 } from '../core/lightingEquation';
+import type { PhongMaterial, Rgb } from '../core/materialPresets';
+import type { ShadingModel } from '../core/shadingModels';
 
 /** The values every stage may read, like the uniforms of the GLSL programs. */
 export interface ReferenceUniforms {

@@ -1,8 +1,8 @@
 import type { BufferGeometry } from 'three';
-import type { MaterialPresetName, PhongMaterial } from '../materialPresets';
-import type { ColorInput } from '../parseColor';
-import type { NormalMatrixMode } from '../resolveProps';
-import type { ShadingModel } from '../shadingModels';
+import type { MaterialPresetName, PhongMaterial } from '../core/materialPresets';
+import type { ColorInput } from '../core/parseColor';
+import type { NormalMatrixMode } from '../props/resolveProps';
+import type { ShadingModel } from '../core/shadingModels';
 
 export type { NormalMatrixMode };
 

@@ -1,8 +1,8 @@
 import { Vector3, Vector4 } from 'three';
-import type { Vec3 } from '../lightingEquation';
-import { MATERIAL_PRESETS, isMaterialPresetName, type PhongMaterial, type Rgb } from '../materialPresets';
-import { parseColor, type ColorInput } from '../parseColor';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from '../viewConstants';
+import type { Vec3 } from '../core/lightingEquation';
+import { MATERIAL_PRESETS, isMaterialPresetName, type PhongMaterial, type Rgb } from '../core/materialPresets';
+import { parseColor, type ColorInput } from '../core/parseColor';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from '../core/viewConstants';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
 import { rasterizeTriangle } from './rasterizeTriangle';
 import { readMesh } from './readMesh';

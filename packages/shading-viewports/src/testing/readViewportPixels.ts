@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../shadingModels';
+import type { ShadingModel } from '../core/shadingModels';
 import { decodePng, type RgbaImage } from './decodePng';
 import { DEFAULT_SELECTOR, type PageLike } from './PageLike';
 import { waitForShadingReady } from './waitForShadingReady';

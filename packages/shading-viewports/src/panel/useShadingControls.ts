@@ -1,13 +1,13 @@
 import { button, folder, useControls, type useCreateStore } from 'leva';
 import { useCallback, useId, useLayoutEffect, useRef } from 'react';
 import { Vector3 } from 'three';
-import type { ShadingStore } from './createShadingStore';
-import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName } from './materialPresets';
-import { RENDER_MODES, type RenderMode } from './modeGeometry';
-import { NORMAL_MATRIX_MODES, type NormalMatrixMode, type ResolvedProps } from './resolveProps';
-import { parseColor, toHex } from './parseColor';
-import { DEBUG_VIEW_NAMES, type DebugViews } from './debugViews';
-import { SHADING_MODELS, type ShadingModel } from './shadingModels';
+import type { ShadingStore } from '../store/createShadingStore';
+import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName } from '../core/materialPresets';
+import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import { NORMAL_MATRIX_MODES, type NormalMatrixMode, type ResolvedProps } from '../props/resolveProps';
+import { parseColor, toHex } from '../core/parseColor';
+import { DEBUG_VIEW_NAMES, type DebugViews } from '../core/debugViews';
+import { SHADING_MODELS, type ShadingModel } from '../core/shadingModels';
 
 /** The key of a debug checkbox in `ControlValues`, e.g. `phongNormals`. */
 export type DebugControlKey = `${ShadingModel}${Capitalize<keyof DebugViews>}`;

@@ -1,5 +1,5 @@
-import type { CapturedImage, ShadingStore } from './createShadingStore';
-import type { ShadingModel } from './shadingModels';
+import type { CapturedImage, ShadingStore } from '../store/createShadingStore';
+import type { ShadingModel } from '../core/shadingModels';
 
 /** Options of `toPNG`. */
 export interface ExportPngOptions {

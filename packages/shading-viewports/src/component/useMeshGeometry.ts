@@ -1,7 +1,7 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
-import { disposeNormalizedMesh, type ShadingStore } from './createShadingStore';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from './mesh/loadMesh';
-import { MeshError } from './mesh/MeshError';
+import { disposeNormalizedMesh, type ShadingStore } from '../store/createShadingStore';
+import { loadMesh, type LoadMeshOptions, type MeshSource } from '../mesh/loadMesh';
+import { MeshError } from '../mesh/MeshError';
 
 /** How far a load has come: bytes downloaded, then parsing. */
 export interface MeshProgress {

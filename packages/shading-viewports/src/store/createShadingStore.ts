@@ -1,14 +1,14 @@
 import { createStore } from 'zustand/vanilla';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
-import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from './materialPresets';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewConstants';
-import type { RenderMode } from './modeGeometry';
-import type { NormalMatrixMode } from './resolveProps';
-import { parseColor } from './parseColor';
-import { noDebugState, type DebugState } from './debugViews';
-import type { ShaderCompileError } from './ShaderCompileError';
-import type { ShadingModel } from './shadingModels';
-import type { PreparedShader } from './studentShaders';
+import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from '../core/materialPresets';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from '../core/viewConstants';
+import type { RenderMode } from '../mesh/modeGeometry';
+import type { NormalMatrixMode } from '../props/resolveProps';
+import { parseColor } from '../core/parseColor';
+import { noDebugState, type DebugState } from '../core/debugViews';
+import type { ShaderCompileError } from '../programs/ShaderCompileError';
+import type { ShadingModel } from '../core/shadingModels';
+import type { PreparedShader } from '../programs/studentShaders';
 
 /** The geometry every viewport draws, with the transform that centres it and scales it to a unit bounding sphere. */
 export interface NormalizedMesh {

@@ -1,5 +1,5 @@
-import type { CapturedImage } from './createShadingStore';
-import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
+import type { CapturedImage } from '../store/createShadingStore';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
 
 // The composing half of the PNG export, loaded on the first export (exportPng.ts captures the pixels at call time).
 

@@ -1,14 +1,14 @@
-import lighting from '../../../shaders/lighting.glsl?raw';
-import light from '../../../shaders/light.glsl?raw';
-import normal from '../../../shaders/normal.glsl?raw';
-import point from '../../../shaders/point.glsl?raw';
-import flatVertex from '../../../shaders/flat.vert.glsl?raw';
-import flatFragment from '../../../shaders/flat.frag.glsl?raw';
-import gouraudVertex from '../../../shaders/gouraud.vert.glsl?raw';
-import gouraudFragment from '../../../shaders/gouraud.frag.glsl?raw';
-import phongVertex from '../../../shaders/phong.vert.glsl?raw';
-import phongFragment from '../../../shaders/phong.frag.glsl?raw';
-import type { ShadingModel } from './shadingModels';
+import lighting from '../../../../shaders/lighting.glsl?raw';
+import light from '../../../../shaders/light.glsl?raw';
+import normal from '../../../../shaders/normal.glsl?raw';
+import point from '../../../../shaders/point.glsl?raw';
+import flatVertex from '../../../../shaders/flat.vert.glsl?raw';
+import flatFragment from '../../../../shaders/flat.frag.glsl?raw';
+import gouraudVertex from '../../../../shaders/gouraud.vert.glsl?raw';
+import gouraudFragment from '../../../../shaders/gouraud.frag.glsl?raw';
+import phongVertex from '../../../../shaders/phong.vert.glsl?raw';
+import phongFragment from '../../../../shaders/phong.frag.glsl?raw';
+import type { ShadingModel } from '../core/shadingModels';
 
 /** Our own include files, by the name used in `#include "name"` (three's chunks use `#include <name>`). */
 export const INCLUDES: Readonly<Record<string, string>> = {

@@ -1,6 +1,6 @@
 import { ShaderCompileError } from './ShaderCompileError';
 import { INCLUDES, type ShaderPair } from './shaderSources';
-import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
 
 /** The `shaders` prop: a viewport's own vertex and fragment shader, per shading model. */
 export type StudentShaders = Partial<Record<ShadingModel, ShaderPair>>;

@@ -17,15 +17,15 @@ import {
   SpriteMaterial,
   WebGLRenderTarget,
 } from 'three';
-import type { ShadingState, ShadingStore } from './createShadingStore';
-import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from './debugViews';
-import { ShaderCompileError } from './ShaderCompileError';
-import { SHADER_SOURCES, type ShaderPair } from './shaderSources';
-import type { ShadingModel } from './shadingModels';
-import { RENDER_MODES, type RenderMode } from './modeGeometry';
-import type { ShadingUniforms } from './shadingUniforms';
-import { describeShaderFailure } from './studentShaders';
-import { CAMERA } from './viewConstants';
+import type { ShadingState, ShadingStore } from '../store/createShadingStore';
+import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
+import { ShaderCompileError } from '../programs/ShaderCompileError';
+import { SHADER_SOURCES, type ShaderPair } from '../programs/shaderSources';
+import type { ShadingModel } from '../core/shadingModels';
+import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import type { ShadingUniforms } from '../store/shadingUniforms';
+import { describeShaderFailure } from '../programs/studentShaders';
+import { CAMERA } from '../core/viewConstants';
 
 /** Props of the scene inside one viewport's canvas. */
 export interface ViewportSceneProps {

@@ -1,7 +1,7 @@
 import { flushSync } from 'react-dom';
 import { createRoot, type Root } from 'react-dom/client';
 import { attributesToProps, ELEMENT_ATTRIBUTES } from './elementAttributes';
-import { ShadingViewports } from './ShadingViewports';
+import { ShadingViewports } from '../ShadingViewports';
 
 /** The tag name the element is defined under by default. */
 export const ELEMENT_NAME = 'shading-viewports';

@@ -1,4 +1,4 @@
-import type { ShadingModel } from './shadingModels';
+import type { ShadingModel } from '../core/shadingModels';
 
 /** Which step of building a shader program failed. */
 export type ShaderStage = 'vertex' | 'fragment' | 'link' | 'include';

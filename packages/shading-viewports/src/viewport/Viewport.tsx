@@ -2,11 +2,11 @@ import type { RootState } from '@react-three/fiber';
 import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
 import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
 import { Quaternion, Vector3 } from 'three';
-import type { ShadingStore } from './createShadingStore';
-import { SHADING_MODEL_LABELS, type ShadingModel } from './shadingModels';
-import type { ShadingUniforms } from './shadingUniforms';
+import type { ShadingStore } from '../store/createShadingStore';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import type { ShadingUniforms } from '../store/shadingUniforms';
 import { SceneCanvas } from './SceneCanvas';
-import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from './viewConstants';
+import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { ViewportScene } from './ViewportScene';
 
 /** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */

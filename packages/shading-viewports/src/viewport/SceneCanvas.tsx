@@ -1,6 +1,6 @@
 import { createRoot, type ReconcilerRoot, type RenderProps, type RootState } from '@react-three/fiber';
 import { useInsertionEffect, useLayoutEffect, useRef, type CSSProperties, type ReactNode } from 'react';
-import { CAMERA } from './viewConstants';
+import { CAMERA } from '../core/viewConstants';
 
 /** Props of the canvas one viewport draws in. */
 export interface SceneCanvasProps {

@@ -1,6 +1,6 @@
-import type { ShadingViewportsProps } from './ShadingViewports';
-import { isMaterialPresetName, MATERIAL_PRESETS, type MaterialPresetName } from './materialPresets';
-import { parseColor } from './parseColor';
+import type { ShadingViewportsProps } from '../ShadingViewports';
+import { isMaterialPresetName, MATERIAL_PRESETS, type MaterialPresetName } from '../core/materialPresets';
+import { parseColor } from '../core/parseColor';
 
 /** The attributes `<shading-viewports>` reads, kebab-case, mirroring the props. */
 export const ELEMENT_ATTRIBUTES = [

@@ -1,7 +1,7 @@
 import { LevaPanel, useCreateStore } from 'leva';
 import { useLayoutEffect, useRef } from 'react';
-import type { ShadingStore } from './createShadingStore';
-import type { ShadingModel } from './shadingModels';
+import type { ShadingStore } from '../store/createShadingStore';
+import type { ShadingModel } from '../core/shadingModels';
 import { useShadingControls, type ControlValues } from './useShadingControls';
 
 /** Props of an instance's leva panel. */

@@ -1,10 +1,10 @@
-import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type MaterialPresetName, type PhongMaterial, type Rgb } from './materialPresets';
-import { parseColor, type ColorInput } from './parseColor';
-import { SHADING_MODELS, isShadingModel, type ShadingModel } from './shadingModels';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from './viewConstants';
-import { RENDER_MODES, type RenderMode } from './modeGeometry';
-import { DEBUG_VIEW_NAMES, noDebugState, type DebugState, type DebugViews } from './debugViews';
-import type { ShaderPair } from './shaderSources';
+import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type MaterialPresetName, type PhongMaterial, type Rgb } from '../core/materialPresets';
+import { parseColor, type ColorInput } from '../core/parseColor';
+import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../core/shadingModels';
+import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from '../core/viewConstants';
+import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import { DEBUG_VIEW_NAMES, noDebugState, type DebugState, type DebugViews } from '../core/debugViews';
+import type { ShaderPair } from '../programs/shaderSources';
 
 /** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
 export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
