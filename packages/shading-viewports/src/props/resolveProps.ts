@@ -5,6 +5,8 @@ import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from '../core/v
 import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import { DEBUG_VIEW_NAMES, noDebugState, type DebugState, type DebugViews } from '../core/debugViews';
 import type { ShaderPair } from '../programs/shaderSources';
+import { resolveShaders } from '../programs/resolveShaders';
+import { MODEL_LIST, describe, isRecord, isVector3 } from './describe';
 
 /** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
 export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
@@ -65,19 +67,6 @@ export interface RawVisualProps {
 
 const DEFAULT_MODELS: ShadingModel[] = [...SHADING_MODELS];
 
-function describe(value: unknown): string {
-  if (typeof value === 'string') return `"${value}"`;
-  try {
-    return JSON.stringify(value) ?? String(value);
-  } catch {
-    return String(value);
-  }
-}
-
-function isVector3(value: unknown): value is readonly [number, number, number] {
-  return Array.isArray(value) && value.length === 3 && value.every((x) => typeof x === 'number' && Number.isFinite(x));
-}
-
 function resolveMaterial(input: unknown, errors: string[]): { material: PhongMaterial; name: MaterialPresetName | 'custom' } {
   const fallback = { material: MATERIAL_PRESETS.gold, name: 'gold' as const };
   if (input === undefined) return fallback;
@@ -107,12 +96,6 @@ function resolveMaterial(input: unknown, errors: string[]): { material: PhongMat
   }
   const [ambient, diffuse, specular] = colours as [Rgb, Rgb, Rgb];
   return { material: { ambient, diffuse, specular, shininess }, name: 'custom' };
-}
-
-const MODEL_LIST = SHADING_MODELS.map((m) => `'${m}'`).join(', ');
-
-function isRecord(value: unknown): value is Record<string, unknown> {
-  return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
 /** `debug`: per model, booleans `normals`, `wireframe`, `light`; a bad entry is left off (that view stays off). */
@@ -147,39 +130,6 @@ function resolveDebug(input: unknown, errors: string[]): DebugState {
     debug[model] = resolved;
   }
   return debug;
-}
-
-/** `shaders`: per model, `{ vertexShader, fragmentShader }` strings of GLSL; a bad entry keeps our shaders. */
-function resolveShaders(input: unknown, errors: string[]): Partial<Record<ShadingModel, ShaderPair>> {
-  const shaders: Partial<Record<ShadingModel, ShaderPair>> = {};
-  if (input === undefined) return shaders;
-  if (!isRecord(input)) {
-    errors.push(`shaders must be an object such as { phong: { vertexShader, fragmentShader } }, got ${describe(input)}`);
-    return shaders;
-  }
-  for (const [model, pair] of Object.entries(input)) {
-    if (pair === undefined) continue;
-    if (!isShadingModel(model)) {
-      errors.push(`shaders: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
-      continue;
-    }
-    if (!isRecord(pair)) {
-      errors.push(`shaders.${model} must be { vertexShader, fragmentShader } (two strings of GLSL), got ${describe(pair)}`);
-      continue;
-    }
-    let ok = true;
-    for (const key of ['vertexShader', 'fragmentShader'] as const) {
-      const source = pair[key];
-      if (typeof source !== 'string' || source.trim() === '') {
-        errors.push(`shaders.${model}.${key} must be a non-empty string of GLSL, got ${describe(source)}; ${model} keeps the built-in shaders`);
-        ok = false;
-      }
-    }
-    const extra = Object.keys(pair).filter((key) => key !== 'vertexShader' && key !== 'fragmentShader');
-    if (extra.length > 0) errors.push(`shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader and fragmentShader are read`);
-    if (ok) shaders[model] = { vertexShader: pair.vertexShader as string, fragmentShader: pair.fragmentShader as string };
-  }
-  return shaders;
 }
 
 /**

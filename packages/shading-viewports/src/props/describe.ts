@@ -1,0 +1,25 @@
+import { SHADING_MODELS } from '../core/shadingModels';
+
+/** A value as a sentence quotes it: strings in double quotes, the rest as JSON. */
+export function describe(value: unknown): string {
+  if (typeof value === 'string') return `"${value}"`;
+  try {
+    return JSON.stringify(value) ?? String(value);
+  } catch {
+    return String(value);
+  }
+}
+
+/** Three finite numbers. */
+export function isVector3(value: unknown): value is readonly [number, number, number] {
+  return Array.isArray(value) && value.length === 3 && value.every((x) => typeof x === 'number' && Number.isFinite(x));
+}
+
+/** The shading model names, quoted, for sentences. */
+export const MODEL_LIST = SHADING_MODELS.map((m) => `'${m}'`).join(', ');
+
+/** A plain object (not an array, not null). */
+export function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
