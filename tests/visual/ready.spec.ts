@@ -2,7 +2,7 @@
 // canvas shows the new props (checked on pixels computed from the equation), and `onReady` once per change.
 // It does not time how long a frame takes.
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
-import { expectedPixel } from './expectedPixel';
+import { expectedPixel } from '../oracles/expectedPixel';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import type { HarnessInstance } from './harness/src/harnessTypes';
 import { canvasOf, countDifferent, expect, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';

@@ -3,7 +3,7 @@
 // three models differ. It does not compare whole images to a reference renderer.
 import { MATERIAL_PRESETS, type PhongMaterial } from '../../packages/shading-viewports/src/core/materialPresets';
 import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
-import { expectedPixel } from './expectedPixel';
+import { expectedPixel } from '../oracles/expectedPixel';
 import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeometries';
 import { canvasOf, countDifferent, expect, expectShaded, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';
 

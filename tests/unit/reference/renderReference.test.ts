@@ -6,7 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { phongLighting } from '../../../packages/shading-viewports/src/core/lightingEquation';
 import { MATERIAL_PRESETS, type PhongMaterial } from '../../../packages/shading-viewports/src/core/materialPresets';
 import { rasterizeTriangle, readMesh, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
-import { expectedPixel } from '../../visual/expectedPixel';
+import { expectedPixel } from '../../oracles/expectedPixel';
 import { countDifferent, maxDifference, rgbAt, trianglesGeometry } from './helpers';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
