@@ -2,7 +2,7 @@
 // in a sentence and left out while the good ones are kept. It does not render anything.
 import { describe, expect, it } from 'vitest';
 import { resolveProps } from '../../packages/shading-viewports/src/props/resolveProps';
-import { controlValuesFor, debugControlKey } from '../../packages/shading-viewports/src/panel/useShadingControls';
+import { PROP_TABLE } from '../../packages/shading-viewports/src/props/propTable';
 
 const OFF = { normals: false, wireframe: false, light: false };
 const SHADER = { vertexShader: 'void main() { gl_Position = vec4(position, 1.0); }', fragmentShader: 'out vec4 c; void main() { c = vec4(1.0); }' };
@@ -40,13 +40,18 @@ describe('debug prop', () => {
       expect(resolved.debug.phong).toEqual(OFF);
     }
   });
-  it('gives the panel one checkbox value per model and view', () => {
+  it('gives the panel one checkbox per model and view, each reading and writing its own view', () => {
     const { resolved } = resolveProps({ debug: { gouraud: { wireframe: true } } });
-    const values = controlValuesFor(resolved, false);
-    expect(Object.keys(values.debug)).toHaveLength(9);
-    expect(values.debug[debugControlKey('gouraud', 'wireframe')]).toBe(true);
-    expect(values.debug.gouraudWireframe).toBe(true);
-    expect(values.debug.phongNormals).toBe(false);
+    const inputs = PROP_TABLE.debug.panel ?? [];
+    expect(inputs.map((input) => input.key)).toHaveLength(9);
+    const read = Object.fromEntries(inputs.map((input) => [input.key, input.read(resolved.debug)]));
+    expect(read.gouraudWireframe).toBe(true);
+    expect(read.phongNormals).toBe(false);
+    const phongNormals = inputs.find((input) => input.key === 'phongNormals');
+    const next = phongNormals?.write(resolved.debug, true);
+    expect(next?.phong).toEqual({ normals: true, wireframe: false, light: false });
+    expect(next?.gouraud).toEqual({ normals: false, wireframe: true, light: false });
+    expect(phongNormals?.write(next ?? resolved.debug, true)).toBeUndefined();
   });
 });
 

@@ -23,16 +23,14 @@ describe('resolveProps', () => {
     const { resolved, errors } = resolveProps({});
     expect(errors).toEqual([]);
     expect(resolved.models).toEqual(['flat', 'gouraud', 'phong']);
-    expect(resolved.material).toBe(MATERIAL_PRESETS.gold);
-    expect(resolved.lightPosition).toEqual([3, 4, 5]);
-    expect(resolved.lightColor).toEqual([1, 1, 1]);
+    expect(resolved.material).toEqual({ ...MATERIAL_PRESETS.gold, name: 'gold' });
+    expect(resolved.light).toEqual({ position: [3, 4, 5], color: [1, 1, 1] });
     expect(resolved.zoom).toBe(1);
   });
   it('reads a custom material', () => {
     const { resolved, errors } = resolveProps({ material: { ambient: '#000000', diffuse: [0.5, 0.25, 0], specular: '#ffffff', shininess: 8 } });
     expect(errors).toEqual([]);
-    expect(resolved.material).toEqual({ ambient: [0, 0, 0], diffuse: [0.5, 0.25, 0], specular: [1, 1, 1], shininess: 8 });
-    expect(resolved.materialName).toBe('custom');
+    expect(resolved.material).toEqual({ ambient: [0, 0, 0], diffuse: [0.5, 0.25, 0], specular: [1, 1, 1], shininess: 8, name: 'custom' });
   });
   it('names each bad prop and keeps a default for it', () => {
     const { resolved, errors } = resolveProps({

@@ -5,4 +5,5 @@ import { defineShadingViewportsElement } from './element/defineShadingViewportsE
 defineShadingViewportsElement();
 
 export { defineShadingViewportsElement, ELEMENT_NAME } from './element/defineShadingViewportsElement';
-export { ELEMENT_ATTRIBUTES } from './element/elementAttributes';
+/** The attributes `<shading-viewports>` reads (URL parameters of the embed page have the same names). */
+export { ATTRIBUTE_NAMES as ELEMENT_ATTRIBUTES } from './props/attributes';

@@ -14,7 +14,7 @@ export interface MeshProgress {
 export type MeshStatus = { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
 
 /**
- * Loads `source` into one geometry for all viewports of the instance and puts it, normalised, into the store.
+ * Loads `source` into one geometry (with `options`, which must be the same object until one of them changes) for all viewports of the instance and puts it, normalised, into the store.
  * A newer `source` cancels the load in flight (the last one wins); the previous geometry stays on screen until the
  * new one is ready and is disposed once, by this hook, when replaced or on unmount.
  */
@@ -27,14 +27,11 @@ export function useMeshGeometry(
   const [status, setStatus] = useState<MeshStatus>({ state: 'loading' });
   const onErrorRef = useRef(onError);
   onErrorRef.current = onError;
-  const optionsKey = JSON.stringify(options, (_key, value: unknown) => (typeof value === 'function' ? undefined : value));
-  const optionsRef = useRef(options);
-  optionsRef.current = options;
 
   // Marks the picture stale in the same commit as the prop change, before any frame can report it as current.
   useLayoutEffect(() => {
     store.change({ meshPending: true });
-  }, [source, optionsKey, store]);
+  }, [source, options, store]);
 
   // A layout effect, so the load starts before the first paint: a geometry given as such is ready a frame sooner.
   useLayoutEffect(() => {
@@ -57,7 +54,7 @@ export function useMeshGeometry(
         if (pending && !controller.signal.aborted) setStatus((s) => (s.state === 'loading' ? { state: 'loading', progress: pending ?? undefined } : s));
       });
     };
-    loadMesh(source, { ...optionsRef.current, signal: controller.signal, onProgress }).then(
+    loadMesh(source, { ...options, signal: controller.signal, onProgress }).then(
       (geometry) => {
         if (controller.signal.aborted) {
           geometry.dispose();
@@ -88,7 +85,7 @@ export function useMeshGeometry(
       controller.abort();
       cancelAnimationFrame(frame);
     };
-  }, [source, optionsKey, store]);
+  }, [source, options, store]);
 
   // The geometry belongs to this instance: free it, in every canvas at once, when the instance goes away.
   useEffect(

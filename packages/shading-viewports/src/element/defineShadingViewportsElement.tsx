@@ -1,7 +1,11 @@
+import { createRef } from 'react';
 import { flushSync } from 'react-dom';
 import { createRoot, type Root } from 'react-dom/client';
-import { attributesToProps, ELEMENT_ATTRIBUTES } from './elementAttributes';
-import { ShadingViewports } from '../ShadingViewports';
+import { ERROR_COLORS } from '../core/viewConstants';
+import type { ExportPngOptions, ShadingViewportsHandle } from '../export/exportPng';
+import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
+import { PROP_NAMES, type PropName } from '../props/propTable';
+import { ShadingViewports, type ShadingViewportsProps } from '../ShadingViewports';
 
 /** The tag name the element is defined under by default. */
 export const ELEMENT_NAME = 'shading-viewports';
@@ -10,9 +14,9 @@ const alertStyle = {
   margin: '0 0 6px',
   padding: '8px 10px',
   borderRadius: 4,
-  background: '#5c1a1a',
-  color: '#ffe9e9',
-  border: '1px solid #e06666',
+  background: ERROR_COLORS.background,
+  color: ERROR_COLORS.text,
+  border: `1px solid ${ERROR_COLORS.border}`,
   font: '13px/1.4 system-ui, sans-serif',
   whiteSpace: 'pre-wrap',
 } as const;
@@ -20,16 +24,27 @@ const alertStyle = {
 function createElementClass() {
   /**
    * `<shading-viewports mesh="teapot" light="3,4,5">`: the component as a custom element for plain HTML pages.
-   * It renders into its own light DOM (leva's styles live in the document), fires `ready` and `error` events, and
-   * takes the size the page gives it (`display: block`; squares from its width when no height is set).
+   * Every prop of the table is an attribute (kebab-case, as text) where it can be written as text, and a JavaScript
+   * property of the same name as the prop (`element.shaders = {...}`), which wins over the attribute. It renders into
+   * its own light DOM (leva's styles live in the document), fires `ready` and `error` events, and takes the size the
+   * page gives it (`display: block`; squares from its width when no height is set).
    */
-  return class ShadingViewportsElement extends HTMLElement {
-    static readonly observedAttributes = [...ELEMENT_ATTRIBUTES];
+  class ShadingViewportsElement extends HTMLElement {
+    static readonly observedAttributes = [...ATTRIBUTE_NAMES];
     #root: Root | null = null;
     #container: HTMLDivElement | null = null;
     #warned = '';
+    #properties: Partial<Record<PropName, unknown>> = {};
+    #handle = createRef<ShadingViewportsHandle>();
 
     connectedCallback() {
+      // A property set before the element was defined is an own property that hides the accessor: pass it on.
+      for (const name of PROP_NAMES) {
+        if (!Object.prototype.hasOwnProperty.call(this, name)) continue;
+        const value = (this as unknown as Record<string, unknown>)[name];
+        delete (this as unknown as Record<string, unknown>)[name];
+        this.#properties[name] = value;
+      }
       if (!this.style.display) this.style.display = 'block';
       if (!this.#root) {
         this.#container = document.createElement('div');
@@ -55,6 +70,24 @@ function createElementClass() {
       if (this.#root) this.#render();
     }
 
+    /** One PNG of all viewports side by side (see the component's `toPNG`). */
+    toPNG(options?: ExportPngOptions): Promise<Blob> {
+      const handle = this.#handle.current;
+      return handle ? handle.toPNG(options) : Promise.reject(new Error(`<${this.localName}>: toPNG before the element is on the page`));
+    }
+
+    /** The value a property was given, or undefined (then the attribute, or the default, holds). */
+    getProp(name: PropName): unknown {
+      return this.#properties[name];
+    }
+
+    /** Sets a prop as a JavaScript value (undefined: back to the attribute, or the default). */
+    setProp(name: PropName, value: unknown): void {
+      if (value === undefined) delete this.#properties[name];
+      else this.#properties[name] = value;
+      if (this.#root) this.#render();
+    }
+
     #render() {
       const root = this.#root;
       if (!root) return;
@@ -62,6 +95,7 @@ function createElementClass() {
       const warning = problems.join('\n');
       if (warning && warning !== this.#warned) console.warn(`<${this.localName}>: ${warning}`);
       this.#warned = warning;
+      const merged = { ...props, ...this.#properties } as ShadingViewportsProps;
       const element = (
         <>
           {warning && (
@@ -70,8 +104,8 @@ function createElementClass() {
             </div>
           )}
           <ShadingViewports
-            {...props}
-            mesh={props.mesh as string}
+            {...merged}
+            ref={this.#handle}
             onReady={() => this.dispatchEvent(new Event('ready'))}
             onError={(error) => this.dispatchEvent(new CustomEvent('error', { detail: error }))}
           />
@@ -80,7 +114,21 @@ function createElementClass() {
       // One synchronous commit, so `data-ready` is "false" as soon as the attribute is set.
       flushSync(() => root.render(element));
     }
-  };
+  }
+  // Each prop is a property of the element, named as the prop.
+  for (const name of PROP_NAMES) {
+    Object.defineProperty(ShadingViewportsElement.prototype, name, {
+      configurable: true,
+      enumerable: true,
+      get(this: ShadingViewportsElement) {
+        return this.getProp(name);
+      },
+      set(this: ShadingViewportsElement, value: unknown) {
+        this.setProp(name, value);
+      },
+    });
+  }
+  return ShadingViewportsElement;
 }
 
 /**

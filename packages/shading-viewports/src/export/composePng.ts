@@ -1,5 +1,6 @@
 import type { CapturedImage } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { ERROR_COLORS } from '../core/viewConstants';
 
 // The composing half of the PNG export, loaded on the first export (exportPng.ts captures the pixels at call time).
 
@@ -105,15 +106,15 @@ function drawErrorBox(context: CanvasRenderingContext2D, cell: ExportCell, messa
   const height = cell.height - px(BOX.top) - px(BOX.side);
   if (width <= 0 || height <= 0) return;
   context.save();
-  context.fillStyle = 'rgba(60, 12, 12, 0.94)';
+  context.fillStyle = ERROR_COLORS.shaderBackground;
   context.fillRect(x, y, width, height);
-  context.strokeStyle = '#e06666';
+  context.strokeStyle = ERROR_COLORS.border;
   context.lineWidth = pixelRatio;
   context.strokeRect(x + pixelRatio / 2, y + pixelRatio / 2, width - pixelRatio, height - pixelRatio);
   context.beginPath();
   context.rect(x, y, width, height);
   context.clip();
-  context.fillStyle = '#ffe9e9';
+  context.fillStyle = ERROR_COLORS.text;
   context.font = `${px(BOX.font)}px ui-monospace, SFMono-Regular, Menlo, Consolas, monospace`;
   context.textBaseline = 'top';
   const lineHeight = px(BOX.font * BOX.line);

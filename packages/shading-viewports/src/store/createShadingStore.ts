@@ -1,11 +1,8 @@
 import { createStore } from 'zustand/vanilla';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
-import { MATERIAL_PRESETS, type PhongMaterial, type Rgb } from '../core/materialPresets';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT, DEFAULT_POINT_SIZE } from '../core/viewConstants';
-import type { RenderMode } from '../mesh/modeGeometry';
-import type { NormalMatrixMode } from '../props/resolveProps';
-import { parseColor } from '../core/parseColor';
-import { noDebugState, type DebugState } from '../core/debugViews';
+import { buildEdgeGeometry, buildPointGeometry } from '../mesh/modeGeometry';
+import { PROP_TABLE, STORE_PROP_NAMES, type StoreProps } from '../props/propTable';
+import type { RotationState } from '../props/viewportProps';
 import type { ShaderCompileError } from '../programs/ShaderCompileError';
 import type { ShadingModel } from '../core/shadingModels';
 import type { PreparedShader } from '../programs/studentShaders';
@@ -20,6 +17,15 @@ export interface NormalizedMesh {
   points?: BufferGeometry;
 }
 
+/**
+ * The mesh's lines (each edge once) or points (each vertex once), built on first use and kept on the mesh, which all
+ * viewports of the instance share: the first canvas to draw a mode builds it for all.
+ */
+export function modeGeometry(mesh: NormalizedMesh, mode: 'lines' | 'points'): BufferGeometry {
+  if (mode === 'lines') return (mesh.lines ??= buildEdgeGeometry(mesh.geometry));
+  return (mesh.points ??= buildPointGeometry(mesh.geometry));
+}
+
 /** Frees a mesh's geometries, in every canvas at once. */
 export function disposeNormalizedMesh(mesh: NormalizedMesh): void {
   mesh.geometry.dispose();
@@ -27,26 +33,16 @@ export function disposeNormalizedMesh(mesh: NormalizedMesh): void {
   mesh.points?.dispose();
 }
 
-/** What all viewports of one instance draw; `version` counts every change, so a frame can say what it showed. */
-export interface ShadingState {
-  lightPosition: Vector3;
-  lightColor: Rgb;
-  material: PhongMaterial;
-  zoom: number;
-  background: Rgb;
-  linked: boolean;
-  /** Non-uniform scale applied to the normalised model, before the rotation. */
-  scale: Vector3;
-  normalMatrix: NormalMatrixMode;
-  mode: RenderMode;
-  pointSize: number;
+/**
+ * What all viewports of one instance draw: the props the table puts in the store (resolved), the mesh, each viewport's
+ * rotation, the student shaders; `version` counts every change, so a frame can say what it showed.
+ */
+export interface ShadingState extends StoreProps {
   mesh: NormalizedMesh | null;
   /** True while the current `mesh` prop has not been shown yet (loading, or failed). */
   meshPending: boolean;
   /** One rotation per viewport slot (left to right). */
   rotations: Quaternion[];
-  /** The debug views of each model's viewports. */
-  debug: DebugState;
   /** The user's own shaders (the `shaders` prop), ready to compile; a model not listed uses ours. */
   studentShaders: Partial<Record<ShadingModel, PreparedShader>>;
   /** Why a model's student shader cannot run; its viewports show this instead of the mesh. */
@@ -87,23 +83,22 @@ export interface ShadingStore {
 
 const MAX_SLOTS = 16;
 
+/** Each slot's rotation as the `rotation` prop starts it (slots past the models start unrotated). */
+function startingRotations(rotation: RotationState, models: readonly ShadingModel[]): Quaternion[] {
+  return Array.from({ length: MAX_SLOTS }, (_, slot) => {
+    const model = models[slot];
+    return model ? new Quaternion(...rotation[model]) : new Quaternion();
+  });
+}
+
 /** Creates the store shared by the canvases of one `<ShadingViewports>` instance. */
 export function createShadingStore(): ShadingStore {
+  const defaults = Object.fromEntries(STORE_PROP_NAMES.map((name) => [name, PROP_TABLE[name].default])) as unknown as StoreProps;
   const store = createStore<ShadingState>(() => ({
-    lightPosition: new Vector3(...DEFAULT_LIGHT.position),
-    lightColor: parseColor(DEFAULT_LIGHT.color) ?? [1, 1, 1],
-    material: MATERIAL_PRESETS.gold,
-    zoom: 1,
-    scale: new Vector3(1, 1, 1),
-    normalMatrix: 'inverse-transpose',
-    mode: 'triangles',
-    pointSize: DEFAULT_POINT_SIZE,
-    background: parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0],
-    linked: false,
+    ...defaults,
     mesh: null,
     meshPending: true,
-    rotations: Array.from({ length: MAX_SLOTS }, () => new Quaternion()),
-    debug: noDebugState(),
+    rotations: startingRotations(defaults.rotation, defaults.models),
     studentShaders: {},
     shaderErrors: {},
     version: 0,
@@ -124,9 +119,17 @@ export function createShadingStore(): ShadingStore {
   return {
     getState: store.getState,
     subscribe: store.subscribe,
-    change: (values) => store.setState({ ...values, version: store.getState().version + 1 }),
+    change: (values) => {
+      const state = store.getState();
+      // A new `rotation` prop puts every viewport at its model's starting rotation.
+      const rotations = values.rotation ? { rotations: startingRotations(values.rotation ?? state.rotation, values.models ?? state.models) } : {};
+      store.setState({ ...values, ...rotations, version: state.version + 1 });
+    },
     rotate: (slot, delta) => setRotations(slot, (current) => delta.clone().multiply(current).normalize()),
-    resetRotation: (slot) => setRotations(slot, () => new Quaternion()),
+    resetRotation: (slot) => {
+      const { rotation, models } = store.getState();
+      setRotations(slot, () => startingRotations(rotation, models)[slot] ?? new Quaternion());
+    },
     registerCapture: (slot, capture) => {
       captures.set(slot, capture);
       // A canvas unmounting after its replacement mounted must not remove the replacement's function.

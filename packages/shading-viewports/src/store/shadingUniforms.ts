@@ -28,8 +28,8 @@ export function createShadingUniforms(): ShadingUniforms {
 
 /** Writes the store's light and material into the uniforms (one write serves all viewports). */
 export function writeShadingUniforms(uniforms: ShadingUniforms, state: ShadingState): void {
-  uniforms.uLightPosition.value.copy(state.lightPosition);
-  uniforms.uLightColor.value.set(...state.lightColor);
+  uniforms.uLightPosition.value.set(...state.light.position);
+  uniforms.uLightColor.value.set(...state.light.color);
   uniforms.uAmbient.value.set(...state.material.ambient);
   uniforms.uDiffuse.value.set(...state.material.diffuse);
   uniforms.uSpecular.value.set(...state.material.specular);

@@ -17,7 +17,7 @@ import {
   SpriteMaterial,
   WebGLRenderTarget,
 } from 'three';
-import type { ShadingState, ShadingStore } from '../store/createShadingStore';
+import { modeGeometry, type ShadingState, type ShadingStore } from '../store/createShadingStore';
 import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import { SHADER_SOURCES, type ShaderPair } from '../programs/shaderSources';
@@ -120,14 +120,16 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       const failed = state.shaderErrors[model] !== undefined;
       for (const mode of RENDER_MODES) {
         const drawable = drawables[mode];
-        const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : state.mesh[mode]);
+        // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
+        const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : mode === state.mode ? modeGeometry(state.mesh, mode) : state.mesh[mode]);
         drawable.visible = mode === state.mode && !!geometry && !failed;
         if (!geometry || !state.mesh) continue;
         drawable.geometry = geometry;
         drawable.scale.setScalar(state.mesh.scale);
         drawable.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
       }
-      const edges = state.mesh?.lines;
+      // The wireframe overlay draws the lines' index.
+      const edges = state.mesh && debug.wireframe ? modeGeometry(state.mesh, 'lines') : state.mesh?.lines;
       wireframe.visible = debug.wireframe && !!edges && !failed;
       if (edges && state.mesh) {
         wireframe.geometry = edges;
@@ -137,9 +139,9 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       material.polygonOffset = debug.wireframe;
 
       light.visible = debug.light && !failed;
-      marker.position.copy(state.lightPosition);
+      marker.position.set(...state.light.position);
       const line = lightLine.geometry.getAttribute('position') as BufferAttribute;
-      line.setXYZ(1, state.lightPosition.x, state.lightPosition.y, state.lightPosition.z);
+      line.setXYZ(1, ...state.light.position);
       line.needsUpdate = true;
 
       const wanted: Record<string, string> = {};
@@ -155,7 +157,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
         material.fragmentShader = source.fragmentShader;
         material.needsUpdate = true;
       }
-      scaleGroup.scale.copy(state.scale);
+      scaleGroup.scale.set(...state.scale);
       group.quaternion.copy(state.rotations[slot] ?? group.quaternion.identity());
       if (camera instanceof PerspectiveCamera && camera.zoom !== state.zoom) {
         camera.zoom = state.zoom;
@@ -168,9 +170,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
     invalidate();
     return store.subscribe((state, previous) => {
       if (state.version === previous.version) return;
-      // The latest state, not the one passed: a listener that changes the store (the mode geometry is built that way)
-      // makes later listeners of the same change see an older state after the newer one.
-      sync(store.getState());
+      sync(state);
       invalidate();
     });
   }, [store, slot, model, drawables, scaleGroup, group, material, wireframe, light, marker, lightLine, camera, gl, invalidate]);

@@ -1,0 +1,70 @@
+import type { ShadingModel } from '../core/shadingModels';
+
+/** A value an attribute or URL parameter is written as: text, or absent. */
+export type AttributeRead = (name: string) => string | undefined;
+
+/** How a prop is read from attributes (or URL parameters, which have the same names) and written back to them. */
+export interface AttributeCodec<Input, Value> {
+  /** The attribute names, kebab-case (`point-size`); several for a prop written in parts (`light`, `light-color`). */
+  names: readonly string[];
+  /** The prop value the attributes give, or undefined when none is set; a text that cannot be read is a sentence in `problems`. */
+  read(get: AttributeRead, problems: string[]): Input | undefined;
+  /** The attributes that give back `value` (a resolved value); none for the default. */
+  write(value: Value): [name: string, text: string][];
+}
+
+/** The settings of a leva input, as plain data (the panel makes the leva schema from them). */
+export interface PanelInputSettings {
+  min?: number;
+  max?: number;
+  step?: number;
+  /** A select of these options. */
+  options?: readonly string[];
+}
+
+/**
+ * One input of the panel, a lens on its prop's value: `read` gives what the input shows, `write` the prop value after
+ * the user moved it (undefined to leave the value as it is). After every change of the prop, all its inputs show `read`
+ * again, so inputs of one prop keep each other right (a preset picked sets the colours; a colour moved makes the
+ * material "custom").
+ */
+export interface PanelInput<Value> {
+  /** Unique in the table; leva's key (with a per-instance suffix). */
+  key: string;
+  label: string;
+  settings?: PanelInputSettings;
+  read(value: Value): number | string | boolean;
+  write(value: Value, input: number | string | boolean): Value | undefined;
+  /** A collapsed folder of this title, shown only when the instance has a viewport of `model`. */
+  folder?: { title: string; model: ShadingModel };
+}
+
+/** One prop, defined once: what the props type, the validator, the store, the element, URL parameters and the panel read. */
+export interface PropSpec<Input, Value> {
+  /** The resolved value of an absent prop. */
+  default: Value;
+  /**
+   * The value the viewports use for `input` (never undefined here). A bad input is a sentence in `problems`, saying
+   * what to write instead, and gives the default, so the pictures stay up.
+   */
+  resolve(input: unknown, problems: string[]): Value;
+  /** Whether two resolved values draw the same; default: `Object.is`. */
+  equal?(a: Value, b: Value): boolean;
+  /** Attribute / URL parameter form; none for props that only JavaScript can give (functions, objects of GLSL). */
+  attribute?: AttributeCodec<Input, Value>;
+  /** Inputs in the instance's panel. */
+  panel?: readonly PanelInput<Value>[];
+  /** Type only: what a user may pass. */
+  readonly input?: Input;
+}
+
+/** Writes a spec with its types inferred: `defineProp<Input, Value>({...})`. */
+export function defineProp<Input, Value>(spec: PropSpec<Input, Value>): PropSpec<Input, Value> {
+  return spec;
+}
+
+/** What a user may pass for a spec. */
+export type InputOf<S> = S extends PropSpec<infer Input, unknown> ? Input : never;
+
+/** The resolved value of a spec. */
+export type ValueOf<S> = S extends PropSpec<unknown, infer Value> ? Value : never;

@@ -1,0 +1,178 @@
+import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
+import type { ShaderPair } from '../programs/shaderSources';
+import { resolveShaders } from '../programs/resolveShaders';
+import type { DebugInput, DebugState } from '../core/debugViews';
+import type { Rgb } from '../core/materialPresets';
+import type { ShadingModel } from '../core/shadingModels';
+import { debugProp } from './debugProp';
+import { sameData } from './describe';
+import { lightProp } from './lightProp';
+import { materialProp } from './materialProp';
+import { colorProp, enumProp, flagProp, numberProp, numberText, readNumber, tripleProp } from './propKinds';
+import { defineProp, type InputOf, type PropSpec, type ValueOf } from './PropSpec';
+import { modelsProp, rotationProp } from './viewportProps';
+
+/** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
+export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
+
+/** The normal-matrix choices. */
+export const NORMAL_MATRIX_MODES: readonly NormalMatrixMode[] = ['inverse-transpose', 'model-view'];
+
+/** A loader option passed on as given: the loader checks it and says what is wrong (`MESH_FORMAT`, …). */
+function loaderOption<T>(attribute: string, read: (get: (name: string) => string | undefined, problems: string[]) => T | undefined) {
+  return defineProp<T, T | undefined>({
+    default: undefined,
+    resolve: (input) => input as T,
+    attribute: { names: [attribute], read, write: (value) => (value === undefined ? [] : [[attribute, typeof value === 'number' ? numberText(value) : String(value)]]) },
+  });
+}
+
+/** Props the mesh loader reads (a change loads the mesh again). */
+const LOAD_PROPS = {
+  /**
+   * The one mesh all viewports show, required: a built-in name (`'teapot'`, `'sphere'`, …), a URL (course JSON, OBJ,
+   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
+   * Objects are compared by identity: keep the same object to keep the same mesh.
+   */
+  mesh: defineProp<MeshSource, MeshSource | undefined>({
+    default: undefined,
+    resolve: (input) => input as MeshSource,
+    attribute: {
+      names: ['mesh'],
+      read: (get) => get('mesh') || undefined,
+      write: (mesh) => (typeof mesh === 'string' ? [['mesh', mesh]] : []),
+    },
+  }),
+  /** File format, when neither the URL's extension nor the content tells it, default: detected. */
+  format: loaderOption<MeshFormat>('format', (get) => get('format') as MeshFormat | undefined),
+  /** Faces meeting at more than this angle (degrees) keep a hard edge when normals are computed, default: 60. */
+  creaseAngle: loaderOption<number>('crease-angle', (get, problems) => readNumber(get, 'crease-angle', problems)),
+  /** Compute normals even when the file has them, default: false. */
+  recomputeNormals: loaderOption<boolean>('recompute-normals', (get) => {
+    const text = get('recompute-normals');
+    return text === undefined ? undefined : text.toLowerCase() !== 'false';
+  }),
+  /** A mesh with more triangles is refused (`MESH_TOO_LARGE`) before it is read into memory, default: 5 000 000. */
+  maxTriangles: loaderOption<number>('max-triangles', (get, problems) => readNumber(get, 'max-triangles', problems)),
+};
+
+/** Props the instance's store holds: the canvases draw them, and the panel writes them. */
+const STORE_PROPS = {
+  /** One viewport per entry, left to right, default: `['flat', 'gouraud', 'phong']`. */
+  models: modelsProp,
+  /** Point light in world space, default: `{ position: [3, 4, 5], color: '#ffffff' }`. */
+  light: lightProp,
+  /** Camera zoom shared by all viewports (2 = twice as large), default: 1. */
+  zoom: numberProp({
+    default: 1,
+    attribute: 'zoom',
+    propName: 'zoom',
+    valid: (zoom) => zoom > 0,
+    must: 'a positive number (1 = default, 2 = twice as large)',
+    panel: { key: 'zoom', label: 'zoom', settings: { min: 0.25, max: 4, step: 0.01 } },
+  }),
+  /** A preset name or `{ ambient, diffuse, specular, shininess }`, default: `'gold'`. */
+  material: materialProp,
+  /** When true a drag in one viewport rotates all of them; when false only its own, default: false. */
+  linked: flagProp({ default: false, attribute: 'linked', propName: 'linked', panelLabel: 'linked' }),
+  /** How the mesh is drawn: `'triangles'`, `'lines'` (each edge once) or `'points'` (each vertex once), default: `'triangles'`. */
+  mode: enumProp<RenderMode>({ values: RENDER_MODES, default: 'triangles', attribute: 'mode', propName: 'mode', panelLabel: 'draw as' }),
+  /** Size of a point in `'points'` mode, in CSS pixels, default: 4. */
+  pointSize: numberProp({
+    default: 4,
+    attribute: 'point-size',
+    propName: 'pointSize',
+    valid: (size) => size > 0,
+    must: 'a positive number of pixels',
+    panel: { key: 'pointSize', label: 'point size', settings: { min: 1, max: 16, step: 0.5 } },
+  }),
+  /** Non-uniform scale `[sx, sy, sz]` of the normalised model (for the normal-matrix lesson), default: `[1, 1, 1]`. */
+  scale: tripleProp({
+    default: [1, 1, 1],
+    attribute: 'scale',
+    example: '1.5,0.5,1',
+    propName: 'scale',
+    valid: (scale) => scale.every((s) => s > 0),
+    must: 'three positive numbers [sx, sy, sz]',
+    panel: { key: 'scale', label: 'scale', min: 0.1, max: 3, step: 0.05 },
+  }),
+  /** Matrix for normals: `'inverse-transpose'` (right) or `'model-view'` (the classic mistake), default: `'inverse-transpose'`. */
+  normalMatrix: enumProp<NormalMatrixMode>({
+    values: NORMAL_MATRIX_MODES,
+    default: 'inverse-transpose',
+    attribute: 'normal-matrix',
+    propName: 'normalMatrix',
+    panelLabel: 'normals by',
+  }),
+  /**
+   * Debug views per model, e.g. `{ phong: { normals: true, wireframe: true, light: true } }`: the eye-space normal as
+   * colour instead of the lighting, the edges over the mesh, the light as a marker; default: all off.
+   */
+  debug: debugProp as PropSpec<DebugInput, DebugState>,
+  /**
+   * Each viewport's starting rotation, a unit quaternion `[x, y, z, w]` for all of them or `{ flat?, gouraud?, phong? }`
+   * one per model; a drag turns the model from there, and a double-click goes back to it; default: none (`[0, 0, 0, 1]`).
+   */
+  rotation: rotationProp,
+  /** Clear colour of the canvases, any CSS colour, default: `'#262626'` (a dark grey). */
+  background: colorProp({ default: '#262626', attribute: 'background', propName: 'background' }) as PropSpec<string, Rgb>,
+};
+
+/** Props the component itself reads. */
+const COMPONENT_PROPS = {
+  /** Shows the instance's own leva panel, default: true. */
+  controls: flagProp({ default: true, attribute: 'controls', propName: 'controls' }),
+  /** Multisample antialiasing of the canvases, default: true. */
+  antialias: flagProp({ default: true, attribute: 'antialias', propName: 'antialias' }),
+  /**
+   * The user's own GLSL for some models, e.g. `{ phong: { vertexShader, fragmentShader } }`, compiled with the same
+   * prefix, uniforms and includes as ours (docs/student-shaders.md), default: the built-in shaders.
+   */
+  shaders: defineProp<Partial<Record<ShadingModel, ShaderPair>>, Partial<Record<ShadingModel, ShaderPair>>>({
+    default: {},
+    resolve: resolveShaders,
+    equal: sameData,
+  }),
+};
+
+/**
+ * Every prop of `<ShadingViewports>` but its callbacks, `ref`, `className` and `style`, defined once, grouped by where
+ * the value goes. The props type, the validator, the store's visual state, the element's attributes and properties, URL
+ * parameters and the panel's inputs are all read from here: adding a prop is one entry plus the code that uses its
+ * value. Panel inputs appear in table order. Each entry's doc line is the prop's documentation in the editor (the props
+ * type maps over this table).
+ */
+export const PROP_TABLE = { ...LOAD_PROPS, ...STORE_PROPS, ...COMPONENT_PROPS };
+
+/** The table's prop names. */
+export type PropName = keyof typeof PROP_TABLE;
+
+/** The props a user may pass, as the table defines them (each with its doc line). */
+export type TableProps = { [K in PropName]?: InputOf<(typeof PROP_TABLE)[K]> };
+
+/** Every prop's resolved value: what the viewports use. */
+export type ResolvedProps = { -readonly [K in PropName]: ValueOf<(typeof PROP_TABLE)[K]> };
+
+/** The props the store holds. */
+export type StoreProps = Pick<ResolvedProps, keyof typeof STORE_PROPS>;
+
+/** The table's entries, in order, for loops over all props. */
+export const PROP_NAMES = Object.keys(PROP_TABLE) as PropName[];
+
+/** The names of the props the store holds. */
+export const STORE_PROP_NAMES = Object.keys(STORE_PROPS) as (keyof StoreProps)[];
+
+/** The names of the props the mesh loader reads. */
+export const LOAD_PROP_NAMES = Object.keys(LOAD_PROPS) as (keyof typeof LOAD_PROPS)[];
+
+/** The spec of one prop, typed loosely enough to loop over (each entry is checked by its own type above). */
+export function specOf(name: PropName): PropSpec<unknown, unknown> {
+  return PROP_TABLE[name] as unknown as PropSpec<unknown, unknown>;
+}
+
+/** Whether two resolved values of `name` draw the same. */
+export function sameValue(name: PropName, a: unknown, b: unknown): boolean {
+  const spec = specOf(name);
+  return spec.equal ? spec.equal(a, b) : Object.is(a, b);
+}

@@ -1,0 +1,98 @@
+import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../core/shadingModels';
+import { MODEL_LIST, describe, isRecord, sameData } from './describe';
+import { numberText, readNumbers } from './propKinds';
+import { defineProp } from './PropSpec';
+
+/** A rotation as a unit quaternion `[x, y, z, w]`. */
+export type Quaternion4 = readonly [number, number, number, number];
+
+/** The `rotation` prop: one quaternion for every viewport, or one per shading model. */
+export type RotationInput = Quaternion4 | Partial<Record<ShadingModel, Quaternion4>>;
+
+/** Each model's rotation, resolved. */
+export type RotationState = Readonly<Record<ShadingModel, Quaternion4>>;
+
+const IDENTITY: Quaternion4 = [0, 0, 0, 1];
+
+const DEFAULT_MODELS: readonly ShadingModel[] = SHADING_MODELS;
+
+/** `models`: one viewport per entry, left to right; unknown names are left out (all unknown: the default). */
+export const modelsProp = defineProp<readonly ShadingModel[], readonly ShadingModel[]>({
+  default: DEFAULT_MODELS,
+  resolve(input, problems) {
+    if (!Array.isArray(input) || input.length === 0) {
+      problems.push(`models must be a non-empty array of ${SHADING_MODELS.join(', ')}, got ${describe(input)}`);
+      return DEFAULT_MODELS;
+    }
+    const unknown = input.filter((m) => !isShadingModel(m));
+    if (unknown.length > 0) problems.push(`models: unknown shading model ${unknown.map(describe).join(', ')}; use ${MODEL_LIST}`);
+    const known = input.filter(isShadingModel);
+    return known.length > 0 ? known : DEFAULT_MODELS;
+  },
+  equal: sameData,
+  attribute: {
+    names: ['models'],
+    read: (get) => get('models')?.split(/[\s,]+/).filter(Boolean) as ShadingModel[] | undefined,
+    write: (models) => (sameData(models, DEFAULT_MODELS) ? [] : [['models', models.join(',')]]),
+  },
+});
+
+function readQuaternion(value: unknown, where: string, problems: string[]): Quaternion4 | undefined {
+  const ok = Array.isArray(value) && value.length === 4 && value.every((x) => typeof x === 'number' && Number.isFinite(x));
+  const length = ok ? Math.hypot(...(value as number[])) : 0;
+  if (!ok || !(length > 0)) {
+    problems.push(`${where} must be a quaternion [x, y, z, w] of four finite numbers, not all zero, got ${describe(value)}`);
+    return undefined;
+  }
+  return (value as number[]).map((x) => x / length) as unknown as Quaternion4;
+}
+
+function everyModel(rotation: Quaternion4): RotationState {
+  return Object.fromEntries(SHADING_MODELS.map((model) => [model, rotation])) as RotationState;
+}
+
+function quaternionText(q: Quaternion4): string {
+  return q.map(numberText).join(',');
+}
+
+/**
+ * `rotation`: the viewports' starting rotation (a drag turns them from there), one quaternion for all or one per model.
+ * As an attribute: `rotation="x,y,z,w"`, or per model `rotation="flat:x,y,z,w phong:x,y,z,w"`.
+ */
+export const rotationProp = defineProp<RotationInput, RotationState>({
+  default: everyModel(IDENTITY),
+  resolve(input, problems) {
+    if (Array.isArray(input)) return everyModel(readQuaternion(input, 'rotation', problems) ?? IDENTITY);
+    if (!isRecord(input)) {
+      problems.push(`rotation must be a quaternion [x, y, z, w] or { flat?, gouraud?, phong? } of them, got ${describe(input)}`);
+      return everyModel(IDENTITY);
+    }
+    const rotation: Record<ShadingModel, Quaternion4> = { ...everyModel(IDENTITY) };
+    for (const [model, q] of Object.entries(input)) {
+      if (q === undefined) continue;
+      if (!isShadingModel(model)) problems.push(`rotation: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
+      else rotation[model] = readQuaternion(q, `rotation.${model}`, problems) ?? IDENTITY;
+    }
+    return rotation;
+  },
+  equal: sameData,
+  attribute: {
+    names: ['rotation'],
+    read(get, problems) {
+      const text = get('rotation');
+      if (text === undefined) return undefined;
+      if (!text.includes(':')) return readNumbers(get, 'rotation', 4, '0,0.38,0,0.92', problems) as unknown as Quaternion4 | undefined;
+      const input: Record<string, unknown> = {};
+      for (const group of text.split(/\s+/).filter(Boolean)) {
+        const [model = '', numbers = ''] = group.split(':');
+        input[model] = readNumbers(() => numbers, `rotation (${model})`, 4, '0,0.38,0,0.92', problems);
+      }
+      return input as RotationInput;
+    },
+    write(rotation) {
+      const [first, ...rest] = SHADING_MODELS.map((model) => rotation[model]);
+      if (rest.every((q) => sameData(q, first))) return sameData(first, IDENTITY) ? [] : [['rotation', quaternionText(first as Quaternion4)]];
+      return [['rotation', SHADING_MODELS.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
+    },
+  },
+});

@@ -1,0 +1,55 @@
+// Proves the layout rules docs/architecture.md states, by reading the imports of every source file: the React-free
+// folders import no React (nor r3f, leva or react-dom), the reference renderer imports only the model, the props and
+// the mesh loaders, and src/ itself holds at most 8 files. It does not check what the code does.
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+
+const SRC = resolve(import.meta.dirname, '../../packages/shading-viewports/src');
+
+function sourceFiles(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) return sourceFiles(path);
+    return /\.(ts|tsx)$/.test(name) ? [path] : [];
+  });
+}
+
+/** Each import specifier of a file: bare names as written, relative ones as the folder of src/ they land in. */
+function importsOf(file: string): { bare: string[]; folders: string[] } {
+  const text = readFileSync(file, 'utf8');
+  const specifiers = [...text.matchAll(/(?:from|import)\s*\(?\s*['"]([^'"]+)['"]/g)].map((m) => m[1] as string);
+  const bare = specifiers.filter((s) => !s.startsWith('.'));
+  const folders = specifiers
+    .filter((s) => s.startsWith('.') && !s.includes('.glsl'))
+    .map((s) => relative(SRC, resolve(dirname(file), s)).split('/')[0] as string);
+  return { bare, folders };
+}
+
+const REACT = /^(react|react-dom|@react-three\/fiber|leva)($|\/)/;
+
+describe('source layout', () => {
+  it('keeps core/, props/, mesh/ and reference/ free of React', () => {
+    for (const folder of ['core', 'props', 'mesh', 'reference']) {
+      for (const file of sourceFiles(join(SRC, folder))) {
+        expect(importsOf(file).bare.filter((s) => REACT.test(s)), relative(SRC, file)).toEqual([]);
+      }
+    }
+  });
+  it('lets reference/ import only core/, props/, mesh/ and itself', () => {
+    for (const file of sourceFiles(join(SRC, 'reference'))) {
+      const outside = importsOf(file).folders.filter((f) => !['core', 'props', 'mesh', 'reference'].includes(f));
+      expect(outside, relative(SRC, file)).toEqual([]);
+    }
+  });
+  it('has at most 8 source files directly in src/, and none over 300 lines but the two measured hot loops (400)', () => {
+    const top = readdirSync(SRC).filter((name) => statSync(join(SRC, name)).isFile());
+    expect(top.length, top.join(', ')).toBeLessThanOrEqual(8);
+    const hotLoops = ['mesh/readCourseJsonBytes.ts', 'mesh/computeCreasedNormals.ts'];
+    for (const file of sourceFiles(SRC)) {
+      const name = relative(SRC, file);
+      const lines = readFileSync(file, 'utf8').split('\n').length;
+      expect(lines, name).toBeLessThanOrEqual(hotLoops.includes(name) ? 400 : 300);
+    }
+  });
+});
