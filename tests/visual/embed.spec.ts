@@ -116,6 +116,47 @@ test('a bad attribute warns in the console and in the element, and the figure st
   expectShaded(await pixelsOf(page.locator('#figure [data-shading="phong"] canvas')), 'phong');
 });
 
+test('every prop is a property of the element: it wins over the attribute, works when set before the element is defined, and toPNG exports', async ({ page }) => {
+  await instrument(page);
+  // A property set on the element before the script defines it (the upgrade case) must still arrive.
+  await page.addInitScript(() => {
+    document.addEventListener('DOMContentLoaded', () => {
+      (document.getElementById('figure') as unknown as { models: string[] }).models = ['gouraud', 'phong'];
+    });
+  });
+  await page.goto(`${EMBED_URL}/element.html`);
+  const figure = page.locator('#figure');
+  await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  await expect(figure.locator('[data-shading]')).toHaveCount(2);
+  const before = await pixelsOf(figure.locator('[data-shading="phong"] canvas'));
+  // An object only JavaScript can give: a student shader that paints everything one colour.
+  await page.evaluate(() => {
+    const element = document.getElementById('figure') as unknown as { shaders: unknown; zoom: number };
+    element.shaders = {
+      phong: {
+        vertexShader: 'void main() { gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+        fragmentShader: 'out vec4 fragColor; void main() { fragColor = vec4(0.0, 1.0, 0.0, 1.0); }',
+      },
+    };
+    element.zoom = 0.5;
+    document.getElementById('figure')!.setAttribute('zoom', '2');
+  });
+  await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  const green = await pixelsOf(figure.locator('[data-shading="phong"] canvas'));
+  const centre = (Math.floor(green.height / 2) * green.width + Math.floor(green.width / 2)) * 4;
+  expect([green.data[centre], green.data[centre + 1], green.data[centre + 2]]).toEqual([0, 255, 0]);
+  // zoom 0.5 from the property, not 2 from the attribute: the teapot is small, its corner pixels are background.
+  expect(countDifferent(before, green, 2)).toBeGreaterThan(0);
+  const corner = (Math.round(green.height * 0.2) * green.width + Math.round(green.width * 0.2)) * 4;
+  expect([green.data[corner], green.data[corner + 1], green.data[corner + 2]]).toEqual([38, 38, 38]);
+  const png = await page.evaluate(async () => {
+    const blob = await (document.getElementById('figure') as unknown as { toPNG(): Promise<Blob> }).toPNG();
+    return { type: blob.type, size: blob.size };
+  });
+  expect(png.type).toBe('image/png');
+  expect(png.size).toBeGreaterThan(1000);
+});
+
 test('works under a strict Content-Security-Policy (script-src self, no eval)', async ({ page }) => {
   const violations: string[] = [];
   page.on('console', (m) => /Content Security Policy|Refused to/i.test(m.text()) && violations.push(m.text()));

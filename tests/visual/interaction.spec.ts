@@ -91,3 +91,32 @@ test('a leva control moves the light in all viewports, and the panel follows the
   await expect(lightX).toHaveValue('1.0');
   await expect(page.locator('#a').getByLabel('light z', { exact: true })).toHaveValue('3.0');
 });
+
+test('the rotation prop starts a viewport where the arrow keys would take it; drags turn from there, a double-click goes back', async ({ page }) => {
+  await openHarness(page);
+  // One press of ArrowRight turns the view by KEY_ROTATION_RADIANS (10°) about the screen's vertical. Width 964:
+  // whole-pixel 320 px viewports, so the second instance's screenshots are not resampled at a fractional offset.
+  const half = Math.PI / 36;
+  await renderInstances(page, [
+    { id: 'a', geometry: 'teapot', width: 964, props: { antialias: false, rotation: { phong: [0, Math.sin(half), 0, Math.cos(half)] }, controls: false } },
+    { id: 'b', geometry: 'teapot', width: 964, props: { antialias: false, controls: false } },
+  ]);
+  const shots = async (id: string) => {
+    await waitReady(page, id);
+    return Object.fromEntries(await Promise.all(MODELS.map(async (m) => [m, await pixelsOf(canvasOf(page, id, m))] as const)));
+  };
+  const a = await shots('a');
+  const unturned = await shots('b');
+  expect(countDifferent(a.phong!, unturned.phong!, 1), 'the prop turns the phong viewport').toBeGreaterThan(1000);
+  await canvasOf(page, 'b', 'phong').focus();
+  await page.keyboard.press('ArrowRight');
+  // The focus ring is drawn over the canvas: blur it before comparing pictures.
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  const b = await shots('b');
+  for (const m of MODELS) expect(countDifferent(a[m]!, b[m]!, 1), m).toBeLessThanOrEqual(4);
+
+  await drag(page, 'phong', 60, 10);
+  expect(countDifferent(a.phong!, (await shots('a')).phong!, 1)).toBeGreaterThan(1000);
+  await canvasOf(page, 'a', 'phong').dblclick();
+  expect(countDifferent(a.phong!, (await shots('a')).phong!, 1)).toBeLessThanOrEqual(4);
+});
