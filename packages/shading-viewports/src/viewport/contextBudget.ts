@@ -31,18 +31,18 @@ const waiting = new Set<ContextHolder>();
 // Chromium would drop the oldest context on the page, wherever it is.
 const closing = new Set<object>();
 
-const full = (limit: number) => live.size + closing.size >= limit;
+const full = () => live.size + closing.size >= MAX_LIVE_CONTEXTS;
 
 /**
  * Asks for a context; true when granted. When the budget is full, off-screen holders are released (one per visible
  * holder waiting) and this one waits: it is granted once enough of their contexts are gone.
  */
-export function acquireContext(holder: ContextHolder, limit = MAX_LIVE_CONTEXTS): boolean {
+export function acquireContext(holder: ContextHolder): boolean {
   if (live.has(holder)) return true;
   waiting.add(holder);
   let wanted = 0;
   for (const other of waiting) if (other.visible || other === holder) wanted++;
-  while (full(limit) && closing.size < wanted) {
+  while (full() && closing.size < wanted) {
     let oldest: ContextHolder | null = null;
     for (const other of live) if (!other.visible && (!oldest || other.lastVisible < oldest.lastVisible)) oldest = other;
     // Every live context is on screen: this one waits (it keeps its still image) until one scrolls away.
@@ -50,7 +50,7 @@ export function acquireContext(holder: ContextHolder, limit = MAX_LIVE_CONTEXTS)
     live.delete(oldest);
     startClosing(oldest.release());
   }
-  if (full(limit)) return false;
+  if (full()) return false;
   waiting.delete(holder);
   live.add(holder);
   return true;
@@ -88,9 +88,4 @@ function grantWaiting() {
     if (!acquireContext(holder)) return;
     holder.grant();
   }
-}
-
-/** How many contexts are live now (for tests and the benchmark). */
-export function liveContextCount(): number {
-  return live.size;
 }
