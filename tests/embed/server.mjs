@@ -11,7 +11,7 @@ const port = Number(process.argv[process.argv.indexOf('--port') + 1] || 5175);
 const mounts = [
   ['/dist/', join(root, 'packages/shading-viewports/dist')],
   ['/fixtures/', join(root, 'tests/fixtures')],
-  ['/teapot.json', join(root, 'apps/demo/public/teapot.json')],
+  ['/teapot.json', join(root, 'packages/shading-viewports/src/mesh/teapot.json')],
   ['/', join(root, 'tests/embed/pages')],
 ];
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.obj': 'text/plain', '.map': 'application/json' };

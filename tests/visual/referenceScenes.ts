@@ -48,7 +48,7 @@ export const LIGHTS: ReferenceLight[] = [
 
 /** The geometry a scene shows, built in Node exactly as the harness page builds it. */
 export function sceneGeometry(name: ReferenceScene['geometry']): BufferGeometry {
-  if (name === 'teapot') return parseCourseMesh(JSON.parse(readFileSync('apps/demo/public/teapot.json', 'utf8')));
+  if (name === 'teapot') return parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/teapot.json', 'utf8')));
   return TEST_GEOMETRIES[name]();
 }
 

@@ -73,7 +73,7 @@ function prng(seed: number): () => number {
 
 describe('readCourseJsonBytes', () => {
   it('reads the course teapot bit for bit as the general path does', () => {
-    const path = fileURLToPath(new URL('../../../apps/demo/public/teapot.json', import.meta.url));
+    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url));
     const bytes = new Uint8Array(readFileSync(path));
     const fast = readCourseJsonBytes(bytes);
     expectSame(fast, general(bytes));
