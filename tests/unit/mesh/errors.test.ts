@@ -71,7 +71,7 @@ describe('every code', () => {
     await expectMeshError(loadMesh({ vertexPositions: [0, 0, 0, 1, 1, 1, 2, 2, 2] }), 'MESH_EMPTY', /no triangle with a non-zero area/);
     await expectMeshError(loadMesh(new ArrayBuffer(0)), 'MESH_EMPTY', /empty \(0 bytes\)/);
     const cloud = 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n';
-    await expectMeshError(loadMesh(textBytes(cloud)), 'MESH_EMPTY', /no faces \(a point cloud\?\)/);
+    await expectMeshError(loadMesh(textBytes(cloud)), 'MESH_EMPTY', /no faces: it is a point cloud of 3 points\. Show it with mode="points"/);
   });
 
   it('MESH_TOO_LARGE before allocating: course indices, an STL header, a PLY header, OBJ faces', async () => {

@@ -30,6 +30,8 @@ export interface BuildGeometryOptions {
   recomputeNormals?: boolean;
   /** Reject meshes with more triangles, default 5 000 000. */
   maxTriangles?: number;
+  /** A file without faces becomes a point cloud (for points mode) instead of MESH_EMPTY, default false. */
+  allowPoints?: boolean;
 }
 
 

@@ -4,11 +4,15 @@ import type { MeshFormat } from './MeshFormat';
 import type { CourseMesh } from './parseCourseMesh';
 import { isPrimitiveName, PRIMITIVE_NAMES } from './primitives';
 import type { BuildGeometryOptions } from './buildGeometry';
+import type { ParseMeshBytesContext } from './parseMeshBytes';
 
 export type { MeshFormat } from './MeshFormat';
 
-/** Anything loadMesh accepts: a primitive name or URL, a file, bytes, a course mesh object, or a geometry. */
-export type MeshSource = string | File | Blob | ArrayBuffer | CourseMesh | THREE.BufferGeometry;
+/**
+ * Anything loadMesh accepts: a primitive name or URL, a file, several files (a .gltf with its .bin and images, as a
+ * picker or a drop hands them over), bytes, a course mesh object, or a geometry.
+ */
+export type MeshSource = string | File | Blob | readonly File[] | FileList | ArrayBuffer | CourseMesh | THREE.BufferGeometry;
 
 /** Options of loadMesh. */
 export interface LoadMeshOptions {
@@ -22,6 +26,16 @@ export interface LoadMeshOptions {
   creaseAngle?: number;
   /** Compute normals even when the file has them, default: false (the file's normals are used as given). */
   recomputeNormals?: boolean;
+  /**
+   * Let a file without faces (a PLY point cloud) load as points, for `mode="points"`, instead of rejecting with
+   * MESH_EMPTY, default: false. The geometry then has an empty index and `userData.pointCloud === true`.
+   */
+  allowPoints?: boolean;
+  /**
+   * Folder URL of the Draco decoder (draco_wasm_wrapper.js and draco_decoder.wasm), fetched only when a
+   * Draco-compressed glTF comes, default: the copy shipped in the package's dist/draco/.
+   */
+  dracoPath?: string;
   /** Progress: 'download' counts bytes (total from content-length when known), 'parse' goes 0 → total, default: none. */
   onProgress?: (p: { phase: 'download' | 'parse'; loaded: number; total?: number }) => void;
 }
@@ -60,6 +74,7 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   if (typeof options.maxTriangles === 'number' && options.maxTriangles >= 0) build.maxTriangles = options.maxTriangles;
   if (typeof options.creaseAngle === 'number' && Number.isFinite(options.creaseAngle)) build.creaseAngle = options.creaseAngle;
   if (options.recomputeNormals) build.recomputeNormals = true;
+  if (options.allowPoints) build.allowPoints = true;
   const parsePhase = async <T>(total: number, run: () => T | Promise<T>): Promise<T> => {
     onProgress?.({ phase: 'parse', loaded: 0, total });
     const result = await abortable(Promise.resolve().then(run), signal, 'the mesh');
@@ -94,6 +109,10 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
     const { parseMeshBytes } = await import('./parseMeshBytes');
     return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)), signal);
   }
+  if (Array.isArray(source) || (typeof FileList !== 'undefined' && source instanceof FileList)) {
+    const { loadMeshFiles } = await import('./loadMeshFiles');
+    return afterParse(await loadMeshFiles(source as ArrayLike<unknown>, formatContext(options), build, parsePhase, onProgress), signal);
+  }
   if (typeof Blob !== 'undefined' && source instanceof Blob) {
     const name = typeof File !== 'undefined' && source instanceof File ? source.name : undefined;
     const bytes = await abortable(source.arrayBuffer(), signal, name ?? 'the file');
@@ -109,13 +128,14 @@ async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE
   }
   throw new MeshError(
     'MESH_FORMAT',
-    `loadMesh cannot read ${source === null ? 'null' : typeof source}; pass a primitive name, a URL, a File, a Blob, an ArrayBuffer, a course mesh object or a BufferGeometry.`,
+    `loadMesh cannot read ${source === null ? 'null' : typeof source}; pass a primitive name, a URL, a File (or several), a Blob, an ArrayBuffer, a course mesh object or a BufferGeometry.`,
   );
 }
 
-function formatContext(options: LoadMeshOptions): { format?: MeshFormat; signal?: AbortSignal } {
-  const context: { format?: MeshFormat; signal?: AbortSignal } = options.format ? { format: options.format } : {};
+function formatContext(options: LoadMeshOptions): ParseMeshBytesContext {
+  const context: ParseMeshBytesContext = options.format ? { format: options.format } : {};
   if (options.signal) context.signal = options.signal;
+  if (typeof options.dracoPath === 'string' && options.dracoPath) context.dracoPath = options.dracoPath;
   return context;
 }
 

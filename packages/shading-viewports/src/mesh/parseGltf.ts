@@ -10,13 +10,30 @@ const GLB_MAGIC = 0x46546c67; // 'glTF'
 const CHUNK_JSON = 0x4e4f534a;
 const CHUNK_BIN = 0x004e4942;
 
+/** What parseGltf needs besides the bytes: the file's name, the files given with it, the Draco decoder's folder. */
+export interface GltfContext {
+  /** The URL or file name, for messages. */
+  name?: string;
+  /** The bytes of a file given with this one, by the relative URI the glTF uses. */
+  resolveFile?: (uri: string) => Promise<ArrayBuffer | undefined>;
+  /** The names of the files given, for messages. */
+  fileNames?: readonly string[];
+  /** Folder of the Draco decoder files; default: the copy shipped in dist/draco/. */
+  dracoPath?: string;
+}
+
+const DRACO = 'KHR_draco_mesh_compression';
+const MESHOPT = ['EXT_meshopt_compression', 'KHR_meshopt_compression'];
+
 /**
  * Reads glTF 2.0 (.gltf JSON or .glb) with three's GLTFLoader.parse, with no DOM needed: materials, textures and
  * images are removed from the JSON first (only geometry is used, and image decoding needs a browser). Triangles
  * are counted from the accessors before the loader runs. All meshes of the default scene are merged with their
- * world transforms. `path` resolves external buffers (a URL's folder; '' for files and bytes).
+ * world transforms. Draco- and meshopt-compressed files load their decoder on first use (gltfDecoders.ts).
+ * External buffers come from `context.resolveFile` (files given together) or resolve against `path` (a URL's
+ * folder); a file or bytes without either cannot reach them, and say so.
  */
-export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}): Promise<THREE.BufferGeometry> {
+export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: GltfContext = {}): Promise<THREE.BufferGeometry> {
   const view = new DataView(bytes);
   const isGlb = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
   const label = isGlb ? 'The GLB file' : 'The glTF file';
@@ -53,17 +70,36 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   checkTriangleCount(countTriangles(json), options.maxTriangles, label);
 
   const cleaned = withoutMaterials(json);
-  // Embedded buffers (the GLB chunk, data: URIs) become one GLB chunk, so the loader never fetches anything for them.
-  const packed = packBuffers(cleaned, isGlb ? bin : null, label);
+  const named = context.name ? `${label} "${context.name}"` : label;
+  // Embedded buffers (the GLB chunk, data: URIs) and the files given with this one become one GLB chunk, so the
+  // loader never fetches anything for them.
+  const external = await externalBuffers(cleaned, path, named, context);
+  const packed = packBuffers(cleaned, isGlb ? bin : null, label, external);
   const input: string | ArrayBuffer = packed ? makeGlb(JSON.stringify(packed.json), packed.bin) : isGlb ? makeGlb(JSON.stringify(cleaned), bin) : JSON.stringify(cleaned);
+  const loader = new GLTFLoader();
+  const used = list(field(json, 'extensionsUsed'));
+  let draco: { failed: { url: string } | null } | null = null;
+  if (used.includes(DRACO) || used.some((name) => MESHOPT.includes(name as string))) {
+    const decoders = await import('./gltfDecoders');
+    if (used.includes(DRACO)) {
+      const cached = await decoders.dracoLoader(label, context.dracoPath);
+      loader.setDRACOLoader(cached.loader);
+      draco = cached;
+    }
+    if (used.some((name) => MESHOPT.includes(name as string))) loader.setMeshoptDecoder(await decoders.meshoptDecoder(label));
+  }
   const gltf = await new Promise<GLTF>((resolve, reject) => {
     try {
-      new GLTFLoader().parse(input, path, resolve, (error: unknown) => reject(error));
+      loader.parse(input, path, resolve, (error: unknown) => reject(error));
     } catch (error) {
       reject(error);
     }
-  }).catch((error: unknown) => {
+  }).catch(async (error: unknown) => {
     const message = error instanceof Error ? error.message : String(error);
+    if (draco?.failed) {
+      const { dracoDownloadError } = await import('./gltfDecoders');
+      throw dracoDownloadError(label, context.dracoPath, draco.failed, message);
+    }
     throw new MeshError('MESH_PARSE', `${label} could not be read: ${message}`, { cause: error });
   });
 
@@ -164,35 +200,102 @@ function withoutMaterials(json: Record<string, unknown>): Record<string, unknown
 }
 
 /**
- * When every buffer is embedded (buffer 0 of a GLB without uri is its binary chunk; others are data: URIs), one
- * binary chunk holding them all, with the buffer views moved onto it. Null when a buffer is an external file.
+ * The bytes of each buffer the loader cannot reach by itself: by index, from the files given together with this
+ * one. Empty when the buffers are embedded or resolve against a URL. Rejects with MESH_FETCH naming a missing file.
  */
-function packBuffers(json: Record<string, unknown>, glbBin: Uint8Array | null, label: string): { json: Record<string, unknown>; bin: Uint8Array } | null {
+async function externalBuffers(json: Record<string, unknown>, path: string, label: string, context: GltfContext): Promise<Map<number, Uint8Array>> {
+  const found = new Map<number, Uint8Array>();
+  const buffers = list(field(json, 'buffers'));
+  for (let i = 0; i < buffers.length; i++) {
+    const uri = field(buffers[i], 'uri');
+    if (typeof uri !== 'string' || uri.startsWith('data:')) continue;
+    if (context.resolveFile) {
+      const bytes = await context.resolveFile(uri);
+      if (!bytes) {
+        const given = context.fileNames?.length ? ` (${context.fileNames.map((n) => `"${n}"`).join(', ')})` : '';
+        throw new MeshError('MESH_FETCH', `${label} needs "${uri}" for buffer ${i}, which is not among the files given${given}; give it too (pick or drop all the model's files, or its folder).`);
+      }
+      found.set(i, new Uint8Array(bytes));
+    } else if (path === '') {
+      throw new MeshError(
+        'MESH_FETCH',
+        `${label} keeps its data in "${uri}", a separate file, which a single file or bytes cannot reach; give the .gltf together with "${uri}" (several files, or the folder), or load it by its URL.`,
+      );
+    }
+  }
+  return found;
+}
+
+/** The meshopt extension object of a buffer view or buffer, if any. */
+function meshoptOf(object: unknown): Record<string, unknown> | undefined {
+  const extensions = field(object, 'extensions');
+  for (const name of MESHOPT) {
+    const ext = field(extensions, name);
+    if (typeof ext === 'object' && ext !== null) return ext as Record<string, unknown>;
+  }
+  return undefined;
+}
+
+/**
+ * When every buffer is embedded (buffer 0 of a GLB without uri is its binary chunk; others are data: URIs or files
+ * given in `external`), one binary chunk holding them all, with the buffer views (and their meshopt extensions) moved
+ * onto it. Meshopt fallback buffers (no data, only a size: the views that use them are decoded from another buffer)
+ * stay buffers of their own. Null when a buffer is a file the loader must fetch from the URL's folder.
+ */
+function packBuffers(
+  json: Record<string, unknown>,
+  glbBin: Uint8Array | null,
+  label: string,
+  external: Map<number, Uint8Array>,
+): { json: Record<string, unknown>; bin: Uint8Array } | null {
   const buffers = list(field(json, 'buffers'));
   if (buffers.length === 0) return null;
   const parts: Uint8Array[] = [];
+  /** Old buffer index → new index (0: the packed chunk) and byte offset in it. */
+  const moved: { buffer: number; offset: number }[] = [];
+  const kept: unknown[] = [];
+  let total = 0;
   for (let i = 0; i < buffers.length; i++) {
     const uri = field(buffers[i], 'uri');
-    if (uri === undefined && i === 0 && glbBin) parts.push(glbBin);
-    else if (typeof uri === 'string' && uri.startsWith('data:')) parts.push(decodeDataUri(uri, label, i));
-    else return null;
-  }
-  const offsets: number[] = [];
-  let total = 0;
-  for (const part of parts) {
-    offsets.push(total);
+    let part: Uint8Array | undefined;
+    if (uri === undefined && i === 0 && glbBin) part = glbBin;
+    else if (typeof uri === 'string' && uri.startsWith('data:')) part = decodeDataUri(uri, label, i);
+    else part = external.get(i);
+    if (!part) {
+      if (uri === undefined && field(meshoptOf(buffers[i]), 'fallback') === true) {
+        kept.push(buffers[i]);
+        moved.push({ buffer: kept.length, offset: 0 });
+        continue;
+      }
+      return null;
+    }
+    parts.push(part);
+    moved.push({ buffer: 0, offset: total });
     total += part.length + ((4 - (part.length % 4)) % 4);
   }
   const bin = new Uint8Array(total);
-  parts.forEach((part, i) => bin.set(part, offsets[i]));
+  let at = 0;
+  for (const part of parts) {
+    bin.set(part, at);
+    at += part.length + ((4 - (part.length % 4)) % 4);
+  }
+  const rebase = (object: Record<string, unknown>): Record<string, unknown> => {
+    const buffer = field(object, 'buffer');
+    const byteOffset = field(object, 'byteOffset') ?? 0;
+    const to = typeof buffer === 'number' ? moved[buffer] : undefined;
+    if (!to || typeof byteOffset !== 'number') return object;
+    return { ...object, buffer: to.buffer, byteOffset: byteOffset + to.offset };
+  };
   const bufferViews = list(field(json, 'bufferViews')).map((view) => {
     if (typeof view !== 'object' || view === null) return view;
-    const buffer = field(view, 'buffer');
-    const byteOffset = field(view, 'byteOffset') ?? 0;
-    if (typeof buffer !== 'number' || typeof byteOffset !== 'number' || offsets[buffer] === undefined) return view;
-    return { ...(view as object), buffer: 0, byteOffset: byteOffset + (offsets[buffer] as number) };
+    const rebased = rebase(view as Record<string, unknown>);
+    const meshopt = meshoptOf(view);
+    if (!meshopt) return rebased;
+    const extensions = { ...(field(view, 'extensions') as Record<string, unknown>) };
+    for (const name of MESHOPT) if (extensions[name]) extensions[name] = rebase(meshopt);
+    return { ...rebased, extensions };
   });
-  return { json: { ...json, buffers: [{ byteLength: total }], bufferViews }, bin };
+  return { json: { ...json, buffers: [{ byteLength: total }, ...kept], bufferViews }, bin };
 }
 
 function decodeDataUri(uri: string, label: string, index: number): Uint8Array {

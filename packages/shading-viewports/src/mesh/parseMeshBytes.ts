@@ -18,6 +18,12 @@ export interface ParseMeshBytesContext {
   name?: string;
   /** Cancels a parse running in the worker. */
   signal?: AbortSignal;
+  /** The `dracoPath` option: where the Draco decoder's files are. */
+  dracoPath?: string;
+  /** The other files given with this one (a .gltf's .bin and images): the bytes of one by its relative URI. */
+  resolveFile?: (uri: string) => Promise<ArrayBuffer | undefined>;
+  /** Names of the other files given, for messages. */
+  fileNames?: readonly string[];
 }
 
 /**
@@ -93,9 +99,9 @@ async function parseOnThisThread(
     case 'glb': {
       // External buffers resolve against the URL's folder, as GLTFLoader.load would.
       const name = context.name ?? '';
-      const path = /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') ? name.slice(0, name.lastIndexOf('/') + 1) : '';
+      const path = /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') && !context.resolveFile ? name.slice(0, name.lastIndexOf('/') + 1) : '';
       const { parseGltf } = await import('./parseGltf');
-      return parseGltf(bytes, path, options);
+      return parseGltf(bytes, path, options, context);
     }
   }
 }

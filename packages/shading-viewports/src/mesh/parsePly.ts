@@ -3,6 +3,7 @@ import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { MeshError } from './MeshError';
 import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
+import { buildPointCloud, pointCloudError } from './pointCloud';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
 
 const LABEL = 'The PLY file';
@@ -14,18 +15,35 @@ const SIZES: Record<string, number> = {
   double: 8, float64: 8,
 };
 
+interface PlyProperty {
+  name: string;
+  /** The value type, or the item type of a list. */
+  type: string;
+  /** The count type of a list; undefined for a scalar. */
+  countType?: string;
+}
+
 interface PlyElement {
   name: string;
   count: number;
-  /** Bytes of the fixed-size properties, plus the count field of each list. */
+  /** Bytes of the fixed-size properties, plus the count field of each list (and 3 indices of a face list). */
   minBytes: number;
-  properties: string[];
+  properties: PlyProperty[];
+  /** The header lines of the element, from its "element" line on, for the vertex-only file handed to PLYLoader. */
+  lines: string[];
 }
 
 /**
- * Reads ASCII or binary PLY with three's PLYLoader (triangles and quads; larger polygons are skipped by the loader).
- * The header is read first: vertex and face counts against maxTriangles, a point cloud (no faces) is MESH_EMPTY,
- * and a body shorter than the header promises is MESH_PARSE, before the loader allocates anything.
+ * Reads ASCII or binary PLY: triangles, quads and larger polygons (fanned from their first corner), with any other
+ * per-face properties (texture coordinates, colours, flags) and any other elements skipped by their declared types.
+ * A file without faces is a point cloud: with `allowPoints` it becomes one (see buildPointCloud), else MESH_EMPTY says
+ * to use points mode. The header is read first: face and vertex counts against maxTriangles, and a body shorter than
+ * the header promises is MESH_PARSE, before anything large is allocated.
+ *
+ * The vertex element is read by three's PLYLoader (its property names, types and aliases), handed a file that holds
+ * that element only. The faces are read here, because PLYLoader cannot keep them as the file gives them: it drops
+ * polygons with more than four corners, and as soon as the faces carry texture coordinates or colours it returns a
+ * triangle soup (three new vertices per face) instead of the file's shared vertices.
  */
 export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
   const head = new TextDecoder('latin1').decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 65536)));
@@ -35,24 +53,26 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   let format = '';
   const elements: PlyElement[] = [];
   for (const rawLine of (match[1] ?? '').split(/\r\n|\r|\n/)) {
-    const words = rawLine.trim().split(/\s+/);
+    const line = rawLine.trim();
+    const words = line.split(/\s+/);
     const current = elements[elements.length - 1];
     if (words[0] === 'format') format = words[1] ?? '';
     else if (words[0] === 'element') {
       const count = Number(words[2]);
-      if (!Number.isInteger(count) || count < 0) throw new MeshError('MESH_PARSE', `${LABEL}: "${rawLine.trim()}" needs a whole number of items.`);
-      elements.push({ name: words[1] ?? '', count, minBytes: 0, properties: [] });
+      if (!Number.isInteger(count) || count < 0) throw new MeshError('MESH_PARSE', `${LABEL}: "${line}" needs a whole number of items.`);
+      elements.push({ name: words[1] ?? '', count, minBytes: 0, properties: [], lines: [`element ${words[1] ?? ''} ${count}`] });
     } else if (words[0] === 'property') {
-      if (!current) throw new MeshError('MESH_PARSE', `${LABEL}: "${rawLine.trim()}" comes before any "element" line.`);
+      if (!current) throw new MeshError('MESH_PARSE', `${LABEL}: "${line}" comes before any "element" line.`);
       const isList = words[1] === 'list';
-      const type = isList ? words[2] : words[1];
+      const type = isList ? words[3] : words[1];
+      const countType = isList ? words[2] : undefined;
       const size = type === undefined ? undefined : SIZES[type];
-      const itemSize = isList && words[3] !== undefined ? SIZES[words[3]] : 0;
-      if (size === undefined || itemSize === undefined) throw new MeshError('MESH_PARSE', `${LABEL}: unknown property type in "${rawLine.trim()}".`);
-      const name = (isList ? words[4] : words[2]) ?? '';
-      current.properties.push(name);
+      const countSize = countType === undefined ? 0 : SIZES[countType];
+      if (size === undefined || countSize === undefined) throw new MeshError('MESH_PARSE', `${LABEL}: unknown property type in "${line}".`);
+      current.properties.push({ name: (isList ? words[4] : words[2]) ?? '', type: type as string, ...(countType ? { countType } : {}) });
+      current.lines.push(words.join(' '));
       // A face list holds at least 3 indices; other lists may be empty.
-      current.minBytes += size + (isList && current.name === 'face' ? 3 * itemSize : 0);
+      current.minBytes += isList ? countSize + (current.name === 'face' ? 3 * size : 0) : size;
     }
   }
   if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian') {
@@ -60,39 +80,256 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   }
   const vertex = elements.find((e) => e.name === 'vertex');
   const face = elements.find((e) => e.name === 'face');
-  if (!vertex || !['x', 'y', 'z'].every((p) => vertex.properties.includes(p))) {
+  if (!vertex || !['x', 'y', 'z'].every((p) => vertex.properties.some((q) => q.name === p && q.countType === undefined))) {
     throw new MeshError('MESH_PARSE', `${LABEL} has no "element vertex" with x, y and z properties.`);
   }
   checkTriangleCount(face?.count ?? 0, options.maxTriangles, LABEL);
   if (vertex.count > 3 * (options.maxTriangles ?? 5_000_000)) {
     throw new MeshError('MESH_TOO_LARGE', `${LABEL} has ${vertex.count.toLocaleString('en-US')} vertices, more than three per allowed triangle (maxTriangles = ${(options.maxTriangles ?? 5_000_000).toLocaleString('en-US')}).`);
   }
-  if (!face || face.count === 0) throw new MeshError('MESH_EMPTY', `${LABEL} has no faces (a point cloud?); only triangle meshes can be shaded.`);
-  if (!face.properties.includes('vertex_indices') && !face.properties.includes('vertex_index')) {
-    throw new MeshError('MESH_PARSE', `${LABEL}: "element face" has no "vertex_indices" list.`);
-  }
-  const bodyBytes = bytes.byteLength - headerLength;
-  if (format === 'ascii') {
-    const body = new TextDecoder('latin1').decode(new Uint8Array(bytes, headerLength));
-    const lines = body.split(/\r\n|\r|\n/).filter((l) => l.trim() !== '').length;
-    const expected = elements.reduce((sum, e) => sum + e.count, 0);
-    if (lines < expected) throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises ${expected} data lines but only ${lines} follow.`);
-  } else {
+  const faces = face && face.count > 0 ? face : null;
+  const indexProperty = faces ? (faces.properties.find((p) => p.name === 'vertex_indices') ?? faces.properties.find((p) => p.name === 'vertex_index')) : undefined;
+  if (faces && !indexProperty?.countType) throw new MeshError('MESH_PARSE', `${LABEL}: "element face" has no "vertex_indices" list.`);
+  if (!faces && !options.allowPoints) throw pointCloudError(LABEL, vertex.count);
+
+  if (format !== 'ascii') {
     const expected = elements.reduce((sum, e) => sum + e.count * e.minBytes, 0);
+    const bodyBytes = bytes.byteLength - headerLength;
     if (bodyBytes < expected) {
       throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises at least ${expected.toLocaleString('en-US')} bytes of data but only ${bodyBytes.toLocaleString('en-US')} follow.`);
     }
   }
+  const body = format === 'ascii' ? new AsciiBody(bytes, headerLength, elements) : new BinaryBody(bytes, headerLength, elements, format === 'binary_little_endian');
+  // Everything before the vertex element (rare: a "camera" element, say) is walked over; then PLYLoader gets the
+  // vertex element alone.
+  const vertexSpan = body.span(vertex);
+  const vertexHeader = `ply\nformat ${format} 1.0\n${vertex.lines.join('\n')}\nend_header\n`;
+  const vertexFile = concat(new TextEncoder().encode(vertexHeader), new Uint8Array(bytes, vertexSpan.start, vertexSpan.end - vertexSpan.start));
   let geometry: THREE.BufferGeometry;
   try {
-    geometry = new PLYLoader().parse(bytes);
+    geometry = new PLYLoader().parse(vertexFile.buffer as ArrayBuffer);
   } catch (error) {
     throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
   }
+  let raw;
   try {
-    if (!geometry.getIndex()) throw new MeshError('MESH_EMPTY', `${LABEL} has no triangles or quads.`);
-    return buildGeometry(rawMeshFromGeometry(geometry, LABEL), options);
+    raw = rawMeshFromGeometry(geometry, LABEL);
   } finally {
     geometry.dispose();
   }
+  if (raw.positions.length !== vertex.count * 3) {
+    throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises ${vertex.count} vertices but ${raw.positions.length / 3} could be read.`);
+  }
+  if (!faces || !indexProperty) return buildPointCloud(raw.positions, raw.normals ?? null, LABEL);
+  raw.index = body.faces(faces, indexProperty, options.maxTriangles);
+  return buildGeometry(raw, options);
+}
+
+/** Where an element's data lies in the file (bytes from the file's start). */
+interface Span {
+  start: number;
+  end: number;
+}
+
+/**
+ * The body of a PLY file, walked element by element in the header's order: where each element's data starts and
+ * ends (recorded once walked), and the face lists read into triangles. Binary and ASCII bodies differ only in how a
+ * value is read and skipped.
+ */
+abstract class PlyBody {
+  /** The current read position. */
+  protected at = 0;
+  private readonly ends: number[] = [];
+
+  constructor(
+    protected readonly elements: PlyElement[],
+    private readonly bodyStart: number,
+  ) {}
+
+  /** Where `element`'s data lies, walking over the elements before it. */
+  span(element: PlyElement): Span {
+    const i = this.elements.indexOf(element);
+    while (this.ends.length <= i) this.walkOne();
+    return { start: this.fileOffset(this.startOf(i)), end: this.fileOffset(this.ends[i] as number) };
+  }
+
+  /** The face corners, fanned into triangles: three entries per triangle, as read (checked by buildGeometry). */
+  faces(face: PlyElement, indexProperty: PlyProperty, maxTriangles: number | undefined): Float64Array {
+    const i = this.elements.indexOf(face);
+    while (this.ends.length < i) this.walkOne();
+    this.at = this.startOf(i);
+    const corners = new Growing();
+    const polygon: number[] = [];
+    let triangles = 0;
+    for (let f = 0; f < face.count; f++) {
+      for (const p of face.properties) {
+        if (p !== indexProperty) {
+          this.skip(p, face);
+          continue;
+        }
+        polygon.length = 0;
+        const n = this.count(p, face);
+        for (let k = 0; k < n; k++) polygon.push(this.value(p.type, face));
+        triangles += fan(polygon, corners);
+      }
+      if (triangles > (maxTriangles ?? 5_000_000)) checkTriangleCount(triangles, maxTriangles, LABEL);
+    }
+    return corners.done();
+  }
+
+  private startOf(i: number): number {
+    return i === 0 ? this.bodyStart : (this.ends[i - 1] as number);
+  }
+
+  private walkOne(): void {
+    const i = this.ends.length;
+    const element = this.elements[i] as PlyElement;
+    this.at = this.startOf(i);
+    this.skipItems(element);
+    this.ends.push(this.at);
+  }
+
+  /** Moves past all items of an element. */
+  protected skipItems(element: PlyElement): void {
+    for (let k = 0; k < element.count; k++) for (const p of element.properties) this.skip(p, element);
+  }
+
+  private skip(p: PlyProperty, element: PlyElement): void {
+    const n = p.countType === undefined ? 1 : this.count(p, element);
+    this.skipValues(p.type, n, element);
+  }
+
+  /** Reads a list's length. */
+  protected abstract count(p: PlyProperty, element: PlyElement): number;
+  /** Reads one value of `type`. */
+  protected abstract value(type: string, element: PlyElement): number;
+  /** Moves past `n` values of `type`. */
+  protected abstract skipValues(type: string, n: number, element: PlyElement): void;
+  /** The file offset of a read position. */
+  protected abstract fileOffset(at: number): number;
+
+  protected truncated(element: PlyElement): MeshError {
+    return new MeshError('MESH_PARSE', `${LABEL} is truncated: its "${element.name}" data ends before the counts of its header are reached.`);
+  }
+}
+
+/** A binary body: read positions are file offsets; every read is checked against the file's length. */
+class BinaryBody extends PlyBody {
+  private readonly view: DataView;
+
+  constructor(bytes: ArrayBuffer, headerLength: number, elements: PlyElement[], private readonly little: boolean) {
+    super(elements, headerLength);
+    this.view = new DataView(bytes);
+  }
+
+  protected override skipItems(element: PlyElement): void {
+    // Elements of fixed-size properties only (the vertices, usually) are stepped over in one move.
+    if (element.properties.some((p) => p.countType !== undefined)) return super.skipItems(element);
+    this.skipValues('uchar', element.count * element.properties.reduce((sum, p) => sum + (SIZES[p.type] as number), 0), element);
+  }
+
+  protected count(p: PlyProperty, element: PlyElement): number {
+    return this.value(p.countType as string, element);
+  }
+
+  protected value(type: string, element: PlyElement): number {
+    const at = this.at;
+    this.skipValues(type, 1, element);
+    const { view, little } = this;
+    switch (type) {
+      case 'char': case 'int8': return view.getInt8(at);
+      case 'uchar': case 'uint8': return view.getUint8(at);
+      case 'short': case 'int16': return view.getInt16(at, little);
+      case 'ushort': case 'uint16': return view.getUint16(at, little);
+      case 'int': case 'int32': return view.getInt32(at, little);
+      case 'uint': case 'uint32': return view.getUint32(at, little);
+      case 'float': case 'float32': return view.getFloat32(at, little);
+      default: return view.getFloat64(at, little);
+    }
+  }
+
+  protected skipValues(type: string, n: number, element: PlyElement): void {
+    this.at += n * (SIZES[type] as number);
+    if (this.at > this.view.byteLength) throw this.truncated(element);
+  }
+
+  protected fileOffset(at: number): number {
+    return at;
+  }
+}
+
+/**
+ * An ASCII body, read token by token (white space separates values; line breaks carry no meaning, as for PLYLoader):
+ * read positions are offsets in its Latin-1 text, one character per byte.
+ */
+class AsciiBody extends PlyBody {
+  private readonly text: string;
+  private readonly tokens = /\S+/g;
+
+  constructor(bytes: ArrayBuffer, private readonly headerLength: number, elements: PlyElement[]) {
+    super(elements, 0);
+    this.text = new TextDecoder('latin1').decode(new Uint8Array(bytes, headerLength));
+  }
+
+  protected count(p: PlyProperty, element: PlyElement): number {
+    const word = this.token(element);
+    const n = Number(word);
+    if (!Number.isInteger(n) || n < 0) throw new MeshError('MESH_PARSE', `${LABEL}: a "${p.name}" list of "${element.name}" has the length "${word}"; it must be a whole number.`);
+    return n;
+  }
+
+  protected value(_type: string, element: PlyElement): number {
+    return Number(this.token(element));
+  }
+
+  protected skipValues(_type: string, n: number, element: PlyElement): void {
+    for (let k = 0; k < n; k++) this.token(element);
+  }
+
+  protected fileOffset(at: number): number {
+    return this.headerLength + at;
+  }
+
+  private token(element: PlyElement): string {
+    this.tokens.lastIndex = this.at;
+    const found = this.tokens.exec(this.text);
+    if (!found) throw this.truncated(element);
+    this.at = this.tokens.lastIndex;
+    return found[0];
+  }
+}
+
+/** Triangles of one polygon, fanned from its first corner (a quad 0 1 2 3 gives 0 1 2 and 0 2 3); fewer than 3 corners give none. */
+function fan(polygon: number[], into: Growing): number {
+  const a = polygon[0] as number;
+  for (let k = 2; k < polygon.length; k++) into.push3(a, polygon[k - 1] as number, polygon[k] as number);
+  return Math.max(0, polygon.length - 2);
+}
+
+/** Corners as read (doubles, so a damaged index is reported as it is in the file), in a buffer that grows by doubling. */
+class Growing {
+  private data = new Float64Array(3072);
+  private length = 0;
+
+  push3(a: number, b: number, c: number): void {
+    if (this.length + 3 > this.data.length) {
+      const bigger = new Float64Array(this.data.length * 2);
+      bigger.set(this.data);
+      this.data = bigger;
+    }
+    this.data[this.length++] = a;
+    this.data[this.length++] = b;
+    this.data[this.length++] = c;
+  }
+
+  done(): Float64Array {
+    return this.data.subarray(0, this.length);
+  }
+}
+
+function concat(a: Uint8Array, b: Uint8Array): Uint8Array {
+  const out = new Uint8Array(a.length + b.length);
+  out.set(a);
+  out.set(b, a.length);
+  return out;
 }
