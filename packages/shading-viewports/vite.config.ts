@@ -1,10 +1,36 @@
-import { defineConfig } from 'vite';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { defineConfig, type Plugin } from 'vite';
 
 // Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies left as imports so the
 // user's single copy of three, React, r3f and leva is the one used.
 const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/];
 
+/**
+ * Ships the Draco decoder (three's glTF build of it) in dist/draco/, where src/mesh/gltfDecoders.ts finds it with
+ * `new URL('./draco/…', import.meta.url)`; only a Draco-compressed file ever downloads it. The source marks those
+ * URLs `@vite-ignore` (this build must not resolve or inline them); the marks are taken out of the output, so that an
+ * app's bundler sees the plain `new URL('./draco/…', import.meta.url)` pattern and copies the files along.
+ */
+function dracoDecoderFiles(): Plugin {
+  const folder = join(dirname(createRequire(import.meta.url).resolve('three/examples/jsm/loaders/DRACOLoader.js')), '../libs/draco/gltf');
+  return {
+    name: 'shading-viewports:draco-decoder',
+    renderChunk(code) {
+      if (!code.includes('./draco/')) return null;
+      return code.replace(/new URL\(\s*\/\* @vite-ignore \*\/\s*("\.\/draco\/[\w.]+")\s*,\s*import\.meta\.url\s*\)/g, 'new URL($1, import.meta.url)');
+    },
+    generateBundle() {
+      for (const file of ['draco_wasm_wrapper.js', 'draco_decoder.wasm']) {
+        this.emitFile({ type: 'asset', fileName: `draco/${file}`, source: readFileSync(join(folder, file)) });
+      }
+    },
+  };
+}
+
 export default defineConfig({
+  plugins: [dracoDecoderFiles()],
   build: {
     outDir: 'dist',
     emptyOutDir: true,

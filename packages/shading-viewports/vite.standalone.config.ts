@@ -1,8 +1,25 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
+
+/**
+ * three's DRACOLoader names its own decoder files with `new URL('../libs/draco/…', import.meta.url)`, which a library
+ * build inlines as base64 (over 1 MB). The package never uses those defaults (src/mesh/gltfDecoders.ts points the
+ * loader at dist/draco/), so here they become plain strings that nothing bundles.
+ */
+function withoutThreeDracoDefaults(): Plugin {
+  return {
+    name: 'shading-viewports:without-three-draco-defaults',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/DRACOLoader\.js$/.test(id)) return null;
+      return code.replace(/new URL\(\s*('[^']+')\s*,\s*import\.meta\.url\s*\)/g, "new URL($1, 'https://unused.invalid/')");
+    },
+  };
+}
 
 // The standalone element: one ES module with React, three, r3f and leva inside, no bare imports, for a plain
 // <script type="module"> on a course page. Built after the library build, into the same dist folder.
 export default defineConfig({
+  plugins: [withoutThreeDracoDefaults()],
   define: { 'process.env.NODE_ENV': JSON.stringify('production') },
   build: {
     outDir: 'dist',

@@ -12,8 +12,8 @@ import { MeshError } from './MeshError';
  */
 function shippedDracoFiles(): { js: string; wasm: string } {
   return {
-    js: new URL('./draco/draco_wasm_wrapper.js', import.meta.url).href,
-    wasm: new URL('./draco/draco_decoder.wasm', import.meta.url).href,
+    js: new URL(/* @vite-ignore */ './draco/draco_wasm_wrapper.js', import.meta.url).href,
+    wasm: new URL(/* @vite-ignore */ './draco/draco_decoder.wasm', import.meta.url).href,
   };
 }
 
