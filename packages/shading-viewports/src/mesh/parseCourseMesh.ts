@@ -2,18 +2,27 @@ import type * as THREE from 'three';
 import { MeshError } from './MeshError';
 import { buildGeometry, type BuildGeometryOptions, type RawMesh } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
+import { COURSE_KEYS } from './courseKeys';
 
-/** The course's JSON mesh: flat number arrays; normals, texture coordinates and indices are optional. */
+export { COURSE_KEYS } from './courseKeys';
+
+/**
+ * The course's JSON mesh: flat number arrays; normals, texture coordinates and indices are optional. Other names
+ * that course files use for the same arrays are read too (COURSE_KEYS; one name per array).
+ */
 export interface CourseMesh {
   /** x, y, z of each vertex. */
   vertexPositions: number[];
   /** x, y, z of each vertex's normal, one per vertex; computed when absent. */
   vertexNormals?: number[];
-  /** u, v of each vertex. */
+  /** u, v of each vertex (also read as `vertexTextureCoordinates`, `vertexTexCoords` or `texture_coords`). */
   vertexTextureCoords?: number[];
-  /** Three vertex numbers per triangle; when absent the positions are a triangle list. */
+  /** Three vertex numbers per triangle (also read as `vertexIndices` or `triangleIndices`); when absent the positions are a triangle list. */
   indices?: number[];
 }
+
+/** Key names of arrays that are whole numbers by nature and are not an index (colours as bytes, material numbers, …). */
+const NOT_AN_INDEX = /colou?r|normal|tex|uv|tangent|weight|joint|skin|material|group|bone|label|id$/i;
 
 /**
  * Validates a parsed course JSON mesh (the object, not the text) and builds its geometry. Synchronous and pure
@@ -36,9 +45,10 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   if (positions === undefined) {
     throw new MeshError('MESH_FORMAT', 'A course mesh needs a "vertexPositions" array (x, y, z per vertex); this object has none.');
   }
-  const normals = ownField(data, 'vertexNormals');
-  const uvs = ownField(data, 'vertexTextureCoords');
-  const indices = ownField(data, 'indices');
+  const [normalsKey, normals] = aliased(data, COURSE_KEYS.normals);
+  const [uvsKey, uvs] = aliased(data, COURSE_KEYS.uvs);
+  const [indicesKey, indices] = aliased(data, COURSE_KEYS.indices);
+  if (indices === undefined || indices === null) rejectUnknownIndex(data);
 
   const positionList = numberList(positions, 'vertexPositions');
   if (positionList.length === 0) throw new MeshError('MESH_EMPTY', '"vertexPositions" is empty; the mesh has no vertices.');
@@ -46,28 +56,28 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
     throw new MeshError('MESH_LENGTH', `"vertexPositions" has ${positionList.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`);
   }
   const vertexCount = positionList.length / 3;
-  const normalList = normals === undefined || normals === null ? null : numberList(normals, 'vertexNormals');
+  const normalList = normals === undefined || normals === null ? null : numberList(normals, normalsKey);
   if (normalList && normalList.length !== positionList.length) {
-    throw new MeshError('MESH_LENGTH', `"vertexNormals" has ${normalList.length} numbers but "vertexPositions" has ${positionList.length}; give one normal (3 numbers) per vertex, or leave "vertexNormals" out.`);
+    throw new MeshError('MESH_LENGTH', `"${normalsKey}" has ${normalList.length} numbers but "vertexPositions" has ${positionList.length}; give one normal (3 numbers) per vertex, or leave "${normalsKey}" out.`);
   }
-  const uvList = uvs === undefined || uvs === null ? null : numberList(uvs, 'vertexTextureCoords');
+  const uvList = uvs === undefined || uvs === null ? null : numberList(uvs, uvsKey);
   if (uvList && uvList.length !== vertexCount * 2) {
-    throw new MeshError('MESH_LENGTH', `"vertexTextureCoords" has ${uvList.length} numbers for ${vertexCount} vertices; give 2 per vertex (${vertexCount * 2}), or leave it out.`);
+    throw new MeshError('MESH_LENGTH', `"${uvsKey}" has ${uvList.length} numbers for ${vertexCount} vertices; give 2 per vertex (${vertexCount * 2}), or leave it out.`);
   }
-  const indexList = indices === undefined || indices === null ? null : numberList(indices, 'indices');
+  const indexList = indices === undefined || indices === null ? null : numberList(indices, indicesKey);
   if (indexList && indexList.length % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `"indices" has ${indexList.length} entries, which is not a multiple of 3 (three vertex numbers per triangle).`);
+    throw new MeshError('MESH_LENGTH', `"${indicesKey}" has ${indexList.length} entries, which is not a multiple of 3 (three vertex numbers per triangle).`);
   }
   if (!indexList && vertexCount % 3 !== 0) {
     throw new MeshError('MESH_LENGTH', `Without "indices" the positions are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`);
   }
-  if (indexList && indexList.length === 0) throw new MeshError('MESH_EMPTY', '"indices" is empty; the mesh has no triangles.');
+  if (indexList && indexList.length === 0) throw new MeshError('MESH_EMPTY', `"${indicesKey}" is empty; the mesh has no triangles.`);
   // Before any allocation proportional to the mesh.
   checkTriangleCount(indexList ? indexList.length / 3 : vertexCount / 3, options.maxTriangles, 'The course mesh');
 
   const positionArray = toFloat32(positionList, 'vertexPositions');
-  const normalArray = normalList ? toFloat32(normalList, 'vertexNormals') : null;
-  const uvArray = uvList ? toFloat32(uvList, 'vertexTextureCoords') : null;
+  const normalArray = normalList ? toFloat32(normalList, normalsKey) : null;
+  const uvArray = uvList ? toFloat32(uvList, uvsKey) : null;
   let indexArray: Uint16Array | Uint32Array | null = null;
   if (indexList) {
     // The type the geometry keeps (Uint16 below 65535 vertices), so buildGeometry filters it in place without a copy.
@@ -75,15 +85,50 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
     for (let i = 0; i < indexList.length; i++) {
       const k = indexList[i];
       if (typeof k !== 'number' || !Number.isFinite(k)) {
-        throw new MeshError('MESH_NAN', `indices[${i}] is ${describe(k)}; every index must be a whole number from 0 to ${vertexCount - 1}.`);
+        throw new MeshError('MESH_NAN', `${indicesKey}[${i}] is ${describe(k)}; every index must be a whole number from 0 to ${vertexCount - 1}.`);
       }
       if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
-        throw new MeshError('MESH_INDEX_RANGE', `indices[${i}] = ${k} but the mesh has ${vertexCount} vertices; every index must be a whole number from 0 to ${vertexCount - 1}.`);
+        throw new MeshError('MESH_INDEX_RANGE', `${indicesKey}[${i}] = ${k} but the mesh has ${vertexCount} vertices; every index must be a whole number from 0 to ${vertexCount - 1}.`);
       }
       indexArray[i] = k;
     }
   }
   return { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh', checked: true };
+}
+
+/** The one key of `keys` the object has (the first name when it has none) and its value; MESH_FORMAT for two. */
+function aliased(object: object, keys: readonly string[]): [string, unknown] {
+  const present = keys.filter((key) => ownField(object, key) !== undefined);
+  if (present.length > 1) {
+    throw new MeshError('MESH_FORMAT', `${present.map((k) => `"${k}"`).join(' and ')} name the same array; a course mesh gives each array once, so keep one.`);
+  }
+  const key = present[0] ?? (keys[0] as string);
+  return [key, ownField(object, key)];
+}
+
+/**
+ * A file without any index key whose unknown key holds whole numbers only is a mesh whose index has a name this
+ * loader does not know: drawing its positions as a triangle list would show shards, so it is an error naming the key.
+ */
+function rejectUnknownIndex(object: object): void {
+  const known: readonly string[] = Object.values(COURSE_KEYS).flat();
+  for (const key of Object.keys(object)) {
+    if (known.includes(key) || NOT_AN_INDEX.test(key)) continue;
+    const value = (object as Record<string, unknown>)[key];
+    if (!Array.isArray(value) && !(ArrayBuffer.isView(value) && !(value instanceof DataView))) continue;
+    const list = value as ArrayLike<unknown>;
+    if (list.length === 0) continue;
+    let whole = true;
+    for (let i = 0; i < list.length && whole; i++) {
+      const v = list[i];
+      whole = typeof v === 'number' && Number.isInteger(v) && v >= 0;
+    }
+    if (!whole) continue;
+    throw new MeshError(
+      'MESH_FORMAT',
+      `"${key}" holds ${list.length.toLocaleString('en-US')} whole numbers, which look like triangle indices, but it is not a key this loader reads, and without indices the positions would be drawn as a triangle list; rename it to "indices" (also read: ${COURSE_KEYS.indices.slice(1).map((k) => `"${k}"`).join(', ')}).`,
+    );
+  }
 }
 
 function ownField(object: object, key: string): unknown {

@@ -4,6 +4,7 @@
 // or what the general path would reject, it declines (undefined); the caller then runs the general path for the message.
 import type { RawMesh } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
+import { COURSE_KEYS } from './courseKeys';
 
 /** Exact doubles 1e0…1e22: a significand below 2^53 times or over one of them is one correctly rounded operation. */
 const POWERS_OF_TEN = new Float64Array([
@@ -28,10 +29,12 @@ const CLOSE_BRACKET = 0x5d;
 const OPEN_BRACE = 0x7b;
 const CLOSE_BRACE = 0x7d;
 
-const KEYS = ['vertexPositions', 'vertexNormals', 'vertexTextureCoords', 'indices'] as const;
-const KEY_BYTES = KEYS.map((key) => Uint8Array.from(key, (c) => c.charCodeAt(0)));
 const POSITIONS = 0;
 const INDICES = 3;
+/** Every key readCourseMesh reads, with the field it fills (0 positions, 1 normals, 2 uvs, 3 indices). */
+const KEY_BYTES = [COURSE_KEYS.positions, COURSE_KEYS.normals, COURSE_KEYS.uvs, COURSE_KEYS.indices].flatMap((keys, field) =>
+  keys.map((key) => ({ field, bytes: Uint8Array.from(key, (c) => c.charCodeAt(0)) })),
+);
 /** A known key's value was null: the same as no key for the optional fields. */
 const NULL = 'null';
 
@@ -76,7 +79,8 @@ export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?:
     i = skipSpace(bytes, i + 1);
     const c = bytes[i];
     if (field >= 0) {
-      if (found[field] !== undefined) return undefined; // a duplicate: JSON.parse keeps the last, we give up
+      // A duplicate (JSON.parse keeps the last) or a second name for the same array (an error there): give up.
+      if (found[field] !== undefined) return undefined;
       if (c === OPEN_BRACKET) {
         if (field === INDICES) {
           const list: Growing<Uint32Array> = { data: new Uint32Array(startCapacity(n - i)), length: 0, max: 0 };
@@ -340,14 +344,13 @@ function skipString(bytes: Uint8Array, i: number): number {
   return -1;
 }
 
-/** Which of KEYS the key bytes [start, end) spell, or -1. */
+/** The field of the key the bytes [start, end) spell (see KEY_BYTES), or -1. */
 function knownKey(bytes: Uint8Array, start: number, end: number): number {
-  for (let k = 0; k < KEY_BYTES.length; k++) {
-    const key = KEY_BYTES[k] as Uint8Array;
+  for (const { field, bytes: key } of KEY_BYTES) {
     if (key.length !== end - start) continue;
     let j = 0;
     while (j < key.length && bytes[start + j] === key[j]) j++;
-    if (j === key.length) return k;
+    if (j === key.length) return field;
   }
   return -1;
 }
