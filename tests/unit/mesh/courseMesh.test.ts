@@ -168,3 +168,49 @@ describe('BufferGeometry input', () => {
     }
   });
 });
+
+describe('course JSON key variants of real course files', () => {
+  const teapot = JSON.parse(teapotText()) as Record<string, number[]>;
+  const renamed = (names: Record<string, string>): Record<string, unknown> =>
+    Object.fromEntries(Object.entries(teapot).map(([key, value]) => [names[key] ?? key, value]));
+  const arrays = (geometry: THREE.BufferGeometry) => ({
+    position: Array.from(geometry.getAttribute('position').array),
+    normal: Array.from(geometry.getAttribute('normal').array),
+    uv: Array.from(geometry.getAttribute('uv')?.array ?? []),
+    index: Array.from(geometry.getIndex()?.array ?? []),
+  });
+
+  it.each([
+    [{ indices: 'vertexIndices', vertexTextureCoords: 'vertexTextureCoordinates' }],
+    [{ indices: 'triangleIndices', vertexTextureCoords: 'vertexTexCoords' }],
+    [{ vertexTextureCoords: 'texture_coords' }],
+  ])('the teapot with its arrays renamed %o is the same geometry as the teapot', async (names) => {
+    const original = arrays(await loadMesh(teapot as never));
+    expect(arrays(await loadMesh(renamed(names) as never))).toEqual(original);
+    expect(arrays(await loadMesh(textBytes(JSON.stringify(renamed(names)))))).toEqual(original);
+  });
+
+  it('an index under an unknown name is an error naming that key, never a triangle soup', async () => {
+    const { indices, ...rest } = teapot;
+    await expectMeshError(loadMesh({ ...rest, faces: indices } as never), 'MESH_FORMAT', /"faces" holds 2,976 whole numbers, which look like triangle indices.*rename it to "indices" \(also read: "vertexIndices", "triangleIndices"\)/);
+    await expectMeshError(loadMesh(textBytes(JSON.stringify({ ...rest, tris: indices }))), 'MESH_FORMAT', /"tris" holds/);
+  });
+
+  it('a soup with other arrays (colour bytes, float data) still loads as a soup', async () => {
+    const soup = { vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexColors: [255, 0, 0, 0, 255, 0, 0, 0, 255], weights: [0.5, 1, 2] };
+    expect(triangleCount(await loadMesh(soup as never))).toBe(1);
+  });
+
+  it('two names for one array are an error naming both', async () => {
+    await expectMeshError(
+      loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2], vertexIndices: [0, 1, 2] } as never),
+      'MESH_FORMAT',
+      /"indices" and "vertexIndices" name the same array/,
+    );
+  });
+
+  it('messages name the key the file used', async () => {
+    await expectMeshError(loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexIndices: [0, 1, 7] } as never), 'MESH_INDEX_RANGE', /^vertexIndices\[2\] = 7/);
+    await expectMeshError(loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], texture_coords: [0, 1] } as never), 'MESH_LENGTH', /^"texture_coords" has 2 numbers for 3 vertices/);
+  });
+});

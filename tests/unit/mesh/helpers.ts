@@ -16,6 +16,12 @@ export function fixtureBytes(name: string): ArrayBuffer {
   return buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) as ArrayBuffer;
 }
 
+/** The bytes of a file in tests/fixtures/real (files from public repositories; see its README). */
+export function realBytes(name: string): ArrayBuffer {
+  const buffer = readFileSync(fileURLToPath(new URL(`../../fixtures/real/${name}`, import.meta.url)));
+  return buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) as ArrayBuffer;
+}
+
 /** The course teapot (the same file the package ships). */
 export function teapotText(): string {
   return readFileSync(fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url)), 'utf8');

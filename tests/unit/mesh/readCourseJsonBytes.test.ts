@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import type { RawMesh } from '../../../packages/shading-viewports/src/mesh/buildGeometry';
 import { readCourseMesh } from '../../../packages/shading-viewports/src/mesh/parseCourseMesh';
 import { readCourseJsonBytes } from '../../../packages/shading-viewports/src/mesh/readCourseJsonBytes';
+import { COURSE_KEYS } from '../../../packages/shading-viewports/src/mesh/courseKeys';
 
 type Options = { maxTriangles?: number };
 
@@ -81,6 +82,29 @@ describe('readCourseJsonBytes', () => {
     expect(fast?.index).toBeInstanceOf(Uint16Array);
   });
 
+  it('reads the teapot under every other name of its arrays bit for bit as the general path does, and as the teapot itself', () => {
+    const path = fileURLToPath(new URL('../../../apps/demo/public/teapot.json', import.meta.url));
+    const text = readFileSync(path, 'utf8');
+    const original = readCourseJsonBytes(encode(text));
+    for (const uvs of COURSE_KEYS.uvs) {
+      for (const indices of COURSE_KEYS.indices) {
+        const renamed = encode(text.replace('"vertexTextureCoords"', `"${uvs}"`).replace('"indices"', `"${indices}"`));
+        const fast = readCourseJsonBytes(renamed);
+        expectSame(fast, general(renamed));
+        expectSame(fast, original);
+      }
+    }
+  });
+
+  it('declines two names for one array and an unknown whole-number array without an index (the general path rejects both)', () => {
+    const both = encode('{"vertexPositions":[0,0,0,1,0,0,0,1,0],"indices":[0,1,2],"vertexIndices":[0,1,2]}');
+    const unknown = encode('{"vertexPositions":[0,0,0,1,0,0,0,1,0],"faces":[0,1,2]}');
+    for (const bytes of [both, unknown]) {
+      expect(general(bytes)).toBeUndefined();
+      expect(readCourseJsonBytes(bytes)).toBeUndefined();
+    }
+  });
+
   it('reads seeded random meshes, numbers printed in many forms, as the general path does (or declines where it throws)', () => {
     const random = prng(20240601);
     const pick = <T,>(list: readonly T[]): T => list[Math.floor(random() * list.length)] as T;
@@ -125,11 +149,16 @@ describe('readCourseJsonBytes', () => {
         if (r < 0.45) entries.push([key, list(floats(count))]);
         else if (r < 0.6) entries.push([key, 'null']);
       };
-      optional('vertexNormals', vertexCount * 3);
-      optional('vertexTextureCoords', vertexCount * 2);
+      // Any of the names real course files give each array (COURSE_KEYS), and now and then an unknown array of
+      // whole numbers, which the general path rejects when no index is named (and the byte reader declines).
+      optional(pick(COURSE_KEYS.normals), vertexCount * 3);
+      optional(pick(COURSE_KEYS.uvs), vertexCount * 2);
       const r = random();
-      if (r < 0.5) entries.push(['indices', list(Array.from({ length: 3 * (1 + Math.floor(random() * 20)) }, () => index(Math.floor(random() * vertexCount))))]);
-      else if (r < 0.6) entries.push(['indices', 'null']);
+      const indexKey = pick(COURSE_KEYS.indices);
+      if (r < 0.5) entries.push([indexKey, list(Array.from({ length: 3 * (1 + Math.floor(random() * 20)) }, () => index(Math.floor(random() * vertexCount))))]);
+      else if (r < 0.6) entries.push([indexKey, 'null']);
+      const withUnknownArray = random() < 0.1;
+      if (withUnknownArray) entries.push([pick(['faces', 'triangles', 'elements']), list(Array.from({ length: 3 }, () => String(Math.floor(random() * vertexCount))))]);
       for (let k = Math.floor(random() * 3); k > 0; k--) entries.push(unknown());
       // Shuffle the key order (indices may come before the positions).
       for (let k = entries.length - 1; k > 0; k--) {
@@ -143,7 +172,10 @@ describe('readCourseJsonBytes', () => {
       // Every form above is plain JSON the fast path knows: where the general path reads it, so must the fast path.
       const bytes = encode(text);
       const slow = general(bytes);
-      if (slow === undefined) {
+      if (withUnknownArray) {
+        // An array under an unknown key sends the file to the general path: the byte reader reads it the same or declines.
+        expectAgree(bytes);
+      } else if (slow === undefined) {
         expect(readCourseJsonBytes(bytes)).toBeUndefined();
       } else {
         expectSame(readCourseJsonBytes(bytes), slow);

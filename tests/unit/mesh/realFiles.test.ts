@@ -2,20 +2,12 @@
 // declare, each checked against something the loader did not compute: three's PLYLoader's own triangles, numbers
 // read from the file by the test, the glTF's accessor bounds, the torus knot's area. Draco decoding itself needs a
 // browser (a Web Worker): here only its refusal outside one is checked; tests/visual/meshes.spec.ts decodes it.
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import * as THREE from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { describe, expect, it } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { isPointCloud } from '../../../packages/shading-viewports/src/mesh/pointCloud';
-import { corners, expectContract, expectMeshError, fixtureBytes, triangleCount } from './helpers';
-
-/** The bytes of a file in tests/fixtures/real. */
-export function realBytes(name: string): ArrayBuffer {
-  const buffer = readFileSync(fileURLToPath(new URL(`../../fixtures/real/${name}`, import.meta.url)));
-  return buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) as ArrayBuffer;
-}
+import { corners, expectContract, expectMeshError, fixtureBytes, realBytes, triangleCount } from './helpers';
 
 /** Each triangle as the text of its three corner positions (rounded), rotated to start at the smallest: winding kept. */
 function triangleKeys(geometry: THREE.BufferGeometry): string[] {
