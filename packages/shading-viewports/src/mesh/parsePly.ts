@@ -26,7 +26,7 @@ interface PlyProperty {
 interface PlyElement {
   name: string;
   count: number;
-  /** Bytes of the fixed-size properties, plus the count field of each list (and 3 indices of a face list). */
+  /** Bytes of the fixed-size properties, plus the count field of each list. */
   minBytes: number;
   properties: PlyProperty[];
   /** The header lines of the element, from its "element" line on, for the vertex-only file handed to PLYLoader. */
@@ -71,8 +71,8 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
       if (size === undefined || countSize === undefined) throw new MeshError('MESH_PARSE', `${LABEL}: unknown property type in "${line}".`);
       current.properties.push({ name: (isList ? words[4] : words[2]) ?? '', type: type as string, ...(countType ? { countType } : {}) });
       current.lines.push(words.join(' '));
-      // A face list holds at least 3 indices; other lists may be empty.
-      current.minBytes += isList ? countSize + (current.name === 'face' ? 3 * size : 0) : size;
+      // Only the count of a list is certain: any list may be empty (a face of fewer than 3 corners is skipped).
+      current.minBytes += isList ? countSize : size;
     }
   }
   if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian') {
