@@ -1,7 +1,7 @@
 import { StrictMode } from 'react';
 import { flushSync } from 'react-dom';
 import { createRoot } from 'react-dom/client';
-import { ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
+import { loadMesh, ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import type { BufferGeometry } from 'three';
 import teapot from '../../../../apps/demo/public/teapot.json';
 import type { HarnessEvent, HarnessInstance } from './harnessTypes';
@@ -14,6 +14,8 @@ declare global {
       events: HarnessEvent[];
       /** The instance's `toPNG(options)` as base64 of the PNG's bytes, or the rejection's message as `error: …`. */
       toPNG(id: string, options?: unknown): Promise<string>;
+      /** The package's loadMesh, for a test that builds a mesh in the page (files, a point cloud) to pass as a prop. */
+      loadMesh: typeof loadMesh;
     };
   }
 }
@@ -75,4 +77,4 @@ async function toPNG(id: string, options?: unknown): Promise<string> {
   }
 }
 
-window.harness = { render, events, toPNG };
+window.harness = { render, events, toPNG, loadMesh };
