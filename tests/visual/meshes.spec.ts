@@ -1,11 +1,18 @@
 // Proves the mesh features in a real browser: the teapot in all three render modes, a file dropped on the demo, a
-// large mesh showing download progress and parsing in a worker, and built-in names. The loaders' correctness on
-// each format and every error code are unit-tested (tests/unit/mesh), not here.
+// large mesh showing download progress and parsing in a worker, and built-in names; and each kind of real file
+// (Draco and meshopt glTF, PLY with per-face data, a point cloud in points mode, several files as one glTF, renamed
+// course-JSON keys) loading and showing lit, in the component and the element, judged against the lighting equation
+// evaluated in Node on the same file (or its uncompressed twin). The loaders' correctness on each format and every
+// error code are unit-tested (tests/unit/mesh), not here.
 import { readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
-import { TorusGeometry } from 'three';
-import { canvasOf, countDifferent, DEMO_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import { Matrix3, PerspectiveCamera, TorusGeometry, Vector3, type BufferGeometry } from 'three';
+import { phongLighting } from '../../packages/shading-viewports/src/core/lightingEquation';
+import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
+import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import { expectedPixel } from '../oracles/expectedPixel';
+import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -131,4 +138,181 @@ test.describe('a large mesh', () => {
     expect(await page.evaluate(() => (window as unknown as { workersStarted: number }).workersStarted)).toBeGreaterThanOrEqual(1);
     for (const model of MODELS) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);
   });
+});
+
+// ---- Real files: each kind loads and is lit as the lighting equation says -------------------------------------------
+
+const fixture = (path: string): ArrayBuffer => {
+  const buffer = readFileSync(new URL(`../fixtures/${path}`, import.meta.url));
+  return buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) as ArrayBuffer;
+};
+/** The defaults of the component: light at (3, 4, 5), white, gold. */
+const LIGHT: [number, number, number] = [3, 4, 5];
+const WHITE: [number, number, number] = [1, 1, 1];
+
+/**
+ * Compares a canvas with the lighting equation (tests/oracles/expectedPixel.ts) on a grid of pixels whose four
+ * neighbours hit the same triangle (edges and silhouettes are left out), for a geometry loaded in Node.
+ */
+function expectLit(image: Pixels, geometry: BufferGeometry, model: (typeof MODELS)[number], what: string): void {
+  expectShaded(image, what);
+  const at = (x: number, y: number) =>
+    expectedPixel({ geometry, model, light: LIGHT, lightColor: WHITE, material: MATERIAL_PRESETS.gold, width: image.width, height: image.height, x, y });
+  let checked = 0;
+  for (let gy = 1; gy < 16; gy++) {
+    for (let gx = 1; gx < 16; gx++) {
+      const x = Math.floor((image.width * gx) / 16);
+      const y = Math.floor((image.height * gy) / 16);
+      const expected = at(x, y);
+      if (!expected) continue;
+      if ([at(x - 1, y), at(x + 1, y), at(x, y - 1), at(x, y + 1)].some((n) => n?.face !== expected.face)) continue;
+      const actual = rgbAt(image, x, y);
+      const worst = Math.max(...actual.map((c, i) => Math.abs(c - expected.rgb[i]!)));
+      expect(worst, `${what} at (${x}, ${y}): got ${actual}, the equation gives ${expected.rgb}`).toBeLessThanOrEqual(3);
+      checked++;
+    }
+  }
+  expect(checked, `${what}: pixels judged`).toBeGreaterThanOrEqual(8);
+}
+
+async function nodeGeometry(source: MeshSource, options?: LoadMeshOptions): Promise<BufferGeometry> {
+  return loadMesh(source, options);
+}
+
+const KINDS: { name: string; url: string; oracle: () => Promise<BufferGeometry> }[] = [
+  // The Draco file's uncompressed twin (the same Khronos box, from the same folder of the Draco repository) lights the same.
+  { name: 'Draco GLB (Box_Draco.glb)', url: '/real/Box_Draco.glb', oracle: () => nodeGeometry(fixture('real/Box.glb')) },
+  { name: 'meshopt GLB (pirate.glb)', url: '/real/pirate.glb', oracle: () => nodeGeometry(fixture('real/pirate.glb')) },
+  { name: 'binary PLY with texcoord per face (texturedknot.ply)', url: '/real/texturedknot.ply', oracle: () => nodeGeometry(fixture('real/texturedknot.ply')) },
+  { name: 'ASCII PLY with texcoord per face (uccello200.ply)', url: '/real/uccello200.ply', oracle: () => nodeGeometry(fixture('real/uccello200.ply')) },
+  { name: 'binary PLY with texcoord, colour, flags and n-gons per face (knot-vcg-binary.ply)', url: '/meshes/knot-vcg-binary.ply', oracle: () => nodeGeometry(fixture('meshes/knot-vcg-binary.ply')) },
+];
+
+for (const kind of KINDS) {
+  test(`${kind.name} loads and is lit as the lighting equation says, in every model`, async ({ page }) => {
+    await openHarness(page);
+    await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: kind.url, antialias: false, controls: false } }]);
+    await waitReady(page, 'a');
+    const geometry = await kind.oracle();
+    for (const model of MODELS) expectLit(await pixelsOf(canvasOf(page, 'a', model)), geometry, model, `${kind.name}, ${model}`);
+  });
+}
+
+test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equals its uncompressed twin given as files', async ({ page }) => {
+  await openHarness(page);
+  await page.evaluate(async () => {
+    const file = async (url: string, name: string) => new File([await (await fetch(url)).arrayBuffer()], name);
+    const files = await Promise.all([
+      file('/real/BoxMetaDraco/Texture0_MeshFeatures.png', 'Texture0_MeshFeatures.png'),
+      file('/real/BoxMetaDraco/BoxMetaDraco.gltf', 'BoxMetaDraco.gltf'),
+      file('/real/BoxMetaDraco/buffer0.bin', 'buffer0.bin'),
+      file('/real/BoxMetaDraco/Texture1_MeshFeatures.png', 'Texture1_MeshFeatures.png'),
+    ]);
+    window.harness.render([{ id: 'a', width: 964, props: { mesh: files, antialias: false, controls: false } }]);
+  });
+  await waitReady(page, 'a');
+  const twin = await nodeGeometry([new File([fixture('real/BoxMeta/BoxMeta.gltf')], 'BoxMeta.gltf'), new File([fixture('real/BoxMeta/buffer0.bin')], 'buffer0.bin')]);
+  for (const model of MODELS) expectLit(await pixelsOf(canvasOf(page, 'a', model)), twin, model, `BoxMetaDraco as files, ${model}`);
+});
+
+test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({ page }) => {
+  const text = readFileSync(new URL('../../apps/demo/public/teapot.json', import.meta.url), 'utf8');
+  const renamed = JSON.parse(text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"')) as Record<string, unknown>;
+  expect(Object.keys(renamed)).toContain('vertexIndices');
+  await openHarness(page);
+  await renderInstances(page, [
+    { id: 'a', width: 964, geometry: 'teapot', props: { antialias: false, controls: false } },
+    { id: 'b', width: 964, props: { mesh: renamed, antialias: false, controls: false } },
+  ]);
+  await waitReady(page, 'a');
+  await waitReady(page, 'b');
+  for (const model of MODELS) {
+    const original = await pixelsOf(canvasOf(page, 'a', model));
+    expectShaded(original, `teapot ${model}`);
+    expect(countDifferent(original, await pixelsOf(canvasOf(page, 'b', model))), model).toBe(0);
+  }
+});
+
+/** The colour the equation gives each isolated point of a cloud (no other point within 6 px), and where it lands. */
+function expectedPoints(geometry: BufferGeometry, width: number, height: number): { x: number; y: number; rgb: number[] }[] {
+  geometry.computeBoundingSphere();
+  const sphere = geometry.boundingSphere!;
+  const camera = new PerspectiveCamera(45, width / height, 0.1, 100);
+  camera.position.set(0, 0, 3);
+  camera.updateMatrixWorld(true);
+  const normalMatrix = new Matrix3().getNormalMatrix(camera.matrixWorldInverse);
+  const lightEye = new Vector3(...LIGHT).applyMatrix4(camera.matrixWorldInverse);
+  const p = geometry.getAttribute('position');
+  const n = geometry.getAttribute('normal');
+  const points = Array.from({ length: p.count }, (_, i) => {
+    const world = new Vector3(p.getX(i), p.getY(i), p.getZ(i)).sub(sphere.center).divideScalar(sphere.radius);
+    const eye = world.clone().applyMatrix4(camera.matrixWorldInverse);
+    const ndc = world.clone().project(camera);
+    const normal = new Vector3(n.getX(i), n.getY(i), n.getZ(i)).applyMatrix3(normalMatrix).normalize();
+    return { x: ((ndc.x + 1) / 2) * width, y: ((1 - ndc.y) / 2) * height, eye, normal };
+  });
+  return points
+    .filter((a) => points.every((b) => b === a || Math.hypot(a.x - b.x, a.y - b.y) > 6))
+    .map((a) => ({
+      x: Math.floor(a.x),
+      y: Math.floor(a.y),
+      rgb: phongLighting([a.normal.x, a.normal.y, a.normal.z], [a.eye.x, a.eye.y, a.eye.z], [lightEye.x, lightEye.y, lightEye.z], MATERIAL_PRESETS.gold, WHITE).map((c) => Math.round(c * 255)),
+    }));
+}
+
+test('a PLY point cloud with normals, loaded with allowPoints, shows in points mode with each point lit by its normal', async ({ page }) => {
+  await openHarness(page);
+  await page.evaluate(async () => {
+    const cloud = await window.harness.loadMesh('/meshes/knot-cloud-normals.ply', { allowPoints: true });
+    window.harness.render([{ id: 'a', width: 964, props: { mesh: cloud, mode: 'points', antialias: false, controls: false } }]);
+  });
+  await waitReady(page, 'a');
+  const geometry = await nodeGeometry(fixture('meshes/knot-cloud-normals.ply'), { allowPoints: true });
+  for (const model of MODELS) {
+    const image = await pixelsOf(canvasOf(page, 'a', model));
+    expectShaded(image, `cloud ${model}`);
+    const samples = expectedPoints(geometry, image.width, image.height);
+    expect(samples.length, 'isolated points').toBeGreaterThan(10);
+    for (const { x, y, rgb } of samples) {
+      const actual = rgbAt(image, x, y);
+      expect(Math.max(...actual.map((c, i) => Math.abs(c - rgb[i]!))), `${model} point at (${x}, ${y}): got ${actual}, the equation gives ${rgb}`).toBeLessThanOrEqual(3);
+    }
+  }
+});
+
+test('a point cloud given in triangles mode says to use points mode', async ({ page }) => {
+  await openHarness(page);
+  await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: '/meshes/knot-cloud-ascii.ply', controls: false } }]);
+  await expect(page.locator('#a [role="alert"]')).toContainText('it is a point cloud of 1,261 points. Show it with mode="points"');
+});
+
+// ---- The element: the same files by URL, as a course page gives them --------------------------------------------------
+
+for (const [name, url] of [
+  ['Draco GLB', '/fixtures/real/Box_Draco.glb'],
+  ['meshopt GLB', '/fixtures/real/pirate.glb'],
+  ['PLY with per-face data', '/fixtures/meshes/knot-vcg-binary.ply'],
+] as const) {
+  test(`the element shows a ${name} (${url}), lit`, async ({ page }) => {
+    await page.goto(`${EMBED_URL}/element.html`);
+    const root = page.locator('#figure [data-shading-viewports]');
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    const before = await pixelsOf(page.locator('#figure [data-shading="phong"] canvas'));
+    await page.evaluate((mesh) => document.getElementById('figure')!.setAttribute('mesh', mesh), url);
+    await expect(root).toHaveAttribute('data-ready', 'false');
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    await expect(page.locator('#figure [role="alert"]')).toHaveCount(0);
+    const after = await pixelsOf(page.locator('#figure [data-shading="phong"] canvas'));
+    expectShaded(after, name);
+    expect(countDifferent(before, after, 2)).toBeGreaterThan(1000);
+  });
+}
+
+test('under a Content-Security-Policy without wasm-unsafe-eval, a Draco file says what to allow', async ({ page, allowConsoleErrors }) => {
+  // Chromium reports the refused WebAssembly compile on the console; the sentence in the element is what is tested.
+  allowConsoleErrors(/WebAssembly|Content Security Policy|wasm-unsafe-eval|unsafe-eval/i);
+  await page.goto(`${EMBED_URL}/csp-element.html`);
+  await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => document.getElementById('figure')!.setAttribute('mesh', '/fixtures/real/Box_Draco.glb'));
+  await expect(page.locator('#figure [role="alert"]')).toContainText("needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src");
 });

@@ -112,7 +112,7 @@ function extraProps(random: () => number, prefix: string): Prop[] {
       const values = Array.from({ length: 64 }, () => valueOf(type, random));
       props.push({ line: `property ${type} ${prefix}${k}`, values: (i) => ({ type, value: values[i % 64]! }) });
     } else {
-      const count = (['uchar', 'ushort', 'int', 'uint8', 'uint32'] as const)[int(5)];
+      const count = (['uchar', 'ushort', 'int', 'uint8', 'uint32'] as const)[int(5)]!;
       const lists = Array.from({ length: 64 }, () => Array.from({ length: int(7) }, () => valueOf(type, random)));
       props.push({ line: `property list ${count} ${type} ${prefix}list${k}`, values: (i) => ({ type, count, list: lists[i % 64]! }) });
     }
@@ -142,11 +142,11 @@ describe('PLY: seeded random files', () => {
         while (chosen.size < n) chosen.add(int(vertexCount));
         return [...chosen];
       });
-      const positionType = (['float', 'double', 'float32'] as const)[int(3)];
+      const positionType = (['float', 'double', 'float32'] as const)[int(3)]!;
       const vertexProps: Prop[] = ['x', 'y', 'z'].map((axis, k) => ({ line: `property ${positionType} ${axis}`, values: (v: number) => ({ type: positionType, value: positions[v]![k]! }) }));
       vertexProps.splice(int(4), 0, ...extraProps(random, 'v'));
-      const countType = (['uchar', 'uint8', 'int', 'ushort'] as const)[int(4)];
-      const indexType = (['int', 'uint', 'int32', 'uint32', 'ushort', 'uchar'] as const)[int(6)];
+      const countType = (['uchar', 'uint8', 'int', 'ushort'] as const)[int(4)]!;
+      const indexType = (['int', 'uint', 'int32', 'uint32', 'ushort', 'uchar'] as const)[int(6)]!;
       const faceProps: Prop[] = [{ line: `property list ${countType} ${indexType} ${random() < 0.8 ? 'vertex_indices' : 'vertex_index'}`, values: (f) => ({ type: indexType, count: countType, list: polygons[f]! }) }];
       faceProps.splice(int(2), 0, ...extraProps(random, 'f'));
       const elements = [{ name: 'vertex', count: vertexCount, props: vertexProps }, { name: 'face', count: polygons.length, props: faceProps }];
@@ -251,7 +251,7 @@ describe('seeded corruption of the new real fixtures', () => {
       const [name, original, options] = sources[n % sources.length]!;
       const bytes = new Uint8Array(original.slice(0));
       const int = (k: number) => Math.floor(random() * k);
-      let corrupted: Uint8Array = bytes;
+      let corrupted: Uint8Array<ArrayBuffer> = bytes;
       switch (int(3)) {
         case 0: corrupted = bytes.slice(0, int(bytes.length)); break;
         case 1: for (let k = 1 + int(8); k > 0; k--) bytes[int(bytes.length)] = int(256); break;

@@ -4,6 +4,7 @@ import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import type { CreasedNormals } from './computeCreasedNormals';
 import { viewFloats } from './readFloats';
+import { buildPointCloud, isPointCloud } from './pointCloud';
 
 /**
  * A new geometry for a user's BufferGeometry, which is never mutated: the new one shares the user's attribute
@@ -12,6 +13,15 @@ import { viewFloats } from './readFloats';
  */
 export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
   const label = 'The BufferGeometry';
+  // A point cloud that loadMesh made (with allowPoints) stays one: its caller asked for points.
+  if (isPointCloud(source)) {
+    const position = source.getAttribute('position') as THREE.BufferAttribute | undefined;
+    const normal = source.getAttribute('normal') as THREE.BufferAttribute | undefined;
+    if (!position || position.itemSize !== 3 || !normal || normal.count !== position.count) {
+      throw new MeshError('MESH_FORMAT', `${label} is marked as a point cloud but lacks a position and a normal per point.`);
+    }
+    return buildPointCloud(viewFloats(position).slice(), viewFloats(normal), label);
+  }
   const position = source.getAttribute('position') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   if (!position) throw new MeshError('MESH_FORMAT', `${label} has no "position" attribute.`);
   if (position.itemSize !== 3) {
