@@ -83,6 +83,41 @@ test('a file dropped on the demo replaces the mesh', async ({ page }) => {
   expect(countDifferent(before, after, 2)).toBeGreaterThan(1000);
 });
 
+test('several files dropped on the demo (a .gltf with its .bin and an image) show the model', async ({ page }) => {
+  await page.goto(DEMO_URL);
+  await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  const before = await pixelsOf(page.locator('[data-shading="phong"] canvas'));
+  const base64 = (path: string) => readFileSync(new URL(`../fixtures/real/${path}`, import.meta.url)).toString('base64');
+  const dataTransfer = await page.evaluateHandle((parts) => {
+    const transfer = new DataTransfer();
+    for (const [name, data] of parts) transfer.items.add(new File([Uint8Array.from(atob(data), (c) => c.charCodeAt(0))], name));
+    return transfer;
+  }, [['Box.gltf', base64('Box/Box.gltf')], ['Box0.bin', base64('Box/Box0.bin')], ['a.png', base64('BoxMetaDraco/Texture0_MeshFeatures.png')]]);
+  await page.dispatchEvent('main', 'dragover', { dataTransfer });
+  await page.dispatchEvent('main', 'drop', { dataTransfer });
+  await expect(page.locator('#mesh option:checked')).toHaveText('Box.gltf (+2 files)');
+  await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  await expect(page.locator('[data-shading-viewports] [role="alert"]')).toHaveCount(0);
+  const after = await pixelsOf(page.locator('[data-shading="phong"] canvas'));
+  expectShaded(after, 'dropped glTF');
+  expect(countDifferent(before, after, 2)).toBeGreaterThan(1000);
+});
+
+test('the file picker of the demo takes several files, and its folder picker a folder', async ({ page }) => {
+  await page.goto(DEMO_URL);
+  await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  const folder = new URL('../fixtures/real/BoxMetaDraco/', import.meta.url).pathname;
+  await page.locator('#file').setInputFiles(['BoxMetaDraco.gltf', 'buffer0.bin', 'Texture0_MeshFeatures.png'].map((f) => folder + f));
+  await expect(page.locator('#mesh option:checked')).toHaveText('BoxMetaDraco.gltf (+2 files)');
+  await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  expectShaded(await pixelsOf(page.locator('[data-shading="phong"] canvas')), 'picked files');
+  await page.locator('#folder').setInputFiles(new URL('../fixtures/real/Box/', import.meta.url).pathname);
+  await expect(page.locator('#mesh option:checked')).toHaveText('Box.gltf (+1 files)');
+  await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  await expect(page.locator('[data-shading-viewports] [role="alert"]')).toHaveCount(0);
+  expectShaded(await pixelsOf(page.locator('[data-shading="phong"] canvas')), 'picked folder');
+});
+
 test.describe('a large mesh', () => {
   let server: Server;
   let url: string;

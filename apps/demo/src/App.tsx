@@ -21,18 +21,53 @@ function initialMesh(): string {
   return asked && asked in MESHES ? asked : 'teapot';
 }
 
+/** The extensions of the files a mesh can be given with (a .gltf's buffers and images, an OBJ's materials). */
+const ACCEPT = '.json,.obj,.mtl,.stl,.ply,.gltf,.glb,.bin,.png,.jpg,.jpeg,.webp,.ktx2';
+
+/** The files of a drop, folders walked into (a dropped folder's files come as entries, not in `files`). */
+async function droppedFiles(transfer: DataTransfer): Promise<File[]> {
+  const entries = Array.from(transfer.items, (item) => item.webkitGetAsEntry?.() ?? null);
+  if (entries.some((entry) => entry === null) || !entries.some((entry) => entry?.isDirectory)) return Array.from(transfer.files);
+  const files: File[] = [];
+  const walk = async (entry: FileSystemEntry): Promise<void> => {
+    if (entry.isFile) {
+      files.push(await new Promise<File>((resolve, reject) => (entry as FileSystemFileEntry).file(resolve, reject)));
+      return;
+    }
+    const reader = (entry as FileSystemDirectoryEntry).createReader();
+    // readEntries answers in batches until it returns none.
+    for (;;) {
+      const batch = await new Promise<FileSystemEntry[]>((resolve, reject) => reader.readEntries(resolve, reject));
+      if (batch.length === 0) break;
+      for (const child of batch) await walk(child);
+    }
+  };
+  for (const entry of entries) if (entry) await walk(entry);
+  return files;
+}
+
+/** What the picker shows for files given by the user: the mesh file's name, and how many came with it. */
+function filesLabel(files: File[]): string {
+  const main = files.find((f) => /\.(gltf|glb|obj|stl|ply|json)$/i.test(f.name)) ?? files[0];
+  return files.length === 1 ? (main?.name ?? '') : `${main?.name ?? 'files'} (+${files.length - 1} files)`;
+}
+
 /** The demo page: the course teapot in three shaded viewports, a mesh picker, a file drop and the instance's panel. */
 export function App() {
   const [choice, setChoice] = useState(initialMesh);
-  const [file, setFile] = useState<File | null>(null);
+  const [files, setFiles] = useState<File[] | null>(null);
   const [dragging, setDragging] = useState(false);
-  const mesh = useMemo(() => file ?? MESHES[choice]?.make() ?? '/teapot.json', [choice, file]);
+  // One file is given as a File, several (a .gltf with its .bin and images) as the list.
+  const mesh = useMemo(() => (files ? (files.length === 1 ? files[0]! : files) : (MESHES[choice]?.make() ?? '/teapot.json')), [choice, files]);
+  const pick = (list: FileList | File[] | null | undefined) => {
+    const picked = list ? Array.from(list) : [];
+    if (picked.length > 0) setFiles(picked);
+  };
 
   const onDrop = (event: DragEvent<HTMLElement>) => {
     event.preventDefault();
     setDragging(false);
-    const dropped = event.dataTransfer.files[0];
-    if (dropped) setFile(dropped);
+    void droppedFiles(event.dataTransfer).then(pick);
   };
 
   return (
@@ -56,13 +91,13 @@ export function App() {
           <label htmlFor="mesh">Mesh</label>
           <select
             id="mesh"
-            value={file ? '' : choice}
+            value={files ? '' : choice}
             onChange={(event) => {
-              setFile(null);
+              setFiles(null);
               setChoice(event.target.value);
             }}
           >
-            {file && <option value="">{file.name}</option>}
+            {files && <option value="">{filesLabel(files)}</option>}
             {Object.entries(MESHES).map(([key, { label }]) => (
               <option key={key} value={key}>
                 {label}
@@ -72,14 +107,15 @@ export function App() {
         </span>
         <span>
           <label htmlFor="file">Your own mesh</label>
-          <input
-            id="file"
-            type="file"
-            accept=".json,.obj,.stl,.ply,.gltf,.glb"
-            onChange={(event) => setFile(event.target.files?.[0] ?? null)}
-          />
+          <input id="file" type="file" multiple accept={ACCEPT} onChange={(event) => pick(event.target.files)} />
         </span>
-        <span className="hint">or drop a file (course JSON, OBJ, STL, PLY, glTF/GLB) anywhere on the page</span>
+        <span>
+          <label htmlFor="folder">or a folder</label>
+          <input id="folder" type="file" {...{ webkitdirectory: '' }} onChange={(event) => pick(event.target.files)} />
+        </span>
+        <span className="hint">
+          or drop files or a folder (course JSON, OBJ, STL, PLY, glTF/GLB; a .gltf with its .bin and images) anywhere on the page
+        </span>
       </div>
       <ShadingViewports mesh={mesh} />
     </main>
