@@ -39,6 +39,7 @@ export default defineConfig({
         profiling: fileURLToPath(new URL('profiling.html', import.meta.url)),
         baseline: fileURLToPath(new URL('baseline.html', import.meta.url)),
         parse: fileURLToPath(new URL('parse.html', import.meta.url)),
+        loadPaths: fileURLToPath(new URL('loadPaths.html', import.meta.url)),
       },
     },
   },
