@@ -4,7 +4,7 @@
 // browser (a Web Worker): here only its refusal outside one is checked; tests/visual/meshes.spec.ts decodes it.
 import * as THREE from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { isPointCloud } from '../../../packages/shading-viewports/src/mesh/pointCloud';
 import { corners, expectContract, expectMeshError, fixtureBytes, realBytes, triangleCount } from './helpers';
@@ -220,5 +220,66 @@ describe('meshopt glTF (zeux/meshoptimizer demo/pirate.glb: EXT_meshopt_compress
 describe('Draco glTF outside a browser', () => {
   it('Box_Draco.glb (Draco testdata) says that decoding needs a Web Worker', async () => {
     await expectMeshError(loadMesh(realBytes('Box_Draco.glb')), 'MESH_PARSE', /Draco-compressed, and decoding it needs a Web Worker/);
+  });
+});
+
+describe('meshopt buffers moved when packed, Draco decoder download failures, point clouds given back', () => {
+  it('pirate.glb as a .gltf whose meshopt data is buffer 1 behind a dummy buffer (data: URIs): the same mesh', async () => {
+    const bytes = realBytes('pirate.glb');
+    const view = new DataView(bytes);
+    const jsonLength = view.getUint32(12, true);
+    const json = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 20, jsonLength))) as {
+      buffers: Record<string, unknown>[];
+      bufferViews: { buffer: number; extensions?: { EXT_meshopt_compression?: { buffer: number; byteOffset?: number } } }[];
+    };
+    const binStart = 20 + jsonLength;
+    const bin = new Uint8Array(bytes, binStart + 8, view.getUint32(binStart, true));
+    const uri = (data: Uint8Array) => `data:application/octet-stream;base64,${Buffer.from(data).toString('base64')}`;
+    // Buffer 0 becomes 12 unrelated bytes, the compressed data buffer 1, the fallback buffer 2.
+    json.buffers = [{ byteLength: 12, uri: uri(new Uint8Array(12).fill(7)) }, { ...json.buffers[0], uri: uri(bin) }, json.buffers[1]!];
+    for (const v of json.bufferViews) {
+      v.buffer += 1;
+      if (v.extensions?.EXT_meshopt_compression) v.extensions.EXT_meshopt_compression.buffer += 1;
+    }
+    const moved = await loadMesh(new TextEncoder().encode(JSON.stringify(json)).buffer as ArrayBuffer, { format: 'gltf' });
+    const original = await loadMesh(bytes.slice(0));
+    expect(Array.from(moved.getAttribute('position').array)).toEqual(Array.from(original.getAttribute('position').array));
+    expect(Array.from(moved.getIndex()!.array)).toEqual(Array.from(original.getIndex()!.array));
+  });
+
+  it('a Draco decoder folder that cannot be reached: MESH_PARSE naming the decoder URL and dracoPath', async () => {
+    // A stand-in Worker that answers the page's blob-worker check, as a browser without a CSP does.
+    class AnsweringWorker {
+      onmessage: ((event: { data: unknown }) => void) | null = null;
+      onerror: unknown = null;
+      constructor() {
+        queueMicrotask(() => this.onmessage?.({ data: 0 }));
+      }
+      postMessage(): void {}
+      terminate(): void {}
+    }
+    vi.stubGlobal('Worker', AnsweringWorker);
+    try {
+      await expectMeshError(
+        loadMesh(realBytes('Box_Draco.glb'), { dracoPath: 'http://127.0.0.1:9/no-draco/' }),
+        'MESH_PARSE',
+        /Draco decoder could not be downloaded from "http:\/\/127\.0\.0\.1:9\/no-draco\/draco_(wasm_wrapper\.js|decoder\.wasm)".*dracoPath = "http:\/\/127\.0\.0\.1:9\/no-draco\/" holds draco_wasm_wrapper\.js and draco_decoder\.wasm/,
+      );
+    } finally {
+      vi.unstubAllGlobals();
+    }
+  });
+
+  it('a point cloud made by loadMesh and given back as a BufferGeometry stays a point cloud', async () => {
+    const cloud = await loadMesh(fixtureBytes('knot-cloud-normals.ply'), { allowPoints: true });
+    const again = await loadMesh(cloud);
+    expect(isPointCloud(again)).toBe(true);
+    expect(again.getAttribute('position').count).toBe(cloud.getAttribute('position').count);
+    const a = again.getAttribute('normal').array;
+    const b = cloud.getAttribute('normal').array;
+    let worst = 0;
+    for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs((a[i] as number) - (b[i] as number)));
+    expect(worst).toBeLessThan(1e-6);
+    expect(again.getIndex()?.count).toBe(0);
   });
 });
