@@ -166,7 +166,7 @@ describe('PLY: seeded random files', () => {
     }
   });
 
-  it('the same files cut short anywhere in the body are MESH_PARSE (or, cut after the faces, still the mesh)', async () => {
+  it('the generated knots cut short anywhere in the body are MESH_PARSE saying the file is truncated', async () => {
     const random = prng(7);
     const base = fixtureBytes('knot-vcg-binary.ply');
     const ascii = fixtureBytes('knot-vcg-ascii.ply');
@@ -175,9 +175,10 @@ describe('PLY: seeded random files', () => {
       const cut = Math.floor(1200 + random() * (source.byteLength - 1200 - 20));
       const outcome = await loadMesh(source.slice(0, cut), { format: 'ply' }).then(
         () => 'ok',
-        (error: unknown) => (error instanceof MeshError ? error.code : String(error)),
+        (error: unknown) => (error instanceof MeshError ? `${error.code}: ${error.message}` : String(error)),
       );
-      expect(outcome, `cut at ${cut}`).toBe('MESH_PARSE');
+      // Said as such ("is truncated"), not as whatever a read past the end would throw.
+      expect(outcome, `cut at ${cut}`).toMatch(/^MESH_PARSE: The PLY file is truncated/);
     }
   });
 });
