@@ -92,7 +92,7 @@ test('several files dropped on the demo (a .gltf with its .bin and an image) sho
     const transfer = new DataTransfer();
     for (const [name, data] of parts) transfer.items.add(new File([Uint8Array.from(atob(data), (c) => c.charCodeAt(0))], name));
     return transfer;
-  }, [['Box.gltf', base64('Box/Box.gltf')], ['Box0.bin', base64('Box/Box0.bin')], ['a.png', base64('BoxMetaDraco/Texture0_MeshFeatures.png')]]);
+  }, [['Box.gltf', base64('Box/Box.gltf')], ['Box0.bin', base64('Box/Box0.bin')], ['a.png', base64('BoxMetaDraco/Texture0_MeshFeatures.png')]] as [string, string][]);
   await page.dispatchEvent('main', 'dragover', { dataTransfer });
   await page.dispatchEvent('main', 'drop', { dataTransfer });
   await expect(page.locator('#mesh option:checked')).toHaveText('Box.gltf (+2 files)');
