@@ -19,6 +19,16 @@ export interface CourseMesh {
   vertexTextureCoords?: number[];
   /** Three vertex numbers per triangle (also read as `vertexIndices` or `triangleIndices`); when absent the positions are a triangle list. */
   indices?: number[];
+  /** Another name of `indices` (one of the two). */
+  vertexIndices?: number[];
+  /** Another name of `indices` (one of the two). */
+  triangleIndices?: number[];
+  /** Another name of `vertexTextureCoords`. */
+  vertexTextureCoordinates?: number[];
+  /** Another name of `vertexTextureCoords`. */
+  vertexTexCoords?: number[];
+  /** Another name of `vertexTextureCoords`. */
+  texture_coords?: number[];
 }
 
 /** Key names of arrays that are whole numbers by nature and are not an index (colours as bytes, material numbers, …). */

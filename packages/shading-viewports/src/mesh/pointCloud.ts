@@ -1,6 +1,8 @@
 import * as THREE from 'three';
 import { MeshError } from './MeshError';
 
+export { isPointCloud, pointCloudError } from './isPointCloud';
+
 /**
  * A point cloud for `mode="points"`: one point per vertex, with position and a unit normal, and an empty index so the
  * triangles and lines of the other modes draw nothing rather than a soup of its points. The file's normals light each
@@ -53,20 +55,4 @@ export function buildPointCloud(positions: Float32Array, normals: Float32Array |
   geometry.setIndex(new THREE.BufferAttribute(new Uint16Array(0), 1));
   geometry.userData.pointCloud = true;
   return geometry;
-}
-
-/**
- * Whether a geometry from loadMesh is a point cloud (loaded with `allowPoints`): it has points but no triangles, so
- * only `mode="points"` shows it.
- */
-export function isPointCloud(geometry: THREE.BufferGeometry): boolean {
-  return geometry.userData.pointCloud === true;
-}
-
-/** The MESH_EMPTY error for a point cloud that is to be drawn as triangles or lines. */
-export function pointCloudError(label: string, pointCount: number): MeshError {
-  return new MeshError(
-    'MESH_EMPTY',
-    `${label} has no faces: it is a point cloud of ${pointCount.toLocaleString('en-US')} points. Show it with mode="points" (the panel's mode, or the mode prop / attribute); triangles and lines need faces.`,
-  );
 }
