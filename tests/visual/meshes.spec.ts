@@ -333,8 +333,12 @@ for (const [name, url] of [
     const root = page.locator('#figure [data-shading-viewports]');
     await expect(root).toHaveAttribute('data-ready', 'true');
     const before = await pixelsOf(page.locator('#figure [data-shading="phong"] canvas'));
-    await page.evaluate((mesh) => document.getElementById('figure')!.setAttribute('mesh', mesh), url);
-    await expect(root).toHaveAttribute('data-ready', 'false');
+    // The element renders the attribute change in one synchronous commit: read data-ready in that same task.
+    const readyRightAfter = await page.evaluate((mesh) => {
+      document.getElementById('figure')!.setAttribute('mesh', mesh);
+      return document.querySelector('#figure [data-shading-viewports]')!.getAttribute('data-ready');
+    }, url);
+    expect(readyRightAfter).toBe('false');
     await expect(root).toHaveAttribute('data-ready', 'true');
     await expect(page.locator('#figure [role="alert"]')).toHaveCount(0);
     const after = await pixelsOf(page.locator('#figure [data-shading="phong"] canvas'));
