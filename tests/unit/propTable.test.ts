@@ -42,6 +42,7 @@ function randomProps(random: () => number): Record<string, unknown> {
   if (maybe()) props.maxTriangles = Math.floor(random() * 1e6);
   if (maybe()) props.format = pick(['obj', 'ply', 'course-json']);
   if (maybe()) props.recomputeNormals = true;
+  if (maybe()) props.dracoPath = pick(['/draco/', 'https://cdn.example.org/draco/']);
   return props;
 }
 
@@ -75,7 +76,7 @@ describe('prop table', () => {
 
   it('reads the attributes the element has always documented, and the new ones', () => {
     const documented = ['mesh', 'models', 'light', 'light-color', 'material', 'ambient', 'diffuse', 'specular', 'shininess', 'zoom', 'linked', 'controls'];
-    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation'];
+    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation', 'draco-path'];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });
 

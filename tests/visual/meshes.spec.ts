@@ -12,7 +12,7 @@ import { phongLighting } from '../../packages/shading-viewports/src/core/lightin
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
 import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { expectedPixel } from '../oracles/expectedPixel';
-import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
+import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -251,7 +251,7 @@ test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equa
 });
 
 test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({ page }) => {
-  const text = readFileSync(new URL('../../apps/demo/public/teapot.json', import.meta.url), 'utf8');
+  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url), 'utf8');
   const renamed = JSON.parse(text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"')) as Record<string, unknown>;
   expect(Object.keys(renamed)).toContain('vertexIndices');
   await openHarness(page);
@@ -315,10 +315,21 @@ test('a PLY point cloud with normals, loaded with allowPoints, shows in points m
   }
 });
 
-test('a point cloud given in triangles mode says to use points mode', async ({ page }) => {
+test('a point cloud by URL shows in points mode; in triangles mode it says to use points mode (once in onError), and shows again back in points mode', async ({ page }) => {
   await openHarness(page);
-  await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: '/meshes/knot-cloud-ascii.ply', controls: false } }]);
+  const cloud = (mode: string) => [{ id: 'a', width: 964, props: { mesh: '/meshes/knot-cloud-ascii.ply', mode, antialias: false, controls: false } }];
+  await renderInstances(page, cloud('points'));
+  await waitReady(page, 'a');
+  for (const model of MODELS) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), `cloud ${model}`);
+  await expect(page.locator('#a [role="alert"]')).toHaveCount(0);
+  await renderInstances(page, cloud('triangles'));
   await expect(page.locator('#a [role="alert"]')).toContainText('it is a point cloud of 1,261 points. Show it with mode="points"');
+  await renderInstances(page, cloud('points'));
+  await waitReady(page, 'a');
+  await expect(page.locator('#a [role="alert"]')).toHaveCount(0);
+  expectShaded(await pixelsOf(canvasOf(page, 'a', 'phong')), 'cloud phong again');
+  const errors = (await harnessEvents(page)).filter((e) => e.type === 'error');
+  expect(errors.map((e) => e.code)).toEqual(['MESH_EMPTY']);
 });
 
 // ---- The element: the same files by URL, as a course page gives them --------------------------------------------------

@@ -1,6 +1,7 @@
 import { useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
 import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
+import { usePointCloudCheck } from './component/usePointCloudCheck';
 import { useReadiness } from './component/useReadiness';
 import { useShadingUniforms } from './component/useShadingUniforms';
 import { useLoadOptions, useStableProps } from './component/useStableProps';
@@ -23,7 +24,8 @@ export { InvalidPropError };
 export type ShadingViewportsProps = Omit<TableProps, 'mesh'> & {
   /**
    * The one mesh all viewports show, required: a built-in name (`'teapot'`, `'sphere'`, …), a URL (course JSON, OBJ,
-   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
+   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, several files (`File[]`/`FileList`: a .gltf with its .bin and
+   * images), an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
    * Objects are compared by identity: keep the same object to keep the same mesh.
    */
   mesh: MeshSource;
@@ -66,6 +68,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
+  const pointCloud = usePointCloudCheck(store, reportError);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
@@ -80,7 +83,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     if (propErrorText) reportError(new InvalidPropError(propErrorText));
   }, [propErrorText, reportError]);
 
-  const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : ''].filter(Boolean).join('\n');
+  const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : '', pointCloud?.message ?? ''].filter(Boolean).join('\n');
   // The leva panel comes after the first picture (bench/README.md: its render came before any GL work and delayed the
   // first frame), or at once when there is no picture to wait for (an error) or a download makes the page wait anyway.
   const panelNow =

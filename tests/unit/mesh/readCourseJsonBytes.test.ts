@@ -83,7 +83,7 @@ describe('readCourseJsonBytes', () => {
   });
 
   it('reads the teapot under every other name of its arrays bit for bit as the general path does, and as the teapot itself', () => {
-    const path = fileURLToPath(new URL('../../../apps/demo/public/teapot.json', import.meta.url));
+    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url));
     const text = readFileSync(path, 'utf8');
     const original = readCourseJsonBytes(encode(text));
     for (const uvs of COURSE_KEYS.uvs) {

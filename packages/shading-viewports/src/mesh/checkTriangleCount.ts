@@ -1,7 +1,7 @@
 import { MeshError } from './MeshError';
 
 /** Default of `maxTriangles`. */
-const DEFAULT_MAX_TRIANGLES = 5_000_000;
+export const DEFAULT_MAX_TRIANGLES = 5_000_000;
 
 /** Throws MESH_TOO_LARGE when a count (known before any big allocation) exceeds the limit. */
 export function checkTriangleCount(triangles: number, maxTriangles: number | undefined, label: string): void {

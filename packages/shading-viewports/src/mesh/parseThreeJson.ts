@@ -3,6 +3,7 @@ import { MeshError } from './MeshError';
 import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
+import { field } from './jsonFields';
 
 const LABEL = "The three.js JSON geometry";
 
@@ -59,11 +60,6 @@ export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}
   } finally {
     geometry.dispose();
   }
-}
-
-function field(object: unknown, key: string): unknown {
-  if (typeof object !== 'object' || object === null) return undefined;
-  return Object.prototype.hasOwnProperty.call(object, key) ? (object as Record<string, unknown>)[key] : undefined;
 }
 
 function lengthOf(array: unknown, name: string): number {

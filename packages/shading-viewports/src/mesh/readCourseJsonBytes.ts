@@ -5,6 +5,7 @@
 import type { RawMesh } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import { COURSE_KEYS } from './courseKeys';
+import { latin1 } from './latin1';
 
 /** Exact doubles 1e0…1e22: a significand below 2^53 times or over one of them is one correctly rounded operation. */
 const POWERS_OF_TEN = new Float64Array([
@@ -299,14 +300,6 @@ function readNumber(bytes: Uint8Array, i: number): number {
   return negative ? -value : value;
 }
 
-/** The text of ASCII bytes, for the rare number the exact fast path cannot do (17 digits, 1e-30, 1e300). */
-function latin1(bytes: Uint8Array, start: number, end: number): string {
-  let text = '';
-  for (let at = start; at < end; at += 4096) {
-    text += String.fromCharCode.apply(null, bytes.subarray(at, Math.min(end, at + 4096)) as unknown as number[]);
-  }
-  return text;
-}
 
 /** The byte after an unknown key's value (string, number, true, false or null), or -1: objects and arrays decline. */
 function skipValue(bytes: Uint8Array, i: number): number {

@@ -1,4 +1,5 @@
 import type { MeshFormat } from './MeshFormat';
+import { latin1 } from './latin1';
 
 /**
  * Recognises a mesh file by its content: 'glTF' magic, a binary STL's exact size (84 + 50 × n bytes, checked before
@@ -28,10 +29,3 @@ function isSpace(byte: number): boolean {
   return (byte >= 0x09 && byte <= 0x0d) || byte === 0x20 || byte === 0xa0;
 }
 
-function latin1(bytes: Uint8Array, start: number, end: number): string {
-  let out = '';
-  for (let i = start; i < end; i += 8192) {
-    out += String.fromCharCode(...bytes.subarray(i, Math.min(end, i + 8192)));
-  }
-  return out;
-}

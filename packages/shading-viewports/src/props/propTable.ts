@@ -6,7 +6,7 @@ import type { DebugInput, DebugState } from '../core/debugViews';
 import type { Rgb } from '../core/materialPresets';
 import type { ShadingModel } from '../core/shadingModels';
 import { debugProp } from './debugProp';
-import { sameData } from './describe';
+import { describe, sameData } from './describe';
 import { lightProp } from './lightProp';
 import { materialProp } from './materialProp';
 import { colorProp, enumProp, flagProp, numberProp, numberText, readNumber, tripleProp } from './propKinds';
@@ -32,7 +32,8 @@ function loaderOption<T>(attribute: string, read: (get: (name: string) => string
 const LOAD_PROPS = {
   /**
    * The one mesh all viewports show, required: a built-in name (`'teapot'`, `'sphere'`, …), a URL (course JSON, OBJ,
-   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
+   * STL, PLY, glTF/GLB, three JSON), a `File`/`Blob`, several files (`File[]`/`FileList`: a .gltf with its .bin and
+   * images), an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
    * Objects are compared by identity: keep the same object to keep the same mesh.
    */
   mesh: defineProp<MeshSource, MeshSource | undefined>({
@@ -55,6 +56,16 @@ const LOAD_PROPS = {
   }),
   /** A mesh with more triangles is refused (`MESH_TOO_LARGE`) before it is read into memory, default: 5 000 000. */
   maxTriangles: loaderOption<number>('max-triangles', (get, problems) => readNumber(get, 'max-triangles', problems)),
+  /** The URL of a folder holding the Draco decoder (`draco_wasm_wrapper.js`, `draco_decoder.wasm`), default: the package's own `dist/draco/`. */
+  dracoPath: defineProp<string, string | undefined>({
+    default: undefined,
+    resolve(input, problems) {
+      if (typeof input === 'string' && input.trim() !== '') return input;
+      problems.push(`dracoPath must be the URL of a folder holding draco_wasm_wrapper.js and draco_decoder.wasm (a non-empty string), e.g. "/draco/", got ${describe(input)}`);
+      return undefined;
+    },
+    attribute: { names: ['draco-path'], read: (get) => get('draco-path') || undefined, write: (path) => (path === undefined ? [] : [['draco-path', path]]) },
+  }),
 };
 
 /** Props the instance's store holds: the canvases draw them, and the panel writes them. */
