@@ -1,22 +1,22 @@
 import type { ShadingModel } from '../core/shadingModels';
 
-/** Which step of building a shader program failed. */
-export type ShaderStage = 'vertex' | 'fragment' | 'link' | 'include';
+/** Which step of building a shader program failed; `binding`: it linked, but its names do not match its bindings. */
+export type ShaderStage = 'vertex' | 'fragment' | 'link' | 'include' | 'binding';
 
 /**
- * A student shader (the `shaders` prop) that did not compile or link; `code` is always `'SHADER_COMPILE'`. The
- * message is what the viewport shows: the driver's log, line numbers counted in the user's own source, and the lines
- * it points at.
+ * A student shader (the `shaders` prop) that did not compile or link; `code` is `'SHADER_COMPILE'` (and
+ * `'SHADER_BINDING'` for its subclass `ShaderBindingError`). The message is what the viewport shows: the driver's log,
+ * line numbers counted in the user's own source, and the lines it points at.
  */
 export class ShaderCompileError extends Error {
   /** Stable error code. */
-  readonly code = 'SHADER_COMPILE' as const;
-  override readonly name = 'ShaderCompileError';
+  readonly code: 'SHADER_COMPILE' | 'SHADER_BINDING' = 'SHADER_COMPILE';
+  override readonly name: string = 'ShaderCompileError';
   /** The viewport's shading model. */
   readonly model: ShadingModel;
   /** The step that failed. */
   readonly stage: ShaderStage;
-  /** The driver's info log as it came (for `include`, the missing file). */
+  /** The driver's info log as it came (for `include`, the missing file; for `binding`, one line per problem). */
   readonly log: string;
 
   constructor(model: ShadingModel, stage: ShaderStage, log: string, message: string) {

@@ -1,14 +1,33 @@
 import { ShaderCompileError } from './ShaderCompileError';
 import { INCLUDES, type ShaderPair } from './shaderSources';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import type { ShaderBindings } from './bindingTargets';
+import { programForm, type DeclaredVersion } from './completeProgram';
 
-/** The `shaders` prop: a viewport's own vertex and fragment shader, per shading model. */
-export type StudentShaders = Partial<Record<ShadingModel, ShaderPair>>;
+/**
+ * A student's program for one shading model: a vertex and a fragment shader, either complete programs as written for
+ * WebGL (a `#version` line, or GLSL ES 1.00) or shader bodies for three's `ShaderMaterial` prefix, and the bindings
+ * of its own attribute and uniform names to what the package provides.
+ */
+export interface StudentProgram extends ShaderPair {
+  /** The program's own names → the package's values, e.g. `{ uniforms: { uMMatrix: 'modelMatrix' } }`, default: none. */
+  bindings?: ShaderBindings;
+}
 
-/** A student shader as handed to the material: our includes resolved, `#line` directives keeping the user's numbering. */
+/** The `shaders` prop: a viewport's own program, per shading model. */
+export type StudentShaders = Partial<Record<ShadingModel, StudentProgram>>;
+
+/**
+ * A student program as handed to the material. A shader body has our includes resolved and `#line` directives keeping
+ * the user's numbering; a complete program is the user's text with its `#version` line blanked (three writes it).
+ */
 export type PreparedShader = ShaderPair & {
   /** The sources the user wrote, for the excerpts of an error message. */
   original: ShaderPair;
+  /** For a complete program, the version three must declare; null for a shader body (three's ShaderMaterial prefix). */
+  complete: { version: DeclaredVersion } | null;
+  /** The program's bindings, if any. */
+  bindings?: ShaderBindings;
 };
 
 const INCLUDE_LINE = /^[ \t]*#include[ \t]+"([^"]*)"[ \t]*$/;
@@ -54,8 +73,18 @@ function stageName(stage: 'vertex' | 'fragment'): 'vertexShader' | 'fragmentShad
   return stage === 'vertex' ? 'vertexShader' : 'fragmentShader';
 }
 
-/** Turns the user's shaders into what the material compiles, or the error that an unknown include gives. */
-export function prepareStudentShader(model: ShadingModel, pair: ShaderPair): PreparedShader | ShaderCompileError {
+/**
+ * Turns the user's program into what the material compiles, or the error that an unknown include (in a shader body)
+ * or two stages of different GLSL versions give.
+ */
+export function prepareStudentShader(model: ShadingModel, program: StudentProgram): PreparedShader | ShaderCompileError {
+  const pair: ShaderPair = { vertexShader: program.vertexShader, fragmentShader: program.fragmentShader };
+  const extra = program.bindings ? { bindings: program.bindings } : {};
+  const form = programForm(pair);
+  if (form.complete) {
+    if ('error' in form) return new ShaderCompileError(model, 'link', form.error, `${SHADING_MODEL_LABELS[model]} shading: ${form.error}.`);
+    return { vertexShader: form.vertexShader, fragmentShader: form.fragmentShader, original: pair, complete: { version: form.version }, ...extra };
+  }
   const prepared: Partial<ShaderPair> = {};
   for (const stage of ['vertex', 'fragment'] as const) {
     const key = stageName(stage);
@@ -68,7 +97,7 @@ export function prepareStudentShader(model: ShadingModel, pair: ShaderPair): Pre
       return new ShaderCompileError(model, 'include', log, `${SHADING_MODEL_LABELS[model]} shading: your ${log}`);
     }
   }
-  return { vertexShader: prepared.vertexShader as string, fragmentShader: prepared.fragmentShader as string, original: pair };
+  return { vertexShader: prepared.vertexShader as string, fragmentShader: prepared.fragmentShader as string, original: pair, complete: null, ...extra };
 }
 
 const LOG_LINE = /^(ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$/;
@@ -85,10 +114,21 @@ export function sourceExcerpt(source: string, line: number, around = 1): string 
 }
 
 /**
- * The message a failed student shader shows in its viewport: what failed, the driver's log as it came (its line
- * numbers are the user's, thanks to the `#line` directives), and the lines each error points at.
+ * A driver log with the line numbers of source string 0 moved back by `offset`: a complete program is compiled with
+ * three's `#version` and `#define SHADER_*` lines in front, so the driver counts `offset` lines more than the user wrote.
  */
-export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fragment' | 'link', log: string, original: ShaderPair): string {
+export function shiftLogLines(log: string, offset: number): string {
+  if (offset === 0) return log;
+  return log.replace(/^(\s*(?:ERROR|WARNING):\s*0:)(\d+)(?=:)/gm, (_all, head: string, line: string) => `${head}${Math.max(1, Number(line) - offset)}`);
+}
+
+/**
+ * The message a failed student shader shows in its viewport: what failed, the driver's log (its line numbers are the
+ * user's, thanks to the `#line` directives of a shader body, or moved back by `lineOffset` for a complete program),
+ * and the lines each error points at.
+ */
+export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fragment' | 'link', rawLog: string, original: ShaderPair, complete?: { lineOffset: number; version: DeclaredVersion }): string {
+  const log = shiftLogLines(rawLog, complete?.lineOffset ?? 0);
   const what = stage === 'link' ? 'the vertex and fragment shaders did not link' : `your ${stageName(stage)} did not compile`;
   const parts = [`${SHADING_MODEL_LABELS[model]} shading: ${what}.`, log.trim() || '(the driver gave no log)'];
   if (stage !== 'link') {
@@ -108,7 +148,11 @@ export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fr
       excerpts.push(`${name}, line ${line}:\n${sourceExcerpt(source, line)}`);
     }
     if (excerpts.length > 0) parts.push(excerpts.join('\n\n'));
-    parts.push(`(In "ERROR: s:n", n is the line and s the file: 0 = your ${stageName(stage)}, ${INCLUDE_NAMES.map((n, i) => `${i + 1} = ${n}`).join(', ')}.)`);
+    if (complete && complete.version !== '300 es' && /\b(?:dFdx|dFdy|fwidth|GL_OES_standard_derivatives)\b/.test(log)) {
+      parts.push('This program is GLSL ES 1.00, to which WebGL2 offers no derivatives (dFdx, dFdy, fwidth); write it in GLSL ES 3.00 (#version 300 es) to use them.');
+    }
+    if (complete) parts.push(`(In "ERROR: 0:n", n is the line of your ${stageName(stage)}.)`);
+    else parts.push(`(In "ERROR: s:n", n is the line and s the file: 0 = your ${stageName(stage)}, ${INCLUDE_NAMES.map((n, i) => `${i + 1} = ${n}`).join(', ')}.)`);
   }
   return parts.join('\n\n');
 }

@@ -4,9 +4,7 @@
  */
 export interface PageLike {
   waitForFunction(pageFunction: (selector: string) => boolean, arg: string, options?: { timeout?: number }): Promise<unknown>;
-  locator(selector: string): {
-    first(): { screenshot(options?: { animations?: 'disabled'; caret?: 'hide'; timeout?: number }): Promise<Uint8Array> };
-  };
+  evaluate<R, Arg>(pageFunction: (arg: Arg) => R | Promise<R>, arg: Arg): Promise<R>;
 }
 
 /** Where the helpers look when no selector is given: the (first) `<ShadingViewports>` root of the page. */

@@ -1,5 +1,5 @@
 import { useFrame, useThree } from '@react-three/fiber';
-import { useEffect, useLayoutEffect, useMemo } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import {
   BufferAttribute,
   BufferGeometry,
@@ -15,17 +15,21 @@ import {
   ShaderMaterial,
   Sprite,
   SpriteMaterial,
-  WebGLRenderTarget,
+  type Camera,
+  type WebGLRenderer,
 } from 'three';
 import type { ShadingState, ShadingStore } from '../store/createShadingStore';
 import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
-import { ShaderCompileError } from '../programs/ShaderCompileError';
-import { SHADER_SOURCES, type ShaderPair } from '../programs/shaderSources';
+import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingModel } from '../core/shadingModels';
 import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import { describeShaderFailure } from '../programs/studentShaders';
+import { captureViewport, fitToDrawingBuffer } from './captureViewport';
+import { shaderFailure } from './shaderFailure';
+import { StudentMaterial } from '../programs/StudentMaterial';
+import { ShaderBindingError } from '../programs/ShaderBindingError';
 import { CAMERA } from '../core/viewConstants';
+import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 
 /** Props of the scene inside one viewport's canvas. */
 export interface ViewportSceneProps {
@@ -106,24 +110,47 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   const invalidate = useThree((three) => three.invalidate);
 
   const parts = useMemo(() => buildScene(model, uniforms), [model, uniforms]);
-  const { group, scaleGroup, drawables, material, wireframe, light, marker, lightLine } = parts;
+  const { group, scaleGroup, drawables, material: builtIn, wireframe, light, marker, lightLine } = parts;
+  // The student program's material in this canvas, made when its prepared program changes.
+  const student = useRef<StudentMaterial | null>(null);
 
   // The materials are this canvas's own; the shared geometry is disposed by its owner, once, for all canvases.
-  useEffect(() => () => parts.dispose(), [parts]);
+  useEffect(
+    () => () => {
+      parts.dispose();
+      student.current?.dispose();
+      student.current = null;
+    },
+    [parts],
+  );
 
   useLayoutEffect(() => {
     const clearColor = new Color();
-    let defines = '';
+    // Bound uniforms are written before each draw, from the object's and the camera's matrices of that draw.
+    for (const drawable of Object.values(drawables)) {
+      drawable.onBeforeRender = (_renderer, _scene, drawCamera) => {
+        const current = student.current;
+        if (current && drawable.material === current.material) current.beforeDraw(drawable, drawCamera, store.getState().normalMatrix);
+      };
+    }
     const sync = (state: ShadingState) => {
       const debug = state.debug[model];
       // A student shader that failed shows its message instead of the mesh (the viewport shows the background).
       const failed = state.shaderErrors[model] !== undefined;
+      const prepared = state.studentShaders[model];
+      if (student.current?.prepared !== prepared) {
+        student.current?.dispose();
+        student.current = prepared ? new StudentMaterial(model, prepared, uniforms) : null;
+      }
+      const own = student.current;
+      const material = own?.material ?? builtIn;
       for (const mode of RENDER_MODES) {
         const drawable = drawables[mode];
         const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : state.mesh[mode]);
         drawable.visible = mode === state.mode && !!geometry && !failed;
+        drawable.material = material;
         if (!geometry || !state.mesh) continue;
-        drawable.geometry = geometry;
+        drawable.geometry = own ? own.geometryFor(geometry) : geometry;
         drawable.scale.setScalar(state.mesh.scale);
         drawable.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
       }
@@ -142,17 +169,15 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       line.setXYZ(1, state.lightPosition.x, state.lightPosition.y, state.lightPosition.z);
       line.needsUpdate = true;
 
+      // Our defines reach our shaders and shader bodies; a complete program is compiled as written, without them.
       const wanted: Record<string, string> = {};
-      if (state.mode !== 'triangles') wanted.NO_FACES = '';
-      if (state.normalMatrix === 'model-view') wanted.NAIVE_NORMAL_MATRIX = '';
-      if (debug.normals) wanted.DEBUG_NORMALS = '';
-      const key = Object.keys(wanted).join(',');
-      const source: ShaderPair = state.studentShaders[model] ?? SHADER_SOURCES[model];
-      if (key !== defines || material.vertexShader !== source.vertexShader || material.fragmentShader !== source.fragmentShader) {
-        defines = key;
+      if (!own?.prepared.complete) {
+        if (state.mode !== 'triangles') wanted.NO_FACES = '';
+        if (state.normalMatrix === 'model-view') wanted.NAIVE_NORMAL_MATRIX = '';
+        if (debug.normals) wanted.DEBUG_NORMALS = '';
+      }
+      if (Object.keys(wanted).join(',') !== Object.keys(material.defines ?? {}).join(',')) {
         material.defines = wanted;
-        material.vertexShader = source.vertexShader;
-        material.fragmentShader = source.fragmentShader;
         material.needsUpdate = true;
       }
       scaleGroup.scale.copy(state.scale);
@@ -173,7 +198,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       sync(store.getState());
       invalidate();
     });
-  }, [store, slot, model, drawables, scaleGroup, group, material, wireframe, light, marker, lightLine, camera, gl, invalidate]);
+  }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, gl, invalidate]);
 
   // A program that does not compile or link comes here instead of three's console.error: the driver's logs become a
   // ShaderCompileError in the store, which the viewport shows and onError receives; the mesh is hidden from then on,
@@ -183,17 +208,10 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
     const previous = debug.onShaderError;
     debug.onShaderError = (context, program, vertexShader, fragmentShader) => {
       const state = store.getState();
-      const student = state.studentShaders[model];
-      const original = student?.original ?? SHADER_SOURCES[model];
-      const failures: { stage: 'vertex' | 'fragment' | 'link'; log: string }[] = [];
-      if (!context.getShaderParameter(vertexShader, context.COMPILE_STATUS)) failures.push({ stage: 'vertex', log: context.getShaderInfoLog(vertexShader) ?? '' });
-      if (!context.getShaderParameter(fragmentShader, context.COMPILE_STATUS)) failures.push({ stage: 'fragment', log: context.getShaderInfoLog(fragmentShader) ?? '' });
-      if (failures.length === 0) failures.push({ stage: 'link', log: context.getProgramInfoLog(program) ?? '' });
-      const message = failures.map((f) => describeShaderFailure(model, f.stage, f.log, original)).join('\n\n');
-      const first = failures[0] as (typeof failures)[number];
-      const error = new ShaderCompileError(model, first.stage, failures.map((f) => f.log.trim()).join('\n'), message);
+      const prepared = state.studentShaders[model];
+      const error = shaderFailure(model, prepared, context as WebGL2RenderingContext, program, vertexShader, fragmentShader);
       // Our own shaders failing is a bug of this package, and must not pass silently.
-      if (!student) console.error(`shading-viewports: the built-in ${model} shader failed\n${message}`);
+      if (!prepared) console.error(`shading-viewports: the built-in ${model} shader failed\n${error.message}`);
       if (state.shaderErrors[model] === undefined) store.change({ shaderErrors: { ...state.shaderErrors, [model]: error } });
     };
     return () => {
@@ -202,48 +220,57 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   }, [gl, store, model]);
 
   // The export draws this viewport again into a render target of the asked size and reads it back at once (the
-  // canvas itself keeps no picture: preserveDrawingBuffer is off).
-  useEffect(
-    () =>
-      store.registerCapture(slot, (scale) => {
-        const width = Math.max(1, Math.round(gl.domElement.width * scale));
-        const height = Math.max(1, Math.round(gl.domElement.height * scale));
-        const limit = gl.capabilities.maxTextureSize;
-        if (width > limit || height > limit) {
-          throw new RangeError(`toPNG: a ${width} x ${height} picture is larger than this GPU draws (${limit} pixels a side); use a smaller scale`);
-        }
-        const samples = gl.getContext().getContextAttributes()?.antialias ? 4 : 0;
-        const target = new WebGLRenderTarget(width, height, { samples });
-        const previousTarget = gl.getRenderTarget();
-        const pointSize = uniforms.uPointSize.value;
-        const data = new Uint8Array(width * height * 4);
-        try {
-          // Points are sized in pixels: scale them with the picture.
-          uniforms.uPointSize.value = pointSize * scale;
-          gl.setRenderTarget(target);
-          gl.render(scene, camera);
-          gl.readRenderTargetPixels(target, 0, 0, width, height, data);
-        } finally {
-          uniforms.uPointSize.value = pointSize;
-          gl.setRenderTarget(previousTarget);
-          target.dispose();
-        }
-        // WebGL reads the bottom row first.
-        const image = new Uint8ClampedArray(width * height * 4);
-        const row = width * 4;
-        for (let y = 0; y < height; y++) image.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-        return { width, height, data: image, pixelRatio: gl.getPixelRatio() * scale };
-      }),
-    [store, slot, gl, scene, camera, uniforms],
-  );
+  // canvas itself keeps no picture: preserveDrawingBuffer is off). The same picture answers a capture event on the
+  // canvas (readViewportPixels of shading-viewports/testing).
+  useEffect(() => {
+    const capture = (scale: number) => captureViewport(gl, scene, camera, uniforms, scale);
+    const canvas = gl.domElement;
+    const answer = (event: Event) => {
+      const request = (event as CustomEvent<CaptureRequest>).detail;
+      try {
+        const { width, height, data } = capture(1);
+        request.result = { width, height, data };
+      } catch (error) {
+        request.result = (error as Error).message;
+      }
+    };
+    canvas.addEventListener(CAPTURE_EVENT, answer);
+    const unregister = store.registerCapture(slot, capture);
+    return () => {
+      canvas.removeEventListener(CAPTURE_EVENT, answer);
+      unregister();
+    };
+  }, [store, slot, gl, scene, camera, uniforms]);
 
   // Priority 1 takes over rendering, so the frame can report which version of the store it drew (read before the
   // render: a shader error found while drawing makes a newer version, which this frame does not show).
   useFrame((three) => {
     const version = store.getState().version;
+    const canvas = three.gl.domElement;
+    fitToDrawingBuffer(three.gl, three.camera, canvas.width, canvas.height);
+    checkStudentProgram(three.gl, three.camera);
     three.gl.render(three.scene, three.camera);
     onDrawn(slot, version);
   }, 1);
+
+  /**
+   * Before a student program's first draw of a geometry: compile it, and check its attributes and uniforms against
+   * its bindings; a mismatch becomes a ShaderBindingError in the store (the viewport shows it instead of the mesh).
+   */
+  function checkStudentProgram(renderer: WebGLRenderer, drawCamera: Camera) {
+    const own = student.current;
+    const state = store.getState();
+    const drawable = drawables[state.mode];
+    const geometry = state.mesh && (state.mode === 'triangles' ? state.mesh.geometry : state.mesh[state.mode]);
+    if (!own || !geometry || !drawable.visible || drawable.material !== own.material || !own.needsCheck(geometry)) return;
+    const result = own.check(renderer, drawable, geometry, drawCamera, scene);
+    if (result.state === 'failed' && state.shaderErrors[model] === undefined) {
+      store.change({ shaderErrors: { ...state.shaderErrors, [model]: new ShaderBindingError(model, result.problems) } });
+    } else if (result.state === 'ready') {
+      // The bindings may read attributes under other names: draw the geometry that has them.
+      drawable.geometry = own.geometryFor(geometry);
+    }
+  }
 
   return <primitive object={parts.root} dispose={null} />;
 }

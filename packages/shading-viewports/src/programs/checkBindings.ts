@@ -1,0 +1,150 @@
+import {
+  ATTRIBUTE_SOURCES,
+  ATTRIBUTE_TYPES,
+  CONSTANT_SIZES,
+  PROVIDED_UNIFORMS,
+  UNIFORM_SOURCES,
+  UNIFORM_TYPES,
+  glslTypeName,
+  isBindingConstant,
+  type AttributeSource,
+  type BindingConstant,
+  type ShaderBindings,
+  type UniformSource,
+} from './bindingTargets';
+
+/** An active attribute or uniform of a linked program, as `getActiveAttrib` / `getActiveUniform` report it. */
+export interface ActiveVariable {
+  name: string;
+  /** The WebGL type enum. */
+  type: number;
+  /** Array length (1 for a plain variable). */
+  size: number;
+}
+
+/** What a linked program reads: its active attributes and uniforms. */
+export interface ProgramInterface {
+  attributes: readonly ActiveVariable[];
+  uniforms: readonly ActiveVariable[];
+}
+
+/** A uniform the package writes before each draw, in the uniform's own GLSL type. */
+export interface PlannedUniform {
+  name: string;
+  type: string;
+  source: UniformSource | BindingConstant;
+}
+
+/** How to feed a program: attributes under other names, attributes held constant, and uniforms written per draw. */
+export interface BindingPlan {
+  /** Program attribute → the geometry attribute it reads (only where the names differ). */
+  aliases: Record<string, AttributeSource>;
+  /** Program attribute → the value it has at every vertex. */
+  attributeConstants: Record<string, number[]>;
+  /** Uniforms bound by name (those three and the package already write under their own names are not listed). */
+  uniforms: PlannedUniform[];
+}
+
+const FLOAT_ATTRIBUTE_TYPES = ['float', 'vec2', 'vec3', 'vec4'];
+
+const ATTRIBUTE_CHOICES = `${ATTRIBUTE_SOURCES.map((s) => `'${s}'`).join(', ')} or a constant`;
+const UNIFORM_CHOICES = `${UNIFORM_SOURCES.map((s) => `'${s}'`).join(', ')} or a constant (a number, or an array of numbers)`;
+
+function constantList(value: BindingConstant): number[] {
+  return typeof value === 'number' ? [value] : [...value];
+}
+
+function checkConstant(what: string, type: string, value: BindingConstant, problems: string[]): boolean {
+  const size = CONSTANT_SIZES[type];
+  const given = constantList(value).length;
+  if (size === undefined) {
+    problems.push(`${what} cannot take a constant`);
+    return false;
+  }
+  if (given !== size) {
+    problems.push(`${what} is bound to a constant of ${given} number${given === 1 ? '' : 's'}; a ${type} takes ${size === 1 ? 'one number' : `${size} numbers`}`);
+    return false;
+  }
+  return true;
+}
+
+function checkAttributes(attributes: readonly ActiveVariable[], bound: ShaderBindings['attributes'], meshAttributes: ReadonlySet<string>, plan: BindingPlan, problems: string[]) {
+  for (const attribute of attributes) {
+    if (attribute.name.startsWith('gl_')) continue;
+    const type = glslTypeName(attribute.type);
+    const what = `attribute ${type} ${attribute.name}`;
+    const binding = bound && Object.prototype.hasOwnProperty.call(bound, attribute.name) ? bound[attribute.name] : undefined;
+    if (binding !== undefined && isBindingConstant(binding)) {
+      if (!FLOAT_ATTRIBUTE_TYPES.includes(type)) problems.push(`${what} cannot be held constant (only float attributes can)`);
+      else if (checkConstant(what, type, binding, problems)) plan.attributeConstants[attribute.name] = constantList(binding);
+      continue;
+    }
+    const source = (binding ?? attribute.name) as AttributeSource;
+    if (!Object.prototype.hasOwnProperty.call(ATTRIBUTE_TYPES, source)) {
+      problems.push(`${what} is not bound: add bindings.attributes.${attribute.name} = ${ATTRIBUTE_CHOICES}`);
+      continue;
+    }
+    const reads = binding === undefined ? `reads the mesh's ${source}` : `is bound to '${source}'`;
+    if (!ATTRIBUTE_TYPES[source].includes(type)) {
+      problems.push(`${what} ${reads}, which it can read as ${ATTRIBUTE_TYPES[source].join(' or ')}, not as ${type}`);
+    } else if (!meshAttributes.has(source)) {
+      problems.push(`${what} ${reads}, but the mesh has no ${source === 'uv' ? 'texture coordinates (uv)' : source}`);
+    } else if (source !== attribute.name) {
+      plan.aliases[attribute.name] = source;
+    }
+  }
+}
+
+function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBindings['uniforms'], plan: BindingPlan, problems: string[]) {
+  for (const uniform of uniforms) {
+    const type = glslTypeName(uniform.type);
+    const name = uniform.name.replace(/\[0\]$/, '');
+    const what = `uniform ${type} ${name}`;
+    if (uniform.size > 1 || /[.[]/.test(name)) {
+      problems.push(`${what}${uniform.size > 1 ? `[${uniform.size}]` : ''}: uniform arrays and structs cannot be bound; use plain uniforms`);
+      continue;
+    }
+    if (type.startsWith('sampler')) {
+      problems.push(`${what}: the package provides no textures`);
+      continue;
+    }
+    const provided = PROVIDED_UNIFORMS[name];
+    const binding = bound && Object.prototype.hasOwnProperty.call(bound, name) ? bound[name] : undefined;
+    if (provided?.by === 'three') {
+      // three writes these into every program itself, after the material's own uniforms: a binding could not win.
+      if (provided.type !== type) problems.push(`${what}: three writes ${name} into every program as a ${provided.type}; rename your uniform and bind it`);
+      else if (binding !== undefined && binding !== name) problems.push(`${what}: three writes ${name} into every program itself; rename your uniform to bind it to something else`);
+      continue;
+    }
+    if (binding === undefined) {
+      if (!provided) problems.push(`${what} is not bound: add bindings.uniforms.${name} = ${UNIFORM_CHOICES}`);
+      else if (provided.type !== type) problems.push(`${what}: the package writes ${name} as a ${provided.type}; declare it so, or bind it`);
+      continue;
+    }
+    if (isBindingConstant(binding)) {
+      if (checkConstant(what, type, binding, problems)) plan.uniforms.push({ name, type, source: binding });
+      continue;
+    }
+    const source = binding as UniformSource;
+    if (!Object.prototype.hasOwnProperty.call(UNIFORM_TYPES, source)) {
+      problems.push(`${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`);
+    } else if (!UNIFORM_TYPES[source].includes(type)) {
+      problems.push(`${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source].join(' or ')}, not as ${type}`);
+    } else {
+      plan.uniforms.push({ name, type, source });
+    }
+  }
+}
+
+/**
+ * Matches a linked program's active attributes and uniforms with its bindings: every one must be provided (by three,
+ * by the package under its own name, or by a binding) in a type it can be written as. Bindings of names the program
+ * does not use are ignored. Returns one sentence per problem, and the plan that feeds the program when there is none.
+ */
+export function checkBindings(program: ProgramInterface, bindings: ShaderBindings | undefined, meshAttributes: ReadonlySet<string>): { problems: string[]; plan: BindingPlan } {
+  const plan: BindingPlan = { aliases: {}, attributeConstants: {}, uniforms: [] };
+  const problems: string[] = [];
+  checkAttributes(program.attributes, bindings?.attributes, meshAttributes, plan, problems);
+  checkUniforms(program.uniforms, bindings?.uniforms, plan, problems);
+  return { problems, plan };
+}
