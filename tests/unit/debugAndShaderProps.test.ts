@@ -65,7 +65,7 @@ describe('shaders prop', () => {
     });
     expect(errors).toEqual([
       'shaders.phong.fragmentShader must be a non-empty string of GLSL, got undefined; phong keeps the built-in shaders',
-      'shaders.gouraud: unknown key "uniforms"; only vertexShader and fragmentShader are read',
+      'shaders.gouraud: unknown key "uniforms"; only vertexShader, fragmentShader and bindings are read',
       `shaders: unknown shading model "toon"; use 'flat', 'gouraud', 'phong'`,
       'shaders.flat must be { vertexShader, fragmentShader } (two strings of GLSL), got "void main() {}"',
     ]);

@@ -1,7 +1,7 @@
 import type { BufferGeometry } from 'three';
 import type { MaterialPresetName, PhongMaterial } from '../core/materialPresets';
 import type { ColorInput } from '../core/parseColor';
-import type { NormalMatrixMode } from '../props/resolveProps';
+import type { MaterialInput, NormalMatrixMode } from '../props/resolveProps';
 import type { ShadingModel } from '../core/shadingModels';
 
 export type { NormalMatrixMode };
@@ -11,14 +11,22 @@ export type InterpolationMode = 'perspective' | 'affine';
 
 /** What `renderReference` draws: the same inputs as one viewport of `<ShadingViewports>`. */
 export interface ReferenceOptions {
-  /** The raw mesh as loaded (position + normal, indexed or not); it is normalised exactly as the component does. Required. */
+  /**
+   * The mesh (position, and normal when it has them; indexed or not), prepared exactly as the component prepares a
+   * geometry it is given: degenerate triangles dropped, and normals computed (welded, creased) when it has none.
+   * Required.
+   */
   geometry: BufferGeometry;
   /** The shading model. Required. */
   model: ShadingModel;
-  /** Point light in world space; `color` an RGB triple in [0, 1] or a CSS colour, default: `{ position: [3, 4, 5], color: [1, 1, 1] }`. */
-  light?: { position: readonly [number, number, number]; color?: ColorInput };
-  /** A `PhongMaterial` or a preset name, default: `'gold'`. */
-  material?: PhongMaterial | MaterialPresetName;
+  /** Point light in world space, as the component's `light` prop; `color` a CSS colour or an RGB triple in [0, 1], default: `{ position: [3, 4, 5], color: '#ffffff' }`. */
+  light?: { position?: readonly [number, number, number]; color?: ColorInput };
+  /** A preset name, or `{ ambient, diffuse, specular, shininess }` with CSS colours or RGB triples, as the component's `material` prop, default: `'gold'`. */
+  material?: PhongMaterial | MaterialInput | MaterialPresetName;
+  /** As the component's `creaseAngle` prop: for a mesh without normals, faces meeting at more degrees keep a hard edge, default: 60. */
+  creaseAngle?: number;
+  /** As the component's `recomputeNormals` prop: compute normals even when the mesh has them, default: false. */
+  recomputeNormals?: boolean;
   /** Camera zoom as in `THREE.PerspectiveCamera.zoom` (2 = twice as large), default: 1. */
   zoom?: number;
   /** The viewport's rotation as a quaternion `[x, y, z, w]`, default: `[0, 0, 0, 1]` (none). */

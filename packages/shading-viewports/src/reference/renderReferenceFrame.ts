@@ -1,26 +1,22 @@
 import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../core/lightingEquation';
-import { MATERIAL_PRESETS, isMaterialPresetName, type PhongMaterial, type Rgb } from '../core/materialPresets';
-import { parseColor, type ColorInput } from '../core/parseColor';
-import { DEFAULT_BACKGROUND, DEFAULT_LIGHT } from '../core/viewConstants';
+import { isShadingModel } from '../core/shadingModels';
+import { fromBufferGeometry } from '../mesh/fromBufferGeometry';
+import { describe } from '../props/describe';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
 import { rasterizeTriangle } from './rasterizeTriangle';
 import { readMesh } from './readMesh';
 import { referenceMatrices } from './referenceMatrices';
+import { referenceInputs } from './referenceInputs';
 import { REFERENCE_SHADERS, type ReferenceUniforms } from './referenceShaders';
 import type { ReferenceFrame, ReferenceOptions } from './referenceTypes';
 
-function colour(input: ColorInput | undefined, fallback: ColorInput, what: string): Rgb {
-  const rgb = parseColor(input ?? fallback);
-  if (!rgb) throw new Error(`renderReference: ${what} must be an [r, g, b] triple in [0, 1] or a CSS colour`);
-  return rgb;
-}
-
-function resolveMaterial(material: ReferenceOptions['material']): PhongMaterial {
-  if (material === undefined) return MATERIAL_PRESETS.gold;
-  if (typeof material !== 'string') return material;
-  if (!isMaterialPresetName(material)) throw new Error(`renderReference: no material preset "${String(material)}"`);
-  return MATERIAL_PRESETS[material];
+/** The rotation as four finite numbers of a non-zero quaternion, or a TypeError that says so. */
+function readRotation(rotation: unknown): readonly [number, number, number, number] {
+  if (rotation === undefined) return [0, 0, 0, 1];
+  const ok = Array.isArray(rotation) && rotation.length === 4 && rotation.every((x) => typeof x === 'number' && Number.isFinite(x)) && rotation.some((x) => x !== 0);
+  if (!ok) throw new TypeError(`renderReference: rotation must be a quaternion [x, y, z, w] of four finite numbers, not all 0, got ${describe(rotation)}`);
+  return rotation as unknown as readonly [number, number, number, number];
 }
 
 /** An 8-bit channel from a colour in [0, 1]: the nearest of the 256 levels, as the GPU writes a UNORM8 target. */
@@ -35,27 +31,34 @@ function toByte(c: number): number {
 export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame {
   const { width, height, model } = options;
   if (!Number.isInteger(width) || !Number.isInteger(height) || width <= 0 || height <= 0) {
-    throw new Error(`renderReference: width and height must be positive whole numbers, got ${width} x ${height}`);
+    throw new TypeError(`renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`);
   }
+  if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be 'flat', 'gouraud' or 'phong', got ${describe(model)}`);
   const shader = REFERENCE_SHADERS[model];
-  if (!shader) throw new Error(`renderReference: unknown shading model "${String(model)}"`);
+  const scene = referenceInputs(options);
+  const rotation = readRotation(options.rotation);
 
-  const mesh = readMesh(options.geometry);
-  if (shader.usesNormals && !mesh.normals) throw new Error(`renderReference: ${model} shading needs a "normal" attribute`);
+  // The geometry the component would draw: the same loader step, so a mesh without normals gets the very normals the
+  // component computes (welded, creased at creaseAngle), and degenerate triangles are dropped as there.
+  const build: { creaseAngle?: number; recomputeNormals?: boolean } = {};
+  if (options.creaseAngle !== undefined) build.creaseAngle = options.creaseAngle;
+  if (options.recomputeNormals) build.recomputeNormals = true;
+  const prepared = fromBufferGeometry(options.geometry, build);
+  const mesh = readMesh(prepared);
+  if (shader.usesNormals && !mesh.normals) throw new TypeError(`renderReference: ${model} shading needs a "normal" attribute`);
   const matrices = referenceMatrices({
     center: mesh.center,
     radius: mesh.radius,
-    scale: options.scale ?? [1, 1, 1],
-    rotation: options.rotation ?? [0, 0, 0, 1],
-    zoom: options.zoom ?? 1,
+    scale: scene.scale,
+    rotation,
+    zoom: scene.zoom,
     aspect: width / height,
-    normalMatrix: options.normalMatrix ?? 'inverse-transpose',
+    normalMatrix: scene.normalMatrix,
   });
-  const lightPosition = options.light?.position ?? DEFAULT_LIGHT.position;
-  const lightEye = new Vector3(...lightPosition).applyMatrix4(matrices.view);
+  const lightEye = new Vector3(...scene.lightPosition).applyMatrix4(matrices.view);
   const uniforms: ReferenceUniforms = {
-    material: resolveMaterial(options.material),
-    lightColor: colour(options.light?.color, DEFAULT_LIGHT.color, 'light.color'),
+    material: scene.material,
+    lightColor: scene.lightColor,
     lightEye: [lightEye.x, lightEye.y, lightEye.z],
   };
   const interpolation = options.interpolation ?? 'perspective';
@@ -81,7 +84,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   }
 
   // The framebuffer: colour cleared to the background, depth to the far plane (1), no triangle anywhere.
-  const background = colour(options.background, DEFAULT_BACKGROUND, 'background');
+  const background = scene.background;
   const pixels = new Uint8ClampedArray(width * height * 4);
   for (let i = 0; i < width * height; i++) pixels.set([toByte(background[0]), toByte(background[1]), toByte(background[2]), 255], 4 * i);
   const depthBuffer = new Float64Array(width * height).fill(1);
