@@ -31,7 +31,7 @@ export function findVersionLine(source: string): VersionLine | null {
       line = line.slice(0, open);
     }
     if (line.trim() === '') continue;
-    const match = /^\s*#\s*version\s+(\S+(?:\s+es)?)\s*$/.exec(line);
+    const match = /^\s*#\s*version\s+(.+?)\s*$/.exec(line);
     return match ? { index, version: (match[1] as string).replace(/\s+/g, ' ') } : null;
   }
   return null;
