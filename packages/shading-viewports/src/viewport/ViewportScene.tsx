@@ -18,7 +18,7 @@ import {
   type Camera,
   type WebGLRenderer,
 } from 'three';
-import type { ShadingState, ShadingStore } from '../store/createShadingStore';
+import { modeGeometry, type ShadingState, type ShadingStore } from '../store/createShadingStore';
 import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
 import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingModel } from '../core/shadingModels';
@@ -146,7 +146,8 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       const material = own?.material ?? builtIn;
       for (const mode of RENDER_MODES) {
         const drawable = drawables[mode];
-        const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : state.mesh[mode]);
+        // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
+        const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : mode === state.mode ? modeGeometry(state.mesh, mode) : state.mesh[mode]);
         drawable.visible = mode === state.mode && !!geometry && !failed;
         drawable.material = material;
         if (!geometry || !state.mesh) continue;
@@ -154,7 +155,8 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
         drawable.scale.setScalar(state.mesh.scale);
         drawable.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
       }
-      const edges = state.mesh?.lines;
+      // The wireframe overlay draws the lines' index.
+      const edges = state.mesh && debug.wireframe ? modeGeometry(state.mesh, 'lines') : state.mesh?.lines;
       wireframe.visible = debug.wireframe && !!edges && !failed;
       if (edges && state.mesh) {
         wireframe.geometry = edges;
@@ -164,9 +166,9 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       material.polygonOffset = debug.wireframe;
 
       light.visible = debug.light && !failed;
-      marker.position.copy(state.lightPosition);
+      marker.position.set(...state.light.position);
       const line = lightLine.geometry.getAttribute('position') as BufferAttribute;
-      line.setXYZ(1, state.lightPosition.x, state.lightPosition.y, state.lightPosition.z);
+      line.setXYZ(1, ...state.light.position);
       line.needsUpdate = true;
 
       // Our defines reach our shaders and shader bodies; a complete program is compiled as written, without them.
@@ -180,7 +182,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
         material.defines = wanted;
         material.needsUpdate = true;
       }
-      scaleGroup.scale.copy(state.scale);
+      scaleGroup.scale.set(...state.scale);
       group.quaternion.copy(state.rotations[slot] ?? group.quaternion.identity());
       if (camera instanceof PerspectiveCamera && camera.zoom !== state.zoom) {
         camera.zoom = state.zoom;
@@ -193,9 +195,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
     invalidate();
     return store.subscribe((state, previous) => {
       if (state.version === previous.version) return;
-      // The latest state, not the one passed: a listener that changes the store (the mode geometry is built that way)
-      // makes later listeners of the same change see an older state after the newer one.
-      sync(store.getState());
+      sync(state);
       invalidate();
     });
   }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, gl, invalidate]);
