@@ -51,9 +51,17 @@ describe('renderReference reads material and light as the component does', () =>
       expect(() => renderReference({ geometry, model: 'phong', ...SIZE, ...props } as never)).toThrow(`renderReference: ${sentence}`);
     });
   }
+  it("takes the rotation prop's forms: one quaternion, or one per model (unnormalised, as the prop allows)", () => {
+    const q = [0.2, 0.3, 0.1, 0.9] as const;
+    const one = renderReference({ geometry: new BoxGeometry(1, 1, 1), model: 'flat', rotation: q, ...SIZE });
+    expect(renderReference({ geometry: new BoxGeometry(1, 1, 1), model: 'flat', rotation: { flat: q.map((x) => 3 * x) as never, phong: [0, 0, 0, 1] }, ...SIZE })).toEqual(one);
+    expect(renderReference({ geometry: new BoxGeometry(1, 1, 1), model: 'phong', rotation: { flat: q }, ...SIZE })).toEqual(renderReference({ geometry: new BoxGeometry(1, 1, 1), model: 'phong', ...SIZE }));
+  });
   it('refuses a rotation that is not a quaternion, a size that is not whole pixels and an unknown model, each with a sentence', () => {
-    expect(() => renderReference({ geometry, model: 'phong', rotation: [0, 0, 0, 0], ...SIZE })).toThrow(new TypeError('renderReference: rotation must be a quaternion [x, y, z, w] of four finite numbers, not all 0, got [0,0,0,0]'));
-    expect(() => renderReference({ geometry, model: 'phong', rotation: [0, 1] as never, ...SIZE })).toThrow(TypeError);
+    for (const rotation of [[0, 0, 0, 0], [0, 1], { toon: [0, 0, 0, 1] }]) {
+      const sentence = resolveProps({ rotation }).errors[0];
+      expect(() => renderReference({ geometry, model: 'phong', rotation: rotation as never, ...SIZE })).toThrow(new TypeError(`renderReference: ${sentence}`));
+    }
     expect(() => renderReference({ geometry, model: 'phong', width: 10.5, height: 8 })).toThrow(/width and height must be positive whole numbers/);
     expect(() => renderReference({ geometry, model: 'toon' as never, ...SIZE })).toThrow(new TypeError(`renderReference: model must be 'flat', 'gouraud' or 'phong', got "toon"`));
   });

@@ -1,4 +1,5 @@
 import type { PhongMaterial, Rgb } from '../core/materialPresets';
+import type { ShadingModel } from '../core/shadingModels';
 import { resolveProps, type NormalMatrixMode } from '../props/resolveProps';
 import type { ReferenceOptions } from './referenceTypes';
 
@@ -11,25 +12,32 @@ export interface ReferenceInputs {
   zoom: number;
   scale: readonly [number, number, number];
   normalMatrix: NormalMatrixMode;
+  /** The model's rotation, a unit quaternion [x, y, z, w]. */
+  rotation: readonly [number, number, number, number];
 }
 
 /**
- * Reads `material`, `light`, `background`, `zoom`, `scale` and `normalMatrix` exactly as `<ShadingViewports>` reads
- * its props of those names (its own validation, so presets, CSS colours and [r, g, b] triples all work), and throws a
- * TypeError with the component's sentence for anything it would refuse: a reference is never drawn from a value the
- * component would have replaced by its default. The one place that knows the shape of `resolveProps`' result.
+ * Reads `material`, `light`, `background`, `zoom`, `scale`, `normalMatrix` and `rotation` exactly as
+ * `<ShadingViewports>` reads its props of those names (its own validation: presets, CSS colours and [r, g, b] triples,
+ * one quaternion or one per model), and throws a TypeError with the component's sentence for anything it would
+ * refuse: a reference is never drawn from a value the component would have replaced by its default. The one place
+ * that knows the shape of `resolveProps`' result.
  */
-export function referenceInputs(options: Pick<ReferenceOptions, 'material' | 'light' | 'background' | 'zoom' | 'scale' | 'normalMatrix'>): ReferenceInputs {
-  const { material, light, background, zoom, scale, normalMatrix } = options;
-  const { resolved, errors } = resolveProps({ material, light, background, zoom, scale, normalMatrix });
+export function referenceInputs(
+  model: ShadingModel,
+  options: Pick<ReferenceOptions, 'material' | 'light' | 'background' | 'zoom' | 'scale' | 'normalMatrix' | 'rotation'>,
+): ReferenceInputs {
+  const { material, light, background, zoom, scale, normalMatrix, rotation } = options;
+  const { resolved, errors } = resolveProps({ material, light, background, zoom, scale, normalMatrix, rotation });
   if (errors.length > 0) throw new TypeError(`renderReference: ${errors.join('; ')}`);
   return {
     material: resolved.material,
-    lightPosition: resolved.lightPosition,
-    lightColor: resolved.lightColor,
+    lightPosition: resolved.light.position,
+    lightColor: resolved.light.color,
     background: resolved.background,
     zoom: resolved.zoom,
     scale: resolved.scale,
     normalMatrix: resolved.normalMatrix,
+    rotation: resolved.rotation[model],
   };
 }

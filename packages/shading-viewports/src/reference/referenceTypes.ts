@@ -2,6 +2,7 @@ import type { BufferGeometry } from 'three';
 import type { MaterialPresetName, PhongMaterial } from '../core/materialPresets';
 import type { ColorInput } from '../core/parseColor';
 import type { MaterialInput, NormalMatrixMode } from '../props/resolveProps';
+import type { RotationInput } from '../props/viewportProps';
 import type { ShadingModel } from '../core/shadingModels';
 
 export type { NormalMatrixMode };
@@ -29,8 +30,8 @@ export interface ReferenceOptions {
   recomputeNormals?: boolean;
   /** Camera zoom as in `THREE.PerspectiveCamera.zoom` (2 = twice as large), default: 1. */
   zoom?: number;
-  /** The viewport's rotation as a quaternion `[x, y, z, w]`, default: `[0, 0, 0, 1]` (none). */
-  rotation?: readonly [number, number, number, number];
+  /** The viewport's rotation as the component's `rotation` prop: a quaternion `[x, y, z, w]`, or `{ flat?, gouraud?, phong? }` of them, default: `[0, 0, 0, 1]` (none). */
+  rotation?: RotationInput;
   /** Non-uniform scale applied after normalisation and before the rotation, default: `[1, 1, 1]`. */
   scale?: readonly [number, number, number];
   /** The matrix that brings normals into eye space, default: `'inverse-transpose'`. */

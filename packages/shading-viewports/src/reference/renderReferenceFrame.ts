@@ -11,14 +11,6 @@ import { referenceInputs } from './referenceInputs';
 import { REFERENCE_SHADERS, type ReferenceUniforms } from './referenceShaders';
 import type { ReferenceFrame, ReferenceOptions } from './referenceTypes';
 
-/** The rotation as four finite numbers of a non-zero quaternion, or a TypeError that says so. */
-function readRotation(rotation: unknown): readonly [number, number, number, number] {
-  if (rotation === undefined) return [0, 0, 0, 1];
-  const ok = Array.isArray(rotation) && rotation.length === 4 && rotation.every((x) => typeof x === 'number' && Number.isFinite(x)) && rotation.some((x) => x !== 0);
-  if (!ok) throw new TypeError(`renderReference: rotation must be a quaternion [x, y, z, w] of four finite numbers, not all 0, got ${describe(rotation)}`);
-  return rotation as unknown as readonly [number, number, number, number];
-}
-
 /** An 8-bit channel from a colour in [0, 1]: the nearest of the 256 levels, as the GPU writes a UNORM8 target. */
 function toByte(c: number): number {
   return Math.round(Math.min(1, Math.max(0, c)) * 255);
@@ -35,8 +27,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   }
   if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be 'flat', 'gouraud' or 'phong', got ${describe(model)}`);
   const shader = REFERENCE_SHADERS[model];
-  const scene = referenceInputs(options);
-  const rotation = readRotation(options.rotation);
+  const scene = referenceInputs(model, options);
 
   // The geometry the component would draw: the same loader step, so a mesh without normals gets the very normals the
   // component computes (welded, creased at creaseAngle), and degenerate triangles are dropped as there.
@@ -50,7 +41,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     center: mesh.center,
     radius: mesh.radius,
     scale: scene.scale,
-    rotation,
+    rotation: scene.rotation,
     zoom: scene.zoom,
     aspect: width / height,
     normalMatrix: scene.normalMatrix,
