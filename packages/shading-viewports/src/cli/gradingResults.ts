@@ -1,0 +1,89 @@
+import type { ModelError } from './submissions';
+
+/** One scene of one model of one submission, as results.json holds it. */
+export interface SceneResult {
+  name: string;
+  meanError: number | null;
+  offFraction: number | null;
+  worstError: number | null;
+  compared: number;
+  passed: boolean;
+  /** Why it failed, one sentence per limit (or the error the viewport showed). */
+  failures: string[];
+  /** The canvas's pixels (width × height). */
+  width: number;
+  height: number;
+  /** The PNGs, relative to the folder of results.json. */
+  pictures: { submission: string; reference: string; difference: string } | null;
+}
+
+/** One model of one submission. */
+export interface ModelResult {
+  passed: boolean;
+  error: ModelError | null;
+  scenes: SceneResult[];
+}
+
+/** One submission. */
+export interface SubmissionResult {
+  name: string;
+  passed: boolean;
+  /** Seconds this submission took to grade (all its models and scenes). */
+  seconds: number;
+  models: Record<string, ModelResult>;
+}
+
+/** results.json. */
+export interface GradingResults {
+  passed: boolean;
+  /** The scenes, in config order. */
+  scenes: { name: string; mesh: string; width: number; height: number }[];
+  /** `i/n` when this is one shard of a class, else null. */
+  shard: string | null;
+  submissions: SubmissionResult[];
+}
+
+function escapeXml(text: string): string {
+  return text.replace(/[<>&"']/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;', "'": '&apos;' })[c] as string);
+}
+
+/** junit.xml: one test case per submission and model (class = submission, name = model), failures and errors with their sentences. */
+export function junitXml(results: GradingResults): string {
+  const cases: string[] = [];
+  let failures = 0;
+  let errors = 0;
+  for (const submission of results.submissions) {
+    for (const [model, result] of Object.entries(submission.models)) {
+      const open = `    <testcase classname="${escapeXml(submission.name)}" name="${escapeXml(model)}" time="${(submission.seconds / Math.max(1, Object.keys(submission.models).length)).toFixed(3)}"`;
+      if (result.error) {
+        errors++;
+        cases.push(`${open}>\n      <error type="${escapeXml(result.error.code)}" message="${escapeXml(result.error.message.split('\n')[0] ?? '')}">${escapeXml([result.error.message, result.error.log].filter(Boolean).join('\n\n'))}</error>\n    </testcase>`);
+      } else if (!result.passed) {
+        failures++;
+        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}`);
+        cases.push(`${open}>\n      <failure type="REFERENCE_MISMATCH" message="${escapeXml(`${lines.length} of ${result.scenes.length} scenes differ from the reference`)}">${escapeXml(lines.join('\n'))}</failure>\n    </testcase>`);
+      } else {
+        cases.push(`${open} />`);
+      }
+    }
+  }
+  const total = cases.length;
+  return `<?xml version="1.0" encoding="UTF-8"?>\n<testsuites name="shading-viewports grade" tests="${total}" failures="${failures}" errors="${errors}">\n  <testsuite name="shading-viewports grade${results.shard ? ` (shard ${results.shard})` : ''}" tests="${total}" failures="${failures}" errors="${errors}">\n${cases.join('\n')}\n  </testsuite>\n</testsuites>\n`;
+}
+
+/** The summary lines the CLI prints: each submission and model, then the totals and the time per submission. */
+export function summaryLines(results: GradingResults, seconds: number): string[] {
+  const lines: string[] = [];
+  for (const submission of results.submissions) {
+    const parts = Object.entries(submission.models).map(([model, r]) => `${model} ${r.error ? r.error.code : r.passed ? 'pass' : 'FAIL'}`);
+    lines.push(`${submission.passed ? 'PASS' : 'FAIL'} ${submission.name} (${submission.seconds.toFixed(1)} s): ${parts.join(', ')}`);
+  }
+  const passed = results.submissions.filter((s) => s.passed).length;
+  const count = results.submissions.length;
+  const models = Math.max(0, ...results.submissions.map((s) => Object.keys(s.models).length));
+  lines.push(
+    `${passed} of ${count} submissions passed${results.shard ? ` (shard ${results.shard})` : ''}; ${seconds.toFixed(1)} s in all, ` +
+      `${(count > 0 ? results.submissions.reduce((sum, s) => sum + s.seconds, 0) / count : 0).toFixed(1)} s per submission (${models} models × ${results.scenes.length} scenes)`,
+  );
+  return lines;
+}

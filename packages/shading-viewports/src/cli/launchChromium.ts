@@ -1,0 +1,67 @@
+import { existsSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { UsageError } from './gradingConfig';
+
+/** The flags of the package's own GPU-against-reference suite: WebGL2 on the CPU (ANGLE on SwiftShader), the same pixels on every machine. */
+export const CHROMIUM_ARGS = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+
+/** The part of Playwright's API the CLI uses. */
+export interface BrowserLike {
+  newContext(options: { viewport: { width: number; height: number }; deviceScaleFactor: number }): Promise<{ newPage(): Promise<PageOfCli>; close(): Promise<void> }>;
+  close(): Promise<void>;
+}
+
+/** The part of a Playwright page the CLI uses (a superset of the testing module's PageLike). */
+export interface PageOfCli {
+  goto(url: string): Promise<unknown>;
+  waitForFunction(pageFunction: (arg: string) => boolean, arg: string, options?: { timeout?: number }): Promise<unknown>;
+  evaluate<R, Arg>(pageFunction: (arg: Arg) => R | Promise<R>, arg: Arg): Promise<R>;
+  on(event: 'console', listener: (message: { type(): string; text(): string }) => void): void;
+  on(event: 'pageerror', listener: (error: Error) => void): void;
+}
+
+interface PlaywrightModule {
+  chromium: { launch(options: { executablePath?: string; args: string[]; headless: boolean }): Promise<BrowserLike> };
+}
+
+/** Playwright from the user's project (`playwright`, else `playwright-core`), else from next to this package. */
+async function importPlaywright(): Promise<{ module: PlaywrightModule; name: string }> {
+  const places = [createRequire(join(process.cwd(), 'package.json')), createRequire(import.meta.url)];
+  for (const require of places) {
+    for (const name of ['playwright', 'playwright-core']) {
+      let path: string;
+      try {
+        path = require.resolve(name);
+      } catch {
+        continue;
+      }
+      const loaded = (await import(pathToFileURL(path).href)) as PlaywrightModule & { default?: PlaywrightModule };
+      return { module: loaded.chromium ? loaded : (loaded.default as PlaywrightModule), name };
+    }
+  }
+  throw new UsageError('grading needs Playwright in your project: npm install --save-dev playwright (or playwright-core)');
+}
+
+/** Chromium from CHROMIUM_PATH, else /usr/bin/chromium, else Playwright's own, started headless with the suite's flags. */
+export async function launchChromium(): Promise<{ browser: BrowserLike; executable: string }> {
+  const { module } = await importPlaywright();
+  const fromEnvironment = process.env.CHROMIUM_PATH;
+  if (fromEnvironment && !existsSync(fromEnvironment)) throw new UsageError(`CHROMIUM_PATH is ${fromEnvironment}, which does not exist`);
+  const executablePath = fromEnvironment ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+  try {
+    const browser = await module.chromium.launch({ ...(executablePath ? { executablePath } : {}), args: CHROMIUM_ARGS, headless: true });
+    return { browser, executable: executablePath ?? "Playwright's Chromium" };
+  } catch (error) {
+    throw new UsageError(`Chromium did not start (${executablePath ?? "Playwright's own; run npx playwright install chromium, or set CHROMIUM_PATH"}): ${(error as Error).message.split('\n')[0]}`);
+  }
+}

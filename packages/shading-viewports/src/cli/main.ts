@@ -1,0 +1,53 @@
+import { parseArgs } from 'node:util';
+import { grade } from './grade';
+import { UsageError } from './gradingConfig';
+import { mergeResults } from './mergeResults';
+
+const HELP = `Usage:
+  shading-viewports grade <submission folders…> --config <grading.json> --out <dir> [--shard i/n]
+  shading-viewports merge <shard --out folders…> --out <dir>
+
+grade   renders each submission's programs through <shading-viewports> in headless Chromium and compares them with the
+        reference renderer, scene by scene; writes results.json, report.html, junit.xml and pictures/ into --out.
+        A folder argument is one submission, or a folder of submission folders.
+merge   joins the --out folders of the shards of one class into one results.json, report.html and junit.xml.
+
+Exit code: 0 when every submission passed, 1 when one did not, 2 for a usage or config error.
+Chromium: CHROMIUM_PATH, else /usr/bin/chromium, else Playwright's own. See docs/grading.md.`;
+
+/** Runs the CLI with `argv` (the arguments after the program name); resolves to the exit code. */
+export async function main(argv: readonly string[]): Promise<number> {
+  const [command, ...rest] = argv;
+  try {
+    if (command === undefined || command === '--help' || command === '-h' || command === 'help') {
+      console.log(HELP);
+      return command === undefined ? 2 : 0;
+    }
+    const { values, positionals } = parseArgs({
+      args: [...rest],
+      allowPositionals: true,
+      options: { config: { type: 'string' }, out: { type: 'string' }, shard: { type: 'string' } },
+    });
+    if (!values.out) throw new UsageError(`${command} needs --out <dir>`);
+    if (command === 'grade') {
+      if (!values.config) throw new UsageError('grade needs --config <grading.json>');
+      if (positionals.length === 0) throw new UsageError('grade needs at least one submission folder (or a folder of them)');
+      const results = await grade({ folders: positionals, config: values.config, out: values.out, ...(values.shard ? { shard: values.shard } : {}) });
+      return results.passed ? 0 : 1;
+    }
+    if (command === 'merge') {
+      if (values.config || values.shard) throw new UsageError('merge takes only the shards\' folders and --out');
+      const merged = mergeResults(positionals, values.out);
+      const passed = merged.submissions.filter((s) => s.passed).length;
+      console.log(`${passed} of ${merged.submissions.length} submissions passed (merged from ${positionals.length} shards) → ${values.out}`);
+      return merged.passed ? 0 : 1;
+    }
+    throw new UsageError(`unknown command "${command}"; use grade or merge (shading-viewports --help)`);
+  } catch (error) {
+    if (error instanceof UsageError || (error as { code?: string }).code === 'ERR_PARSE_ARGS_UNKNOWN_OPTION') {
+      console.error(`shading-viewports: ${(error as Error).message}`);
+      return 2;
+    }
+    throw error;
+  }
+}
