@@ -8,6 +8,13 @@ import { BoxGeometry, SphereGeometry, type BufferGeometry } from 'three';
 export const TEST_GEOMETRIES = {
   sphere: (): BufferGeometry => new SphereGeometry(1, 48, 25, (2 * Math.PI) / 48 / 3),
   cube: (): BufferGeometry => new BoxGeometry(1, 1, 1),
+  /** A coarser sphere with neither normals nor texture coordinates: the component computes its normals. */
+  'bare-sphere': (): BufferGeometry => {
+    const geometry = new SphereGeometry(1, 28, 15, 0.1);
+    geometry.deleteAttribute('normal');
+    geometry.deleteAttribute('uv');
+    return geometry;
+  },
 };
 
 /** A name of `TEST_GEOMETRIES`. */
