@@ -13,14 +13,20 @@ interface WindowVertex {
   varyings: readonly number[];
 }
 
-/** The perspective divide and the viewport transform: clip space to pixels (row 0 at the top, like an image). */
-function toWindow(v: ClipVertex, width: number, height: number): WindowVertex {
+/**
+ * The perspective divide and the viewport transform: clip space to pixels (row 0 at the top, like an image). With
+ * `subpixelBits` the position is rounded to 1 / 2^bits of a pixel, as a GPU's rasteriser holds it in fixed point
+ * (which decides, for a sliver thinner than a pixel, which pixel centres it covers).
+ */
+function toWindow(v: ClipVertex, width: number, height: number, subpixelBits: number): WindowVertex {
   const [x, y, z, w] = v.position;
   const inverseW = 1 / w;
+  const steps = 2 ** subpixelBits;
+  const snap = subpixelBits > 0 ? (p: number) => Math.round(p * steps) / steps : (p: number) => p;
   // Normalised device coordinates are in [−1, 1] with +y up; pixels count from the top-left corner.
   return {
-    x: (x * inverseW + 1) * 0.5 * width,
-    y: (1 - y * inverseW) * 0.5 * height,
+    x: snap((x * inverseW + 1) * 0.5 * width),
+    y: snap((1 - y * inverseW) * 0.5 * height),
     depth: (z * inverseW + 1) * 0.5,
     inverseW,
     varyings: v.varyings,
@@ -58,6 +64,7 @@ function ownsEdge(a: WindowVertex, b: WindowVertex, orientation: number): boolea
  * on the screen (z / w is), and the varyings perspective-correctly: v / w and 1 / w are linear on the screen, so
  * v = Σλᵢ·vᵢ/wᵢ ÷ Σλᵢ/wᵢ. With `interpolation: 'affine'` they are blended with the screen weights λᵢ directly,
  * which is wrong for any triangle not parallel to the screen (textures on early consoles wobbled for this reason).
+ * `subpixelBits` (default 0: exact) rounds the corners' window positions to that fixed-point precision first.
  */
 export function rasterizeTriangle(
   clipA: ClipVertex,
@@ -67,10 +74,11 @@ export function rasterizeTriangle(
   height: number,
   interpolation: InterpolationMode,
   emit: FragmentCallback,
+  subpixelBits = 0,
 ): void {
-  const a = toWindow(clipA, width, height);
-  const b = toWindow(clipB, width, height);
-  const c = toWindow(clipC, width, height);
+  const a = toWindow(clipA, width, height, subpixelBits);
+  const b = toWindow(clipB, width, height, subpixelBits);
+  const c = toWindow(clipC, width, height, subpixelBits);
   const area = edgeFunction(a, b, c.x, c.y);
   // A triangle seen edge-on covers no pixel. Both windings are drawn: there is no back-face culling.
   if (area === 0 || !Number.isFinite(area)) return;

@@ -38,6 +38,11 @@ export interface ReferenceOptions {
   normalMatrix?: NormalMatrixMode;
   /** Perspective-correct or affine interpolation of vertex values, default: `'perspective'` (what a GPU does). */
   interpolation?: InterpolationMode;
+  /**
+   * Window positions are rounded to 1 / 2^subpixelBits of a pixel before rasterising, as a GPU holds them in fixed
+   * point; default: 4 (SwiftShader's, the browser of the package's suite and grading CLI; most GPUs use 8), 0: exact.
+   */
+  subpixelBits?: number;
   /** Image width in pixels. Required. */
   width: number;
   /** Image height in pixels. Required. */
@@ -56,4 +61,9 @@ export interface ReferenceFrame {
   triangle: Int32Array;
   /** Window depth of each pixel in [0, 1] (0 = near plane), 1 where the background shows. */
   depth: Float64Array;
+  /**
+   * Three numbers per triangle (in the order of `triangle`'s numbers), one per corner, equal exactly when corners are
+   * at the same position: two triangles that share one touch, two that share none only overlap on the screen.
+   */
+  corners: Uint32Array;
 }

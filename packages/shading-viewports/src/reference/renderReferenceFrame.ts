@@ -6,10 +6,18 @@ import { describe } from '../props/describe';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
 import { rasterizeTriangle } from './rasterizeTriangle';
 import { readMesh } from './readMesh';
+import { weldedCorners } from './weldedCorners';
 import { referenceMatrices } from './referenceMatrices';
 import { referenceInputs } from './referenceInputs';
 import { REFERENCE_SHADERS, type ReferenceUniforms } from './referenceShaders';
 import type { ReferenceFrame, ReferenceOptions } from './referenceTypes';
+
+/**
+ * The fixed-point precision of the window positions the GPU rasterises, in bits below the pixel: SwiftShader, the
+ * CPU rasteriser behind the package's suite and its grading CLI, rounds corners to 1/16 pixel (measured: 4 bits gave
+ * the smallest difference over the seeded random scenes of tests/visual/referenceRandom.spec.ts, against 3, 5 and 8).
+ */
+export const DEFAULT_SUBPIXEL_BITS = 4;
 
 /** An 8-bit channel from a colour in [0, 1]: the nearest of the 256 levels, as the GPU writes a UNORM8 target. */
 function toByte(c: number): number {
@@ -53,6 +61,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     lightEye: [lightEye.x, lightEye.y, lightEye.z],
   };
   const interpolation = options.interpolation ?? 'perspective';
+  const subpixelBits = options.subpixelBits ?? DEFAULT_SUBPIXEL_BITS;
+  if (!Number.isInteger(subpixelBits) || subpixelBits < 0 || subpixelBits > 16) throw new TypeError(`renderReference: subpixelBits must be a whole number from 0 to 16, got ${describe(subpixelBits)}`);
 
   // 1. Vertex stage, once per vertex (an indexed mesh shares its vertices between triangles, as on the GPU).
   const vertexCount = mesh.positions.length / 3;
@@ -109,8 +119,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
         pixels[4 * i + 1] = toByte(rgb[1]);
         pixels[4 * i + 2] = toByte(rgb[2]);
         pixels[4 * i + 3] = 255;
-      });
+      }, subpixelBits);
     }
   }
-  return { width, height, pixels, triangle: triangleBuffer, depth: depthBuffer };
+  return { width, height, pixels, triangle: triangleBuffer, depth: depthBuffer, corners: weldedCorners(mesh.positions, mesh.indices) };
 }

@@ -1,0 +1,11 @@
+import { chromium } from 'playwright';
+const b = await chromium.launch({ executablePath: '/usr/bin/chromium' });
+const p = await b.newPage({ viewport: { width: 1300, height: 900 } });
+await p.goto('file:///tmp/grade-out/report.html');
+await p.screenshot({ path: '/tmp/report-top.png' });
+await p.locator('#ntu-icg-s3131212').scrollIntoViewIfNeeded();
+await p.screenshot({ path: '/tmp/report-ntu.png' });
+await p.locator('#own-es300-flipped-specular').scrollIntoViewIfNeeded();
+await p.mouse.wheel(0, 100);
+await p.screenshot({ path: '/tmp/report-flip.png' });
+await b.close();
