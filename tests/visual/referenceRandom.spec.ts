@@ -169,8 +169,7 @@ test('the canvas shows on screen exactly what readViewportPixels reads, at a fra
     const props = { mesh: 'teapot', antialias: false, controls: false, models: ['phong'], rotation: [0.1, 0.4, 0, 0.9] };
     await page.evaluate(({ css, props }) => window.harness.render([{ id: 'a', width: css.width, height: css.height, props }]), { css, props });
     await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-    const read = await readViewportPixels(page, 'phong', '#a');
-    // The drawing buffer itself, read in the frame that drew it (before the page is composited and the buffer cleared):
+    // The drawing buffer itself, read in the frame that drew it, before any read-back has drawn the viewport again:
     // a prop change makes the canvas ask for a frame; a later animation-frame callback runs right after that draw.
     const onScreen = await page.evaluate(
       ({ css, props }) =>
@@ -180,10 +179,11 @@ test('the canvas shows on screen exactly what readViewportPixels reads, at a fra
         }),
       { css, props },
     );
+    await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+    const read = await readViewportPixels(page, 'phong', '#a');
     const shown = await decodePng(Buffer.from(onScreen.split(',')[1]!, 'base64'));
     expect([shown.width, shown.height]).toEqual([read.width, read.height]);
     expect([read.width, read.height]).toEqual([Math.floor(css.width * dpr), Math.floor(css.height * dpr)]);
-    // Everything but the background, which the second picture changed by one level of blue.
     let differing = 0;
     for (let i = 0; i < read.data.length; i += 4) {
       const same = [0, 1, 2].every((k) => Math.abs(read.data[i + k]! - shown.data[i + k]!) <= 1);
