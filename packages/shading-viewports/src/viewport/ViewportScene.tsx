@@ -247,7 +247,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   useFrame((three) => {
     const version = store.getState().version;
     const canvas = three.gl.domElement;
-    fitToDrawingBuffer(three.camera, canvas.width, canvas.height);
+    fitToDrawingBuffer(three.gl, three.camera, canvas.width, canvas.height);
     checkStudentProgram(three.gl, three.camera);
     three.gl.render(three.scene, three.camera);
     onDrawn(slot, version);

@@ -3,12 +3,14 @@ import type { CapturedImage } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 
 /**
- * Gives the camera the aspect of the pixels it draws into. three sizes a canvas to floor(CSS size × pixel ratio)
- * pixels, but r3f gives the camera the aspect of the CSS box: at a fractional CSS size (a 241.6 × 187.3 box holds
- * 241 × 187 pixels) the picture was stretched by a fraction of a pixel against the reference drawn at the canvas's
- * resolution, most visibly at the silhouette, and opposite on the left and the right.
+ * Draws into exactly the pixels the canvas has. three sizes the canvas to floor(CSS size × pixel ratio) but the
+ * viewport to round(CSS size × pixel ratio), and r3f gives the camera the CSS aspect: at a fractional CSS size the
+ * picture was shifted by up to half a pixel and cut at one side. Here the viewport is the drawing buffer, and the
+ * aspect is that of its pixels, so the picture is the one the reference renderer draws at the canvas's resolution.
  */
-export function fitToDrawingBuffer(camera: Camera, width: number, height: number): void {
+export function fitToDrawingBuffer(gl: WebGLRenderer, camera: Camera, width: number, height: number): void {
+  const ratio = gl.getPixelRatio();
+  gl.setViewport(0, 0, width / ratio, height / ratio);
   if (camera instanceof PerspectiveCamera && camera.aspect !== width / height) {
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
@@ -34,7 +36,7 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
   try {
     // Points are sized in pixels: scale them with the picture.
     uniforms.uPointSize.value = pointSize * scale;
-    fitToDrawingBuffer(camera, width, height);
+    fitToDrawingBuffer(gl, camera, width, height);
     gl.setRenderTarget(target);
     gl.render(scene, camera);
     gl.readRenderTargetPixels(target, 0, 0, width, height, data);
@@ -42,7 +44,7 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
     uniforms.uPointSize.value = pointSize;
     gl.setRenderTarget(previousTarget);
     target.dispose();
-    fitToDrawingBuffer(camera, gl.domElement.width, gl.domElement.height);
+    fitToDrawingBuffer(gl, camera, gl.domElement.width, gl.domElement.height);
   }
   // WebGL reads the bottom row first.
   const image = new Uint8ClampedArray(width * height * 4);
