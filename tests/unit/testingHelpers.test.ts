@@ -1,12 +1,12 @@
 // Proves the pure parts of shading-viewports/testing: the PNG decoder gives pngjs's pixels for every row filter and
-// colour type Playwright and browsers write, and compareWithReference gives the very figures of reference.spec.ts's
-// own comparison (same mask, same statistics). It does not drive a browser (fidelity.spec.ts does).
+// colour type Playwright and browsers write, referenceMask leaves out silhouettes, occlusion edges and (for flat
+// shading) triangle edges and nothing else, and compareWithReference's statistics and limits. It does not drive a
+// browser (fidelity.spec.ts, studentPrograms.spec.ts and the suite's reference specs grade with it there).
 import { PNG } from 'pngjs';
-import { SphereGeometry } from 'three';
+import { BufferAttribute, BufferGeometry, SphereGeometry } from 'three';
 import { describe, expect, it } from 'vitest';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
 import { compareWithReference, decodePng, referenceMask } from '../../packages/shading-viewports/src/testing';
-import { compareImages, comparisonMask } from '../visual/referenceScenes';
 
 function randomImage(width: number, height: number, seed: number, opaque: boolean): Buffer {
   let state = seed;
@@ -50,15 +50,6 @@ describe('compareWithReference', () => {
     return { width: 96, height: 96, data };
   }
 
-  it('uses the mask and the statistics of reference.spec.ts', () => {
-    for (const [reference, sameTriangle] of [[frame, false], [flat, true]] as const) {
-      expect(Array.from(referenceMask(reference, { sameTriangle }))).toEqual(Array.from(comparisonMask(reference, sameTriangle)));
-      const picture = disturbed(reference.pixels, 7, 5);
-      const ours = compareWithReference(picture, reference, { sameTriangle });
-      const theirs = compareImages(picture, reference.pixels, comparisonMask(reference, sameTriangle));
-      expect(ours).toMatchObject({ compared: theirs.compared, meanError: theirs.meanError, offFraction: theirs.fractionOff, worstError: theirs.worstError });
-    }
-  });
   it('passes the reference itself and fails a picture that is off, saying why', () => {
     const same = compareWithReference({ width: 96, height: 96, data: frame.pixels }, frame);
     expect(same).toMatchObject({ meanError: 0, offFraction: 0, worstError: 0, passed: true, failures: [] });
@@ -82,5 +73,53 @@ describe('compareWithReference', () => {
       'compareWithReference: the picture is 95 x 96 but the reference is 96 x 96; render the reference at the canvas size',
     );
     expect(() => compareWithReference({ width: 96, height: 96, data: frame.pixels }, frame, { mask: new Uint8Array(3) })).toThrow(/mask has 3 entries/);
+  });
+});
+
+describe('referenceMask', () => {
+  /** Quads (two triangles each, sharing a diagonal) facing the camera, as [x0, y0, x1, y1, z]; indexed, so a quad's two triangles share corners. */
+  function quads(list: number[][]): BufferGeometry {
+    const positions: number[] = [];
+    const index: number[] = [];
+    for (const [x0, y0, x1, y1, z] of list as [number, number, number, number, number][]) {
+      const v = positions.length / 3;
+      positions.push(x0, y0, z, x1, y0, z, x1, y1, z, x0, y1, z);
+      index.push(v, v + 1, v + 2, v, v + 2, v + 3);
+    }
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(new Float32Array(positions), 3));
+    geometry.setAttribute('normal', new BufferAttribute(new Float32Array(positions.length).map((_, i) => (i % 3 === 2 ? 1 : 0)), 3));
+    geometry.setIndex(index);
+    return geometry;
+  }
+  // A big quad and, nearer the camera, a small one over its middle that touches it nowhere: its outline is an occlusion edge.
+  const frame = renderReferenceFrame({ geometry: quads([[-1, -1, 1, 1, 0], [-0.3, -0.3, 0.3, 0.3, 0.5]]), model: 'phong', width: 64, height: 64 });
+  const at = (mask: Uint8Array, x: number, y: number) => mask[y * 64 + x];
+  const mask = referenceMask(frame);
+  // Where the small quad's border lies, from the frame itself: the first column of the row through the middle it covers.
+  const row = 32;
+  const border = Array.from({ length: 64 }, (_, x) => frame.triangle[row * 64 + x]!).findIndex((t) => t >= 2);
+  it('keeps the inside of each surface, and leaves out the silhouette and the occlusion edge', () => {
+    expect(border).toBeGreaterThan(10);
+    expect(at(mask, border + 4, row), 'inside the near quad').toBe(1);
+    expect(at(mask, border - 4, row), 'the far quad, beside the near one').toBe(1);
+    expect([border - 1, border].map((x) => at(mask, x, row)), 'both sides of the occlusion edge').toEqual([0, 0]);
+    const left = Array.from({ length: 64 }, (_, x) => frame.triangle[row * 64 + x]!).findIndex((t) => t >= 0);
+    expect([left - 1, left].map((x) => at(mask, x, row)), 'the silhouette').toEqual([0, 0]);
+  });
+  it("keeps the edge between a quad's two triangles, which touch; with sameTriangle it leaves that out too", () => {
+    // On the near quad's diagonal: a pixel whose neighbourhood holds both of its triangles.
+    let diagonal = -1;
+    for (let x = border + 2; x < 64 - border - 2 && diagonal < 0; x++) {
+      const ids = new Set([-1, 0, 1].flatMap((dy) => [-1, 0, 1].map((dx) => frame.triangle[(row + dy) * 64 + x + dx]!)));
+      if (ids.has(2) && ids.has(3)) diagonal = x;
+    }
+    expect(diagonal).toBeGreaterThan(0);
+    expect(at(mask, diagonal, row)).toBe(1);
+    expect(at(referenceMask(frame, { sameTriangle: true }), diagonal, row)).toBe(0);
+  });
+  it('without corners (a frame of an older kind, or a plain picture) leaves out silhouettes only', () => {
+    const plain = referenceMask({ width: frame.width, height: frame.height, triangle: frame.triangle });
+    expect([border - 1, border].map((x) => at(plain, x, row))).toEqual([1, 1]);
   });
 });

@@ -5,17 +5,15 @@
 import { writeFileSync } from 'node:fs';
 import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
+import { compareWithReference, referenceMask, type ReferenceComparison } from '../../packages/shading-viewports/src/testing';
 import type { NormalMatrixMode } from '../../packages/shading-viewports/src/props/resolveProps';
 import {
-  compareImages,
-  comparisonMask,
   diffPng,
   LIGHTS,
   MODELS,
   rotationAfterKeys,
   SCENES,
   sceneGeometry,
-  type Comparison,
   type ReferenceLight,
   type ReferenceScene,
 } from './referenceScenes';
@@ -29,8 +27,8 @@ const MAX_MEAN_ERROR = 1;
 const MAX_FRACTION_OFF = 0.005;
 
 const rows: string[] = [];
-const row = (scene: string, model: string, c: Comparison) =>
-  `${scene.padEnd(40)} ${model.padEnd(8)} ${c.meanError.toFixed(3).padStart(6)} ${(100 * c.fractionOff).toFixed(3).padStart(7)} % ${String(c.worstError).padStart(4)} ${String(c.compared).padStart(7)}`;
+const row = (scene: string, model: string, c: ReferenceComparison) =>
+  `${scene.padEnd(40)} ${model.padEnd(8)} ${c.meanError.toFixed(3).padStart(6)} ${(100 * c.offFraction).toFixed(3).padStart(7)} % ${String(c.worstError).padStart(4)} ${String(c.compared).padStart(7)}`;
 const HEADER = `${'scene'.padEnd(40)} ${'model'.padEnd(8)} ${'mean'.padStart(6)} ${'off'.padStart(9)} ${'max'.padStart(4)} ${'pixels'.padStart(7)}`;
 
 /** Renders `scene` under `light` in the harness and returns each model's screenshot. */
@@ -88,20 +86,19 @@ function expectMatchesReference(testInfo: TestInfo, label: string, scene: Refere
   for (const model of MODELS) {
     const image = pictures[model]!;
     const frame = referenceFor(scene, light, model, image, normalMatrix);
-    const mask = comparisonMask(frame, model === 'flat');
-    const result = compareImages(image, frame.pixels, mask);
+    const sameTriangle = model === 'flat';
+    const result = compareWithReference(image, frame, { sameTriangle, maxMeanError: MAX_MEAN_ERROR, maxOffFraction: MAX_FRACTION_OFF });
     rows.push(row(label, model, result));
     console.log(row(label, model, result));
-    const failed = result.meanError > MAX_MEAN_ERROR || result.fractionOff > MAX_FRACTION_OFF;
-    if (failed) {
+    if (!result.passed) {
       const file = testInfo.outputPath(`${label.replace(/[^a-z0-9]+/gi, '-')}-${model}-diff.png`);
-      writeFileSync(file, diffPng(image, frame.pixels, mask));
+      writeFileSync(file, diffPng(image, frame.pixels, referenceMask(frame, { sameTriangle })));
       console.log(`  diff (GPU | reference | error): ${file}`);
     }
     // A mask that kept almost nothing would let any picture pass.
     expect.soft(result.compared, `${label} ${model}: pixels compared`).toBeGreaterThan(image.width * image.height * 0.04);
     expect.soft(result.meanError, `${label} ${model}: mean absolute error (levels)`).toBeLessThanOrEqual(MAX_MEAN_ERROR);
-    expect.soft(result.fractionOff, `${label} ${model}: fraction of pixels more than 2 levels off`).toBeLessThanOrEqual(MAX_FRACTION_OFF);
+    expect.soft(result.offFraction, `${label} ${model}: fraction of pixels more than 2 levels off`).toBeLessThanOrEqual(MAX_FRACTION_OFF);
   }
 }
 

@@ -5,7 +5,6 @@
 // what a canvas shows on screen is the very picture readViewportPixels reads. It does not judge silhouettes (the mask
 // leaves them out) nor antialiasing (off).
 import { readFileSync, writeFileSync } from 'node:fs';
-import { PNG } from 'pngjs';
 import type { BufferGeometry } from 'three';
 import type { Browser, Page } from '@playwright/test';
 import { MATERIAL_PRESET_NAMES } from '../../packages/shading-viewports/src/core/materialPresets';
@@ -15,6 +14,7 @@ import { renderReferenceFrame } from '../../packages/shading-viewports/src/refer
 import { compareWithReference, decodePng, readViewportPixels, referenceMask } from '../../packages/shading-viewports/src/testing';
 import { seededRandom } from '../oracles/seededRandom';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
+import { diffPng } from './referenceScenes';
 import { HARNESS_URL, expect, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -104,20 +104,6 @@ async function gpuPictures(page: Page, c: Case) {
   return pictures;
 }
 
-/** GPU | reference | difference (×16, red more than 2 levels off, blue left out by the mask), for a failed case. */
-function diffPng(width: number, height: number, gpu: ArrayLike<number>, reference: ArrayLike<number>, mask: ArrayLike<number>): Buffer {
-  const png = new PNG({ width: 3 * width, height });
-  for (let p = 0; p < width * height; p++) {
-    const x = p % width;
-    const y = Math.floor(p / width);
-    let error = 0;
-    for (let c = 0; c < 3; c++) error = Math.max(error, Math.abs(gpu[4 * p + c]! - reference[4 * p + c]!));
-    const panels = [[gpu[4 * p]!, gpu[4 * p + 1]!, gpu[4 * p + 2]!], [reference[4 * p]!, reference[4 * p + 1]!, reference[4 * p + 2]!], !mask[p] ? [0, 0, 120] : error > 2 ? [255, 0, 0] : [error * 16, error * 16, error * 16]];
-    panels.forEach((rgb, panel) => png.data.set([...rgb, 255], 4 * (y * 3 * width + panel * width + x)));
-  }
-  return PNG.sync.write(png);
-}
-
 test('GPU and reference agree on a seeded random draw of sizes, lights, materials, rotations and meshes', async ({ browser }, testInfo) => {
   test.setTimeout(900_000);
   const cases = drawCases();
@@ -147,7 +133,7 @@ test('GPU and reference agree on a seeded random draw of sizes, lights, material
       );
       if (!result.passed) {
         const file = testInfo.outputPath(`case-${c.index}-${model}.png`);
-        writeFileSync(file, diffPng(pixels.width, pixels.height, pixels.data, frame.pixels, referenceMask(frame, { sameTriangle: model === 'flat' })));
+        writeFileSync(file, diffPng(pixels, frame.pixels, referenceMask(frame, { sameTriangle: model === 'flat' })));
         console.log(`  case ${c.index} ${model}: GPU | reference | difference in ${file}`);
       }
       expect.soft(result.passed, `case ${c.index} (${c.mesh}, ${c.pixels.width}x${c.pixels.height} at ratio ${c.dpr}) ${model}: ${result.failures.join('; ')}`).toBe(true);

@@ -1,14 +1,18 @@
-// Helpers of reference.spec.ts: the scenes, their geometry on the Node side, the masks that keep silhouettes and
-// flat-shading edges out of the comparison, the error figures and a diff picture. Not a test file.
+// Helpers of the reference specs: the scenes, their geometry on the Node side and a diff picture. The comparison itself
+// (mask and statistics) is shading-viewports/testing's, as a course uses it. Not a test file.
 import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
 import type { MaterialPresetName } from '../../packages/shading-viewports/src/core/materialPresets';
 import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
-import type { ReferenceFrame } from '../../packages/shading-viewports/src/reference';
 import { KEY_ROTATION_RADIANS } from '../../packages/shading-viewports/src/core/viewConstants';
 import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeometries';
-import type { Pixels } from './support';
+/** An RGBA picture, top row first. */
+export interface Pixels {
+  width: number;
+  height: number;
+  data: ArrayLike<number>;
+}
 
 /** The shading models, left to right as the component draws them by default. */
 export const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -69,68 +73,10 @@ export function rotationAfterKeys(keys: readonly string[] = []): [number, number
 }
 
 /**
- * The pixels worth comparing: every pixel of its 3x3 neighbourhood shows the mesh (no silhouette, where coverage
- * differs by a hair between rasterisers), and for flat shading every one shows the same triangle (the GPU takes
- * derivatives over 2x2 blocks, so the pixels along an edge may use a neighbouring triangle's plane).
- */
-export function comparisonMask(frame: ReferenceFrame, sameTriangle: boolean): Uint8Array {
-  const { width, height, triangle } = frame;
-  const mask = new Uint8Array(width * height);
-  for (let y = 1; y < height - 1; y++) {
-    for (let x = 1; x < width - 1; x++) {
-      const centre = triangle[y * width + x] as number;
-      if (centre < 0) continue;
-      let keep = true;
-      for (let dy = -1; dy <= 1 && keep; dy++) {
-        for (let dx = -1; dx <= 1 && keep; dx++) {
-          const t = triangle[(y + dy) * width + x + dx] as number;
-          if (t < 0 || (sameTriangle && t !== centre)) keep = false;
-        }
-      }
-      mask[y * width + x] = keep ? 1 : 0;
-    }
-  }
-  return mask;
-}
-
-/** How far a GPU picture is from the reference over the masked pixels. */
-export interface Comparison {
-  /** Pixels compared. */
-  compared: number;
-  /** The largest of the three per-channel mean absolute errors, in 8-bit levels. */
-  meanError: number;
-  /** Fraction of compared pixels with some channel more than 2 levels off. */
-  fractionOff: number;
-  /** The largest error of any channel of any compared pixel, in levels. */
-  worstError: number;
-}
-
-/** Compares a screenshot with the reference image, pixel for pixel where `mask` is set. */
-export function compareImages(gpu: Pixels, reference: Uint8ClampedArray, mask: Uint8Array): Comparison {
-  const sums = [0, 0, 0];
-  let compared = 0;
-  let off = 0;
-  let worstError = 0;
-  for (let p = 0; p < mask.length; p++) {
-    if (!mask[p]) continue;
-    compared++;
-    let worst = 0;
-    for (let c = 0; c < 3; c++) {
-      const error = Math.abs((gpu.data[4 * p + c] as number) - (reference[4 * p + c] as number));
-      sums[c]! += error;
-      worst = Math.max(worst, error);
-    }
-    if (worst > 2) off++;
-    worstError = Math.max(worstError, worst);
-  }
-  return { compared, meanError: Math.max(...sums) / Math.max(1, compared), fractionOff: off / Math.max(1, compared), worstError };
-}
-
-/**
  * A PNG of three panels side by side: the GPU picture, the reference, and their difference (×16, red where more
  * than 2 levels off; blue where the mask leaves the pixel out).
  */
-export function diffPng(gpu: Pixels, reference: Uint8ClampedArray, mask: Uint8Array): Buffer {
+export function diffPng(gpu: Pixels, reference: ArrayLike<number>, mask: ArrayLike<number>): Buffer {
   const { width, height } = gpu;
   const png = new PNG({ width: width * 3, height });
   for (let y = 0; y < height; y++) {

@@ -73,7 +73,7 @@ test.describe('complete student programs', () => {
     }
     await waitReady(page, 'a');
     const after = await readViewportPixels(page, 'phong', '#a');
-    const jade = { ambient: [0.135, 0.2225, 0.1575], diffuse: [0.54, 0.89, 0.63], specular: [0.316228, 0.316228, 0.316228], shininess: 90 };
+    const jade = { ambient: [0.135, 0.2225, 0.1575] as const, diffuse: [0.54, 0.89, 0.63] as const, specular: [0.316228, 0.316228, 0.316228] as const, shininess: 90 };
     const frame = renderReferenceFrame({ geometry: TEST_GEOMETRIES['bare-sphere'](), model: 'phong', width: after.width, height: after.height, light: { ...LIGHT, position: [2, 2, 4] }, material: jade });
     const result = compareWithReference(after, frame);
     expect(result.passed, result.failures.join('; ')).toBe(true);
