@@ -1,0 +1,121 @@
+// Proves the grading CLI does what a course needs, in a course folder with the packed package installed from its
+// tarball (next to three and playwright from the registry): one command grades real student programs as written with
+// their own names bound, a correct GLSL ES 3.00 and a correct ES 1.00 submission pass every scene (odd, non-square and
+// fractional sizes), the same program with the specular sign flipped fails, report.html holds every picture,
+// junit.xml one case per submission and model, shards split the class and merge back to the same results, and the
+// exit code says 0 / 1 / 2. It does not test the reference's agreement itself (tests/visual/referenceRandom.spec.ts).
+import { execFileSync, spawnSync } from 'node:child_process';
+import { cpSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { decodePng } from '../../packages/shading-viewports/src/testing';
+import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
+
+const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
+const fixtures = fileURLToPath(new URL('../fixtures/submissions/', import.meta.url));
+const playwrightVersion = (JSON.parse(readFileSync(fileURLToPath(new URL('../../node_modules/playwright/package.json', import.meta.url)), 'utf8')) as { version: string }).version;
+let course = '';
+
+/** `npx shading-viewports …` in the course folder: exit code and output. */
+function cli(...args: string[]) {
+  const run = spawnSync('npx', ['--no-install', 'shading-viewports', ...args], { cwd: course, encoding: 'utf8', timeout: 600_000 });
+  return { code: run.status, stdout: run.stdout, stderr: run.stderr };
+}
+const results = (dir: string) => JSON.parse(readFileSync(join(course, dir, 'results.json'), 'utf8')) as GradingResults;
+
+beforeAll(() => {
+  course = mkdtempSync(join(tmpdir(), 'shading-viewports-course-'));
+  const run = (command: string, args: string[], cwd: string) => execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  run('npm', ['pack', '--pack-destination', course], packageDir);
+  const tarball = readdirSync(course).find((name) => name.endsWith('.tgz'))!;
+  writeFileSync(join(course, 'package.json'), JSON.stringify({ name: 'course', private: true, type: 'module' }));
+  run('npm', ['install', '--no-audit', '--no-fund', `./${tarball}`, 'three@~0.187.0', `playwright@${playwrightVersion}`], course);
+  // The class: every fixture submission folder; the config beside it.
+  cpSync(fixtures, join(course, 'submissions'), { recursive: true, filter: (source) => !source.endsWith('grading.config.json') });
+  cpSync(join(fixtures, 'grading.config.json'), join(course, 'grading.json'));
+}, 600_000);
+
+afterAll(() => {
+  if (course) rmSync(course, { recursive: true, force: true });
+});
+
+describe('npx shading-viewports grade, in a course folder', () => {
+  it('grades the class with one command: the correct programs pass every scene, the flipped sign and the other course fail', () => {
+    const { code, stdout, stderr } = cli('grade', 'submissions', '--config', 'grading.json', '--out', 'out');
+    console.log(stdout);
+    expect(stderr.replace(/^.*unexpected operator.*$/gm, '').trim()).toBe('');
+    expect(code, 'some submission failed').toBe(1);
+    const all = results('out');
+    const byName = Object.fromEntries(all.submissions.map((s) => [s.name, s]));
+    expect(Object.keys(byName)).toEqual(['cs360-m0nil', 'ntu-icg-s3131212', 'own-es100', 'own-es300', 'own-es300-flipped-specular']);
+    // The scenes are odd, non-square and fractional; the canvases have floor(CSS size) pixels.
+    expect(all.scenes.map((s) => [s.width, s.height])).toEqual([[301, 257], [299, 298], [240.5, 333.25]]);
+    for (const name of ['own-es300', 'own-es100']) {
+      expect(byName[name]!.passed, name).toBe(true);
+      for (const [model, result] of Object.entries(byName[name]!.models)) {
+        expect(result.error, `${name} ${model}`).toBeNull();
+        expect(result.scenes.map((s) => [s.width, s.height, s.passed])).toEqual([[301, 257, true], [299, 298, true], [240, 333, true]]);
+      }
+    }
+    const flipped = byName['own-es300-flipped-specular']!;
+    expect(flipped.passed).toBe(false);
+    expect(flipped.models.phong!.scenes.some((s) => !s.passed)).toBe(true);
+    // Real programs, as written, with their own names bound: graded (no binding error), and they differ from the course's equations.
+    const m0nil = byName['cs360-m0nil']!;
+    for (const result of Object.values(m0nil.models)) {
+      expect(result.error).toBeNull();
+      expect(result.scenes).toHaveLength(3);
+    }
+    const ntu = byName['ntu-icg-s3131212']!;
+    expect(ntu.models.flat!.error?.code).toBe('SHADER_COMPILE');
+    expect(ntu.models.flat!.error?.message).toContain("'dFdx' : no matching overloaded function found");
+    expect(ntu.models.gouraud!.error).toBeNull();
+    expect(stdout).toMatch(/2 of 5 submissions passed; [\d.]+ s in all, [\d.]+ s per submission \(3 models × 3 scenes\)/);
+  }, 600_000);
+
+  it('writes a report with every picture inlined, and junit.xml with one case per submission and model', async () => {
+    const all = results('out');
+    const html = readFileSync(join(course, 'out', 'report.html'), 'utf8');
+    const images = [...html.matchAll(/<img alt="(\w+)" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g)];
+    const pictured = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes.filter((scene) => scene.pictures)));
+    expect(images).toHaveLength(pictured.length * 3);
+    for (const [, , base64, width, height] of images.slice(0, 9)) {
+      const png = await decodePng(new Uint8Array(Buffer.from(base64!, 'base64')));
+      expect([png.width, png.height]).toEqual([Number(width), Number(height)]);
+    }
+    // The compile error with its log and the line it points at.
+    expect(html).toContain('flat: <span class="fail">SHADER_COMPILE</span>');
+    expect(html).toMatch(/&gt; 23 \|     vec3 dx = dFdx\(mvVertex\);/);
+    const junit = readFileSync(join(course, 'out', 'junit.xml'), 'utf8');
+    expect(junit.match(/<testcase /g)).toHaveLength(15);
+    expect(junit).toContain('<testcase classname="own-es300" name="phong"');
+    expect(junit).toContain('<error type="SHADER_COMPILE"');
+  }, 600_000);
+
+  it('splits the class into shards that merge back to the same results', () => {
+    expect(cli('grade', 'submissions', '--config', 'grading.json', '--out', 'shard-1', '--shard', '1/2').code).toBe(1);
+    expect(cli('grade', 'submissions', '--config', 'grading.json', '--out', 'shard-2', '--shard', '2/2').code).toBe(1);
+    const one = results('shard-1').submissions.map((s) => s.name);
+    const two = results('shard-2').submissions.map((s) => s.name);
+    expect(one.filter((n) => two.includes(n))).toEqual([]);
+    expect([...one, ...two].sort()).toEqual(results('out').submissions.map((s) => s.name));
+    expect(cli('merge', 'shard-1', 'shard-2', '--out', 'merged').code).toBe(1);
+    const strip = (r: GradingResults) => r.submissions.map((s) => ({ ...s, seconds: 0 }));
+    expect(strip(results('merged'))).toEqual(strip(results('out')));
+    expect(existsSync(join(course, 'merged', 'report.html'))).toBe(true);
+    expect(readFileSync(join(course, 'merged', 'junit.xml'), 'utf8').match(/<testcase /g)).toHaveLength(15);
+  }, 600_000);
+
+  it('exits 0 when every graded submission passes, and 2 with a sentence for a usage or config mistake', () => {
+    expect(cli('grade', 'submissions/own-es300', 'submissions/own-es100', '--config', 'grading.json', '--out', 'good').code).toBe(0);
+    writeFileSync(join(course, 'bad.json'), JSON.stringify({ models: { phong: { vertex: 'a', fragment: 'b' } }, scenes: [{ mesh: 'teapot', width: 100, height: 100, material: 'cardboard' }] }));
+    const bad = cli('grade', 'submissions', '--config', 'bad.json', '--out', 'bad');
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/shading-viewports: scenes\[0\]: material "cardboard" is not a preset/);
+    const missing = cli('grade', 'submissions', '--out', 'x');
+    expect([missing.code, missing.stderr.trim()]).toEqual([2, 'shading-viewports: grade needs --config <grading.json>']);
+    expect(cli('grde').code).toBe(2);
+  }, 600_000);
+});
