@@ -121,7 +121,7 @@ function count(image: { width: number; height: number; data: ArrayLike<number> }
 }
 
 test.describe('student shaders graded against the reference', () => {
-  test('readViewportPixels reads the same pixels as a decoded screenshot, after waitForShadingReady', async ({ page }) => {
+  test("readViewportPixels reads the canvas's own pixels: a decoded screenshot's, but for the label drawn over the canvas", async ({ page }) => {
     await openHarness(page);
     await renderInstances(page, [instance('a', 'teapot')]);
     await waitForShadingReady(page, '#a');
@@ -130,7 +130,20 @@ test.describe('student shaders graded against the reference', () => {
       const ours = await viewport(page, 'a', model);
       const theirs = await pixelsOf(canvasOf(page, 'a', model));
       expect([ours.width, ours.height]).toEqual([SIZE, SIZE]);
-      expect(Buffer.from(ours.data).equals(theirs.data), model).toBe(true);
+      // The model's name is an element over the canvas: in the screenshot, not in the canvas's pixels.
+      const canvasBox = (await canvasOf(page, 'a', model).boundingBox())!;
+      const label = (await page.locator(`#a [data-shading="${model}"]`).getByText(/^(Flat|Gouraud|Phong)$/).boundingBox())!;
+      const under = (x: number, y: number) => x >= label.x - canvasBox.x - 3 && x <= label.x - canvasBox.x + label.width + 3 && y >= label.y - canvasBox.y - 3 && y <= label.y - canvasBox.y + label.height + 3;
+      let differing = 0;
+      let underLabel = 0;
+      for (let p = 0; p < SIZE * SIZE; p++) {
+        const same = [0, 1, 2].every((c) => ours.data[4 * p + c] === theirs.data[4 * p + c]);
+        if (same) continue;
+        if (under(p % SIZE, Math.floor(p / SIZE))) underLabel++;
+        else differing++;
+      }
+      expect(differing, `${model}: pixels that differ outside the label`).toBe(0);
+      expect(underLabel, `${model}: the label is in the screenshot only`).toBeGreaterThan(20);
     }
   });
 

@@ -5,6 +5,7 @@ import type { ShadingUniforms } from '../store/shadingUniforms';
 import { createBoundUniform, type BoundUniform } from './boundUniforms';
 import { checkBindings, type ActiveVariable, type BindingPlan, type ProgramInterface } from './checkBindings';
 import type { PreparedShader } from './studentShaders';
+import { ShaderBindingError } from './ShaderBindingError';
 
 /** The part of three's per-material record that says which program a material was compiled to. */
 interface MaterialProperties {
@@ -28,7 +29,7 @@ function readProgramInterface(context: WebGL2RenderingContext, program: WebGLPro
 }
 
 /** The outcome of checking a program against its bindings for one geometry. */
-export type BindingCheck = { state: 'unlinked' } | { state: 'failed'; problems: string[] } | { state: 'ready' };
+export type BindingCheck = { state: 'unlinked' } | { state: 'failed'; error: ShaderBindingError } | { state: 'ready' };
 
 /**
  * The material of a student program in one canvas: a `ShaderMaterial` for a shader body (three's prefix and our
@@ -47,7 +48,7 @@ export class StudentMaterial {
   private readonly aliased = new Map<BufferGeometry, BufferGeometry>();
 
   constructor(
-    model: ShadingModel,
+    private readonly model: ShadingModel,
     readonly prepared: PreparedShader,
     shared: ShadingUniforms,
   ) {
@@ -87,7 +88,7 @@ export class StudentMaterial {
     if (!context.getProgramParameter(program.program, context.LINK_STATUS)) return { state: 'unlinked' };
     const { problems, plan } = checkBindings(readProgramInterface(context, program.program), this.prepared.bindings, new Set(Object.keys(geometry.attributes)));
     this.checkedFor = geometry;
-    if (problems.length > 0) return { state: 'failed', problems };
+    if (problems.length > 0) return { state: 'failed', error: new ShaderBindingError(this.model, problems) };
     this.install(plan);
     return { state: 'ready' };
   }

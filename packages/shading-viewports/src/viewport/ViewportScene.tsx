@@ -26,8 +26,7 @@ import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { captureViewport, fitToDrawingBuffer } from './captureViewport';
 import { shaderFailure } from './shaderFailure';
-import { StudentMaterial } from '../programs/StudentMaterial';
-import { ShaderBindingError } from '../programs/ShaderBindingError';
+import type { StudentMaterial } from '../programs/StudentMaterial';
 import { CAMERA } from '../core/viewConstants';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 
@@ -46,6 +45,14 @@ export interface ViewportSceneProps {
 }
 
 type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
+
+// Student programs' materials are code an app without the `shaders` prop never runs: loaded on first use, once a page.
+let studentMaterials: typeof import('../programs/StudentMaterial') | null = null;
+let loadingStudentMaterials: Promise<unknown> | null = null;
+function loadStudentMaterials(): Promise<unknown> {
+  loadingStudentMaterials ??= import('../programs/StudentMaterial').then((module) => (studentMaterials = module));
+  return loadingStudentMaterials;
+}
 
 /** The three objects and materials of one canvas, made once per model. */
 function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
@@ -111,8 +118,9 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
 
   const parts = useMemo(() => buildScene(model, uniforms), [model, uniforms]);
   const { group, scaleGroup, drawables, material: builtIn, wireframe, light, marker, lightLine } = parts;
-  // The student program's material in this canvas, made when its prepared program changes.
+  // The student program's material in this canvas, made when its prepared program changes; `waiting` while its code loads.
   const student = useRef<StudentMaterial | null>(null);
+  const waiting = useRef(false);
 
   // The materials are this canvas's own; the shared geometry is disposed by its owner, once, for all canvases.
   useEffect(
@@ -140,7 +148,15 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       const prepared = state.studentShaders[model];
       if (student.current?.prepared !== prepared) {
         student.current?.dispose();
-        student.current = prepared ? new StudentMaterial(model, prepared, uniforms) : null;
+        student.current = prepared && studentMaterials ? new studentMaterials.StudentMaterial(model, prepared, uniforms) : null;
+      }
+      // Until the code of student materials has loaded, nothing is drawn and no frame counts as showing the props.
+      waiting.current = !!prepared && !student.current;
+      if (waiting.current) {
+        void loadStudentMaterials().then(() => {
+          sync(store.getState());
+          invalidate();
+        });
       }
       const own = student.current;
       const material = own?.material ?? builtIn;
@@ -148,7 +164,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
         const drawable = drawables[mode];
         // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
         const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : mode === state.mode ? modeGeometry(state.mesh, mode) : state.mesh[mode]);
-        drawable.visible = mode === state.mode && !!geometry && !failed;
+        drawable.visible = mode === state.mode && !!geometry && !failed && !waiting.current;
         drawable.material = material;
         if (!geometry || !state.mesh) continue;
         drawable.geometry = own ? own.geometryFor(geometry) : geometry;
@@ -250,7 +266,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
     fitToDrawingBuffer(three.gl, three.camera, canvas.width, canvas.height);
     checkStudentProgram(three.gl, three.camera);
     three.gl.render(three.scene, three.camera);
-    onDrawn(slot, version);
+    if (!waiting.current) onDrawn(slot, version);
   }, 1);
 
   /**
@@ -265,7 +281,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
     if (!own || !geometry || !drawable.visible || drawable.material !== own.material || !own.needsCheck(geometry)) return;
     const result = own.check(renderer, drawable, geometry, drawCamera, scene);
     if (result.state === 'failed' && state.shaderErrors[model] === undefined) {
-      store.change({ shaderErrors: { ...state.shaderErrors, [model]: new ShaderBindingError(model, result.problems) } });
+      store.change({ shaderErrors: { ...state.shaderErrors, [model]: result.error } });
     } else if (result.state === 'ready') {
       // The bindings may read attributes under other names: draw the geometry that has them.
       drawable.geometry = own.geometryFor(geometry);
