@@ -6,7 +6,7 @@ import type { ShadingModel } from '../core/shadingModels';
 import { isPrimitiveName } from '../mesh/primitives';
 import { loadMesh } from '../mesh/loadMesh';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
-import type { ReferenceFrame } from '../reference/referenceTypes';
+import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
 import { compareWithReference } from '../testing/compareWithReference';
 import { referenceMask } from '../testing/referenceMask';
 import { differencePicture, encodePng } from './encodePng';
@@ -131,9 +131,10 @@ export function writeOutputs(out: string, results: GradingResults): void {
   writeFileSync(join(out, 'report.html'), reportHtml(results, out));
 }
 
-function sceneProps(scene: GradingScene) {
+/** A scene's props for the reference (checked by the component's validation when the config was read). */
+function sceneProps(scene: GradingScene): Pick<ReferenceOptions, 'light' | 'material' | 'rotation' | 'zoom' | 'scale' | 'normalMatrix' | 'background'> {
   const { light, material, rotation, zoom, scale, normalMatrix, background } = scene;
-  return { light, material, rotation, zoom, scale, normalMatrix, background } as Record<string, unknown> as Record<string, never>;
+  return { light, material, rotation, zoom, scale, normalMatrix, background } as Pick<ReferenceOptions, 'light' | 'material' | 'rotation' | 'zoom' | 'scale' | 'normalMatrix' | 'background'>;
 }
 
 async function gradeSubmission(
