@@ -10,6 +10,7 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
+  Object3D,
   PerspectiveCamera,
   Points,
   ShaderMaterial,
@@ -134,13 +135,13 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
 
   useLayoutEffect(() => {
     const clearColor = new Color();
-    // Bound uniforms are written before each draw, from the object's and the camera's matrices of that draw.
-    for (const drawable of Object.values(drawables)) {
-      drawable.onBeforeRender = (_renderer, _scene, drawCamera) => {
-        const current = student.current;
-        if (current && drawable.material === current.material) current.beforeDraw(drawable, drawCamera, store.getState().normalMatrix);
-      };
-    }
+    // Bound uniforms are written before each draw, from the object's and the camera's matrices of that draw; the
+    // drawables have this hook only while a student program draws them (anything else sees three's own).
+    const writeBound: Object3D['onBeforeRender'] = function (this: Object3D, ...args) {
+      Object3D.prototype.onBeforeRender.apply(this, args);
+      const current = student.current;
+      if (current && (this as Drawable).material === current.material) current.beforeDraw(this, args[2], store.getState().normalMatrix);
+    };
     const sync = (state: ShadingState) => {
       const debug = state.debug[model];
       // A student shader that failed shows its message instead of the mesh (the viewport shows the background).
@@ -162,6 +163,8 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       const material = own?.material ?? builtIn;
       for (const mode of RENDER_MODES) {
         const drawable = drawables[mode];
+        if (own) drawable.onBeforeRender = writeBound;
+        else delete (drawable as Partial<Pick<Object3D, 'onBeforeRender'>>).onBeforeRender;
         // Lines and points share the triangles' vertices; their index (or none) is built once, when first drawn.
         const geometry = state.mesh && (mode === 'triangles' ? state.mesh.geometry : mode === state.mode ? modeGeometry(state.mesh, mode) : state.mesh[mode]);
         drawable.visible = mode === state.mode && !!geometry && !failed && !waiting.current;
