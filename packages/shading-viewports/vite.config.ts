@@ -38,7 +38,9 @@ export default defineConfig({
     minify: true,
     target: 'es2022',
     lib: {
-      entry: { index: 'src/index.ts', reference: 'src/reference/index.ts', element: 'src/element.ts', testing: 'src/testing/index.ts' },
+      // The reference renderer and the command are built on their own (vite.node.config.ts): sharing modules with the
+      // main entry would split those into chunks of their own, which gzip worse (1.6 kB more up front, measured).
+      entry: { index: 'src/index.ts', element: 'src/element.ts', testing: 'src/testing/index.ts' },
       formats: ['es'],
     },
     rollupOptions: {
