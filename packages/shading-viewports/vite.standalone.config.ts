@@ -1,15 +1,21 @@
+import { readFileSync } from 'node:fs';
 import { defineConfig } from 'vite';
 
+const { version } = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { version: string };
+
 // The standalone element: one ES module with React, three, r3f and leva inside, no bare imports, for a plain
-// <script type="module"> on a course page. Built after the library build, into the same dist folder.
+// <script type="module"> on a course page. Built after the library build, into the same dist folder, with the iframe
+// page (static/embed.html) copied beside it.
 export default defineConfig({
-  define: { 'process.env.NODE_ENV': JSON.stringify('production') },
+  define: { 'process.env.NODE_ENV': JSON.stringify('production'), __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version) },
+  publicDir: 'static',
   build: {
     outDir: 'dist',
     emptyOutDir: false,
     sourcemap: process.env.STANDALONE_SOURCEMAP === '1',
     minify: true,
     target: 'es2022',
+    copyPublicDir: true,
     lib: {
       entry: 'src/standalone.ts',
       formats: ['es'],

@@ -6,10 +6,13 @@ import { useShadingUniforms } from './component/useShadingUniforms';
 import { useLoadOptions, useStableProps } from './component/useStableProps';
 import { useStudentShaders } from './component/useStudentShaders';
 import { describeProgress } from './component/describeProgress';
-import { alertStyle, keepPanelAtTopUntilUsed, panelScrollStyle, panelStyle, rootStyle, shaderErrorStyle, statusStyle, viewportsStyle } from './component/styles';
+import { alertStyle, arrangementStyles, keepPanelAtTopUntilUsed, shaderErrorStyle, statusStyle } from './component/styles';
+import { useArrangement } from './component/useArrangement';
+import { useEmbedCode } from './component/useEmbedCode';
 import { toHex } from './core/parseColor';
 import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
 import type { MeshSource } from './mesh/loadMesh';
+import { EmbedCodeBox } from './panel/EmbedCodeBox';
 import { ShadingPanel } from './panel/ShadingPanel';
 import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
@@ -27,7 +30,10 @@ export type ShadingViewportsProps = Omit<TableProps, 'mesh'> & {
    * Objects are compared by identity: keep the same object to keep the same mesh.
    */
   mesh: MeshSource;
-  /** Receives the handle with `toPNG(options)`, the export of all viewports as one PNG, default: none. */
+  /**
+   * Receives the handle: `toPNG(options)`, the export of all viewports as one PNG, and `embedCode(options)`, the figure
+   * as it is now as an HTML tag, an iframe and JSX; default: none.
+   */
   ref?: Ref<ShadingViewportsHandle>;
   /** Called each time every viewport shows the current props (when `data-ready` turns `"true"`), default: none. */
   onReady?: () => void;
@@ -48,7 +54,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const { resolved: fresh, errors: propErrors } = resolveProps(props);
   // Each value keeps its identity while it draws the same, so hooks can depend on it.
   const resolved = useStableProps(fresh);
-  const { models, controls, antialias } = resolved;
+  const { models, controls, antialias, pixelRatio } = resolved;
 
   const [store] = useState<ShadingStore>(createShadingStore);
   const rootRef = useRef<HTMLDivElement>(null);
@@ -66,11 +72,14 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
+  const arrangement = useArrangement(rootRef, models.length, controls);
+  const layout = arrangementStyles(arrangement);
+  const { embedCode, shown: embedShown, show: showEmbedCode, hide: hideEmbedCode } = useEmbedCode(store, resolved, rootRef);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
   const toPNG = useCallback((options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options), [store]);
-  useImperativeHandle(ref, () => ({ toPNG }), [toPNG]);
+  useImperativeHandle(ref, () => ({ toPNG, embedCode }), [toPNG, embedCode]);
   const downloadPng = useCallback(() => {
     toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
   }, [toPNG, reportError]);
@@ -91,8 +100,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   }, [panelNow, panelShown]);
 
   return (
-    <div ref={rootRef} className={className} style={{ ...rootStyle, ...style }} data-shading-viewports="" data-ready="false">
-      <div style={viewportsStyle}>
+    <div ref={rootRef} className={className} style={{ ...layout.root, ...style }} data-shading-viewports="" data-ready="false" data-arrangement={arrangement.kind}>
+      <div style={layout.viewports}>
         {models.map((model, slot) => (
           <Viewport
             key={`${slot}:${model}`}
@@ -102,6 +111,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             uniforms={uniforms}
             onDrawn={onDrawn}
             antialias={antialias}
+            pixelRatio={pixelRatio}
+            layoutStyle={layout.cell}
             background={toHex(resolved.background)}
             overlay={
               shaderErrors[model] && (
@@ -124,9 +135,12 @@ export function ShadingViewports(props: ShadingViewportsProps) {
         )}
       </div>
       {controls && (
-        <div style={panelStyle} data-shading-panel="">
-          <div style={panelScrollStyle} ref={keepPanelAtTopUntilUsed}>
-            {(panelShown || panelNow) && <ShadingPanel store={store} onExport={downloadPng} models={models} />}
+        <div style={layout.panel} data-shading-panel="">
+          <div style={layout.panelScroll} ref={keepPanelAtTopUntilUsed}>
+            {embedShown && <EmbedCodeBox code={embedShown.code} copy={embedShown.copy} onClose={hideEmbedCode} />}
+            {(panelShown || panelNow) && (
+              <ShadingPanel store={store} onExport={downloadPng} onEmbedCode={showEmbedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+            )}
           </div>
         </div>
       )}

@@ -1,6 +1,10 @@
 export { ShadingViewports, InvalidPropError } from './ShadingViewports';
 export type { ShadingViewportsProps } from './ShadingViewports';
 export type { ExportPngOptions, ShadingViewportsHandle } from './export/exportPng';
+export type { EmbedCode, EmbedCodeOptions } from './export/embedCode';
+/** Reads props from attributes or URL parameters (`light=3,4,5`), as the element and embed.html do. */
+export { attributesToProps } from './props/attributes';
+export type { AttributeProps } from './props/attributes';
 export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './core/debugViews';
 export type { DebugInput, DebugViews } from './core/debugViews';
 export { ShaderCompileError } from './programs/ShaderCompileError';

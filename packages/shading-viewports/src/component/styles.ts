@@ -1,5 +1,6 @@
 import type { CSSProperties } from 'react';
 import { ERROR_COLORS } from '../core/viewConstants';
+import { PANEL_WIDTH, VIEWPORT_GAP, type Arrangement } from './arrangeViewports';
 
 /** The instance's root: the viewports, then the panel's column. */
 export const rootStyle: CSSProperties = {
@@ -20,15 +21,51 @@ export const viewportsStyle: CSSProperties = {
   display: 'grid',
   gridAutoFlow: 'column',
   gridAutoColumns: 'minmax(0, 1fr)',
-  gap: 2,
+  gap: VIEWPORT_GAP,
   alignSelf: 'flex-start',
   height: '100%',
   position: 'relative',
 };
 
 /** The panel's column, laid out from the start so nothing moves when the panel appears. */
-export const panelStyle: CSSProperties = { flex: '0 0 280px', position: 'relative', minHeight: 0 };
+export const panelStyle: CSSProperties = { flex: `0 0 ${PANEL_WIDTH}px`, position: 'relative', minHeight: 0 };
 export const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto', overflowAnchor: 'none' };
+
+/** The styles of the root, the viewports' box, each cell, the panel and its scroll box in one arrangement. */
+export interface ArrangementStyles {
+  root: CSSProperties;
+  viewports: CSSProperties;
+  cell?: CSSProperties;
+  panel: CSSProperties;
+  panelScroll: CSSProperties;
+}
+
+const BESIDE_STYLES: ArrangementStyles = { root: rootStyle, viewports: viewportsStyle, panel: panelStyle, panelScroll: panelScrollStyle };
+
+/**
+ * In rows: squares `columns` to a row, the last row centred, the panel below at its own height. The figure is as tall
+ * as its squares and panel; in a container of fixed height that cannot hold them, the root scrolls within it.
+ */
+function rowsStyles(columns: number): ArrangementStyles {
+  const width = `calc((100% - ${(columns - 1) * VIEWPORT_GAP}px) / ${columns})`;
+  return {
+    root: { ...rootStyle, flexDirection: 'column', overflowY: 'auto' },
+    viewports: { position: 'relative', display: 'flex', flexWrap: 'wrap', justifyContent: 'center', gap: VIEWPORT_GAP, flex: '0 0 auto' },
+    cell: { flex: `0 0 ${width}`, width, height: 'auto' },
+    panel: { position: 'relative', flex: '0 0 auto', marginTop: VIEWPORT_GAP },
+    panelScroll: { overflowAnchor: 'none' },
+  };
+}
+
+const rowsCache = new Map<number, ArrangementStyles>();
+
+/** The styles of an arrangement (the same objects each time, so React sees no change). */
+export function arrangementStyles(arrangement: Arrangement): ArrangementStyles {
+  if (arrangement.kind === 'beside') return BESIDE_STYLES;
+  let styles = rowsCache.get(arrangement.columns);
+  if (!styles) rowsCache.set(arrangement.columns, (styles = rowsStyles(arrangement.columns)));
+  return styles;
+}
 
 /** The colours of an error box. */
 export const errorBox: CSSProperties = { background: ERROR_COLORS.background, color: ERROR_COLORS.text, border: `1px solid ${ERROR_COLORS.border}` };

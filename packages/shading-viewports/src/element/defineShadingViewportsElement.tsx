@@ -2,6 +2,7 @@ import { createRef } from 'react';
 import { flushSync } from 'react-dom';
 import { createRoot, type Root } from 'react-dom/client';
 import { ERROR_COLORS } from '../core/viewConstants';
+import type { EmbedCode, EmbedCodeOptions } from '../export/embedCode';
 import type { ExportPngOptions, ShadingViewportsHandle } from '../export/exportPng';
 import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
 import { PROP_NAMES, type PropName } from '../props/propTable';
@@ -74,6 +75,13 @@ function createElementClass() {
     toPNG(options?: ExportPngOptions): Promise<Blob> {
       const handle = this.#handle.current;
       return handle ? handle.toPNG(options) : Promise.reject(new Error(`<${this.localName}>: toPNG before the element is on the page`));
+    }
+
+    /** The figure as it is now as `{ html, iframe, jsx, attributes }` (see the component's `embedCode`). */
+    embedCode(options?: EmbedCodeOptions): EmbedCode {
+      const handle = this.#handle.current;
+      if (!handle) throw new Error(`<${this.localName}>: embedCode before the element is on the page`);
+      return handle.embedCode(options);
     }
 
     /** The value a property was given, or undefined (then the attribute, or the default, holds). */

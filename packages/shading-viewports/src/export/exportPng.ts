@@ -1,5 +1,6 @@
 import type { CapturedImage, ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../core/shadingModels';
+import type { EmbedCode, EmbedCodeOptions } from './embedCode';
 
 /** Options of `toPNG`. */
 export interface ExportPngOptions {
@@ -13,6 +14,11 @@ export interface ExportPngOptions {
 export interface ShadingViewportsHandle {
   /** One PNG of all viewports side by side, left to right, each drawn again at `scale` times its canvas resolution. */
   toPNG(options?: ExportPngOptions): Promise<Blob>;
+  /**
+   * The figure as it is now (its props, what the panel changed, each viewport's rotation) as `{ html, iframe, jsx }`
+   * and the `attributes` they carry; a mesh given as a File or an object is named in a comment of each snippet.
+   */
+  embedCode(options?: EmbedCodeOptions): EmbedCode;
 }
 
 /** Checks the options of `toPNG`; returns the scale and whether to label, or throws a TypeError naming the problem. */

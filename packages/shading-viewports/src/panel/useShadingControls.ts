@@ -28,11 +28,14 @@ const INPUTS: { prop: keyof StoreProps; input: PanelInput<unknown> }[] = STORE_P
  * in the panel goes straight into the store (which writes the uniforms and asks the canvases for one frame) through
  * leva's transient `onChange`, so moving a slider never re-renders React. Every change of a prop in the store, from
  * the panel or from the component's props, sets the inputs of that prop to what they should show. A folder per model
- * holds its debug views, shown only for the instance's own models; the last button downloads the PNG export.
+ * holds its debug views, shown only for the instance's own models; the last buttons download the PNG export and
+ * copy the embed code.
  */
-export function useShadingControls(store: ShadingStore, levaStore: LevaStore, onExport: () => void, models: readonly ShadingModel[]) {
+export function useShadingControls(store: ShadingStore, levaStore: LevaStore, onExport: () => void, onEmbedCode: () => void, models: readonly ShadingModel[]) {
   const exportRef = useRef(onExport);
   exportRef.current = onExport;
+  const embedCodeRef = useRef(onEmbedCode);
+  embedCodeRef.current = onEmbedCode;
   const modelsRef = useRef(models);
   modelsRef.current = models;
   // leva uses each key as the id of its input: a per-instance suffix keeps labels pointing at their own panel's
@@ -69,6 +72,7 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, on
     for (const [title, group] of folders) schema[title] = folder(group.inputs, { collapsed: true, render: () => modelsRef.current.includes(group.model) });
     // leva labels a button with its key unless told otherwise.
     schema[`exportPng${suffix}`] = { ...button(() => exportRef.current()), label: 'export PNG' };
+    schema[`embedCode${suffix}`] = { ...button(() => embedCodeRef.current()), label: 'embed code' };
     return schema;
   }, { store: levaStore });
   const setInputs = set as (values: Record<string, unknown>) => void;

@@ -126,6 +126,17 @@ const COMPONENT_PROPS = {
   /** Multisample antialiasing of the canvases, default: true. */
   antialias: flagProp({ default: true, attribute: 'antialias', propName: 'antialias' }),
   /**
+   * The most device pixels per CSS pixel the canvases draw at: they follow the screen's `devicePixelRatio` up to this
+   * (a phone at 3 draws at 2, with 2.25 times fewer pixels to shade), default: 2.
+   */
+  pixelRatio: numberProp({
+    default: 2,
+    attribute: 'pixel-ratio',
+    propName: 'pixelRatio',
+    valid: (ratio) => ratio > 0,
+    must: 'a positive number of device pixels per CSS pixel (the canvases follow the screen up to it; 2 = default)',
+  }),
+  /**
    * The user's own GLSL for some models, e.g. `{ phong: { vertexShader, fragmentShader } }`, compiled with the same
    * prefix, uniforms and includes as ours (docs/student-shaders.md), default: the built-in shaders.
    */

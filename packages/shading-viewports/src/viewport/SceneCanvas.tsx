@@ -6,6 +6,8 @@ import { CAMERA } from '../core/viewConstants';
 export interface SceneCanvasProps {
   /** Multisample antialiasing; read when the renderer is made. */
   antialias: boolean;
+  /** The most device pixels per CSS pixel: the canvas follows `devicePixelRatio` up to this. */
+  pixelRatio: number;
   /** Called once the renderer, scene and camera exist. */
   onCreated: (state: RootState) => void;
   /** The r3f scene. */
@@ -26,12 +28,12 @@ const canvasStyle: CSSProperties = { display: 'block' };
  * one measures its box in the mounting commit and draws the first frame sooner. No pointer events are connected:
  * the viewport handles the pointer itself.
  */
-export function SceneCanvas({ antialias, onCreated, children }: SceneCanvasProps) {
+export function SceneCanvas({ antialias, pixelRatio, onCreated, children }: SceneCanvasProps) {
   const boxRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const rootRef = useRef<ReconcilerRoot<HTMLCanvasElement> | null>(null);
-  const latest = useRef({ antialias, onCreated, children });
-  latest.current = { antialias, onCreated, children };
+  const latest = useRef({ antialias, pixelRatio, onCreated, children });
+  latest.current = { antialias, pixelRatio, onCreated, children };
   const size = useRef({ width: 0, height: 0 });
 
   // Configures the root for the box's size and renders the latest children; nothing while the box has no size.
@@ -43,6 +45,8 @@ export function SceneCanvas({ antialias, onCreated, children }: SceneCanvasProps
     rootRef.current ??= createRoot(canvas);
     const props: RenderProps<HTMLCanvasElement> = {
       gl: { antialias: latest.current.antialias },
+      // r3f clamps devicePixelRatio into [min, max]: below 1 only when asked for less than 1.
+      dpr: [Math.min(1, latest.current.pixelRatio), latest.current.pixelRatio],
       frameloop: 'demand',
       flat: true,
       linear: true,

@@ -8,6 +8,7 @@ import type { ShadingUniforms } from '../store/shadingUniforms';
 import { SceneCanvas } from './SceneCanvas';
 import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { ViewportScene } from './ViewportScene';
+import { PROP_TABLE } from '../props/propTable';
 
 /** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */
 export interface ViewportProps {
@@ -23,6 +24,10 @@ export interface ViewportProps {
   onDrawn: (slot: number, version: number) => void;
   /** Multisample antialiasing of the canvas. */
   antialias: boolean;
+  /** The most device pixels per CSS pixel the canvas draws at. */
+  pixelRatio: number;
+  /** The cell's size in the instance's arrangement (side by side, or in rows). */
+  layoutStyle?: CSSProperties;
   /** CSS background shown before the first frame. */
   background: string;
   /** Shown over the picture, inside the cell (a failed student shader's message). */
@@ -54,9 +59,19 @@ const cellStyle: CSSProperties = {
   width: '100%',
   height: '100%',
   overflow: 'hidden',
-  touchAction: 'none',
+  // A vertical swipe scrolls the page, as anywhere else on it; a sideways drag and a pinch come to us (the browser
+  // neither pans sideways nor zooms the page over the figure).
+  touchAction: 'pan-y',
   cursor: 'grab',
 };
+
+/** The zoom range of a pinch: the panel's zoom slider's. */
+const ZOOM_SETTINGS = PROP_TABLE.zoom.panel?.[0]?.settings;
+const MIN_ZOOM = ZOOM_SETTINGS?.min ?? 0.25;
+const MAX_ZOOM = ZOOM_SETTINGS?.max ?? 4;
+
+type Point = { x: number; y: number };
+const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
 const stillStyle: CSSProperties = { position: 'absolute', inset: 0, width: '100%', height: '100%', pointerEvents: 'none' };
 
@@ -77,10 +92,14 @@ const labelStyle: CSSProperties = {
 /**
  * One viewport: a `[data-shading]` element holding exactly one canvas. Dragging in it (or the arrow keys while
  * its canvas has focus) rotates the model in this viewport only, unless the instance is linked; a double-click
- * resets the view.
+ * resets the view. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
+ * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
-export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, background, overlay }: ViewportProps) {
+export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pixelRatio, background, layoutStyle, overlay }: ViewportProps) {
   const drag = useRef<{ pointerId: number; x: number; y: number } | null>(null);
+  // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
+  const pointers = useRef(new Map<number, Point>());
+  const pinch = useRef<{ distance: number; zoom: number } | null>(null);
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const three = useRef<RootState | null>(null);
@@ -147,12 +166,34 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
     };
   }, []);
 
+  /** The distance between the first two pointers down. */
+  const spread = () => {
+    const [a, b] = [...pointers.current.values()];
+    return a && b ? distance(a, b) : 0;
+  };
   const onPointerDown = (event: PointerEvent<HTMLDivElement>) => {
     if (event.button !== 0) return;
     event.currentTarget.setPointerCapture(event.pointerId);
-    drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
+    pointers.current.set(event.pointerId, { x: event.clientX, y: event.clientY });
+    if (pointers.current.size === 2) {
+      // A second finger: a pinch, not a turn.
+      drag.current = null;
+      pinch.current = { distance: spread(), zoom: store.getState().zoom };
+      return;
+    }
+    if (pointers.current.size === 1) drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
   };
   const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
+    if (pointers.current.has(event.pointerId)) pointers.current.set(event.pointerId, { x: event.clientX, y: event.clientY });
+    const start = pinch.current;
+    if (start && pointers.current.size >= 2) {
+      const now = spread();
+      if (start.distance > 0 && now > 0) {
+        const zoom = Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, (start.zoom * now) / start.distance));
+        if (zoom !== store.getState().zoom) store.change({ zoom });
+      }
+      return;
+    }
     const last = drag.current;
     if (!last || last.pointerId !== event.pointerId) return;
     const radiansPerPixel = DRAG_RADIANS_PER_WIDTH / Math.max(1, event.currentTarget.clientWidth);
@@ -161,7 +202,10 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
     drag.current = { ...last, x: event.clientX, y: event.clientY };
     if (dx !== 0 || dy !== 0) store.rotate(slot, viewRotation(dx * radiansPerPixel, dy * radiansPerPixel));
   };
+  // A pointer that goes (or that the browser takes for a page scroll: pointercancel) ends its drag or pinch.
   const endDrag = (event: PointerEvent<HTMLDivElement>) => {
+    pointers.current.delete(event.pointerId);
+    if (pointers.current.size < 2) pinch.current = null;
     if (drag.current?.pointerId === event.pointerId) drag.current = null;
   };
   const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
@@ -176,7 +220,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       ref={cellRef}
       data-shading={model}
       data-live={live ? 'true' : 'false'}
-      style={{ ...cellStyle, background }}
+      style={{ ...cellStyle, ...layoutStyle, background }}
       onPointerDown={onPointerDown}
       onPointerMove={onPointerMove}
       onPointerUp={endDrag}
@@ -189,6 +233,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, bac
       <SceneCanvas
         key={generation}
         antialias={antialias}
+        pixelRatio={pixelRatio}
         onCreated={(state) => {
           three.current = state;
           const canvas = state.gl.domElement;

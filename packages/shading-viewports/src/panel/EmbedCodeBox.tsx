@@ -1,0 +1,71 @@
+import { useState, type CSSProperties } from 'react';
+import type { CopyState } from '../component/useEmbedCode';
+import type { EmbedCode } from '../export/embedCode';
+
+/** Props of the box the panel's embed-code button opens. */
+export interface EmbedCodeBoxProps {
+  code: EmbedCode;
+  /** Whether the tag reached the clipboard when the button was pressed. */
+  copy: CopyState;
+  onClose: () => void;
+}
+
+const FORMS = [
+  { key: 'html', label: 'HTML (a page with the standalone script)' },
+  { key: 'iframe', label: 'iframe (an LMS page, no script allowed)' },
+  { key: 'jsx', label: 'React' },
+] as const;
+
+const boxStyle: CSSProperties = { background: '#181c20', color: '#d7dbe0', padding: '8px 10px', font: '12px/1.4 system-ui, sans-serif', borderBottom: '1px solid #373c4b' };
+const headStyle: CSSProperties = { display: 'flex', justifyContent: 'space-between', alignItems: 'center', fontWeight: 600, marginBottom: 4 };
+const textStyle: CSSProperties = {
+  display: 'block',
+  width: '100%',
+  boxSizing: 'border-box',
+  margin: '2px 0 6px',
+  font: '11px/1.35 ui-monospace, SFMono-Regular, Menlo, Consolas, monospace',
+  background: '#101316',
+  color: '#e8e8e8',
+  border: '1px solid #373c4b',
+  resize: 'vertical',
+};
+const buttonStyle: CSSProperties = { font: 'inherit', fontSize: 11, padding: '1px 6px', cursor: 'pointer' };
+
+const COPY_TEXT: Record<CopyState, string> = {
+  copying: 'Copying the HTML tag…',
+  copied: 'The HTML tag is on the clipboard.',
+  blocked: 'The browser did not allow copying here: select a box and copy it.',
+};
+
+/** The figure's embed code in its three forms, each selectable and with its own copy button. */
+export function EmbedCodeBox({ code, copy, onClose }: EmbedCodeBoxProps) {
+  const [copied, setCopied] = useState<string | null>(null);
+  const copyForm = (key: (typeof FORMS)[number]['key']) => {
+    void navigator.clipboard?.writeText(code[key]).then(
+      () => setCopied(key),
+      () => setCopied('blocked'),
+    );
+  };
+  return (
+    <div style={boxStyle} data-shading-embed-code="" role="region" aria-label="Embed code">
+      <div style={headStyle}>
+        <span>Embed code</span>
+        <button type="button" style={buttonStyle} onClick={onClose} aria-label="Close the embed code">
+          ×
+        </button>
+      </div>
+      <div aria-live="polite">{copied === 'blocked' ? COPY_TEXT.blocked : copied ? `Copied: ${FORMS.find((f) => f.key === copied)?.label}.` : COPY_TEXT[copy]}</div>
+      {FORMS.map(({ key, label }) => (
+        <div key={key} style={{ marginTop: 6 }}>
+          <div style={{ display: 'flex', justifyContent: 'space-between' }}>
+            <span>{label}</span>
+            <button type="button" style={buttonStyle} onClick={() => copyForm(key)} aria-label={`copy the ${key} code`}>
+              copy
+            </button>
+          </div>
+          <textarea readOnly aria-label={label} style={textStyle} rows={key === 'jsx' ? 6 : 3} value={code[key]} data-embed-form={key} onFocus={(event) => event.currentTarget.select()} />
+        </div>
+      ))}
+    </div>
+  );
+}
