@@ -38,6 +38,7 @@ function randomProps(random: () => number): Record<string, unknown> {
   if (maybe()) props.background = hex();
   if (maybe()) props.controls = maybe();
   if (maybe()) props.antialias = maybe();
+  if (maybe()) props.pixelRatio = pick([0.5, 1, 1.5, 3]);
   if (maybe()) props.creaseAngle = number(0, 180);
   if (maybe()) props.maxTriangles = Math.floor(random() * 1e6);
   if (maybe()) props.format = pick(['obj', 'ply', 'course-json']);
@@ -75,7 +76,7 @@ describe('prop table', () => {
 
   it('reads the attributes the element has always documented, and the new ones', () => {
     const documented = ['mesh', 'models', 'light', 'light-color', 'material', 'ambient', 'diffuse', 'specular', 'shininess', 'zoom', 'linked', 'controls'];
-    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation'];
+    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation', 'pixel-ratio'];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });
 
