@@ -70,6 +70,9 @@ const ZOOM_SETTINGS = PROP_TABLE.zoom.panel?.[0]?.settings;
 const MIN_ZOOM = ZOOM_SETTINGS?.min ?? 0.25;
 const MAX_ZOOM = ZOOM_SETTINGS?.max ?? 4;
 
+/** CSS pixels a finger moves before its direction says whether it turns the model (sideways) or scrolls (up, down). */
+const TOUCH_SLOP = 8;
+
 type Point = { x: number; y: number };
 const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
@@ -96,7 +99,8 @@ const labelStyle: CSSProperties = {
  * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
 export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pixelRatio, background, layoutStyle, overlay }: ViewportProps) {
-  const drag = useRef<{ pointerId: number; x: number; y: number } | null>(null);
+  // `turning` is false while a finger has not yet shown whether it turns the model or scrolls the page.
+  const drag = useRef<{ pointerId: number; x: number; y: number; turning: boolean } | null>(null);
   // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
   const pointers = useRef(new Map<number, Point>());
   const pinch = useRef<{ distance: number; zoom: number } | null>(null);
@@ -181,7 +185,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
       pinch.current = { distance: spread(), zoom: store.getState().zoom };
       return;
     }
-    if (pointers.current.size === 1) drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY };
+    if (pointers.current.size === 1) drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY, turning: event.pointerType !== 'touch' };
   };
   const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
     if (pointers.current.has(event.pointerId)) pointers.current.set(event.pointerId, { x: event.clientX, y: event.clientY });
@@ -194,8 +198,20 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
       }
       return;
     }
-    const last = drag.current;
+    let last = drag.current;
     if (!last || last.pointerId !== event.pointerId) return;
+    if (!last.turning) {
+      // A finger turns the model only when it starts sideways; one that starts up or down is the page's scroll (the
+      // browser takes it, touch-action: pan-y, and may still send a move or two before its pointercancel).
+      const dx = event.clientX - last.x;
+      const dy = event.clientY - last.y;
+      if (Math.hypot(dx, dy) < TOUCH_SLOP) return;
+      if (Math.abs(dx) <= Math.abs(dy)) {
+        drag.current = null;
+        return;
+      }
+      last = { ...last, turning: true };
+    }
     const radiansPerPixel = DRAG_RADIANS_PER_WIDTH / Math.max(1, event.currentTarget.clientWidth);
     const dx = event.clientX - last.x;
     const dy = event.clientY - last.y;
