@@ -15,10 +15,12 @@ export const CHROMIUM_ARGS = [
   '--disable-quic',
 ];
 
-// Ports can be moved (SV_DEMO_PORT, SV_HARNESS_PORT) so that two runs on one machine do not collide.
+// Ports can be moved (SV_DEMO_PORT, SV_HARNESS_PORT, SV_EMBED_PORT, SV_EMBED_PARENT_PORT) so that two runs on one machine do not collide.
 const demoPort = Number(process.env.SV_DEMO_PORT ?? 5173);
 const harnessPort = Number(process.env.SV_HARNESS_PORT ?? 5174);
 const embedPort = Number(process.env.SV_EMBED_PORT ?? 5175);
+// A second origin for pages that frame dist/embed.html (an LMS page): the next port unless told.
+const embedParentPort = Number(process.env.SV_EMBED_PARENT_PORT ?? embedPort + 1);
 const DEMO_URL = `http://127.0.0.1:${demoPort}`;
 const HARNESS_URL = `http://127.0.0.1:${harnessPort}`;
 const EMBED_URL = `http://127.0.0.1:${embedPort}`;
@@ -56,7 +58,7 @@ export default defineConfig({
     },
     {
       // Plain static files (the built package and HTML pages), as a course website serves them.
-      command: `node tests/embed/server.mjs --port ${embedPort}`,
+      command: `node tests/embed/server.mjs --port ${embedPort} --parent-port ${embedParentPort}`,
       url: `${EMBED_URL}/element.html`,
       reuseExistingServer: false,
       timeout: 30_000,

@@ -1,13 +1,17 @@
 // A plain static file server for the embed pages: no bundler, as on a course website. Serves the built package
 // under /dist, test fixtures under /fixtures, the course teapot at /teapot.json and the pages of tests/embed/pages.
 // Pages named csp-*.html are sent with a strict Content-Security-Policy (script-src 'self', no unsafe-eval).
+// With --parent-port it serves the same files on a second port too: another origin, for a page that frames
+// dist/embed.html as an LMS page does.
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = resolve(fileURLToPath(new URL('../..', import.meta.url)));
-const port = Number(process.argv[process.argv.indexOf('--port') + 1] || 5175);
+const option = (name, fallback) => (process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : fallback);
+const port = option('--port', 5175);
+const parentPort = option('--parent-port', 0);
 const mounts = [
   ['/dist/', join(root, 'packages/shading-viewports/dist')],
   ['/fixtures/', join(root, 'tests/fixtures')],
@@ -16,7 +20,7 @@ const mounts = [
 ];
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.obj': 'text/plain', '.map': 'application/json' };
 
-createServer((request, response) => {
+function serve(request, response) {
   const path = decodeURIComponent(new URL(request.url ?? '/', 'http://localhost').pathname);
   for (const [prefix, folder] of mounts) {
     if (!path.startsWith(prefix)) continue;
@@ -30,4 +34,8 @@ createServer((request, response) => {
   }
   response.writeHead(404, { 'Content-Type': 'text/plain' });
   response.end('not found');
-}).listen(port, '127.0.0.1', () => console.log(`embed pages on http://127.0.0.1:${port}/`));
+}
+
+for (const each of parentPort ? [port, parentPort] : [port]) {
+  createServer(serve).listen(each, '127.0.0.1', () => console.log(`embed pages on http://127.0.0.1:${each}/`));
+}

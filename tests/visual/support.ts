@@ -8,6 +8,8 @@ export { expect };
 export const DEMO_URL = `http://127.0.0.1:${process.env.SV_DEMO_PORT ?? 5173}`;
 export const HARNESS_URL = `http://127.0.0.1:${process.env.SV_HARNESS_PORT ?? 5174}`;
 export const EMBED_URL = `http://127.0.0.1:${process.env.SV_EMBED_PORT ?? 5175}`;
+/** The same static files on another origin: the course site (an LMS) that frames embed.html. */
+export const EMBED_PARENT_URL = `http://127.0.0.1:${process.env.SV_EMBED_PARENT_PORT ?? Number(process.env.SV_EMBED_PORT ?? 5175) + 1}`;
 
 /** A test whose page must log no console error and throw no uncaught exception, except messages it allows. */
 export const test = base.extend<{ allowConsoleErrors: (pattern: RegExp) => void }>({

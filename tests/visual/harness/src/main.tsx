@@ -14,6 +14,8 @@ declare global {
       events: HarnessEvent[];
       /** The instance's `toPNG(options)` as base64 of the PNG's bytes, or the rejection's message as `error: …`. */
       toPNG(id: string, options?: unknown): Promise<string>;
+      /** The instance's `embedCode(options)`. */
+      embedCode(id: string, options?: { embedPage?: string }): ReturnType<ShadingViewportsHandle['embedCode']>;
     };
   }
 }
@@ -75,4 +77,10 @@ async function toPNG(id: string, options?: unknown): Promise<string> {
   }
 }
 
-window.harness = { render, events, toPNG };
+function embedCode(id: string, options?: { embedPage?: string }) {
+  const handle = handles.get(id);
+  if (!handle) throw new Error(`no instance ${id}`);
+  return handle.embedCode(options);
+}
+
+window.harness = { render, events, toPNG, embedCode };
