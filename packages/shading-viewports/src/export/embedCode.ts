@@ -108,7 +108,8 @@ export function embedCode(source: EmbedCodeSource, options: EmbedCodeOptions = {
   const shaderModels = Object.keys(resolved.shaders);
   if (shaderModels.length > 0) notes.push(`the student shaders (${shaderModels.join(', ')}) are JavaScript only: set the shaders property as before`);
 
-  const htmlNotes = notes.map((note) => `<!-- shading-viewports: ${escapeHtml(note).replace(/--/g, '- -')} -->\n`).join('');
+  // A comment may hold any text but "--" (which could close it).
+  const htmlNotes = notes.map((note) => `<!-- shading-viewports: ${note.replace(/-(?=-)/g, '- ')} -->\n`).join('');
   const tagAttributes = attributes.map(([name, value]) => ` ${name}="${escapeHtml(value)}"`).join('');
   const html = `${htmlNotes}<shading-viewports${tagAttributes}></shading-viewports>`;
 
