@@ -70,6 +70,18 @@ describe('prop table', () => {
     }
   });
 
+  it('writes a preset changed in the panel as the preset and what changed, so its colours read back exactly', () => {
+    const { resolved } = resolveProps({ material: 'jade' });
+    const changed = { ...resolved, material: { ...resolved.material, shininess: 30, name: 'custom' as const } };
+    expect(propsToAttributes({ material: changed.material })).toEqual([
+      ['material', 'jade'],
+      ['shininess', '30'],
+    ]);
+    const attributes = new Map(propsToAttributes({ material: changed.material }));
+    const back = resolveProps(attributesToProps((name) => attributes.get(name)).props).resolved.material;
+    expect(back).toEqual({ ...MATERIAL_PRESETS.jade, shininess: 30, name: 'custom' });
+  });
+
   it('writes nothing for the defaults', () => {
     expect(propsToAttributes(resolveProps({}).resolved)).toEqual([]);
   });

@@ -99,8 +99,19 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
     },
     write(material) {
       if (material.name !== 'custom') return material.name === 'gold' ? [] : [['material', material.name]];
-      // Hex colours are exact to 1/255: a custom material made in the panel (or from hex props) reads back the same.
-      return [...COLOURS.map((key): [string, string] => [key, toHex(material[key])]), ['shininess', numberText(material.shininess)]];
+      // A preset changed in the panel (its shininess, say) keeps the preset's exact colours: write the preset and only
+      // the colours that differ. Hex colours are exact to 1/255, so one picked in the panel (or a hex prop) reads back
+      // the same. The shininess is always written: it makes the material custom when read.
+      const shared = (name: MaterialPresetName) => COLOURS.filter((key) => MATERIAL_PRESETS[name][key].every((c, i) => c === material[key][i])).length;
+      const base = MATERIAL_PRESET_NAMES.reduce<MaterialPresetName | null>((best, name) => (shared(name) > (best ? shared(best) : 0) ? name : best), null);
+      const baseColours = base ? MATERIAL_PRESETS[base] : null;
+      const out: [string, string][] = base && base !== 'gold' ? [['material', base]] : [];
+      for (const key of COLOURS) {
+        const same = baseColours !== null && baseColours[key].every((c, i) => c === material[key][i]);
+        if (!same) out.push([key, toHex(material[key])]);
+      }
+      out.push(['shininess', numberText(material.shininess)]);
+      return out;
     },
   },
   panel: [
