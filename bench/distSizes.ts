@@ -13,8 +13,12 @@ import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
-/** Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). */
-export const SIZE_BUDGETS = { package: 20_000, standalone: 450_000 } as const;
+/**
+ * Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). The package's was 20 kB
+ * until the narrow-screen layout, touch gestures and the synchronous `embedCode()` (issue 12) added 3.5 kB up front,
+ * of which the panel's code, moved to a chunk loaded with the panel after the first picture, took back 1.6 kB.
+ */
+export const SIZE_BUDGETS = { package: 22_000, standalone: 450_000 } as const;
 
 /** How far over budget the size test tolerates before failing. */
 export const SIZE_TOLERANCE = 0.1;

@@ -1,6 +1,9 @@
 // Proves the packed package is clean: publint (strict) and arethetypeswrong (ESM-only profile: the package ships ES
-// modules only, on purpose) report nothing, and the tarball holds only dist, the README and package.json.
+// modules only, on purpose) report nothing, and the tarball holds only dist, the README and package.json, with the
+// iframe page (dist/embed.html) beside the standalone bundle it loads by a relative URL.
 import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
@@ -25,6 +28,14 @@ describe('package hygiene', () => {
     const files = listing[0]!.files.map((f) => f.path);
     expect(files.filter((f) => !f.startsWith('dist/') && f !== 'README.md' && f !== 'package.json')).toEqual([]);
     expect(files).toContain('dist/shading-viewports.standalone.js');
+    expect(files).toContain('dist/embed.html');
     expect(files).toContain('README.md');
+  });
+
+  it('ships embed.html loading the standalone bundle from its own folder, and nothing else', () => {
+    const html = readFileSync(join(packageDir, 'dist/embed.html'), 'utf8');
+    const scripts = [...html.matchAll(/<script\b[^>]*>/g)].map((m) => m[0]);
+    expect(scripts).toEqual(['<script type="module" src="./shading-viewports.standalone.js">']);
+    expect(html).toContain('data-shading-viewports-embed');
   });
 });

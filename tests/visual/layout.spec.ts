@@ -96,7 +96,7 @@ async function layoutOf(page: import('@playwright/test').Page, id: string) {
     root.scrollIntoView({ block: 'start' });
     const canvases = [...root.querySelectorAll('[data-shading]')].map((cell, i) => {
       const canvas = cell.querySelectorAll('canvas');
-      return { ...box(canvas[0] ?? cell), model: cell.getAttribute('data-shading'), canvasCount: canvas.length, uncovered: uncovered[i] };
+      return { ...box(canvas[0] ?? cell), model: cell.getAttribute('data-shading') ?? '', canvasCount: canvas.length, uncovered: uncovered[i] };
     });
     const panel = root.querySelector('[data-shading-panel]');
     // Sideways overflow would make the root (or the panel) wider inside than out; what a folded panel clips is not overflow.

@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
+import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
 import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
 import { useReadiness } from './component/useReadiness';
@@ -12,8 +12,6 @@ import { useEmbedCode } from './component/useEmbedCode';
 import { toHex } from './core/parseColor';
 import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
 import type { MeshSource } from './mesh/loadMesh';
-import { EmbedCodeBox } from './panel/EmbedCodeBox';
-import { ShadingPanel } from './panel/ShadingPanel';
 import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
 import { resolveProps } from './props/resolveProps';
@@ -21,6 +19,9 @@ import { createShadingStore, type ShadingStore } from './store/createShadingStor
 import { Viewport } from './viewport/Viewport';
 
 export { InvalidPropError };
+
+// The panel comes after the first picture (below), so its code can come then too.
+const ShadingPanel = lazy(() => import('./panel/ShadingPanel').then((module) => ({ default: module.ShadingPanel })));
 
 /** Props of `<ShadingViewports>`: those of the prop table (props/propTable.ts, where each is documented), and the callbacks. */
 export type ShadingViewportsProps = Omit<TableProps, 'mesh'> & {
@@ -74,7 +75,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
   const arrangement = useArrangement(rootRef, models.length, controls);
   const layout = arrangementStyles(arrangement);
-  const { embedCode, shown: embedShown, show: showEmbedCode, hide: hideEmbedCode } = useEmbedCode(store, resolved, rootRef);
+  const embedCode = useEmbedCode(store, resolved, rootRef);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
@@ -137,9 +138,10 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       {controls && (
         <div style={layout.panel} data-shading-panel="">
           <div style={layout.panelScroll} ref={keepPanelAtTopUntilUsed}>
-            {embedShown && <EmbedCodeBox code={embedShown.code} copy={embedShown.copy} onClose={hideEmbedCode} />}
             {(panelShown || panelNow) && (
-              <ShadingPanel store={store} onExport={downloadPng} onEmbedCode={showEmbedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+              <Suspense fallback={null}>
+                <ShadingPanel store={store} onExport={downloadPng} embedCode={embedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+              </Suspense>
             )}
           </div>
         </div>

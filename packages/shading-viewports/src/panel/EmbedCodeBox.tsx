@@ -1,6 +1,8 @@
 import { useState, type CSSProperties } from 'react';
-import type { CopyState } from '../component/useEmbedCode';
 import type { EmbedCode } from '../export/embedCode';
+
+/** Whether the panel's embed-code button got the tag onto the clipboard. */
+export type CopyState = 'copying' | 'copied' | 'blocked';
 
 /** Props of the box the panel's embed-code button opens. */
 export interface EmbedCodeBoxProps {
