@@ -1,6 +1,7 @@
-import { useMemo, useState, type DragEvent } from 'react';
-import { ShadingViewports, type ShadingViewportsProps } from 'shading-viewports';
+import { useMemo, useRef, useState, type DragEvent } from 'react';
+import { ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import { TorusKnotGeometry } from 'three';
+import { useUrlFollowsFigure } from './useUrlFollowsFigure';
 
 type MeshChoice = { label: string; make: () => ShadingViewportsProps['mesh'] };
 
@@ -27,6 +28,8 @@ export function App() {
   const [file, setFile] = useState<File | null>(null);
   const [dragging, setDragging] = useState(false);
   const mesh = useMemo(() => file ?? MESHES[choice]?.make() ?? '/teapot.json', [choice, file]);
+  const figure = useRef<ShadingViewportsHandle>(null);
+  const link = useUrlFollowsFigure(figure, file ? null : choice);
 
   const onDrop = (event: DragEvent<HTMLElement>) => {
     event.preventDefault();
@@ -81,7 +84,7 @@ export function App() {
         </span>
         <span className="hint">or drop a file (course JSON, OBJ, STL, PLY, glTF/GLB) anywhere on the page</span>
       </div>
-      <ShadingViewports mesh={mesh} />
+      <ShadingViewports {...link.props} mesh={mesh} ref={figure} onReady={link.onReady} />
     </main>
   );
 }
