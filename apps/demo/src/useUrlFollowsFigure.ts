@@ -10,7 +10,8 @@ const parameter = (text: string) => encodeURIComponent(text).replace(/%2C/g, ','
  * The demo's address follows its figure, so a link reopens it as it was: the figure's attributes (its embed code's,
  * with what the panel changed and each viewport's rotation) are the URL parameters, `mesh` being the demo's own name
  * of the mesh picked (none for a file of the visitor's). `props` are the figure's props read from the address it
- * opened with; `onReady` and the drags and keys on the page bring the address up to date.
+ * opened with; `onReady`, which fires after every change the figure draws (a prop, the panel, a drag, a key), brings
+ * the address up to date.
  */
 export function useUrlFollowsFigure(figure: RefObject<ShadingViewportsHandle | null>, meshName: string | null): { props: FigureProps; onReady: () => void } {
   const [props] = useState(() => {
@@ -22,7 +23,7 @@ export function useUrlFollowsFigure(figure: RefObject<ShadingViewportsHandle | n
   const timer = useRef(0);
   const follow = useCallback(() => {
     window.clearTimeout(timer.current);
-    // After the gesture's last frame, once.
+    // Once after the last of many frames (a drag is ready after each of its frames).
     timer.current = window.setTimeout(() => {
       const code = figure.current?.embedCode();
       if (!code) return;
@@ -32,14 +33,6 @@ export function useUrlFollowsFigure(figure: RefObject<ShadingViewportsHandle | n
       window.history.replaceState(null, '', query ? `?${query}` : window.location.pathname);
     }, 150);
   }, [figure]);
-  // Drags, arrow keys and double-clicks turn a viewport without a new `ready`.
-  useEffect(() => {
-    const events = ['pointerup', 'keyup', 'dblclick'] as const;
-    for (const type of events) document.addEventListener(type, follow, true);
-    return () => {
-      for (const type of events) document.removeEventListener(type, follow, true);
-      window.clearTimeout(timer.current);
-    };
-  }, [follow]);
+  useEffect(() => () => window.clearTimeout(timer.current), []);
   return { props, onReady: follow };
 }
