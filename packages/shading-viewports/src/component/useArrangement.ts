@@ -1,4 +1,5 @@
 import { useLayoutEffect, useState, type RefObject } from 'react';
+import { layoutSize } from '../viewport/layoutSize';
 import { arrangeViewports, BESIDE, sameArrangement, type Arrangement } from './arrangeViewports';
 
 /**
@@ -12,7 +13,7 @@ export function useArrangement(rootRef: RefObject<HTMLElement | null>, count: nu
     const root = rootRef.current;
     if (!root) return;
     const measure = () => {
-      const width = root.getBoundingClientRect().width;
+      const { width } = layoutSize(root);
       if (width <= 0) return;
       const next = arrangeViewports(width, count, withPanel);
       setArrangement((current) => (sameArrangement(current, next) ? current : next));

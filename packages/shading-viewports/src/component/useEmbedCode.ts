@@ -2,6 +2,7 @@ import { useCallback, useRef, type RefObject } from 'react';
 import { embedCode as makeEmbedCode, type EmbedCode, type EmbedCodeOptions } from '../export/embedCode';
 import type { ResolvedProps } from '../props/propTable';
 import type { ShadingStore } from '../store/createShadingStore';
+import { layoutSize } from '../viewport/layoutSize';
 
 /**
  * The handle's `embedCode()`: it reads the store at the moment it is called (the panel's changes, each viewport's
@@ -12,8 +13,8 @@ export function useEmbedCode(store: ShadingStore, resolved: ResolvedProps, rootR
   latest.current = resolved;
   return useCallback(
     (options?: EmbedCodeOptions) => {
-      const rect = rootRef.current?.getBoundingClientRect();
-      return makeEmbedCode({ resolved: latest.current, state: store.getState(), size: rect && { width: rect.width, height: rect.height } }, options);
+      const root = rootRef.current;
+      return makeEmbedCode({ resolved: latest.current, state: store.getState(), size: root ? layoutSize(root) : undefined }, options);
     },
     [store, rootRef],
   );

@@ -1,6 +1,7 @@
 import { createRoot, type ReconcilerRoot, type RenderProps, type RootState } from '@react-three/fiber';
 import { useInsertionEffect, useLayoutEffect, useRef, type CSSProperties, type ReactNode } from 'react';
 import { CAMERA } from '../core/viewConstants';
+import { layoutSize } from './layoutSize';
 
 /** Props of the canvas one viewport draws in. */
 export interface SceneCanvasProps {
@@ -73,9 +74,9 @@ export function SceneCanvas({ antialias, pixelRatio, onCreated, children }: Scen
     const box = boxRef.current;
     if (!box) return;
     const measure = () => {
-      const rect = box.getBoundingClientRect();
-      const changed = rect.width !== size.current.width || rect.height !== size.current.height;
-      size.current = { width: rect.width, height: rect.height };
+      const next = layoutSize(box);
+      const changed = next.width !== size.current.width || next.height !== size.current.height;
+      size.current = next;
       return changed;
     };
     measure();
