@@ -3,6 +3,8 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 
+const { version } = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { version: string };
+
 // Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies left as imports so the
 // user's single copy of three, React, r3f and leva is the one used.
 const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/];
@@ -31,6 +33,10 @@ function dracoDecoderFiles(): Plugin {
 
 export default defineConfig({
   plugins: [dracoDecoderFiles()],
+  // The version names the CDN copy of embed.html that embed codes point at.
+  define: { __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version) },
+  // static/ holds embed.html, which belongs beside the standalone bundle: its build copies it.
+  publicDir: false,
   build: {
     outDir: 'dist',
     emptyOutDir: true,

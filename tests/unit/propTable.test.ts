@@ -38,6 +38,7 @@ function randomProps(random: () => number): Record<string, unknown> {
   if (maybe()) props.background = hex();
   if (maybe()) props.controls = maybe();
   if (maybe()) props.antialias = maybe();
+  if (maybe()) props.pixelRatio = pick([0.5, 1, 1.5, 3]);
   if (maybe()) props.creaseAngle = number(0, 180);
   if (maybe()) props.maxTriangles = Math.floor(random() * 1e6);
   if (maybe()) props.format = pick(['obj', 'ply', 'course-json']);
@@ -70,13 +71,25 @@ describe('prop table', () => {
     }
   });
 
+  it('writes a preset changed in the panel as the preset and what changed, so its colours read back exactly', () => {
+    const { resolved } = resolveProps({ material: 'jade' });
+    const changed = { ...resolved, material: { ...resolved.material, shininess: 30, name: 'custom' as const } };
+    expect(propsToAttributes({ material: changed.material })).toEqual([
+      ['material', 'jade'],
+      ['shininess', '30'],
+    ]);
+    const attributes = new Map(propsToAttributes({ material: changed.material }));
+    const back = resolveProps(attributesToProps((name) => attributes.get(name)).props).resolved.material;
+    expect(back).toEqual({ ...MATERIAL_PRESETS.jade, shininess: 30, name: 'custom' });
+  });
+
   it('writes nothing for the defaults', () => {
     expect(propsToAttributes(resolveProps({}).resolved)).toEqual([]);
   });
 
   it('reads the attributes the element has always documented, and the new ones', () => {
     const documented = ['mesh', 'models', 'light', 'light-color', 'material', 'ambient', 'diffuse', 'specular', 'shininess', 'zoom', 'linked', 'controls'];
-    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation', 'draco-path'];
+    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation', 'draco-path', 'pixel-ratio'];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });
 

@@ -1,6 +1,7 @@
-import { useMemo, useState, type DragEvent } from 'react';
-import { ShadingViewports, type ShadingViewportsProps } from 'shading-viewports';
+import { useMemo, useRef, useState, type DragEvent } from 'react';
+import { ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import { TorusKnotGeometry } from 'three';
+import { useUrlFollowsFigure } from './useUrlFollowsFigure';
 
 type MeshChoice = { label: string; make: () => ShadingViewportsProps['mesh'] };
 
@@ -63,6 +64,8 @@ export function App() {
     const picked = list ? Array.from(list) : [];
     if (picked.length > 0) setFiles(picked);
   };
+  const figure = useRef<ShadingViewportsHandle>(null);
+  const link = useUrlFollowsFigure(figure, files ? null : choice);
 
   const onDrop = (event: DragEvent<HTMLElement>) => {
     event.preventDefault();
@@ -117,7 +120,7 @@ export function App() {
           or drop files or a folder (course JSON, OBJ, STL, PLY, glTF/GLB; a .gltf with its .bin and images) anywhere on the page
         </span>
       </div>
-      <ShadingViewports mesh={mesh} />
+      <ShadingViewports {...link.props} mesh={mesh} ref={figure} onReady={link.onReady} />
     </main>
   );
 }

@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
+import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
 import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
 import { usePointCloudCheck } from './component/usePointCloudCheck';
@@ -7,11 +7,12 @@ import { useShadingUniforms } from './component/useShadingUniforms';
 import { useLoadOptions, useStableProps } from './component/useStableProps';
 import { useStudentShaders } from './component/useStudentShaders';
 import { describeProgress } from './component/describeProgress';
-import { alertStyle, keepPanelAtTopUntilUsed, panelScrollStyle, panelStyle, rootStyle, shaderErrorStyle, statusStyle, viewportsStyle } from './component/styles';
+import { alertStyle, arrangementStyles, keepPanelAtTopUntilUsed, shaderErrorStyle, statusStyle } from './component/styles';
+import { useArrangement } from './component/useArrangement';
+import { useEmbedCode } from './component/useEmbedCode';
 import { toHex } from './core/parseColor';
 import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
 import type { MeshSource } from './mesh/loadMesh';
-import { ShadingPanel } from './panel/ShadingPanel';
 import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
 import { resolveProps } from './props/resolveProps';
@@ -19,6 +20,9 @@ import { createShadingStore, type ShadingStore } from './store/createShadingStor
 import { Viewport } from './viewport/Viewport';
 
 export { InvalidPropError };
+
+// The panel comes after the first picture (below), so its code can come then too.
+const ShadingPanel = lazy(() => import('./panel/ShadingPanel').then((module) => ({ default: module.ShadingPanel })));
 
 /** Props of `<ShadingViewports>`: those of the prop table (props/propTable.ts, where each is documented), and the callbacks. */
 export type ShadingViewportsProps = Omit<TableProps, 'mesh'> & {
@@ -29,7 +33,10 @@ export type ShadingViewportsProps = Omit<TableProps, 'mesh'> & {
    * Objects are compared by identity: keep the same object to keep the same mesh.
    */
   mesh: MeshSource;
-  /** Receives the handle with `toPNG(options)`, the export of all viewports as one PNG, default: none. */
+  /**
+   * Receives the handle: `toPNG(options)`, the export of all viewports as one PNG, and `embedCode(options)`, the figure
+   * as it is now as an HTML tag, an iframe and JSX; default: none.
+   */
   ref?: Ref<ShadingViewportsHandle>;
   /** Called each time every viewport shows the current props (when `data-ready` turns `"true"`), default: none. */
   onReady?: () => void;
@@ -50,7 +57,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const { resolved: fresh, errors: propErrors } = resolveProps(props);
   // Each value keeps its identity while it draws the same, so hooks can depend on it.
   const resolved = useStableProps(fresh);
-  const { models, controls, antialias } = resolved;
+  const { models, controls, antialias, pixelRatio } = resolved;
 
   const [store] = useState<ShadingStore>(createShadingStore);
   const rootRef = useRef<HTMLDivElement>(null);
@@ -69,11 +76,14 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
   const pointCloud = usePointCloudCheck(store, reportError);
+  const arrangement = useArrangement(rootRef, models.length, controls);
+  const layout = arrangementStyles(arrangement);
+  const embedCode = useEmbedCode(store, resolved, rootRef);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
   const toPNG = useCallback((options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options), [store]);
-  useImperativeHandle(ref, () => ({ toPNG }), [toPNG]);
+  useImperativeHandle(ref, () => ({ toPNG, embedCode }), [toPNG, embedCode]);
   const downloadPng = useCallback(() => {
     toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
   }, [toPNG, reportError]);
@@ -94,8 +104,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   }, [panelNow, panelShown]);
 
   return (
-    <div ref={rootRef} className={className} style={{ ...rootStyle, ...style }} data-shading-viewports="" data-ready="false">
-      <div style={viewportsStyle}>
+    <div ref={rootRef} className={className} style={{ ...layout.root, ...style }} data-shading-viewports="" data-ready="false" data-arrangement={arrangement.kind}>
+      <div style={layout.viewports}>
         {models.map((model, slot) => (
           <Viewport
             key={`${slot}:${model}`}
@@ -105,6 +115,8 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             uniforms={uniforms}
             onDrawn={onDrawn}
             antialias={antialias}
+            pixelRatio={pixelRatio}
+            layoutStyle={layout.cell}
             background={toHex(resolved.background)}
             overlay={
               shaderErrors[model] && (
@@ -127,9 +139,13 @@ export function ShadingViewports(props: ShadingViewportsProps) {
         )}
       </div>
       {controls && (
-        <div style={panelStyle} data-shading-panel="">
-          <div style={panelScrollStyle} ref={keepPanelAtTopUntilUsed}>
-            {(panelShown || panelNow) && <ShadingPanel store={store} onExport={downloadPng} models={models} />}
+        <div style={layout.panel} data-shading-panel="">
+          <div style={layout.panelScroll} ref={keepPanelAtTopUntilUsed}>
+            {(panelShown || panelNow) && (
+              <Suspense fallback={null}>
+                <ShadingPanel store={store} onExport={downloadPng} embedCode={embedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+              </Suspense>
+            )}
           </div>
         </div>
       )}

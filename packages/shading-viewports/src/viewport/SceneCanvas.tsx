@@ -1,11 +1,14 @@
 import { createRoot, type ReconcilerRoot, type RenderProps, type RootState } from '@react-three/fiber';
 import { useInsertionEffect, useLayoutEffect, useRef, type CSSProperties, type ReactNode } from 'react';
 import { CAMERA } from '../core/viewConstants';
+import { layoutSize } from './layoutSize';
 
 /** Props of the canvas one viewport draws in. */
 export interface SceneCanvasProps {
   /** Multisample antialiasing; read when the renderer is made. */
   antialias: boolean;
+  /** The most device pixels per CSS pixel: the canvas follows `devicePixelRatio` up to this. */
+  pixelRatio: number;
   /** Called once the renderer, scene and camera exist. */
   onCreated: (state: RootState) => void;
   /** The r3f scene. */
@@ -26,12 +29,12 @@ const canvasStyle: CSSProperties = { display: 'block' };
  * one measures its box in the mounting commit and draws the first frame sooner. No pointer events are connected:
  * the viewport handles the pointer itself.
  */
-export function SceneCanvas({ antialias, onCreated, children }: SceneCanvasProps) {
+export function SceneCanvas({ antialias, pixelRatio, onCreated, children }: SceneCanvasProps) {
   const boxRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const rootRef = useRef<ReconcilerRoot<HTMLCanvasElement> | null>(null);
-  const latest = useRef({ antialias, onCreated, children });
-  latest.current = { antialias, onCreated, children };
+  const latest = useRef({ antialias, pixelRatio, onCreated, children });
+  latest.current = { antialias, pixelRatio, onCreated, children };
   const size = useRef({ width: 0, height: 0 });
 
   // Configures the root for the box's size and renders the latest children; nothing while the box has no size.
@@ -43,6 +46,8 @@ export function SceneCanvas({ antialias, onCreated, children }: SceneCanvasProps
     rootRef.current ??= createRoot(canvas);
     const props: RenderProps<HTMLCanvasElement> = {
       gl: { antialias: latest.current.antialias },
+      // r3f clamps devicePixelRatio into [min, max]: below 1 only when asked for less than 1.
+      dpr: [Math.min(1, latest.current.pixelRatio), latest.current.pixelRatio],
       frameloop: 'demand',
       flat: true,
       linear: true,
@@ -69,9 +74,9 @@ export function SceneCanvas({ antialias, onCreated, children }: SceneCanvasProps
     const box = boxRef.current;
     if (!box) return;
     const measure = () => {
-      const rect = box.getBoundingClientRect();
-      const changed = rect.width !== size.current.width || rect.height !== size.current.height;
-      size.current = { width: rect.width, height: rect.height };
+      const next = layoutSize(box);
+      const changed = next.width !== size.current.width || next.height !== size.current.height;
+      size.current = next;
       return changed;
     };
     measure();

@@ -16,6 +16,8 @@ declare global {
       toPNG(id: string, options?: unknown): Promise<string>;
       /** The package's loadMesh, for a test that builds a mesh in the page (files, a point cloud) to pass as a prop. */
       loadMesh: typeof loadMesh;
+      /** The instance's `embedCode(options)`. */
+      embedCode(id: string, options?: { embedPage?: string }): ReturnType<ShadingViewportsHandle['embedCode']>;
     };
   }
 }
@@ -77,4 +79,10 @@ async function toPNG(id: string, options?: unknown): Promise<string> {
   }
 }
 
-window.harness = { render, events, toPNG, loadMesh };
+function embedCode(id: string, options?: { embedPage?: string }) {
+  const handle = handles.get(id);
+  if (!handle) throw new Error(`no instance ${id}`);
+  return handle.embedCode(options);
+}
+
+window.harness = { render, events, toPNG, embedCode, loadMesh };
