@@ -5,18 +5,23 @@ import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import { mergeSceneMeshes } from './mergeSceneMeshes';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
+import { CHUNK_BIN, CHUNK_JSON, GLB_MAGIC, MESHOPT, externalBuffers, makeGlb, packBuffers, type GltfContext } from './gltfBuffers';
+import { field, list } from './jsonFields';
 
-const GLB_MAGIC = 0x46546c67; // 'glTF'
-const CHUNK_JSON = 0x4e4f534a;
-const CHUNK_BIN = 0x004e4942;
+export type { GltfContext } from './gltfBuffers';
+
+
+const DRACO = 'KHR_draco_mesh_compression';
 
 /**
  * Reads glTF 2.0 (.gltf JSON or .glb) with three's GLTFLoader.parse, with no DOM needed: materials, textures and
  * images are removed from the JSON first (only geometry is used, and image decoding needs a browser). Triangles
  * are counted from the accessors before the loader runs. All meshes of the default scene are merged with their
- * world transforms. `path` resolves external buffers (a URL's folder; '' for files and bytes).
+ * world transforms. Draco- and meshopt-compressed files load their decoder on first use (gltfDecoders.ts).
+ * External buffers come from `context.resolveFile` (files given together) or resolve against `path` (a URL's
+ * folder); a file or bytes without either cannot reach them, and say so.
  */
-export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}): Promise<THREE.BufferGeometry> {
+export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: GltfContext = {}): Promise<THREE.BufferGeometry> {
   const view = new DataView(bytes);
   const isGlb = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
   const label = isGlb ? 'The GLB file' : 'The glTF file';
@@ -53,17 +58,36 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   checkTriangleCount(countTriangles(json), options.maxTriangles, label);
 
   const cleaned = withoutMaterials(json);
-  // Embedded buffers (the GLB chunk, data: URIs) become one GLB chunk, so the loader never fetches anything for them.
-  const packed = packBuffers(cleaned, isGlb ? bin : null, label);
+  const named = context.name ? `${label} "${context.name}"` : label;
+  // Embedded buffers (the GLB chunk, data: URIs) and the files given with this one become one GLB chunk, so the
+  // loader never fetches anything for them.
+  const external = await externalBuffers(cleaned, path, named, context);
+  const packed = packBuffers(cleaned, isGlb ? bin : null, label, external);
   const input: string | ArrayBuffer = packed ? makeGlb(JSON.stringify(packed.json), packed.bin) : isGlb ? makeGlb(JSON.stringify(cleaned), bin) : JSON.stringify(cleaned);
+  const loader = new GLTFLoader();
+  const used = list(field(json, 'extensionsUsed'));
+  let draco: { failed: { url: string } | null } | null = null;
+  if (used.includes(DRACO) || used.some((name) => MESHOPT.includes(name as string))) {
+    const decoders = await import('./gltfDecoders');
+    if (used.includes(DRACO)) {
+      const cached = await decoders.dracoLoader(label, context.dracoPath);
+      loader.setDRACOLoader(cached.loader);
+      draco = cached;
+    }
+    if (used.some((name) => MESHOPT.includes(name as string))) loader.setMeshoptDecoder(await decoders.meshoptDecoder(label));
+  }
   const gltf = await new Promise<GLTF>((resolve, reject) => {
     try {
-      new GLTFLoader().parse(input, path, resolve, (error: unknown) => reject(error));
+      loader.parse(input, path, resolve, (error: unknown) => reject(error));
     } catch (error) {
       reject(error);
     }
-  }).catch((error: unknown) => {
+  }).catch(async (error: unknown) => {
     const message = error instanceof Error ? error.message : String(error);
+    if (draco?.failed) {
+      const { dracoDownloadError } = await import('./gltfDecoders');
+      throw dracoDownloadError(label, context.dracoPath, draco.failed, message);
+    }
     throw new MeshError('MESH_PARSE', `${label} could not be read: ${message}`, { cause: error });
   });
 
@@ -92,15 +116,6 @@ function parseJsonObject(bytes: Uint8Array, label: string): Record<string, unkno
   }
   if (typeof value !== 'object' || value === null || Array.isArray(value)) throw new MeshError('MESH_PARSE', `${label}'s JSON is not an object.`);
   return value as Record<string, unknown>;
-}
-
-function field(object: unknown, key: string | number): unknown {
-  if (typeof object !== 'object' || object === null) return undefined;
-  return Object.prototype.hasOwnProperty.call(object, key) ? (object as Record<string, unknown>)[key] : undefined;
-}
-
-function list(value: unknown): unknown[] {
-  return Array.isArray(value) ? value : [];
 }
 
 /** Triangles drawn by the nodes that reference meshes (or by every mesh once when no node does). */
@@ -161,74 +176,4 @@ function withoutMaterials(json: Record<string, unknown>): Record<string, unknown
     });
   }
   return cleaned;
-}
-
-/**
- * When every buffer is embedded (buffer 0 of a GLB without uri is its binary chunk; others are data: URIs), one
- * binary chunk holding them all, with the buffer views moved onto it. Null when a buffer is an external file.
- */
-function packBuffers(json: Record<string, unknown>, glbBin: Uint8Array | null, label: string): { json: Record<string, unknown>; bin: Uint8Array } | null {
-  const buffers = list(field(json, 'buffers'));
-  if (buffers.length === 0) return null;
-  const parts: Uint8Array[] = [];
-  for (let i = 0; i < buffers.length; i++) {
-    const uri = field(buffers[i], 'uri');
-    if (uri === undefined && i === 0 && glbBin) parts.push(glbBin);
-    else if (typeof uri === 'string' && uri.startsWith('data:')) parts.push(decodeDataUri(uri, label, i));
-    else return null;
-  }
-  const offsets: number[] = [];
-  let total = 0;
-  for (const part of parts) {
-    offsets.push(total);
-    total += part.length + ((4 - (part.length % 4)) % 4);
-  }
-  const bin = new Uint8Array(total);
-  parts.forEach((part, i) => bin.set(part, offsets[i]));
-  const bufferViews = list(field(json, 'bufferViews')).map((view) => {
-    if (typeof view !== 'object' || view === null) return view;
-    const buffer = field(view, 'buffer');
-    const byteOffset = field(view, 'byteOffset') ?? 0;
-    if (typeof buffer !== 'number' || typeof byteOffset !== 'number' || offsets[buffer] === undefined) return view;
-    return { ...(view as object), buffer: 0, byteOffset: byteOffset + (offsets[buffer] as number) };
-  });
-  return { json: { ...json, buffers: [{ byteLength: total }], bufferViews }, bin };
-}
-
-function decodeDataUri(uri: string, label: string, index: number): Uint8Array {
-  const comma = uri.indexOf(',');
-  const meta = comma === -1 ? '' : uri.slice(5, comma);
-  const payload = comma === -1 ? '' : uri.slice(comma + 1);
-  try {
-    const text = /;base64$/i.test(meta) ? atob(payload) : decodeURIComponent(payload);
-    const bytes = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i) & 0xff;
-    return bytes;
-  } catch (error) {
-    throw new MeshError('MESH_PARSE', `${label}: buffer ${index} has a data: URI that cannot be decoded.`, { cause: error });
-  }
-}
-
-/** A GLB with the given JSON text and binary chunk. */
-function makeGlb(jsonText: string, bin: Uint8Array | null): ArrayBuffer {
-  const jsonBytes = new TextEncoder().encode(jsonText);
-  const jsonPadded = jsonBytes.length + ((4 - (jsonBytes.length % 4)) % 4);
-  const binPadded = bin ? bin.length + ((4 - (bin.length % 4)) % 4) : 0;
-  const total = 12 + 8 + jsonPadded + (bin ? 8 + binPadded : 0);
-  const out = new Uint8Array(total);
-  const view = new DataView(out.buffer);
-  view.setUint32(0, GLB_MAGIC, true);
-  view.setUint32(4, 2, true);
-  view.setUint32(8, total, true);
-  view.setUint32(12, jsonPadded, true);
-  view.setUint32(16, CHUNK_JSON, true);
-  out.set(jsonBytes, 20);
-  out.fill(0x20, 20 + jsonBytes.length, 20 + jsonPadded);
-  if (bin) {
-    const at = 20 + jsonPadded;
-    view.setUint32(at, binPadded, true);
-    view.setUint32(at + 4, CHUNK_BIN, true);
-    out.set(bin, at + 8);
-  }
-  return out.buffer;
 }

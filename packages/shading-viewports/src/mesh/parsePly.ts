@@ -2,30 +2,22 @@ import type * as THREE from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { MeshError } from './MeshError';
 import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
-import { checkTriangleCount } from './checkTriangleCount';
+import { DEFAULT_MAX_TRIANGLES, checkTriangleCount } from './checkTriangleCount';
+import { buildPointCloud, pointCloudError } from './pointCloud';
 import { rawMeshFromGeometry } from './rawMeshFromGeometry';
-
-const LABEL = 'The PLY file';
-
-const SIZES: Record<string, number> = {
-  char: 1, int8: 1, uchar: 1, uint8: 1,
-  short: 2, int16: 2, ushort: 2, uint16: 2,
-  int: 4, int32: 4, uint: 4, uint32: 4, float: 4, float32: 4,
-  double: 8, float64: 8,
-};
-
-interface PlyElement {
-  name: string;
-  count: number;
-  /** Bytes of the fixed-size properties, plus the count field of each list. */
-  minBytes: number;
-  properties: string[];
-}
+import { AsciiBody, BinaryBody, LABEL, SIZES, concat, type PlyElement } from './plyBody';
 
 /**
- * Reads ASCII or binary PLY with three's PLYLoader (triangles and quads; larger polygons are skipped by the loader).
- * The header is read first: vertex and face counts against maxTriangles, a point cloud (no faces) is MESH_EMPTY,
- * and a body shorter than the header promises is MESH_PARSE, before the loader allocates anything.
+ * Reads ASCII or binary PLY: triangles, quads and larger polygons (fanned from their first corner), with any other
+ * per-face properties (texture coordinates, colours, flags) and any other elements skipped by their declared types.
+ * A file without faces is a point cloud: with `allowPoints` it becomes one (see buildPointCloud), else MESH_EMPTY says
+ * to use points mode. The header is read first: face and vertex counts against maxTriangles, and a body shorter than
+ * the header promises is MESH_PARSE, before anything large is allocated.
+ *
+ * The vertex element is read by three's PLYLoader (its property names, types and aliases), handed a file that holds
+ * that element only. The faces are read here, because PLYLoader cannot keep them as the file gives them: it drops
+ * polygons with more than four corners, and as soon as the faces carry texture coordinates or colours it returns a
+ * triangle soup (three new vertices per face) instead of the file's shared vertices.
  */
 export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
   const head = new TextDecoder('latin1').decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 65536)));
@@ -35,24 +27,26 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   let format = '';
   const elements: PlyElement[] = [];
   for (const rawLine of (match[1] ?? '').split(/\r\n|\r|\n/)) {
-    const words = rawLine.trim().split(/\s+/);
+    const line = rawLine.trim();
+    const words = line.split(/\s+/);
     const current = elements[elements.length - 1];
     if (words[0] === 'format') format = words[1] ?? '';
     else if (words[0] === 'element') {
       const count = Number(words[2]);
-      if (!Number.isInteger(count) || count < 0) throw new MeshError('MESH_PARSE', `${LABEL}: "${rawLine.trim()}" needs a whole number of items.`);
-      elements.push({ name: words[1] ?? '', count, minBytes: 0, properties: [] });
+      if (!Number.isInteger(count) || count < 0) throw new MeshError('MESH_PARSE', `${LABEL}: "${line}" needs a whole number of items.`);
+      elements.push({ name: words[1] ?? '', count, minBytes: 0, properties: [], lines: [`element ${words[1] ?? ''} ${count}`] });
     } else if (words[0] === 'property') {
-      if (!current) throw new MeshError('MESH_PARSE', `${LABEL}: "${rawLine.trim()}" comes before any "element" line.`);
+      if (!current) throw new MeshError('MESH_PARSE', `${LABEL}: "${line}" comes before any "element" line.`);
       const isList = words[1] === 'list';
-      const type = isList ? words[2] : words[1];
+      const type = isList ? words[3] : words[1];
+      const countType = isList ? words[2] : undefined;
       const size = type === undefined ? undefined : SIZES[type];
-      const itemSize = isList && words[3] !== undefined ? SIZES[words[3]] : 0;
-      if (size === undefined || itemSize === undefined) throw new MeshError('MESH_PARSE', `${LABEL}: unknown property type in "${rawLine.trim()}".`);
-      const name = (isList ? words[4] : words[2]) ?? '';
-      current.properties.push(name);
-      // A face list holds at least 3 indices; other lists may be empty.
-      current.minBytes += size + (isList && current.name === 'face' ? 3 * itemSize : 0);
+      const countSize = countType === undefined ? 0 : SIZES[countType];
+      if (size === undefined || countSize === undefined) throw new MeshError('MESH_PARSE', `${LABEL}: unknown property type in "${line}".`);
+      current.properties.push({ name: (isList ? words[4] : words[2]) ?? '', type: type as string, ...(countType ? { countType } : {}) });
+      current.lines.push(words.join(' '));
+      // Only the count of a list is certain: any list may be empty (a face of fewer than 3 corners is skipped).
+      current.minBytes += isList ? countSize : size;
     }
   }
   if (format !== 'ascii' && format !== 'binary_little_endian' && format !== 'binary_big_endian') {
@@ -60,39 +54,47 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   }
   const vertex = elements.find((e) => e.name === 'vertex');
   const face = elements.find((e) => e.name === 'face');
-  if (!vertex || !['x', 'y', 'z'].every((p) => vertex.properties.includes(p))) {
+  if (!vertex || !['x', 'y', 'z'].every((p) => vertex.properties.some((q) => q.name === p && q.countType === undefined))) {
     throw new MeshError('MESH_PARSE', `${LABEL} has no "element vertex" with x, y and z properties.`);
   }
   checkTriangleCount(face?.count ?? 0, options.maxTriangles, LABEL);
-  if (vertex.count > 3 * (options.maxTriangles ?? 5_000_000)) {
-    throw new MeshError('MESH_TOO_LARGE', `${LABEL} has ${vertex.count.toLocaleString('en-US')} vertices, more than three per allowed triangle (maxTriangles = ${(options.maxTriangles ?? 5_000_000).toLocaleString('en-US')}).`);
+  if (vertex.count > 3 * (options.maxTriangles ?? DEFAULT_MAX_TRIANGLES)) {
+    throw new MeshError('MESH_TOO_LARGE', `${LABEL} has ${vertex.count.toLocaleString('en-US')} vertices, more than three per allowed triangle (maxTriangles = ${(options.maxTriangles ?? DEFAULT_MAX_TRIANGLES).toLocaleString('en-US')}).`);
   }
-  if (!face || face.count === 0) throw new MeshError('MESH_EMPTY', `${LABEL} has no faces (a point cloud?); only triangle meshes can be shaded.`);
-  if (!face.properties.includes('vertex_indices') && !face.properties.includes('vertex_index')) {
-    throw new MeshError('MESH_PARSE', `${LABEL}: "element face" has no "vertex_indices" list.`);
-  }
-  const bodyBytes = bytes.byteLength - headerLength;
-  if (format === 'ascii') {
-    const body = new TextDecoder('latin1').decode(new Uint8Array(bytes, headerLength));
-    const lines = body.split(/\r\n|\r|\n/).filter((l) => l.trim() !== '').length;
-    const expected = elements.reduce((sum, e) => sum + e.count, 0);
-    if (lines < expected) throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises ${expected} data lines but only ${lines} follow.`);
-  } else {
+  const faces = face && face.count > 0 ? face : null;
+  const indexProperty = faces ? (faces.properties.find((p) => p.name === 'vertex_indices') ?? faces.properties.find((p) => p.name === 'vertex_index')) : undefined;
+  if (faces && !indexProperty?.countType) throw new MeshError('MESH_PARSE', `${LABEL}: "element face" has no "vertex_indices" list.`);
+  if (!faces && !options.allowPoints) throw pointCloudError(LABEL, vertex.count);
+
+  if (format !== 'ascii') {
     const expected = elements.reduce((sum, e) => sum + e.count * e.minBytes, 0);
+    const bodyBytes = bytes.byteLength - headerLength;
     if (bodyBytes < expected) {
       throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises at least ${expected.toLocaleString('en-US')} bytes of data but only ${bodyBytes.toLocaleString('en-US')} follow.`);
     }
   }
+  const body = format === 'ascii' ? new AsciiBody(bytes, headerLength, elements) : new BinaryBody(bytes, headerLength, elements, format === 'binary_little_endian');
+  // Everything before the vertex element (rare: a "camera" element, say) is walked over; then PLYLoader gets the
+  // vertex element alone.
+  const vertexSpan = body.span(vertex);
+  const vertexHeader = `ply\nformat ${format} 1.0\n${vertex.lines.join('\n')}\nend_header\n`;
+  const vertexFile = concat(new TextEncoder().encode(vertexHeader), new Uint8Array(bytes, vertexSpan.start, vertexSpan.end - vertexSpan.start));
   let geometry: THREE.BufferGeometry;
   try {
-    geometry = new PLYLoader().parse(bytes);
+    geometry = new PLYLoader().parse(vertexFile.buffer as ArrayBuffer);
   } catch (error) {
     throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
   }
+  let raw;
   try {
-    if (!geometry.getIndex()) throw new MeshError('MESH_EMPTY', `${LABEL} has no triangles or quads.`);
-    return buildGeometry(rawMeshFromGeometry(geometry, LABEL), options);
+    raw = rawMeshFromGeometry(geometry, LABEL);
   } finally {
     geometry.dispose();
   }
+  if (raw.positions.length !== vertex.count * 3) {
+    throw new MeshError('MESH_PARSE', `${LABEL} is truncated: the header promises ${vertex.count} vertices but ${raw.positions.length / 3} could be read.`);
+  }
+  if (!faces || !indexProperty) return buildPointCloud(raw.positions, raw.normals ?? null, LABEL);
+  raw.index = body.faces(faces, indexProperty, options.maxTriangles);
+  return buildGeometry(raw, options);
 }
