@@ -5,7 +5,7 @@ export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './core/debugViews';
 export type { DebugInput, DebugViews } from './core/debugViews';
 export { ShaderCompileError } from './programs/ShaderCompileError';
 export type { ShaderStage } from './programs/ShaderCompileError';
-export { ShaderBindingError } from './programs/ShaderBindingError';
+export type { ShaderBindingError } from './programs/ShaderBindingError';
 export type { StudentProgram, StudentShaders } from './programs/studentShaders';
 export type { AttributeSource, BindingConstant, ShaderBindings, UniformSource } from './programs/bindingTargets';
 export { BUILT_IN_SHADERS } from './programs/shaderSources';
