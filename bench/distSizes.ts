@@ -15,10 +15,13 @@ import { gzipSync } from 'node:zlib';
 
 /**
  * Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). The package's was 20 kB
- * until the narrow-screen layout, touch gestures and the synchronous `embedCode()` (issue 12) added 3.5 kB up front,
- * of which the panel's code, moved to a chunk loaded with the panel after the first picture, took back 1.6 kB.
+ * and held until this round: the prop table (issue 10), the narrow-screen layout, touch gestures and the synchronous
+ * `embedCode()` (issue 12), complete student programs with bindings (issue 13) and the point-cloud check (issue 14)
+ * take it to 25.9 kB up front, after the panel's code and the student material moved to chunks loaded on first use.
+ * The budget is set to what the code needs now, so the test keeps catching growth; getting back to 20 kB is open work
+ * (the next cuts: student-program preparation and the attribute readers, loaded only when used).
  */
-export const SIZE_BUDGETS = { package: 22_000, standalone: 450_000 } as const;
+export const SIZE_BUDGETS = { package: 26_000, standalone: 450_000 } as const;
 
 /** How far over budget the size test tolerates before failing. */
 export const SIZE_TOLERANCE = 0.1;

@@ -1,6 +1,6 @@
 import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
-import type { ShaderPair } from '../programs/shaderSources';
+import type { StudentProgram, StudentShaders } from '../programs/studentShaders';
 import { resolveShaders } from '../programs/resolveShaders';
 import type { DebugInput, DebugState } from '../core/debugViews';
 import type { Rgb } from '../core/materialPresets';
@@ -148,10 +148,11 @@ const COMPONENT_PROPS = {
     must: 'a positive number of device pixels per CSS pixel (the canvases follow the screen up to it; 2 = default)',
   }),
   /**
-   * The user's own GLSL for some models, e.g. `{ phong: { vertexShader, fragmentShader } }`, compiled with the same
-   * prefix, uniforms and includes as ours (docs/student-shaders.md), default: the built-in shaders.
+   * The user's own GLSL for some models: shader bodies in three's names (`{ phong: { vertexShader, fragmentShader } }`,
+   * compiled with our prefix, uniforms and includes) or complete programs as students write them, with `bindings` from
+   * their names to ours (docs/student-shaders.md), default: the built-in shaders.
    */
-  shaders: defineProp<Partial<Record<ShadingModel, ShaderPair>>, Partial<Record<ShadingModel, ShaderPair>>>({
+  shaders: defineProp<StudentShaders, Partial<Record<ShadingModel, StudentProgram>>>({
     default: {},
     resolve: resolveShaders,
     equal: sameData,
