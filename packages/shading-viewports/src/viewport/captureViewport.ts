@@ -31,17 +31,17 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
   const samples = gl.getContext().getContextAttributes()?.antialias ? 4 : 0;
   const target = new WebGLRenderTarget(width, height, { samples });
   const previousTarget = gl.getRenderTarget();
-  const pointSize = uniforms.uPointSize.value;
+  const drawnSize = uniforms.uPointSize.value;
   const data = new Uint8Array(width * height * 4);
   try {
     // Points are sized in pixels: scale them with the picture.
-    uniforms.uPointSize.value = pointSize * scale;
+    uniforms.uPointSize.value = drawnSize * scale;
     fitToDrawingBuffer(gl, camera, width, height);
     gl.setRenderTarget(target);
     gl.render(scene, camera);
     gl.readRenderTargetPixels(target, 0, 0, width, height, data);
   } finally {
-    uniforms.uPointSize.value = pointSize;
+    uniforms.uPointSize.value = drawnSize;
     gl.setRenderTarget(previousTarget);
     target.dispose();
     fitToDrawingBuffer(gl, camera, gl.domElement.width, gl.domElement.height);
