@@ -5,7 +5,7 @@ import { ERROR_COLORS } from '../core/viewConstants';
 import type { EmbedCode, EmbedCodeOptions } from '../export/embedCode';
 import type { ExportPngOptions, ShadingViewportsHandle } from '../export/exportPng';
 import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
-import { PROP_NAMES, type PropName } from '../props/propTable';
+import { PROP_NAMES, specOf, type PropName } from '../props/propTable';
 import { ShadingViewports, type ShadingViewportsProps } from '../ShadingViewports';
 
 /** The tag name the element is defined under by default. */
@@ -21,6 +21,15 @@ const alertStyle = {
   font: '13px/1.4 system-ui, sans-serif',
   whiteSpace: 'pre-wrap',
 } as const;
+
+/** A prop given as text, read as its (first) attribute; text that attribute cannot read is kept, for the component to name. */
+function textAsProp(name: PropName, text: string): unknown {
+  const codec = specOf(name).attribute;
+  const first = codec?.names[0];
+  if (!codec || first === undefined) return text;
+  const value = codec.read((attribute) => (attribute === first ? text.trim() : undefined), []);
+  return value === undefined ? text : value;
+}
 
 function createElementClass() {
   /**
@@ -44,7 +53,7 @@ function createElementClass() {
         if (!Object.prototype.hasOwnProperty.call(this, name)) continue;
         const value = (this as unknown as Record<string, unknown>)[name];
         delete (this as unknown as Record<string, unknown>)[name];
-        this.#properties[name] = value;
+        this.#properties[name] = typeof value === 'string' ? textAsProp(name, value) : value;
       }
       if (!this.style.display) this.style.display = 'block';
       if (!this.#root) {
@@ -89,10 +98,14 @@ function createElementClass() {
       return this.#properties[name];
     }
 
-    /** Sets a prop as a JavaScript value (undefined: back to the attribute, or the default). */
+    /**
+     * Sets a prop as a JavaScript value (undefined: back to the attribute, or the default). Text is read as the
+     * attribute would be (`element.light = '3,4,5'`): React 19 sets a custom element's props as properties, so JSX
+     * and MDX written with attribute text must mean the same.
+     */
     setProp(name: PropName, value: unknown): void {
       if (value === undefined) delete this.#properties[name];
-      else this.#properties[name] = value;
+      else this.#properties[name] = typeof value === 'string' ? textAsProp(name, value) : value;
       if (this.#root) this.#render();
     }
 
