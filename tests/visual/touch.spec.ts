@@ -1,7 +1,7 @@
 // Proves a figure on a phone respects the page (390 × 844 CSS px, 3 device pixels per px, touch, in headless
 // Chromium through CDP touch events, which scroll the page as a finger does): the figure fits with each viewport at
 // least 160 px wide and nothing sideways; a vertical swipe over it scrolls the page and turns nothing; a sideways drag
-// turns the model and leaves the page where it was; a pinch zooms the figure and not the page; the canvases draw at
+// turns the model and leaves the page where it was; a double tap resets it; a pinch zooms the figure and not the page; the canvases draw at
 // devicePixelRatio capped at 2 unless pixel-ratio says otherwise; the wheel over a figure scrolls the page. It does not
 // test a real phone's browser, nor iOS Safari.
 import { devices, type CDPSession, type Page } from '@playwright/test';
@@ -94,6 +94,16 @@ test.describe('on a 390 px touch phone', () => {
     const [qx, qy] = flatTurn!.replace('flat:', '').split(',').map(Number);
     expect(Math.abs(qy!)).toBeGreaterThan(0.3);
     expect(Math.abs(qx!)).toBeLessThan(0.1);
+  });
+
+  test('a double tap puts the turned model back', async ({ page }) => {
+    await openPhonePage(page);
+    const cdp = await page.context().newCDPSession(page);
+    const [x, y] = await centreOf(page, 'flat');
+    await touchGesture(cdp, [[x - 60, y]], [[x + 60, y]]);
+    await expect.poll(async () => (await stateOf(page)).rotation).toBeDefined();
+    for (let tap = 0; tap < 2; tap++) await touchGesture(cdp, [[x, y]], [[x, y]], 1);
+    await expect.poll(async () => (await stateOf(page)).rotation).toBeUndefined();
   });
 
   test('a pinch zooms the figure, not the page', async ({ page }) => {
