@@ -52,13 +52,17 @@ function drawCases(): Case[] {
     // A uniformly random rotation (Shoemake's method).
     const [a, b, c] = [random(), random(), random()];
     const rotation: [number, number, number, number] = [Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b), Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b), Math.sqrt(a) * Math.sin(2 * Math.PI * c), Math.sqrt(a) * Math.cos(2 * Math.PI * c)];
-    return {
+    const drawn: Case = {
       index,
       mesh: MESHES[Math.floor(random() * MESHES.length)]!,
       pixels: { width: Math.round(between(150, 500)), height: Math.round(between(150, 500)) },
       dpr: random() < 0.35 ? 2 : 1,
       props: { light, material, rotation, zoom: Math.round(between(0.7, 1.5) * 100) / 100 },
     };
+    // Below 160 CSS px a viewport is narrower than the component lays out side by side (it rearranges into rows):
+    // such widths are drawn at the smallest side-by-side width instead (the draws themselves stay as seeded).
+    drawn.pixels.width = Math.max(drawn.pixels.width, 160 * drawn.dpr);
+    return drawn;
   });
 }
 
