@@ -1,12 +1,11 @@
-import type { RootState } from '@react-three/fiber';
-import { useLayoutEffect, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
-import { acquireContext, releaseContext, visibilityChanged, type ContextHolder } from './contextBudget';
-import { Quaternion, Vector3 } from 'three';
+import { useLayoutEffect, useMemo, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
+import { PerspectiveCamera, Quaternion, Scene, Vector3 } from 'three';
 import type { ShadingStore } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import { SceneCanvas } from './SceneCanvas';
-import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
+import { CAMERA, DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
+import { layoutSize } from './layoutSize';
+import { addSharedView, type ViewTarget } from './sharedRenderer';
 import { ViewportScene } from './ViewportScene';
 import { PROP_TABLE } from '../props/propTable';
 
@@ -22,7 +21,7 @@ export interface ViewportProps {
   uniforms: ShadingUniforms;
   /** Called after each frame with the store version it showed. */
   onDrawn: (slot: number, version: number) => void;
-  /** Multisample antialiasing of the canvas. */
+  /** Multisample antialiasing (the page's shared renderer has a context with it and one without). */
   antialias: boolean;
   /** The most device pixels per CSS pixel the canvas draws at. */
   pixelRatio: number;
@@ -76,10 +75,7 @@ const TOUCH_SLOP = 8;
 type Point = { x: number; y: number };
 const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
-const stillStyle: CSSProperties = { position: 'absolute', inset: 0, width: '100%', height: '100%', pointerEvents: 'none' };
-
-/** A context lost for another reason than our own release is replaced by a new canvas after this long. */
-const RESTORE_AFTER_MS = 400;
+const canvasStyle: CSSProperties = { display: 'block', position: 'absolute', left: 0, top: 0 };
 
 const labelStyle: CSSProperties = {
   position: 'absolute',
@@ -106,69 +102,92 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
   const pinch = useRef<{ distance: number; zoom: number } | null>(null);
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
-  const three = useRef<RootState | null>(null);
-  // live: the canvas is mounted. still: the last frame, shown under the canvas (and instead of it when released).
-  const [live, setLive] = useState(false);
-  const [still, setStill] = useState<string | null>(null);
-  // Bumped to replace a canvas whose context was lost and not restored.
-  const [generation, setGeneration] = useState(0);
+  const canvasRef = useRef<HTMLCanvasElement>(null);
+  // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
+  const [target, setTarget] = useState<ViewTarget | null>(null);
+  const [view] = useState(() => {
+    const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
+    camera.position.set(0, 0, CAMERA.distance);
+    return { scene: new Scene(), camera };
+  });
 
-  // A layout effect: a cell already on screen mounts its canvas in the same commit, before the first paint.
+  // A layout effect: a cell already on screen is sized, registered and drawn at the next frame, before any paint of
+  // an empty box.
   useLayoutEffect(() => {
     const cell = cellRef.current;
-    if (!cell) return;
-    const holder: ContextHolder = {
-      visible: false,
-      lastVisible: performance.now(),
-      release: () => {
-        const state = three.current;
-        if (state) {
-          // Draw once more and read it in the same task: the drawing buffer is not preserved between frames.
-          state.gl.render(state.scene, state.camera);
-          setStill(state.gl.domElement.toDataURL('image/png'));
-        }
-        three.current = null;
-        setLive(false);
-        return state ? state.gl.getContext() : null;
-      },
-      grant: () => setLive(true),
+    const canvas = canvasRef.current;
+    if (!cell || !canvas) return;
+    const next: ViewTarget = { canvas, width: 0, height: 0, pixelRatio: 1, visible: true };
+    // The canvas's pixels follow the cell's CSS size times devicePixelRatio, clamped to the pixelRatio prop (below 1
+    // only when the prop asks for less than 1), as three sizes a canvas: floor(CSS size × ratio).
+    const measure = () => {
+      const size = layoutSize(cell);
+      const ratio = Math.min(Math.max(Math.min(1, pixelRatioRef.current), window.devicePixelRatio || 1), pixelRatioRef.current);
+      const width = Math.floor(size.width * ratio);
+      const height = Math.floor(size.height * ratio);
+      canvas.style.width = `${size.width}px`;
+      canvas.style.height = `${size.height}px`;
+      if (width === next.width && height === next.height && ratio === next.pixelRatio) return;
+      // Setting a canvas's size clears it: only when it changes.
+      if (canvas.width !== width) canvas.width = width;
+      if (canvas.height !== height) canvas.height = height;
+      Object.assign(next, { width, height, pixelRatio: ratio });
+      next.requestDraw?.();
     };
-    // On unmount: the budget counts this canvas's context until the browser has lost it.
-    const letGo = () => {
-      const going = three.current ? three.current.gl.getContext() : null;
-      three.current = null;
-      releaseContext(holder, going);
-    };
-    if (typeof IntersectionObserver === 'undefined') {
-      holder.visible = true;
-      if (acquireContext(holder)) setLive(true);
-      return letGo;
-    }
-    // Only viewports on or near the screen hold a context; the margin (half a screen) starts them before they scroll in.
+    measure();
+    measureRef.current = measure;
+    setTarget(next);
+    const resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(measure);
+    resize?.observe(cell);
+    if (typeof IntersectionObserver === 'undefined') return () => resize?.disconnect();
+    // Only viewports on or near the screen draw (the margin, half a screen, draws them before they scroll in); one off
+    // screen keeps its last picture and draws what changed meanwhile when it comes back.
     const rect = cell.getBoundingClientRect();
     const margin = window.innerHeight / 2;
-    if (rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth) {
-      holder.visible = true;
-      holder.lastVisible = performance.now();
-      if (acquireContext(holder)) setLive(true);
-    }
+    next.visible = rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth;
     const observer = new IntersectionObserver(
       (entries) => {
         const entry = entries[entries.length - 1];
         if (!entry) return;
-        holder.visible = entry.isIntersecting;
-        holder.lastVisible = performance.now();
-        if (holder.visible && acquireContext(holder)) setLive(true);
-        if (!holder.visible) visibilityChanged();
+        next.visible = entry.isIntersecting;
+        if (next.visible) next.requestDraw?.();
       },
       { rootMargin: '50% 0px 50% 0px' },
     );
     observer.observe(cell);
     return () => {
       observer.disconnect();
-      letGo();
+      resize?.disconnect();
     };
   }, []);
+  const pixelRatioRef = useRef(pixelRatio);
+  pixelRatioRef.current = pixelRatio;
+  const measureRef = useRef<(() => void) | null>(null);
+  useLayoutEffect(() => measureRef.current?.(), [pixelRatio]);
+
+  // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
+  const content = useMemo(
+    () => target && <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} target={target} />,
+    [model, slot, store, uniforms, onDrawn, target],
+  );
+  const shared = useRef<{ entry: ReturnType<typeof addSharedView>; content: ReactNode } | null>(null);
+  const contentRef = useRef(content);
+  contentRef.current = content;
+  useLayoutEffect(() => {
+    if (!target) return;
+    const registered = { entry: addSharedView(antialias, { ...view, target, content: contentRef.current }), content: contentRef.current };
+    shared.current = registered;
+    return () => {
+      shared.current = null;
+      registered.entry.remove();
+    };
+  }, [antialias, target, view]);
+  useLayoutEffect(() => {
+    const registered = shared.current;
+    if (!registered || !target || registered.content === content) return;
+    registered.content = content;
+    registered.entry.update({ ...view, target, content });
+  }, [content, target, view]);
 
   /** The distance between the first two pointers down. */
   const spread = () => {
@@ -235,7 +254,6 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
     <div
       ref={cellRef}
       data-shading={model}
-      data-live={live ? 'true' : 'false'}
       style={{ ...cellStyle, ...layoutStyle, background }}
       onPointerDown={onPointerDown}
       onPointerMove={onPointerMove}
@@ -244,35 +262,12 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
       onDoubleClick={() => store.resetRotation(slot)}
       onKeyDown={onKeyDown}
     >
-      {still && <img src={still} alt="" style={stillStyle} draggable={false} />}
-      {live && (
-      <SceneCanvas
-        key={generation}
-        antialias={antialias}
-        pixelRatio={pixelRatio}
-        onCreated={(state) => {
-          three.current = state;
-          const canvas = state.gl.domElement;
-          canvas.tabIndex = 0;
-          canvas.setAttribute('aria-label', `${label} viewport: drag or use the arrow keys to rotate, double-click to reset`);
-          // A context lost while this canvas is still ours (a driver reset, WEBGL_lose_context) is restored by three
-          // when the browser allows; if it is not within RESTORE_AFTER_MS, a fresh canvas replaces this one.
-          let timer = 0;
-          canvas.addEventListener('webglcontextlost', () => {
-            window.clearTimeout(timer);
-            timer = window.setTimeout(() => {
-              if (three.current === state && canvas.isConnected) setGeneration((g) => g + 1);
-            }, RESTORE_AFTER_MS);
-          });
-          canvas.addEventListener('webglcontextrestored', () => {
-            window.clearTimeout(timer);
-            state.invalidate();
-          });
-        }}
-      >
-        <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} />
-      </SceneCanvas>
-      )}
+      <canvas
+        ref={canvasRef}
+        style={canvasStyle}
+        tabIndex={0}
+        aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click to reset`}
+      />
       <span style={labelStyle} aria-hidden="true">
         {SHADING_MODEL_LABELS[model]}
       </span>

@@ -25,8 +25,9 @@ import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingModel } from '../core/shadingModels';
 import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import { captureViewport, fitToDrawingBuffer } from './captureViewport';
-import { shaderFailure } from './shaderFailure';
+import { captureViewport, fitCamera } from './captureViewport';
+import { failedProgramOf, shaderFailure } from './shaderFailure';
+import { drawView, type ViewTarget } from './sharedRenderer';
 import type { StudentMaterial } from '../programs/StudentMaterial';
 import { CAMERA } from '../core/viewConstants';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
@@ -43,6 +44,8 @@ export interface ViewportSceneProps {
   uniforms: ShadingUniforms;
   /** Called after each frame with the store version the frame showed. */
   onDrawn: (slot: number, version: number) => void;
+  /** The viewport's canvas, size and visibility. */
+  target: ViewTarget;
 }
 
 type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
@@ -106,12 +109,13 @@ function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
 }
 
 /**
- * The contents of one canvas: the shared geometry under this viewport's rotation, drawn with this model's
- * `ShaderMaterial` (ours, or the user's own shaders), plus the debug overlays. Everything is written imperatively
- * from the store, and a frame is requested only when the store changes, so sliders and drags never re-render React.
- * Nothing here outlives the canvas: what must survive a remount (debug views, shader errors) is in the store.
+ * The contents of one viewport, a portal in the page's shared renderer: the instance's geometry under this viewport's
+ * rotation, drawn with this model's `ShaderMaterial` (ours, or the user's own shaders), plus the debug overlays.
+ * Everything is written imperatively from the store, and the viewport draws only when the store changed (or its
+ * canvas did), so sliders and drags never re-render React and a change redraws only the viewports it affects.
+ * Nothing here outlives the viewport: what must survive a remount (debug views, shader errors) is in the store.
  */
-export function ViewportScene({ model, slot, store, uniforms, onDrawn }: ViewportSceneProps) {
+export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }: ViewportSceneProps) {
   const gl = useThree((three) => three.gl);
   const scene = useThree((three) => three.scene);
   const camera = useThree((three) => three.camera);
@@ -122,6 +126,20 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   // The student program's material in this canvas, made when its prepared program changes; `waiting` while its code loads.
   const student = useRef<StudentMaterial | null>(null);
   const waiting = useRef(false);
+  // Whether the picture in the target's canvas is older than the store (or the canvas was resized or cleared).
+  const dirty = useRef(true);
+  const clearColor = useMemo(() => new Color(), []);
+
+  useLayoutEffect(() => {
+    target.requestDraw = () => {
+      dirty.current = true;
+      invalidate();
+    };
+    target.requestDraw();
+    return () => {
+      target.requestDraw = undefined;
+    };
+  }, [target, invalidate]);
 
   // The materials are this canvas's own; the shared geometry is disposed by its owner, once, for all canvases.
   useEffect(
@@ -134,7 +152,6 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
   );
 
   useLayoutEffect(() => {
-    const clearColor = new Color();
     // Bound uniforms are written before each draw, from the object's and the camera's matrices of that draw; the
     // drawables have this hook only while a student program draws them (anything else sees three's own).
     const writeBound: Object3D['onBeforeRender'] = function (this: Object3D, ...args) {
@@ -156,7 +173,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       if (waiting.current) {
         void loadStudentMaterials().then(() => {
           sync(store.getState());
-          invalidate();
+          target.requestDraw?.();
         });
       }
       const own = student.current;
@@ -208,42 +225,43 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
         camera.updateProjectionMatrix();
       }
       // Colour values are taken as written: the canvas is linear, so three converts nothing.
-      gl.setClearColor(clearColor.setRGB(...state.background), 1);
+      clearColor.setRGB(...state.background);
     };
     sync(store.getState());
-    invalidate();
+    target.requestDraw?.();
     return store.subscribe((state, previous) => {
       if (state.version === previous.version) return;
       sync(state);
-      invalidate();
+      target.requestDraw?.();
     });
-  }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, gl, invalidate]);
+  }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, clearColor, target, invalidate]);
 
-  // A program that does not compile or link comes here instead of three's console.error: the driver's logs become a
-  // ShaderCompileError in the store, which the viewport shows and onError receives; the mesh is hidden from then on,
-  // so the failed program is used for one frame only.
-  useEffect(() => {
-    const debug = gl.debug;
-    const previous = debug.onShaderError;
-    debug.onShaderError = (context, program, vertexShader, fragmentShader) => {
-      const state = store.getState();
-      const prepared = state.studentShaders[model];
-      const error = shaderFailure(model, prepared, context as WebGL2RenderingContext, program, vertexShader, fragmentShader);
-      // Our own shaders failing is a bug of this package, and must not pass silently.
-      if (!prepared) console.error(`shading-viewports: the built-in ${model} shader failed\n${error.message}`);
-      if (state.shaderErrors[model] === undefined) store.change({ shaderErrors: { ...state.shaderErrors, [model]: error } });
-    };
-    return () => {
-      debug.onShaderError = previous;
-    };
-  }, [gl, store, model]);
+  /**
+   * A program that does not compile or link is reported by three to the shared renderer (recordShaderFailure), once
+   * per page; after each draw, the view looks whether its material's program is one of them. The driver's logs become
+   * a ShaderCompileError in the store, which the viewport shows and onError receives; the mesh is hidden from then
+   * on, so the failed program is used for one frame only.
+   */
+  function checkShaderFailure(renderer: WebGLRenderer, material: object) {
+    const logs = failedProgramOf(renderer, material);
+    const state = store.getState();
+    if (!logs || state.shaderErrors[model] !== undefined) return;
+    const prepared = state.studentShaders[model];
+    const error = shaderFailure(model, prepared, logs);
+    // Our own shaders failing is a bug of this package, and must not pass silently.
+    if (!prepared) console.error(`shading-viewports: the built-in ${model} shader failed\n${error.message}`);
+    store.change({ shaderErrors: { ...state.shaderErrors, [model]: error } });
+  }
 
   // The export draws this viewport again into a render target of the asked size and reads it back at once (the
   // canvas itself keeps no picture: preserveDrawingBuffer is off). The same picture answers a capture event on the
   // canvas (readViewportPixels of shading-viewports/testing).
   useEffect(() => {
-    const capture = (scale: number) => captureViewport(gl, scene, camera, uniforms, scale);
-    const canvas = gl.domElement;
+    const capture = (scale: number) => {
+      gl.setClearColor(clearColor, 1);
+      return captureViewport(gl, scene, camera, uniforms, target, scale);
+    };
+    const canvas = target.canvas;
     const answer = (event: Event) => {
       const request = (event as CustomEvent<CaptureRequest>).detail;
       try {
@@ -259,16 +277,20 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn }: Viewpor
       canvas.removeEventListener(CAPTURE_EVENT, answer);
       unregister();
     };
-  }, [store, slot, gl, scene, camera, uniforms]);
+  }, [store, slot, gl, scene, camera, uniforms, target, clearColor]);
 
-  // Priority 1 takes over rendering, so the frame can report which version of the store it drew (read before the
-  // render: a shader error found while drawing makes a newer version, which this frame does not show).
+  // Priority 1 takes over rendering: each frame of the shared renderer, the views that are out of date and on screen
+  // draw. The frame reports which version of the store it drew (read before the draw: a shader error found while
+  // drawing makes a newer version, which this frame does not show).
   useFrame((three) => {
+    if (!dirty.current || !target.visible || target.width <= 0 || target.height <= 0 || three.gl.getContext().isContextLost()) return;
+    dirty.current = false;
     const version = store.getState().version;
-    const canvas = three.gl.domElement;
-    fitToDrawingBuffer(three.gl, three.camera, canvas.width, canvas.height);
+    fitCamera(three.camera, target.width, target.height);
     checkStudentProgram(three.gl, three.camera);
-    three.gl.render(three.scene, three.camera);
+    three.gl.setClearColor(clearColor, 1);
+    drawView(three.gl, three.scene, three.camera, target);
+    checkShaderFailure(three.gl, drawables[store.getState().mode].material);
     if (!waiting.current) onDrawn(slot, version);
   }, 1);
 

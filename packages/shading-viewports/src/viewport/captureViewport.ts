@@ -1,16 +1,14 @@
 import { PerspectiveCamera, WebGLRenderTarget, type Camera, type Scene, type WebGLRenderer } from 'three';
 import type { CapturedImage } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
+import type { ViewTarget } from './sharedRenderer';
 
 /**
- * Draws into exactly the pixels the canvas has. three sizes the canvas to floor(CSS size × pixel ratio) but the
- * viewport to round(CSS size × pixel ratio), and r3f gives the camera the CSS aspect: at a fractional CSS size the
- * picture was shifted by up to half a pixel and cut at one side. Here the viewport is the drawing buffer, and the
- * aspect is that of its pixels, so the picture is the one the reference renderer draws at the canvas's resolution.
+ * Gives the camera the aspect of the picture's pixels, so the picture is the one the reference renderer draws at
+ * the canvas's resolution (the canvas's pixels are floor(CSS size × pixel ratio), whose aspect can differ from the
+ * CSS box's by a fraction of a pixel).
  */
-export function fitToDrawingBuffer(gl: WebGLRenderer, camera: Camera, width: number, height: number): void {
-  const ratio = gl.getPixelRatio();
-  gl.setViewport(0, 0, width / ratio, height / ratio);
+export function fitCamera(camera: Camera, width: number, height: number): void {
   if (camera instanceof PerspectiveCamera && camera.aspect !== width / height) {
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
@@ -18,12 +16,13 @@ export function fitToDrawingBuffer(gl: WebGLRenderer, camera: Camera, width: num
 }
 
 /**
- * Draws the viewport again into a render target of `scale` × its canvas resolution and reads it back at once (the
- * canvas itself keeps no picture: preserveDrawingBuffer is off), with the canvas's antialiasing.
+ * Draws the viewport again into a render target of `scale` × its canvas resolution and reads it back at once, with
+ * the antialiasing of the renderer's context.
  */
-export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera, uniforms: ShadingUniforms, scale: number): CapturedImage {
-  const width = Math.max(1, Math.round(gl.domElement.width * scale));
-  const height = Math.max(1, Math.round(gl.domElement.height * scale));
+export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera, uniforms: ShadingUniforms, view: ViewTarget, scale: number): CapturedImage {
+  if (view.width <= 0 || view.height <= 0) throw new RangeError('The viewport has no size yet: it is not laid out');
+  const width = Math.max(1, Math.round(view.width * scale));
+  const height = Math.max(1, Math.round(view.height * scale));
   const limit = gl.capabilities.maxTextureSize;
   if (width > limit || height > limit) {
     throw new RangeError(`toPNG: a ${width} x ${height} picture is larger than this GPU draws (${limit} pixels a side); use a smaller scale`);
@@ -36,7 +35,7 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
   try {
     // Points are sized in pixels: scale them with the picture.
     uniforms.uPointSize.value = drawnSize * scale;
-    fitToDrawingBuffer(gl, camera, width, height);
+    fitCamera(camera, width, height);
     gl.setRenderTarget(target);
     gl.render(scene, camera);
     gl.readRenderTargetPixels(target, 0, 0, width, height, data);
@@ -44,11 +43,11 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
     uniforms.uPointSize.value = drawnSize;
     gl.setRenderTarget(previousTarget);
     target.dispose();
-    fitToDrawingBuffer(gl, camera, gl.domElement.width, gl.domElement.height);
+    fitCamera(camera, view.width, view.height);
   }
   // WebGL reads the bottom row first.
   const image = new Uint8ClampedArray(width * height * 4);
   const row = width * 4;
   for (let y = 0; y < height; y++) image.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
-  return { width, height, data: image, pixelRatio: gl.getPixelRatio() * scale };
+  return { width, height, data: image, pixelRatio: view.pixelRatio * scale };
 }

@@ -1,35 +1,55 @@
+import type { WebGLRenderer } from 'three';
 import type { ShadingModel } from '../core/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import { SHADER_SOURCES } from '../programs/shaderSources';
 import { describeShaderFailure, type PreparedShader } from '../programs/studentShaders';
+
+/** What the driver said of a program that did not compile or link, read when three reported it. */
+export interface ShaderLogs {
+  vertex: { compiled: boolean; log: string; source: string };
+  fragment: { compiled: boolean; log: string; source: string };
+  program: string;
+}
+
+// Programs are shared by every viewport on the page that compiles the same text, and three checks each once: what it
+// found is kept here for all of them (the shader objects are deleted right after the check).
+const failed = new WeakMap<WebGLProgram, ShaderLogs>();
+
+/** For `renderer.debug.onShaderError`: keeps the logs of a program that did not compile or link. */
+export function recordShaderFailure(context: WebGLRenderingContext, program: WebGLProgram, vertexShader: WebGLShader, fragmentShader: WebGLShader): void {
+  const stage = (shader: WebGLShader) => ({
+    compiled: !!context.getShaderParameter(shader, context.COMPILE_STATUS),
+    log: context.getShaderInfoLog(shader) ?? '',
+    source: context.getShaderSource(shader) ?? '',
+  });
+  failed.set(program, { vertex: stage(vertexShader), fragment: stage(fragmentShader), program: context.getProgramInfoLog(program) ?? '' });
+}
+
+/** The part of three's per-material record that says which program a material was compiled to. */
+interface MaterialProperties {
+  currentProgram?: { program: WebGLProgram };
+}
+
+/** The logs of the program `material` was compiled to, when it failed; undefined when it works or is not compiled yet. */
+export function failedProgramOf(renderer: WebGLRenderer, material: object): ShaderLogs | undefined {
+  const program = (renderer.properties.get(material) as MaterialProperties).currentProgram?.program;
+  return program ? failed.get(program) : undefined;
+}
 
 /**
  * The ShaderCompileError of a program that did not compile or link, from the driver's logs: what failed, the log
  * with line numbers counted in the user's own text, and the lines it points at. `prepared` is the student program
  * the viewport compiled, or undefined for our own shaders.
  */
-export function shaderFailure(
-  model: ShadingModel,
-  prepared: PreparedShader | undefined,
-  context: WebGL2RenderingContext,
-  program: WebGLProgram,
-  vertexShader: WebGLShader,
-  fragmentShader: WebGLShader,
-): ShaderCompileError {
+export function shaderFailure(model: ShadingModel, prepared: PreparedShader | undefined, logs: ShaderLogs): ShaderCompileError {
   const original = prepared?.original ?? SHADER_SOURCES[model];
   // A complete program is compiled with three's #version and #define lines in front: the driver counts them too.
-  const lineOffset = (shader: WebGLShader, own: string | undefined) => {
-    const full = context.getShaderSource(shader) ?? '';
-    return own !== undefined && full.endsWith(own) ? full.slice(0, full.length - own.length).split('\n').length - 1 : 0;
-  };
+  const lineOffset = (full: string, own: string | undefined) =>
+    own !== undefined && full.endsWith(own) ? full.slice(0, full.length - own.length).split('\n').length - 1 : 0;
   const failures: { stage: 'vertex' | 'fragment' | 'link'; log: string; offset: number }[] = [];
-  if (!context.getShaderParameter(vertexShader, context.COMPILE_STATUS)) {
-    failures.push({ stage: 'vertex', log: context.getShaderInfoLog(vertexShader) ?? '', offset: lineOffset(vertexShader, prepared?.vertexShader) });
-  }
-  if (!context.getShaderParameter(fragmentShader, context.COMPILE_STATUS)) {
-    failures.push({ stage: 'fragment', log: context.getShaderInfoLog(fragmentShader) ?? '', offset: lineOffset(fragmentShader, prepared?.fragmentShader) });
-  }
-  if (failures.length === 0) failures.push({ stage: 'link', log: context.getProgramInfoLog(program) ?? '', offset: 0 });
+  if (!logs.vertex.compiled) failures.push({ stage: 'vertex', log: logs.vertex.log, offset: lineOffset(logs.vertex.source, prepared?.vertexShader) });
+  if (!logs.fragment.compiled) failures.push({ stage: 'fragment', log: logs.fragment.log, offset: lineOffset(logs.fragment.source, prepared?.fragmentShader) });
+  if (failures.length === 0) failures.push({ stage: 'link', log: logs.program, offset: 0 });
   const complete = prepared?.complete;
   const message = failures
     .map((f) => describeShaderFailure(model, f.stage, f.log, original, complete ? { lineOffset: f.offset, version: complete.version } : undefined))

@@ -1,0 +1,195 @@
+import { createPortal, createRoot, type ReconcilerRoot } from '@react-three/fiber';
+import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
+import { recordShaderFailure } from './shaderFailure';
+import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
+
+/**
+ * One WebGL context per page (two at most: with and without antialiasing) draws every viewport of every instance.
+ * Each context is an r3f root on a canvas that is never in the document; each viewport is a portal into it with its
+ * own scene and camera, and copies its frame into the 2D canvas it shows (drawImage, in the same task as the draw).
+ * A mesh drawn by several viewports is uploaded once, and a program is compiled once per page per shader text.
+ */
+
+/** Where one viewport's picture goes: its visible 2D canvas, its size in device pixels, and whether it is on screen. */
+export interface ViewTarget {
+  /** The canvas in the viewport's cell, which receives each frame. */
+  canvas: HTMLCanvasElement;
+  /** The picture's size in device pixels (the canvas's own width and height); 0 before the cell has a size. */
+  width: number;
+  height: number;
+  /** Device pixels per CSS pixel the picture is drawn at. */
+  pixelRatio: number;
+  /** Whether the cell is on or near the screen: only then does it draw. */
+  visible: boolean;
+  /** Set by the view's scene: draws it again at the next frame (when visible). */
+  requestDraw?: () => void;
+}
+
+/** One viewport in the shared root: what it draws (a portal's contents) into which scene, seen by which camera. */
+export interface SharedView {
+  scene: Scene;
+  camera: Camera;
+  target: ViewTarget;
+  /** The r3f elements of the view, rendered inside the shared root. */
+  content: ReactNode;
+}
+
+/** A page-wide context: its r3f root, its views, and who listens for changes of their list. */
+interface SharedContext {
+  antialias: boolean;
+  canvas: HTMLCanvasElement;
+  root: ReconcilerRoot<HTMLCanvasElement>;
+  views: Map<number, SharedView>;
+  list: [number, SharedView][];
+  listeners: Set<() => void>;
+  gl: WebGLRenderer | null;
+  closeTimer: number;
+}
+
+/** A context lost for another reason than our own release is replaced by a new one after this long. */
+const RESTORE_AFTER_MS = 400;
+/** A context with no views left is released after this long (a remount in between keeps it). */
+const RELEASE_AFTER_MS = 1000;
+
+const contexts = new Map<boolean, SharedContext>();
+let nextId = 1;
+
+/**
+ * Adds a view to the page's shared context for `antialias`; the returned functions update its contents and remove
+ * it. The context is made with the first view and released a little after its last one goes.
+ */
+export function addSharedView(antialias: boolean, view: SharedView): { update(view: SharedView): void; remove(): void } {
+  const id = nextId++;
+  let context = contextFor(antialias);
+  context.views.set(id, view);
+  changed(context);
+  return {
+    update(next) {
+      context = contextFor(antialias);
+      context.views.set(id, next);
+      changed(context);
+    },
+    remove() {
+      const current = contexts.get(antialias);
+      if (!current?.views.delete(id)) return;
+      changed(current);
+      if (current.views.size === 0) current.closeTimer = window.setTimeout(() => close(current), RELEASE_AFTER_MS);
+    },
+  };
+}
+
+function changed(context: SharedContext): void {
+  context.list = [...context.views];
+  for (const listener of context.listeners) listener();
+}
+
+function contextFor(antialias: boolean): SharedContext {
+  const existing = contexts.get(antialias);
+  if (existing) {
+    window.clearTimeout(existing.closeTimer);
+    return existing;
+  }
+  const canvas = document.createElement('canvas');
+  // r3f makes a THREE.Clock for each root, which three reports as deprecated; the package's roots say nothing.
+  const previous = getConsoleFunction();
+  setConsoleFunction((kind, message, ...rest) => {
+    if (/^THREE\.Clock:/.test(message)) return;
+    if (previous) previous(kind, message, ...rest);
+    else console[kind](message, ...rest);
+  });
+  let root: ReconcilerRoot<HTMLCanvasElement>;
+  try {
+    root = createRoot(canvas);
+  } finally {
+    setConsoleFunction(previous as Parameters<typeof setConsoleFunction>[0]);
+  }
+  const context: SharedContext = { antialias, canvas, root, views: new Map(), list: [], listeners: new Set(), gl: null, closeTimer: 0 };
+  contexts.set(antialias, context);
+  void root
+    .configure({
+      gl: { antialias },
+      dpr: 1,
+      frameloop: 'demand',
+      flat: true,
+      linear: true,
+      size: { width: 1, height: 1, top: 0, left: 0 },
+      onCreated: (state) => {
+        context.gl = state.gl;
+        // Each view sets its own viewport and scissor box before it draws.
+        state.gl.setScissorTest(true);
+        state.gl.debug.onShaderError = recordShaderFailure;
+        watchContextLoss(context, state.gl);
+      },
+    })
+    .then(() => root.render(<SharedViews context={context} />));
+  return context;
+}
+
+/** Releases a context that has no views: r3f's unmount frees the renderer and loses the context. */
+function close(context: SharedContext): void {
+  if (context.views.size > 0 || contexts.get(context.antialias) !== context) return;
+  contexts.delete(context.antialias);
+  context.root.unmount();
+}
+
+/**
+ * three restores a lost context when the browser allows it, and every view draws again then; a context that is not
+ * back within RESTORE_AFTER_MS is replaced by a new one, into which the same views are rendered.
+ */
+function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
+  let timer = 0;
+  const canvas = gl.domElement;
+  canvas.addEventListener('webglcontextlost', () => {
+    window.clearTimeout(timer);
+    timer = window.setTimeout(() => {
+      if (contexts.get(context.antialias) !== context || !gl.getContext().isContextLost()) return;
+      contexts.delete(context.antialias);
+      const views = [...context.views.values()];
+      context.root.unmount();
+      const replacement = contextFor(context.antialias);
+      // The views keep their ids' order; their scenes are mounted again into the new root.
+      for (const [id, view] of context.views) replacement.views.set(id, view);
+      changed(replacement);
+      for (const view of views) view.target.requestDraw?.();
+    }, RESTORE_AFTER_MS);
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    window.clearTimeout(timer);
+    for (const view of context.views.values()) view.target.requestDraw?.();
+  });
+}
+
+/** The shared root's contents: a portal per view, each with the view's scene and camera. */
+function SharedViews({ context }: { context: SharedContext }) {
+  const list = useSyncExternalStore(
+    (listener) => {
+      context.listeners.add(listener);
+      return () => context.listeners.delete(listener);
+    },
+    () => context.list,
+  );
+  return (
+    <>
+      {list.map(([id, view]) => (
+        <Fragment key={id}>{createPortal(view.content, view.scene, { camera: view.camera as never })}</Fragment>
+      ))}
+    </>
+  );
+}
+
+/**
+ * Draws `scene` into the bottom-left `target.width` × `target.height` pixels of the shared canvas and copies them to
+ * the target's canvas, in the same task (the shared drawing buffer is not preserved between frames).
+ */
+export function drawView(gl: WebGLRenderer, scene: Scene, camera: Camera, target: ViewTarget): void {
+  const { width, height } = target;
+  const shared = gl.domElement;
+  if (shared.width < width || shared.height < height) gl.setSize(Math.max(shared.width, width), Math.max(shared.height, height), false);
+  gl.setViewport(0, 0, width, height);
+  gl.setScissor(0, 0, width, height);
+  gl.render(scene, camera);
+  const context = target.canvas.getContext('2d');
+  if (!context) return;
+  context.globalCompositeOperation = 'copy';
+  context.drawImage(shared, 0, shared.height - height, width, height, 0, 0, width, height);
+}
