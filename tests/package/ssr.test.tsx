@@ -13,13 +13,15 @@ describe('the package in Node', () => {
     expect(typeof document).toBe('undefined');
   });
 
-  it('imports and renders to a string without throwing; canvases start on the client', async () => {
+  it('imports and renders to a string without throwing; each viewport has its canvas, drawn on the client', async () => {
     const { ShadingViewports } = await import('shading-viewports');
     const html = renderToString(createElement(ShadingViewports, { mesh: 'sphere' }));
     expect(html).toContain('data-shading-viewports');
     expect(html).toContain('data-ready="false"');
     expect(html).toMatch(/data-shading="flat"[\s\S]*data-shading="gouraud"[\s\S]*data-shading="phong"/);
-    expect(html).not.toContain('<canvas');
+    // One plain canvas per viewport, focusable and labelled from the first paint; the shared WebGL renderer that
+    // fills them exists only in the browser.
+    expect(html.match(/<canvas[^>]*tabindex="0"[^>]*aria-label="(Flat|Gouraud|Phong) shading viewport[^"]*"/g)).toHaveLength(3);
   });
 
   it('marks the entry as a client component for React Server Components', () => {

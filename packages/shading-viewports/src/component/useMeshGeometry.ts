@@ -1,7 +1,9 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
-import { disposeNormalizedMesh, type ShadingStore } from '../store/createShadingStore';
+import type { NormalizedMesh, ShadingStore } from '../store/createShadingStore';
+import { holdMesh, sharedMeshKey, type MeshHold } from './sharedMeshes';
 import { loadMesh, type LoadMeshOptions, type MeshSource } from '../mesh/loadMesh';
 import { MeshError } from '../mesh/MeshError';
+import type { BufferGeometry } from 'three';
 
 /** How far a load has come: bytes downloaded, then parsing. */
 export interface MeshProgress {
@@ -13,10 +15,22 @@ export interface MeshProgress {
 /** Where the instance's mesh stands: still coming, shown, or refused with an error. */
 export type MeshStatus = { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
 
+/** The mesh centred and scaled to the unit sphere; a mesh without extent is refused. */
+function normalize(geometry: BufferGeometry): NormalizedMesh {
+  geometry.computeBoundingSphere();
+  const sphere = geometry.boundingSphere;
+  if (!sphere || !(sphere.radius > 0) || !Number.isFinite(sphere.radius)) {
+    geometry.dispose();
+    throw new MeshError('MESH_EMPTY', 'The mesh has no extent: all its vertices are at one point');
+  }
+  return { geometry, center: sphere.center.clone(), scale: 1 / sphere.radius };
+}
+
 /**
- * Loads `source` into one geometry (with `options`, which must be the same object until one of them changes) for all viewports of the instance and puts it, normalised, into the store.
- * A newer `source` cancels the load in flight (the last one wins); the previous geometry stays on screen until the
- * new one is ready and is disposed once, by this hook, when replaced or on unmount.
+ * Loads `source` into one geometry (with `options`, which must be the same object until one of them changes) for all
+ * viewports of the instance and puts it, normalised, into the store; a source named by a string is loaded once per
+ * page for every instance that shows it (sharedMeshes.ts). A newer `source` cancels the load in flight (the last one
+ * wins); the previous geometry stays on screen until the new one is ready and is released when replaced or on unmount.
  */
 export function useMeshGeometry(
   source: MeshSource | undefined,
@@ -27,6 +41,8 @@ export function useMeshGeometry(
   const [status, setStatus] = useState<MeshStatus>({ state: 'loading' });
   const onErrorRef = useRef(onError);
   onErrorRef.current = onError;
+  // The hold on the mesh in the store, released when another replaces it or the instance unmounts.
+  const held = useRef<MeshHold | null>(null);
 
   // Marks the picture stale in the same commit as the prop change, before any frame can report it as current.
   useLayoutEffect(() => {
@@ -54,24 +70,18 @@ export function useMeshGeometry(
         if (pending && !controller.signal.aborted) setStatus((s) => (s.state === 'loading' ? { state: 'loading', progress: pending ?? undefined } : s));
       });
     };
-    loadMesh(source, { ...options, signal: controller.signal, onProgress }).then(
-      (geometry) => {
-        if (controller.signal.aborted) {
-          geometry.dispose();
-          return;
-        }
-        geometry.computeBoundingSphere();
-        const sphere = geometry.boundingSphere;
-        if (!sphere || !(sphere.radius > 0) || !Number.isFinite(sphere.radius)) {
-          geometry.dispose();
-          const error = new MeshError('MESH_EMPTY', 'The mesh has no extent: all its vertices are at one point');
-          setStatus({ state: 'error', error });
-          onErrorRef.current(error);
-          return;
-        }
-        const previous = store.getState().mesh;
-        store.change({ mesh: { geometry, center: sphere.center.clone(), scale: 1 / sphere.radius }, meshPending: false });
-        if (previous) disposeNormalizedMesh(previous);
+    const load = (signal: AbortSignal, progress: (p: MeshProgress) => void) =>
+      loadMesh(source, { ...options, signal, onProgress: progress }).then(normalize);
+    const hold = holdMesh(typeof source === 'string' ? sharedMeshKey(source, options) : null, load, onProgress);
+    let shown = false;
+    hold.mesh.then(
+      (mesh) => {
+        if (controller.signal.aborted) return;
+        shown = true;
+        const previous = held.current;
+        held.current = hold;
+        store.change({ mesh, meshPending: false });
+        previous?.release();
         setStatus({ state: 'ready' });
       },
       (reason: unknown) => {
@@ -83,15 +93,16 @@ export function useMeshGeometry(
     );
     return () => {
       controller.abort();
+      if (!shown) hold.release();
       cancelAnimationFrame(frame);
     };
   }, [source, options, store]);
 
-  // The geometry belongs to this instance: free it, in every canvas at once, when the instance goes away.
+  // The mesh is released when the instance goes away: freed when no other instance on the page shows it.
   useEffect(
     () => () => {
-      const { mesh } = store.getState();
-      if (mesh) disposeNormalizedMesh(mesh);
+      held.current?.release();
+      held.current = null;
     },
     [store],
   );

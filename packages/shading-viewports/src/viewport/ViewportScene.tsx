@@ -1,35 +1,15 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
-import {
-  BufferAttribute,
-  BufferGeometry,
-  Color,
-  GLSL3,
-  Group,
-  Line,
-  LineBasicMaterial,
-  LineSegments,
-  Mesh,
-  Object3D,
-  PerspectiveCamera,
-  Points,
-  ShaderMaterial,
-  Sprite,
-  SpriteMaterial,
-  type Camera,
-  type WebGLRenderer,
-} from 'three';
+import { buildScene, type Drawable } from './buildScene';
+import { BufferAttribute, Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
 import { modeGeometry, type ShadingState, type ShadingStore } from '../store/createShadingStore';
-import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
-import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingModel } from '../core/shadingModels';
-import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import { RENDER_MODES } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { captureViewport, fitCamera } from './captureViewport';
 import { failedProgramOf, shaderFailure } from './shaderFailure';
-import { drawView, type ViewTarget } from './sharedRenderer';
+import { drawView, requestFrame, type ViewTarget } from './sharedRenderer';
 import type { StudentMaterial } from '../programs/StudentMaterial';
-import { CAMERA } from '../core/viewConstants';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 
 /** Props of the scene inside one viewport's canvas. */
@@ -48,64 +28,12 @@ export interface ViewportSceneProps {
   target: ViewTarget;
 }
 
-type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
-
 // Student programs' materials are code an app without the `shaders` prop never runs: loaded on first use, once a page.
 let studentMaterials: typeof import('../programs/StudentMaterial') | null = null;
 let loadingStudentMaterials: Promise<unknown> | null = null;
 function loadStudentMaterials(): Promise<unknown> {
   loadingStudentMaterials ??= import('../programs/StudentMaterial').then((module) => (studentMaterials = module));
   return loadingStudentMaterials;
-}
-
-/** The three objects and materials of one canvas, made once per model. */
-function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
-  const shaderMaterial = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
-  shaderMaterial.name = `shading-viewports/${model}`;
-  // The shaders write final colours: no tone mapping and no output colour conversion.
-  shaderMaterial.toneMapped = false;
-  // Used only while the wireframe overlay is on: the triangles move back a little in depth, so their own edges,
-  // drawn at the same depth, win the depth test.
-  shaderMaterial.polygonOffsetFactor = 1;
-  shaderMaterial.polygonOffsetUnits = 1;
-  // One object per render mode, all drawing the shared geometries with this canvas's material.
-  const byMode: Record<RenderMode, Drawable> = {
-    triangles: new Mesh(new BufferGeometry(), shaderMaterial),
-    lines: new LineSegments(new BufferGeometry(), shaderMaterial),
-    points: new Points(new BufferGeometry(), shaderMaterial),
-  };
-  // The debug overlays draw plain colours, taken as written (the canvas is linear, colour values are linear).
-  const wireframeMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.wireframe), toneMapped: false });
-  const wireframe = new LineSegments(new BufferGeometry(), wireframeMaterial);
-  const lightMaterial = new SpriteMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), sizeAttenuation: false, toneMapped: false });
-  const lightLineMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), toneMapped: false });
-  // Without size attenuation a sprite's scale is its size at eye distance 1, so its height on screen is
-  // scale * (1 / tan(fov / 2)) / 2 of the viewport's: the same fraction of the picture whatever its resolution.
-  const marker = new Sprite(lightMaterial);
-  marker.scale.setScalar(2 * LIGHT_MARKER_SIZE * Math.tan(((CAMERA.fov / 2) * Math.PI) / 180));
-  const lightLineGeometry = new BufferGeometry();
-  lightLineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6), 3));
-  const lightLine = new Line(lightLineGeometry, lightLineMaterial);
-  lightLine.frustumCulled = false;
-  const light = new Group();
-  light.add(marker, lightLine);
-  light.visible = false;
-
-  // root ⊃ light (world space) and rotation (per viewport) ∘ scale (the `scale` prop) ∘ normalisation (on each drawable)
-  const root = new Group();
-  const rotationGroup = new Group();
-  const userScale = new Group();
-  root.add(rotationGroup, light);
-  rotationGroup.add(userScale);
-  for (const drawable of [...Object.values(byMode), wireframe]) {
-    drawable.visible = false;
-    userScale.add(drawable);
-  }
-  const dispose = () => {
-    for (const material of [shaderMaterial, wireframeMaterial, lightMaterial, lightLineMaterial]) material.dispose();
-    lightLineGeometry.dispose();
-  };
-  return { root, group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial, wireframe, light, marker, lightLine, dispose };
 }
 
 /**
@@ -119,7 +47,6 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }:
   const gl = useThree((three) => three.gl);
   const scene = useThree((three) => three.scene);
   const camera = useThree((three) => three.camera);
-  const invalidate = useThree((three) => three.invalidate);
 
   const parts = useMemo(() => buildScene(model, uniforms), [model, uniforms]);
   const { group, scaleGroup, drawables, material: builtIn, wireframe, light, marker, lightLine } = parts;
@@ -133,13 +60,13 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }:
   useLayoutEffect(() => {
     target.requestDraw = () => {
       dirty.current = true;
-      invalidate();
+      requestFrame(gl);
     };
     target.requestDraw();
     return () => {
       target.requestDraw = undefined;
     };
-  }, [target, invalidate]);
+  }, [target, gl]);
 
   // The materials are this canvas's own; the shared geometry is disposed by its owner, once, for all canvases.
   useEffect(
@@ -234,7 +161,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }:
       sync(state);
       target.requestDraw?.();
     });
-  }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, clearColor, target, invalidate]);
+  }, [store, slot, model, uniforms, drawables, scaleGroup, group, builtIn, wireframe, light, marker, lightLine, camera, clearColor, target]);
 
   /**
    * A program that does not compile or link is reported by three to the shared renderer (recordShaderFailure), once

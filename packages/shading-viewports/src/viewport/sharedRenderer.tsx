@@ -1,4 +1,4 @@
-import { createPortal, createRoot, type ReconcilerRoot } from '@react-three/fiber';
+import { advance, createPortal, createRoot, type ReconcilerRoot, type RootState } from '@react-three/fiber';
 import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
 import { recordShaderFailure } from './shaderFailure';
 import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
@@ -44,6 +44,30 @@ interface SharedContext {
   listeners: Set<() => void>;
   gl: WebGLRenderer | null;
   closeTimer: number;
+}
+
+// Each context's frame, by its renderer: what a view asks for when it has something new to show.
+const frames = new WeakMap<WebGLRenderer, () => void>();
+
+/**
+ * Draws every view of `gl`'s context that is out of date, once the current task's work is done (a microtask): all the
+ * changes of one event are drawn together, in the same task as the event, as a page that draws synchronously would.
+ */
+export function requestFrame(gl: WebGLRenderer): void {
+  frames.get(gl)?.();
+}
+
+/** The frame function of a context: runs r3f's frame (every view's useFrame) at most once per task. */
+function framer(state: RootState): () => void {
+  let queued = false;
+  return () => {
+    if (queued) return;
+    queued = true;
+    queueMicrotask(() => {
+      queued = false;
+      advance(performance.now(), false, state.get());
+    });
+  };
 }
 
 /** A context lost for another reason than our own release is replaced by a new one after this long. */
@@ -109,12 +133,14 @@ function contextFor(antialias: boolean): SharedContext {
     .configure({
       gl: { antialias },
       dpr: 1,
-      frameloop: 'demand',
+      // Frames are run by requestFrame, not by r3f's animation-frame loop.
+      frameloop: 'never',
       flat: true,
       linear: true,
       size: { width: 1, height: 1, top: 0, left: 0 },
       onCreated: (state) => {
         context.gl = state.gl;
+        frames.set(state.gl, framer(state));
         // Each view sets its own viewport and scissor box before it draws.
         state.gl.setScissorTest(true);
         state.gl.debug.onShaderError = recordShaderFailure;

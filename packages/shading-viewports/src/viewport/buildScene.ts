@@ -1,0 +1,74 @@
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  GLSL3,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  Points,
+  ShaderMaterial,
+  Sprite,
+  SpriteMaterial,
+} from 'three';
+import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
+import type { ShadingModel } from '../core/shadingModels';
+import { CAMERA } from '../core/viewConstants';
+import type { RenderMode } from '../mesh/modeGeometry';
+import { SHADER_SOURCES } from '../programs/shaderSources';
+import type { ShadingUniforms } from '../store/shadingUniforms';
+
+/** What a viewport draws its mesh as: triangles, lines or points, all with its material. */
+export type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
+
+/** The three objects and materials of one canvas, made once per model. */
+export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
+  const shaderMaterial = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
+  shaderMaterial.name = `shading-viewports/${model}`;
+  // The shaders write final colours: no tone mapping and no output colour conversion.
+  shaderMaterial.toneMapped = false;
+  // Used only while the wireframe overlay is on: the triangles move back a little in depth, so their own edges,
+  // drawn at the same depth, win the depth test.
+  shaderMaterial.polygonOffsetFactor = 1;
+  shaderMaterial.polygonOffsetUnits = 1;
+  // One object per render mode, all drawing the shared geometries with this canvas's material.
+  const byMode: Record<RenderMode, Drawable> = {
+    triangles: new Mesh(new BufferGeometry(), shaderMaterial),
+    lines: new LineSegments(new BufferGeometry(), shaderMaterial),
+    points: new Points(new BufferGeometry(), shaderMaterial),
+  };
+  // The debug overlays draw plain colours, taken as written (the canvas is linear, colour values are linear).
+  const wireframeMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.wireframe), toneMapped: false });
+  const wireframe = new LineSegments(new BufferGeometry(), wireframeMaterial);
+  const lightMaterial = new SpriteMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), sizeAttenuation: false, toneMapped: false });
+  const lightLineMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), toneMapped: false });
+  // Without size attenuation a sprite's scale is its size at eye distance 1, so its height on screen is
+  // scale * (1 / tan(fov / 2)) / 2 of the viewport's: the same fraction of the picture whatever its resolution.
+  const marker = new Sprite(lightMaterial);
+  marker.scale.setScalar(2 * LIGHT_MARKER_SIZE * Math.tan(((CAMERA.fov / 2) * Math.PI) / 180));
+  const lightLineGeometry = new BufferGeometry();
+  lightLineGeometry.setAttribute('position', new BufferAttribute(new Float32Array(6), 3));
+  const lightLine = new Line(lightLineGeometry, lightLineMaterial);
+  lightLine.frustumCulled = false;
+  const light = new Group();
+  light.add(marker, lightLine);
+  light.visible = false;
+
+  // root ⊃ light (world space) and rotation (per viewport) ∘ scale (the `scale` prop) ∘ normalisation (on each drawable)
+  const root = new Group();
+  const rotationGroup = new Group();
+  const userScale = new Group();
+  root.add(rotationGroup, light);
+  rotationGroup.add(userScale);
+  for (const drawable of [...Object.values(byMode), wireframe]) {
+    drawable.visible = false;
+    userScale.add(drawable);
+  }
+  const dispose = () => {
+    for (const material of [shaderMaterial, wireframeMaterial, lightMaterial, lightLineMaterial]) material.dispose();
+    lightLineGeometry.dispose();
+  };
+  return { root, group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial, wireframe, light, marker, lightLine, dispose };
+}
