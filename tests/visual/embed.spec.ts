@@ -1,7 +1,8 @@
 // Proves the custom element on plain HTML pages served as static files (no bundler): one script tag defines
 // <shading-viewports>; attributes render and update live with `ready` events; a broken mesh fires `error` with its
 // message shown inside; a bad attribute warns and still renders; it works under a strict CSP; twelve figures on one
-// page all render when scrolled to, without "Too many active WebGL contexts".
+// page all render when scrolled to, without "Too many active WebGL contexts", and an off-screen figure keeps its canvas
+// and its picture.
 import type { Page } from '@playwright/test';
 import { EMBED_URL, expect, expectShaded, pixelsOf, test, countDifferent } from './support';
 
@@ -191,7 +192,14 @@ test('twelve figures on one page: each renders when scrolled to, and back up, wi
   console.log(`12 figures: at most ${log.maxLive} live WebGL contexts, ${log.created} created while scrolling down and back up`);
   expect(log.maxLive).toBeLessThanOrEqual(15);
   expect(messages.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
-  // Off-screen figures keep a still image (not a canvas) of their last frame.
+  // An off-screen figure keeps its one canvas (no still image swapped in), and that canvas still shows its last
+  // picture when scrolled back: judged right away, before anything could draw it again.
   await page.locator('#f1').scrollIntoViewIfNeeded();
-  await expect(page.locator('#f12 [data-shading="phong"] img')).toHaveCount(1);
+  await expect(page.locator('#f12')).not.toBeInViewport();
+  for (const model of ['flat', 'gouraud', 'phong']) {
+    await expect(page.locator(`#f12 [data-shading="${model}"] canvas`)).toHaveCount(1);
+    await expect(page.locator(`#f12 [data-shading="${model}"] img`)).toHaveCount(0);
+  }
+  await page.locator('#f12').scrollIntoViewIfNeeded();
+  for (const model of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(page.locator(`#f12 [data-shading="${model}"] canvas`)), `f12 ${model} scrolled back`);
 });
