@@ -132,7 +132,7 @@ test('every context of the page lost and never restored: the viewports are drawn
   }
 });
 
-test('100 mount/unmount cycles leave no contexts, buffers, programs or textures behind', async ({ page }) => {
+test('100 mount/unmount cycles leave no buffers or programs behind, with one context alive at a time', async ({ page }) => {
   test.setTimeout(240_000);
   await countWebGl(page);
   await openHarness(page);
