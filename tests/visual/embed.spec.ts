@@ -172,6 +172,8 @@ test('works under a strict Content-Security-Policy (script-src self, no eval)', 
 });
 
 test('twelve figures on one page: each renders when scrolled to, and back up, within the context limit', async ({ page }) => {
+  // 24 visits of three viewports each: about 80 s on two shared cores, too close to the default 90 s.
+  test.setTimeout(180_000);
   const messages: string[] = [];
   page.on('console', (m) => messages.push(m.text()));
   await instrument(page);
