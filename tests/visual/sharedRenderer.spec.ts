@@ -140,9 +140,10 @@ test.describe('one shared renderer for every viewport of the page', () => {
     // All on one screen: no figure may be off screen and wait to be scrolled to.
     for (let i = 0; i < figures.length; i++) await expect(page.locator(`#f${i + 1}`)).toBeInViewport({ ratio: 1 });
 
-    await expectAllReady(page, figures.length);
+    // Soft, so that the context count and the console are reported too when some figures never get drawn.
+    await expectAllReady(page, figures.length, undefined, true);
     await expectAtMostTwoContexts(page);
-    expect(messages.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
+    expect.soft(messages.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
     const pictures = await expectEveryViewportShaded(page, figures.length);
     // Each shows its own material: every two presets differ in many pixels.
     for (let a = 0; a < pictures.length; a++) {
@@ -188,7 +189,7 @@ test.describe('one shared renderer for every viewport of the page', () => {
     }));
     await openFigurePage(page, 'sixty', figures, { columns: 10, width: 120, gap: 6 });
     for (let i = 0; i < figures.length; i++) await expect(page.locator(`#f${i + 1}`)).toBeInViewport({ ratio: 1 });
-    await expectAllReady(page, figures.length, 60_000);
+    await expectAllReady(page, figures.length, 60_000, true);
     await expectAtMostTwoContexts(page);
     await expectEveryViewportShaded(page, 60);
   });
