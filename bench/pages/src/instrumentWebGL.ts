@@ -1,16 +1,21 @@
-// Counts what the pages ask of WebGL: draw calls, and the bytes handed to bufferData (uploaded in all, and still
-// held by live buffers). Imported first by every page, so the wrappers are in place before any context exists.
+// Counts what the pages ask of WebGL: draw calls (in all and per context), contexts created and lost, and the bytes
+// handed to bufferData (uploaded in all, and still held by live buffers); and remembers which kind of context each
+// canvas has, so that a read-back can read a 2D canvas or a WebGL one without creating a context. Imported first by every page, so the wrappers are in place before any context exists.
 // Both pages carry the same wrappers, so their small cost falls on both sides of every ratio.
 
 /** What the wrappers have counted since the page loaded (draws: since the last `resetDraws`). */
 export interface WebGLCounters {
   draws: number;
+  /** Contexts that bound a buffer. */
   contexts: number;
+  /** WebGL contexts created by getContext (on canvases and OffscreenCanvases), and those lost since. */
+  contextsCreated: number;
+  contextsLost: number;
   bufferBytesUploaded: number;
   bufferBytesLive: number;
 }
 
-export const webglCounters: WebGLCounters = { draws: 0, contexts: 0, bufferBytesUploaded: 0, bufferBytesLive: 0 };
+export const webglCounters: WebGLCounters = { draws: 0, contexts: 0, contextsCreated: 0, contextsLost: 0, bufferBytesUploaded: 0, bufferBytesLive: 0 };
 
 const liveBuffers = new Map<WebGLBuffer, number>();
 const bound = new WeakMap<WebGL2RenderingContext, Map<number, WebGLBuffer | null>>();
@@ -40,12 +45,60 @@ function byteSize(data: unknown, srcOffset?: number, length?: number): number {
   return 0;
 }
 
+/** A canvas's context, as the page's first getContext call made it (what kind, so a read-back never creates one). */
+export type CanvasContext =
+  | { kind: 'webgl'; context: WebGL2RenderingContext | WebGLRenderingContext }
+  | { kind: '2d'; context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D }
+  | { kind: 'other'; context: unknown };
+
+type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
+const canvasContexts = new WeakMap<AnyCanvas, CanvasContext>();
+const webglContexts: (WebGL2RenderingContext | WebGLRenderingContext)[] = [];
+
+for (const Canvas of [HTMLCanvasElement, typeof OffscreenCanvas === 'undefined' ? null : OffscreenCanvas]) {
+  if (!Canvas) continue;
+  const getContext = Canvas.prototype.getContext as (this: AnyCanvas, ...args: unknown[]) => unknown;
+  (Canvas.prototype as unknown as Record<string, unknown>).getContext = function (this: AnyCanvas, ...args: unknown[]) {
+    const context = getContext.apply(this, args);
+    if (context && !canvasContexts.has(this)) {
+      const kind = String(args[0]);
+      if (kind === 'webgl2' || kind === 'webgl' || kind === 'experimental-webgl') {
+        const gl = context as WebGL2RenderingContext;
+        canvasContexts.set(this, { kind: 'webgl', context: gl });
+        webglContexts.push(gl);
+        webglCounters.contextsCreated++;
+        this.addEventListener('webglcontextlost', () => webglCounters.contextsLost++);
+      } else if (kind === '2d') canvasContexts.set(this, { kind: '2d', context: context as CanvasRenderingContext2D });
+      else canvasContexts.set(this, { kind: 'other', context });
+    }
+    return context;
+  };
+}
+
+/** The context a canvas has (null when it has none yet: asking it for one would create it). */
+export function canvasContext(canvas: AnyCanvas): CanvasContext | null {
+  return canvasContexts.get(canvas) ?? null;
+}
+
+/** The first WebGL context the page created that is not lost (the context attributes of a page whose canvases are 2D). */
+export function firstLiveWebGLContext(): WebGL2RenderingContext | WebGLRenderingContext | null {
+  return webglContexts.find((gl) => !gl.isContextLost()) ?? null;
+}
+
+const drawsByContext = new WeakMap<object, number>();
+
+/** Draw calls a context has made since the page loaded. */
+export function drawsOf(context: object): number {
+  return drawsByContext.get(context) ?? 0;
+}
+
 const proto = WebGL2RenderingContext.prototype;
 type DrawName = 'drawElements' | 'drawArrays' | 'drawElementsInstanced' | 'drawArraysInstanced' | 'drawRangeElements';
 for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced', 'drawRangeElements'] as DrawName[]) {
   const original = proto[name] as (...args: unknown[]) => void;
   (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
     webglCounters.draws++;
+    drawsByContext.set(this, (drawsByContext.get(this) ?? 0) + 1);
     return original.apply(this, args);
   };
 }

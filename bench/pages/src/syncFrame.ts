@@ -2,7 +2,7 @@
 // pixel is read back from every canvas. readPixels waits for the GPU (here SwiftShader) to finish the frame, so the
 // time measured is the whole frame, not just the time to issue its commands.
 
-import { lastFrameCallbackStart } from './instrumentWebGL';
+import { canvasContext, firstLiveWebGLContext, lastFrameCallbackStart } from './instrumentWebGL';
 
 /** What a finished frame returns: its time and the centre pixel (RGBA) of each canvas. */
 export interface SyncedFrame {
@@ -15,20 +15,30 @@ export interface SyncedFrame {
   pixels: number[][];
 }
 
-/** The WebGL2 context a canvas already has (getContext returns the existing one). */
-function contextOf(canvas: HTMLCanvasElement): WebGL2RenderingContext | null {
-  return canvas.getContext('webgl2');
+/**
+ * The centre pixel (RGBA) of one canvas, or null when it has no context: a WebGL canvas is read with readPixels (which
+ * waits for its GPU work), a 2D canvas (a viewport that receives its frame from a shared WebGL context by drawImage)
+ * with getImageData. Both read the same pixel: row h/2 counted from the bottom.
+ */
+export function readPixel(canvas: HTMLCanvasElement, x = canvas.width >> 1, yFromBottom = canvas.height >> 1): number[] | null {
+  const entry = canvasContext(canvas);
+  if (!entry) return null;
+  if (entry.kind === 'webgl') {
+    const gl = entry.context;
+    const out = new Uint8Array(4);
+    gl.readPixels(x, yFromBottom, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return Array.from(out);
+  }
+  if (entry.kind === '2d') return Array.from(entry.context.getImageData(x, canvas.height - 1 - yFromBottom, 1, 1).data);
+  return null;
 }
 
-/** Reads the centre pixel of every canvas under `host`; each read waits for that context's frame to finish. */
+/** Reads the centre pixel of every canvas under `host` that has a context; each read waits for that canvas's frame. */
 export function readCentres(host: Element): number[][] {
   const pixels: number[][] = [];
   for (const canvas of Array.from(host.querySelectorAll('canvas'))) {
-    const gl = contextOf(canvas);
-    if (!gl) continue;
-    const out = new Uint8Array(4);
-    gl.readPixels(gl.drawingBufferWidth >> 1, gl.drawingBufferHeight >> 1, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
-    pixels.push(Array.from(out));
+    const pixel = readPixel(canvas);
+    if (pixel) pixels.push(pixel);
   }
   return pixels;
 }
@@ -58,8 +68,14 @@ export function whenReadyAndDrawn(host: Element, start: number, timeoutMs = 120_
   });
 }
 
-/** The context attributes of the first canvas under `host` (the runner checks both pages asked for the same). */
+/**
+ * The context attributes of the first WebGL canvas under `host`, or else of the page's first live WebGL context (a
+ * shared context whose canvas is not under `host`); the runner checks both pages asked for the same.
+ */
 export function contextAttributesOf(host: Element): WebGLContextAttributes | null {
-  const canvas = host.querySelector('canvas');
-  return canvas?.getContext('webgl2')?.getContextAttributes() ?? null;
+  for (const canvas of Array.from(host.querySelectorAll('canvas'))) {
+    const entry = canvasContext(canvas);
+    if (entry?.kind === 'webgl') return entry.context.getContextAttributes();
+  }
+  return firstLiveWebGLContext()?.getContextAttributes() ?? null;
 }
