@@ -78,7 +78,9 @@ if (options.triangles) {
 
 const TARGETS = {
   frameRatio: 1.05,
-  firstFrameRatio: 1.2,
+  propFrameRatio: 1.05,
+  // By mesh size (triangles): 1.0 at 1M, where the mesh's upload and checks dominate; 1.2 elsewhere.
+  firstFrameRatio: { 10000: 1.2, 100000: 1.2, 1000000: 1.0 },
   idleDraws: 0,
   dragCommits: 0,
   dragDrawsPerStep: 3,
@@ -108,6 +110,7 @@ let results = {
   },
   targets: TARGETS,
   frames: {},
+  propFrames: {},
   firstFrame: {},
   memory: {},
   geometries: {},
@@ -251,7 +254,7 @@ async function measureSize(pages, size) {
     }
   }
   results.firstFrame[key] = {
-    ...compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio),
+    ...compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio[triangles] ?? 1.2),
     componentNoPanel: summary(firstFrame.componentNoPanel),
     samplesNoPanel: firstFrame.componentNoPanel,
   };
@@ -311,6 +314,42 @@ async function measureSize(pages, size) {
     sameGlCalls: JSON.stringify(census.component) === JSON.stringify(census.baseline),
   };
   log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
+  await measurePropFrames(pages, size);
+}
+
+/**
+ * Redraws after a prop change, as a user sees them: the component's root rendered again with a new `light` prop, the
+ * baseline's uniform written and its three canvases drawn in the same task; both timed to `data-ready` and the
+ * read-back of every canvas. Both pages get the same light positions in the same order, so their pixels agree.
+ */
+async function measurePropFrames(pages, size) {
+  const key = String(size.triangles);
+  let step = 0;
+  for (let i = 0; i < size.warmFrames; i++, step++) {
+    for (const kind of ['component', 'baseline']) await pages[kind].evaluate((s) => window.bench.propFrame(s), step);
+  }
+  for (const kind of ['component', 'baseline']) await pages[kind].evaluate(() => window.bench.resetCounters());
+  const frames = { component: [], baseline: [] };
+  let pixelMismatches = 0;
+  for (let i = 0; i < size.frames; i++, step++) {
+    const order = i % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'];
+    const pair = {};
+    for (const kind of order) pair[kind] = await pages[kind].evaluate((s) => window.bench.propFrame(s), step);
+    for (const kind of order) frames[kind].push(pair[kind]);
+    if (JSON.stringify(pair.component.pixels) !== JSON.stringify(pair.baseline.pixels)) pixelMismatches++;
+  }
+  const draws = {};
+  for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  const ms = (kind) => frames[kind].map((f) => f.ms);
+  results.propFrames[key] = {
+    prop: 'light',
+    ...compare(ms('component'), ms('baseline'), TARGETS.propFrameRatio),
+    waitForFrameMs: { component: summary(frames.component.map((f) => f.waitMs)), baseline: summary(frames.baseline.map((f) => f.waitMs)) },
+    readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
+    drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
+    pixelMismatches,
+  };
+  log(`${key} triangles: prop-change redraw median ${results.propFrames[key].component.median.toFixed(1)} vs ${results.propFrames[key].baseline.median.toFixed(1)} ms`);
 }
 
 /** Ratio of medians (the figure with the target), and the median of pairwise ratios (robust to slow drift). */
@@ -525,6 +564,13 @@ function report() {
       row(`  WebGL calls in 2 frames (same on both pages: ${f.sameGlCalls})`, calls(f.glCallsPer2Frames.component), f.sameGlCalls ? 'same' : calls(f.glCallsPer2Frames.baseline), '', 'same', f.sameGlCalls);
       check(`same WebGL calls per frame ${label(n)}`, f.sameGlCalls, 'true', f.sameGlCalls);
     }
+  }
+  for (const [n, f] of Object.entries(results.propFrames ?? {})) {
+    row(`redraw after a prop change (${f.prop}) ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
+    row(`  of which wait for rAF (median); read-back/GPU (median)`, `${fmt(f.waitForFrameMs.component.median)}; ${fmt(f.readBackMs.component.median)}`, `${fmt(f.waitForFrameMs.baseline.median)}; ${fmt(f.readBackMs.baseline.median)}`, '', '', undefined);
+    row(`  draws per redraw; pixel mismatches`, fmt(f.drawsPerFrame.component, 2), fmt(f.drawsPerFrame.baseline, 2), `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+    check(`prop-change redraw ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
   }
   for (const [n, f] of Object.entries(results.firstFrame)) {
     row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);

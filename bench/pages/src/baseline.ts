@@ -2,7 +2,8 @@
 // uniform defaults of UNIFORM_TABLE, GLSL3, the camera of viewConstants, three 400×400 canvases with the renderer
 // options r3f gives the component (antialias on, alpha, high-performance, linear output, no tone mapping), the mesh
 // centred and scaled to a unit bounding sphere as the component does. It draws on demand, like frameloop="demand":
-// once when mounted, and once per arrow key in one animation frame for all three canvases.
+// once when mounted, and once per arrow key in one animation frame for all three canvases; a prop change (the light
+// position, `propFrame`) writes the shared uniform and draws all three at once, in the same task.
 import './instrumentWebGL';
 import './countGeometries';
 import {
@@ -32,6 +33,7 @@ import { geometryCounters, resetGeometryCounts } from './countGeometries';
 import { resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 import { sharedDriver } from './sharedDriver';
+import { lightPositionForStep } from './propSteps';
 
 interface View {
   renderer: WebGLRenderer;
@@ -46,6 +48,7 @@ host.style.display = 'flex';
 host.style.gap = '2px';
 let geometry: BufferGeometry | null = null;
 let views: View[] = [];
+let uniforms: Record<string, IUniform> | null = null;
 let readyCount = 0;
 let pending = false;
 const readyWaiters: (() => void)[] = [];
@@ -99,7 +102,8 @@ const bench: BenchPage = {
     const sphere = mesh.boundingSphere;
     if (!sphere) throw new Error('no bounding sphere');
     const scale = 1 / sphere.radius;
-    const uniforms = tableUniforms();
+    const shared = tableUniforms();
+    uniforms = shared;
     const background = parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0];
     views = SHADING_MODELS.map((model) => {
       const canvas = document.createElement('canvas');
@@ -116,7 +120,7 @@ const bench: BenchPage = {
       const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
       camera.position.set(0, 0, CAMERA.distance);
       camera.lookAt(0, 0, 0);
-      const material = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
+      const material = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms: shared, glslVersion: GLSL3 });
       material.toneMapped = false;
       const object = new Mesh(mesh, material);
       object.scale.setScalar(scale);
@@ -133,6 +137,15 @@ const bench: BenchPage = {
     return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })), contextAttributes: contextAttributesOf(host) };
   },
   ...sharedDriver(host),
+  propFrame(step) {
+    if (!uniforms) throw new Error('mount first');
+    const start = performance.now();
+    const drawn = whenReadyAndDrawn(host, start);
+    host.setAttribute('data-ready', 'false');
+    (uniforms.uLightPosition!.value as Vector3).set(...lightPositionForStep(step));
+    renderAll();
+    return drawn;
+  },
   unmount() {
     for (const view of views) {
       view.material.dispose();

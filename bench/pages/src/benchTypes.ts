@@ -49,6 +49,11 @@ export interface BenchPage {
   mount(): Promise<MountResult>;
   /** Turns all three views by one arrow-key step (ArrowRight on the first canvas) and waits for the frame. */
   frame(): Promise<SyncedFrame>;
+  /**
+   * Changes a prop and waits for the frame: the light position of `lightPositionForStep(step)` (component: the root
+   * re-rendered with the new `light` prop; baseline: the uniform written, all three drawn in the same task).
+   */
+  propFrame(step: number): Promise<SyncedFrame>;
   /** Every WebGL2 call, by name, made during `frames` frames. */
   glCensus(frames: number): Promise<Record<string, number>>;
   /** Waits `ms` with nothing changing and returns the draw calls made meanwhile. */

@@ -2,7 +2,7 @@
 // sized so that each of its three canvases is 400×400 beside its 280-pixel panel, inside a React `<Profiler>`.
 import { Profiler, type ProfilerOnRenderCallback } from 'react';
 import type { Root } from 'react-dom/client';
-import { ShadingViewports } from 'shading-viewports';
+import { ShadingViewports, type LightInput } from 'shading-viewports';
 import type { BufferGeometry } from 'three';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult, type PageCounters } from './benchTypes';
@@ -10,6 +10,7 @@ import { geometryCounters, resetGeometryCounts } from './countGeometries';
 import { resetDraws, webglCounters } from './instrumentWebGL';
 import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 import { sharedDriver } from './sharedDriver';
+import { lightPositionForStep } from './propSteps';
 
 const PANEL_WIDTH = 280; // the component's panel column
 const GAP = 2; // the component's gap between viewports
@@ -34,6 +35,13 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
     readyCount++;
     for (const wake of readyWaiters.splice(0)) wake();
   };
+  // The one tree every render gives: only the light changes (undefined: the default light).
+  const render = (target: Root, mesh: BufferGeometry, light?: LightInput) =>
+    target.render(
+      <Profiler id="shading-viewports" onRender={onRender}>
+        <ShadingViewports mesh={mesh} linked controls={controls} onReady={onReady} {...(light && { light })} />
+      </Profiler>,
+    );
 
   const bench: BenchPage = {
     kind: 'component',
@@ -43,20 +51,23 @@ export function startComponentPage(createRoot: (container: Element) => Root, ext
     },
     async mount(): Promise<MountResult> {
       if (!geometry) throw new Error('makeMesh first');
-      const mesh = geometry;
       const start = performance.now();
       const drawn = whenReadyAndDrawn(host, start);
       root = createRoot(host);
-      root.render(
-        <Profiler id="shading-viewports" onRender={onRender}>
-          <ShadingViewports mesh={mesh} linked controls={controls} onReady={onReady} />
-        </Profiler>,
-      );
+      render(root, geometry);
       const frame = await drawn;
       const canvases = Array.from(host.querySelectorAll('canvas')).map((c) => ({ width: c.width, height: c.height }));
       return { ...frame, canvases, contextAttributes: contextAttributesOf(host) };
     },
     ...sharedDriver(host),
+    propFrame(step) {
+      if (!root || !geometry) throw new Error('mount first');
+      const start = performance.now();
+      const drawn = whenReadyAndDrawn(host, start);
+      // As an app changes a prop: the same tree rendered again with the new value (React schedules the commit).
+      render(root, geometry, { position: lightPositionForStep(step) });
+      return drawn;
+    },
     unmount() {
       root?.unmount();
       root = null;
