@@ -55,6 +55,8 @@ const PLAN = options.quick
       idleMs: 3000,
       dragSteps: 20,
       parse: [{ name: 'teapot', file: 'teapot.json', rounds: 5, perRound: 10 }],
+      handoff: { triangles: 10_000, sizes: [398], frames: 8, sharedSize: 1024 },
+      wall: { triangles: 10_000, instances: 8, columns: 2, repeats: 1, timeoutMs: 20_000, stallMs: 3_000 },
     }
   : {
       sizes: [
@@ -69,6 +71,10 @@ const PLAN = options.quick
         { name: 'teapot', file: 'teapot.json', rounds: 15, perRound: 20 },
         { name: '1M triangles', file: MILLION_FILE, rounds: 4, perRound: 1 },
       ],
+      // The hand-off of one viewport's frame: sizes in device pixels, drawn into a 1024×1024 shared WebGL canvas.
+      handoff: { triangles: 10_000, sizes: [200, 398, 800], frames: 40, sharedSize: 1024 },
+      // Eight figures on one 1920×1340 screen; a run stops after timeoutMs, or stallMs without a new draw or ready figure.
+      wall: { triangles: 100_000, instances: 8, columns: 2, repeats: 2, timeoutMs: 120_000, stallMs: 15_000 },
     };
 
 if (options.triangles) {
@@ -86,7 +92,13 @@ const TARGETS = {
   dragDrawsPerStep: 3,
   parseRatio: 1.5,
   geometriesPerMesh: 1,
+  // The wall: every viewport drawn, and live GPU buffers at most 1.5 × one copy of the mesh per figure.
+  wallViewportsDrawn: 'all',
+  wallBufferRatio: 1.5,
 };
+
+/** The window of the wall page (eight figures on one screen), CSS pixels. */
+const WALL_WINDOW = { width: 1920, height: 1340 };
 
 function gitHead() {
   try {
@@ -116,6 +128,8 @@ let results = {
   geometries: {},
   idle: null,
   drag: null,
+  handoff: null,
+  wall: null,
   parse: { node: [], browser: [] },
   size: null,
   profile: null,
@@ -168,17 +182,18 @@ async function ensureMillionFile(parseModule) {
 // frames throttled, which showed up as 1-second frames).
 
 class BenchPage {
-  constructor(kind, browser, base) {
+  constructor(kind, browser, base, viewport = { width: 1600, height: 900 }) {
     this.kind = kind;
     this.browser = browser;
     this.base = base;
+    this.viewport = viewport;
     this.page = null;
     this.cdp = null;
   }
 
   async open(path) {
     if (!this.page) {
-      const context = await this.browser.newContext({ viewport: { width: 1600, height: 900 }, deviceScaleFactor: 1 });
+      const context = await this.browser.newContext({ viewport: this.viewport, deviceScaleFactor: 1 });
       this.page = await context.newPage();
       this.page.on('pageerror', (error) => results.pageErrors.push(`${this.kind}: ${error.message}`));
       this.page.on('console', (message) => {
@@ -187,7 +202,7 @@ class BenchPage {
       this.cdp = await context.newCDPSession(this.page);
     }
     await this.page.goto(`${this.base}/${path}`);
-    await this.page.waitForFunction(() => window.bench !== undefined || window.parseBench !== undefined);
+    await this.page.waitForFunction(() => ['bench', 'parseBench', 'handoffBench', 'wallBench'].some((name) => window[name] !== undefined));
   }
 
   evaluate(fn, arg) {
@@ -359,6 +374,74 @@ function compare(component, baseline, target) {
   const ratio = c.median / b.median;
   const pairs = component.slice(0, baseline.length).map((v, i) => v / baseline[i]);
   return { component: c, baseline: b, ratio, pairedRatio: summary(pairs), target, pass: ratio <= target, samples: { component, baseline } };
+}
+
+/**
+ * The hand-off of a frame to a visible 2D canvas, per viewport (bench/pages/src/handoff.ts): render + drawImage +
+ * read-back of the 2D canvas against render + read-back of the shared WebGL canvas, and against a WebGL canvas of the
+ * viewport's own; medians over many frames.
+ */
+async function measureHandoff(page) {
+  await page.open('handoff.html');
+  const samples = await page.evaluate((o) => window.handoffBench.run(o), PLAN.handoff);
+  results.handoff = samples.map((s) => {
+    const own = summary(s.own);
+    const shared = summary(s.shared);
+    const handoff = summary(s.handoff);
+    return {
+      size: s.size,
+      sharedSize: s.sharedSize,
+      triangles: PLAN.handoff.triangles,
+      own,
+      shared,
+      handoff,
+      costPerViewportMs: handoff.median - shared.median,
+      ratio: handoff.median / shared.median,
+      ratioToOwnCanvas: handoff.median / own.median,
+      pixelMismatches: s.pixelMismatches,
+      samples: { own: s.own, shared: s.shared, handoff: s.handoff },
+    };
+  });
+  for (const h of results.handoff) log(`hand-off ${h.size} px: ${h.handoff.median.toFixed(1)} vs ${h.shared.median.toFixed(1)} ms (own canvas ${h.own.median.toFixed(1)})`);
+}
+
+/**
+ * Eight three-view figures on one 1920×1340 screen (bench/pages/src/wall.tsx), a fresh page each repeat: the time
+ * from mount until all 24 viewports are ready and shaded, or how many were drawn when the run stopped.
+ */
+async function measureWall(browser, base) {
+  const { repeats, ...options } = PLAN.wall;
+  const runs = [];
+  for (let repeat = 0; repeat < repeats; repeat++) {
+    const page = new BenchPage('wall', browser, base, WALL_WINDOW);
+    await page.open('wall.html');
+    await page.evaluate((n) => window.wallBench.makeMesh(n), options.triangles);
+    const run = await page.evaluate((o) => window.wallBench.run(o), options);
+    runs.push(run);
+    log(`wall: ${run.viewportsDrawn} of ${run.viewports} viewports drawn, ${run.instancesReady} of ${run.instances} figures ready (${run.stopped} after ${run.elapsedMs.toFixed(0)} ms), ${run.contextsCreated} contexts`);
+    await page.page.context().close();
+  }
+  const last = runs[runs.length - 1];
+  const expected = options.instances * 3;
+  const times = runs.map((r) => r.allReadyMs).filter((ms) => ms !== null);
+  const bufferRatio = last.gpuBufferBytesLive / (options.instances * last.meshBytes);
+  results.wall = {
+    window: WALL_WINDOW,
+    ...options,
+    expectedViewports: expected,
+    allReadyMs: times.length === runs.length ? summary(times) : null,
+    viewportsDrawn: Math.min(...runs.map((r) => r.viewportsDrawn)),
+    instancesReady: Math.min(...runs.map((r) => r.instancesReady)),
+    contextsCreated: last.contextsCreated,
+    contextsLost: last.contextsLost,
+    gpuBufferBytesLive: last.gpuBufferBytesLive,
+    meshBytes: last.meshBytes,
+    bufferRatio,
+    targets: { viewportsDrawn: expected, bufferRatio: TARGETS.wallBufferRatio },
+    passDrawn: runs.every((r) => r.viewportsDrawn === expected && r.allReadyMs !== null),
+    passBuffers: bufferRatio <= TARGETS.wallBufferRatio,
+    runs,
+  };
 }
 
 async function measureIdle(pages) {
@@ -594,6 +677,21 @@ function report() {
       check(`drag ${d.paced ? 'paced' : 'fast'} draws per step`, d.drawsPerStep, `≤ ${TARGETS.dragDrawsPerStep}`, passDraws);
     }
   }
+  for (const h of results.handoff ?? []) {
+    row(`hand-off ${h.size}×${h.size} px (in a ${h.sharedSize}² shared canvas): render+drawImage+read-back vs render+read-back ms`, spread(h.handoff), spread(h.shared), fmt(h.ratio, 3), '', undefined);
+    row(`  per viewport: hand-off cost (difference of medians); vs a WebGL canvas of its own`, `${fmt(h.costPerViewportMs, 2)} ms`, spread(h.own), fmt(h.ratioToOwnCanvas, 3), '', undefined);
+    row(`  pixel mismatches between the three variants`, `${h.pixelMismatches} of ${h.handoff.n}`, '', '', '0', h.pixelMismatches === 0);
+  }
+  if (results.wall) {
+    const w = results.wall;
+    const runs = w.runs.map((r) => (r.allReadyMs === null ? `${r.viewportsDrawn} of ${r.viewports} drawn, ${r.instancesReady} ready (${r.stopped} at ${fmt(r.elapsedMs / 1000)} s)` : `${fmt(r.allReadyMs, 0)}`)).join('; ');
+    row(`wall: ${w.instances} figures, ${w.window.width}×${w.window.height}, ${label(w.triangles)}: mount to all ${w.expectedViewports} viewports ready and shaded ms`, w.allReadyMs ? spread(w.allReadyMs) : 'not all drawn', '', '', `${w.expectedViewports} of ${w.expectedViewports}`, w.passDrawn);
+    row(`  each run`, runs, '', '', '', undefined);
+    row(`  WebGL contexts created (lost); viewport CSS px (canvas px)`, `${w.contextsCreated} (${w.contextsLost}); ${fmt(w.runs[0].viewportCssWidth)} (${w.runs[0].canvasWidth})`, '', '', '', undefined);
+    row(`  GPU buffer bytes live vs one copy of the mesh per figure`, MB(w.gpuBufferBytesLive), `${w.instances} × ${MB(w.meshBytes)}`, fmt(w.bufferRatio, 3), `≤ ${w.targets.bufferRatio}`, w.passBuffers);
+    check('wall viewports drawn', w.viewportsDrawn, `${w.expectedViewports}`, w.passDrawn);
+    check('wall GPU buffer ratio', w.bufferRatio, `≤ ${w.targets.bufferRatio}`, w.passBuffers);
+  }
   for (const p of results.parse.node) {
     row(`parse (Node) ${p.name}: JSON.parse ms`, '', spread(p.jsonParse), '', '', undefined);
     row(`  parseCourseMesh(JSON.parse) ms`, spread(p.parseCourseMesh), '', fmt(p.ratioParseCourseMesh, 3), `≤ ${p.target}`, p.ratioParseCourseMesh <= p.target);
@@ -690,6 +788,8 @@ async function main() {
         log(`drag: ${results.drag.paced.componentTreeCommits} component-tree commits, ${results.drag.paced.draws} draws (paced)`);
       }
     }
+    await measureHandoff(pages.baseline);
+    await measureWall(browsers.component, base);
     await measureParseInBrowser(pages.baseline);
     if (options.profile) await measureProfiles(pages);
   } finally {

@@ -38,6 +38,8 @@ export default defineConfig({
         component: fileURLToPath(new URL('component.html', import.meta.url)),
         profiling: fileURLToPath(new URL('profiling.html', import.meta.url)),
         baseline: fileURLToPath(new URL('baseline.html', import.meta.url)),
+        handoff: fileURLToPath(new URL('handoff.html', import.meta.url)),
+        wall: fileURLToPath(new URL('wall.html', import.meta.url)),
         parse: fileURLToPath(new URL('parse.html', import.meta.url)),
         loadPaths: fileURLToPath(new URL('loadPaths.html', import.meta.url)),
       },

@@ -1,32 +1,15 @@
 // The bare three.js page, no React: the same three ShaderMaterials from the package's GLSL (SHADER_SOURCES), the
 // uniform defaults of UNIFORM_TABLE, GLSL3, the camera of viewConstants, three 400×400 canvases with the renderer
 // options r3f gives the component (antialias on, alpha, high-performance, linear output, no tone mapping), the mesh
-// centred and scaled to a unit bounding sphere as the component does. It draws on demand, like frameloop="demand":
-// once when mounted, and once per arrow key in one animation frame for all three canvases; a prop change (the light
-// position, `propFrame`) writes the shared uniform and draws all three at once, in the same task.
+// centred and scaled to a unit bounding sphere as the component does (all in bareScene.ts). It draws on demand, like
+// frameloop="demand": once when mounted, and once per arrow key in one animation frame for all three canvases; a prop
+// change (the light position, `propFrame`) writes the shared uniform and draws all three at once, in the same task.
 import './instrumentWebGL';
 import './countGeometries';
-import {
-  Color,
-  GLSL3,
-  Group,
-  LinearSRGBColorSpace,
-  Mesh,
-  NoToneMapping,
-  PerspectiveCamera,
-  Quaternion,
-  Scene,
-  ShaderMaterial,
-  Vector3,
-  WebGLRenderer,
-  type BufferGeometry,
-  type IUniform,
-} from 'three';
-import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs/shaderSources';
-import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/core/uniformTable';
-import { CAMERA, DEFAULT_BACKGROUND, KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/core/viewConstants';
-import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
+import { Quaternion, Vector3, type BufferGeometry, type IUniform, type WebGLRenderer } from 'three';
+import { KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { SHADING_MODELS } from '../../../packages/shading-viewports/src/core/shadingModels';
+import { createBareRenderer, createBareScene, tableUniforms, type BareScene } from './bareScene';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
 import { geometryCounters, resetGeometryCounts } from './countGeometries';
@@ -35,12 +18,8 @@ import { contextAttributesOf, whenReadyAndDrawn } from './syncFrame';
 import { sharedDriver } from './sharedDriver';
 import { lightPositionForStep } from './propSteps';
 
-interface View {
+interface View extends BareScene {
   renderer: WebGLRenderer;
-  scene: Scene;
-  camera: PerspectiveCamera;
-  group: Group;
-  material: ShaderMaterial;
 }
 
 const host = document.getElementById('root') as HTMLElement;
@@ -52,15 +31,6 @@ let uniforms: Record<string, IUniform> | null = null;
 let readyCount = 0;
 let pending = false;
 const readyWaiters: (() => void)[] = [];
-
-/** One uniforms object shared by the three materials, from the table's defaults. */
-function tableUniforms(): Record<string, IUniform> {
-  const uniforms: Record<string, IUniform> = {};
-  for (const row of UNIFORM_TABLE) {
-    uniforms[row.name] = { value: typeof row.default === 'number' ? row.default : new Vector3(...row.default) };
-  }
-  return uniforms;
-}
 
 function renderAll(): void {
   for (const view of views) view.renderer.render(view.scene, view.camera);
@@ -99,38 +69,17 @@ const bench: BenchPage = {
     host.setAttribute('data-ready', 'false');
     const drawn = whenReadyAndDrawn(host, start);
     mesh.computeBoundingSphere();
-    const sphere = mesh.boundingSphere;
-    if (!sphere) throw new Error('no bounding sphere');
-    const scale = 1 / sphere.radius;
     const shared = tableUniforms();
     uniforms = shared;
-    const background = parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0];
     views = SHADING_MODELS.map((model) => {
       const canvas = document.createElement('canvas');
       canvas.style.width = `${CANVAS_SIZE}px`;
       canvas.style.height = `${CANVAS_SIZE}px`;
       canvas.tabIndex = 0;
       host.appendChild(canvas);
-      const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
-      renderer.setPixelRatio(window.devicePixelRatio);
-      renderer.setSize(CANVAS_SIZE, CANVAS_SIZE, false);
-      renderer.outputColorSpace = LinearSRGBColorSpace;
-      renderer.toneMapping = NoToneMapping;
-      renderer.setClearColor(new Color().setRGB(...background), 1);
-      const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
-      camera.position.set(0, 0, CAMERA.distance);
-      camera.lookAt(0, 0, 0);
-      const material = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms: shared, glslVersion: GLSL3 });
-      material.toneMapped = false;
-      const object = new Mesh(mesh, material);
-      object.scale.setScalar(scale);
-      object.position.copy(sphere.center).multiplyScalar(-scale);
-      const group = new Group();
-      group.add(object);
-      const scene = new Scene();
-      scene.add(group);
+      const renderer = createBareRenderer(canvas, CANVAS_SIZE, CANVAS_SIZE);
       canvas.addEventListener('keydown', onKeyDown);
-      return { renderer, scene, camera, group, material };
+      return { renderer, ...createBareScene(model, mesh, shared) };
     });
     renderAll();
     const frame = await drawn;
