@@ -53,10 +53,11 @@ const PLAN = options.quick
       sizes: [{ triangles: 10_000, mounts: 2, frames: 6, warmFrames: 1 }],
       warmMount: false,
       idleMs: 3000,
-      dragSteps: 20,
+      // 14 steps (was 20) to leave the quick run room for the hand-off and the wall, under a minute in all.
+      dragSteps: 14,
       parse: [{ name: 'teapot', file: 'teapot.json', rounds: 5, perRound: 10 }],
-      handoff: { triangles: 10_000, sizes: [398], frames: 8, sharedSize: 1024 },
-      wall: { triangles: 10_000, instances: 8, columns: 2, repeats: 1, timeoutMs: 20_000, stallMs: 3_000 },
+      handoff: { triangles: 10_000, sizes: [398], frames: 6, sharedSize: 1024 },
+      wall: { triangles: 10_000, instances: 8, columns: 2, repeats: 1, timeoutMs: 20_000, stallMs: 2_000 },
     }
   : {
       sizes: [

@@ -22,6 +22,8 @@ export interface HandoffOptions {
   frames: number;
   /** The shared WebGL canvas's drawing buffer, device pixels (square), larger than every size. */
   sharedSize: number;
+  /** The 2D canvas's `willReadFrequently` (default false, as the component would make it). */
+  willReadFrequently?: boolean;
 }
 
 /** Frame times (ms, render to read-back) of one viewport size. */
@@ -71,7 +73,7 @@ async function run(options: HandoffOptions): Promise<HandoffSamples[]> {
     const visible = canvas(true);
     visible.width = size;
     visible.height = size;
-    const ctx = visible.getContext('2d');
+    const ctx = visible.getContext('2d', { willReadFrequently: options.willReadFrequently ?? false });
     if (!ctx) throw new Error('no 2D context');
     const scenes: Record<Variant, BareScene> = {
       own: createBareScene('phong', mesh, uniforms),
