@@ -2,12 +2,14 @@
 // The benchmark of issue 6: <ShadingViewports> against a bare three.js page drawing the same shaders, in Chromium
 // with the Playwright suite's own launch options (flags and executable read from playwright.config.ts).
 //
-//   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 6–9 minutes here)
+//   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 8–12 minutes here)
 //   node --expose-gc bench/run.mjs --quick    10k only, few repeats (the smoke test; well under a minute)
 //   options: --out FILE (default bench/results.json), --profile (CPU profiles of frames and first frames),
 //            --port N (first port tried, default 5180), --no-build (reuse the built pages),
 //            --report FILE (print the table of an earlier results.json, measuring nothing)
 //
+// Besides the component against the baseline (frames, prop-change redraws, first frames, memory, idle, drag), it
+// measures the hand-off of a frame to a visible 2D canvas (handoff.html) and a wall of eight figures (wall.html).
 // Needs the package built (`npm run build`). Prints a table and writes the results as JSON. Every timing is a set of
 // samples from pages measured alternately in the same run; a ratio is component median / baseline median.
 import { execFileSync } from 'node:child_process';
