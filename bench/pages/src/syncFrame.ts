@@ -1,6 +1,7 @@
 // The one way both pages say "this frame is on the canvases": a root's `data-ready` turning "true", after which one
-// pixel is read back from every canvas. readPixels waits for the GPU (here SwiftShader) to finish the frame, so the
-// time measured is the whole frame, not just the time to issue its commands.
+// pixel is read back from every canvas. readPixels (a WebGL canvas) and getImageData (a 2D canvas fed by drawImage)
+// wait for the GPU (here SwiftShader) to finish the frame, so the time measured is the whole frame, not just the time
+// to issue its commands.
 
 import { canvasContext, firstLiveWebGLContext, lastFrameCallbackStart } from './instrumentWebGL';
 
