@@ -2,12 +2,14 @@
 // The benchmark of issue 6: <ShadingViewports> against a bare three.js page drawing the same shaders, in Chromium
 // with the Playwright suite's own launch options (flags and executable read from playwright.config.ts).
 //
-//   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 6–9 minutes here)
+//   node --expose-gc bench/run.mjs            full run (10k, 100k, 1M triangles; about 8–12 minutes here)
 //   node --expose-gc bench/run.mjs --quick    10k only, few repeats (the smoke test; well under a minute)
 //   options: --out FILE (default bench/results.json), --profile (CPU profiles of frames and first frames),
 //            --port N (first port tried, default 5180), --no-build (reuse the built pages),
 //            --report FILE (print the table of an earlier results.json, measuring nothing)
 //
+// Besides the component against the baseline (frames, prop-change redraws, first frames, memory, idle, drag), it
+// measures the hand-off of a frame to a visible 2D canvas (handoff.html) and a wall of eight figures (wall.html).
 // Needs the package built (`npm run build`). Prints a table and writes the results as JSON. Every timing is a set of
 // samples from pages measured alternately in the same run; a ratio is component median / baseline median.
 import { execFileSync } from 'node:child_process';
@@ -53,8 +55,11 @@ const PLAN = options.quick
       sizes: [{ triangles: 10_000, mounts: 2, frames: 6, warmFrames: 1 }],
       warmMount: false,
       idleMs: 3000,
-      dragSteps: 20,
+      // 14 steps (was 20) to leave the quick run room for the hand-off and the wall, under a minute in all.
+      dragSteps: 14,
       parse: [{ name: 'teapot', file: 'teapot.json', rounds: 5, perRound: 10 }],
+      handoff: { triangles: 10_000, sizes: [398], frames: 6, sharedSize: 1024 },
+      wall: { triangles: 10_000, instances: 8, columns: 2, repeats: 1, timeoutMs: 20_000, stallMs: 2_000 },
     }
   : {
       sizes: [
@@ -69,6 +74,10 @@ const PLAN = options.quick
         { name: 'teapot', file: 'teapot.json', rounds: 15, perRound: 20 },
         { name: '1M triangles', file: MILLION_FILE, rounds: 4, perRound: 1 },
       ],
+      // The hand-off of one viewport's frame: sizes in device pixels, drawn into a 1024×1024 shared WebGL canvas.
+      handoff: { triangles: 10_000, sizes: [200, 398, 800], frames: 40, sharedSize: 1024 },
+      // Eight figures on one 1920×1340 screen; a run stops after timeoutMs, or stallMs without a new draw or ready figure.
+      wall: { triangles: 100_000, instances: 8, columns: 2, repeats: 2, timeoutMs: 120_000, stallMs: 15_000 },
     };
 
 if (options.triangles) {
@@ -78,13 +87,21 @@ if (options.triangles) {
 
 const TARGETS = {
   frameRatio: 1.05,
-  firstFrameRatio: 1.2,
+  propFrameRatio: 1.05,
+  // By mesh size (triangles): 1.0 at 1M, where the mesh's upload and checks dominate; 1.2 elsewhere.
+  firstFrameRatio: { 10000: 1.2, 100000: 1.2, 1000000: 1.0 },
   idleDraws: 0,
   dragCommits: 0,
   dragDrawsPerStep: 3,
   parseRatio: 1.5,
   geometriesPerMesh: 1,
+  // The wall: every viewport drawn, and live GPU buffers at most 1.5 × one copy of the mesh per figure.
+  wallViewportsDrawn: 'all',
+  wallBufferRatio: 1.5,
 };
+
+/** The window of the wall page (eight figures on one screen), CSS pixels. */
+const WALL_WINDOW = { width: 1920, height: 1340 };
 
 function gitHead() {
   try {
@@ -108,11 +125,14 @@ let results = {
   },
   targets: TARGETS,
   frames: {},
+  propFrames: {},
   firstFrame: {},
   memory: {},
   geometries: {},
   idle: null,
   drag: null,
+  handoff: null,
+  wall: null,
   parse: { node: [], browser: [] },
   size: null,
   profile: null,
@@ -165,17 +185,18 @@ async function ensureMillionFile(parseModule) {
 // frames throttled, which showed up as 1-second frames).
 
 class BenchPage {
-  constructor(kind, browser, base) {
+  constructor(kind, browser, base, viewport = { width: 1600, height: 900 }) {
     this.kind = kind;
     this.browser = browser;
     this.base = base;
+    this.viewport = viewport;
     this.page = null;
     this.cdp = null;
   }
 
   async open(path) {
     if (!this.page) {
-      const context = await this.browser.newContext({ viewport: { width: 1600, height: 900 }, deviceScaleFactor: 1 });
+      const context = await this.browser.newContext({ viewport: this.viewport, deviceScaleFactor: 1 });
       this.page = await context.newPage();
       this.page.on('pageerror', (error) => results.pageErrors.push(`${this.kind}: ${error.message}`));
       this.page.on('console', (message) => {
@@ -184,7 +205,7 @@ class BenchPage {
       this.cdp = await context.newCDPSession(this.page);
     }
     await this.page.goto(`${this.base}/${path}`);
-    await this.page.waitForFunction(() => window.bench !== undefined || window.parseBench !== undefined);
+    await this.page.waitForFunction(() => ['bench', 'parseBench', 'handoffBench', 'wallBench'].some((name) => window[name] !== undefined));
   }
 
   evaluate(fn, arg) {
@@ -251,7 +272,7 @@ async function measureSize(pages, size) {
     }
   }
   results.firstFrame[key] = {
-    ...compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio),
+    ...compare(firstFrame.component, firstFrame.baseline, TARGETS.firstFrameRatio[triangles] ?? 1.2),
     componentNoPanel: summary(firstFrame.componentNoPanel),
     samplesNoPanel: firstFrame.componentNoPanel,
   };
@@ -311,6 +332,42 @@ async function measureSize(pages, size) {
     sameGlCalls: JSON.stringify(census.component) === JSON.stringify(census.baseline),
   };
   log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
+  await measurePropFrames(pages, size);
+}
+
+/**
+ * Redraws after a prop change, as a user sees them: the component's root rendered again with a new `light` prop, the
+ * baseline's uniform written and its three canvases drawn in the same task; both timed to `data-ready` and the
+ * read-back of every canvas. Both pages get the same light positions in the same order, so their pixels agree.
+ */
+async function measurePropFrames(pages, size) {
+  const key = String(size.triangles);
+  let step = 0;
+  for (let i = 0; i < size.warmFrames; i++, step++) {
+    for (const kind of ['component', 'baseline']) await pages[kind].evaluate((s) => window.bench.propFrame(s), step);
+  }
+  for (const kind of ['component', 'baseline']) await pages[kind].evaluate(() => window.bench.resetCounters());
+  const frames = { component: [], baseline: [] };
+  let pixelMismatches = 0;
+  for (let i = 0; i < size.frames; i++, step++) {
+    const order = i % 2 === 0 ? ['component', 'baseline'] : ['baseline', 'component'];
+    const pair = {};
+    for (const kind of order) pair[kind] = await pages[kind].evaluate((s) => window.bench.propFrame(s), step);
+    for (const kind of order) frames[kind].push(pair[kind]);
+    if (JSON.stringify(pair.component.pixels) !== JSON.stringify(pair.baseline.pixels)) pixelMismatches++;
+  }
+  const draws = {};
+  for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  const ms = (kind) => frames[kind].map((f) => f.ms);
+  results.propFrames[key] = {
+    prop: 'light',
+    ...compare(ms('component'), ms('baseline'), TARGETS.propFrameRatio),
+    waitForFrameMs: { component: summary(frames.component.map((f) => f.waitMs)), baseline: summary(frames.baseline.map((f) => f.waitMs)) },
+    readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
+    drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
+    pixelMismatches,
+  };
+  log(`${key} triangles: prop-change redraw median ${results.propFrames[key].component.median.toFixed(1)} vs ${results.propFrames[key].baseline.median.toFixed(1)} ms`);
 }
 
 /** Ratio of medians (the figure with the target), and the median of pairwise ratios (robust to slow drift). */
@@ -320,6 +377,74 @@ function compare(component, baseline, target) {
   const ratio = c.median / b.median;
   const pairs = component.slice(0, baseline.length).map((v, i) => v / baseline[i]);
   return { component: c, baseline: b, ratio, pairedRatio: summary(pairs), target, pass: ratio <= target, samples: { component, baseline } };
+}
+
+/**
+ * The hand-off of a frame to a visible 2D canvas, per viewport (bench/pages/src/handoff.ts): render + drawImage +
+ * read-back of the 2D canvas against render + read-back of the shared WebGL canvas, and against a WebGL canvas of the
+ * viewport's own; medians over many frames.
+ */
+async function measureHandoff(page) {
+  await page.open('handoff.html');
+  const samples = await page.evaluate((o) => window.handoffBench.run(o), PLAN.handoff);
+  results.handoff = samples.map((s) => {
+    const own = summary(s.own);
+    const shared = summary(s.shared);
+    const handoff = summary(s.handoff);
+    return {
+      size: s.size,
+      sharedSize: s.sharedSize,
+      triangles: PLAN.handoff.triangles,
+      own,
+      shared,
+      handoff,
+      costPerViewportMs: handoff.median - shared.median,
+      ratio: handoff.median / shared.median,
+      ratioToOwnCanvas: handoff.median / own.median,
+      pixelMismatches: s.pixelMismatches,
+      samples: { own: s.own, shared: s.shared, handoff: s.handoff },
+    };
+  });
+  for (const h of results.handoff) log(`hand-off ${h.size} px: ${h.handoff.median.toFixed(1)} vs ${h.shared.median.toFixed(1)} ms (own canvas ${h.own.median.toFixed(1)})`);
+}
+
+/**
+ * Eight three-view figures on one 1920×1340 screen (bench/pages/src/wall.tsx), a fresh page each repeat: the time
+ * from mount until all 24 viewports are ready and shaded, or how many were drawn when the run stopped.
+ */
+async function measureWall(browser, base) {
+  const { repeats, ...options } = PLAN.wall;
+  const runs = [];
+  for (let repeat = 0; repeat < repeats; repeat++) {
+    const page = new BenchPage('wall', browser, base, WALL_WINDOW);
+    await page.open('wall.html');
+    await page.evaluate((n) => window.wallBench.makeMesh(n), options.triangles);
+    const run = await page.evaluate((o) => window.wallBench.run(o), options);
+    runs.push(run);
+    log(`wall: ${run.viewportsDrawn} of ${run.viewports} viewports drawn, ${run.instancesReady} of ${run.instances} figures ready (${run.stopped} after ${run.elapsedMs.toFixed(0)} ms), ${run.contextsCreated} contexts`);
+    await page.page.context().close();
+  }
+  const last = runs[runs.length - 1];
+  const expected = options.instances * 3;
+  const times = runs.map((r) => r.allReadyMs).filter((ms) => ms !== null);
+  const bufferRatio = last.gpuBufferBytesLive / (options.instances * last.meshBytes);
+  results.wall = {
+    window: WALL_WINDOW,
+    ...options,
+    expectedViewports: expected,
+    allReadyMs: times.length === runs.length ? summary(times) : null,
+    viewportsDrawn: Math.min(...runs.map((r) => r.viewportsDrawn)),
+    instancesReady: Math.min(...runs.map((r) => r.instancesReady)),
+    contextsCreated: last.contextsCreated,
+    contextsLost: last.contextsLost,
+    gpuBufferBytesLive: last.gpuBufferBytesLive,
+    meshBytes: last.meshBytes,
+    bufferRatio,
+    targets: { viewportsDrawn: expected, bufferRatio: TARGETS.wallBufferRatio },
+    passDrawn: runs.every((r) => r.viewportsDrawn === expected && r.allReadyMs !== null),
+    passBuffers: bufferRatio <= TARGETS.wallBufferRatio,
+    runs,
+  };
 }
 
 async function measureIdle(pages) {
@@ -526,6 +651,13 @@ function report() {
       check(`same WebGL calls per frame ${label(n)}`, f.sameGlCalls, 'true', f.sameGlCalls);
     }
   }
+  for (const [n, f] of Object.entries(results.propFrames ?? {})) {
+    row(`redraw after a prop change (${f.prop}) ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
+    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
+    row(`  of which wait for rAF (median); read-back/GPU (median)`, `${fmt(f.waitForFrameMs.component.median)}; ${fmt(f.readBackMs.component.median)}`, `${fmt(f.waitForFrameMs.baseline.median)}; ${fmt(f.readBackMs.baseline.median)}`, '', '', undefined);
+    row(`  draws per redraw; pixel mismatches`, fmt(f.drawsPerFrame.component, 2), fmt(f.drawsPerFrame.baseline, 2), `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+    check(`prop-change redraw ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
+  }
   for (const [n, f] of Object.entries(results.firstFrame)) {
     row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
     row(`  component with controls={false} (no panel)`, spread(f.componentNoPanel), '', fmt(f.componentNoPanel.median / f.baseline.median, 3), '', undefined);
@@ -547,6 +679,21 @@ function report() {
       check(`drag ${d.paced ? 'paced' : 'fast'} component-tree commits`, d.componentTreeCommits, `${TARGETS.dragCommits}`, passCommits);
       check(`drag ${d.paced ? 'paced' : 'fast'} draws per step`, d.drawsPerStep, `≤ ${TARGETS.dragDrawsPerStep}`, passDraws);
     }
+  }
+  for (const h of results.handoff ?? []) {
+    row(`hand-off ${h.size}×${h.size} px (in a ${h.sharedSize}² shared canvas): render+drawImage+read-back vs render+read-back ms`, spread(h.handoff), spread(h.shared), fmt(h.ratio, 3), '', undefined);
+    row(`  per viewport: hand-off cost (difference of medians); vs a WebGL canvas of its own`, `${fmt(h.costPerViewportMs, 2)} ms`, spread(h.own), fmt(h.ratioToOwnCanvas, 3), '', undefined);
+    row(`  pixel mismatches between the three variants`, `${h.pixelMismatches} of ${h.handoff.n}`, '', '', '0', h.pixelMismatches === 0);
+  }
+  if (results.wall) {
+    const w = results.wall;
+    const runs = w.runs.map((r) => (r.allReadyMs === null ? `${r.viewportsDrawn} of ${r.viewports} drawn, ${r.instancesReady} ready (${r.stopped} at ${fmt(r.elapsedMs / 1000)} s)` : `${fmt(r.allReadyMs, 0)}`)).join('; ');
+    row(`wall: ${w.instances} figures, ${w.window.width}×${w.window.height}, ${label(w.triangles)}: mount to all ${w.expectedViewports} viewports ready and shaded ms`, w.allReadyMs ? spread(w.allReadyMs) : 'not all drawn', '', '', `${w.expectedViewports} of ${w.expectedViewports}`, w.passDrawn);
+    row(`  each run`, runs, '', '', '', undefined);
+    row(`  WebGL contexts created (lost); viewport CSS px (canvas px)`, `${w.contextsCreated} (${w.contextsLost}); ${fmt(w.runs[0].viewportCssWidth)} (${w.runs[0].canvasWidth})`, '', '', '', undefined);
+    row(`  GPU buffer bytes live vs one copy of the mesh per figure`, MB(w.gpuBufferBytesLive), `${w.instances} × ${MB(w.meshBytes)}`, fmt(w.bufferRatio, 3), `≤ ${w.targets.bufferRatio}`, w.passBuffers);
+    check('wall viewports drawn', w.viewportsDrawn, `${w.expectedViewports}`, w.passDrawn);
+    check('wall GPU buffer ratio', w.bufferRatio, `≤ ${w.targets.bufferRatio}`, w.passBuffers);
   }
   for (const p of results.parse.node) {
     row(`parse (Node) ${p.name}: JSON.parse ms`, '', spread(p.jsonParse), '', '', undefined);
@@ -644,6 +791,8 @@ async function main() {
         log(`drag: ${results.drag.paced.componentTreeCommits} component-tree commits, ${results.drag.paced.draws} draws (paced)`);
       }
     }
+    await measureHandoff(pages.baseline);
+    await measureWall(browsers.component, base);
     await measureParseInBrowser(pages.baseline);
     if (options.profile) await measureProfiles(pages);
   } finally {
