@@ -48,7 +48,10 @@ async function run(options: HandoffOptions): Promise<HandoffSamples[]> {
   const dpr = window.devicePixelRatio;
   const out: HandoffSamples[] = [];
   for (const size of options.sizes) {
-    if (size > options.sharedSize) throw new Error(`size ${size} exceeds the shared canvas (${options.sharedSize})`);
+    // 0: the shared canvas is the viewport's own size, as the component's is when its viewports have one size (it
+    // grows to the largest viewport drawn).
+    const sharedSize = options.sharedSize || size;
+    if (size > sharedSize) throw new Error(`size ${size} exceeds the shared canvas (${sharedSize})`);
     const css = size / dpr;
     const uniforms = tableUniforms();
     const renderers: WebGLRenderer[] = [];
@@ -64,7 +67,7 @@ async function run(options: HandoffOptions): Promise<HandoffSamples[]> {
     const ownCanvas = canvas(true);
     const own = createBareRenderer(ownCanvas, css, css);
     const glCanvas = canvas(false);
-    const shared = createBareRenderer(glCanvas, options.sharedSize / dpr, options.sharedSize / dpr);
+    const shared = createBareRenderer(glCanvas, sharedSize / dpr, sharedSize / dpr);
     // The viewport at the bottom-left, size×size device pixels (three's viewport and scissor count from the bottom).
     shared.setViewport(0, 0, css, css);
     shared.setScissor(0, 0, css, css);
@@ -95,7 +98,7 @@ async function run(options: HandoffOptions): Promise<HandoffSamples[]> {
         return readPixel(visible);
       },
     };
-    const samples: HandoffSamples = { size, sharedSize: options.sharedSize, own: [], shared: [], handoff: [], pixelMismatches: 0 };
+    const samples: HandoffSamples = { size, sharedSize, own: [], shared: [], handoff: [], pixelMismatches: 0 };
     // One untimed round compiles the programs and allocates the buffers.
     const rounds = options.frames + 1;
     for (let round = 0; round < rounds; round++) {

@@ -8,7 +8,7 @@ import { RENDER_MODES } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { captureViewport, fitCamera } from './captureViewport';
 import { failedProgramOf, shaderFailure } from './shaderFailure';
-import { drawView, requestFrame, type ViewTarget } from './sharedRenderer';
+import { contextLost, drawView, requestFrame, type ViewTarget } from './sharedRenderer';
 import type { StudentMaterial } from '../programs/StudentMaterial';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 
@@ -210,7 +210,7 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }:
   // draw. The frame reports which version of the store it drew (read before the draw: a shader error found while
   // drawing makes a newer version, which this frame does not show).
   useFrame((three) => {
-    if (!dirty.current || !target.visible || target.width <= 0 || target.height <= 0 || three.gl.getContext().isContextLost()) return;
+    if (!dirty.current || !target.visible || target.width <= 0 || target.height <= 0 || contextLost(three.gl)) return;
     dirty.current = false;
     const version = store.getState().version;
     fitCamera(three.camera, target.width, target.height);

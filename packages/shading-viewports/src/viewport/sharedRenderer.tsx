@@ -46,6 +46,14 @@ interface SharedContext {
   closeTimer: number;
 }
 
+// Renderers whose context is lost now (kept from the loss events, so a frame need not ask the driver).
+const lost = new WeakSet<WebGLRenderer>();
+
+/** Whether `gl`'s context is lost (until three has restored it). */
+export function contextLost(gl: WebGLRenderer): boolean {
+  return lost.has(gl);
+}
+
 // Each context's frame, by its renderer: what a view asks for when it has something new to show.
 const frames = new WeakMap<WebGLRenderer, () => void>();
 
@@ -166,6 +174,7 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
   let timer = 0;
   const canvas = gl.domElement;
   canvas.addEventListener('webglcontextlost', () => {
+    lost.add(gl);
     window.clearTimeout(timer);
     timer = window.setTimeout(() => {
       if (contexts.get(context.antialias) !== context || !gl.getContext().isContextLost()) return;
@@ -180,6 +189,7 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
     }, RESTORE_AFTER_MS);
   });
   canvas.addEventListener('webglcontextrestored', () => {
+    lost.delete(gl);
     window.clearTimeout(timer);
     for (const view of context.views.values()) view.target.requestDraw?.();
   });
