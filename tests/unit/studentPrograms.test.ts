@@ -12,7 +12,8 @@ import { findVersionLine, programForm } from '../../packages/shading-viewports/s
 import { resolveShaders } from '../../packages/shading-viewports/src/programs/resolveShaders';
 import { ShaderBindingError } from '../../packages/shading-viewports/src/programs/ShaderBindingError';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
-import { describeShaderFailure, prepareStudentShader } from '../../packages/shading-viewports/src/programs/studentShaders';
+import { describeShaderFailure } from '../../packages/shading-viewports/src/programs/studentShaders';
+import { prepareStudentShader } from '../../packages/shading-viewports/src/programs/prepareStudentShader';
 import { createShadingUniforms } from '../../packages/shading-viewports/src/store/shadingUniforms';
 
 const GL = { float: 0x1406, vec2: 0x8b50, vec3: 0x8b51, vec4: 0x8b52, int: 0x1404, mat3: 0x8b5b, mat4: 0x8b5c, sampler2D: 0x8b5e } as const;

@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
 import { INCLUDES } from '../../packages/shading-viewports/src/programs/shaderSources';
-import { describeShaderFailure, INCLUDE_NAMES, prepareStudentShader, resolveIncludesKeepingLines, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
+import { describeShaderFailure, INCLUDE_NAMES, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
+import { prepareStudentShader, resolveIncludesKeepingLines } from '../../packages/shading-viewports/src/programs/prepareStudentShader';
 
 /** Each output line with the (source string, line) a GLSL ES 3.00 compiler gives it: `#line L S` numbers the next line L. */
 function numbered(source: string): { text: string; file: number; line: number }[] {

@@ -11,8 +11,9 @@ export interface Readiness {
 
 /**
  * `data-ready` on the root: each canvas reports the store version of its last frame, and the root is ready when all
- * `slotCount` of them have drawn the latest version of a mesh that is not pending. Written to the DOM directly (a drag
- * flips it every frame, which asks nothing of React); `onReady` is called each time it turns true.
+ * `slotCount` of them have drawn the latest version of a mesh that is not pending, with the `shaders` prop prepared.
+ * Written to the DOM directly (a drag flips it every frame, which asks nothing of React); `onReady` is called each time
+ * it turns true.
  */
 export function useReadiness(store: ShadingStore, rootRef: RefObject<HTMLElement | null>, slotCount: number, onReady: () => void): Readiness {
   const drawn = useRef<number[]>([]);
@@ -26,7 +27,7 @@ export function useReadiness(store: ShadingStore, rootRef: RefObject<HTMLElement
 
   const update = useCallback(() => {
     const state = store.getState();
-    let now = !state.meshPending && state.mesh !== null;
+    let now = !state.meshPending && !state.shadersPending && state.mesh !== null;
     for (let slot = 0; now && slot < slots.current; slot++) now = drawn.current[slot] === state.version;
     if (now === ready.current) return;
     ready.current = now;

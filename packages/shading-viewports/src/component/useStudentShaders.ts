@@ -1,26 +1,45 @@
-import { useCallback, useLayoutEffect, useMemo, useSyncExternalStore } from 'react';
+import { useCallback, useLayoutEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import type { ShadingModel } from '../core/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import type { ShaderPair } from '../programs/shaderSources';
-import { prepareStudentShader, type PreparedShader } from '../programs/studentShaders';
+import type { PreparedShader } from '../programs/studentShaders';
 import type { ShadingStore } from '../store/createShadingStore';
+
+// Preparing student programs is code an app without the `shaders` prop never runs: loaded on first use, once a page.
+type Preparation = typeof import('../programs/prepareStudentShader');
+let preparation: Preparation | null = null;
+let loadingPreparation: Promise<Preparation> | null = null;
+function loadPreparation(): Promise<Preparation> {
+  loadingPreparation ??= import('../programs/prepareStudentShader').then((module) => (preparation = module));
+  return loadingPreparation;
+}
 
 /**
  * The `shaders` prop into the store: prepared (our includes resolved) when their text changes; a new text clears the
  * old failure, and an unknown include is a failure at once. Compile and link errors are found by the canvases while
  * drawing. Each new failure reaches `onError` once; returns every model's current failure, for its viewport to show.
+ * The first time a page is given shaders, their preparation loads first; until it has run the store says
+ * `shadersPending`, so no frame counts as showing the props.
  */
 export function useStudentShaders(
   store: ShadingStore,
   shaders: Partial<Record<ShadingModel, ShaderPair>>,
   onError: (error: Error) => void,
 ): Partial<Record<ShadingModel, ShaderCompileError>> {
-  // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so).
+  const [loadedHere, setLoadedHere] = useState(preparation);
+  // Another instance of the page may have loaded it since.
+  const loaded = loadedHere ?? preparation;
+  const errorRef = useRef(onError);
+  errorRef.current = onError;
+  // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so); null while
+  // the code that prepares them loads.
   const prepared = useMemo(() => {
+    const entries = Object.entries(shaders) as [ShadingModel, ShaderPair][];
+    if (entries.length > 0 && !loaded) return null;
     const result: Partial<Record<ShadingModel, PreparedShader | ShaderCompileError>> = {};
-    for (const [model, pair] of Object.entries(shaders) as [ShadingModel, ShaderPair][]) result[model] = prepareStudentShader(model, pair);
+    for (const [model, pair] of entries) result[model] = (loaded as Preparation).prepareStudentShader(model, pair);
     return result;
-  }, [shaders]);
+  }, [shaders, loaded]);
 
   // onError once per failure, outside three's render; subscribed before the first change below, which may hold one.
   useLayoutEffect(
@@ -34,13 +53,26 @@ export function useStudentShaders(
   );
 
   useLayoutEffect(() => {
+    if (prepared === null) {
+      if (!store.getState().shadersPending) store.change({ shadersPending: true });
+      let live = true;
+      // A chunk that cannot load leaves the instance pending (it cannot show these props) and says why.
+      loadPreparation().then(
+        (module) => live && setLoadedHere(module),
+        (error: unknown) => live && errorRef.current(error instanceof Error ? error : new Error(String(error))),
+      );
+      return () => {
+        live = false;
+      };
+    }
     const studentShaders: Partial<Record<ShadingModel, PreparedShader>> = {};
     const shaderErrors: Partial<Record<ShadingModel, ShaderCompileError>> = {};
     for (const [model, result] of Object.entries(prepared) as [ShadingModel, PreparedShader | ShaderCompileError][]) {
       if (result instanceof ShaderCompileError) shaderErrors[model] = result;
       else studentShaders[model] = result;
     }
-    store.change({ studentShaders, shaderErrors });
+    store.change({ studentShaders, shaderErrors, shadersPending: false });
+    return undefined;
   }, [store, prepared]);
 
   const current = useCallback(() => store.getState().shaderErrors, [store]);

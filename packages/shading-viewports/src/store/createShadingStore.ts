@@ -47,6 +47,8 @@ export interface ShadingState extends StoreProps {
   studentShaders: Partial<Record<ShadingModel, PreparedShader>>;
   /** Why a model's student shader cannot run; its viewports show this instead of the mesh. */
   shaderErrors: Partial<Record<ShadingModel, ShaderCompileError>>;
+  /** True while the code that prepares the `shaders` prop is loading: no frame shows the props until it has run. */
+  shadersPending: boolean;
   version: number;
 }
 
@@ -101,6 +103,7 @@ export function createShadingStore(): ShadingStore {
     rotations: startingRotations(defaults.rotation, defaults.models),
     studentShaders: {},
     shaderErrors: {},
+    shadersPending: false,
     version: 0,
   }));
 
