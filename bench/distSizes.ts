@@ -141,16 +141,19 @@ export function measureDist(distDir: string): DistSizes {
   const packageGzip = files.filter((f) => f.counted).reduce((sum, f) => sum + f.gzip, 0);
   const upFront = files.filter((f) => f.loaded !== 'lazy');
   const upFrontGzip = upFront.reduce((sum, f) => sum + f.gzip, 0);
-  // The chunk loadMesh imports for a kind of source, with its own static imports, on top of what is loaded up front.
-  const withChunk = (prefix: RegExp): number | null => {
-    const chunk = files.find((f) => prefix.test(f.file));
-    if (!chunk) return null;
-    // The chunk and what it imports statically: what loading it fetches before it runs.
-    const statics = [...closure(distDir, chunk.file)].filter(([, how]) => how !== 'lazy').map(([file]) => file);
-    const needed = new Set([...upFront.map((f) => f.file), ...statics]);
+  // The chunks loadMesh imports for a kind of source (its reader and the kind's own code), with their own static
+  // imports, on top of what is loaded up front.
+  const withChunks = (...prefixes: RegExp[]): number | null => {
+    const chunks = prefixes.map((prefix) => files.find((f) => prefix.test(f.file)));
+    if (chunks.some((chunk) => !chunk)) return null;
+    const needed = new Set(upFront.map((f) => f.file));
+    for (const chunk of chunks as DistFile[]) {
+      // The chunk and what it imports statically: what loading it fetches before it runs.
+      for (const [file, how] of closure(distDir, chunk.file)) if (how !== 'lazy') needed.add(file);
+    }
     return files.filter((f) => f.counted && needed.has(f.file)).reduce((sum, f) => sum + f.gzip, 0);
   };
-  const firstMeshGzip = { geometry: withChunk(/^fromBufferGeometry-/), teapot: withChunk(/^createPrimitive-/) };
+  const firstMeshGzip = { geometry: withChunks(/^readMeshSource-/, /^fromBufferGeometry-/), teapot: withChunks(/^readMeshSource-/, /^createPrimitive-/) };
   const others: OtherEntry[] = [];
   for (const { subpath, file } of exportEntries(distDir)) {
     if (subpath === '.' || file === STANDALONE_FILE || !existsSync(join(distDir, file))) continue;

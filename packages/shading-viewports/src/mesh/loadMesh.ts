@@ -1,10 +1,9 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
 import type { MeshFormat } from './MeshFormat';
+import { CODE_FOR_KIND, MESH_CODE } from './meshCode';
 import type { CourseMesh } from './parseCourseMesh';
-import { isPrimitiveName, PRIMITIVE_NAMES } from './primitives';
-import type { BuildGeometryOptions } from './buildGeometry';
-import type { ParseMeshBytesContext } from './parseMeshBytes';
+import { sourceKind } from './sourceKind';
 
 export type { MeshFormat } from './MeshFormat';
 
@@ -40,11 +39,6 @@ export interface LoadMeshOptions {
   onProgress?: (p: { phase: 'download' | 'parse'; loaded: number; total?: number }) => void;
 }
 
-const FORMATS: readonly string[] = ['course-json', 'obj', 'stl', 'ply', 'gltf', 'glb', 'three-json'];
-
-// Each kind of source loads its own code on first use (bench/README.md, "Size"): an app that passes geometries does
-// not download the file parsers, and one that loads files does not download the primitives.
-
 /**
  * Loads any mesh a user brings into a new THREE.BufferGeometry the caller owns (and disposes): position and normal
  * (Float32), uv when the source has it, usually indexed, triangles only, not centred or scaled. Never throws;
@@ -52,7 +46,11 @@ const FORMATS: readonly string[] = ['course-json', 'obj', 'stl', 'ply', 'gltf', 
  */
 export async function loadMesh(source: MeshSource, options: LoadMeshOptions = {}): Promise<THREE.BufferGeometry> {
   try {
-    return await load(source, options ?? {});
+    const kind = sourceKind(source);
+    // The reader and the code of this kind of source download side by side; a chunk that fails is reported by the reader.
+    for (const code of CODE_FOR_KIND[kind]) MESH_CODE[code]().catch(() => undefined);
+    const { readMeshSource } = await import('./readMeshSource');
+    return await readMeshSource(source, options ?? {}, kind);
   } catch (error) {
     let signal: AbortSignal | undefined;
     try {
@@ -62,129 +60,6 @@ export async function loadMesh(source: MeshSource, options: LoadMeshOptions = {}
     }
     throw toMeshError(error, signal);
   }
-}
-
-async function load(source: MeshSource, options: LoadMeshOptions): Promise<THREE.BufferGeometry> {
-  const { signal, onProgress } = options;
-  throwIfAborted(signal);
-  if (options.format !== undefined && !FORMATS.includes(options.format)) {
-    throw new MeshError('MESH_FORMAT', `format "${String(options.format)}" is not one of ${FORMATS.map((f) => `"${f}"`).join(', ')}.`);
-  }
-  const build: BuildGeometryOptions = {};
-  if (typeof options.maxTriangles === 'number' && options.maxTriangles >= 0) build.maxTriangles = options.maxTriangles;
-  if (typeof options.creaseAngle === 'number' && Number.isFinite(options.creaseAngle)) build.creaseAngle = options.creaseAngle;
-  if (options.recomputeNormals) build.recomputeNormals = true;
-  if (options.allowPoints) build.allowPoints = true;
-  const parsePhase = async <T>(total: number, run: () => T | Promise<T>): Promise<T> => {
-    onProgress?.({ phase: 'parse', loaded: 0, total });
-    const result = await abortable(Promise.resolve().then(run), signal, 'the mesh');
-    onProgress?.({ phase: 'parse', loaded: total, total });
-    return result;
-  };
-
-  if (typeof source === 'string') {
-    if (isPrimitiveName(source)) {
-      const { createPrimitive } = await import('./createPrimitive');
-      throwIfAborted(signal);
-      return afterParse(await createPrimitive(source, build), signal);
-    }
-    if (!source.includes('/') && !source.includes('.')) {
-      throw new MeshError(
-        'MESH_UNKNOWN_PRIMITIVE',
-        `"${source}" is neither a built-in mesh nor a URL; use one of ${PRIMITIVE_NAMES.map((n) => `"${n}"`).join(', ')}, or a URL such as "./models/bunny.obj".`,
-      );
-    }
-    const [{ fetchMeshBytes }, { parseMeshBytes }] = await Promise.all([import('./fetchMeshBytes'), import('./parseMeshBytes')]);
-    throwIfAborted(signal);
-    const bytes = await fetchMeshBytes(source, signal, onProgress);
-    throwIfAborted(signal);
-    return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, { ...formatContext(options), name: source }, build)), signal);
-  }
-  if (isBufferGeometry(source)) {
-    const { fromBufferGeometry } = await import('./fromBufferGeometry');
-    return afterParse(await parsePhase(1, () => fromBufferGeometry(source, build)), signal);
-  }
-  if (isArrayBuffer(source) || ArrayBuffer.isView(source)) {
-    const bytes = isArrayBuffer(source) ? source : copyView(source as ArrayBufferView);
-    const { parseMeshBytes } = await import('./parseMeshBytes');
-    return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)), signal);
-  }
-  if (Array.isArray(source) || (typeof FileList !== 'undefined' && source instanceof FileList)) {
-    const { loadMeshFiles } = await import('./loadMeshFiles');
-    return afterParse(await loadMeshFiles(source as ArrayLike<unknown>, formatContext(options), build, parsePhase, onProgress), signal);
-  }
-  if (typeof Blob !== 'undefined' && source instanceof Blob) {
-    const name = typeof File !== 'undefined' && source instanceof File ? source.name : undefined;
-    const bytes = await abortable(source.arrayBuffer(), signal, name ?? 'the file');
-    onProgress?.({ phase: 'download', loaded: bytes.byteLength, total: bytes.byteLength });
-    throwIfAborted(signal);
-    const context = name ? { ...formatContext(options), name } : formatContext(options);
-    const { parseMeshBytes } = await import('./parseMeshBytes');
-    return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, context, build)), signal);
-  }
-  if (typeof source === 'object' && source !== null) {
-    const { parseCourseMesh } = await import('./parseCourseMesh');
-    return afterParse(await parsePhase(1, () => parseCourseMesh(source, build)), signal);
-  }
-  throw new MeshError(
-    'MESH_FORMAT',
-    `loadMesh cannot read ${source === null ? 'null' : typeof source}; pass a primitive name, a URL, a File (or several), a Blob, an ArrayBuffer, a course mesh object or a BufferGeometry.`,
-  );
-}
-
-function formatContext(options: LoadMeshOptions): ParseMeshBytesContext {
-  const context: ParseMeshBytesContext = options.format ? { format: options.format } : {};
-  if (options.signal) context.signal = options.signal;
-  if (typeof options.dracoPath === 'string' && options.dracoPath) context.dracoPath = options.dracoPath;
-  return context;
-}
-
-/** A geometry finished after the signal fired is disposed, and the call rejects as aborted. */
-function afterParse(geometry: THREE.BufferGeometry, signal: AbortSignal | undefined): THREE.BufferGeometry {
-  if (signal?.aborted) {
-    geometry.dispose();
-    throwIfAborted(signal);
-  }
-  return geometry;
-}
-
-function isBufferGeometry(value: unknown): value is THREE.BufferGeometry {
-  // Duck-typed: a second copy of three in the app would fail an instanceof check.
-  return typeof value === 'object' && value !== null && (value as { isBufferGeometry?: unknown }).isBufferGeometry === true;
-}
-
-function isArrayBuffer(value: unknown): value is ArrayBuffer {
-  // The tag also matches buffers from another realm (an iframe, a worker's transfer), which fail instanceof.
-  return value instanceof ArrayBuffer || Object.prototype.toString.call(value) === '[object ArrayBuffer]';
-}
-
-function copyView(view: ArrayBufferView): ArrayBuffer {
-  const copy = new Uint8Array(view.byteLength);
-  copy.set(new Uint8Array(view.buffer, view.byteOffset, view.byteLength));
-  return copy.buffer;
-}
-
-function throwIfAborted(signal: AbortSignal | undefined): void {
-  if (signal?.aborted) throw new MeshError('MESH_ABORTED', 'Loading the mesh was aborted.', { cause: signal.reason });
-}
-
-function abortable<T>(promise: Promise<T>, signal: AbortSignal | undefined, what: string): Promise<T> {
-  if (!signal) return promise;
-  return new Promise<T>((resolve, reject) => {
-    const onAbort = (): void => reject(new MeshError('MESH_ABORTED', `Reading ${what} was aborted.`, { cause: signal.reason }));
-    if (signal.aborted) return onAbort();
-    signal.addEventListener('abort', onAbort, { once: true });
-    promise.then(
-      (value) => {
-        signal.removeEventListener('abort', onAbort);
-        resolve(value);
-      },
-      (error: unknown) => {
-        signal.removeEventListener('abort', onAbort);
-        reject(error);
-      },
-    );
-  });
 }
 
 /** Anything that escaped a parser becomes MESH_PARSE with its message; an abort wins over other failures. */
