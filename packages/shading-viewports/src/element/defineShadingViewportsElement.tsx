@@ -6,7 +6,9 @@ import type { EmbedCode, EmbedCodeOptions } from '../export/embedCode';
 import type { ExportPngOptions, ShadingViewportsHandle } from '../export/exportPng';
 import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
 import { PROP_NAMES, specOf, type PropName } from '../props/propTable';
-import { ShadingViewports, type ShadingViewportsProps } from '../ShadingViewports';
+// From the package's entry, not '../ShadingViewports': the build then keeps the component's code in dist/index.js, one
+// file that the element imports, rather than in a chunk of its own that both import (one file gzips smaller).
+import { ShadingViewports, type ShadingViewportsProps } from '../index';
 
 /** The tag name the element is defined under by default. */
 export const ELEMENT_NAME = 'shading-viewports';
