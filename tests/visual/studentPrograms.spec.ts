@@ -2,13 +2,14 @@
 // their own names, fed by their bindings, draw what the reference renderer draws (every model, at an odd, non-square,
 // fractional size, on a mesh without normals), the flipped specular sign does not; the panel moves bound uniforms;
 // an ES 1.00 flat shader's dFdx fails with the driver's log on the user's own lines; an unbound or mistyped uniform is
-// a SHADER_BINDING error in its own viewport while the others draw. It grades no class (tests/cli does).
+// a SHADER_BINDING error in its own viewport while the others draw; the code that prepares programs is fetched only for
+// the `shaders` prop, and data-ready waits for it. It grades no class (tests/cli does).
 import { readFileSync } from 'node:fs';
 import { renderReferenceFrame } from 'shading-viewports/reference';
 import { compareWithReference, readViewportPixels } from 'shading-viewports/testing';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import { SUBMISSIONS_DIR, submissionShaders } from './submissionFixtures';
-import { canvasOf, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, test, waitReady } from './support';
+import { canvasOf, distinctColours, expect, expectShaded, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, test, waitReady } from './support';
 import type { Page } from '@playwright/test';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -78,6 +79,37 @@ test.describe('complete student programs', () => {
     const result = compareWithReference(after, frame);
     expect(result.passed, result.failures.join('; ')).toBe(true);
     expect(compareWithReference(before, frame).passed, 'the picture before the change is not the new one').toBe(false);
+  });
+});
+
+test.describe('the code that prepares student programs', () => {
+  test('is fetched only for the shaders prop; until it has run the instance is not ready, and then it draws the program', async ({ page }) => {
+    const fetched: string[] = [];
+    let release = () => {};
+    const held = new Promise<void>((resolve) => (release = resolve));
+    await page.route(/prepareStudentShader[^/]*\.js(\?|$)/, async (route) => {
+      fetched.push(route.request().url());
+      await held;
+      await route.continue();
+    });
+    await openHarness(page);
+    await renderInstances(page, [{ id: 'b', geometry: 'bare-sphere', width: INSTANCE_WIDTH, height: CELL.height, props: { antialias: false, controls: false } }]);
+    await waitReady(page, 'b');
+    expect(fetched, 'an instance without the shaders prop does not fetch it').toEqual([]);
+
+    const scene = { light: { position: [0.5, 1, 6] }, material: 'chrome' };
+    const shaders = submissionShaders('own-es300-flipped-specular');
+    await renderInstances(page, [{ id: 'a', geometry: 'bare-sphere', width: INSTANCE_WIDTH, height: CELL.height, props: { antialias: false, controls: false, ...scene, shaders } }]);
+    await expect.poll(() => fetched.length, 'the shaders prop fetches it').toBe(1);
+    // The mesh is drawn (with our shaders) while the code is held back; that picture must not count as ready.
+    await expect.poll(async () => distinctColours(await pixelsOf(canvasOf(page, 'a', 'phong')))).toBeGreaterThan(8);
+    await expect(instanceRoot(page, 'a')).toHaveAttribute('data-ready', 'false');
+    release();
+    await waitReady(page, 'a');
+    const results = await compareAll(page, 'flipped specular, loaded late', scene);
+    expect(results.phong!.passed, 'the student program is drawn, not ours').toBe(false);
+    expect(results.gouraud!.passed, 'the student program is drawn, not ours').toBe(false);
+    expect((await harnessEvents(page)).filter((e) => e.type === 'error')).toEqual([]);
   });
 });
 
