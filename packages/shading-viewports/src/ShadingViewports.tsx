@@ -11,7 +11,7 @@ import { alertStyle, arrangementStyles, keepPanelAtTopUntilUsed, shaderErrorStyl
 import { useArrangement } from './component/useArrangement';
 import { useEmbedCode } from './component/useEmbedCode';
 import { toHex } from './core/parseColor';
-import { downloadBlob, exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
+import { exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
 import type { MeshSource } from './mesh/loadMesh';
 import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
@@ -84,9 +84,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   modelsRef.current = models;
   const toPNG = useCallback((options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options), [store]);
   useImperativeHandle(ref, () => ({ toPNG, embedCode }), [toPNG, embedCode]);
-  const downloadPng = useCallback(() => {
-    toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), reportError);
-  }, [toPNG, reportError]);
 
   const propErrorText = propErrors.join('\n');
   useEffect(() => {
@@ -143,7 +140,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
           <div style={layout.panelScroll} ref={keepPanelAtTopUntilUsed}>
             {(panelShown || panelNow) && (
               <Suspense fallback={null}>
-                <ShadingPanel store={store} onExport={downloadPng} embedCode={embedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+                <ShadingPanel store={store} toPNG={toPNG} onError={reportError} embedCode={embedCode} collapsed={arrangement.kind === 'rows'} models={models} />
               </Suspense>
             )}
           </div>

@@ -50,17 +50,3 @@ export async function exportViewportsPng(store: ShadingStore, models: readonly S
   const { composePng } = await import('./composePng');
   return composePng(images, models, labels, errors);
 }
-
-/** Saves a blob as a file through a temporary link (the browser's download). */
-export function downloadBlob(blob: Blob, fileName: string): void {
-  const url = URL.createObjectURL(blob);
-  const link = document.createElement('a');
-  link.href = url;
-  link.download = fileName;
-  link.style.display = 'none';
-  document.body.append(link);
-  link.click();
-  link.remove();
-  // Revoked on a later task: the download has started by then.
-  setTimeout(() => URL.revokeObjectURL(url), 0);
-}

@@ -3,6 +3,7 @@ import { useCallback, useState } from 'react';
 import type { ShadingModel } from '../core/shadingModels';
 import type { EmbedCode } from '../export/embedCode';
 import type { ShadingStore } from '../store/createShadingStore';
+import { downloadBlob } from './downloadBlob';
 import { EmbedCodeBox, type CopyState } from './EmbedCodeBox';
 import { useShadingControls } from './useShadingControls';
 
@@ -10,8 +11,10 @@ import { useShadingControls } from './useShadingControls';
 export interface ShadingPanelProps {
   /** The instance's store, which the panel shows and writes. */
   store: ShadingStore;
-  /** The panel's export button. */
-  onExport: () => void;
+  /** The instance's `toPNG()`, for the panel's export button, which downloads the PNG. */
+  toPNG: () => Promise<Blob>;
+  /** Where a failed export is reported. */
+  onError: (error: Error) => void;
   /** The figure's embed code now, for the panel's embed-code button. */
   embedCode: () => EmbedCode;
   /** Starts folded to its title bar (below the pictures on a narrow screen); read when the panel mounts. */
@@ -29,8 +32,11 @@ const panelTheme = { sizes: { controlWidth: '150px' } };
  * DOM and its code, cost nothing before the first frame; it starts from the store of that moment. The button copies
  * the `<shading-viewports>` tag in its own click, while the browser still counts it as the user's gesture.
  */
-export function ShadingPanel({ store, onExport, embedCode, collapsed, models }: ShadingPanelProps) {
+export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, models }: ShadingPanelProps) {
   const levaStore = useCreateStore();
+  const onExport = useCallback(() => {
+    toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), onError);
+  }, [toPNG, onError]);
   const [shown, setShown] = useState<{ code: EmbedCode; copy: CopyState } | null>(null);
   const showEmbedCode = useCallback(() => {
     const code = embedCode();
