@@ -3,10 +3,11 @@
 // and tests/bench/size.test.ts.
 //
 // The package budget applies to what `import … from 'shading-viewports'` costs every app before any mesh is loaded:
-// dist/index.js and its static imports ("up front"). The code for a kind of mesh source (a geometry, the built-in
-// teapot, a file of some format), the worker and the export composer are separate chunks loaded on first use; they
-// are listed, with what the first picture of a geometry and of the teapot adds up to, and the total of everything the
-// entry can ever load, but they are not in the budget (the teapot's own data chunk is never counted).
+// dist/index.js and its static imports ("up front"). loadMesh's reader, the code for a kind of mesh source (a
+// geometry, the built-in teapot, a file of some format), the worker, the export composer, the panel and student
+// programs are separate chunks loaded on first use; they are listed, with what the first picture of a geometry and of
+// the teapot adds up to (the reader and the kind's code), and the total of everything the entry can ever load, but
+// they are not in the budget (the teapot's own data chunk is never counted).
 // The other entry points of the exports map (./element, ./reference, ./testing) are listed with their own closures
 // but are not in the budget; ./standalone has its own budget.
 import { existsSync, readFileSync } from 'node:fs';
@@ -14,14 +15,19 @@ import { dirname, join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 /**
- * Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). The package's was 20 kB
- * and held until this round: the prop table (issue 10), the narrow-screen layout, touch gestures and the synchronous
- * `embedCode()` (issue 12), complete student programs with bindings (issue 13) and the point-cloud check (issue 14)
- * take it to 25.9 kB up front, after the panel's code and the student material moved to chunks loaded on first use.
- * The budget is set to what the code needs now, so the test keeps catching growth; getting back to 20 kB is open work
- * (the next cuts: student-program preparation and the attribute readers, loaded only when used).
+ * Budgets in bytes of gzip (level 9); the size test fails above budget × (1 + SIZE_TOLERANCE). The package's was
+ * 20 kB; the prop table (issue 10), the narrow-screen layout, touch gestures and the synchronous `embedCode()`
+ * (issue 12), complete student programs with bindings (issue 13) and the point-cloud check (issue 14) took it to
+ * 25.9 kB up front.
+ * Since then the build minifies whitespace too (Vite leaves it in an ES library; 2.7 kB), and these load on first use:
+ * the preparation of student programs (only for the `shaders` prop), loadMesh's option checks and per-kind reading
+ * (fetched beside the kind's own code), the panel's download; the element shares the component's chunk. That is
+ * 21.6 kB up front, and the budget is set to it, so the test keeps catching growth. 20 kB is not met: what is left up
+ * front is the component, the prop table with its checks and attribute forms, our GLSL with its comments
+ * (`BUILT_IN_SHADERS`), the synchronous `embedCode()` and the viewports (viewport/, 4.2 kB, where a failed compile's
+ * message and the capture for `toPNG` are the next candidates for chunks).
  */
-export const SIZE_BUDGETS = { package: 26_000, standalone: 450_000 } as const;
+export const SIZE_BUDGETS = { package: 21_700, standalone: 450_000 } as const;
 
 /** How far over budget the size test tolerates before failing. */
 export const SIZE_TOLERANCE = 0.1;
