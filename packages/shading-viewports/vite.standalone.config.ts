@@ -39,7 +39,8 @@ export default defineConfig({
       fileName: () => 'shading-viewports.standalone.js',
     },
     rollupOptions: {
-      output: { codeSplitting: false },
+      // One file; whitespace minified too, which Vite leaves in an ES library (see vite.config.ts).
+      output: { codeSplitting: false, minify: { codegen: { removeWhitespace: true } } },
     },
   },
 });
