@@ -27,19 +27,19 @@ export function useStudentShaders(
   onError: (error: Error) => void,
 ): Partial<Record<ShadingModel, ShaderCompileError>> {
   const [loadedHere, setLoadedHere] = useState(preparation);
-  // Another instance of the page may have loaded it since.
-  const loaded = loadedHere ?? preparation;
   const errorRef = useRef(onError);
   errorRef.current = onError;
+  // Another instance of the page may have loaded it since; an instance without shaders does not depend on it.
+  const code = Object.keys(shaders).length > 0 ? (loadedHere ?? preparation) : null;
   // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so); null while
   // the code that prepares them loads.
   const prepared = useMemo(() => {
     const entries = Object.entries(shaders) as [ShadingModel, ShaderPair][];
-    if (entries.length > 0 && !loaded) return null;
+    if (entries.length > 0 && !code) return null;
     const result: Partial<Record<ShadingModel, PreparedShader | ShaderCompileError>> = {};
-    for (const [model, pair] of entries) result[model] = (loaded as Preparation).prepareStudentShader(model, pair);
+    for (const [model, pair] of entries) result[model] = (code as Preparation).prepareStudentShader(model, pair);
     return result;
-  }, [shaders, loaded]);
+  }, [shaders, code]);
 
   // onError once per failure, outside three's render; subscribed before the first change below, which may hold one.
   useLayoutEffect(
