@@ -10,7 +10,7 @@ import { CAPTURE_EVENT } from '../../packages/shading-viewports/src/core/capture
 import { createPrimitive } from '../../packages/shading-viewports/src/mesh/createPrimitive';
 import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
 import { seededRandom } from '../oracles/seededRandom';
-import { countDifferent, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import { canvasOf, countDifferent, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
 import { loseAndRestoreContexts, recordWebGl, webglSummary } from './webglRecorder';
 
 /** One `<shading-viewports>` of a generated page: its attributes. */
@@ -334,4 +334,43 @@ test.describe('one shared renderer for every viewport of the page', () => {
       }, { message: 'live buffers and programs after both instances unmounted', timeout: 3000 })
       .toEqual({ buffers: 0, programs: 0 });
   });
+});
+
+test('a change redraws only the viewports of its own instance, and an idle page draws nothing', async ({ page }) => {
+  // Every draw call of every context, counted from outside the package.
+  await page.addInitScript(() => {
+    const counter = { draws: 0 };
+    (window as unknown as { drawCalls: typeof counter }).drawCalls = counter;
+    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced']) {
+      const original = proto[name]!;
+      proto[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+        counter.draws++;
+        return original.apply(this, args);
+      };
+    }
+  });
+  const draws = () => page.evaluate(() => (window as unknown as { drawCalls: { draws: number } }).drawCalls.draws);
+  await openHarness(page);
+  const instances = (bLight: [number, number, number]) => [
+    { id: 'a', geometry: 'sphere', width: 600, props: { controls: false, material: 'gold' } },
+    { id: 'b', geometry: 'cube', width: 600, props: { controls: false, light: { position: bLight } } },
+  ];
+  await renderInstances(page, instances([3, 4, 5]));
+  await waitReady(page, 'a');
+  await waitReady(page, 'b');
+  const settled = await draws();
+  await page.waitForTimeout(1500);
+  expect(await draws(), 'draws while nothing changes').toBe(settled);
+
+  const before = await pixelsOf(canvasOf(page, 'b', 'phong'));
+  const aBefore = await pixelsOf(canvasOf(page, 'a', 'phong'));
+  const start = await draws();
+  await renderInstances(page, instances([-4, 2, 3]));
+  await waitReady(page, 'b');
+  await page.waitForTimeout(500);
+  // b's three viewports draw their mesh once each; a draws nothing (the captures below draw, so count first).
+  expect(await draws() - start, 'draw calls after changing the light of b only').toBe(3);
+  expect(countDifferent(before, await pixelsOf(canvasOf(page, 'b', 'phong')), 2), 'b follows its new light').toBeGreaterThan(500);
+  expect(countDifferent(aBefore, await pixelsOf(canvasOf(page, 'a', 'phong')), 0), 'a keeps its picture').toBe(0);
 });
