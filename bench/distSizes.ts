@@ -22,12 +22,13 @@ import { gzipSync } from 'node:zlib';
  * Since then the build minifies whitespace too (Vite leaves it in an ES library; 2.7 kB), and these load on first use:
  * the preparation of student programs (only for the `shaders` prop), loadMesh's option checks and per-kind reading
  * (fetched beside the kind's own code), the panel's download; the element shares the component's chunk. That is
- * 21.6 kB up front, and the budget is set to it, so the test keeps catching growth. 20 kB is not met: what is left up
+ * 21.6 kB up front; the page's shared renderer (issue 11: one WebGL context for every viewport, the page-wide mesh
+ * holds) adds 0.8 kB, 22.4 kB. The budget is set to that, so the test keeps catching growth. 20 kB is not met: what is left up
  * front is the component, the prop table with its checks and attribute forms, our GLSL with its comments
  * (`BUILT_IN_SHADERS`), the synchronous `embedCode()` and the viewports (viewport/, 4.2 kB, where a failed compile's
  * message and the capture for `toPNG` are the next candidates for chunks).
  */
-export const SIZE_BUDGETS = { package: 21_700, standalone: 450_000 } as const;
+export const SIZE_BUDGETS = { package: 22_500, standalone: 450_000 } as const;
 
 /** How far over budget the size test tolerates before failing. */
 export const SIZE_TOLERANCE = 0.1;
