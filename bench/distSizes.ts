@@ -3,10 +3,11 @@
 // and tests/bench/size.test.ts.
 //
 // The package budget applies to what `import … from 'shading-viewports'` costs every app before any mesh is loaded:
-// dist/index.js and its static imports ("up front"). loadMesh's reader, the code for a kind of mesh source (a
+// dist/index.js and its static imports ("up front"). The renderer (the page's shared WebGL renderer and the viewports'
+// scenes, fetched when the first viewport mounts), loadMesh's reader, the code for a kind of mesh source (a
 // geometry, the built-in teapot, a file of some format), the worker, the export composer, the panel and student
 // programs are separate chunks loaded on first use; they are listed, with what the first picture of a geometry and of
-// the teapot adds up to (the reader and the kind's code), and the total of everything the entry can ever load, but
+// the teapot adds up to (the renderer, the reader and the kind's code), and the total of everything the entry can ever load, but
 // they are not in the budget (the teapot's own data chunk is never counted).
 // The other entry points of the exports map (./element, ./reference, ./testing) are listed with their own closures
 // but are not in the budget; ./standalone has its own budget.
@@ -22,13 +23,13 @@ import { gzipSync } from 'node:zlib';
  * Since then the build minifies whitespace too (Vite leaves it in an ES library; 2.7 kB), and these load on first use:
  * the preparation of student programs (only for the `shaders` prop), loadMesh's option checks and per-kind reading
  * (fetched beside the kind's own code), the panel's download; the element shares the component's chunk. That is
- * 21.6 kB up front; the page's shared renderer (issue 11: one WebGL context for every viewport, the page-wide mesh
- * holds) adds 0.8 kB, 22.4 kB. The budget is set to that, so the test keeps catching growth. 20 kB is not met: what is left up
- * front is the component, the prop table with its checks and attribute forms, our GLSL with its comments
- * (`BUILT_IN_SHADERS`), the synchronous `embedCode()` and the viewports (viewport/, 4.2 kB, where a failed compile's
- * message and the capture for `toPNG` are the next candidates for chunks).
+ * 21.6 kB up front. The page's shared renderer (issue 11) added 0.8 kB, and then the whole of what draws — the shared
+ * renderer, the viewports' scenes, the capture for toPNG and a failed compile's message — moved to a chunk fetched
+ * when the first viewport mounts (`viewport/renderer.ts`): 18.4 kB up front, within the 20 kB budget again. What is
+ * left up front is the component and its cells, the prop table with its checks and attribute forms, our GLSL with its
+ * comments (`BUILT_IN_SHADERS`) and the synchronous `embedCode()`.
  */
-export const SIZE_BUDGETS = { package: 22_500, standalone: 450_000 } as const;
+export const SIZE_BUDGETS = { package: 20_000, standalone: 450_000 } as const;
 
 /** How far over budget the size test tolerates before failing. */
 export const SIZE_TOLERANCE = 0.1;
@@ -160,7 +161,10 @@ export function measureDist(distDir: string): DistSizes {
     }
     return files.filter((f) => f.counted && needed.has(f.file)).reduce((sum, f) => sum + f.gzip, 0);
   };
-  const firstMeshGzip = { geometry: withChunks(/^readMeshSource-/, /^fromBufferGeometry-/), teapot: withChunks(/^readMeshSource-/, /^createPrimitive-/) };
+  const firstMeshGzip = {
+    geometry: withChunks(/^renderer-/, /^readMeshSource-/, /^fromBufferGeometry-/),
+    teapot: withChunks(/^renderer-/, /^readMeshSource-/, /^createPrimitive-/),
+  };
   const others: OtherEntry[] = [];
   for (const { subpath, file } of exportEntries(distDir)) {
     if (subpath === '.' || file === STANDALONE_FILE || !existsSync(join(distDir, file))) continue;

@@ -12,6 +12,7 @@ import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parse
 import { seededRandom } from '../oracles/seededRandom';
 import { canvasOf, countDifferent, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
 import { loseAndRestoreContexts, recordWebGl, webglSummary } from './webglRecorder';
+import type { HarnessInstance } from './harness/src/harnessTypes';
 
 /** One `<shading-viewports>` of a generated page: its attributes. */
 type Figure = Record<string, string>;
@@ -352,7 +353,7 @@ test('a change redraws only the viewports of its own instance, and an idle page 
   });
   const draws = () => page.evaluate(() => (window as unknown as { drawCalls: { draws: number } }).drawCalls.draws);
   await openHarness(page);
-  const instances = (bLight: [number, number, number]) => [
+  const instances = (bLight: [number, number, number]): HarnessInstance[] => [
     { id: 'a', geometry: 'sphere', width: 600, props: { controls: false, material: 'gold' } },
     { id: 'b', geometry: 'cube', width: 600, props: { controls: false, light: { position: bLight } } },
   ];
@@ -373,4 +374,24 @@ test('a change redraws only the viewports of its own instance, and an idle page 
   expect(await draws() - start, 'draw calls after changing the light of b only').toBe(3);
   expect(countDifferent(before, await pixelsOf(canvasOf(page, 'b', 'phong')), 2), 'b follows its new light').toBeGreaterThan(500);
   expect(countDifferent(aBefore, await pixelsOf(canvasOf(page, 'a', 'phong')), 0), 'a keeps its picture').toBe(0);
+});
+
+test('a renderer chunk that cannot be fetched is said in every viewport, not left blank', async ({ page, allowConsoleErrors }) => {
+  allowConsoleErrors(/could not load its renderer|Failed to load resource/);
+  const messages: string[] = [];
+  page.on('console', (m) => messages.push(m.text()));
+  // The harness bundles the package; its renderer chunk is fetched when the first viewport mounts.
+  let refused = 0;
+  await page.route(/\/renderer-[\w-]+\.js$/, (route) => {
+    refused++;
+    return route.fulfill({ status: 404, body: 'not here' });
+  });
+  await openHarness(page);
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 600, props: { controls: false } }]);
+  const alerts = page.locator('#a [data-shading] [role="alert"]');
+  await expect(alerts).toHaveCount(3);
+  await expect(alerts.first()).toContainText('could not load its renderer');
+  expect(refused).toBeGreaterThan(0);
+  await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'false');
+  expect(messages.some((m) => m.includes('could not load its renderer'))).toBe(true);
 });

@@ -1,12 +1,10 @@
-import { useLayoutEffect, useMemo, useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
-import { PerspectiveCamera, Quaternion, Scene, Vector3 } from 'three';
+import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
+import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import { CAMERA, DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
-import { layoutSize } from './layoutSize';
-import { addSharedView, type ViewTarget } from './sharedRenderer';
-import { ViewportScene } from './ViewportScene';
+import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
+import { useSharedView } from './useSharedView';
 import { PROP_TABLE } from '../props/propTable';
 
 /** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */
@@ -77,6 +75,8 @@ const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
 const canvasStyle: CSSProperties = { display: 'block', position: 'absolute', left: 0, top: 0 };
 
+const failureStyle: CSSProperties = { position: 'absolute', inset: 0, margin: 0, padding: 12, color: '#ffb4a8', font: '12px/1.4 system-ui, sans-serif' };
+
 const labelStyle: CSSProperties = {
   position: 'absolute',
   left: 8,
@@ -103,91 +103,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
-  // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
-  const [target, setTarget] = useState<ViewTarget | null>(null);
-  const [view] = useState(() => {
-    const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
-    camera.position.set(0, 0, CAMERA.distance);
-    return { scene: new Scene(), camera };
-  });
-
-  // A layout effect: a cell already on screen is sized, registered and drawn at the next frame, before any paint of
-  // an empty box.
-  useLayoutEffect(() => {
-    const cell = cellRef.current;
-    const canvas = canvasRef.current;
-    if (!cell || !canvas) return;
-    const next: ViewTarget = { canvas, width: 0, height: 0, pixelRatio: 1, visible: true };
-    // The canvas's pixels follow the cell's CSS size times devicePixelRatio, clamped to the pixelRatio prop (below 1
-    // only when the prop asks for less than 1), as three sizes a canvas: floor(CSS size × ratio).
-    const measure = () => {
-      const size = layoutSize(cell);
-      const ratio = Math.min(Math.max(Math.min(1, pixelRatioRef.current), window.devicePixelRatio || 1), pixelRatioRef.current);
-      const width = Math.floor(size.width * ratio);
-      const height = Math.floor(size.height * ratio);
-      canvas.style.width = `${size.width}px`;
-      canvas.style.height = `${size.height}px`;
-      if (width === next.width && height === next.height && ratio === next.pixelRatio) return;
-      // Setting a canvas's size clears it: only when it changes.
-      if (canvas.width !== width) canvas.width = width;
-      if (canvas.height !== height) canvas.height = height;
-      Object.assign(next, { width, height, pixelRatio: ratio });
-      next.requestDraw?.();
-    };
-    measure();
-    measureRef.current = measure;
-    setTarget(next);
-    const resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(measure);
-    resize?.observe(cell);
-    if (typeof IntersectionObserver === 'undefined') return () => resize?.disconnect();
-    // Only viewports on or near the screen draw (the margin, half a screen, draws them before they scroll in); one off
-    // screen keeps its last picture and draws what changed meanwhile when it comes back.
-    const rect = cell.getBoundingClientRect();
-    const margin = window.innerHeight / 2;
-    next.visible = rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth;
-    const observer = new IntersectionObserver(
-      (entries) => {
-        const entry = entries[entries.length - 1];
-        if (!entry) return;
-        next.visible = entry.isIntersecting;
-        if (next.visible) next.requestDraw?.();
-      },
-      { rootMargin: '50% 0px 50% 0px' },
-    );
-    observer.observe(cell);
-    return () => {
-      observer.disconnect();
-      resize?.disconnect();
-    };
-  }, []);
-  const pixelRatioRef = useRef(pixelRatio);
-  pixelRatioRef.current = pixelRatio;
-  const measureRef = useRef<(() => void) | null>(null);
-  useLayoutEffect(() => measureRef.current?.(), [pixelRatio]);
-
-  // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
-  const content = useMemo(
-    () => target && <ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} target={target} />,
-    [model, slot, store, uniforms, onDrawn, target],
-  );
-  const shared = useRef<{ entry: ReturnType<typeof addSharedView>; content: ReactNode } | null>(null);
-  const contentRef = useRef(content);
-  contentRef.current = content;
-  useLayoutEffect(() => {
-    if (!target) return;
-    const registered = { entry: addSharedView(antialias, { ...view, target, content: contentRef.current }), content: contentRef.current };
-    shared.current = registered;
-    return () => {
-      shared.current = null;
-      registered.entry.remove();
-    };
-  }, [antialias, target, view]);
-  useLayoutEffect(() => {
-    const registered = shared.current;
-    if (!registered || !target || registered.content === content) return;
-    registered.content = content;
-    registered.entry.update({ ...view, target, content });
-  }, [content, target, view]);
+  const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn });
 
   /** The distance between the first two pointers down. */
   const spread = () => {
@@ -268,6 +184,11 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
         tabIndex={0}
         aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click to reset`}
       />
+      {drawingFailed && (
+        <p role="alert" style={failureStyle}>
+          {drawingFailed}
+        </p>
+      )}
       <span style={labelStyle} aria-hidden="true">
         {SHADING_MODEL_LABELS[model]}
       </span>

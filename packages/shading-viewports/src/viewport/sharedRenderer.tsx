@@ -148,7 +148,10 @@ function contextFor(antialias: boolean): SharedContext {
       size: { width: 1, height: 1, top: 0, left: 0 },
       onCreated: (state) => {
         context.gl = state.gl;
-        frames.set(state.gl, framer(state));
+        const frame = framer(state);
+        frames.set(state.gl, frame);
+        // Views mounted before the renderer was ready asked for a frame that could not run yet: they draw now.
+        frame();
         // Each view sets its own viewport and scissor box before it draws.
         state.gl.setScissorTest(true);
         state.gl.debug.onShaderError = recordShaderFailure;

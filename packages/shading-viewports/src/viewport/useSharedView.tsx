@@ -1,0 +1,144 @@
+import { useLayoutEffect, useMemo, useRef, useState, type ReactNode, type RefObject } from 'react';
+import { PerspectiveCamera, Scene } from 'three';
+import { CAMERA } from '../core/viewConstants';
+import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingStore } from '../store/createShadingStore';
+import type { ShadingUniforms } from '../store/shadingUniforms';
+import { layoutSize } from './layoutSize';
+import type { ViewTarget } from './sharedRenderer';
+
+type Renderer = typeof import('./renderer');
+// The renderer's code, loaded once a page, when the first viewport mounts.
+let renderer: Renderer | null = null;
+let loadingRenderer: Promise<Renderer> | null = null;
+function loadRenderer(): Promise<Renderer> {
+  loadingRenderer ??= import('./renderer').then((module) => (renderer = module));
+  return loadingRenderer;
+}
+
+/** What a viewport brings to the page's shared renderer. */
+export interface SharedViewOptions {
+  cellRef: RefObject<HTMLDivElement | null>;
+  canvasRef: RefObject<HTMLCanvasElement | null>;
+  antialias: boolean;
+  pixelRatio: number;
+  model: ShadingModel;
+  slot: number;
+  store: ShadingStore;
+  uniforms: ShadingUniforms;
+  onDrawn: (slot: number, version: number) => void;
+}
+
+/**
+ * Makes the viewport's canvas a view of the page's shared renderer: sizes it from its cell, says whether it is on
+ * screen, loads the renderer's code (once a page) and registers the view's scene with the context of its
+ * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
+ */
+export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn }: SharedViewOptions): string | null {
+  // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
+  const [target, setTarget] = useState<ViewTarget | null>(null);
+  const [drawing, setDrawing] = useState<Renderer | null>(renderer);
+  const [drawingFailed, setDrawingFailed] = useState<string | null>(null);
+  useLayoutEffect(() => {
+    if (drawing) return;
+    let mounted = true;
+    loadRenderer().then(
+      (module) => mounted && setDrawing(module),
+      (error: unknown) => {
+        // A chunk that cannot be fetched (offline, a server that does not serve it): said where the picture would be.
+        loadingRenderer = null;
+        const message = `shading-viewports could not load its renderer: ${error instanceof Error ? error.message : String(error)}`;
+        console.error(message);
+        if (mounted) setDrawingFailed(message);
+      },
+    );
+    return () => {
+      mounted = false;
+    };
+  }, [drawing]);
+  const [view] = useState(() => {
+    const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
+    camera.position.set(0, 0, CAMERA.distance);
+    return { scene: new Scene(), camera };
+  });
+
+  // A layout effect: a cell already on screen is sized, registered and drawn at the next frame, before any paint of
+  // an empty box.
+  useLayoutEffect(() => {
+    const cell = cellRef.current;
+    const canvas = canvasRef.current;
+    if (!cell || !canvas) return;
+    const next: ViewTarget = { canvas, width: 0, height: 0, pixelRatio: 1, visible: true };
+    // The canvas's pixels follow the cell's CSS size times devicePixelRatio, clamped to the pixelRatio prop (below 1
+    // only when the prop asks for less than 1), as three sizes a canvas: floor(CSS size × ratio).
+    const measure = () => {
+      const size = layoutSize(cell);
+      const ratio = Math.min(Math.max(Math.min(1, pixelRatioRef.current), window.devicePixelRatio || 1), pixelRatioRef.current);
+      const width = Math.floor(size.width * ratio);
+      const height = Math.floor(size.height * ratio);
+      canvas.style.width = `${size.width}px`;
+      canvas.style.height = `${size.height}px`;
+      if (width === next.width && height === next.height && ratio === next.pixelRatio) return;
+      // Setting a canvas's size clears it: only when it changes.
+      if (canvas.width !== width) canvas.width = width;
+      if (canvas.height !== height) canvas.height = height;
+      Object.assign(next, { width, height, pixelRatio: ratio });
+      next.requestDraw?.();
+    };
+    measure();
+    measureRef.current = measure;
+    setTarget(next);
+    const resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(measure);
+    resize?.observe(cell);
+    if (typeof IntersectionObserver === 'undefined') return () => resize?.disconnect();
+    // Only viewports on or near the screen draw (the margin, half a screen, draws them before they scroll in); one off
+    // screen keeps its last picture and draws what changed meanwhile when it comes back.
+    const rect = cell.getBoundingClientRect();
+    const margin = window.innerHeight / 2;
+    next.visible = rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth;
+    const observer = new IntersectionObserver(
+      (entries) => {
+        const entry = entries[entries.length - 1];
+        if (!entry) return;
+        next.visible = entry.isIntersecting;
+        if (next.visible) next.requestDraw?.();
+      },
+      { rootMargin: '50% 0px 50% 0px' },
+    );
+    observer.observe(cell);
+    return () => {
+      observer.disconnect();
+      resize?.disconnect();
+    };
+  }, []);
+  const pixelRatioRef = useRef(pixelRatio);
+  pixelRatioRef.current = pixelRatio;
+  const measureRef = useRef<(() => void) | null>(null);
+  useLayoutEffect(() => measureRef.current?.(), [pixelRatio]);
+
+  // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
+  const content = useMemo(
+    () => drawing && target && <drawing.ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} target={target} />,
+    [drawing, model, slot, store, uniforms, onDrawn, target],
+  );
+  const shared = useRef<{ entry: ReturnType<Renderer['addSharedView']>; content: ReactNode } | null>(null);
+  const contentRef = useRef(content);
+  contentRef.current = content;
+  useLayoutEffect(() => {
+    if (!target || !drawing) return;
+    const registered = { entry: drawing.addSharedView(antialias, { ...view, target, content: contentRef.current }), content: contentRef.current };
+    shared.current = registered;
+    return () => {
+      shared.current = null;
+      registered.entry.remove();
+    };
+  }, [antialias, target, view, drawing]);
+  useLayoutEffect(() => {
+    const registered = shared.current;
+    if (!registered || !target || registered.content === content) return;
+    registered.content = content;
+    registered.entry.update({ ...view, target, content });
+  }, [content, target, view]);
+
+  return drawingFailed;
+}
