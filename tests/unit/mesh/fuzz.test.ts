@@ -4,6 +4,7 @@ import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { loadMesh, type LoadMeshOptions, type MeshFormat, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { MeshError, type MeshErrorCode } from '../../../packages/shading-viewports/src/mesh/MeshError';
 import { fixtureBytes, teapotText, textBytes } from './helpers';
+import { seededRandom as mulberry32 } from '../../oracles/seededRandom';
 
 const CODES: readonly MeshErrorCode[] = [
   'MESH_FETCH', 'MESH_PARSE', 'MESH_FORMAT', 'MESH_INDEX_RANGE', 'MESH_LENGTH', 'MESH_EMPTY',
@@ -192,15 +193,6 @@ describe('hand-listed malformed inputs', () => {
   });
 });
 
-/** Small seeded PRNG (mulberry32), so a failure can be replayed from its case number. */
-function mulberry32(a: number): () => number {
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const SEED = 20261213;
 const RANDOM_CASES = 400;

@@ -8,18 +8,8 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { MeshError } from '../../../packages/shading-viewports/src/mesh/MeshError';
 import { corners, expectMeshError, fixtureBytes, realBytes } from './helpers';
+import { seededRandom as prng } from '../../oracles/seededRandom';
 
-/** mulberry32: a tiny seeded PRNG, so a failure can be replayed from its seed. */
-function prng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 type Format = 'ascii' | 'binary_little_endian' | 'binary_big_endian';
 const TYPES = ['char', 'uchar', 'short', 'ushort', 'int', 'uint', 'float', 'double', 'int8', 'uint8', 'int16', 'uint16', 'int32', 'uint32', 'float32', 'float64'] as const;

@@ -6,6 +6,7 @@ import type { RawMesh } from '../../../packages/shading-viewports/src/mesh/build
 import { readCourseMesh } from '../../../packages/shading-viewports/src/mesh/parseCourseMesh';
 import { readCourseJsonBytes } from '../../../packages/shading-viewports/src/mesh/readCourseJsonBytes';
 import { COURSE_KEYS } from '../../../packages/shading-viewports/src/mesh/courseKeys';
+import { seededRandom as prng } from '../../oracles/seededRandom';
 
 type Options = { maxTriangles?: number };
 
@@ -60,17 +61,6 @@ function expectAgree(bytes: Uint8Array, options?: Options): boolean {
   return fast !== undefined;
 }
 
-/** mulberry32: a tiny seeded PRNG, so every failure is reproducible. */
-function prng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 describe('readCourseJsonBytes', () => {
   it('reads the course teapot bit for bit as the general path does', () => {
