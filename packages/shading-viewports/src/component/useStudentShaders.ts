@@ -4,15 +4,11 @@ import { ShaderCompileError } from '../programs/ShaderCompileError';
 import type { ShaderPair } from '../programs/shaderSources';
 import type { PreparedShader } from '../programs/studentShaders';
 import type { ShadingStore } from '../store/createShadingStore';
+import { onFirstUse } from '../core/onFirstUse';
 
 // Preparing student programs is code an app without the `shaders` prop never runs: loaded on first use, once a page.
 type Preparation = typeof import('../programs/prepareStudentShader');
-let preparation: Preparation | null = null;
-let loadingPreparation: Promise<Preparation> | null = null;
-function loadPreparation(): Promise<Preparation> {
-  loadingPreparation ??= import('../programs/prepareStudentShader').then((module) => (preparation = module));
-  return loadingPreparation;
-}
+const preparation = onFirstUse<Preparation>(() => import('../programs/prepareStudentShader'));
 
 /**
  * The `shaders` prop into the store: prepared (our includes resolved) when their text changes; a new text clears the
@@ -26,11 +22,11 @@ export function useStudentShaders(
   shaders: Partial<Record<ShadingModel, ShaderPair>>,
   onError: (error: Error) => void,
 ): Partial<Record<ShadingModel, ShaderCompileError>> {
-  const [loadedHere, setLoadedHere] = useState(preparation);
+  const [loadedHere, setLoadedHere] = useState(preparation.loaded);
   const errorRef = useRef(onError);
   errorRef.current = onError;
   // Another instance of the page may have loaded it since; an instance without shaders does not depend on it.
-  const code = Object.keys(shaders).length > 0 ? (loadedHere ?? preparation) : null;
+  const code = Object.keys(shaders).length > 0 ? (loadedHere ?? preparation.loaded) : null;
   // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so); null while
   // the code that prepares them loads.
   const prepared = useMemo(() => {
@@ -57,7 +53,7 @@ export function useStudentShaders(
       if (!store.getState().shadersPending) store.change({ shadersPending: true });
       let live = true;
       // A chunk that cannot load leaves the instance pending (it cannot show these props) and says why.
-      loadPreparation().then(
+      preparation.load().then(
         (module) => live && setLoadedHere(module),
         (error: unknown) => live && errorRef.current(error instanceof Error ? error : new Error(String(error))),
       );

@@ -11,6 +11,7 @@ import { failedProgramOf, shaderFailure } from './shaderFailure';
 import { contextLost, drawView, requestFrame, type ViewTarget } from './sharedRenderer';
 import type { StudentMaterial } from '../programs/StudentMaterial';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
+import { onFirstUse } from '../core/onFirstUse';
 
 /** Props of the scene inside one viewport's canvas. */
 export interface ViewportSceneProps {
@@ -29,12 +30,7 @@ export interface ViewportSceneProps {
 }
 
 // Student programs' materials are code an app without the `shaders` prop never runs: loaded on first use, once a page.
-let studentMaterials: typeof import('../programs/StudentMaterial') | null = null;
-let loadingStudentMaterials: Promise<unknown> | null = null;
-function loadStudentMaterials(): Promise<unknown> {
-  loadingStudentMaterials ??= import('../programs/StudentMaterial').then((module) => (studentMaterials = module));
-  return loadingStudentMaterials;
-}
+const studentMaterials = onFirstUse(() => import('../programs/StudentMaterial'));
 
 /**
  * The contents of one viewport, a portal in the page's shared renderer: the instance's geometry under this viewport's
@@ -93,12 +89,12 @@ export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }:
       const prepared = state.studentShaders[model];
       if (student.current?.prepared !== prepared) {
         student.current?.dispose();
-        student.current = prepared && studentMaterials ? new studentMaterials.StudentMaterial(model, prepared, uniforms) : null;
+        student.current = prepared && studentMaterials.loaded ? new studentMaterials.loaded.StudentMaterial(model, prepared, uniforms) : null;
       }
       // Until the code of student materials has loaded, nothing is drawn and no frame counts as showing the props.
       waiting.current = !!prepared && !student.current;
       if (waiting.current) {
-        void loadStudentMaterials().then(() => {
+        void studentMaterials.load().then(() => {
           sync(store.getState());
           target.requestDraw?.();
         });

@@ -5,16 +5,12 @@ import type { ShadingModel } from '../core/shadingModels';
 import type { ShadingStore } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { layoutSize } from './layoutSize';
+import { onFirstUse } from '../core/onFirstUse';
 import type { ViewTarget } from './sharedRenderer';
 
 type Renderer = typeof import('./renderer');
 // The renderer's code, loaded once a page, when the first viewport mounts.
-let renderer: Renderer | null = null;
-let loadingRenderer: Promise<Renderer> | null = null;
-function loadRenderer(): Promise<Renderer> {
-  loadingRenderer ??= import('./renderer').then((module) => (renderer = module));
-  return loadingRenderer;
-}
+const renderer = onFirstUse(() => import('./renderer'));
 
 /** What a viewport brings to the page's shared renderer. */
 export interface SharedViewOptions {
@@ -37,16 +33,15 @@ export interface SharedViewOptions {
 export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn }: SharedViewOptions): string | null {
   // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
-  const [drawing, setDrawing] = useState<Renderer | null>(renderer);
+  const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded);
   const [drawingFailed, setDrawingFailed] = useState<string | null>(null);
   useLayoutEffect(() => {
     if (drawing) return;
     let mounted = true;
-    loadRenderer().then(
+    renderer.load().then(
       (module) => mounted && setDrawing(module),
       (error: unknown) => {
         // A chunk that cannot be fetched (offline, a server that does not serve it): said where the picture would be.
-        loadingRenderer = null;
         const message = `shading-viewports could not load its renderer: ${error instanceof Error ? error.message : String(error)}`;
         console.error(message);
         if (mounted) setDrawingFailed(message);
