@@ -29,16 +29,16 @@ function importsOf(file: string): { bare: string[]; folders: string[] } {
 const REACT = /^(react|react-dom|@react-three\/fiber|leva)($|\/)/;
 
 describe('source layout', () => {
-  it('keeps core/, props/, mesh/ and reference/ free of React', () => {
-    for (const folder of ['core', 'props', 'mesh', 'reference']) {
+  it('keeps core/, models/, props/, mesh/ and reference/ free of React', () => {
+    for (const folder of ['core', 'models', 'props', 'mesh', 'reference']) {
       for (const file of sourceFiles(join(SRC, folder))) {
         expect(importsOf(file).bare.filter((s) => REACT.test(s)), relative(SRC, file)).toEqual([]);
       }
     }
   });
-  it('lets reference/ import only core/, props/, mesh/ and itself', () => {
+  it('lets reference/ import only core/, models/, props/, mesh/ and itself', () => {
     for (const file of sourceFiles(join(SRC, 'reference'))) {
-      const outside = importsOf(file).folders.filter((f) => !['core', 'props', 'mesh', 'reference'].includes(f));
+      const outside = importsOf(file).folders.filter((f) => !['core', 'models', 'props', 'mesh', 'reference'].includes(f));
       expect(outside, relative(SRC, file)).toEqual([]);
     }
   });

@@ -11,7 +11,7 @@ describe('debug prop', () => {
   it('is off for every model by default', () => {
     const { resolved, errors } = resolveProps({});
     expect(errors).toEqual([]);
-    expect(resolved.debug).toEqual({ flat: OFF, gouraud: OFF, phong: OFF });
+    expect(resolved.debug).toEqual({ flat: OFF, gouraud: OFF, phong: OFF, 'blinn-phong': OFF });
   });
   it('turns on the views it names, per model', () => {
     const { resolved, errors } = resolveProps({ debug: { phong: { normals: true, light: true }, flat: { wireframe: true, normals: false } } });
@@ -25,7 +25,7 @@ describe('debug prop', () => {
       debug: { toon: { normals: true }, gouraud: { normal: true, wireframe: 'yes', light: true }, phong: true },
     });
     expect(errors).toEqual([
-      `debug: unknown shading model "toon"; use 'flat', 'gouraud', 'phong'`,
+      `debug: unknown shading model "toon"; use 'flat', 'gouraud', 'phong', 'blinn-phong'`,
       'debug.gouraud.normal is not a debug view; use normals, wireframe, light',
       'debug.gouraud.wireframe must be true or false, got "yes"',
       'debug.phong must be { normals?, wireframe?, light? } with true or false, got true',
@@ -43,7 +43,7 @@ describe('debug prop', () => {
   it('gives the panel one checkbox per model and view, each reading and writing its own view', () => {
     const { resolved } = resolveProps({ debug: { gouraud: { wireframe: true } } });
     const inputs = PROP_TABLE.debug.panel ?? [];
-    expect(inputs.map((input) => input.key)).toHaveLength(9);
+    expect(inputs.map((input) => input.key)).toHaveLength(12);
     const read = Object.fromEntries(inputs.map((input) => [input.key, input.read(resolved.debug)]));
     expect(read.gouraudWireframe).toBe(true);
     expect(read.phongNormals).toBe(false);
@@ -71,7 +71,7 @@ describe('shaders prop', () => {
     expect(errors).toEqual([
       'shaders.phong.fragmentShader must be a non-empty string of GLSL, got undefined; phong keeps the built-in shaders',
       'shaders.gouraud: unknown key "uniforms"; only vertexShader, fragmentShader and bindings are read',
-      `shaders: unknown shading model "toon"; use 'flat', 'gouraud', 'phong'`,
+      `shaders: unknown shading model "toon"; use 'flat', 'gouraud', 'phong', 'blinn-phong'`,
       'shaders.flat must be { vertexShader, fragmentShader } (two strings of GLSL), got "void main() {}"',
     ]);
     expect(resolved.shaders).toEqual({ gouraud: SHADER });

@@ -4,7 +4,7 @@
 // tested by tests/visual/interaction.spec.ts and fidelity.spec.ts).
 import { describe, expect, it } from 'vitest';
 import { MATERIAL_PRESET_NAMES, MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
-import { SHADING_MODELS } from '../../packages/shading-viewports/src/core/shadingModels';
+import { SHADING_MODELS } from '../../packages/shading-viewports/src/models/shadingModels';
 import { toHex } from '../../packages/shading-viewports/src/core/parseColor';
 import { ATTRIBUTE_NAMES, attributesToProps, propsToAttributes } from '../../packages/shading-viewports/src/props/attributes';
 import { PROP_NAMES, PROP_TABLE, STORE_PROP_NAMES, sameValue, type ResolvedProps } from '../../packages/shading-viewports/src/props/propTable';
@@ -127,7 +127,7 @@ describe('prop table', () => {
     const { resolved, errors } = resolveProps({ rotation: { phong: [0, 0, 0, 0], toon: [0, 0, 0, 1] } });
     expect(errors).toEqual([
       'rotation.phong must be a quaternion [x, y, z, w] of four finite numbers, not all zero, got [0,0,0,0]',
-      `rotation: unknown shading model "toon"; use 'flat', 'gouraud', 'phong'`,
+      `rotation: unknown shading model "toon"; use 'flat', 'gouraud', 'phong', 'blinn-phong'`,
     ]);
     expect(resolved.rotation.phong).toEqual([0, 0, 0, 1]);
   });

@@ -45,8 +45,8 @@ describe('student shaders', () => {
     expect(prepared.original.fragmentShader).toBe(STUDENT);
   });
   it('numbers the includes 1, 2, … in a fixed order', () => {
-    expect(INCLUDE_NAMES).toEqual(['lighting.glsl', 'light.glsl', 'normal.glsl', 'point.glsl']);
-    expect(resolveIncludesKeepingLines('#include "point.glsl"\nx')).toMatch(/^#line 1 4\n[\s\S]*\n#line 2 0\nx$/);
+    expect(INCLUDE_NAMES).toEqual(['blinn-phong-lighting.glsl', 'light.glsl', 'lighting.glsl', 'normal.glsl', 'point.glsl']);
+    expect(resolveIncludesKeepingLines('#include "point.glsl"\nx')).toMatch(/^#line 1 5\n[\s\S]*\n#line 2 0\nx$/);
   });
   it('fails at once on an unknown include, naming the stage, the line and the includes there are', () => {
     const failed = prepareStudentShader('gouraud', { vertexShader: 'void main() {}\n#include "lightning.glsl"', fragmentShader: 'void main() {}' });
@@ -56,17 +56,17 @@ describe('student shaders', () => {
     expect(error.stage).toBe('include');
     expect(error.model).toBe('gouraud');
     expect(error.message).toBe(
-      'Gouraud shading: your vertexShader line 2: unknown include "lightning.glsl"; the includes are "lighting.glsl", "light.glsl", "normal.glsl", "point.glsl"',
+      'Gouraud shading: your vertexShader line 2: unknown include "lightning.glsl"; the includes are "blinn-phong-lighting.glsl", "light.glsl", "lighting.glsl", "normal.glsl", "point.glsl"',
     );
   });
   it('a compile message holds the driver log and the lines it points at, in the user file or an include', () => {
-    const log = "ERROR: 0:7: 'colour' : undeclared identifier\nERROR: 1:14: 'x' : something in an include\n";
+    const log = "ERROR: 0:7: 'colour' : undeclared identifier\nERROR: 3:14: 'x' : something in an include\n";
     const message = describeShaderFailure('phong', 'fragment', log, { vertexShader: '', fragmentShader: STUDENT });
     expect(message).toContain('Phong shading: your fragmentShader did not compile.');
     expect(message).toContain("ERROR: 0:7: 'colour' : undeclared identifier");
     expect(message).toContain('fragmentShader, line 7:\n  6 | void main() {\n> 7 |   fragColor = vec4(1.0);\n  8 | }');
-    expect(message).toContain('lighting.glsl, line 14:');
-    expect(message).toContain('0 = your fragmentShader, 1 = lighting.glsl, 2 = light.glsl');
+    expect(message).toContain('\n\nlighting.glsl, line 14:');
+    expect(message).toContain('0 = your fragmentShader, 1 = blinn-phong-lighting.glsl, 2 = light.glsl, 3 = lighting.glsl');
   });
   it('a link message holds the program log', () => {
     const message = describeShaderFailure('flat', 'link', 'Varying vX not written\n', { vertexShader: '', fragmentShader: '' });

@@ -21,7 +21,7 @@ import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs
 import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/core/uniformTable';
 import { CAMERA, DEFAULT_BACKGROUND } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
-import type { ShadingModel } from '../../../packages/shading-viewports/src/core/shadingModels';
+import type { ShadingModel } from '../../../packages/shading-viewports/src/models/shadingModels';
 
 /** One model's scene: `group` is what the arrow keys turn. */
 export interface BareScene {

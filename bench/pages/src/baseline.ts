@@ -8,7 +8,7 @@ import './instrumentWebGL';
 import './countGeometries';
 import { Quaternion, Vector3, type BufferGeometry, type IUniform, type WebGLRenderer } from 'three';
 import { KEY_ROTATION_RADIANS } from '../../../packages/shading-viewports/src/core/viewConstants';
-import { SHADING_MODELS } from '../../../packages/shading-viewports/src/core/shadingModels';
+import { DEFAULT_MODELS } from '../../../packages/shading-viewports/src/models/shadingModels';
 import { createBareRenderer, createBareScene, tableUniforms, type BareScene } from './bareScene';
 import { benchSphere, triangleCount } from './benchMeshes';
 import { CANVAS_SIZE, type BenchPage, type MountResult } from './benchTypes';
@@ -71,7 +71,7 @@ const bench: BenchPage = {
     mesh.computeBoundingSphere();
     const shared = tableUniforms();
     uniforms = shared;
-    views = SHADING_MODELS.map((model) => {
+    views = DEFAULT_MODELS.map((model) => {
       const canvas = document.createElement('canvas');
       canvas.style.width = `${CANVAS_SIZE}px`;
       canvas.style.height = `${CANVAS_SIZE}px`;

@@ -2,7 +2,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join, posix, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { BufferGeometry } from 'three';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { isPrimitiveName } from '../mesh/primitives';
 import { loadMesh } from '../mesh/loadMesh';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';

@@ -1,4 +1,4 @@
-import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { PRIMITIVE_NAMES, isPrimitiveName } from '../mesh/primitives';
 import { describe, isRecord } from '../props/describe';
 import { resolveProps } from '../props/resolveProps';

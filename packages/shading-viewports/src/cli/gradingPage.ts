@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { StudentProgram } from '../programs/studentShaders';
 import { readViewportPixels } from '../testing/readViewportPixels';
 import type { RgbaImage } from '../testing/decodePng';

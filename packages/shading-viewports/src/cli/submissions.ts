@@ -1,6 +1,6 @@
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { basename, join, resolve } from 'node:path';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { StudentProgram } from '../programs/studentShaders';
 import { UsageError, checkBindingsInput, mergeBindings, type GradingConfig } from './gradingConfig';
 

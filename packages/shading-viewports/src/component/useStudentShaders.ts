@@ -1,5 +1,5 @@
 import { useCallback, useLayoutEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import type { ShaderPair } from '../programs/shaderSources';
 import type { PreparedShader } from '../programs/studentShaders';

@@ -1,5 +1,5 @@
 import type { Rgb } from './materialPresets';
-import { SHADING_MODELS, type ShadingModel } from './shadingModels';
+import { SHADING_MODELS, type ShadingModel } from '../models/shadingModels';
 
 /** The debug views of one viewport; each is off unless asked for. */
 export interface DebugViews {

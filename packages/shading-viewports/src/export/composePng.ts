@@ -1,5 +1,5 @@
 import type { CapturedImage } from '../store/createShadingStore';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import { ERROR_COLORS } from '../core/viewConstants';
 
 // The composing half of the PNG export, loaded on the first export (exportPng.ts captures the pixels at call time).

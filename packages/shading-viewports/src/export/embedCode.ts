@@ -1,5 +1,5 @@
 import type { Quaternion } from 'three';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { MeshSource } from '../mesh/loadMesh';
 import { attributesToProps, propsToAttributes } from '../props/attributes';
 import { PROP_NAMES, STORE_PROP_NAMES, type ResolvedProps, type StoreProps } from '../props/propTable';

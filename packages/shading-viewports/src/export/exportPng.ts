@@ -1,5 +1,5 @@
 import type { CapturedImage, ShadingStore } from '../store/createShadingStore';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { EmbedCode, EmbedCodeOptions } from './embedCode';
 
 /** Options of `toPNG`. */

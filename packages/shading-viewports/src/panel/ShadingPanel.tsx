@@ -1,6 +1,6 @@
 import { LevaPanel, useCreateStore } from 'leva';
 import { useCallback, useState } from 'react';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { EmbedCode } from '../export/embedCode';
 import type { ShadingStore } from '../store/createShadingStore';
 import { downloadBlob } from './downloadBlob';

@@ -1,6 +1,6 @@
 import { button, folder, useControls, type useCreateStore } from 'leva';
 import { useId, useLayoutEffect, useRef } from 'react';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { STORE_PROP_NAMES, specOf, type StoreProps } from '../props/propTable';
 import type { PanelInput } from '../props/PropSpec';
 import type { ShadingState, ShadingStore } from '../store/createShadingStore';

@@ -1,5 +1,5 @@
-import type { ShadingModel } from '../core/shadingModels';
-import { SHADING_MODEL_LABELS } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
+import { SHADING_MODEL_LABELS } from '../models/shadingModels';
 import { ShaderCompileError } from './ShaderCompileError';
 
 /**

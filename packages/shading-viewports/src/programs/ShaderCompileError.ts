@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 
 /** Which step of building a shader program failed; `binding`: it linked, but its names do not match its bindings. */
 export type ShaderStage = 'vertex' | 'fragment' | 'link' | 'include' | 'binding';

@@ -1,5 +1,5 @@
 import { BufferGeometry, GLSL1, GLSL3, RawShaderMaterial, ShaderMaterial, type Camera, type IUniform, type Object3D, type Scene, type WebGLRenderer } from 'three';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { NormalMatrixMode } from '../props/resolveProps';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { createBoundUniform, type BoundUniform } from './boundUniforms';

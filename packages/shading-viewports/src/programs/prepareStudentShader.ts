@@ -1,6 +1,6 @@
 // Loaded on first use (component/useStudentShaders.ts): only an instance with the `shaders` prop needs it.
 import { INCLUDES, type ShaderPair } from './shaderSources';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from './ShaderCompileError';
 import { programForm } from './completeProgram';
 import { INCLUDE_NAMES, stageName, type PreparedShader, type StudentProgram } from './studentShaders';

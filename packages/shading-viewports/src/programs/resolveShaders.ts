@@ -1,4 +1,4 @@
-import { isShadingModel, type ShadingModel } from '../core/shadingModels';
+import { isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord } from '../props/describe';
 import { ATTRIBUTE_SOURCES, UNIFORM_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from './bindingTargets';
 import type { StudentProgram } from './studentShaders';

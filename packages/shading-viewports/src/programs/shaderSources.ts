@@ -1,22 +1,30 @@
-import lighting from '../../../../shaders/lighting.glsl?raw';
-import light from '../../../../shaders/light.glsl?raw';
-import normal from '../../../../shaders/normal.glsl?raw';
-import point from '../../../../shaders/point.glsl?raw';
-import flatVertex from '../../../../shaders/flat.vert.glsl?raw';
-import flatFragment from '../../../../shaders/flat.frag.glsl?raw';
-import gouraudVertex from '../../../../shaders/gouraud.vert.glsl?raw';
-import gouraudFragment from '../../../../shaders/gouraud.frag.glsl?raw';
-import phongVertex from '../../../../shaders/phong.vert.glsl?raw';
-import phongFragment from '../../../../shaders/phong.frag.glsl?raw';
-import type { ShadingModel } from '../core/shadingModels';
+import { MODEL_REGISTRY, type ShadingModel } from '../models/shadingModels';
 
-/** Our own include files, by the name used in `#include "name"` (three's chunks use `#include <name>`). */
-export const INCLUDES: Readonly<Record<string, string>> = {
-  'lighting.glsl': lighting,
-  'light.glsl': light,
-  'normal.glsl': normal,
-  'point.glsl': point,
-};
+// Every file of shaders/, as text, by file name: the one place the package reads GLSL (the build inlines them).
+const FILES: Readonly<Record<string, string>> = Object.fromEntries(
+  Object.entries(import.meta.glob<string>('../../../../shaders/*.glsl', { query: '?raw', import: 'default', eager: true })).map(([path, text]) => [
+    path.slice(path.lastIndexOf('/') + 1),
+    text,
+  ]),
+);
+
+/** The text of a file of `shaders/`; a name that is not there is a bug of the registry, said at once. */
+function glslFile(name: string): string {
+  const text = FILES[name];
+  if (text === undefined) throw new Error(`shading-viewports: shaders/${name} does not exist`);
+  return text;
+}
+
+/**
+ * Our own include files, by the name used in `#include "name"` (three's chunks use `#include <name>`): every file of
+ * `shaders/` that is not a stage (`<model>.vert.glsl`, `<model>.frag.glsl`), in file-name order.
+ */
+export const INCLUDES: Readonly<Record<string, string>> = Object.fromEntries(
+  Object.keys(FILES)
+    .filter((name) => !/\.(vert|frag)\.glsl$/.test(name))
+    .sort()
+    .map((name) => [name, glslFile(name)]),
+);
 
 const OWN_INCLUDE = /^[ \t]*#include[ \t]+"([\w.-]+)"[ \t]*$/gm;
 
@@ -35,19 +43,18 @@ export interface ShaderPair {
   fragmentShader: string;
 }
 
-/** The shaders of each shading model, from the files in `shaders/`. */
-export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = {
-  flat: { vertexShader: resolveIncludes(flatVertex), fragmentShader: resolveIncludes(flatFragment) },
-  gouraud: { vertexShader: resolveIncludes(gouraudVertex), fragmentShader: resolveIncludes(gouraudFragment) },
-  phong: { vertexShader: resolveIncludes(phongVertex), fragmentShader: resolveIncludes(phongFragment) },
-};
+function eachModel(pair: (vertex: string, fragment: string) => ShaderPair): Record<ShadingModel, ShaderPair> {
+  return Object.fromEntries(MODEL_REGISTRY.map((entry) => [entry.name, pair(glslFile(entry.vertex), glslFile(entry.fragment))])) as Record<ShadingModel, ShaderPair>;
+}
+
+/** The shaders of each shading model, from the files its registry entry names. */
+export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = eachModel((vertex, fragment) => ({
+  vertexShader: resolveIncludes(vertex),
+  fragmentShader: resolveIncludes(fragment),
+}));
 
 /**
  * The shaders of each shading model as the files in `shaders/` are written, with their `#include "…"` lines: a starting
  * point for student shaders (the `shaders` prop resolves the same includes).
  */
-export const BUILT_IN_SHADERS: Record<ShadingModel, ShaderPair> = {
-  flat: { vertexShader: flatVertex, fragmentShader: flatFragment },
-  gouraud: { vertexShader: gouraudVertex, fragmentShader: gouraudFragment },
-  phong: { vertexShader: phongVertex, fragmentShader: phongFragment },
-};
+export const BUILT_IN_SHADERS: Record<ShadingModel, ShaderPair> = eachModel((vertexShader, fragmentShader) => ({ vertexShader, fragmentShader }));

@@ -9,3 +9,8 @@ declare module '*?worker&inline' {
   const WorkerConstructor: new () => Worker;
   export default WorkerConstructor;
 }
+
+// Vite's import of many files at once; the package uses it only for the `?raw` text of every file of shaders/.
+interface ImportMeta {
+  glob<T>(pattern: string, options: { query: '?raw'; import: 'default'; eager: true }): Record<string, T>;
+}

@@ -1,5 +1,5 @@
 import { INCLUDES, type ShaderPair } from './shaderSources';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { ShaderBindings } from './bindingTargets';
 import type { DeclaredVersion } from './completeProgram';
 

@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 
 /** A value an attribute or URL parameter is written as: text, or absent. */
 export type AttributeRead = (name: string) => string | undefined;

@@ -1,5 +1,5 @@
 import { DEBUG_VIEW_NAMES, noDebugState, type DebugInput, type DebugState, type DebugViews } from '../core/debugViews';
-import { SHADING_MODELS, isShadingModel } from '../core/shadingModels';
+import { SHADING_MODELS, isShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import { defineProp, type PanelInput } from './PropSpec';
 

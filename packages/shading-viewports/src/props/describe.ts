@@ -1,4 +1,4 @@
-import { SHADING_MODELS } from '../core/shadingModels';
+import { SHADING_MODELS } from '../models/shadingModels';
 
 /** A value as a sentence quotes it: strings in double quotes, the rest as JSON. */
 export function describe(value: unknown): string {

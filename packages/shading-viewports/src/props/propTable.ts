@@ -4,7 +4,7 @@ import type { StudentProgram, StudentShaders } from '../programs/studentShaders'
 import { resolveShaders } from '../programs/resolveShaders';
 import type { DebugInput, DebugState } from '../core/debugViews';
 import type { Rgb } from '../core/materialPresets';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { debugProp } from './debugProp';
 import { describe, sameData } from './describe';
 import { lightProp } from './lightProp';

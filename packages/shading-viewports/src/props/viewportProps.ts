@@ -1,4 +1,4 @@
-import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../core/shadingModels';
+import { DEFAULT_MODELS, SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import { numberText, readNumbers } from './propKinds';
 import { defineProp } from './PropSpec';
@@ -13,8 +13,6 @@ export type RotationInput = Quaternion4 | Partial<Record<ShadingModel, Quaternio
 export type RotationState = Readonly<Record<ShadingModel, Quaternion4>>;
 
 const IDENTITY: Quaternion4 = [0, 0, 0, 1];
-
-const DEFAULT_MODELS: readonly ShadingModel[] = SHADING_MODELS;
 
 /** `models`: one viewport per entry, left to right; unknown names are left out (all unknown: the default). */
 export const modelsProp = defineProp<readonly ShadingModel[], readonly ShadingModel[]>({
@@ -64,7 +62,7 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
   resolve(input, problems) {
     if (Array.isArray(input)) return everyModel(readQuaternion(input, 'rotation', problems) ?? IDENTITY);
     if (!isRecord(input)) {
-      problems.push(`rotation must be a quaternion [x, y, z, w] or { flat?, gouraud?, phong? } of them, got ${describe(input)}`);
+      problems.push(`rotation must be a quaternion [x, y, z, w] or { ${SHADING_MODELS.map((m) => `'${m}'?`).join(', ')} } of them, got ${describe(input)}`);
       return everyModel(IDENTITY);
     }
     const rotation: Record<ShadingModel, Quaternion4> = { ...everyModel(IDENTITY) };

@@ -1,5 +1,5 @@
 import type { PhongMaterial, Rgb } from '../core/materialPresets';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { resolveProps, type NormalMatrixMode } from '../props/resolveProps';
 import type { ReferenceOptions } from './referenceTypes';
 

@@ -3,7 +3,7 @@ import type { MaterialPresetName, PhongMaterial } from '../core/materialPresets'
 import type { ColorInput } from '../core/parseColor';
 import type { MaterialInput, NormalMatrixMode } from '../props/resolveProps';
 import type { RotationInput } from '../props/viewportProps';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 
 export type { NormalMatrixMode };
 

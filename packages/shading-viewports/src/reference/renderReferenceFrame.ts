@@ -1,6 +1,6 @@
 import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../core/lightingEquation';
-import { isShadingModel } from '../core/shadingModels';
+import { isShadingModel } from '../models/shadingModels';
 import { fromBufferGeometry } from '../mesh/fromBufferGeometry';
 import { describe } from '../props/describe';
 import { clipTriangle, type ClipVertex } from './clipTriangle';

@@ -4,7 +4,7 @@ import { buildEdgeGeometry, buildPointGeometry } from '../mesh/modeGeometry';
 import { PROP_TABLE, STORE_PROP_NAMES, type StoreProps } from '../props/propTable';
 import type { RotationState } from '../props/viewportProps';
 import type { ShaderCompileError } from '../programs/ShaderCompileError';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { PreparedShader } from '../programs/studentShaders';
 
 /** The geometry every viewport draws, with the transform that centres it and scales it to a unit bounding sphere. */

@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 import type { RgbaImage } from './decodePng';
 import { DEFAULT_SELECTOR, type PageLike } from './PageLike';

@@ -1,7 +1,7 @@
 import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from '../store/createShadingStore';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { useSharedView } from './useSharedView';

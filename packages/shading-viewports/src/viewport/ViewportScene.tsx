@@ -3,7 +3,7 @@ import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import { buildScene, type Drawable } from './buildScene';
 import { BufferAttribute, Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
 import { modeGeometry, type ShadingState, type ShadingStore } from '../store/createShadingStore';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { RENDER_MODES } from '../mesh/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { captureViewport, fitCamera } from './captureViewport';

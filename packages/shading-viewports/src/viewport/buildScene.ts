@@ -14,7 +14,7 @@ import {
   SpriteMaterial,
 } from 'three';
 import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { CAMERA } from '../core/viewConstants';
 import type { RenderMode } from '../mesh/modeGeometry';
 import { SHADER_SOURCES } from '../programs/shaderSources';

@@ -1,5 +1,5 @@
 import type { WebGLRenderer } from 'three';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import { SHADER_SOURCES } from '../programs/shaderSources';
 import { describeShaderFailure, type PreparedShader } from '../programs/studentShaders';

@@ -1,7 +1,7 @@
 import { useLayoutEffect, useMemo, useRef, useState, type ReactNode, type RefObject } from 'react';
 import { PerspectiveCamera, Scene } from 'three';
 import { CAMERA } from '../core/viewConstants';
-import type { ShadingModel } from '../core/shadingModels';
+import type { ShadingModel } from '../models/shadingModels';
 import type { ShadingStore } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { layoutSize } from './layoutSize';

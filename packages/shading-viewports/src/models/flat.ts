@@ -1,0 +1,23 @@
+import { phongLighting } from '../core/lightingEquation';
+import { defineModel } from './ShadingModelEntry';
+import { vec3At } from './vectors';
+
+/**
+ * Flat shading: one normal per triangle. On the GPU the fragment stage takes
+ * normalize(cross(dFdx(vPositionEye), dFdy(vPositionEye))): across one triangle the eye-space position is a linear
+ * function of the pixel, so both derivatives lie in the triangle's plane and their cross product is its normal, on
+ * the viewer's side. The reference gets that as `faceNormal`, computed once per triangle from its corners.
+ */
+export const flatModel = defineModel({
+  name: 'flat',
+  label: 'Flat',
+  default: true,
+  vertex: 'flat.vert.glsl',
+  fragment: 'flat.frag.glsl',
+  reference: {
+    usesNormals: false,
+    vertex: (positionEye) => [positionEye[0], positionEye[1], positionEye[2]],
+    fragment: (v, faceNormal, u) => phongLighting(faceNormal, vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+  },
+  lesson: 'the Phong lighting model once per triangle, with the face normal `normalize(cross(dFdx(posEye), dFdy(posEye)))`',
+});
