@@ -9,7 +9,9 @@ import { describe, expect, it } from 'vitest';
 import { createBoundUniform } from '../../packages/shading-viewports/src/programs/boundUniforms';
 import { checkBindings, type ActiveVariable } from '../../packages/shading-viewports/src/programs/checkBindings';
 import { findVersionLine, programForm } from '../../packages/shading-viewports/src/programs/completeProgram';
-import { resolveShaders } from '../../packages/shading-viewports/src/programs/resolveShaders';
+import { PROP_TABLE } from '../../packages/shading-viewports/src/props/propTable';
+
+const resolveShaders = (input: unknown, errors: string[]) => PROP_TABLE.shaders.resolve(input, errors);
 import { ShaderBindingError } from '../../packages/shading-viewports/src/programs/ShaderBindingError';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
 import { describeShaderFailure } from '../../packages/shading-viewports/src/programs/studentShaders';
@@ -150,9 +152,9 @@ describe('bound uniform values', () => {
   object.scale.set(1.6, 0.6, 1);
   object.updateMatrixWorld();
   const uniforms = createShadingUniforms();
-  uniforms.uLightPosition.value.set(3, 4, 5);
-  uniforms.uDiffuse.value.set(0.1, 0.2, 0.3);
-  uniforms.uShininess.value = 51.2;
+  (uniforms.uLightPosition!.value as Vector3).set(3, 4, 5);
+  (uniforms.uDiffuse!.value as Vector3).set(0.1, 0.2, 0.3);
+  uniforms.uShininess!.value = 51.2;
   const context = { object, camera, uniforms, normalMatrix: 'inverse-transpose' as const };
   const value = (name: string, type: string, source: Parameters<typeof createBoundUniform>[0]['source']) => {
     const bound = createBoundUniform({ name, type, source });

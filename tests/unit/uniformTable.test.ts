@@ -1,10 +1,15 @@
-// Proves that the uniform table in TypeScript and the uniforms the GLSL files declare are the same set, with the same
-// types, and that our includes resolve. It does not prove that the shaders compile (the Playwright suite does).
+// Proves that the uniforms the prop table declares and the uniforms the GLSL files declare are the same set, with the
+// same types, that every model's programs hold them all, that the README's table is the table's, and that no uniform
+// name appears in src/ outside its prop's entry. It does not prove that the shaders compile (the Playwright suite does).
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { UNIFORM_TABLE } from '../../packages/shading-viewports/src/core/uniformTable';
-import { resolveIncludes } from '../../packages/shading-viewports/src/programs/shaderSources';
+import { MODEL_REGISTRY } from '../../packages/shading-viewports/src/models/shadingModels';
+import { INCLUDES, resolveIncludes } from '../../packages/shading-viewports/src/programs/shaderSources';
+import { PROP_TABLE } from '../../packages/shading-viewports/src/props/propTable';
+import { UNIFORM_TABLE } from '../../packages/shading-viewports/src/props/uniformTable';
+import { createShadingStore } from '../../packages/shading-viewports/src/store/createShadingStore';
+import { createShadingUniforms, writeShadingUniforms } from '../../packages/shading-viewports/src/store/shadingUniforms';
 
 const SHADERS = join(import.meta.dirname, '../../shaders');
 const files = readdirSync(SHADERS).filter((name) => name.endsWith('.glsl'));
@@ -44,17 +49,42 @@ describe('uniform table', () => {
     }
   });
 
-  it('every uniform a model uses ends up in its resolved shaders', () => {
-    for (const model of ['flat', 'gouraud', 'phong']) {
-      const stages = ['vert', 'frag'].map((stage) => resolveIncludes(sources[`${model}.${stage}.glsl`] as string, {
-        'lighting.glsl': sources['lighting.glsl'] as string,
-        'light.glsl': sources['light.glsl'] as string,
-        'normal.glsl': sources['normal.glsl'] as string,
-        'point.glsl': sources['point.glsl'] as string,
-      }));
-      const used = stages.join('\n');
+  it('every model of the registry gets every uniform in its resolved programs', () => {
+    for (const entry of MODEL_REGISTRY) {
+      const used = [entry.vertex, entry.fragment].map((file) => resolveIncludes(sources[file] as string, INCLUDES)).join('\n');
       expect(used).not.toMatch(/#include\s+"/);
-      for (const row of UNIFORM_TABLE) expect(used, `${model} lacks ${row.name}`).toContain(`uniform ${row.type} ${row.name};`);
+      for (const row of UNIFORM_TABLE) expect(used, `${entry.name} lacks ${row.name}`).toContain(`uniform ${row.type} ${row.name};`);
+    }
+  });
+
+  it('takes each default from its prop, and writes each uniform from the store', () => {
+    expect(UNIFORM_TABLE.find((row) => row.name === 'uLightPosition')?.default).toEqual([3, 4, 5]);
+    expect(UNIFORM_TABLE.find((row) => row.name === 'uShininess')?.default).toBe(51.2);
+    const store = createShadingStore();
+    store.change({ light: PROP_TABLE.light.resolve({ position: [-1, 2, 7], color: '#ff0000' }, []), pointSize: 9, material: PROP_TABLE.material.resolve('ruby', []) });
+    const uniforms = createShadingUniforms();
+    writeShadingUniforms(uniforms, store.getState());
+    expect(uniforms.uLightPosition?.value).toMatchObject({ x: -1, y: 2, z: 7 });
+    expect(uniforms.uLightColor?.value).toMatchObject({ x: 1, y: 0, z: 0 });
+    expect(uniforms.uPointSize?.value).toBe(9);
+    expect(uniforms.uShininess?.value).toBe(76.8);
+    expect(uniforms.uAmbient?.value).toMatchObject({ x: 0.1745, y: 0.01175, z: 0.01175 });
+  });
+
+  it('is the table the README shows', () => {
+    const readme = readFileSync(join(import.meta.dirname, '../../README.md'), 'utf8');
+    const section = readme.slice(readme.indexOf('## Uniforms and controls'), readme.indexOf('\n## ', readme.indexOf('## Uniforms and controls') + 5));
+    const rows = [...section.matchAll(/^\| `(u\w+)` \| `(\w+)` \| [^|]+ \| ([^|]+) \|/gm)].map((m) => [m[1], m[2], (m[3] as string).trim()]);
+    expect(rows).toEqual(UNIFORM_TABLE.map((row) => [row.name, row.type, row.control]));
+  });
+
+  it('names each uniform in src/ only in the file of its prop entry', () => {
+    const src = join(import.meta.dirname, '../../packages/shading-viewports/src');
+    const files = (readdirSync(src, { recursive: true }) as string[]).filter((name) => /\.tsx?$/.test(name));
+    for (const row of UNIFORM_TABLE) {
+      const naming = files.filter((name) => new RegExp(`\\b${row.name}\\b`).test(readFileSync(join(src, name), 'utf8')));
+      expect(naming, row.name).toHaveLength(1);
+      expect(['props/propTable.ts', 'props/lightProp.ts', 'props/materialProp.ts'], row.name).toContain(naming[0]);
     }
   });
 

@@ -18,7 +18,7 @@ import {
   type IUniform,
 } from 'three';
 import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs/shaderSources';
-import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/core/uniformTable';
+import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/props/uniformTable';
 import { CAMERA, DEFAULT_BACKGROUND } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
 import type { ShadingModel } from '../../../packages/shading-viewports/src/models/shadingModels';

@@ -2,8 +2,8 @@ import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/sha
 import { PRIMITIVE_NAMES, isPrimitiveName } from '../mesh/primitives';
 import { describe, isRecord } from '../props/describe';
 import { resolveProps } from '../props/resolveProps';
-import { resolveShaders } from '../programs/resolveShaders';
-import type { ShaderBindings } from '../programs/bindingTargets';
+import { PROP_TABLE } from '../props/propTable';
+import type { ShaderBindings } from '../props/bindingVocabulary';
 
 /** A mistake in how the CLI was called or configured: exit code 2, with this sentence. */
 export class UsageError extends Error {
@@ -69,7 +69,7 @@ function unknownKeys(where: string, record: Record<string, unknown>, known: read
 export function checkBindingsInput(where: string, input: unknown): ShaderBindings {
   if (input === undefined) return {};
   const errors: string[] = [];
-  const resolved = resolveShaders({ phong: { vertexShader: 'x', fragmentShader: 'x', bindings: input } }, errors);
+  const resolved = PROP_TABLE.shaders.resolve({ phong: { vertexShader: 'x', fragmentShader: 'x', bindings: input } }, errors);
   if (errors.length > 0) throw new UsageError(`${where}: ${errors.map((e) => e.replace(/^shaders\.phong\.bindings/, 'bindings')).join('; ')}`);
   return resolved.phong?.bindings ?? {};
 }

@@ -1,7 +1,8 @@
 import { Matrix3, Matrix4, Vector3, Vector4, type Camera, type IUniform, type Object3D } from 'three';
 import type { NormalMatrixMode } from '../props/resolveProps';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import type { UniformSource } from './bindingTargets';
+import type { DrawUniformSource } from '../props/bindingVocabulary';
+import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { PlannedUniform } from './checkBindings';
 
 /** What a draw knows when it writes the bound uniforms. */
@@ -52,8 +53,7 @@ export function createBoundUniform(planned: PlannedUniform): BoundUniform {
   const vector = type === 'vec4' ? new Vector4() : type === 'vec3' ? new Vector3() : null;
   const matrix = type === 'mat4' ? new Matrix4() : type === 'mat3' ? new Matrix3() : null;
   const uniform: IUniform = { value: vector ?? matrix ?? 0 };
-  const colour = (key: 'uLightColor' | 'uAmbient' | 'uDiffuse' | 'uSpecular') => (c: DrawContext) => setVec(vector!, c.uniforms[key].value, 1);
-  const writers: Record<UniformSource, (c: DrawContext) => void> = {
+  const draw: Partial<Record<string, (c: DrawContext) => void>> = {
     modelMatrix: (c) => (matrix as Matrix4).copy(c.object.matrixWorld),
     viewMatrix: (c) => (matrix as Matrix4).copy(c.camera.matrixWorldInverse),
     projectionMatrix: (c) => (matrix as Matrix4).copy(c.camera.projectionMatrix),
@@ -63,15 +63,23 @@ export function createBoundUniform(planned: PlannedUniform): BoundUniform {
       if (matrix instanceof Matrix3) matrix.copy(n);
       else (matrix as Matrix4).setFromMatrix3(n);
     },
-    lightPosition: (c) => setVec(vector!, c.uniforms.uLightPosition.value, 1),
-    lightPositionEye: (c) => setVec(vector!, scratch.copy(c.uniforms.uLightPosition.value).applyMatrix4(c.camera.matrixWorldInverse), 1),
-    lightColor: colour('uLightColor'),
-    ambient: colour('uAmbient'),
-    diffuse: colour('uDiffuse'),
-    specular: colour('uSpecular'),
-    shininess: (c) => (uniform.value = c.uniforms.uShininess.value),
-    pointSize: (c) => (uniform.value = c.uniforms.uPointSize.value),
     cameraPosition: (c) => setVec(vector!, scratch.setFromMatrixPosition(c.camera.matrixWorld), 1),
+  } satisfies Record<DrawUniformSource, (c: DrawContext) => void>;
+  return { name, uniform, write: draw[source] ?? tableWriter(source, uniform, vector) };
+}
+
+/**
+ * The writer of a source of the prop table: its shared uniform's value, copied in the bound uniform's type, or moved
+ * to eye space by the camera for a row's `eyeBinding`.
+ */
+function tableWriter(source: string, uniform: IUniform, vector: Vector3 | Vector4 | null): (context: DrawContext) => void {
+  const row = UNIFORM_TABLE.find((entry) => entry.binding === source || entry.eyeBinding === source);
+  if (!row) throw new Error(`shading-viewports: no uniform provides the binding '${source}'`);
+  const eye = row.eyeBinding === source;
+  if (row.type === 'float') return (c) => (uniform.value = c.uniforms[row.name]?.value as number);
+  return (c) => {
+    scratch.copy(c.uniforms[row.name]?.value as Vector3);
+    if (eye) scratch.applyMatrix4(c.camera.matrixWorldInverse);
+    setVec(vector!, scratch, 1);
   };
-  return { name, uniform, write: writers[source] };
 }

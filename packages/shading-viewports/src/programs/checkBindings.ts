@@ -1,14 +1,5 @@
-import {
-  ATTRIBUTE_SOURCES,
-  ATTRIBUTE_TYPES,
-  UNIFORM_SOURCES,
-  UNIFORM_TYPES,
-  isBindingConstant,
-  type AttributeSource,
-  type BindingConstant,
-  type ShaderBindings,
-  type UniformSource,
-} from './bindingTargets';
+import { ATTRIBUTE_SOURCES, ATTRIBUTE_TYPES, isBindingConstant, type AttributeSource, type BindingConstant, type ShaderBindings, type UniformSource } from '../props/bindingVocabulary';
+import { UNIFORM_SOURCES, UNIFORM_TABLE, UNIFORM_TYPES } from '../props/uniformTable';
 
 /** The GLSL types of active attributes and uniforms the bindings deal with, by their WebGL enum. */
 export const GLSL_TYPES: Readonly<Record<number, string>> = {
@@ -45,7 +36,7 @@ export function glslTypeName(type: number): string {
 
 /**
  * Uniforms a program gets without a binding, by their own names and types: three writes its matrices and camera into
- * every program that declares them, and the package writes its table of uniforms (`uLightPosition`, …).
+ * every program that declares them, and the package writes the uniforms of its prop table.
  */
 export const PROVIDED_UNIFORMS: Readonly<Record<string, { type: string; by: 'three' | 'package' }>> = {
   modelMatrix: { type: 'mat4', by: 'three' },
@@ -55,13 +46,7 @@ export const PROVIDED_UNIFORMS: Readonly<Record<string, { type: string; by: 'thr
   normalMatrix: { type: 'mat3', by: 'three' },
   cameraPosition: { type: 'vec3', by: 'three' },
   isOrthographic: { type: 'bool', by: 'three' },
-  uLightPosition: { type: 'vec3', by: 'package' },
-  uLightColor: { type: 'vec3', by: 'package' },
-  uAmbient: { type: 'vec3', by: 'package' },
-  uDiffuse: { type: 'vec3', by: 'package' },
-  uSpecular: { type: 'vec3', by: 'package' },
-  uShininess: { type: 'float', by: 'package' },
-  uPointSize: { type: 'float', by: 'package' },
+  ...Object.fromEntries(UNIFORM_TABLE.map((row) => [row.name, { type: row.type, by: 'package' as const }])),
 };
 
 /** The number of components a constant needs to fill a uniform or attribute of this GLSL type (matrices column by column). */
@@ -202,8 +187,8 @@ function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBinding
     const source = binding as UniformSource;
     if (!Object.prototype.hasOwnProperty.call(UNIFORM_TYPES, source)) {
       problems.push(`${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`);
-    } else if (!UNIFORM_TYPES[source].includes(type)) {
-      problems.push(`${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source].join(' or ')}, not as ${type}`);
+    } else if (!UNIFORM_TYPES[source]?.includes(type)) {
+      problems.push(`${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source]?.join(' or ')}, not as ${type}`);
     } else {
       plan.uniforms.push({ name, type, source });
     }

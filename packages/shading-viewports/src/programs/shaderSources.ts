@@ -1,4 +1,5 @@
 import { MODEL_REGISTRY, type ShadingModel } from '../models/shadingModels';
+import type { ShaderPair } from '../props/shadersProp';
 
 // Every file of shaders/, as text, by file name: the one place the package reads GLSL (the build inlines them).
 const FILES: Readonly<Record<string, string>> = Object.fromEntries(
@@ -37,11 +38,7 @@ export function resolveIncludes(source: string, includes: Readonly<Record<string
   });
 }
 
-/** A vertex and fragment shader pair, includes resolved, as handed to `THREE.ShaderMaterial`. */
-export interface ShaderPair {
-  vertexShader: string;
-  fragmentShader: string;
-}
+export type { ShaderPair } from '../props/shadersProp';
 
 function eachModel(pair: (vertex: string, fragment: string) => ShaderPair): Record<ShadingModel, ShaderPair> {
   return Object.fromEntries(MODEL_REGISTRY.map((entry) => [entry.name, pair(glslFile(entry.vertex), glslFile(entry.fragment))])) as Record<ShadingModel, ShaderPair>;

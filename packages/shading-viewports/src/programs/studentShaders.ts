@@ -1,20 +1,10 @@
-import { INCLUDES, type ShaderPair } from './shaderSources';
+import { INCLUDES } from './shaderSources';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
-import type { ShaderBindings } from './bindingTargets';
+import type { ShaderBindings } from '../props/bindingVocabulary';
+import type { ShaderPair, StudentProgram } from '../props/shadersProp';
 import type { DeclaredVersion } from './completeProgram';
 
-/**
- * A student's program for one shading model: a vertex and a fragment shader, either complete programs as written for
- * WebGL (a `#version` line, or GLSL ES 1.00) or shader bodies for three's `ShaderMaterial` prefix, and the bindings
- * of its own attribute and uniform names to what the package provides.
- */
-export interface StudentProgram extends ShaderPair {
-  /** The program's own names → the package's values, e.g. `{ uniforms: { uMMatrix: 'modelMatrix' } }`, default: none. */
-  bindings?: ShaderBindings;
-}
-
-/** The `shaders` prop: a viewport's own program, per shading model. */
-export type StudentShaders = Partial<Record<ShadingModel, StudentProgram>>;
+export type { StudentProgram, StudentShaders } from '../props/shadersProp';
 
 /**
  * A student program as handed to the material. A shader body has our includes resolved and `#line` directives keeping

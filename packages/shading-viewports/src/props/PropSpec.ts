@@ -39,6 +39,30 @@ export interface PanelInput<Value> {
   folder?: { title: string; model: ShadingModel };
 }
 
+/** The GLSL type of a uniform of the prop table. */
+export type UniformType = 'float' | 'vec3';
+
+/**
+ * A uniform the prop's value reaches, declared in its entry: from it come the uniform objects every material shares,
+ * their writer, the check of the GLSL declarations (tests/unit/uniformTable.test.ts), the README's table, and the name
+ * student programs bind to (the uniform's name without its `u`).
+ */
+export interface UniformSpec<Value> {
+  /** The GLSL name, `u` + camelCase, as `shaders/` declares it. */
+  name: string;
+  type: UniformType;
+  /** What the uniform holds for a resolved value of the prop. */
+  value(value: Value): number | readonly [number, number, number];
+  /** The README's sentence. */
+  meaning: string;
+  /** The keys of the panel inputs that move it (of this entry's `panel`). */
+  inputs: readonly string[];
+  /** A world-space position that student programs may also bind in eye space, under this name. */
+  eyeBinding?: string;
+  /** A size in pixels: multiplied by the scale when a viewport is drawn at more pixels than its canvas (the export). */
+  inPixels?: boolean;
+}
+
 /** One prop, defined once: what the props type, the validator, the store, the element, URL parameters and the panel read. */
 export interface PropSpec<Input, Value> {
   /** The resolved value of an absent prop. */
@@ -54,6 +78,8 @@ export interface PropSpec<Input, Value> {
   attribute?: AttributeCodec<Input, Value>;
   /** Inputs in the instance's panel. */
   panel?: readonly PanelInput<Value>[];
+  /** The uniforms of the shaders its value reaches; a store prop's change rewrites them before the next frame. */
+  uniforms?: readonly UniformSpec<Value>[];
   /** Type only: what a user may pass. */
   readonly input?: Input;
 }

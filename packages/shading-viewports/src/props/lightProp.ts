@@ -57,6 +57,10 @@ export const lightProp = defineProp<LightInput, ResolvedLight>({
       return out;
     },
   },
+  uniforms: [
+    { name: 'uLightPosition', type: 'vec3', value: (light) => light.position, meaning: 'point light position, world space', inputs: ['lightX', 'lightY', 'lightZ'], eyeBinding: 'lightPositionEye' },
+    { name: 'uLightColor', type: 'vec3', value: (light) => light.color, meaning: 'light colour `lc`', inputs: ['lightColor'] },
+  ],
   panel: [
     ...axisInputs<ResolvedLight>(
       { key: 'light', label: 'light', min: -20, max: 20, step: 0.1 },

@@ -114,6 +114,12 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
       return out;
     },
   },
+  uniforms: [
+    { name: 'uAmbient', type: 'vec3', value: (material) => material.ambient, meaning: '`ka`', inputs: ['ambient', 'material'] },
+    { name: 'uDiffuse', type: 'vec3', value: (material) => material.diffuse, meaning: '`kd`', inputs: ['diffuse', 'material'] },
+    { name: 'uSpecular', type: 'vec3', value: (material) => material.specular, meaning: '`ks`', inputs: ['specular', 'material'] },
+    { name: 'uShininess', type: 'float', value: (material) => material.shininess, meaning: 'specular exponent', inputs: ['shininess', 'material'] },
+  ],
   panel: [
     {
       key: 'material',

@@ -1,7 +1,7 @@
 import { parseColor, toHex } from '../core/parseColor';
 import type { Rgb } from '../core/materialPresets';
 import { describe, isVector3 } from './describe';
-import { defineProp, type AttributeCodec, type AttributeRead, type PanelInput, type PropSpec } from './PropSpec';
+import { defineProp, type AttributeCodec, type AttributeRead, type PanelInput, type PropSpec, type UniformSpec } from './PropSpec';
 
 /** Three numbers, as the props take them. */
 export type Triple = readonly [number, number, number];
@@ -46,6 +46,8 @@ interface NumberPropOptions {
   must: string;
   propName: string;
   panel?: Omit<PanelInput<number>, 'read' | 'write'>;
+  /** The uniform the number is written to, as it is (its panel input, if any, moves it). */
+  uniform?: Omit<UniformSpec<number>, 'value' | 'inputs'>;
 }
 
 /** A finite number with a range check; optionally one slider. */
@@ -63,6 +65,7 @@ export function numberProp(options: NumberPropOptions): PropSpec<number, number>
       write: (value) => (value === options.default ? [] : [[options.attribute, numberText(value)]]),
     },
     ...(options.panel && { panel: [{ ...options.panel, read: (value) => value, write: (_value, input) => (options.valid(input as number) ? (input as number) : undefined) }] }),
+    ...(options.uniform && { uniforms: [{ ...options.uniform, value: (value: number) => value, inputs: options.panel ? [options.panel.key] : [] }] }),
   });
 }
 

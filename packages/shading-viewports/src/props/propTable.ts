@@ -1,17 +1,16 @@
 import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
 import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
-import type { StudentProgram, StudentShaders } from '../programs/studentShaders';
-import { resolveShaders } from '../programs/resolveShaders';
 import type { DebugInput, DebugState } from '../core/debugViews';
 import type { Rgb } from '../core/materialPresets';
-import type { ShadingModel } from '../models/shadingModels';
 import { debugProp } from './debugProp';
-import { describe, sameData } from './describe';
+import { describe } from './describe';
 import { lightProp } from './lightProp';
 import { materialProp } from './materialProp';
 import { colorProp, enumProp, flagProp, numberProp, numberText, readNumber, tripleProp } from './propKinds';
 import { defineProp, type InputOf, type PropSpec, type ValueOf } from './PropSpec';
 import { modelsProp, rotationProp } from './viewportProps';
+import { shadersProp } from './shadersProp';
+import { uniformRows, uniformTypes } from './uniformRows';
 
 /** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
 export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
@@ -97,6 +96,7 @@ const STORE_PROPS = {
     valid: (size) => size > 0,
     must: 'a positive number of pixels',
     panel: { key: 'pointSize', label: 'point size', settings: { min: 1, max: 16, step: 0.5 } },
+    uniform: { name: 'uPointSize', type: 'float', meaning: 'vertex size in pixels, points mode', inPixels: true },
   }),
   /** Non-uniform scale `[sx, sy, sz]` of the normalised model (for the normal-matrix lesson), default: `[1, 1, 1]`. */
   scale: tripleProp({
@@ -152,11 +152,7 @@ const COMPONENT_PROPS = {
    * compiled with our prefix, uniforms and includes) or complete programs as students write them, with `bindings` from
    * their names to ours (docs/student-shaders.md), default: the built-in shaders.
    */
-  shaders: defineProp<StudentShaders, Partial<Record<ShadingModel, StudentProgram>>>({
-    default: {},
-    resolve: resolveShaders,
-    equal: sameData,
-  }),
+  shaders: shadersProp(tableUniformSources),
 };
 
 /**
@@ -167,6 +163,12 @@ const COMPONENT_PROPS = {
  * type maps over this table).
  */
 export const PROP_TABLE = { ...LOAD_PROPS, ...STORE_PROPS, ...COMPONENT_PROPS };
+
+// The uniform sources student programs may bind: read from the table when the `shaders` prop is first resolved.
+let uniformSources: readonly string[] | undefined;
+function tableUniformSources(): readonly string[] {
+  return (uniformSources ??= Object.keys(uniformTypes(uniformRows(Object.fromEntries(PROP_NAMES.map((name) => [name, specOf(name)]))))));
+}
 
 /** The table's prop names. */
 export type PropName = keyof typeof PROP_TABLE;

@@ -1,38 +1,21 @@
 import { Vector3, type IUniform } from 'three';
+import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { ShadingState } from './createShadingStore';
 
-/** The uniforms of the table in `uniformTable.ts`, as objects shared by the materials of all viewports of one instance. */
-export interface ShadingUniforms {
-  [name: string]: IUniform;
-  uLightPosition: IUniform<Vector3>;
-  uLightColor: IUniform<Vector3>;
-  uAmbient: IUniform<Vector3>;
-  uDiffuse: IUniform<Vector3>;
-  uSpecular: IUniform<Vector3>;
-  uShininess: IUniform<number>;
-  uPointSize: IUniform<number>;
-}
+/** The uniforms of the prop table, by GLSL name, as objects shared by the materials of all viewports of one instance. */
+export type ShadingUniforms = Record<string, IUniform<Vector3 | number>>;
 
-/** Creates one instance's uniform objects; every viewport's material holds these very objects. */
+/** Creates one instance's uniform objects (a `vec3` as a Vector3, a `float` as a number); every material holds these very objects. */
 export function createShadingUniforms(): ShadingUniforms {
-  return {
-    uLightPosition: { value: new Vector3() },
-    uLightColor: { value: new Vector3() },
-    uAmbient: { value: new Vector3() },
-    uDiffuse: { value: new Vector3() },
-    uSpecular: { value: new Vector3() },
-    uShininess: { value: 1 },
-    uPointSize: { value: 1 },
-  };
+  return Object.fromEntries(UNIFORM_TABLE.map((row) => [row.name, { value: row.type === 'vec3' ? new Vector3() : 0 }]));
 }
 
-/** Writes the store's light and material into the uniforms (one write serves all viewports). */
+/** Writes every uniform from the store prop it belongs to, as its table entry says (one write serves all viewports). */
 export function writeShadingUniforms(uniforms: ShadingUniforms, state: ShadingState): void {
-  uniforms.uLightPosition.value.set(...state.light.position);
-  uniforms.uLightColor.value.set(...state.light.color);
-  uniforms.uAmbient.value.set(...state.material.ambient);
-  uniforms.uDiffuse.value.set(...state.material.diffuse);
-  uniforms.uSpecular.value.set(...state.material.specular);
-  uniforms.uShininess.value = state.material.shininess;
-  uniforms.uPointSize.value = state.pointSize;
+  for (const row of UNIFORM_TABLE) {
+    const value = row.value(state[row.prop as keyof ShadingState]);
+    const uniform = uniforms[row.name] as IUniform<Vector3 | number>;
+    if (typeof value === 'number') uniform.value = value;
+    else (uniform.value as Vector3).set(value[0], value[1], value[2]);
+  }
 }

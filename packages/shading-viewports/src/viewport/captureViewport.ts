@@ -1,4 +1,5 @@
-import { PerspectiveCamera, WebGLRenderTarget, type Camera, type Scene, type WebGLRenderer } from 'three';
+import { PerspectiveCamera, WebGLRenderTarget, type Camera, type IUniform, type Scene, type WebGLRenderer } from 'three';
+import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { CapturedImage } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import type { ViewTarget } from './sharedRenderer';
@@ -30,17 +31,17 @@ export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera,
   const samples = gl.getContext().getContextAttributes()?.antialias ? 4 : 0;
   const target = new WebGLRenderTarget(width, height, { samples });
   const previousTarget = gl.getRenderTarget();
-  const drawnSize = uniforms.uPointSize.value;
+  // Sizes in pixels (points) scale with the picture.
+  const inPixels = UNIFORM_TABLE.filter((entry) => entry.inPixels).map((entry) => ({ uniform: uniforms[entry.name] as IUniform<number>, drawn: uniforms[entry.name]?.value as number }));
   const data = new Uint8Array(width * height * 4);
   try {
-    // Points are sized in pixels: scale them with the picture.
-    uniforms.uPointSize.value = drawnSize * scale;
+    for (const { uniform, drawn } of inPixels) uniform.value = drawn * scale;
     fitCamera(camera, width, height);
     gl.setRenderTarget(target);
     gl.render(scene, camera);
     gl.readRenderTargetPixels(target, 0, 0, width, height, data);
   } finally {
-    uniforms.uPointSize.value = drawnSize;
+    for (const { uniform, drawn } of inPixels) uniform.value = drawn;
     gl.setRenderTarget(previousTarget);
     target.dispose();
     fitCamera(camera, view.width, view.height);

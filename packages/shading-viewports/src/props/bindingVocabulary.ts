@@ -1,22 +1,15 @@
 /** A geometry attribute a program's own attribute can read. */
 export type AttributeSource = 'position' | 'normal' | 'uv';
 
-/** A value the package provides for a program's own uniform. */
-export type UniformSource =
-  | 'modelMatrix'
-  | 'viewMatrix'
-  | 'projectionMatrix'
-  | 'modelViewMatrix'
-  | 'normalMatrix'
-  | 'lightPosition'
-  | 'lightPositionEye'
-  | 'lightColor'
-  | 'ambient'
-  | 'diffuse'
-  | 'specular'
-  | 'shininess'
-  | 'cameraPosition'
-  | 'pointSize';
+/**
+ * A value the package provides for a program's own uniform: one of the draw's matrices or the camera position
+ * (`DRAW_UNIFORM_TYPES`), or a uniform of the prop table by its name without the `u`, or its eye-space twin;
+ * `UNIFORM_SOURCES` (props/uniformTable.ts) lists them all, and docs/student-shaders.md explains each.
+ */
+export type UniformSource = DrawUniformSource | (string & {});
+
+/** The values of a draw itself, not of a prop: three's matrices of the object and camera, and the camera position. */
+export type DrawUniformSource = 'modelMatrix' | 'viewMatrix' | 'projectionMatrix' | 'modelViewMatrix' | 'normalMatrix' | 'cameraPosition';
 
 /** A fixed value: a number, or the components of a vector (a matrix column by column). */
 export type BindingConstant = number | readonly number[];
@@ -39,29 +32,18 @@ export const ATTRIBUTE_TYPES: Readonly<Record<AttributeSource, readonly string[]
   uv: ['vec2', 'vec3', 'vec4'],
 };
 
-/** The GLSL types each source can be written as; a position as a `vec4` gets w = 1, a colour a = 1. */
-export const UNIFORM_TYPES: Readonly<Record<UniformSource, readonly string[]>> = {
+/** The GLSL types each value of a draw can be written as (a normal matrix as a `mat4` holds the 3x3 with (0, 0, 0, 1) around it). */
+export const DRAW_UNIFORM_TYPES: Readonly<Record<DrawUniformSource, readonly string[]>> = {
   modelMatrix: ['mat4'],
   viewMatrix: ['mat4'],
   projectionMatrix: ['mat4'],
   modelViewMatrix: ['mat4'],
   normalMatrix: ['mat3', 'mat4'],
-  lightPosition: ['vec3', 'vec4'],
-  lightPositionEye: ['vec3', 'vec4'],
-  lightColor: ['vec3', 'vec4'],
-  ambient: ['vec3', 'vec4'],
-  diffuse: ['vec3', 'vec4'],
-  specular: ['vec3', 'vec4'],
-  shininess: ['float'],
   cameraPosition: ['vec3', 'vec4'],
-  pointSize: ['float'],
 };
 
 /** Every attribute source, in documentation order. */
 export const ATTRIBUTE_SOURCES = Object.keys(ATTRIBUTE_TYPES) as AttributeSource[];
-
-/** Every uniform source, in documentation order. */
-export const UNIFORM_SOURCES = Object.keys(UNIFORM_TYPES) as UniformSource[];
 
 /** True for a binding that is a constant (a finite number, or an array of finite numbers). */
 export function isBindingConstant(value: unknown): value is BindingConstant {

@@ -1,7 +1,26 @@
 import { isShadingModel, type ShadingModel } from '../models/shadingModels';
-import { MODEL_LIST, describe, isRecord } from '../props/describe';
-import { ATTRIBUTE_SOURCES, UNIFORM_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from './bindingTargets';
-import type { StudentProgram } from './studentShaders';
+import { ATTRIBUTE_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from './bindingVocabulary';
+import { MODEL_LIST, describe, isRecord, sameData } from './describe';
+import { defineProp, type PropSpec } from './PropSpec';
+
+/** A vertex and fragment shader pair, as handed to `THREE.ShaderMaterial`. */
+export interface ShaderPair {
+  vertexShader: string;
+  fragmentShader: string;
+}
+
+/**
+ * A student's program for one shading model: a vertex and a fragment shader, either complete programs as written for
+ * WebGL (a `#version` line, or GLSL ES 1.00) or shader bodies for three's `ShaderMaterial` prefix, and the bindings
+ * of its own attribute and uniform names to what the package provides.
+ */
+export interface StudentProgram extends ShaderPair {
+  /** The program's own names → the package's values, e.g. `{ uniforms: { uMMatrix: 'modelMatrix' } }`, default: none. */
+  bindings?: ShaderBindings;
+}
+
+/** The `shaders` prop: a viewport's own program, per shading model. */
+export type StudentShaders = Partial<Record<ShadingModel, StudentProgram>>;
 
 const PROGRAM_KEYS = ['vertexShader', 'fragmentShader', 'bindings'];
 const CONSTANT_LENGTHS: Record<'attributes' | 'uniforms', readonly number[]> = { attributes: [1, 2, 3, 4], uniforms: [1, 2, 3, 4, 9, 16] };
@@ -12,9 +31,10 @@ function resolveTable(
   kind: 'attributes' | 'uniforms',
   input: unknown,
   errors: string[],
+  uniformSources: readonly string[],
 ): Record<string, string | BindingConstant> | undefined {
   if (input === undefined) return undefined;
-  const sources: readonly string[] = kind === 'attributes' ? ATTRIBUTE_SOURCES : UNIFORM_SOURCES;
+  const sources: readonly string[] = kind === 'attributes' ? ATTRIBUTE_SOURCES : uniformSources;
   const choices = `${sources.map((s) => `'${s}'`).join(', ')}, or a constant (a number or an array of ${CONSTANT_LENGTHS[kind].join(', ')} numbers)`;
   if (!isRecord(input)) {
     errors.push(`${where}.${kind} must be an object of name → ${choices}; got ${describe(input)}`);
@@ -31,7 +51,7 @@ function resolveTable(
   return table;
 }
 
-function resolveBindings(where: string, input: unknown, errors: string[]): ShaderBindings | undefined {
+function resolveBindings(where: string, input: unknown, errors: string[], uniformSources: readonly string[]): ShaderBindings | undefined {
   if (input === undefined) return undefined;
   if (!isRecord(input)) {
     errors.push(`${where} must be { attributes?, uniforms? }, got ${describe(input)}`);
@@ -40,8 +60,8 @@ function resolveBindings(where: string, input: unknown, errors: string[]): Shade
   const extra = Object.keys(input).filter((key) => key !== 'attributes' && key !== 'uniforms');
   if (extra.length > 0) errors.push(`${where}: unknown key ${extra.map(describe).join(', ')}; only attributes and uniforms are read`);
   const bindings: { attributes?: ShaderBindings['attributes']; uniforms?: ShaderBindings['uniforms'] } = {};
-  const attributes = resolveTable(where, 'attributes', input.attributes, errors);
-  const uniforms = resolveTable(where, 'uniforms', input.uniforms, errors);
+  const attributes = resolveTable(where, 'attributes', input.attributes, errors, uniformSources);
+  const uniforms = resolveTable(where, 'uniforms', input.uniforms, errors, uniformSources);
   if (attributes) bindings.attributes = attributes as ShaderBindings['attributes'];
   if (uniforms) bindings.uniforms = uniforms as ShaderBindings['uniforms'];
   return bindings;
@@ -51,7 +71,7 @@ function resolveBindings(where: string, input: unknown, errors: string[]): Shade
  * `shaders`: per model, `{ vertexShader, fragmentShader, bindings? }`; a bad shader entry keeps our shaders, and a bad
  * binding is left out (the viewport then names the attribute or uniform that nothing feeds).
  */
-export function resolveShaders(input: unknown, errors: string[]): Partial<Record<ShadingModel, StudentProgram>> {
+export function resolveShaders(input: unknown, errors: string[], uniformSources: readonly string[]): StudentShaders {
   const shaders: Partial<Record<ShadingModel, StudentProgram>> = {};
   if (input === undefined) return shaders;
   if (!isRecord(input)) {
@@ -78,11 +98,23 @@ export function resolveShaders(input: unknown, errors: string[]): Partial<Record
     }
     const extra = Object.keys(pair).filter((key) => !PROGRAM_KEYS.includes(key));
     if (extra.length > 0) errors.push(`shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader, fragmentShader and bindings are read`);
-    const bindings = resolveBindings(`shaders.${model}.bindings`, pair.bindings, errors);
+    const bindings = resolveBindings(`shaders.${model}.bindings`, pair.bindings, errors, uniformSources);
     if (!ok) continue;
     const program: StudentProgram = { vertexShader: pair.vertexShader as string, fragmentShader: pair.fragmentShader as string };
     if (bindings) program.bindings = bindings;
     shaders[model] = program;
   }
   return shaders;
+}
+
+/**
+ * The `shaders` prop's entry. The uniform sources its bindings may name come from the prop table itself (`sources`,
+ * asked when a value is read), so this file needs nothing of the table.
+ */
+export function shadersProp(sources: () => readonly string[]): PropSpec<StudentShaders, StudentShaders> {
+  return defineProp<StudentShaders, StudentShaders>({
+    default: {},
+    resolve: (input, problems) => resolveShaders(input, problems, sources()),
+    equal: sameData,
+  });
 }
