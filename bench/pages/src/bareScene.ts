@@ -19,7 +19,8 @@ import {
 } from 'three';
 import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs/shaderSources';
 import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/props/uniformTable';
-import { CAMERA, DEFAULT_BACKGROUND } from '../../../packages/shading-viewports/src/core/viewConstants';
+import { CAMERA } from '../../../packages/shading-viewports/src/core/viewConstants';
+import { PROP_TABLE } from '../../../packages/shading-viewports/src/props/propTable';
 import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
 import type { ShadingModel } from '../../../packages/shading-viewports/src/models/shadingModels';
 
@@ -47,7 +48,7 @@ export function createBareRenderer(canvas: HTMLCanvasElement, width: number, hei
   renderer.setSize(width, height, false);
   renderer.outputColorSpace = LinearSRGBColorSpace;
   renderer.toneMapping = NoToneMapping;
-  const background = parseColor(DEFAULT_BACKGROUND) ?? [0, 0, 0];
+  const background = PROP_TABLE.background.default;
   renderer.setClearColor(new Color().setRGB(...background), 1);
   return renderer;
 }

@@ -7,14 +7,5 @@ export const DRAG_RADIANS_PER_WIDTH = Math.PI;
 /** Radians of rotation for one arrow-key press. */
 export const KEY_ROTATION_RADIANS = Math.PI / 18;
 
-/** The default clear colour: a dark grey that lets dark materials still show. */
-export const DEFAULT_BACKGROUND = '#262626';
-
-/** The default size of a point in points mode, in pixels. */
-export const DEFAULT_POINT_SIZE = 4;
-
-/** The default point light: world-space position and colour. */
-export const DEFAULT_LIGHT = { position: [3, 4, 5] as const, color: '#ffffff' };
-
 /** The colours of every error box the package draws (the component's alert, a shader's failure, the element's attributes, the PNG export). */
 export const ERROR_COLORS = { background: '#5c1a1a', shaderBackground: 'rgba(60, 12, 12, 0.94)', text: '#ffe9e9', border: '#e06666' } as const;
