@@ -21,7 +21,6 @@ import { SHADER_SOURCES } from '../../../packages/shading-viewports/src/programs
 import { UNIFORM_TABLE } from '../../../packages/shading-viewports/src/props/uniformTable';
 import { CAMERA } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { PROP_TABLE } from '../../../packages/shading-viewports/src/props/propTable';
-import { parseColor } from '../../../packages/shading-viewports/src/core/parseColor';
 import type { ShadingModel } from '../../../packages/shading-viewports/src/models/shadingModels';
 
 /** One model's scene: `group` is what the arrow keys turn. */
