@@ -2,7 +2,7 @@ import { PerspectiveCamera, WebGLRenderTarget, type Camera, type IUniform, type 
 import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { CapturedImage } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
-import type { ViewTarget } from './sharedRenderer';
+import type { ViewTarget } from './ViewTarget';
 
 /**
  * Gives the camera the aspect of the picture's pixels, so the picture is the one the reference renderer draws at

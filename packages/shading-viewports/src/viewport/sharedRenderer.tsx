@@ -2,6 +2,7 @@ import { advance, createPortal, createRoot, type ReconcilerRoot, type RootState 
 import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
 import { recordShaderFailure } from './shaderFailure';
 import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
+import type { ViewTarget } from './ViewTarget';
 
 /**
  * One WebGL context per page (two at most: with and without antialiasing) draws every viewport of every instance.
@@ -9,21 +10,6 @@ import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type W
  * own scene and camera, and copies its frame into the 2D canvas it shows (drawImage, in the same task as the draw).
  * A mesh drawn by several viewports is uploaded once, and a program is compiled once per page per shader text.
  */
-
-/** Where one viewport's picture goes: its visible 2D canvas, its size in device pixels, and whether it is on screen. */
-export interface ViewTarget {
-  /** The canvas in the viewport's cell, which receives each frame. */
-  canvas: HTMLCanvasElement;
-  /** The picture's size in device pixels (the canvas's own width and height); 0 before the cell has a size. */
-  width: number;
-  height: number;
-  /** Device pixels per CSS pixel the picture is drawn at. */
-  pixelRatio: number;
-  /** Whether the cell is on or near the screen: only then does it draw. */
-  visible: boolean;
-  /** Set by the view's scene: draws it again at the next frame (when visible). */
-  requestDraw?: () => void;
-}
 
 /** One viewport in the shared root: what it draws (a portal's contents) into which scene, seen by which camera. */
 export interface SharedView {
@@ -188,13 +174,13 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
       // The views keep their ids' order; their scenes are mounted again into the new root.
       for (const [id, view] of context.views) replacement.views.set(id, view);
       changed(replacement);
-      for (const view of views) view.target.requestDraw?.();
+      for (const view of views) view.target.requestDraw();
     }, RESTORE_AFTER_MS);
   });
   canvas.addEventListener('webglcontextrestored', () => {
     lost.delete(gl);
     window.clearTimeout(timer);
-    for (const view of context.views.values()) view.target.requestDraw?.();
+    for (const view of context.views.values()) view.target.requestDraw();
   });
 }
 

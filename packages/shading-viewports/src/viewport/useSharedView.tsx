@@ -6,7 +6,7 @@ import type { ShadingStore } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { layoutSize } from './layoutSize';
 import { onFirstUse } from '../core/onFirstUse';
-import type { ViewTarget } from './sharedRenderer';
+import { ViewTarget } from './ViewTarget';
 
 type Renderer = typeof import('./renderer');
 // The renderer's code, loaded once a page, when the first viewport mounts.
@@ -63,7 +63,7 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     const cell = cellRef.current;
     const canvas = canvasRef.current;
     if (!cell || !canvas) return;
-    const next: ViewTarget = { canvas, width: 0, height: 0, pixelRatio: 1, visible: true };
+    const next = new ViewTarget(canvas);
     // The canvas's pixels follow the cell's CSS size times devicePixelRatio, clamped to the pixelRatio prop (below 1
     // only when the prop asks for less than 1), as three sizes a canvas: floor(CSS size × ratio).
     const measure = () => {
@@ -73,12 +73,10 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
       const height = Math.floor(size.height * ratio);
       canvas.style.width = `${size.width}px`;
       canvas.style.height = `${size.height}px`;
-      if (width === next.width && height === next.height && ratio === next.pixelRatio) return;
       // Setting a canvas's size clears it: only when it changes.
       if (canvas.width !== width) canvas.width = width;
       if (canvas.height !== height) canvas.height = height;
-      Object.assign(next, { width, height, pixelRatio: ratio });
-      next.requestDraw?.();
+      next.resize(width, height, ratio);
     };
     measure();
     measureRef.current = measure;
@@ -90,13 +88,12 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     // screen keeps its last picture and draws what changed meanwhile when it comes back.
     const rect = cell.getBoundingClientRect();
     const margin = window.innerHeight / 2;
-    next.visible = rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth;
+    next.setVisible(rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth);
     const observer = new IntersectionObserver(
       (entries) => {
         const entry = entries[entries.length - 1];
         if (!entry) return;
-        next.visible = entry.isIntersecting;
-        if (next.visible) next.requestDraw?.();
+        next.setVisible(entry.isIntersecting);
       },
       { rootMargin: '50% 0px 50% 0px' },
     );
