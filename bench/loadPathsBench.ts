@@ -149,7 +149,7 @@ export async function benchLoadPathsInNode(quick: boolean, millionFile?: string)
   const gltf = read('tests/fixtures/real/Box/Box.gltf');
   const bin = read('tests/fixtures/real/Box/Box0.bin');
   rows.push(await loadRow('several files: Box.gltf + Box0.bin (real) as File[]', gltf, runs, {}, (copy) => [new File([copy], 'Box.gltf'), new File([bin], 'Box0.bin')]));
-  const teapot = readFileSync(new URL('packages/shading-viewports/src/mesh/teapot.json', root), 'utf8');
+  const teapot = readFileSync(new URL('packages/shading-viewports/src/mesh/primitives/teapot.json', root), 'utf8');
   const renamed = teapot.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
   rows.push(await loadRow('course JSON, teapot', new TextEncoder().encode(teapot).buffer as ArrayBuffer, runs));
   rows.push(await loadRow('course JSON, teapot with vertexIndices / vertexTextureCoordinates', new TextEncoder().encode(renamed).buffer as ArrayBuffer, runs));

@@ -6,7 +6,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { BufferGeometry, SphereGeometry } from 'three';
 import { loadMesh } from '../packages/shading-viewports/src/mesh/loadMesh';
-import { parseCourseMesh } from '../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { parseCourseMesh } from '../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 
 /** Timings (ms) of one file: one sample per round for each operation, the operations interleaved within a round. */
 export interface ParseSamples {

@@ -33,7 +33,7 @@ const OUT_DIR = join(ROOT, 'node_modules/.cache/shading-viewports-bench');
 const DATA_CACHE = join(ROOT, 'node_modules/.cache/shading-viewports-bench-data');
 const PROFILE_DIR = join(ROOT, 'node_modules/.cache/shading-viewports-bench-profiles');
 const DIST = join(ROOT, 'packages/shading-viewports/dist');
-const TEAPOT = join(ROOT, 'packages/shading-viewports/src/mesh/teapot.json');
+const TEAPOT = join(ROOT, 'packages/shading-viewports/src/mesh/primitives/teapot.json');
 const MILLION_FILE = 'sphere-1m-v1.json';
 
 const { values: options } = parseArgs({

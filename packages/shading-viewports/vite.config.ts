@@ -10,7 +10,7 @@ const { version } = JSON.parse(readFileSync(new URL('./package.json', import.met
 const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/];
 
 /**
- * Ships the Draco decoder (three's glTF build of it) in dist/draco/, where src/mesh/gltfDecoders.ts finds it with
+ * Ships the Draco decoder (three's glTF build of it) in dist/draco/, where src/mesh/formats/gltf/gltfDecoders.ts finds it with
  * `new URL('./draco/…', import.meta.url)`; only a Draco-compressed file ever downloads it. The source marks those
  * URLs `@vite-ignore` (this build must not resolve or inline them); the marks are taken out of the output, so that an
  * app's bundler sees the plain `new URL('./draco/…', import.meta.url)` pattern and copies the files along.

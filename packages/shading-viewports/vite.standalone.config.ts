@@ -3,7 +3,7 @@ import { defineConfig, type Plugin } from 'vite';
 
 /**
  * three's DRACOLoader names its own decoder files with `new URL('../libs/draco/…', import.meta.url)`, which a library
- * build inlines as base64 (over 1 MB). The package never uses those defaults (src/mesh/gltfDecoders.ts points the
+ * build inlines as base64 (over 1 MB). The package never uses those defaults (src/mesh/formats/gltf/gltfDecoders.ts points the
  * loader at dist/draco/), so here they become plain strings that nothing bundles.
  */
 function withoutThreeDracoDefaults(): Plugin {

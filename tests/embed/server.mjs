@@ -15,7 +15,7 @@ const parentPort = option('--parent-port', 0);
 const mounts = [
   ['/dist/', join(root, 'packages/shading-viewports/dist')],
   ['/fixtures/', join(root, 'tests/fixtures')],
-  ['/teapot.json', join(root, 'packages/shading-viewports/src/mesh/teapot.json')],
+  ['/teapot.json', join(root, 'packages/shading-viewports/src/mesh/primitives/teapot.json')],
   ['/', join(root, 'tests/embed/pages')],
 ];
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.obj': 'text/plain', '.map': 'application/json' };

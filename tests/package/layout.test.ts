@@ -45,7 +45,7 @@ describe('source layout', () => {
   it('has at most 8 source files directly in src/, and none over 300 lines but the two measured hot loops (400)', () => {
     const top = readdirSync(SRC).filter((name) => statSync(join(SRC, name)).isFile());
     expect(top.length, top.join(', ')).toBeLessThanOrEqual(8);
-    const hotLoops = ['mesh/readCourseJsonBytes.ts', 'mesh/computeCreasedNormals.ts'];
+    const hotLoops = ['mesh/formats/courseJson/readCourseJsonBytes.ts', 'mesh/build/computeCreasedNormals.ts'];
     for (const file of sourceFiles(SRC)) {
       const name = relative(SRC, file);
       const lines = readFileSync(file, 'utf8').split('\n').length;

@@ -1,7 +1,7 @@
 // The page-wide mesh holds: one load per key for every holder, freed (and its load aborted) with the last release.
 import { BufferGeometry, Vector3 } from 'three';
 import { describe, expect, it, vi } from 'vitest';
-import { holdMesh, sharedMeshKey } from '../../packages/shading-viewports/src/component/sharedMeshes';
+import { holdMesh, sharedMeshKey } from '../../packages/shading-viewports/src/cache/sharedMeshes';
 import type { NormalizedMesh } from '../../packages/shading-viewports/src/store/createShadingStore';
 
 function meshLoader() {

@@ -5,7 +5,7 @@
 import type { Page } from '@playwright/test';
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
 import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
-import { createPrimitive } from '../../packages/shading-viewports/src/mesh/createPrimitive';
+import { createPrimitive } from '../../packages/shading-viewports/src/mesh/primitives/createPrimitive';
 import { expectedPixel } from '../oracles/expectedPixel';
 import { EMBED_PARENT_URL, EMBED_URL, expect, expectShaded, pixelsOf, rgbAt, test } from './support';
 

@@ -251,7 +251,7 @@ test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equa
 });
 
 test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({ page }) => {
-  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url), 'utf8');
+  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url), 'utf8');
   const renamed = JSON.parse(text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"')) as Record<string, unknown>;
   expect(Object.keys(renamed)).toContain('vertexIndices');
   await openHarness(page);

@@ -9,7 +9,7 @@ import type { BufferGeometry } from 'three';
 import type { Browser, Page } from '@playwright/test';
 import { MATERIAL_PRESET_NAMES } from '../../packages/shading-viewports/src/core/materialPresets';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
-import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
 import { compareWithReference, decodePng, readViewportPixels, referenceMask } from '../../packages/shading-viewports/src/testing';
 import { seededRandom } from '../oracles/seededRandom';
@@ -72,7 +72,7 @@ const geometries = new Map<string, Promise<BufferGeometry>>();
  * module there, from its file through the same course-JSON reader), or the harness's geometry.
  */
 function geometryOf(mesh: Case['mesh']): Promise<BufferGeometry> {
-  const teapot = () => parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/teapot.json', 'utf8')));
+  const teapot = () => parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
   if (!geometries.has(mesh)) geometries.set(mesh, mesh === 'bare-sphere' ? Promise.resolve(TEST_GEOMETRIES['bare-sphere']()) : mesh === 'teapot' ? Promise.resolve(teapot()) : loadMesh(mesh));
   return geometries.get(mesh)!;
 }

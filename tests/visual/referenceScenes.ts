@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
 import type { MaterialPresetName } from '../../packages/shading-viewports/src/core/materialPresets';
-import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { KEY_ROTATION_RADIANS } from '../../packages/shading-viewports/src/core/viewConstants';
 import { TEST_GEOMETRIES, type TestGeometryName } from './harness/src/testGeometries';
 /** An RGBA picture, top row first. */
@@ -52,7 +52,7 @@ export const LIGHTS: ReferenceLight[] = [
 
 /** The geometry a scene shows, built in Node exactly as the harness page builds it. */
 export function sceneGeometry(name: ReferenceScene['geometry']): BufferGeometry {
-  if (name === 'teapot') return parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/teapot.json', 'utf8')));
+  if (name === 'teapot') return parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
   return TEST_GEOMETRIES[name]();
 }
 

@@ -7,8 +7,8 @@ import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { MATERIAL_PRESET_NAMES } from '../../packages/shading-viewports/src/core/materialPresets';
 import { CAPTURE_EVENT } from '../../packages/shading-viewports/src/core/captureEvent';
-import { createPrimitive } from '../../packages/shading-viewports/src/mesh/createPrimitive';
-import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { createPrimitive } from '../../packages/shading-viewports/src/mesh/primitives/createPrimitive';
+import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { seededRandom } from '../oracles/seededRandom';
 import { canvasOf, countDifferent, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
 import { loseAndRestoreContexts, recordWebGl, webglSummary } from './webglRecorder';
@@ -95,7 +95,7 @@ async function meshBytes(name: string): Promise<number> {
   // The teapot is the course file; Node reads it here (createPrimitive's JSON import is for bundlers).
   const geometry =
     name === 'teapot'
-      ? parseCourseMesh(JSON.parse(readFileSync(new URL('../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url), 'utf8')))
+      ? parseCourseMesh(JSON.parse(readFileSync(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url), 'utf8')))
       : await createPrimitive(name);
   const position = geometry.getAttribute('position');
   const normal = geometry.getAttribute('normal');

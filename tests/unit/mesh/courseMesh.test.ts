@@ -2,7 +2,7 @@
 import * as THREE from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
-import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { corners, expectContract, expectMeshError, fixtureBytes, teapotText, textBytes, triangleCount } from './helpers';
 
 afterEach(() => {

@@ -3,7 +3,7 @@ import * as THREE from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { loadMesh, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { MeshError } from '../../../packages/shading-viewports/src/mesh/MeshError';
-import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/parseCourseMesh';
+import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { expectMeshError, expectMeshErrorSync, fixtureBytes, teapotText, textBytes, triangleCount } from './helpers';
 
 afterEach(() => {

@@ -2,8 +2,8 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
-import { sniffFormat } from '../../../packages/shading-viewports/src/mesh/sniffFormat';
-import { formatFromName } from '../../../packages/shading-viewports/src/mesh/formatFromName';
+import { sniffFormat } from '../../../packages/shading-viewports/src/mesh/formats/sniffFormat';
+import { formatFromName } from '../../../packages/shading-viewports/src/mesh/formats/formatFromName';
 import { corners, expectContract, fixtureBytes, triangleCount } from './helpers';
 
 function vec(attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute, i: number): THREE.Vector3 {

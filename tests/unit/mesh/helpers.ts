@@ -24,7 +24,7 @@ export function realBytes(name: string): ArrayBuffer {
 
 /** The course teapot (the same file the package ships). */
 export function teapotText(): string {
-  return readFileSync(fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url)), 'utf8');
+  return readFileSync(fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url)), 'utf8');
 }
 
 /** Bytes of a string as an ArrayBuffer. */

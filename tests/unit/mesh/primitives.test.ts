@@ -2,7 +2,7 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
-import { isPrimitiveName, PRIMITIVE_NAMES } from '../../../packages/shading-viewports/src/mesh/primitives';
+import { isPrimitiveName, PRIMITIVE_NAMES } from '../../../packages/shading-viewports/src/mesh/primitives/primitives';
 import { corners, expectContract, expectMeshError, triangleCount } from './helpers';
 
 describe('primitives', () => {

@@ -2,10 +2,10 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import type { RawMesh } from '../../../packages/shading-viewports/src/mesh/buildGeometry';
-import { readCourseMesh } from '../../../packages/shading-viewports/src/mesh/parseCourseMesh';
-import { readCourseJsonBytes } from '../../../packages/shading-viewports/src/mesh/readCourseJsonBytes';
-import { COURSE_KEYS } from '../../../packages/shading-viewports/src/mesh/courseKeys';
+import type { RawMesh } from '../../../packages/shading-viewports/src/mesh/build/buildGeometry';
+import { readCourseMesh } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
+import { readCourseJsonBytes } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/readCourseJsonBytes';
+import { COURSE_KEYS } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/courseKeys';
 import { seededRandom as prng } from '../../oracles/seededRandom';
 
 type Options = { maxTriangles?: number };
@@ -64,7 +64,7 @@ function expectAgree(bytes: Uint8Array, options?: Options): boolean {
 
 describe('readCourseJsonBytes', () => {
   it('reads the course teapot bit for bit as the general path does', () => {
-    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url));
+    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url));
     const bytes = new Uint8Array(readFileSync(path));
     const fast = readCourseJsonBytes(bytes);
     expectSame(fast, general(bytes));
@@ -73,7 +73,7 @@ describe('readCourseJsonBytes', () => {
   });
 
   it('reads the teapot under every other name of its arrays bit for bit as the general path does, and as the teapot itself', () => {
-    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url));
+    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url));
     const text = readFileSync(path, 'utf8');
     const original = readCourseJsonBytes(encode(text));
     for (const uvs of COURSE_KEYS.uvs) {

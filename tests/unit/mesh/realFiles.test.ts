@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { describe, expect, it, vi } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
-import { isPointCloud } from '../../../packages/shading-viewports/src/mesh/isPointCloud';
+import { isPointCloud } from '../../../packages/shading-viewports/src/mesh/modes/isPointCloud';
 import { corners, expectContract, expectMeshError, fixtureBytes, realBytes, triangleCount } from './helpers';
 
 /** Each triangle as the text of its three corner positions (rounded), rotated to start at the smallest: winding kept. */

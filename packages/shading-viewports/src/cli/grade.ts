@@ -3,7 +3,7 @@ import { basename, dirname, join, posix, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { BufferGeometry } from 'three';
 import type { ShadingModel } from '../core/shadingModels';
-import { isPrimitiveName } from '../mesh/primitives';
+import { isPrimitiveName } from '../mesh/primitives/primitives';
 import { loadMesh } from '../mesh/loadMesh';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
 import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';

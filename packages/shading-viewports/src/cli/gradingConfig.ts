@@ -1,5 +1,5 @@
 import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../core/shadingModels';
-import { PRIMITIVE_NAMES, isPrimitiveName } from '../mesh/primitives';
+import { PRIMITIVE_NAMES, isPrimitiveName } from '../mesh/primitives/primitives';
 import { describe, isRecord } from '../props/describe';
 import { resolveProps } from '../props/resolveProps';
 import { resolveShaders } from '../programs/resolveShaders';

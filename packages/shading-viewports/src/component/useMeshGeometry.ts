@@ -1,6 +1,6 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import type { NormalizedMesh, ShadingStore } from '../store/createShadingStore';
-import { holdMesh, sharedMeshKey, type MeshHold } from './sharedMeshes';
+import { holdMesh, sharedMeshKey, type MeshHold } from '../cache/sharedMeshes';
 import { loadMesh, type LoadMeshOptions, type MeshSource } from '../mesh/loadMesh';
 import { MeshError } from '../mesh/MeshError';
 import type { BufferGeometry } from 'three';

@@ -1,5 +1,5 @@
 import { useCallback, useEffect, useSyncExternalStore } from 'react';
-import { isPointCloud, pointCloudError } from '../mesh/isPointCloud';
+import { isPointCloud, pointCloudError } from '../mesh/modes/isPointCloud';
 import type { MeshError } from '../mesh/MeshError';
 import type { ShadingState, ShadingStore } from '../store/createShadingStore';
 

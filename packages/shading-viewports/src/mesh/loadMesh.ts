@@ -1,11 +1,11 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
-import type { MeshFormat } from './MeshFormat';
-import { CODE_FOR_KIND, MESH_CODE } from './meshCode';
-import type { CourseMesh } from './parseCourseMesh';
-import { sourceKind } from './sourceKind';
+import type { MeshFormat } from './formats/MeshFormat';
+import { CODE_FOR_KIND, MESH_CODE } from './source/meshCode';
+import type { CourseMesh } from './formats/courseJson/parseCourseMesh';
+import { sourceKind } from './source/sourceKind';
 
-export type { MeshFormat } from './MeshFormat';
+export type { MeshFormat } from './formats/MeshFormat';
 
 /**
  * Anything loadMesh accepts: a primitive name or URL, a file, several files (a .gltf with its .bin and images, as a
@@ -49,7 +49,7 @@ export async function loadMesh(source: MeshSource, options: LoadMeshOptions = {}
     const kind = sourceKind(source);
     // The reader and the code of this kind of source download side by side; a chunk that fails is reported by the reader.
     for (const code of CODE_FOR_KIND[kind]) MESH_CODE[code]().catch(() => undefined);
-    const { readMeshSource } = await import('./readMeshSource');
+    const { readMeshSource } = await import('./source/readMeshSource');
     return await readMeshSource(source, options ?? {}, kind);
   } catch (error) {
     let signal: AbortSignal | undefined;

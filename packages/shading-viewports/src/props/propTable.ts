@@ -1,4 +1,4 @@
-import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
+import { RENDER_MODES, type RenderMode } from '../mesh/modes/modeGeometry';
 import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
 import type { StudentProgram, StudentShaders } from '../programs/studentShaders';
 import { resolveShaders } from '../programs/resolveShaders';

@@ -1,7 +1,7 @@
 import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../core/lightingEquation';
 import { isShadingModel } from '../core/shadingModels';
-import { fromBufferGeometry } from '../mesh/fromBufferGeometry';
+import { fromBufferGeometry } from '../mesh/build/fromBufferGeometry';
 import { describe } from '../props/describe';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
 import { rasterizeTriangle } from './rasterizeTriangle';

@@ -1,6 +1,6 @@
 import { createStore } from 'zustand/vanilla';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
-import { buildEdgeGeometry, buildPointGeometry } from '../mesh/modeGeometry';
+import { buildEdgeGeometry, buildPointGeometry } from '../mesh/modes/modeGeometry';
 import { PROP_TABLE, STORE_PROP_NAMES, type StoreProps } from '../props/propTable';
 import type { RotationState } from '../props/viewportProps';
 import type { ShaderCompileError } from '../programs/ShaderCompileError';

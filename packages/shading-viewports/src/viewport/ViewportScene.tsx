@@ -4,7 +4,7 @@ import { buildScene, type Drawable } from './buildScene';
 import { BufferAttribute, Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
 import { modeGeometry, type ShadingState, type ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../core/shadingModels';
-import { RENDER_MODES } from '../mesh/modeGeometry';
+import { RENDER_MODES } from '../mesh/modes/modeGeometry';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 import { captureViewport, fitCamera } from './captureViewport';
 import { failedProgramOf, shaderFailure } from './shaderFailure';

@@ -16,7 +16,7 @@ import {
 import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
 import type { ShadingModel } from '../core/shadingModels';
 import { CAMERA } from '../core/viewConstants';
-import type { RenderMode } from '../mesh/modeGeometry';
+import type { RenderMode } from '../mesh/modes/modeGeometry';
 import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 

@@ -3,7 +3,7 @@ import { flushSync } from 'react-dom';
 import { createRoot } from 'react-dom/client';
 import { loadMesh, ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import type { BufferGeometry } from 'three';
-import teapot from '../../../../packages/shading-viewports/src/mesh/teapot.json';
+import teapot from '../../../../packages/shading-viewports/src/mesh/primitives/teapot.json';
 import type { HarnessEvent, HarnessInstance } from './harnessTypes';
 import { TEST_GEOMETRIES } from './testGeometries';
 
