@@ -7,7 +7,9 @@
 import { readFileSync } from 'node:fs';
 import { TorusKnotGeometry } from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshSource } from '../packages/shading-viewports/src/mesh/MeshSource';
 
 /** One row of the table: the median of `runs` loads, and the spread. */
 export interface LoadRow {

@@ -10,7 +10,9 @@ import type { AddressInfo } from 'node:net';
 import { Matrix3, PerspectiveCamera, TorusGeometry, Vector3, type BufferGeometry } from 'three';
 import { phongLighting } from '../../packages/shading-viewports/src/core/lightingEquation';
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshSource } from '../../packages/shading-viewports/src/mesh/MeshSource';
 import { expectedPixel } from '../oracles/expectedPixel';
 import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
 

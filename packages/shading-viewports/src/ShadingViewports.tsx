@@ -12,7 +12,7 @@ import { useArrangement } from './component/useArrangement';
 import { useEmbedCode } from './component/useEmbedCode';
 import { toHex } from './core/parseColor';
 import { exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
-import type { MeshSource } from './mesh/loadMesh';
+import type { MeshSource } from './mesh/MeshSource';
 import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
 import { resolveProps } from './props/resolveProps';

@@ -29,5 +29,7 @@ export type { CourseMesh } from './mesh/formats/courseJson/parseCourseMesh';
 export type { RenderMode } from './mesh/modes/modeGeometry';
 export type { NormalMatrixMode } from './props/resolveProps';
 export { loadMesh } from './mesh/loadMesh';
-export type { LoadMeshOptions, MeshFormat, MeshSource } from './mesh/loadMesh';
+export type { LoadMeshOptions } from './mesh/LoadMeshOptions';
+export type { MeshFormat } from './mesh/formats/MeshFormat';
+export type { MeshSource } from './mesh/MeshSource';
 export { PRIMITIVE_NAMES } from './mesh/primitives/primitives';

@@ -1,7 +1,8 @@
 // Proves every MeshErrorCode is produced with a message that says what to fix, that loadMesh never throws synchronously, and that "__proto__" keys change nothing outside the mesh; does NOT cover random corruption (see fuzz.test.ts).
 import * as THREE from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { loadMesh, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import type { MeshSource } from '../../../packages/shading-viewports/src/mesh/MeshSource';
 import { MeshError } from '../../../packages/shading-viewports/src/mesh/MeshError';
 import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { expectMeshError, expectMeshErrorSync, fixtureBytes, teapotText, textBytes, triangleCount } from './helpers';

@@ -1,7 +1,10 @@
 // Proves malformed input only ever yields a MeshError with the right code (hand-listed cases) or a code at all (seeded random corruption, time-bounded per case), never a hang or another exception; does NOT prove every possible corruption is caught.
 import * as THREE from 'three';
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { loadMesh, type LoadMeshOptions, type MeshFormat, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../../../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshFormat } from '../../../packages/shading-viewports/src/mesh/formats/MeshFormat';
+import type { MeshSource } from '../../../packages/shading-viewports/src/mesh/MeshSource';
 import { MeshError, type MeshErrorCode } from '../../../packages/shading-viewports/src/mesh/MeshError';
 import { fixtureBytes, teapotText, textBytes } from './helpers';
 import { seededRandom as mulberry32 } from '../../oracles/seededRandom';

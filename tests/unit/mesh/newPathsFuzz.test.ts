@@ -5,7 +5,9 @@
 // a page that forbids WebAssembly gets the sentence saying what to allow. Does NOT decode Draco (that needs a browser).
 import * as THREE from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../../../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshSource } from '../../../packages/shading-viewports/src/mesh/MeshSource';
 import { MeshError } from '../../../packages/shading-viewports/src/mesh/MeshError';
 import { corners, expectMeshError, fixtureBytes, realBytes } from './helpers';
 import { seededRandom as prng } from '../../oracles/seededRandom';

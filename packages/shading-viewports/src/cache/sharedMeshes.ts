@@ -1,5 +1,5 @@
 import { disposeNormalizedMesh, type NormalizedMesh } from '../store/createShadingStore';
-import type { MeshProgress } from '../component/useMeshGeometry';
+import type { MeshProgress } from '../mesh/MeshProgress';
 
 /** A mesh being loaded, or loaded, for one or more instances: released by each, freed when the last lets go. */
 export interface MeshHold {

@@ -1,4 +1,4 @@
-import type { MeshProgress } from './useMeshGeometry';
+import type { MeshProgress } from '../mesh/MeshProgress';
 
 function megabytes(bytes: number): string {
   return `${(bytes / 1e6).toFixed(bytes < 1e7 ? 1 : 0)} MB`;

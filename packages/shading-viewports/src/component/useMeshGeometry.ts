@@ -1,16 +1,12 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import type { NormalizedMesh, ShadingStore } from '../store/createShadingStore';
 import { holdMesh, sharedMeshKey, type MeshHold } from '../cache/sharedMeshes';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../mesh/loadMesh';
+import type { MeshProgress } from '../mesh/MeshProgress';
+import { loadMesh } from '../mesh/loadMesh';
+import type { LoadMeshOptions } from '../mesh/LoadMeshOptions';
+import type { MeshSource } from '../mesh/MeshSource';
 import { MeshError } from '../mesh/MeshError';
 import type { BufferGeometry } from 'three';
-
-/** How far a load has come: bytes downloaded, then parsing. */
-export interface MeshProgress {
-  phase: 'download' | 'parse';
-  loaded: number;
-  total?: number;
-}
 
 /** Where the instance's mesh stands: still coming, shown, or refused with an error. */
 export type MeshStatus = { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
@@ -29,7 +25,7 @@ function normalize(geometry: BufferGeometry): NormalizedMesh {
 /**
  * Loads `source` into one geometry (with `options`, which must be the same object until one of them changes) for all
  * viewports of the instance and puts it, normalised, into the store; a source named by a string is loaded once per
- * page for every instance that shows it (sharedMeshes.ts). A newer `source` cancels the load in flight (the last one
+ * page for every instance that shows it (cache/sharedMeshes.ts). A newer `source` cancels the load in flight (the last one
  * wins); the previous geometry stays on screen until the new one is ready and is released when replaced or on unmount.
  */
 export function useMeshGeometry(

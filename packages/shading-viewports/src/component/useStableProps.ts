@@ -1,5 +1,5 @@
 import { useRef } from 'react';
-import type { LoadMeshOptions } from '../mesh/loadMesh';
+import type { LoadMeshOptions } from '../mesh/LoadMeshOptions';
 import { LOAD_PROP_NAMES, PROP_NAMES, sameValue, type ResolvedProps } from '../props/propTable';
 
 /** The load props that are options of `loadMesh` (all but the mesh itself). */

@@ -1,6 +1,6 @@
 import type { Quaternion } from 'three';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../core/shadingModels';
-import type { MeshSource } from '../mesh/loadMesh';
+import type { MeshSource } from '../mesh/MeshSource';
 import { attributesToProps, propsToAttributes } from '../props/attributes';
 import { PROP_NAMES, STORE_PROP_NAMES, type ResolvedProps, type StoreProps } from '../props/propTable';
 import type { Quaternion4, RotationState } from '../props/viewportProps';

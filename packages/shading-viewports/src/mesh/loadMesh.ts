@@ -1,43 +1,9 @@
 import type * as THREE from 'three';
 import { MeshError } from './MeshError';
-import type { MeshFormat } from './formats/MeshFormat';
+import type { LoadMeshOptions } from './LoadMeshOptions';
 import { CODE_FOR_KIND, MESH_CODE } from './source/meshCode';
-import type { CourseMesh } from './formats/courseJson/parseCourseMesh';
+import type { MeshSource } from './MeshSource';
 import { sourceKind } from './source/sourceKind';
-
-export type { MeshFormat } from './formats/MeshFormat';
-
-/**
- * Anything loadMesh accepts: a primitive name or URL, a file, several files (a .gltf with its .bin and images, as a
- * picker or a drop hands them over), bytes, a course mesh object, or a geometry.
- */
-export type MeshSource = string | File | Blob | readonly File[] | FileList | ArrayBuffer | CourseMesh | THREE.BufferGeometry;
-
-/** Options of loadMesh. */
-export interface LoadMeshOptions {
-  /** Aborting rejects with MeshError('MESH_ABORTED'), default: none. */
-  signal?: AbortSignal;
-  /** The file format; overrides the extension and content sniffing, default: detected. */
-  format?: MeshFormat;
-  /** Meshes with more triangles reject with MESH_TOO_LARGE before big arrays are allocated, default: 5 000 000. */
-  maxTriangles?: number;
-  /** Faces meeting at a larger angle (degrees) keep a hard edge when normals are computed, default: 60. */
-  creaseAngle?: number;
-  /** Compute normals even when the file has them, default: false (the file's normals are used as given). */
-  recomputeNormals?: boolean;
-  /**
-   * Let a file without faces (a PLY point cloud) load as points, for `mode="points"`, instead of rejecting with
-   * MESH_EMPTY, default: false. The geometry then has an empty index and `userData.pointCloud === true`.
-   */
-  allowPoints?: boolean;
-  /**
-   * Folder URL of the Draco decoder (draco_wasm_wrapper.js and draco_decoder.wasm), fetched only when a
-   * Draco-compressed glTF comes, default: the copy shipped in the package's dist/draco/.
-   */
-  dracoPath?: string;
-  /** Progress: 'download' counts bytes (total from content-length when known), 'parse' goes 0 → total, default: none. */
-  onProgress?: (p: { phase: 'download' | 'parse'; loaded: number; total?: number }) => void;
-}
 
 /**
  * Loads any mesh a user brings into a new THREE.BufferGeometry the caller owns (and disposes): position and normal

@@ -1,5 +1,6 @@
 import { RENDER_MODES, type RenderMode } from '../mesh/modes/modeGeometry';
-import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
+import type { MeshFormat } from '../mesh/formats/MeshFormat';
+import type { MeshSource } from '../mesh/MeshSource';
 import type { StudentProgram, StudentShaders } from '../programs/studentShaders';
 import { resolveShaders } from '../programs/resolveShaders';
 import type { DebugInput, DebugState } from '../core/debugViews';

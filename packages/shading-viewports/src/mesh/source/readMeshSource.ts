@@ -1,7 +1,7 @@
 import type * as THREE from 'three';
 import { MeshError } from '../MeshError';
 import type { BuildGeometryOptions } from '../build/buildGeometry';
-import type { LoadMeshOptions } from '../loadMesh';
+import type { LoadMeshOptions } from '../LoadMeshOptions';
 import { MESH_CODE } from './meshCode';
 import type { ParseMeshBytesContext } from '../formats/parseMeshBytes';
 import type { CourseMesh } from '../formats/courseJson/parseCourseMesh';
