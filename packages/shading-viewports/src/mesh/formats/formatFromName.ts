@@ -1,4 +1,7 @@
 import type { MeshFormat } from './MeshFormat';
+import type { MeshFormatEntry } from './MeshFormatEntry';
+import { JSON_STEP } from './jsonStep';
+import { MESH_FORMATS } from './meshFormats';
 
 /**
  * The format a URL or file name announces by its extension (query and hash ignored): a MeshFormat, 'json' when
@@ -6,21 +9,9 @@ import type { MeshFormat } from './MeshFormat';
  */
 export function formatFromName(name: string): MeshFormat | 'json' | undefined {
   const path = name.split(/[?#]/, 1)[0] ?? '';
-  const match = /\.([A-Za-z0-9]+)$/.exec(path);
-  switch (match?.[1]?.toLowerCase()) {
-    case 'obj':
-      return 'obj';
-    case 'stl':
-      return 'stl';
-    case 'ply':
-      return 'ply';
-    case 'gltf':
-      return 'gltf';
-    case 'glb':
-      return 'glb';
-    case 'json':
-      return 'json';
-    default:
-      return undefined;
-  }
+  const extension = /\.([A-Za-z0-9]+)$/.exec(path)?.[1]?.toLowerCase();
+  if (extension === undefined) return undefined;
+  if (JSON_STEP.extensions.some((e) => e === extension)) return 'json';
+  const formats: readonly MeshFormatEntry<MeshFormat>[] = MESH_FORMATS;
+  return formats.find((format) => format.extensions.includes(extension))?.name;
 }

@@ -1,14 +1,24 @@
 import type * as THREE from 'three';
 import { MeshError } from '../MeshError';
 import type { BuildGeometryOptions } from '../build/buildGeometry';
+import { extensionList } from '../formats/extensionList';
+import { JSON_STEP } from '../formats/jsonStep';
+import type { MeshFormat } from '../formats/MeshFormat';
+import type { MeshFormatEntry } from '../formats/MeshFormatEntry';
+import { MESH_FORMATS } from '../formats/meshFormats';
 import { parseMeshBytes, type ParseMeshBytesContext } from '../formats/parseMeshBytes';
 
-/** Extensions of the files a mesh can be read from; the others given with one (.bin, images, .mtl) are its resources. */
-const MESH_FILE = /\.(gltf|glb|obj|stl|ply|json)$/i;
+const formats: readonly MeshFormatEntry<MeshFormat>[] = MESH_FORMATS;
+/** Extensions of the formats whose file names the others (a .gltf its .bin and images): one of them is the mesh file. */
+const NAMING = formats.filter((format) => format.namesOtherFiles).flatMap((format) => format.extensions);
+/** Extensions of the files a mesh can be read from, the naming ones first; the others given with one (.bin, images, .mtl) are its resources. */
+const MESH_EXTENSIONS = [...NAMING, ...formats.filter((format) => !format.namesOtherFiles).flatMap((format) => format.extensions), ...JSON_STEP.extensions];
+const MESH_FILE = endsWithOneOf(MESH_EXTENSIONS);
+const NAMING_FILE = endsWithOneOf(NAMING);
 
 /**
  * Several files given as one mesh (`File[]`, a `FileList` from a picker or a drop): the one mesh file among them
- * (.gltf, .glb, .obj, .stl, .ply or .json) is read, and the glTF buffers it names are taken from the others, matched
+ * (one with a format's extension, or .json) is read, and the glTF buffers it names are taken from the others, matched
  * by their path relative to it (a folder pick's `webkitRelativePath`), else by file name. Images are not read:
  * only geometry is used. Rejects with MESH_FORMAT when the list holds no mesh file, several, or something that is
  * not a file, and MESH_FETCH when a buffer the glTF names is missing.
@@ -32,7 +42,7 @@ export async function loadMeshFiles(
   const names = files.map((f) => f.path);
   const candidates = context.format ? files : files.filter((f) => MESH_FILE.test(f.path));
   if (candidates.length === 0) {
-    throw new MeshError('MESH_FORMAT', `None of the files given (${quoted(names)}) is a mesh file; give a .gltf, .glb, .obj, .stl, .ply or .json among them.`);
+    throw new MeshError('MESH_FORMAT', `None of the files given (${quoted(names)}) is a mesh file; give a ${extensionList(MESH_EXTENSIONS)} among them.`);
   }
   const main = pickMain(candidates, names);
   const bytes = await main.file.arrayBuffer();
@@ -45,10 +55,10 @@ export async function loadMeshFiles(
   return parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, { ...context, name: main.path, resolveFile, fileNames: names }, build));
 }
 
-/** The one mesh file: a single candidate, or the single .gltf / .glb when JSON files come with it; else MESH_FORMAT. */
+/** The one mesh file: a single candidate, or the single .gltf / .glb (a naming format) when JSON files come with it; else MESH_FORMAT. */
 function pickMain<T extends { path: string }>(candidates: T[], names: string[]): T {
   if (candidates.length === 1) return candidates[0] as T;
-  const gltf = candidates.filter((f) => /\.(gltf|glb)$/i.test(f.path));
+  const gltf = candidates.filter((f) => NAMING_FILE.test(f.path));
   if (gltf.length === 1) return gltf[0] as T;
   throw new MeshError(
     'MESH_FORMAT',
@@ -89,6 +99,11 @@ function pathOf(file: Blob, i: number): string {
   const relative = (named as { webkitRelativePath?: string }).webkitRelativePath;
   if (typeof relative === 'string' && relative !== '') return relative;
   return typeof named.name === 'string' && named.name !== '' ? named.name : `file ${i + 1}`;
+}
+
+/** A test for file names with one of the extensions (any case). */
+function endsWithOneOf(extensions: readonly string[]): RegExp {
+  return new RegExp(`\\.(${extensions.join('|')})$`, 'i');
 }
 
 function quoted(names: string[]): string {

@@ -3,6 +3,7 @@ import { MeshError } from '../MeshError';
 import type { BuildGeometryOptions } from '../build/buildGeometry';
 import type { LoadMeshOptions } from '../LoadMeshOptions';
 import { MESH_CODE } from './meshCode';
+import { formatEntry } from '../formats/formatEntry';
 import type { ParseMeshBytesContext } from '../formats/parseMeshBytes';
 import type { CourseMesh } from '../formats/courseJson/parseCourseMesh';
 import { PRIMITIVE_NAMES } from '../primitives/primitives';
@@ -10,15 +11,12 @@ import { isArrayBuffer, type SourceKind } from './sourceKind';
 
 // Loaded with the code of the first mesh's kind (mesh/loadMesh.ts); the options' checks and the kinds' sentences.
 
-const FORMATS: readonly string[] = ['course-json', 'obj', 'stl', 'ply', 'gltf', 'glb', 'three-json'];
-
 /** What loadMesh does once this code has loaded: checks the options, then reads `source`, of `kind`, with that kind's code. */
 export async function readMeshSource(source: unknown, options: LoadMeshOptions, kind: SourceKind): Promise<THREE.BufferGeometry> {
   const { signal, onProgress } = options;
   throwIfAborted(signal);
-  if (options.format !== undefined && !FORMATS.includes(options.format)) {
-    throw new MeshError('MESH_FORMAT', `format "${String(options.format)}" is not one of ${FORMATS.map((f) => `"${f}"`).join(', ')}.`);
-  }
+  // The registry's entry, or MESH_FORMAT with the list of names.
+  if (options.format !== undefined) formatEntry(options.format);
   const build: BuildGeometryOptions = {};
   if (typeof options.maxTriangles === 'number' && options.maxTriangles >= 0) build.maxTriangles = options.maxTriangles;
   if (typeof options.creaseAngle === 'number' && Number.isFinite(options.creaseAngle)) build.creaseAngle = options.creaseAngle;

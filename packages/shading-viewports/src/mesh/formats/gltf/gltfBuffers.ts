@@ -1,4 +1,5 @@
 import { MeshError } from '../../MeshError';
+import type { FileContext } from '../FileContext';
 import { field, list } from '../jsonFields';
 
 // The buffers of a glTF: found among the files given with it, packed with the GLB's own into one binary chunk, written
@@ -12,24 +13,12 @@ export const CHUNK_BIN = 0x004e4942;
 /** The names of the meshopt compression extension. */
 export const MESHOPT = ['EXT_meshopt_compression', 'KHR_meshopt_compression'];
 
-/** What parseGltf needs besides the bytes: the file's name, the files given with it, the Draco decoder's folder. */
-export interface GltfContext {
-  /** The URL or file name, for messages. */
-  name?: string;
-  /** The bytes of a file given with this one, by the relative URI the glTF uses. */
-  resolveFile?: (uri: string) => Promise<ArrayBuffer | undefined>;
-  /** The names of the files given, for messages. */
-  fileNames?: readonly string[];
-  /** Folder of the Draco decoder files; default: the copy shipped in dist/draco/. */
-  dracoPath?: string;
-}
-
 
 /**
  * The bytes of each buffer the loader cannot reach by itself: by index, from the files given together with this
  * one. Empty when the buffers are embedded or resolve against a URL. Rejects with MESH_FETCH naming a missing file.
  */
-export async function externalBuffers(json: Record<string, unknown>, path: string, label: string, context: GltfContext): Promise<Map<number, Uint8Array>> {
+export async function externalBuffers(json: Record<string, unknown>, path: string, label: string, context: FileContext): Promise<Map<number, Uint8Array>> {
   const found = new Map<number, Uint8Array>();
   const buffers = list(field(json, 'buffers'));
   for (let i = 0; i < buffers.length; i++) {

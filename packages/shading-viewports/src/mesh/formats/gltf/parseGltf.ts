@@ -5,10 +5,9 @@ import { buildGeometry, type BuildGeometryOptions } from '../../build/buildGeome
 import { checkTriangleCount } from '../../build/checkTriangleCount';
 import { mergeSceneMeshes } from '../mergeSceneMeshes';
 import { rawMeshFromGeometry } from '../../build/rawMeshFromGeometry';
-import { CHUNK_BIN, CHUNK_JSON, GLB_MAGIC, MESHOPT, externalBuffers, makeGlb, packBuffers, type GltfContext } from './gltfBuffers';
+import { CHUNK_BIN, CHUNK_JSON, GLB_MAGIC, MESHOPT, externalBuffers, makeGlb, packBuffers } from './gltfBuffers';
+import type { FileContext } from '../FileContext';
 import { field, list } from '../jsonFields';
-
-export type { GltfContext } from './gltfBuffers';
 
 
 const DRACO = 'KHR_draco_mesh_compression';
@@ -21,7 +20,7 @@ const DRACO = 'KHR_draco_mesh_compression';
  * External buffers come from `context.resolveFile` (files given together) or resolve against `path` (a URL's
  * folder); a file or bytes without either cannot reach them, and say so.
  */
-export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: GltfContext = {}): Promise<THREE.BufferGeometry> {
+export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: FileContext = {}): Promise<THREE.BufferGeometry> {
   const view = new DataView(bytes);
   const isGlb = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
   const label = isGlb ? 'The GLB file' : 'The glTF file';
