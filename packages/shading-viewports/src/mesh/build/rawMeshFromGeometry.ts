@@ -1,14 +1,16 @@
 import type * as THREE from 'three';
 import { MeshError } from '../MeshError';
 import type { RawMesh } from './buildGeometry';
-import { readFloats } from './readFloats';
+import { viewFloats } from './readFloats';
 
 type AnyAttribute = THREE.BufferAttribute | THREE.InterleavedBufferAttribute;
 
 /**
- * Float32 copies of a loader's geometry (position, and normal / uv when present and well-formed), read through
- * three's accessors so interleaved and normalized attributes work. `useNormals: false` ignores the normals
- * (an STL's facet normals are per face, not per vertex).
+ * The arrays of a geometry a loader made for us (position, and normal / uv when present and well-formed), for
+ * buildGeometry: its own Float32 arrays, handed over rather than copied (the caller drops the geometry once the mesh
+ * is built, and buildGeometry only reads them), or Float32 copies read through three's accessors when an attribute
+ * is interleaved or normalized. `useNormals: false` ignores the normals (an STL's facet normals are per face, not per
+ * vertex). Never for a user's geometry: fromBufferGeometry shares those attributes without taking them.
  */
 export function rawMeshFromGeometry(geometry: THREE.BufferGeometry, label: string, useNormals = true): RawMesh {
   const position = geometry.getAttribute('position') as AnyAttribute | undefined;
@@ -20,9 +22,9 @@ export function rawMeshFromGeometry(geometry: THREE.BufferGeometry, label: strin
   const uv = geometry.getAttribute('uv') as AnyAttribute | undefined;
   const index = geometry.getIndex();
   return {
-    positions: readFloats(position),
-    normals: useNormals && normal && normal.itemSize === 3 && normal.count === position.count ? readFloats(normal) : null,
-    uvs: uv && uv.itemSize === 2 && uv.count === position.count ? readFloats(uv) : null,
+    positions: viewFloats(position),
+    normals: useNormals && normal && normal.itemSize === 3 && normal.count === position.count ? viewFloats(normal) : null,
+    uvs: uv && uv.itemSize === 2 && uv.count === position.count ? viewFloats(uv) : null,
     index: index ? readIndex(index) : null,
     label,
   };

@@ -7,8 +7,8 @@ export function readFloats(attribute: THREE.BufferAttribute | THREE.InterleavedB
 }
 
 /**
- * The attribute's own array when it is a plain Float32 one, else a Float32 copy: for reading only, never to be
- * written or kept (the user's geometry must not change).
+ * The attribute's own array when it is a plain Float32 one, else a Float32 copy: never to be written, and kept only
+ * when the geometry is ours to drop (a loader's); a user's geometry must not change.
  */
 export function viewFloats(attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute): Float32Array {
   return isPlainFloat32(attribute) ? attribute.array : convertFloats(attribute);
