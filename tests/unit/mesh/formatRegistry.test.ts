@@ -46,7 +46,9 @@ describe('mesh format registry', () => {
 
   it('tries the content tests in the order they always had: glb, binary STL, PLY, JSON, ASCII STL, OBJ', () => {
     const tests = [...formats.flatMap((f) => f.sniffs.map((s) => ({ order: s.order, name: f.name }))), { order: JSON_STEP.sniff.order, name: 'json' }];
-    expect(tests.sort((a, b) => a.order - b.order).map((t) => t.name)).toEqual(['glb', 'stl', 'ply', 'json', 'stl', 'obj']);
+    // A new format's tests may go anywhere among these; these keep their order.
+    const known = ['glb', 'stl', 'ply', 'json', 'obj'];
+    expect(tests.sort((a, b) => a.order - b.order).map((t) => t.name).filter((name) => known.includes(name))).toEqual(['glb', 'stl', 'ply', 'json', 'stl', 'obj']);
     expect(new Set(tests.map((t) => t.order)).size, 'no two tests share a place').toBe(tests.length);
   });
 });
