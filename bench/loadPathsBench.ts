@@ -7,7 +7,9 @@
 import { readFileSync } from 'node:fs';
 import { TorusKnotGeometry } from 'three';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshSource } from '../packages/shading-viewports/src/mesh/MeshSource';
 
 /** One row of the table: the median of `runs` loads, and the spread. */
 export interface LoadRow {
@@ -149,7 +151,7 @@ export async function benchLoadPathsInNode(quick: boolean, millionFile?: string)
   const gltf = read('tests/fixtures/real/Box/Box.gltf');
   const bin = read('tests/fixtures/real/Box/Box0.bin');
   rows.push(await loadRow('several files: Box.gltf + Box0.bin (real) as File[]', gltf, runs, {}, (copy) => [new File([copy], 'Box.gltf'), new File([bin], 'Box0.bin')]));
-  const teapot = readFileSync(new URL('packages/shading-viewports/src/mesh/teapot.json', root), 'utf8');
+  const teapot = readFileSync(new URL('packages/shading-viewports/src/mesh/primitives/teapot.json', root), 'utf8');
   const renamed = teapot.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
   rows.push(await loadRow('course JSON, teapot', new TextEncoder().encode(teapot).buffer as ArrayBuffer, runs));
   rows.push(await loadRow('course JSON, teapot with vertexIndices / vertexTextureCoordinates', new TextEncoder().encode(renamed).buffer as ArrayBuffer, runs));

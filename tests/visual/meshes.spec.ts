@@ -10,7 +10,9 @@ import type { AddressInfo } from 'node:net';
 import { Matrix3, PerspectiveCamera, TorusGeometry, Vector3, type BufferGeometry } from 'three';
 import { phongLighting } from '../../packages/shading-viewports/src/core/lightingEquation';
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
-import { loadMesh, type LoadMeshOptions, type MeshSource } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import type { LoadMeshOptions } from '../../packages/shading-viewports/src/mesh/LoadMeshOptions';
+import type { MeshSource } from '../../packages/shading-viewports/src/mesh/MeshSource';
 import { expectedPixel } from '../oracles/expectedPixel';
 import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
 
@@ -251,7 +253,7 @@ test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equa
 });
 
 test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({ page }) => {
-  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/teapot.json', import.meta.url), 'utf8');
+  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url), 'utf8');
   const renamed = JSON.parse(text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"')) as Record<string, unknown>;
   expect(Object.keys(renamed)).toContain('vertexIndices');
   await openHarness(page);

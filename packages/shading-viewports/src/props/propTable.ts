@@ -1,5 +1,6 @@
-import { RENDER_MODES, type RenderMode } from '../mesh/modeGeometry';
-import type { MeshFormat, MeshSource } from '../mesh/loadMesh';
+import { RENDER_MODES, type RenderMode } from '../mesh/modes/modeGeometry';
+import type { MeshFormat } from '../mesh/formats/MeshFormat';
+import type { MeshSource } from '../mesh/MeshSource';
 import type { DebugInput, DebugState } from '../core/debugViews';
 import type { Rgb } from '../core/materialPresets';
 import { debugProp } from './debugProp';

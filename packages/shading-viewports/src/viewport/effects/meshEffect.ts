@@ -1,5 +1,5 @@
 import type { Object3D } from 'three';
-import { RENDER_MODES } from '../../mesh/modeGeometry';
+import { RENDER_MODES } from '../../mesh/modes/modeGeometry';
 import { modeGeometry } from '../../store/createShadingStore';
 import type { ViewEffect } from './ViewEffect';
 

@@ -1,2 +1,0 @@
-/** The file formats loadMesh reads. */
-export type MeshFormat = 'course-json' | 'obj' | 'stl' | 'ply' | 'gltf' | 'glb' | 'three-json';
