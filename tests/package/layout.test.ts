@@ -1,9 +1,11 @@
-// Proves the layout rules docs/architecture.md states, by reading the imports of every source file: the React-free
-// folders import no React (nor r3f, leva or react-dom), the reference renderer imports only the model, the props and
-// the mesh loaders, and src/ itself holds at most 8 files. It does not check what the code does.
+// Proves the layout rules docs/architecture.md states, by reading the imports of every source file: no import cycle
+// anywhere in src/ (transitive, type-only and dynamic imports counted), the React-free folders import no React (nor
+// r3f, leva or react-dom), the reference renderer imports only the models, the props and the mesh loaders, component/
+// holds hooks only, and src/ itself holds at most 8 files. It does not check what the code does.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { importCycles, importGraph } from './importCycles';
 
 const SRC = resolve(import.meta.dirname, '../../packages/shading-viewports/src');
 
@@ -29,6 +31,18 @@ function importsOf(file: string): { bare: string[]; folders: string[] } {
 const REACT = /^(react|react-dom|@react-three\/fiber|leva)($|\/)/;
 
 describe('source layout', () => {
+  it('has no import cycle in src/, however long', () => {
+    const cycles = importCycles(importGraph(SRC, sourceFiles(SRC)));
+    expect(cycles.map((cycle) => cycle.join(' → '))).toEqual([]);
+  });
+  it('finds a cycle of three files, and none in a chain (the check itself)', () => {
+    expect(importCycles(new Map([['a', ['b']], ['b', ['c']], ['c', ['a']], ['d', ['a']]]))).toEqual([['a', 'b', 'c', 'a']]);
+    expect(importCycles(new Map([['a', ['b']], ['b', ['c']], ['c', []]]))).toEqual([]);
+  });
+  it('keeps only hooks in component/ (one use… file each)', () => {
+    const files = readdirSync(join(SRC, 'component'));
+    expect(files.filter((name) => !/^use[A-Z]\w*\.tsx?$/.test(name))).toEqual([]);
+  });
   it('keeps core/, models/, props/, mesh/ and reference/ free of React', () => {
     for (const folder of ['core', 'models', 'props', 'mesh', 'reference']) {
       for (const file of sourceFiles(join(SRC, folder))) {

@@ -2,7 +2,7 @@
 // 280 px panel (2 px gaps), otherwise rows of as many 160 px squares as fit, at least one. It does not lay out DOM
 // (tests/visual/layout.spec.ts measures the boxes in a browser).
 import { describe, expect, it } from 'vitest';
-import { arrangeViewports } from '../../packages/shading-viewports/src/component/arrangeViewports';
+import { arrangeViewports } from '../../packages/shading-viewports/src/layout/arrangeViewports';
 
 /** The widest row of `columns` squares of 160 px with 2 px gaps, written out. */
 const rowOf = (columns: number) => columns * 160 + (columns - 1) * 2;

@@ -1,6 +1,6 @@
 import { useLayoutEffect, useState, type RefObject } from 'react';
 import { layoutSize } from '../viewport/layoutSize';
-import { arrangeViewports, BESIDE, sameArrangement, type Arrangement } from './arrangeViewports';
+import { arrangeViewports, BESIDE, sameArrangement, type Arrangement } from '../layout/arrangeViewports';
 
 /**
  * The arrangement for the root's current width (arrangeViewports), measured before the first paint and again whenever
