@@ -118,4 +118,29 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect([missing.code, missing.stderr.trim()]).toEqual([2, 'shading-viewports: grade needs --config <grading.json>']);
     expect(cli('grde').code).toBe(2);
   }, 600_000);
+
+  it('grades Blinn-Phong, a model of the registry: the half-vector program passes, the Phong program handed in for it fails', () => {
+    // Two submissions made from own-es300 by one change each: its Phong fragment shader with (N·H) in place of (R·V),
+    // and the Phong fragment shader as it is.
+    const own = join(course, 'submissions', 'own-es300');
+    const phongFragment = readFileSync(join(own, 'phong.frag.glsl'), 'utf8');
+    const blinnFragment = phongFragment.replace('vec3 R = normalize(-reflect(L, N));', 'vec3 H = normalize(L + V);').replace('pow(max(dot(R, V), 0.0), uShininess)', 'pow(max(dot(N, H), 0.0), uShininess)');
+    expect(blinnFragment).not.toBe(phongFragment);
+    expect(blinnFragment).toContain('dot(N, H)');
+    for (const [name, fragment] of [['half-vector', blinnFragment], ['phong-as-blinn', phongFragment]] as const) {
+      const folder = join(course, 'blinn-class', name);
+      cpSync(join(own, 'phong.vert.glsl'), join(folder, 'blinn-phong.vert.glsl'));
+      writeFileSync(join(folder, 'blinn-phong.frag.glsl'), fragment);
+    }
+    const config = JSON.parse(readFileSync(join(course, 'grading.json'), 'utf8')) as { models: unknown };
+    config.models = { 'blinn-phong': { vertex: 'blinn-phong.vert.glsl', fragment: 'blinn-phong.frag.glsl' } };
+    writeFileSync(join(course, 'blinn.json'), JSON.stringify(config));
+    const { code, stdout } = cli('grade', 'blinn-class', '--config', 'blinn.json', '--out', 'blinn-out');
+    console.log(stdout);
+    expect(code).toBe(1);
+    const byName = Object.fromEntries(results('blinn-out').submissions.map((s) => [s.name, s]));
+    expect(Object.keys(byName['half-vector']!.models)).toEqual(['blinn-phong']);
+    expect(byName['half-vector']!.passed).toBe(true);
+    expect(byName['phong-as-blinn']!.passed).toBe(false);
+  }, 600_000);
 });
