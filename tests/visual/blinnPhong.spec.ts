@@ -49,7 +49,7 @@ test('Blinn-Phong: the GPU agrees with the reference on a seeded random draw of 
     const material =
       random() < 0.5 ? MATERIAL_PRESET_NAMES[Math.floor(random() * MATERIAL_PRESET_NAMES.length)] : { ambient: '#101010', diffuse: '#7a5a40', specular: '#e0e0e0', shininess: Math.round(between(2, 96)) };
     const [a, b, c] = [random(), random(), random()];
-    const rotation = [Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b), Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b), Math.sqrt(a) * Math.sin(2 * Math.PI * c), Math.sqrt(a) * Math.cos(2 * Math.PI * c)];
+    const rotation: [number, number, number, number] = [Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b), Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b), Math.sqrt(a) * Math.sin(2 * Math.PI * c), Math.sqrt(a) * Math.cos(2 * Math.PI * c)];
     const mesh = MESHES[Math.floor(random() * MESHES.length)]!;
     const dpr = index % 3 === 2 ? 2 : 1;
     // Odd pixel counts, at least 160 CSS px wide (the side-by-side width), a quarter pixel that the floor takes away.

@@ -63,7 +63,7 @@ describe('renderReference reads material and light as the component does', () =>
       expect(() => renderReference({ geometry, model: 'phong', rotation: rotation as never, ...SIZE })).toThrow(new TypeError(`renderReference: ${sentence}`));
     }
     expect(() => renderReference({ geometry, model: 'phong', width: 10.5, height: 8 })).toThrow(/width and height must be positive whole numbers/);
-    expect(() => renderReference({ geometry, model: 'toon' as never, ...SIZE })).toThrow(new TypeError(`renderReference: model must be 'flat', 'gouraud' or 'phong', got "toon"`));
+    expect(() => renderReference({ geometry, model: 'toon' as never, ...SIZE })).toThrow(new TypeError(`renderReference: model must be one of 'flat', 'gouraud', 'phong', 'blinn-phong', got "toon"`));
   });
 });
 

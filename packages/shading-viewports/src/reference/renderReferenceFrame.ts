@@ -2,7 +2,7 @@ import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../core/lightingEquation';
 import { isShadingModel } from '../models/shadingModels';
 import { fromBufferGeometry } from '../mesh/build/fromBufferGeometry';
-import { describe } from '../props/describe';
+import { MODEL_LIST, describe } from '../props/describe';
 import { clipTriangle, type ClipVertex } from './clipTriangle';
 import { rasterizeTriangle } from './rasterizeTriangle';
 import { readMesh } from './readMesh';
@@ -33,7 +33,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   if (!Number.isInteger(width) || !Number.isInteger(height) || width <= 0 || height <= 0) {
     throw new TypeError(`renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`);
   }
-  if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be 'flat', 'gouraud' or 'phong', got ${describe(model)}`);
+  if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be one of ${MODEL_LIST}, got ${describe(model)}`);
   const shader = REFERENCE_SHADERS[model];
   const scene = referenceInputs(model, options);
 
