@@ -95,7 +95,7 @@ test("Blinn-Phong's centre pixel on the sphere is the equation, worked by hand, 
   expect(blinn).toBe(94);
   expect(phong).toBe(56);
   await render(page, 'sphere', { width: 301, height: 301 }, { light: { position: [0, 4, 2] }, material: { ambient: [0.1, 0.1, 0.1], diffuse: [0.5, 0.5, 0.5], specular: [1, 1, 1], shininess: 8 } });
-  const centre = async (model: string) => {
+  const centre = async (model: 'phong' | 'blinn-phong') => {
     const picture = await readViewportPixels(page, model, '#a');
     const i = 4 * (150 * picture.width + 150);
     return [picture.data[i], picture.data[i + 1], picture.data[i + 2]].map(Number);
