@@ -10,6 +10,7 @@ import { describeProgress } from './layout/describeProgress';
 import { alertStyle, arrangementStyles, keepPanelAtTopUntilUsed, shaderErrorStyle, statusStyle } from './layout/styles';
 import { useArrangement } from './component/useArrangement';
 import { useEmbedCode } from './component/useEmbedCode';
+import { useWebGLFailure } from './component/useWebGLFailure';
 import { toHex } from './core/parseColor';
 import { exportViewportsPng, type ExportPngOptions, type ShadingViewportsHandle } from './export/exportPng';
 import type { MeshSource } from './mesh/MeshSource';
@@ -72,6 +73,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const loadOptions = useLoadOptions(resolved);
   const meshStatus = useMeshGeometry(props.mesh, store, loadOptions, reportError);
   const uniforms = useShadingUniforms(store);
+  const webgl = useWebGLFailure(reportError);
   const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
@@ -101,7 +103,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   }, [panelNow, panelShown]);
 
   return (
-    <div ref={rootRef} className={className} style={{ ...layout.root, ...style }} data-shading-viewports="" data-ready="false" data-arrangement={arrangement.kind}>
+    <div ref={rootRef} className={className} style={{ ...layout.root, ...style }} data-shading-viewports="" data-ready="false" data-arrangement={arrangement.kind} data-renderer={webgl ? 'cpu' : 'gpu'}>
       <div style={layout.viewports}>
         {models.map((model, slot) => (
           <Viewport
@@ -113,6 +115,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             onDrawn={onDrawn}
             antialias={antialias}
             pixelRatio={pixelRatio}
+            cpu={webgl !== null}
             layoutStyle={layout.cell}
             background={toHex(resolved.background)}
             overlay={

@@ -23,6 +23,8 @@ export interface ViewportProps {
   antialias: boolean;
   /** The most device pixels per CSS pixel the canvas draws at. */
   pixelRatio: number;
+  /** True when the page has no GPU renderer: the viewport is drawn on the CPU, and says so. */
+  cpu: boolean;
   /** The cell's size in the instance's arrangement (side by side, or in rows). */
   layoutStyle?: CSSProperties;
   /** CSS background shown before the first frame. */
@@ -75,6 +77,8 @@ const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
 const canvasStyle: CSSProperties = { display: 'block', position: 'absolute', left: 0, top: 0 };
 
+// At the bottom of the picture, over as little of it as a sentence needs.
+const noticeStyle: CSSProperties = { position: 'absolute', left: 0, right: 0, bottom: 0, margin: 0, padding: '4px 8px', color: '#fff3c4', background: 'rgba(40, 32, 8, 0.8)', font: '11px/1.35 system-ui, sans-serif', pointerEvents: 'none' };
 const failureStyle: CSSProperties = { position: 'absolute', inset: 0, margin: 0, padding: 12, color: '#ffb4a8', font: '12px/1.4 system-ui, sans-serif' };
 
 const labelStyle: CSSProperties = {
@@ -94,7 +98,7 @@ const labelStyle: CSSProperties = {
  * resets the view. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
  * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
-export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pixelRatio, background, layoutStyle, overlay }: ViewportProps) {
+export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pixelRatio, cpu, background, layoutStyle, overlay }: ViewportProps) {
   // `turning` is false while a finger has not yet shown whether it turns the model or scrolls the page.
   const drag = useRef<{ pointerId: number; x: number; y: number; turning: boolean } | null>(null);
   // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
@@ -103,7 +107,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
-  const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn });
+  const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn, cpu });
 
   /** The distance between the first two pointers down. */
   const spread = () => {
@@ -184,6 +188,11 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
         tabIndex={0}
         aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click to reset`}
       />
+      {cpu && (
+        <p data-shading-notice="webgl-unavailable" style={noticeStyle}>
+          No WebGL here: drawn on the CPU. Turn on WebGL or hardware acceleration for the GPU renderer.
+        </p>
+      )}
       {drawingFailed && (
         <p role="alert" style={failureStyle}>
           {drawingFailed}

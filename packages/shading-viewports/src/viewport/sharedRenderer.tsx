@@ -3,6 +3,8 @@ import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
 import { recordShaderFailure } from './shaderFailure';
 import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
 import type { ViewTarget } from './ViewTarget';
+import { reportWebGLFailure } from './webglSupport';
+import { WebGLUnavailableError, type WebGLUnavailableReason } from './WebGLUnavailableError';
 
 /**
  * One WebGL context per page (two at most: with and without antialiasing) draws every viewport of every instance.
@@ -91,6 +93,7 @@ export function addSharedView(antialias: boolean, view: SharedView): { update(vi
       const current = contexts.get(antialias);
       if (!current?.views.delete(id)) return;
       changed(current);
+      shrinkToViews(current);
       if (current.views.size === 0) current.closeTimer = window.setTimeout(() => close(current), RELEASE_AFTER_MS);
     },
   };
@@ -101,7 +104,24 @@ function changed(context: SharedContext): void {
   for (const listener of context.listeners) listener();
 }
 
-function contextFor(antialias: boolean): SharedContext {
+/**
+ * The shared drawing buffer grows to the largest view it draws; when the large figures leave, it shrinks to the
+ * largest of those left (its pixels are memory the page keeps).
+ */
+function shrinkToViews(context: SharedContext): void {
+  const gl = context.gl;
+  if (!gl || context.views.size === 0) return;
+  let width = 1;
+  let height = 1;
+  for (const view of context.views.values()) {
+    width = Math.max(width, view.target.width);
+    height = Math.max(height, view.target.height);
+  }
+  const shared = gl.domElement;
+  if (shared.width > width || shared.height > height) gl.setSize(Math.min(shared.width, width), Math.min(shared.height, height), false);
+}
+
+function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-context'): SharedContext {
   const existing = contexts.get(antialias);
   if (existing) {
     window.clearTimeout(existing.closeTimer);
@@ -123,8 +143,14 @@ function contextFor(antialias: boolean): SharedContext {
   }
   const context: SharedContext = { antialias, canvas, root, views: new Map(), list: [], listeners: new Set(), gl: null, closeTimer: 0 };
   contexts.set(antialias, context);
-  void root
-    .configure({
+  // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU.
+  const fail = (error: unknown) => {
+    if (contexts.get(antialias) === context) contexts.delete(antialias);
+    reportWebGLFailure(new WebGLUnavailableError(failure, { cause: error }));
+  };
+  let configured: Promise<unknown>;
+  try {
+    configured = root.configure({
       gl: { antialias },
       dpr: 1,
       // Frames are run by requestFrame, not by r3f's animation-frame loop.
@@ -143,8 +169,11 @@ function contextFor(antialias: boolean): SharedContext {
         state.gl.debug.onShaderError = recordShaderFailure;
         watchContextLoss(context, state.gl);
       },
-    })
-    .then(() => root.render(<SharedViews context={context} />));
+    });
+  } catch (error) {
+    configured = Promise.reject(error);
+  }
+  configured.then(() => root.render(<SharedViews context={context} />)).catch(fail);
   return context;
 }
 
@@ -170,7 +199,7 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
       contexts.delete(context.antialias);
       const views = [...context.views.values()];
       context.root.unmount();
-      const replacement = contextFor(context.antialias);
+      const replacement = contextFor(context.antialias, 'lost');
       // The views keep their ids' order; their scenes are mounted again into the new root.
       for (const [id, view] of context.views) replacement.views.set(id, view);
       changed(replacement);

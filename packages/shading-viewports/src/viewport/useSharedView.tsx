@@ -11,6 +11,8 @@ import { ViewTarget } from './ViewTarget';
 type Renderer = typeof import('./renderer');
 // The renderer's code, loaded once a page, when the first viewport mounts.
 const renderer = onFirstUse(() => import('./renderer'));
+// Drawing on the CPU (no WebGL): the reference renderer's code, loaded only on such a page.
+const cpuRenderer = onFirstUse(() => import('./cpu/startCpuView'));
 
 /** What a viewport brings to the page's shared renderer. */
 export interface SharedViewOptions {
@@ -23,6 +25,8 @@ export interface SharedViewOptions {
   store: ShadingStore;
   uniforms: ShadingUniforms;
   onDrawn: (slot: number, version: number) => void;
+  /** True when the page has no GPU renderer: the view is drawn on the CPU. */
+  cpu: boolean;
 }
 
 /**
@@ -30,13 +34,13 @@ export interface SharedViewOptions {
  * screen, loads the renderer's code (once a page) and registers the view's scene with the context of its
  * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
  */
-export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn }: SharedViewOptions): string | null {
+export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn, cpu }: SharedViewOptions): string | null {
   // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
   const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded);
   const [drawingFailed, setDrawingFailed] = useState<string | null>(null);
   useLayoutEffect(() => {
-    if (drawing) return;
+    if (drawing || cpu) return;
     let mounted = true;
     renderer.load().then(
       (module) => mounted && setDrawing(module),
@@ -50,7 +54,24 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     return () => {
       mounted = false;
     };
-  }, [drawing]);
+  }, [drawing, cpu]);
+
+  // Without WebGL, the view draws itself on the CPU with the reference renderer.
+  useLayoutEffect(() => {
+    if (!cpu || !target) return;
+    let stop: (() => void) | null = null;
+    let mounted = true;
+    cpuRenderer.load().then(
+      ({ startCpuView }) => {
+        if (mounted) stop = startCpuView({ target, store, model, slot, onDrawn });
+      },
+      (error: unknown) => mounted && setDrawingFailed(`shading-viewports could not load its CPU renderer: ${error instanceof Error ? error.message : String(error)}`),
+    );
+    return () => {
+      mounted = false;
+      stop?.();
+    };
+  }, [cpu, target, store, model, slot, onDrawn]);
   const [view] = useState(() => {
     const camera = new PerspectiveCamera(CAMERA.fov, 1, CAMERA.near, CAMERA.far);
     camera.position.set(0, 0, CAMERA.distance);
@@ -83,7 +104,24 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     setTarget(next);
     const resize = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(measure);
     resize?.observe(cell);
-    if (typeof IntersectionObserver === 'undefined') return () => resize?.disconnect();
+    // A change of devicePixelRatio alone (browser zoom, a window moved to another screen) resizes no element: a media
+    // query of the current ratio says when it stops matching, and the canvas is measured again at the new one.
+    let ratioQuery: MediaQueryList | null = null;
+    const watchRatio = () => {
+      ratioQuery?.removeEventListener('change', onRatio);
+      ratioQuery = typeof matchMedia === 'undefined' ? null : matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+      ratioQuery?.addEventListener('change', onRatio);
+    };
+    const onRatio = () => {
+      measure();
+      watchRatio();
+    };
+    watchRatio();
+    const stopWatching = () => {
+      resize?.disconnect();
+      ratioQuery?.removeEventListener('change', onRatio);
+    };
+    if (typeof IntersectionObserver === 'undefined') return stopWatching;
     // Only viewports on or near the screen draw (the margin, half a screen, draws them before they scroll in); one off
     // screen keeps its last picture and draws what changed meanwhile when it comes back.
     const rect = cell.getBoundingClientRect();
@@ -100,7 +138,7 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     observer.observe(cell);
     return () => {
       observer.disconnect();
-      resize?.disconnect();
+      stopWatching();
     };
   }, []);
   const pixelRatioRef = useRef(pixelRatio);
@@ -117,14 +155,14 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
   const contentRef = useRef(content);
   contentRef.current = content;
   useLayoutEffect(() => {
-    if (!target || !drawing) return;
+    if (!target || !drawing || cpu) return;
     const registered = { entry: drawing.addSharedView(antialias, { ...view, target, content: contentRef.current }), content: contentRef.current };
     shared.current = registered;
     return () => {
       shared.current = null;
       registered.entry.remove();
     };
-  }, [antialias, target, view, drawing]);
+  }, [antialias, target, view, drawing, cpu]);
   useLayoutEffect(() => {
     const registered = shared.current;
     if (!registered || !target || registered.content === content) return;

@@ -1,0 +1,137 @@
+import { CAPTURE_EVENT, type CaptureRequest } from '../../core/captureEvent';
+import { renderReferenceFrame } from '../../reference/renderReferenceFrame';
+import type { ReferenceOptions } from '../../reference/referenceTypes';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ShadingState, ShadingStore } from '../../store/createShadingStore';
+import type { ViewTarget } from '../ViewTarget';
+
+/** What a viewport drawn on the CPU needs. */
+export interface CpuViewOptions {
+  target: ViewTarget;
+  store: ShadingStore;
+  model: ShadingModel;
+  slot: number;
+  onDrawn: (slot: number, version: number) => void;
+}
+
+/** While turning, the picture is drawn at this fraction of the canvas's resolution; the full picture follows when still. */
+const MOVING_SCALE = 0.4;
+/** How long a view must be still before its full picture is drawn. */
+const STILL_MS = 150;
+
+/** The reference renderer's options for what the store shows in `slot`. */
+function referenceOptions(state: ShadingState, model: ShadingModel, slot: number, width: number, height: number): ReferenceOptions | null {
+  if (!state.mesh) return null;
+  const q = state.rotations[slot];
+  return {
+    geometry: state.mesh.geometry,
+    model,
+    width,
+    height,
+    light: { position: state.light.position, color: state.light.color },
+    material: { ambient: state.material.ambient, diffuse: state.material.diffuse, specular: state.material.specular, shininess: state.material.shininess },
+    zoom: state.zoom,
+    scale: state.scale,
+    normalMatrix: state.normalMatrix,
+    background: state.background,
+    rotation: q ? [q.x, q.y, q.z, q.w] : [0, 0, 0, 1],
+  };
+}
+
+/**
+ * Draws one viewport with the software reference renderer, for a page without WebGL: the same picture the GPU would
+ * draw (triangles; no debug views, lines or points; a student program cannot run, so its viewport shows the
+ * background). A change of the props draws the full picture; a turn (drag, keys) draws at a reduced resolution at
+ * once and the full picture once the view is still. Returns the function that stops it.
+ */
+export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOptions): () => void {
+  const scratch = document.createElement('canvas');
+  let stillTimer = 0;
+  let queued = false;
+  let coarse = false;
+
+  const draw = (reduced: boolean) => {
+    const state = store.getState();
+    const { width, height } = target;
+    const context = target.canvas.getContext('2d');
+    if (!context || width <= 0 || height <= 0) return;
+    const w = reduced ? Math.max(1, Math.round(width * MOVING_SCALE)) : width;
+    const h = reduced ? Math.max(1, Math.round(height * MOVING_SCALE)) : height;
+    const options = referenceOptions(state, model, slot, w, h);
+    context.globalCompositeOperation = 'copy';
+    if (!options || state.studentShaders[model]) {
+      const [r, g, b] = state.background.map((c) => Math.round(c * 255));
+      context.fillStyle = `rgb(${r}, ${g}, ${b})`;
+      context.fillRect(0, 0, width, height);
+    } else {
+      const frame = renderReferenceFrame(options);
+      const image = new ImageData(new Uint8ClampedArray(frame.pixels), w, h);
+      if (reduced) {
+        scratch.width = w;
+        scratch.height = h;
+        scratch.getContext('2d')?.putImageData(image, 0, 0);
+        context.imageSmoothingEnabled = true;
+        context.drawImage(scratch, 0, 0, w, h, 0, 0, width, height);
+      } else {
+        context.putImageData(image, 0, 0);
+      }
+    }
+    target.drawn();
+    if (state.mesh && !state.meshPending) onDrawn(slot, state.version);
+  };
+
+  // One frame a task, as the GPU renderer does: every change of one event is drawn together.
+  const request = () => {
+    if (queued) return;
+    queued = true;
+    queueMicrotask(() => {
+      queued = false;
+      if (!target.needsDraw) return;
+      draw(coarse);
+      if (coarse) {
+        window.clearTimeout(stillTimer);
+        stillTimer = window.setTimeout(() => {
+          coarse = false;
+          target.requestDraw();
+        }, STILL_MS);
+      }
+    });
+  };
+  // The picture at `scale` times the canvas's resolution, for the export and for readViewportPixels (capture event).
+  const capture = (scale: number) => {
+    const width = Math.max(1, Math.round(target.width * scale));
+    const height = Math.max(1, Math.round(target.height * scale));
+    const state = store.getState();
+    const options = referenceOptions(state, model, slot, width, height);
+    const data = new Uint8ClampedArray(width * height * 4);
+    if (options && !state.studentShaders[model]) data.set(renderReferenceFrame(options).pixels);
+    else for (let i = 0; i < width * height; i++) data.set([...state.background.map((c) => Math.round(c * 255)), 255], 4 * i);
+    return { width, height, data, pixelRatio: target.pixelRatio * scale };
+  };
+  const answer = (event: Event) => {
+    const request = (event as CustomEvent<CaptureRequest>).detail;
+    try {
+      const { width, height, data } = capture(1);
+      request.result = { width, height, data };
+    } catch (error) {
+      request.result = (error as Error).message;
+    }
+  };
+  target.canvas.addEventListener(CAPTURE_EVENT, answer);
+  const unregister = store.registerCapture(slot, capture);
+  const detach = target.attach(request);
+  const unsubscribe = store.subscribe((state, previous) => {
+    if (state.version === previous.version) return;
+    // Only the rotations changed: a turn, drawn coarse while it lasts.
+    const changed = (Object.keys(state) as (keyof ShadingState)[]).filter((key) => key !== 'version' && state[key] !== previous[key]);
+    coarse = changed.length > 0 && changed.every((key) => key === 'rotations');
+    target.requestDraw();
+  });
+  return () => {
+    window.clearTimeout(stillTimer);
+    target.canvas.removeEventListener(CAPTURE_EVENT, answer);
+    unregister();
+    unsubscribe();
+    detach();
+  };
+}
