@@ -90,7 +90,9 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
     write(rotation) {
       const [first, ...rest] = SHADING_MODELS.map((model) => rotation[model]);
       if (rest.every((q) => sameData(q, first))) return sameData(first, IDENTITY) ? [] : [['rotation', quaternionText(first as Quaternion4)]];
-      return [['rotation', SHADING_MODELS.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
+      // The default viewports always, another model only when it is turned: a link stays as short as the figure needs.
+      const written = SHADING_MODELS.filter((model) => DEFAULT_MODELS.includes(model) || !sameData(rotation[model], IDENTITY));
+      return [['rotation', written.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
     },
   },
 });
