@@ -1,0 +1,261 @@
+// The checks of the cross-browser spec, each written once against a BrowserSession and run in every browser: the
+// static embed server, the page scripts (strings, run in the page) and the comparisons with the reference renderer.
+import { spawn, type ChildProcess } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import type { BufferGeometry } from 'three';
+import { expect } from 'vitest';
+import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
+import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
+import type { ReferenceFrame } from '../../packages/shading-viewports/src/reference';
+import { compareWithReference, type ReferenceComparison } from '../../packages/shading-viewports/src/testing';
+import { freePort, waitForUrl } from './freePort';
+import type { BrowserSession } from './sessions';
+
+const MODELS = ['flat', 'gouraud', 'phong'] as const;
+type Model = (typeof MODELS)[number];
+
+/** The figure of the pixel checks, on both sides: the page's attributes and the reference's options. */
+const SCENE = { light: [3, 4, 5] as [number, number, number], material: 'bronze' } as const;
+export const TEAPOT_QUERY = `mesh=teapot&light=${SCENE.light.join(',')}&material=${SCENE.material}&antialias=false&controls=false`;
+
+/**
+ * Window positions of Mesa's llvmpipe (the WebGL of Firefox and WebKitGTK here) are fixed point with 8 bits below the
+ * pixel, SwiftShader's (Chromium's) with 4: the reference rounds as the rasteriser it is compared with does.
+ */
+export const LLVMPIPE_SUBPIXEL_BITS = 8;
+
+const DIST_BUNDLE = 'packages/shading-viewports/dist/shading-viewports.standalone.js';
+
+/** The embed pages' static server (tests/embed/server.mjs) on two free ports: the pages' origin and a parent's. */
+export interface EmbedServer {
+  url: string;
+  parentUrl: string;
+  close(): void;
+}
+
+export async function startEmbedServer(): Promise<EmbedServer> {
+  if (!existsSync(DIST_BUNDLE)) throw new Error(`${DIST_BUNDLE} is missing: run npm run build first`);
+  const [port, parentPort] = [await freePort(), await freePort()];
+  const child: ChildProcess = spawn(process.execPath, ['tests/embed/server.mjs', '--port', String(port), '--parent-port', String(parentPort)], { stdio: 'ignore' });
+  const url = `http://127.0.0.1:${port}`;
+  try {
+    await waitForUrl(`${url}/browsers.html`, 10_000, (response) => response.ok);
+  } catch (error) {
+    child.kill();
+    throw error;
+  }
+  return { url, parentUrl: `http://127.0.0.1:${parentPort}`, close: () => child.kill() };
+}
+
+/** Polls a page script until `accept` takes its result; fails after `timeout` ms with the last result. */
+async function waitFor<T>(session: BrowserSession, what: string, source: string, accept: (value: T) => boolean, timeout = 60_000): Promise<T> {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const value = await session.run<T>(source);
+    if (accept(value)) return value;
+    if (Date.now() > end) throw new Error(`${what}: not within ${timeout / 1000} s; last seen ${JSON.stringify(value)}`);
+    await new Promise((resolve) => setTimeout(resolve, 200));
+  }
+}
+
+interface FigureState {
+  ready: string | null;
+  renderer: string | null;
+  alert: string | null;
+  notices: string[];
+  events: Array<{ type: string; code?: string; message?: string }>;
+  problems: string[];
+}
+
+/** The figure of browsers.html as the page sees it. */
+const FIGURE_STATE = `() => {
+  const root = document.querySelector('#figure [data-shading-viewports]');
+  return {
+    ready: root ? root.getAttribute('data-ready') : null,
+    renderer: root ? root.getAttribute('data-renderer') : null,
+    alert: root && root.querySelector('[role="alert"]') ? root.querySelector('[role="alert"]').textContent : null,
+    notices: [...document.querySelectorAll('#figure [data-shading] [data-shading-notice="webgl-unavailable"]')].map((n) => n.textContent),
+    events: window.figureEvents,
+    problems: window.pageProblems,
+  };
+}`;
+
+interface CanvasPicture {
+  model: string;
+  width: number;
+  height: number;
+  /** The canvas's box on the page, CSS pixels. */
+  box: { x: number; y: number; width: number; height: number };
+  data: Uint8Array;
+}
+
+/** Every viewport's canvas, read with getImageData (each is a 2D canvas the shared renderer fills), as base64. */
+const READ_CANVASES = `() => [...document.querySelectorAll('#figure [data-shading]')].map((cell) => {
+  const model = cell.getAttribute('data-shading');
+  const canvas = cell.querySelector('canvas');
+  if (!canvas) return { model, error: 'no canvas' };
+  const context = canvas.getContext('2d');
+  if (!context) return { model, error: 'the canvas has no 2D context' };
+  const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
+  let binary = '';
+  for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode(...data.subarray(i, i + 0x8000));
+  const box = canvas.getBoundingClientRect();
+  return { model, width: canvas.width, height: canvas.height, box: { x: box.x, y: box.y, width: box.width, height: box.height }, base64: btoa(binary) };
+})`;
+
+type Transferred = Omit<CanvasPicture, 'data'> & { base64?: string; error?: string };
+
+async function readCanvases(session: BrowserSession): Promise<Map<string, CanvasPicture>> {
+  const pictures = new Map<string, CanvasPicture>();
+  for (const each of await session.run<Transferred[]>(READ_CANVASES)) {
+    if (each.error || each.base64 === undefined) throw new Error(`the ${each.model} viewport: ${each.error ?? 'no pixels'}`);
+    const { base64, ...rest } = each;
+    pictures.set(each.model, { ...rest, data: new Uint8Array(Buffer.from(base64, 'base64')) });
+  }
+  return pictures;
+}
+
+let teapot: BufferGeometry | null = null;
+const references = new Map<string, ReferenceFrame>();
+/** The reference frame of the scene for one model at one canvas size, made once. */
+function referenceOf(model: Model, width: number, height: number, subpixelBits: number): ReferenceFrame {
+  const key = `${model} ${width}x${height} ${subpixelBits}`;
+  if (!references.has(key)) {
+    teapot ??= parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+    references.set(key, renderReferenceFrame({ geometry: teapot, model, width, height, light: { position: SCENE.light }, material: SCENE.material, subpixelBits }));
+  }
+  return references.get(key)!;
+}
+
+/** How many pixels differ by more than `tolerance` levels in some channel (pictures of one size). */
+function countDifferent(a: CanvasPicture, b: CanvasPicture, tolerance = 2): number {
+  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  let count = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if ([0, 1, 2].some((c) => Math.abs(a.data[i + c]! - b.data[i + c]!) > tolerance)) count++;
+  }
+  return count;
+}
+
+export type Comparisons = Record<Model, ReferenceComparison>;
+
+/**
+ * Opens the teapot (antialias off), waits for `data-ready`, and compares each viewport's canvas with the reference
+ * renderer's frame of the same props at the canvas's own pixel size. Returns the comparisons (for the log).
+ */
+export async function checkTeapotPixels(session: BrowserSession, server: EmbedServer, subpixelBits: number): Promise<Comparisons> {
+  await session.goto(`${server.url}/browsers.html?${TEAPOT_QUERY}`);
+  const state = await waitFor<FigureState>(session, 'the teapot is ready', FIGURE_STATE, (s) => s.ready === 'true' || s.alert !== null);
+  expect(state.alert, 'an error shown in the figure').toBeNull();
+  const pictures = await readCanvases(session);
+  expect([...pictures.keys()]).toEqual([...MODELS]);
+  const results = {} as Comparisons;
+  for (const model of MODELS) {
+    const picture = pictures.get(model)!;
+    const reference = referenceOf(model, picture.width, picture.height, subpixelBits);
+    const result = compareWithReference(picture, reference, { sameTriangle: model === 'flat' });
+    results[model] = result;
+    expect.soft(result.passed, `${model} (${picture.width} x ${picture.height}): ${result.failures.join('; ')}`).toBe(true);
+  }
+  // The comparison can fail: the Phong canvas is not the Gouraud model's reference (its highlight is another).
+  const phong = pictures.get('phong')!;
+  const wrong = compareWithReference(phong, referenceOf('gouraud', phong.width, phong.height, subpixelBits));
+  expect(wrong.passed, `the Phong canvas against the Gouraud reference: mean ${wrong.meanError.toFixed(3)}`).toBe(false);
+  const after = await session.run<FigureState>(FIGURE_STATE);
+  expect(after.events.filter((e) => e.type === 'error'), 'error events').toEqual([]);
+  expect(after.events.filter((e) => e.type === 'ready').length, 'ready events').toBeGreaterThanOrEqual(1);
+  expect(after.problems, 'errors in the page').toEqual([]);
+  return results;
+}
+
+/**
+ * On the teapot page already open and ready: drags across the Gouraud viewport and checks that its canvas turns
+ * while the Flat and Phong canvases keep every pixel. Returns how many pixels of the dragged canvas changed.
+ */
+export async function checkDragTurnsOneViewport(session: BrowserSession): Promise<number> {
+  const before = await readCanvases(session);
+  const target = before.get('gouraud')!;
+  const { x, y, width, height } = target.box;
+  await session.drag(x + width / 2, y + height / 2, width / 4, height / 8);
+  // The dragged canvas redraws at a later frame: wait until it has changed, then one more frame for the others.
+  const end = Date.now() + 20_000;
+  let changed = 0;
+  let after = before;
+  while (changed < 1000) {
+    if (Date.now() > end) throw new Error(`the dragged Gouraud canvas changed in only ${changed} pixels`);
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    after = await readCanvases(session);
+    changed = countDifferent(target, after.get('gouraud')!);
+  }
+  await session.run<null>('() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(null))))');
+  after = await readCanvases(session);
+  for (const model of ['flat', 'phong']) expect(countDifferent(before.get(model)!, after.get(model)!, 0), `${model}: pixels changed by a drag over Gouraud`).toBe(0);
+  expect((await session.run<FigureState>(FIGURE_STATE)).problems, 'errors in the page').toEqual([]);
+  return changed;
+}
+
+/** A mesh URL that answers 404: the figure shows the message in its own alert and fires `error` with MESH_FETCH. */
+export async function checkMissingMesh(session: BrowserSession, server: EmbedServer): Promise<string> {
+  await session.goto(`${server.url}/browsers.html?mesh=/no/such/mesh.json&controls=false`);
+  const state = await waitFor<FigureState>(session, 'the 404 mesh message', FIGURE_STATE, (s) => s.alert !== null);
+  expect(state.alert).toContain('/no/such/mesh.json');
+  const errors = (await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) => s.events.some((e) => e.type === 'error'))).events.filter((e) => e.type === 'error');
+  expect(errors.map((e) => e.code)).toEqual(['MESH_FETCH']);
+  // A console line about the failed fetch is fair; an uncaught error is not.
+  expect(state.problems.filter((p) => !p.startsWith('console.error'))).toEqual([]);
+  return state.alert!;
+}
+
+interface ParentState {
+  origin: string;
+  sandbox: string | null;
+  messages: Array<{ origin: string; data: { source?: string; type?: string; code?: string } }>;
+}
+
+/** dist/embed.html in a sandboxed iframe of a page on the server's second port (another origin) posts `ready`. */
+export async function checkSandboxedIframe(session: BrowserSession, server: EmbedServer): Promise<ParentState['messages']> {
+  const src = `${server.url}/dist/embed.html?${TEAPOT_QUERY}`;
+  await session.goto(`${server.parentUrl}/lms.html?src=${encodeURIComponent(src)}`);
+  const state = await waitFor<ParentState>(
+    session,
+    'the ready message from the frame',
+    `() => ({ origin: location.origin, sandbox: document.querySelector('iframe').getAttribute('sandbox'), messages: window.messages })`,
+    (s) => s.messages.some((m) => m.data.type === 'ready' || m.data.type === 'error'),
+  );
+  expect(state.origin).not.toBe(server.url);
+  expect(state.sandbox).toBe('allow-scripts allow-same-origin');
+  expect(state.messages).toEqual([{ origin: server.url, data: { source: 'shading-viewports', type: 'ready' } }]);
+  return state.messages;
+}
+
+/**
+ * A browser without WebGL (headless Firefox here), against the no-WebGL fallback's contract: the root gets
+ * `data-renderer="cpu"` and `data-ready="true"`, each canvas shows the reference picture drawn on the CPU, each
+ * viewport a `[data-shading-notice="webgl-unavailable"]` notice with a sentence, and the element fires `error` with
+ * code WEBGL_UNAVAILABLE.
+ */
+export async function checkCpuFallback(session: BrowserSession, server: EmbedServer): Promise<Comparisons> {
+  await session.goto(`${server.url}/browsers.html?${TEAPOT_QUERY}`);
+  const noWebGL = await session.run<boolean>(`() => !document.createElement('canvas').getContext('webgl2') && !document.createElement('canvas').getContext('webgl')`);
+  expect(noWebGL, 'this browser should have no WebGL, or the check proves nothing').toBe(true);
+  const state = await waitFor<FigureState>(session, 'the CPU picture is ready', FIGURE_STATE, (s) => s.renderer === 'cpu' && s.ready === 'true', 30_000);
+  expect(state.notices).toHaveLength(3);
+  for (const notice of state.notices) expect(notice, 'a notice that is a sentence').toMatch(/^\s*\S.{15,}[.!]\s*$/s);
+  const events = (await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) => s.events.some((e) => e.type === 'error'))).events;
+  expect(events.filter((e) => e.type === 'error').map((e) => e.code)).toEqual(['WEBGL_UNAVAILABLE']);
+  const pictures = await readCanvases(session);
+  const results = {} as Comparisons;
+  for (const model of MODELS) {
+    const picture = pictures.get(model);
+    expect(picture, `the ${model} canvas`).toBeDefined();
+    const result = compareWithReference(picture!, referenceOf(model, picture!.width, picture!.height, 4), { sameTriangle: model === 'flat' });
+    results[model] = result;
+    expect.soft(result.passed, `${model} CPU picture: ${result.failures.join('; ')}`).toBe(true);
+  }
+  return results;
+}
+
+/** One line per model for the log: mean error, share of pixels more than 2 levels off, pixels compared. */
+export function describeComparisons(browser: string, results: Comparisons): string {
+  return MODELS.map((m) => `${browser} ${m}: mean ${results[m].meanError.toFixed(3)} levels, ${(100 * results[m].offFraction).toFixed(2)} % > 2 levels, worst ${results[m].worstError}, ${results[m].compared} px compared`).join('\n');
+}
