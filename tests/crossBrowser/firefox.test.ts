@@ -4,10 +4,10 @@ import { availability, describeBrowserWithWebGL, useBrowser } from './browserSui
 import { checkCpuFallback, describeComparisons } from './checks';
 import { openFirefox } from './sessions';
 
-describeBrowserWithWebGL('Firefox ESR in a window (WebGL 2 on llvmpipe)', 'firefox', () => openFirefox(false));
+describeBrowserWithWebGL('Firefox ESR in a window (WebGL 2 on llvmpipe)', 'firefox', () => openFirefox('window'));
 
 describe.skipIf(availability('headless Firefox', 'firefox-headless').skip)('headless Firefox (no WebGL)', () => {
-  const { session, server } = useBrowser('firefox-headless', () => openFirefox(true));
+  const { session, server } = useBrowser('firefox-headless', () => openFirefox('headless-without-webgl'));
 
   test('without WebGL: the CPU picture, a notice in each viewport and an error event WEBGL_UNAVAILABLE', async () => {
     console.log(describeComparisons('headless Firefox (CPU)', await checkCpuFallback(session(), server())));

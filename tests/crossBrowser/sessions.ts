@@ -38,14 +38,24 @@ export function missing(browser: 'firefox' | 'firefox-headless' | 'webkit'): str
 
 const STEPS = 4;
 
-/** Firefox ESR over WebDriver BiDi; in a window (it has WebGL here only there) unless `headless`. */
-export async function openFirefox(headless: boolean): Promise<BrowserSession> {
+/**
+ * Firefox ESR over WebDriver BiDi: in a window (it has WebGL here only there), or headless without WebGL. Headless
+ * Firefox has none here only while it has no X display (under xvfb-run it finds llvmpipe): without WebGL it is
+ * started with no DISPLAY and with WebGL turned off (webgl.disabled), so that it is a browser without WebGL on any
+ * machine.
+ */
+export async function openFirefox(mode: 'window' | 'headless-without-webgl'): Promise<BrowserSession> {
+  const headless = mode === 'headless-without-webgl';
+  const env = { ...process.env };
+  if (headless) delete env.DISPLAY;
   const browser = await puppeteer.launch({
     browser: 'firefox',
     executablePath: FIREFOX,
     headless,
+    env,
     defaultViewport: { width: 1280, height: 800 },
     args: ['--width=1280', '--height=900'],
+    ...(headless ? { extraPrefsFirefox: { 'webgl.disabled': true } } : {}),
   });
   const page = await browser.newPage();
   return {
