@@ -103,6 +103,14 @@ const READ_CANVASES = `() => [...document.querySelectorAll('#figure [data-shadin
   return { model, width: canvas.width, height: canvas.height, box: { x: box.x, y: box.y, width: box.width, height: box.height }, base64: btoa(binary) };
 })`;
 
+/** The browser's user agent and its WebGL 2 renderer, for the log. */
+const BROWSER_NAME = `() => {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const renderer = gl ? gl.getParameter(gl.RENDERER) : 'no WebGL 2';
+  if (gl) gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return navigator.userAgent + '; WebGL 2: ' + renderer;
+}`;
+
 type Transferred = Omit<CanvasPicture, 'data'> & { base64?: string; error?: string };
 
 async function readCanvases(session: BrowserSession): Promise<Map<string, CanvasPicture>> {
@@ -149,6 +157,7 @@ export async function checkTeapotPixels(session: BrowserSession, server: EmbedSe
   expect(state.alert, 'an error shown in the figure').toBeNull();
   const pictures = await readCanvases(session);
   expect([...pictures.keys()]).toEqual([...MODELS]);
+  console.log(`${await session.run<string>(BROWSER_NAME)}; canvases ${MODELS.map((m) => `${pictures.get(m)!.width} x ${pictures.get(m)!.height}`).join(', ')}`);
   const results = {} as Comparisons;
   for (const model of MODELS) {
     const picture = pictures.get(model)!;
@@ -161,6 +170,7 @@ export async function checkTeapotPixels(session: BrowserSession, server: EmbedSe
   const phong = pictures.get('phong')!;
   const wrong = compareWithReference(phong, referenceOf('gouraud', phong.width, phong.height, subpixelBits));
   expect(wrong.passed, `the Phong canvas against the Gouraud reference: mean ${wrong.meanError.toFixed(3)}`).toBe(false);
+  console.log(`the Phong canvas against the Gouraud model's reference (must fail): mean ${wrong.meanError.toFixed(3)} levels, ${(100 * wrong.offFraction).toFixed(2)} % > 2 levels`);
   const after = await session.run<FigureState>(FIGURE_STATE);
   expect(after.events.filter((e) => e.type === 'error'), 'error events').toEqual([]);
   expect(after.events.filter((e) => e.type === 'ready').length, 'ready events').toBeGreaterThanOrEqual(1);
