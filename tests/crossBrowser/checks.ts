@@ -20,7 +20,9 @@ export const TEAPOT_QUERY = `mesh=teapot&light=${SCENE.light.join(',')}&material
 
 /**
  * Window positions of Mesa's llvmpipe (the WebGL of Firefox and WebKitGTK here) are fixed point with 8 bits below the
- * pixel, SwiftShader's (Chromium's) with 4: the reference rounds as the rasteriser it is compared with does.
+ * pixel, SwiftShader's (Chromium's) with 4: the reference rounds as the rasteriser it is compared with does (measured on
+ * the teapot in Firefox: mean 0.002 / 0.003 / 0.004 levels for flat / Gouraud / Phong with 8 bits, 0.003 / 0.048 / 0.053
+ * with 4).
  */
 export const LLVMPIPE_SUBPIXEL_BITS = 8;
 
