@@ -1,4 +1,4 @@
-// One describe block of the cross-browser spec for a browser with WebGL: the same five checks in each browser.
+// The describe blocks of the cross-browser spec: whether a browser runs, its session, and the checks of a browser with WebGL.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { LLVMPIPE_SUBPIXEL_BITS, checkDragTurnsOneViewport, checkMissingMesh, checkSandboxedIframe, checkTeapotPixels, describeComparisons, startEmbedServer, type EmbedServer } from './checks';
 import { missing, type BrowserSession } from './sessions';
@@ -29,6 +29,7 @@ export function useBrowser(browser: Parameters<typeof missing>[0], open: () => P
   return { session: () => session!, server: () => server! };
 }
 
+/** The four checks of a browser with WebGL (the teapot's pixels, a drag, a 404 mesh, the sandboxed iframe) in one describe block. */
 export function describeBrowserWithWebGL(name: string, browser: 'firefox' | 'webkit', open: () => Promise<BrowserSession>): void {
   describe.skipIf(availability(name, browser).skip)(name, () => {
     const { session, server } = useBrowser(browser, open);

@@ -35,6 +35,7 @@ export interface EmbedServer {
   close(): void;
 }
 
+/** Starts tests/embed/server.mjs on two free ports and resolves once it serves the pages (needs the built dist). */
 export async function startEmbedServer(): Promise<EmbedServer> {
   if (!existsSync(DIST_BUNDLE)) throw new Error(`${DIST_BUNDLE} is missing: run npm run build first`);
   const [port, parentPort] = [await freePort(), await freePort()];
