@@ -5,9 +5,10 @@
 // moves (its frame time is printed) and refined when still; and a GPU figure whose context is lost for good (none can
 // be made again) turns to the same CPU pictures. It does not time anything against a target (bench/ does that).
 import { chromium, type Browser, type Page } from '@playwright/test';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import type { BufferGeometry } from 'three';
 import { CHROMIUM_ARGS } from '../../playwright.config';
+import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
 import { compareWithReference, readViewportPixels } from '../../packages/shading-viewports/src/testing';
@@ -16,6 +17,12 @@ import { EMBED_URL, HARNESS_URL, expect, test } from './support';
 const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 const PROPS = { light: { position: [-2, 5, 4] as [number, number, number], color: '#ffe0c0' }, material: 'jade', rotation: [0.2, 0.3, 0.1, 0.927] as [number, number, number, number], zoom: 1.2, scale: [1.3, 0.8, 1] as [number, number, number] };
+
+/** The mesh on the Node side as the page gets it (the teapot from its file, through the same course-JSON reader). */
+function geometryOf(mesh: string): Promise<BufferGeometry> {
+  if (mesh === 'teapot') return Promise.resolve(parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8'))));
+  return loadMesh(mesh);
+}
 
 let browser: Browser;
 test.beforeAll(async () => {
@@ -64,7 +71,7 @@ test('the component without WebGL says so in every viewport, reports WEBGL_UNAVA
   await expect(root.locator('[data-shading="phong"] [data-shading-notice]')).toContainText('No WebGL');
   const events = await p.evaluate(() => window.harness.events);
   expect(events.filter((e) => e.type === 'error').map((e) => e.code)).toEqual(['WEBGL_UNAVAILABLE']);
-  await expectReferencePictures(p, '#a', await loadMesh('teapot'), PROPS);
+  await expectReferencePictures(p, '#a', await geometryOf('teapot'), PROPS);
   expect(problems).toEqual([]);
 });
 
@@ -74,17 +81,17 @@ test('a drag on the CPU turns one viewport only, coarse while it moves and refin
   await p.waitForFunction(() => typeof window.harness?.render === 'function');
   // Each 2D draw of a viewport canvas, timed from the last pointer move before it.
   await p.evaluate(() => {
-    const times: number[] = [];
+    const times: { method: string; ms: number }[] = [];
     let moved = 0;
     window.addEventListener('pointermove', () => (moved = performance.now()), true);
     for (const method of ['drawImage', 'putImageData'] as const) {
       const original = CanvasRenderingContext2D.prototype[method] as (...args: unknown[]) => void;
       (CanvasRenderingContext2D.prototype as unknown as Record<string, unknown>)[method] = function (this: CanvasRenderingContext2D, ...args: unknown[]) {
         original.apply(this, args);
-        if (moved && this.canvas.isConnected) times.push(performance.now() - moved);
+        if (moved && this.canvas.isConnected) times.push({ method, ms: performance.now() - moved });
       };
     }
-    (window as unknown as { frameTimes: number[] }).frameTimes = times;
+    (window as unknown as { frameTimes: { method: string; ms: number }[] }).frameTimes = times;
   });
   await p.evaluate(() => window.harness.render([{ id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false } }]));
   const root = p.locator('#a [data-shading-viewports]');
@@ -101,10 +108,15 @@ test('a drag on the CPU turns one viewport only, coarse while it moves and refin
   expect(Buffer.compare(Buffer.from(after[0]!.data), Buffer.from(before[0]!.data)), 'flat is unchanged').toBe(0);
   expect(Buffer.compare(Buffer.from(after[2]!.data), Buffer.from(before[2]!.data)), 'phong is unchanged').toBe(0);
   expect(Buffer.compare(Buffer.from(after[1]!.data), Buffer.from(before[1]!.data)), 'gouraud turned').not.toBe(0);
-  const times = await p.evaluate(() => (window as unknown as { frameTimes: number[] }).frameTimes);
-  const sorted = [...times].sort((a, b) => a - b);
-  console.log(`CPU frames during the drag of the teapot (${box.width}x${box.height} px): ${times.length}, median ${sorted[Math.floor(sorted.length / 2)]?.toFixed(1)} ms, worst ${sorted.at(-1)?.toFixed(1)} ms`);
-  expect(times.length).toBeGreaterThan(3);
+  // Reduced frames are scaled up with drawImage; the full picture once still is put with putImageData.
+  const times = await p.evaluate(() => (window as unknown as { frameTimes: { method: string; ms: number }[] }).frameTimes);
+  const coarse = times.filter((t) => t.method === 'drawImage').map((t) => t.ms).sort((a, b) => a - b);
+  const full = times.filter((t) => t.method === 'putImageData').map((t) => t.ms);
+  console.log(
+    `CPU frames while dragging the teapot (${box.width}x${box.height} px): ${coarse.length} reduced, median ${coarse[Math.floor(coarse.length / 2)]?.toFixed(1)} ms, worst ${coarse.at(-1)?.toFixed(1)} ms after the move; the full picture ${full.map((ms) => ms.toFixed(0)).join(', ')} ms after the last move (150 ms of it the wait for stillness)`,
+  );
+  expect(coarse.length, 'reduced frames while moving').toBeGreaterThan(3);
+  expect(full.length, 'the full picture once still').toBeGreaterThan(0);
   expect(problems).toEqual([]);
 });
 
@@ -115,13 +127,13 @@ test('the element and embed.html without WebGL fire WEBGL_UNAVAILABLE and show t
   await expect(figure).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(figure).toHaveAttribute('data-renderer', 'cpu');
   expect(await p.evaluate(() => (window as unknown as { errorCodes: string[] }).errorCodes)).toEqual(['WEBGL_UNAVAILABLE']);
-  await expectReferencePictures(p, '#figure', await loadMesh('teapot'), { light: { position: [3, 4, 5] }, material: 'bronze' });
+  await expectReferencePictures(p, '#figure', await geometryOf('teapot'), { light: { position: [3, 4, 5] }, material: 'bronze' });
 
   await p.goto(`${EMBED_URL}/dist/embed.html?mesh=sphere&light=-3,2,4&material=ruby&models=gouraud,blinn-phong&controls=false`);
   const embedded = p.locator('[data-shading-viewports]');
   await expect(embedded).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(embedded.locator('[data-shading-notice="webgl-unavailable"]')).toHaveCount(2);
-  await expectReferencePictures(p, 'body', await loadMesh('sphere'), { light: { position: [-3, 2, 4] }, material: 'ruby' }, ['gouraud', 'blinn-phong']);
+  await expectReferencePictures(p, 'body', await geometryOf('sphere'), { light: { position: [-3, 2, 4] }, material: 'ruby' }, ['gouraud', 'blinn-phong']);
   expect(problems).toEqual([]);
 });
 
@@ -154,5 +166,5 @@ test('a GPU figure whose context is lost for good turns to the CPU and keeps the
   const events = await p.evaluate(() => window.harness.events);
   const failure = events.find((e) => e.code === 'WEBGL_UNAVAILABLE');
   expect(failure?.message).toMatch(/lost its WebGL context/);
-  await expectReferencePictures(p, '#a', await loadMesh('teapot'), PROPS);
+  await expectReferencePictures(p, '#a', await geometryOf('teapot'), PROPS);
 });
