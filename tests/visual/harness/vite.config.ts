@@ -9,5 +9,12 @@ export default defineConfig({
   // No single-page fallback: a missing file is a 404, as on a plain static server.
   appType: 'mpa',
   plugins: [react()],
-  build: { outDir: fileURLToPath(new URL('../../../node_modules/.cache/harness-dist', import.meta.url)), emptyOutDir: true },
+  build: {
+    outDir: fileURLToPath(new URL('../../../node_modules/.cache/harness-dist', import.meta.url)),
+    emptyOutDir: true,
+    // ssr.html: a server-rendered React page with the element; both.html: the component and the element on one page.
+    rollupOptions: {
+      input: Object.fromEntries(['index', 'ssr', 'both'].map((page) => [page, fileURLToPath(new URL(`./${page}.html`, import.meta.url))])),
+    },
+  },
 });

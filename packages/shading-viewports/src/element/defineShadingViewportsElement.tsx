@@ -45,6 +45,9 @@ function createElementClass() {
     static readonly observedAttributes = [...ATTRIBUTE_NAMES];
     #root: Root | null = null;
     #container: HTMLDivElement | null = null;
+    // What the page wrote inside the tag (the recipes' "If this text stays…" line), shown by the browser until the
+    // element is defined; taken out while the figure is on the page and put back when it goes.
+    #fallback: Node[] = [];
     #warned = '';
     #properties: Partial<Record<PropName, unknown>> = {};
     #handle = createRef<ShadingViewportsHandle>();
@@ -59,6 +62,8 @@ function createElementClass() {
       }
       if (!this.style.display) this.style.display = 'block';
       if (!this.#root) {
+        this.#fallback = [...this.childNodes];
+        for (const node of this.#fallback) this.removeChild(node);
         this.#container = document.createElement('div');
         this.#container.style.height = '100%';
         this.appendChild(this.#container);
@@ -75,6 +80,8 @@ function createElementClass() {
         this.#root = null;
         this.#container?.remove();
         this.#container = null;
+        this.append(...this.#fallback);
+        this.#fallback = [];
       });
     }
 

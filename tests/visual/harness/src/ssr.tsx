@@ -1,0 +1,35 @@
+// A server-rendered React page (as Docusaurus and Next.js send) with <shading-viewports> in it, hydrated. The HTML is
+// React's own renderToString of the tree, as the server would send it. `?define=after-hydration` (the default) defines
+// the element as the recipes of docs/embedding.md do, from an effect, once React has hydrated the page;
+// `?define=before-hydration` defines it first, as a <script> in the page's <head> would.
+import { createElement, useEffect } from 'react';
+import { hydrateRoot } from 'react-dom/client';
+import { renderToString } from 'react-dom/server';
+
+const define = new URLSearchParams(location.search).get('define') ?? 'after-hydration';
+const FALLBACK = 'If this text stays, the figure’s script did not load: check its path.';
+
+function DefineShadingViewports() {
+  useEffect(() => {
+    void import('shading-viewports/element');
+  }, []);
+  return null;
+}
+
+function Lecture() {
+  return (
+    <article>
+      <h1>Lecture 12: shading</h1>
+      {createElement('shading-viewports', { id: 'figure', mesh: 'teapot', light: '3,4,5', material: 'gold' }, FALLBACK)}
+      {define === 'after-hydration' && <DefineShadingViewports />}
+    </article>
+  );
+}
+
+const container = document.getElementById('root') as HTMLElement;
+container.innerHTML = renderToString(<Lecture />);
+if (define === 'before-hydration') await import('shading-viewports/element');
+hydrateRoot(container, <Lecture />, {
+  // What Docusaurus and Next.js do with a recoverable error: log it.
+  onRecoverableError: (error) => console.error(`recoverable React error: ${error instanceof Error ? error.message : String(error)}`),
+});
