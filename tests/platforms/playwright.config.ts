@@ -1,0 +1,14 @@
+import { defineConfig } from '@playwright/test';
+import base, { CHROMIUM_ARGS } from '../../playwright.config';
+
+// The course-platform recipes' test (npm run test:platforms): real site generators, so not part of npm test.
+// Same browser and flags as the visual suite; the spec builds and serves its own sites.
+export default defineConfig({
+  testDir: '.',
+  timeout: 600_000,
+  expect: { timeout: 60_000 },
+  workers: 1,
+  retries: 0,
+  reporter: [['list']],
+  use: { ...base.use, launchOptions: { ...base.use?.launchOptions, args: CHROMIUM_ARGS } },
+});
