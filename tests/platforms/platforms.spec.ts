@@ -227,6 +227,13 @@ for (const [name, platform] of Object.entries(PLATFORMS)) {
       test.skip(missing !== '', missing);
       const out = platform.build(prefix);
       const server = await serveSite(out, prefix);
+      // This machine reaches no CDN: the themes' own files from one (fonts, highlight.js) are answered empty, highlight.js
+      // with a stand-in that does nothing (the default MkDocs theme calls it). The figure's files are all local.
+      const HLJS = 'window.hljs = new Proxy({}, { get: () => () => {} });';
+      await page.route(
+        (url) => url.hostname !== '127.0.0.1',
+        (route) => route.fulfill({ status: 200, body: /highlight(\.min)?\.js$/.test(new URL(route.request().url()).pathname) ? HLJS : '' }),
+      );
       const warnings: string[] = [];
       page.on('console', (message) => {
         if (/Multiple instances of Three\.js/.test(message.text())) warnings.push(message.text());
