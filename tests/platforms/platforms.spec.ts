@@ -244,7 +244,8 @@ for (const [name, platform] of Object.entries(PLATFORMS)) {
           const figures = page.locator('shading-viewports');
           await expect(figures, `${path}: the built page holds its figures`).toHaveCount(count);
           for (let i = 0; i < count; i++) await expect(figures.nth(i).locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-          await expect(page.getByText('If this text stays')).toHaveCount(0);
+          // In the figures (reveal.js repeats a slide's text in a hidden live region for screen readers, as it loaded).
+          await expect(figures.filter({ hasText: 'If this text stays' })).toHaveCount(0);
           expectShaded(await pixelsOf(figures.first().locator('[data-shading="phong"] canvas')), `${name} ${path}`);
         }
         await platform.extra?.(page, server.url);
