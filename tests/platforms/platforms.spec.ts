@@ -84,7 +84,7 @@ interface Platform {
   needs: { command: string } | { npm: string };
   /** Builds the site for `prefix` into a folder, and gives that folder. */
   build(prefix: string): string;
-  /** Page paths below the prefix, each with how many figures it shows. */
+  /** Page paths below the prefix, each with how many figures it shows (elements and components). */
   pages: [string, number][];
   /** A check of its own after the pages' checks. */
   extra?(page: Page, url: string): Promise<void>;
@@ -130,7 +130,11 @@ const PLATFORMS: Record<string, Platform> = {
     build(prefix) {
       const folder = npmFolder('docusaurus');
       const site = fresh(join(folder, 'site'));
+      // A Docusaurus site's own package.json: CommonJS by default (webpack reads its .js files as modules of either kind).
+      writeFileSync(join(site, 'package.json'), JSON.stringify({ name: 'course', private: true }));
       writeRecipes('docusaurus', site, (path, text) => (path === 'docusaurus.config.js' ? replaced(text, "baseUrl: '/',", `baseUrl: '${prefix}',`) : text));
+      // Its home page, which the navbar's title links to.
+      writeFileSync(join(site, 'docs/index.md'), '# Course\n');
       run(join(folder, 'node_modules/.bin/docusaurus'), ['build', site, '--out-dir', join(site, 'out')], folder);
       return join(site, 'out');
     },
@@ -241,12 +245,13 @@ for (const [name, platform] of Object.entries(PLATFORMS)) {
       try {
         for (const [path, count] of platform.pages) {
           await page.goto(server.url + path);
-          const figures = page.locator('shading-viewports');
-          await expect(figures, `${path}: the built page holds its figures`).toHaveCount(count);
-          for (let i = 0; i < count; i++) await expect(figures.nth(i).locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-          // In the figures (reveal.js repeats a slide's text in a hidden live region for screen readers, as it loaded).
-          await expect(figures.filter({ hasText: 'If this text stays' })).toHaveCount(0);
-          expectShaded(await pixelsOf(figures.first().locator('[data-shading="phong"] canvas')), `${name} ${path}`);
+          // The figures' roots: the elements' and the component's.
+          const roots = page.locator('[data-shading-viewports]');
+          await expect(roots, `${path}: the built page shows its figures`).toHaveCount(count);
+          for (let i = 0; i < count; i++) await expect(roots.nth(i)).toHaveAttribute('data-ready', 'true');
+          // In the elements (reveal.js repeats a slide's text in a hidden live region for screen readers, as it loaded).
+          await expect(page.locator('shading-viewports').filter({ hasText: 'If this text stays' })).toHaveCount(0);
+          expectShaded(await pixelsOf(roots.first().locator('[data-shading="phong"] canvas')), `${name} ${path}`);
         }
         await platform.extra?.(page, server.url);
         expect(warnings, 'one three.js on the page').toEqual([]);
