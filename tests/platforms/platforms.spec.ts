@@ -80,8 +80,8 @@ function fresh(folder: string): string {
 }
 
 interface Platform {
-  /** What it needs installed: a command on PATH, or an npm generator of NPM_GENERATORS. */
-  needs: { command: string } | { npm: string };
+  /** The command on PATH it needs (Debian's generators); npm's are installed into the cache by `npmFolder`. */
+  needs?: string;
   /** Builds the site for `prefix` into a folder, and gives that folder. */
   build(prefix: string): string;
   /** Page paths below the prefix, each with how many figures it shows (elements and components). */
@@ -98,7 +98,7 @@ const copyBundle = (folder: string) => {
 
 function mkdocs(name: 'mkdocs' | 'mkdocs-material'): Platform {
   return {
-    needs: { command: 'mkdocs' },
+    needs: 'mkdocs',
     build() {
       const site = fresh(join(work, name));
       // The plain theme's override and page serve Material too: its recipe is the mkdocs.yml alone.
@@ -126,7 +126,6 @@ const PLATFORMS: Record<string, Platform> = {
   mkdocs: mkdocs('mkdocs'),
   'mkdocs-material': mkdocs('mkdocs-material'),
   docusaurus: {
-    needs: { npm: 'docusaurus' },
     build(prefix) {
       const folder = npmFolder('docusaurus');
       const site = fresh(join(folder, 'site'));
@@ -144,7 +143,6 @@ const PLATFORMS: Record<string, Platform> = {
     ],
   },
   vitepress: {
-    needs: { npm: 'vitepress' },
     build(prefix) {
       const folder = npmFolder('vitepress');
       const site = fresh(join(folder, 'site'));
@@ -155,7 +153,7 @@ const PLATFORMS: Record<string, Platform> = {
     pages: [['lecture-12.html', 1]],
   },
   jekyll: {
-    needs: { command: 'jekyll' },
+    needs: 'jekyll',
     build(prefix) {
       const site = fresh(join(work, 'jekyll'));
       writeRecipes('jekyll', site);
@@ -167,7 +165,7 @@ const PLATFORMS: Record<string, Platform> = {
     pages: [['lecture-12.html', 1]],
   },
   hugo: {
-    needs: { command: 'hugo' },
+    needs: 'hugo',
     build(prefix) {
       const site = fresh(join(work, 'hugo'));
       writeRecipes('hugo', site);
@@ -184,7 +182,6 @@ const PLATFORMS: Record<string, Platform> = {
     pages: [['lecture-12/', 1]],
   },
   revealjs: {
-    needs: { npm: 'vitepress' },
     build() {
       const folder = npmFolder('vitepress');
       const site = fresh(join(work, 'revealjs'));
@@ -226,7 +223,7 @@ test.afterAll(() => {
 for (const [name, platform] of Object.entries(PLATFORMS)) {
   for (const prefix of ['/', '/course/']) {
     test(`${name} at ${prefix}: the recipe builds and its figures show`, async ({ page }) => {
-      const missing = 'command' in platform.needs && !installed(platform.needs.command) ? `${platform.needs.command} is not installed (apt-get install ${name})` : '';
+      const missing = platform.needs && !installed(platform.needs) ? `${platform.needs} is not installed (apt-get install ${name})` : '';
       if (missing) skipped.push(`${name} at ${prefix}: ${missing}`);
       test.skip(missing !== '', missing);
       const out = platform.build(prefix);

@@ -10,5 +10,6 @@ export default defineConfig({
   workers: 1,
   retries: 0,
   reporter: [['list']],
-  use: { ...base.use, launchOptions: { ...base.use?.launchOptions, args: CHROMIUM_ARGS } },
+  // No step waits without end: a hung page fails its test in a minute rather than at the test's own limit.
+  use: { ...base.use, actionTimeout: 60_000, navigationTimeout: 60_000, launchOptions: { ...base.use?.launchOptions, args: CHROMIUM_ARGS } },
 });
