@@ -26,7 +26,9 @@ import { gzipSync } from 'node:zlib';
  * 21.6 kB up front. The page's shared renderer (issue 11) added 0.8 kB, and then the whole of what draws — the shared
  * renderer, the viewports' scenes, the capture for toPNG and a failed compile's message — moved to a chunk fetched
  * when the first viewport mounts (`viewport/renderer.ts`): 18.4 kB up front, within the 20 kB budget again. What is
- * left up front is the component and its cells, the prop table with its checks and attribute forms, our GLSL with its
+ * left up front is the component and its cells (19.8 kB with the model registry and Blinn-Phong's GLSL, the uniforms
+ * derived from the prop table and the page's no-WebGL switch; the uniform objects and the WebGL probe load with the
+ * renderer), the prop table with its checks and attribute forms, our GLSL with its
  * comments (`BUILT_IN_SHADERS`) and the synchronous `embedCode()`.
  */
 export const SIZE_BUDGETS = { package: 20_000, standalone: 450_000 } as const;

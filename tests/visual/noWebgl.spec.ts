@@ -165,6 +165,6 @@ test('a GPU figure whose context is lost for good turns to the CPU and keeps the
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   const events = await p.evaluate(() => window.harness.events);
   const failure = events.find((e) => e.code === 'WEBGL_UNAVAILABLE');
-  expect(failure?.message).toMatch(/lost its WebGL context/);
+  expect(failure?.message).toMatch(/lost its WebGL context for good/);
   await expectReferencePictures(p, '#a', await geometryOf('teapot'), PROPS);
 });

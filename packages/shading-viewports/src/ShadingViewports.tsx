@@ -3,7 +3,6 @@ import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
 import { usePointCloudCheck } from './component/usePointCloudCheck';
 import { useReadiness } from './component/useReadiness';
-import { useShadingUniforms } from './component/useShadingUniforms';
 import { useLoadOptions, useStableProps } from './component/useStableProps';
 import { useStudentShaders } from './component/useStudentShaders';
 import { describeProgress } from './layout/describeProgress';
@@ -72,7 +71,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
 
   const loadOptions = useLoadOptions(resolved);
   const meshStatus = useMeshGeometry(props.mesh, store, loadOptions, reportError);
-  const uniforms = useShadingUniforms(store);
   const webgl = useWebGLFailure(reportError);
   const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
   usePropsInStore(store, resolved);
@@ -111,7 +109,6 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             model={model}
             slot={slot}
             store={store}
-            uniforms={uniforms}
             onDrawn={onDrawn}
             antialias={antialias}
             pixelRatio={pixelRatio}

@@ -23,7 +23,7 @@ export type { ColorInput } from './core/parseColor';
 export { UNIFORM_TABLE } from './props/uniformTable';
 export type { UniformRow } from './props/uniformTable';
 export { blinnPhongLighting, phongLighting } from './core/lightingEquation';
-export { WebGLUnavailableError } from './viewport/WebGLUnavailableError';
+export type { WebGLUnavailableError, WebGLUnavailableReason } from './viewport/WebGLUnavailableError';
 export { MeshError } from './mesh/MeshError';
 export type { MeshErrorCode } from './mesh/MeshError';
 export type { CourseMesh } from './mesh/formats/courseJson/parseCourseMesh';

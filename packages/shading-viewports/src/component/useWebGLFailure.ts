@@ -7,7 +7,7 @@ import type { WebGLUnavailableError } from '../viewport/WebGLUnavailableError';
  * `onError` (the element's `error` event), or null while the GPU draws. Every figure of the page follows it.
  */
 export function useWebGLFailure(reportError: (error: Error) => void): WebGLUnavailableError | null {
-  const failure = useSyncExternalStore(subscribeWebGLFailure, webglFailure, () => null);
+  const failure = useSyncExternalStore(subscribeWebGLFailure, webglFailure, webglFailure);
   useEffect(() => {
     if (failure) reportError(failure);
   }, [failure, reportError]);

@@ -2,7 +2,8 @@ import type { ReferenceShader } from './ReferenceShader';
 
 /**
  * One shading model, whole: everything the package knows of it is read from this entry (the `models` prop and its
- * attribute, the viewports' labels, the GLSL programs, the reference renderer, the grading CLI, the docs' row).
+ * attribute, the viewports' labels, the GLSL programs, the reference renderer, the grading CLI); its docs are its
+ * sentence in docs/lessons.md and the README's `models` row.
  */
 export interface ShadingModelEntry<Name extends string = string> {
   /** The name users write: `models={['flat', …]}`, `data-shading="flat"`. */
@@ -16,8 +17,6 @@ export interface ShadingModelEntry<Name extends string = string> {
   fragment: string;
   /** The same computation in TypeScript, for the software reference renderer. */
   reference: ReferenceShader;
-  /** One sentence for the docs' table of models: where the lighting is evaluated, and how. */
-  lesson: string;
 }
 
 /** Writes an entry with its name kept as a literal type, so the registry can derive the `ShadingModel` union. */

@@ -17,5 +17,4 @@ export const blinnPhongModel = defineModel({
     vertex: (positionEye, normalEye) => [positionEye[0], positionEye[1], positionEye[2], normalEye[0], normalEye[1], normalEye[2]],
     fragment: (v, _faceNormal, u) => blinnPhongLighting(normalize(vec3At(v, 3)), vec3At(v, 0), u.lightEye, u.material, u.lightColor),
   },
-  lesson: 'Phong shading with the half vector H = normalize(L + V): highlight (N·H)^shininess, wider at the same shininess',
 });

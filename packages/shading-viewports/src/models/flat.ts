@@ -19,5 +19,4 @@ export const flatModel = defineModel({
     vertex: (positionEye) => [positionEye[0], positionEye[1], positionEye[2]],
     fragment: (v, faceNormal, u) => phongLighting(faceNormal, vec3At(v, 0), u.lightEye, u.material, u.lightColor),
   },
-  lesson: 'the Phong lighting model once per triangle, with the face normal `normalize(cross(dFdx(posEye), dFdy(posEye)))`',
 });

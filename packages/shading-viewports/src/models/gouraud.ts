@@ -14,5 +14,4 @@ export const gouraudModel = defineModel({
     vertex: (positionEye, normalEye, u) => [...phongLighting(normalize(normalEye), positionEye, u.lightEye, u.material, u.lightColor)],
     fragment: (v) => vec3At(v, 0),
   },
-  lesson: 'the Phong lighting model per vertex; the colour is interpolated across the triangle',
 });

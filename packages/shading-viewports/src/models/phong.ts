@@ -17,5 +17,4 @@ export const phongModel = defineModel({
     vertex: (positionEye, normalEye) => [positionEye[0], positionEye[1], positionEye[2], normalEye[0], normalEye[1], normalEye[2]],
     fragment: (v, _faceNormal, u) => phongLighting(normalize(vec3At(v, 3)), vec3At(v, 0), u.lightEye, u.material, u.lightColor),
   },
-  lesson: 'the Phong lighting model per fragment, with the interpolated normal re-normalised; highlight (R·V)^shininess',
 });

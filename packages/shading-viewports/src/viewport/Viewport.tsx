@@ -2,7 +2,6 @@ import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent, type
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
-import type { ShadingUniforms } from '../store/shadingUniforms';
 import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { useSharedView } from './useSharedView';
 import { PROP_TABLE } from '../props/propTable';
@@ -15,8 +14,6 @@ export interface ViewportProps {
   slot: number;
   /** The instance's store. */
   store: ShadingStore;
-  /** The instance's shared uniforms. */
-  uniforms: ShadingUniforms;
   /** Called after each frame with the store version it showed. */
   onDrawn: (slot: number, version: number) => void;
   /** Multisample antialiasing (the page's shared renderer has a context with it and one without). */
@@ -98,7 +95,7 @@ const labelStyle: CSSProperties = {
  * resets the view. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
  * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
-export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pixelRatio, cpu, background, layoutStyle, overlay }: ViewportProps) {
+export function Viewport({ model, slot, store, onDrawn, antialias, pixelRatio, cpu, background, layoutStyle, overlay }: ViewportProps) {
   // `turning` is false while a finger has not yet shown whether it turns the model or scrolls the page.
   const drag = useRef<{ pointerId: number; x: number; y: number; turning: boolean } | null>(null);
   // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
@@ -107,7 +104,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
-  const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn, cpu });
+  const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu });
 
   /** The distance between the first two pointers down. */
   const spread = () => {
@@ -190,7 +187,7 @@ export function Viewport({ model, slot, store, uniforms, onDrawn, antialias, pix
       />
       {cpu && (
         <p data-shading-notice="webgl-unavailable" style={noticeStyle}>
-          No WebGL here: drawn on the CPU. Turn on WebGL or hardware acceleration for the GPU renderer.
+          No WebGL here: drawn on the CPU. Turn on WebGL or hardware acceleration for the GPU.
         </p>
       )}
       {drawingFailed && (

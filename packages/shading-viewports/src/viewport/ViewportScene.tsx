@@ -4,7 +4,7 @@ import { buildScene, type Drawable } from './buildScene';
 import { Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
 import type { ShadingChange, ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../models/shadingModels';
-import type { ShadingUniforms } from '../store/shadingUniforms';
+import { uniformsOf } from '../store/uniformsOf';
 import { captureViewport, fitCamera } from './captureViewport';
 import { failedProgramOf, shaderFailure } from './shaderFailure';
 import { contextLost, drawView, requestFrame } from './sharedRenderer';
@@ -22,8 +22,6 @@ export interface ViewportSceneProps {
   slot: number;
   /** The instance's store. */
   store: ShadingStore;
-  /** The instance's shared uniforms. */
-  uniforms: ShadingUniforms;
   /** Called after each frame with the store version the frame showed. */
   onDrawn: (slot: number, version: number) => void;
   /** The viewport's canvas, size and visibility. */
@@ -39,7 +37,8 @@ export interface ViewportSceneProps {
  * failed) is written after the frame. Nothing here outlives the viewport: what must survive a remount (debug views,
  * shader errors) is in the store.
  */
-export function ViewportScene({ model, slot, store, uniforms, onDrawn, target }: ViewportSceneProps) {
+export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportSceneProps) {
+  const uniforms = useMemo(() => uniformsOf(store), [store]);
   const gl = useThree((three) => three.gl);
   const scene = useThree((three) => three.scene);
   const camera = useThree((three) => three.camera);

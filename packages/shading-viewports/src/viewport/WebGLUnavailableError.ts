@@ -13,7 +13,7 @@ export class WebGLUnavailableError extends Error {
     options?: { cause?: unknown },
   ) {
     super(
-      `${reason === 'lost' ? 'The browser lost its WebGL context and gave no new one' : 'This browser gives no WebGL 2'}: the pictures are drawn on the CPU instead (slower, without debug views, lines or points, and without student shaders). To draw on the GPU, turn on WebGL or hardware acceleration in the browser's settings, or open the page in another browser.`,
+      `${reason === 'lost' ? 'The browser lost its WebGL context for good' : 'This browser gives no WebGL 2'}: drawn on the CPU instead (no debug views, lines, points or student shaders). For the GPU, turn on WebGL or hardware acceleration, or use another browser.`,
       options,
     );
     this.name = 'WebGLUnavailableError';

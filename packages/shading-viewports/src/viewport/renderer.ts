@@ -4,3 +4,4 @@
  */
 export { addSharedView } from './sharedRenderer';
 export { ViewportScene } from './ViewportScene';
+export { probeWebGL } from './probeWebGL';

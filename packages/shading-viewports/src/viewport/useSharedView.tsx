@@ -3,7 +3,6 @@ import { PerspectiveCamera, Scene } from 'three';
 import { CAMERA } from '../core/viewConstants';
 import type { ShadingModel } from '../models/shadingModels';
 import type { ShadingStore } from '../store/createShadingStore';
-import type { ShadingUniforms } from '../store/shadingUniforms';
 import { layoutSize } from './layoutSize';
 import { onFirstUse } from '../core/onFirstUse';
 import { ViewTarget } from './ViewTarget';
@@ -23,7 +22,6 @@ export interface SharedViewOptions {
   model: ShadingModel;
   slot: number;
   store: ShadingStore;
-  uniforms: ShadingUniforms;
   onDrawn: (slot: number, version: number) => void;
   /** True when the page has no GPU renderer: the view is drawn on the CPU. */
   cpu: boolean;
@@ -34,16 +32,17 @@ export interface SharedViewOptions {
  * screen, loads the renderer's code (once a page) and registers the view's scene with the context of its
  * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
  */
-export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, uniforms, onDrawn, cpu }: SharedViewOptions): string | null {
+export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu }: SharedViewOptions): string | null {
   // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
-  const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded);
+  const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded?.probeWebGL() ? renderer.loaded : null);
   const [drawingFailed, setDrawingFailed] = useState<string | null>(null);
   useLayoutEffect(() => {
     if (drawing || cpu) return;
     let mounted = true;
     renderer.load().then(
-      (module) => mounted && setDrawing(module),
+      // Without WebGL the probe turns the page to drawing on the CPU (the cpu flag), and no view joins the renderer.
+      (module) => mounted && module.probeWebGL() && setDrawing(module),
       (error: unknown) => {
         // A chunk that cannot be fetched (offline, a server that does not serve it): said where the picture would be.
         const message = `shading-viewports could not load its renderer: ${error instanceof Error ? error.message : String(error)}`;
@@ -148,8 +147,8 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
 
   // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
   const content = useMemo(
-    () => drawing && target && <drawing.ViewportScene model={model} slot={slot} store={store} uniforms={uniforms} onDrawn={onDrawn} target={target} />,
-    [drawing, model, slot, store, uniforms, onDrawn, target],
+    () => drawing && target && <drawing.ViewportScene model={model} slot={slot} store={store} onDrawn={onDrawn} target={target} />,
+    [drawing, model, slot, store, onDrawn, target],
   );
   const shared = useRef<{ entry: ReturnType<Renderer['addSharedView']>; content: ReactNode } | null>(null);
   const contentRef = useRef(content);
