@@ -6,7 +6,7 @@ import type { ReferenceOptions } from './referenceTypes';
 /** The scene values of a reference picture, each one valid. */
 export interface ReferenceInputs {
   material: PhongMaterial;
-  lightPosition: readonly [number, number, number];
+  lightWorld: readonly [number, number, number];
   lightColor: Rgb;
   background: Rgb;
   zoom: number;
@@ -32,7 +32,7 @@ export function referenceInputs(
   if (errors.length > 0) throw new TypeError(`renderReference: ${errors.join('; ')}`);
   return {
     material: resolved.material,
-    lightPosition: resolved.light.position,
+    lightWorld: resolved.light.position,
     lightColor: resolved.light.color,
     background: resolved.background,
     zoom: resolved.zoom,

@@ -54,7 +54,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     aspect: width / height,
     normalMatrix: scene.normalMatrix,
   });
-  const lightEye = new Vector3(...scene.lightPosition).applyMatrix4(matrices.view);
+  const lightEye = new Vector3(...scene.lightWorld).applyMatrix4(matrices.view);
   const uniforms: ReferenceUniforms = {
     material: scene.material,
     lightColor: scene.lightColor,
