@@ -1,0 +1,87 @@
+// Proves the lifecycle of views in the page's shared renderer, from outside: a change of devicePixelRatio alone redraws
+// every canvas at the new ratio; the shared drawing buffer shrinks when the large figure leaves; and views moved to
+// the other context (antialias toggled) keep drawing every change afterwards (the old scene does not silence the
+// new). It does not check the pictures against the reference (reference*.spec.ts do).
+import type { Page } from '@playwright/test';
+import { readViewportPixels } from '../../packages/shading-viewports/src/testing';
+import { expect, openHarness, renderInstances, test, waitReady } from './support';
+
+/** Keeps every WebGL2 context the page makes, to read its canvas's size from outside. */
+async function keepContexts(page: Page) {
+  await page.addInitScript(() => {
+    const contexts: WebGL2RenderingContext[] = [];
+    const original = HTMLCanvasElement.prototype.getContext as (this: HTMLCanvasElement, ...args: unknown[]) => RenderingContext | null;
+    (HTMLCanvasElement.prototype as unknown as { getContext: unknown }).getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
+      const context = original.apply(this, args);
+      if (args[0] === 'webgl2' && context && !contexts.includes(context as WebGL2RenderingContext)) contexts.push(context as WebGL2RenderingContext);
+      return context;
+    };
+    (window as unknown as { kept: WebGL2RenderingContext[] }).kept = contexts;
+  });
+}
+
+/** The drawing-buffer size of the live shared contexts (the probe's released one left out). */
+const sharedSizes = (page: Page) =>
+  page.evaluate(() => (window as unknown as { kept: WebGL2RenderingContext[] }).kept.filter((gl) => !gl.isContextLost()).map((gl) => [gl.canvas.width, gl.canvas.height]));
+
+test('a devicePixelRatio change alone redraws every canvas at the new ratio', async ({ page }) => {
+  await openHarness(page);
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { controls: false } }]);
+  await waitReady(page, 'a');
+  const before = await readViewportPixels(page, 'phong', '#a');
+  // A window moved to a screen of twice the density (Chromium's emulation re-evaluates media queries when the window's
+  // metrics change, so the height moves by one pixel too; the figure's own size does not change, so no element is
+  // resized and only the ratio's media query can tell).
+  const session = await page.context().newCDPSession(page);
+  await session.send('Emulation.setDeviceMetricsOverride', { width: 1280, height: 801, deviceScaleFactor: 2, mobile: false });
+  await expect.poll(() => page.evaluate(() => window.devicePixelRatio)).toBe(2);
+  await expect.poll(async () => (await readViewportPixels(page, 'phong', '#a')).width).toBe(2 * before.width);
+  await waitReady(page, 'a');
+  const widths = await page.locator('#a [data-shading] canvas').evaluateAll((canvases) => canvases.map((c) => (c as HTMLCanvasElement).width));
+  expect(widths).toEqual([2 * before.width, 2 * before.width, 2 * before.width]);
+});
+
+test('the shared drawing buffer shrinks when the large figure leaves', async ({ page }) => {
+  await keepContexts(page);
+  await openHarness(page);
+  await renderInstances(page, [
+    { id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } },
+    { id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } },
+  ]);
+  await waitReady(page, 'big');
+  await waitReady(page, 'small');
+  const [[bigWidth]] = (await sharedSizes(page)) as [[number, number]];
+  const small = await readViewportPixels(page, 'flat', '#small');
+  expect(bigWidth).toBeGreaterThan(small.width * 2);
+  await renderInstances(page, [{ id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } }]);
+  await waitReady(page, 'small');
+  await expect.poll(async () => (await sharedSizes(page))[0]).toEqual([small.width, small.height]);
+});
+
+test('views moved to the other context by an antialias toggle keep drawing every change', async ({ page }) => {
+  await openHarness(page);
+  const props = { controls: false, antialias: true, light: { position: [3, 4, 5] } };
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props }]);
+  await waitReady(page, 'a');
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { ...props, antialias: false } }]);
+  await waitReady(page, 'a');
+  const before = await Promise.all((['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')));
+  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { ...props, antialias: false, light: { position: [-4, 1, 3] } } }]);
+  await waitReady(page, 'a');
+  const after = await Promise.all((['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')));
+  // The canvases themselves, not a fresh capture: each shows the new light.
+  const shown = await page.locator('#a [data-shading] canvas').evaluateAll((canvases) =>
+    canvases.map((c) => {
+      const canvas = c as HTMLCanvasElement;
+      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      let sum = 0;
+      for (let i = 0; i < data.length; i += 4) sum += data[i]!;
+      return sum;
+    }),
+  );
+  for (const [i, model] of (['flat', 'gouraud', 'phong'] as const).entries()) {
+    expect(Buffer.compare(Buffer.from(after[i]!.data), Buffer.from(before[i]!.data)), `${model} drew the new light`).not.toBe(0);
+    const expected = after[i]!.data.reduce((sum, value, index) => (index % 4 === 0 ? sum + value : sum), 0);
+    expect(shown[i], `${model}'s canvas shows what it draws`).toBe(expected);
+  }
+});
