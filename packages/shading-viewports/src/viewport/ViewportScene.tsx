@@ -9,7 +9,7 @@ import { captureViewport, fitCamera } from './captureViewport';
 import { failedProgramOf, shaderFailure } from './shaderFailure';
 import { contextLost, drawView, requestFrame } from './sharedRenderer';
 import type { ViewTarget } from './ViewTarget';
-import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
+import { answerCaptures } from './answerCaptures';
 import { studentMaterials } from './effects/materialEffect';
 import type { ViewParts } from './effects/ViewEffect';
 import { applyViewEffects } from './effects/viewEffects';
@@ -138,22 +138,7 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
       gl.setClearColor(view.clearColor, 1);
       return captureViewport(gl, scene, camera, uniforms, target, scale);
     };
-    const canvas = target.canvas;
-    const answer = (event: Event) => {
-      const request = (event as CustomEvent<CaptureRequest>).detail;
-      try {
-        const { width, height, data } = capture(1);
-        request.result = { width, height, data };
-      } catch (error) {
-        request.result = (error as Error).message;
-      }
-    };
-    canvas.addEventListener(CAPTURE_EVENT, answer);
-    const unregister = store.registerCapture(slot, capture);
-    return () => {
-      canvas.removeEventListener(CAPTURE_EVENT, answer);
-      unregister();
-    };
+    return answerCaptures(target.canvas, store, slot, capture);
   }, [store, slot, gl, scene, camera, uniforms, target, view]);
 
   // Priority 1 takes over rendering: each frame of the shared renderer, the views that are out of date and on screen

@@ -1,4 +1,4 @@
-import { CAPTURE_EVENT, type CaptureRequest } from '../../core/captureEvent';
+import { answerCaptures } from '../answerCaptures';
 import { renderReferenceFrame } from '../../reference/renderReferenceFrame';
 import type { ReferenceOptions } from '../../reference/referenceTypes';
 import type { ShadingModel } from '../../models/shadingModels';
@@ -108,17 +108,7 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     else for (let i = 0; i < width * height; i++) data.set([...state.background.map((c) => Math.round(c * 255)), 255], 4 * i);
     return { width, height, data, pixelRatio: target.pixelRatio * scale };
   };
-  const answer = (event: Event) => {
-    const request = (event as CustomEvent<CaptureRequest>).detail;
-    try {
-      const { width, height, data } = capture(1);
-      request.result = { width, height, data };
-    } catch (error) {
-      request.result = (error as Error).message;
-    }
-  };
-  target.canvas.addEventListener(CAPTURE_EVENT, answer);
-  const unregister = store.registerCapture(slot, capture);
+  const stopCaptures = answerCaptures(target.canvas, store, slot, capture);
   const detach = target.attach(request);
   const unsubscribe = store.subscribe((state, previous) => {
     if (state.version === previous.version) return;
@@ -129,8 +119,7 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
   });
   return () => {
     window.clearTimeout(stillTimer);
-    target.canvas.removeEventListener(CAPTURE_EVENT, answer);
-    unregister();
+    stopCaptures();
     unsubscribe();
     detach();
   };
