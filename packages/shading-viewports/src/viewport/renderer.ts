@@ -4,4 +4,3 @@
  */
 export { addSharedView } from './sharedRenderer';
 export { ViewportScene } from './ViewportScene';
-export { probeWebGL } from './probeWebGL';

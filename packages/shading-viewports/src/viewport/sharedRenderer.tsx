@@ -128,18 +128,21 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     return existing;
   }
   const canvas = document.createElement('canvas');
-  // r3f makes a THREE.Clock for each root, which three reports as deprecated; the package's roots say nothing.
+  // r3f makes a THREE.Clock for each root, which three reports as deprecated, and three reports a context it cannot
+  // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
   const previous = getConsoleFunction();
   setConsoleFunction((kind, message, ...rest) => {
-    if (/^THREE\.Clock:/.test(message)) return;
+    if (/^THREE\.(Clock:|WebGLRenderer: (.*Error creating WebGL context|A WebGL context could not be created))/.test(message)) return;
     if (previous) previous(kind, message, ...rest);
     else console[kind](message, ...rest);
   });
+  const quiet = () => setConsoleFunction(previous as Parameters<typeof setConsoleFunction>[0]);
   let root: ReconcilerRoot<HTMLCanvasElement>;
   try {
     root = createRoot(canvas);
-  } finally {
-    setConsoleFunction(previous as Parameters<typeof setConsoleFunction>[0]);
+  } catch (error) {
+    quiet();
+    throw error;
   }
   const context: SharedContext = { antialias, canvas, root, views: new Map(), list: [], listeners: new Set(), gl: null, closeTimer: 0 };
   contexts.set(antialias, context);
@@ -173,7 +176,10 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
   } catch (error) {
     configured = Promise.reject(error);
   }
-  configured.then(() => root.render(<SharedViews context={context} />)).catch(fail);
+  configured
+    .finally(quiet)
+    .then(() => root.render(<SharedViews context={context} />))
+    .catch(fail);
   return context;
 }
 

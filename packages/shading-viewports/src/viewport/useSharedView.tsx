@@ -35,14 +35,13 @@ export interface SharedViewOptions {
 export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu }: SharedViewOptions): string | null {
   // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
-  const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded?.probeWebGL() ? renderer.loaded : null);
+  const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded);
   const [drawingFailed, setDrawingFailed] = useState<string | null>(null);
   useLayoutEffect(() => {
     if (drawing || cpu) return;
     let mounted = true;
     renderer.load().then(
-      // Without WebGL the probe turns the page to drawing on the CPU (the cpu flag), and no view joins the renderer.
-      (module) => mounted && module.probeWebGL() && setDrawing(module),
+      (module) => mounted && setDrawing(module),
       (error: unknown) => {
         // A chunk that cannot be fetched (offline, a server that does not serve it): said where the picture would be.
         const message = `shading-viewports could not load its renderer: ${error instanceof Error ? error.message : String(error)}`;

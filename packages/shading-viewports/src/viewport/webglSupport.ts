@@ -1,7 +1,7 @@
 import type { WebGLUnavailableError } from './WebGLUnavailableError';
 
-// Part of the main chunk, and small: the failure itself is found and made by the renderer's chunk (probeWebGL), so a
-// page with WebGL loads nothing more for it.
+// Part of the main chunk, and small: the failure itself is found by the renderer's chunk, when a context cannot be made
+// (no WebGL, or none left after a loss), so a page with WebGL loads nothing more for it and makes no extra context.
 let failure: WebGLUnavailableError | null = null;
 const listeners = new Set<() => void>();
 
