@@ -4,6 +4,7 @@ import type { ColorInput } from '../core/parseColor';
 import type { MaterialInput, NormalMatrixMode } from '../props/resolveProps';
 import type { RotationInput } from '../props/viewportProps';
 import type { ShadingModel } from '../models/shadingModels';
+import type { ReferenceShader } from '../models/ReferenceShader';
 
 export type { NormalMatrixMode };
 
@@ -43,6 +44,10 @@ export interface ReferenceOptions {
    * point; default: 4 (SwiftShader's, the browser of the package's suite and grading CLI; most GPUs use 8), 0: exact.
    */
   subpixelBits?: number;
+  /** Draws with this shader in place of the model's own (a variant, e.g. a catalogued mistake of the grading diagnosis), default: the registry entry's. */
+  shader?: ReferenceShader;
+  /** `'view'`: `light.position`, in world space, is brought to eye space by the view matrix; `'none'`: it is used as eye-space coordinates as it is (the mistake of a program that lights with the world-space position), default: `'view'`. */
+  lightTransform?: 'view' | 'none';
   /** Image width in pixels. Required. */
   width: number;
   /** Image height in pixels. Required. */

@@ -34,7 +34,7 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     throw new TypeError(`renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`);
   }
   if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be one of ${MODEL_LIST}, got ${describe(model)}`);
-  const shader = REFERENCE_SHADERS[model];
+  const shader = options.shader ?? REFERENCE_SHADERS[model];
   const scene = referenceInputs(model, options);
 
   // The geometry the component would draw: the same loader step, so a mesh without normals gets the very normals the
@@ -54,7 +54,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     aspect: width / height,
     normalMatrix: scene.normalMatrix,
   });
-  const lightEye = new Vector3(...scene.lightPosition).applyMatrix4(matrices.view);
+  const lightEye = new Vector3(...scene.lightPosition);
+  if (options.lightTransform !== 'none') lightEye.applyMatrix4(matrices.view);
   const uniforms: ReferenceUniforms = {
     material: scene.material,
     lightColor: scene.lightColor,
