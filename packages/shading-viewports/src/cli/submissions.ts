@@ -1,15 +1,13 @@
-import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, lstatSync, readdirSync, statSync } from 'node:fs';
 import { basename, join, resolve } from 'node:path';
 import type { ShadingModel } from '../models/shadingModels';
 import type { StudentProgram } from '../programs/studentShaders';
 import { UsageError, checkBindingsInput, mergeBindings, type GradingConfig } from './gradingConfig';
+import { readSubmissionFile } from './readSubmissionFile';
 
-/** Why a model of a submission cannot be graded, as results.json reports it. */
-export interface ModelError {
-  code: string;
-  message: string;
-  log: string;
-}
+import type { ModelError } from './ModelError';
+
+export type { ModelError };
 
 /** One student's folder, read: each model's program, or why it has none. */
 export interface Submission {
@@ -66,32 +64,55 @@ export function parseShard(text: string | undefined): { index: number; count: nu
   return { index, count };
 }
 
-/** Reads one submission folder: each configured model's two files and the bindings (the config's, its own bindings.json over them). */
+/**
+ * Reads one submission folder: each configured model's two files and the bindings (the config's, its own bindings.json
+ * over them). What cannot be read safely is a coded error for the models it concerns (`EMPTY_FOLDER`,
+ * `OUTSIDE_FOLDER`, `FILE_TOO_LARGE`, `NOT_UTF8`, `BINDINGS_INVALID`, `MISSING_FILES`), never a crash or a file's text.
+ */
 export function readSubmission(directory: string, config: GradingConfig): Submission {
   const name = basename(directory);
   const submission: Submission = { name, directory, programs: {}, errors: {} };
+  const models = Object.keys(config.models) as ShadingModel[];
+  const failAll = (error: ModelError) => {
+    for (const model of models) submission.errors[model] = error;
+    return submission;
+  };
+  if (readdirSync(directory).filter((entry) => !entry.startsWith('.')).length === 0) {
+    return failAll({ code: 'EMPTY_FOLDER', message: `${name} is an empty folder: nothing was handed in`, log: '' });
+  }
   let bindings = config.bindings;
-  const ownFile = join(directory, 'bindings.json');
-  if (existsSync(ownFile)) {
+  if (existsSync(join(directory, 'bindings.json')) || isLink(join(directory, 'bindings.json'))) {
+    const text = readSubmissionFile(directory, 'bindings.json');
+    if (typeof text !== 'string') return failAll(text.code === 'MISSING_FILES' ? { ...text, code: 'BINDINGS_INVALID' } : text);
     try {
-      bindings = mergeBindings(config.bindings, checkBindingsInput(`${name}/bindings.json`, JSON.parse(readFileSync(ownFile, 'utf8'))));
+      bindings = mergeBindings(config.bindings, checkBindingsInput(`${name}/bindings.json`, JSON.parse(text)));
     } catch (error) {
-      const message = error instanceof SyntaxError ? `${name}/bindings.json is not valid JSON: ${error.message}` : (error as Error).message;
-      for (const model of Object.keys(config.models) as ShadingModel[]) submission.errors[model] = { code: 'BINDINGS_INVALID', message, log: '' };
-      return submission;
+      // The sentence names the file, never its text: a student may have linked it to any file of the machine.
+      const message = error instanceof SyntaxError ? `${name}/bindings.json is not valid JSON` : (error as Error).message;
+      return failAll({ code: 'BINDINGS_INVALID', message, log: '' });
     }
   }
   for (const [model, files] of Object.entries(config.models) as [ShadingModel, { vertex: string; fragment: string }][]) {
-    const missing = [files.vertex, files.fragment].filter((file) => !existsSync(join(directory, file)));
+    const missing = [files.vertex, files.fragment].filter((file) => !existsSync(join(directory, file)) && !isLink(join(directory, file)));
     if (missing.length > 0) {
       submission.errors[model] = { code: 'MISSING_FILES', message: `${name} has no ${missing.join(' and no ')}: the ${model} model is not graded`, log: '' };
       continue;
     }
-    submission.programs[model] = {
-      vertexShader: readFileSync(join(directory, files.vertex), 'utf8'),
-      fragmentShader: readFileSync(join(directory, files.fragment), 'utf8'),
-      bindings,
-    };
+    const vertexShader = readSubmissionFile(directory, files.vertex);
+    const fragmentShader = readSubmissionFile(directory, files.fragment);
+    if (typeof vertexShader !== 'string' || typeof fragmentShader !== 'string') {
+      submission.errors[model] = typeof vertexShader !== 'string' ? vertexShader : (fragmentShader as ModelError);
+      continue;
+    }
+    submission.programs[model] = { vertexShader, fragmentShader, bindings };
   }
   return submission;
+}
+
+function isLink(path: string): boolean {
+  try {
+    return lstatSync(path).isSymbolicLink();
+  } catch {
+    return false;
+  }
 }
