@@ -31,6 +31,10 @@ export interface GradingScene {
   scale?: unknown;
   normalMatrix?: unknown;
   background?: unknown;
+  /** This scene's points in every model, or per model; default: a share of the model's points. */
+  points?: number | Partial<Record<ShadingModel, number>>;
+  /** Graded, but its result shown to students only after the due date (where the system can). */
+  hidden: boolean;
 }
 
 /** The limits of the comparison (those of compareWithReference). */
@@ -50,11 +54,19 @@ export interface GradingConfig {
   scenes: GradingScene[];
   tolerances: Tolerances;
   devicePixelRatio: number;
+  /** Each model's points, shared by the scenes that give none of their own; default: 1 per scene. */
+  points: Partial<Record<ShadingModel, number>>;
+  /** `'pass'`: a scene earns its points when it passes; `'graded'`: a failing one a share that falls with the mean error. */
+  scoring: 'pass' | 'graded';
+  /** Seconds one submission may take, all its models and scenes (an endless loop ends there). */
+  timeLimit: number;
+  /** A JS module of the course's own catalogued mistakes (its default export, an array), absolute; or null. */
+  mistakes: string | null;
 }
 
 const DEFAULT_TOLERANCES: Tolerances = { tolerance: 2, maxMeanError: 1, maxOffFraction: 0.005, minComparedFraction: 0.04 };
-const SCENE_KEYS = ['name', 'mesh', 'width', 'height', 'light', 'material', 'rotation', 'zoom', 'scale', 'normalMatrix', 'background'];
-const TOP_KEYS = ['models', 'bindings', 'scenes', 'tolerances', 'devicePixelRatio'];
+const SCENE_KEYS = ['name', 'mesh', 'width', 'height', 'light', 'material', 'rotation', 'zoom', 'scale', 'normalMatrix', 'background', 'points', 'hidden'];
+const TOP_KEYS = ['models', 'bindings', 'scenes', 'tolerances', 'devicePixelRatio', 'points', 'scoring', 'timeLimit', 'mistakes'];
 
 function positive(value: unknown): value is number {
   return typeof value === 'number' && Number.isFinite(value) && value > 0;
@@ -85,7 +97,9 @@ function checkScene(input: unknown, index: number, resolvePath: (file: string) =
   const { errors } = resolveProps({ light: input.light, material: input.material, rotation: input.rotation, zoom: input.zoom, scale: input.scale, normalMatrix: input.normalMatrix, background: input.background });
   if (errors.length > 0) throw new UsageError(`${where}: ${errors.join('; ')}`);
   const name = typeof input.name === 'string' && input.name !== '' ? input.name : `scene ${index + 1}`;
-  const scene: GradingScene = { name, mesh: isPrimitiveName(mesh) ? mesh : resolvePath(mesh), width, height };
+  if (input.hidden !== undefined && typeof input.hidden !== 'boolean') throw new UsageError(`${where}.hidden must be true or false, got ${describe(input.hidden)}`);
+  const scene: GradingScene = { name, mesh: isPrimitiveName(mesh) ? mesh : resolvePath(mesh), width, height, hidden: input.hidden === true };
+  if (input.points !== undefined) scene.points = typeof input.points === 'number' && input.points >= 0 ? input.points : checkPoints(`${where}.points`, input.points);
   for (const key of ['light', 'material', 'rotation', 'zoom', 'scale', 'normalMatrix', 'background'] as const) {
     if (input[key] !== undefined) scene[key] = input[key];
   }
@@ -132,7 +146,25 @@ export function checkGradingConfig(input: unknown, directory: string, resolvePat
   }
   const devicePixelRatio = input.devicePixelRatio ?? 1;
   if (!positive(devicePixelRatio)) throw new UsageError(`devicePixelRatio must be a positive number, got ${describe(devicePixelRatio)}`);
-  return { directory, models, bindings, scenes, tolerances, devicePixelRatio };
+  const points = input.points === undefined ? {} : checkPoints('points', input.points);
+  const scoring = input.scoring ?? 'pass';
+  if (scoring !== 'pass' && scoring !== 'graded') throw new UsageError(`scoring must be "pass" or "graded", got ${describe(scoring)}`);
+  const timeLimit = input.timeLimit ?? 60;
+  if (!positive(timeLimit)) throw new UsageError(`timeLimit must be a positive number of seconds, got ${describe(timeLimit)}`);
+  if (input.mistakes !== undefined && (typeof input.mistakes !== 'string' || input.mistakes === '')) throw new UsageError(`mistakes must be the file of a JS module relative to the config, got ${describe(input.mistakes)}`);
+  const mistakes = typeof input.mistakes === 'string' ? resolvePath(input.mistakes) : null;
+  return { directory, models, bindings, scenes, tolerances, devicePixelRatio, points, scoring, timeLimit, mistakes };
+}
+
+function checkPoints(where: string, input: unknown): Partial<Record<ShadingModel, number>> {
+  if (!isRecord(input)) throw new UsageError(`${where} must be points per model such as { "phong": 10 }, got ${describe(input)}`);
+  const points: Partial<Record<ShadingModel, number>> = {};
+  for (const [model, value] of Object.entries(input)) {
+    if (!isShadingModel(model)) throw new UsageError(`${where}: unknown shading model ${describe(model)}; use ${SHADING_MODELS.join(', ')}`);
+    if (typeof value !== 'number' || !Number.isFinite(value) || value < 0) throw new UsageError(`${where}.${model} must be a number of 0 or more, got ${describe(value)}`);
+    points[model] = value;
+  }
+  return points;
 }
 
 /** A config's bindings with a submission's own (its bindings.json) over them, name by name. */

@@ -15,6 +15,24 @@ export interface SceneResult {
   height: number;
   /** The PNGs, relative to the folder of results.json. */
   pictures: { submission: string; reference: string; difference: string } | null;
+  /** The points it earned, and could have earned. */
+  points: number;
+  maxPoints: number;
+  /** Shown to students only after the due date. */
+  hidden: boolean;
+  /** For a failing scene, the catalogued mistake the picture clearly matches (with its picture), else null. */
+  diagnosis: SceneDiagnosis | null;
+}
+
+/** A catalogued mistake a failing scene's picture matches (see src/diagnosis/). */
+export interface SceneDiagnosis {
+  mistake: string;
+  description: string;
+  /** Mean error from the mistake's picture, and from the correct one, in 8-bit levels. */
+  mistakeMean: number;
+  correctMean: number;
+  /** The mistake's picture, relative to the folder of results.json. */
+  picture: string;
 }
 
 /** One model of one submission. */
@@ -22,6 +40,8 @@ export interface ModelResult {
   passed: boolean;
   error: ModelError | null;
   scenes: SceneResult[];
+  points: number;
+  maxPoints: number;
 }
 
 /** One submission. */
@@ -30,6 +50,9 @@ export interface SubmissionResult {
   passed: boolean;
   /** Seconds this submission took to grade (all its models and scenes). */
   seconds: number;
+  /** The points of every model and scene, earned and possible. */
+  score: number;
+  maxScore: number;
   models: Record<string, ModelResult>;
 }
 

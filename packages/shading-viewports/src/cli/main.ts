@@ -4,12 +4,14 @@ import { UsageError } from './gradingConfig';
 import { mergeResults } from './mergeResults';
 
 const HELP = `Usage:
-  shading-viewports grade <submission folders…> --config <grading.json> --out <dir> [--shard i/n]
+  shading-viewports grade <submission folders…> --config <grading.json> --out <dir> [--shard i/n] [--jobs N]
+                         [--format gradescope|prairielearn|github-classroom[=<file>]]…
   shading-viewports merge <shard --out folders…> --out <dir>
 
 grade   renders each submission's programs through <shading-viewports> in headless Chromium and compares them with the
         reference renderer, scene by scene; writes results.json, report.html, junit.xml and pictures/ into --out.
-        A folder argument is one submission, or a folder of submission folders.
+        A folder argument is one submission, or a folder of submission folders. --jobs N grades N at once;
+        --format writes each system's own file too (=<file> for a run of one submission).
 merge   joins the --out folders of the shards of one class into one results.json, report.html and junit.xml.
 
 Exit code: 0 when every submission passed, 1 when one did not, 2 for a usage or config error.
@@ -26,17 +28,18 @@ export async function main(argv: readonly string[]): Promise<number> {
     const { values, positionals } = parseArgs({
       args: [...rest],
       allowPositionals: true,
-      options: { config: { type: 'string' }, out: { type: 'string' }, shard: { type: 'string' } },
+      options: { config: { type: 'string' }, out: { type: 'string' }, shard: { type: 'string' }, jobs: { type: 'string' }, format: { type: 'string', multiple: true } },
     });
     if (!values.out) throw new UsageError(`${command} needs --out <dir>`);
     if (command === 'grade') {
       if (!values.config) throw new UsageError('grade needs --config <grading.json>');
       if (positionals.length === 0) throw new UsageError('grade needs at least one submission folder (or a folder of them)');
-      const results = await grade({ folders: positionals, config: values.config, out: values.out, ...(values.shard ? { shard: values.shard } : {}) });
+      const jobs = values.jobs === undefined ? 1 : Number(values.jobs);
+      const results = await grade({ folders: positionals, config: values.config, out: values.out, jobs, formats: values.format ?? [], ...(values.shard ? { shard: values.shard } : {}) });
       return results.passed ? 0 : 1;
     }
     if (command === 'merge') {
-      if (values.config || values.shard) throw new UsageError('merge takes only the shards\' folders and --out');
+      if (values.config || values.shard || values.jobs || values.format) throw new UsageError('merge takes only the shards\' folders and --out');
       const merged = mergeResults(positionals, values.out);
       const passed = merged.submissions.filter((s) => s.passed).length;
       console.log(`${passed} of ${merged.submissions.length} submissions passed (merged from ${positionals.length} shards) → ${values.out}`);

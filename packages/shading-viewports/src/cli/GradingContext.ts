@@ -1,0 +1,13 @@
+import type { Mistake } from '../diagnosis/Mistake';
+import type { GradingConfig, GradingScene } from './gradingConfig';
+import type { ReferenceCache } from './referenceCache';
+
+/** What grading one submission needs besides the submission: the class's config, references, mistakes and folder. */
+export interface GradingContext {
+  config: GradingConfig;
+  references: ReferenceCache;
+  catalogue: readonly Mistake[];
+  /** The URL (or built-in name) the page loads scene `i`'s mesh from. */
+  meshOf: (i: number, scene: GradingScene) => string;
+  out: string;
+}

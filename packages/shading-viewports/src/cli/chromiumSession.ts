@@ -1,0 +1,62 @@
+import type { BrowserLike, PageOfCli } from './launchChromium';
+import { launchChromium } from './launchChromium';
+
+/** A page of the grading browser with the browser generation it belongs to. */
+interface SessionPage {
+  page: PageOfCli;
+  generation: number;
+  close(): Promise<void>;
+}
+
+/** One Chromium for the class, restarted when a submission hangs it: pages are opened in the current one. */
+export interface ChromiumSession {
+  executable: string;
+  /** Bumped at every restart: a page of an older generation is gone. */
+  readonly generation: number;
+  /** A new page (in a context of its own) of the current browser, set up by `prepare`. */
+  newPage(): Promise<SessionPage>;
+  /** Closes the browser of `generation` (unless already restarted) and starts another. */
+  restart(generation: number): Promise<void>;
+  close(): Promise<void>;
+}
+
+/** Within `ms`, or gives up waiting (a browser hung in a draw call may never answer its close). */
+async function within(promise: Promise<unknown>, ms: number): Promise<void> {
+  let timer: NodeJS.Timeout | undefined;
+  await Promise.race([promise.catch(() => undefined), new Promise((done) => (timer = setTimeout(done, ms)))]);
+  clearTimeout(timer);
+}
+
+/** Starts Chromium; each page gets `viewport` and `deviceScaleFactor` and is set up by `prepare` (the grading page). */
+export async function startChromiumSession(
+  context: { viewport: { width: number; height: number }; deviceScaleFactor: number },
+  prepare: (page: PageOfCli) => Promise<void>,
+): Promise<ChromiumSession> {
+  const first = await launchChromium();
+  let browser: Promise<BrowserLike> = Promise.resolve(first.browser);
+  let generation = 0;
+  return {
+    executable: first.executable,
+    get generation() {
+      return generation;
+    },
+    async newPage() {
+      const born = generation;
+      const context_ = await (await browser).newContext(context);
+      const page = await context_.newPage();
+      await prepare(page);
+      return { page, generation: born, close: () => within(context_.close(), 5000) };
+    },
+    async restart(from) {
+      if (from !== generation) return;
+      generation++;
+      const old = browser;
+      browser = launchChromium().then((launched) => launched.browser);
+      await within(old.then((b) => b.close()), 10_000);
+      await browser;
+    },
+    async close() {
+      await within(browser.then((b) => b.close()), 10_000);
+    },
+  };
+}

@@ -1,0 +1,63 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join, posix } from 'node:path';
+import type { BufferGeometry } from 'three';
+import type { Mistake } from '../diagnosis/Mistake';
+import type { ShadingModel } from '../models/shadingModels';
+import { renderReferenceFrame } from '../reference/renderReferenceFrame';
+import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
+import { encodePng } from './encodePng';
+import type { GradingConfig, GradingScene } from './gradingConfig';
+
+/** The reference pictures of a class, each drawn once and written once as a PNG: the correct ones and the mistakes'. */
+export interface ReferenceCache {
+  /** The correct frame of scene `i` in `model` at the canvas's size, and its PNG's path in the results folder. */
+  correct(i: number, model: ShadingModel, width: number, height: number): { frame: ReferenceFrame; file: string };
+  /** A `render` for `diagnose` in scene `i`: the correct frame or a mistake's, cached. */
+  renderer(i: number): (options: ReferenceOptions, mistake: Mistake | null) => ReferenceFrame;
+  /** The PNG of a mistake's frame (written on first use), relative to the results folder. */
+  mistakeFile(i: number, model: ShadingModel, mistake: Mistake, frame: ReferenceFrame): string;
+  /** The scene's options for the reference, less model and size. */
+  sceneOptions(i: number): Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+}
+
+/** The class's reference cache, writing its PNGs under `out`/pictures/. */
+export function createReferenceCache(config: GradingConfig, geometries: readonly BufferGeometry[], out: string): ReferenceCache {
+  const frames = new Map<string, ReferenceFrame>();
+  const written = new Set<string>();
+  const sceneOptions = (i: number): Omit<ReferenceOptions, 'model' | 'width' | 'height'> => {
+    const { light, material, rotation, zoom, scale, normalMatrix, background } = config.scenes[i] as GradingScene;
+    // Checked by the component's own validation when the config was read.
+    return { geometry: geometries[i] as BufferGeometry, light, material, rotation, zoom, scale, normalMatrix, background } as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+  };
+  const key = (i: number, model: string, width: number, height: number, mistake: Mistake | null) => `${i}-${model}-${width}x${height}${mistake ? `-${mistake.id.replace(/[^\w.-]+/g, '_')}` : ''}`;
+  const frameOf = (i: number, options: ReferenceOptions, mistake: Mistake | null) => {
+    const name = key(i, options.model, options.width, options.height, mistake);
+    let frame = frames.get(name);
+    if (!frame) {
+      frame = renderReferenceFrame(options);
+      frames.set(name, frame);
+    }
+    return frame;
+  };
+  const writeOnce = (file: string, frame: ReferenceFrame) => {
+    if (written.has(file)) return;
+    mkdirSync(join(out, posix.dirname(file)), { recursive: true });
+    writeFileSync(join(out, file), encodePng(frame.width, frame.height, frame.pixels));
+    written.add(file);
+  };
+  return {
+    sceneOptions,
+    correct(i, model, width, height) {
+      const frame = frameOf(i, { ...sceneOptions(i), model, width, height }, null);
+      const file = posix.join('pictures', 'reference', `${key(i, model, width, height, null)}.png`);
+      writeOnce(file, frame);
+      return { frame, file };
+    },
+    renderer: (i) => (options, mistake) => frameOf(i, options, mistake),
+    mistakeFile(i, model, mistake, frame) {
+      const file = posix.join('pictures', 'mistakes', `${key(i, model, frame.width, frame.height, mistake)}.png`);
+      writeOnce(file, frame);
+      return file;
+    },
+  };
+}
