@@ -9,13 +9,15 @@ import { mistakeOptions } from './mistakeOptions';
 
 /** A mistake is named only when its picture is at most this share of the correct shading's distance… */
 const CLEARLY = 0.5;
-/** …and at least this many levels closer than the correct shading and than every other mistake. */
+/** …and at least this many levels closer than the correct shading and than every other mistake… */
 const MARGIN = 1;
+/** …and within this many levels of the picture (a far picture that happens to be nearer one mistake matches none). */
+const MATCH = 3;
 
 /**
  * Which catalogued mistake `picture` (a viewport's pixels, `width × height`) matches, when it matches it clearly
  * better than the correct shading of the same scene and than every other mistake: its mean error at most half the
- * correct one's and at least 1 level below it and below the next closest mistake's. Null when none is clearly closer
+ * correct one's, at least 1 level below it and below the next closest mistake's, and at most 3 levels. Null when none is clearly closer
  * (two mistakes that draw nearly the same picture in this scene name neither). `scene` is the reference renderer's
  * options less model and size. Runs in Node and in a browser.
  */
@@ -33,7 +35,7 @@ export function diagnose(picture: PixelsLike, scene: Omit<ReferenceOptions, 'mod
     found.push({ mistake, mistakeMean: distance(frame), correctMean, frame });
   }
   const [best, next] = found.sort((a, b) => a.mistakeMean - b.mistakeMean);
-  if (!best || best.mistakeMean > CLEARLY * correctMean || correctMean - best.mistakeMean < MARGIN) return null;
+  if (!best || best.mistakeMean > MATCH || best.mistakeMean > CLEARLY * correctMean || correctMean - best.mistakeMean < MARGIN) return null;
   if (next && next.mistakeMean - best.mistakeMean < MARGIN) return null;
   return best;
 }
