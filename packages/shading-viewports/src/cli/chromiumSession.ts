@@ -35,6 +35,7 @@ export async function startChromiumSession(
   const first = await launchChromium();
   let browser: Promise<BrowserLike> = Promise.resolve(first.browser);
   let generation = 0;
+  const closing: Promise<void>[] = [];
   return {
     executable: first.executable,
     get generation() {
@@ -52,11 +53,13 @@ export async function startChromiumSession(
       generation++;
       const old = browser;
       browser = launchChromium().then((launched) => launched.browser);
-      await within(old.then((b) => b.close()), 10_000);
+      // The hung browser closes in the background (it may take seconds); the class goes on in the new one.
+      closing.push(within(old.then((b) => b.close()), 20_000));
       await browser;
     },
     async close() {
-      await within(browser.then((b) => b.close()), 10_000);
+      closing.push(within(browser.then((b) => b.close()), 20_000));
+      await Promise.all(closing);
     },
   };
 }

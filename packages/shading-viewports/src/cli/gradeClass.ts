@@ -30,37 +30,39 @@ function failed(submission: Submission, context: GradingContext, error: ModelErr
 
 /**
  * Grades the class, `jobs` submissions at once (each on its own page of one browser), results in the folders' order.
- * A submission that runs past the time limit is a `TIME_LIMIT` error and the browser is restarted; a submission whose
- * page went with a restart it did not cause is graded again; one whose page fails otherwise is a `GRADING_FAILED` error.
+ * A submission that runs past the time limit hangs the whole browser (its GPU process is shared): the browser is
+ * restarted, and that submission and every other one in flight then are graded again afterwards, one at a time, where
+ * running past the limit is a `TIME_LIMIT` error for that one alone. A page failing otherwise is `GRADING_FAILED`.
  */
 export async function gradeClass(folders: readonly string[], jobs: number, session: ChromiumSession, context: GradingContext, done: (result: SubmissionResult) => void): Promise<SubmissionResult[]> {
   const results: SubmissionResult[] = new Array(folders.length);
-  let next = 0;
+  const suspects: number[] = [];
   const limit = context.config.timeLimit * 1000;
-  const worker = async () => {
+  const run = async (queue: number[], alone: boolean) => {
     let current = await session.newPage();
-    while (next < folders.length) {
-      const index = next++;
+    for (let index = queue.shift(); index !== undefined; index = queue.shift()) {
       const submission = readSubmission(folders[index] as string, context.config);
-      let result: SubmissionResult | null = null;
-      for (let attempt = 0; result === null; attempt++) {
-        if (current.generation !== session.generation) current = await session.newPage();
-        const started = performance.now();
-        const seconds = () => (performance.now() - started) / 1000;
-        try {
-          result = await limited(gradeSubmission(current.page, submission, context), limit);
-        } catch (error) {
-          if (error instanceof TimeLimit) {
-            const message = `${submission.name} ran past the time limit of ${context.config.timeLimit} s (a shader that loops forever or runs too long); it is not graded`;
-            result = failed(submission, context, { code: 'TIME_LIMIT', message, log: '' }, seconds());
-            await session.restart(current.generation);
-          } else if (current.generation !== session.generation && attempt === 0) {
-            continue; // its page went with another submission's restart: grade it again on a new one
-          } else {
-            result = failed(submission, context, { code: 'GRADING_FAILED', message: `${submission.name} could not be graded: ${(error as Error).message.split('\n')[0]}`, log: '' }, seconds());
-            await current.close();
-            current = await session.newPage();
-          }
+      if (current.generation !== session.generation) current = await session.newPage();
+      const started = performance.now();
+      const seconds = () => (performance.now() - started) / 1000;
+      let result: SubmissionResult;
+      try {
+        result = await limited(gradeSubmission(current.page, submission, context), limit);
+      } catch (error) {
+        const hung = error instanceof TimeLimit;
+        const spent = seconds();
+        if (hung) await session.restart(current.generation);
+        if (!alone && (hung || current.generation !== session.generation)) {
+          suspects.push(index); // graded again alone: it hung the browser, or the browser went while it was drawn
+          continue;
+        }
+        const message = hung
+          ? `${submission.name} ran past the time limit of ${context.config.timeLimit} s (a shader that loops forever or runs too long); it is not graded`
+          : `${submission.name} could not be graded: ${(error as Error).message.split('\n')[0]}`;
+        result = failed(submission, context, { code: hung ? 'TIME_LIMIT' : 'GRADING_FAILED', message, log: '' }, spent);
+        if (!hung) {
+          await current.close();
+          current = await session.newPage();
         }
       }
       results[index] = result;
@@ -68,6 +70,9 @@ export async function gradeClass(folders: readonly string[], jobs: number, sessi
     }
     await current.close();
   };
-  await Promise.all(Array.from({ length: Math.min(jobs, Math.max(1, folders.length)) }, worker));
+  const queue = folders.map((_, i) => i);
+  const workers = Math.min(jobs, Math.max(1, folders.length));
+  await Promise.all(Array.from({ length: workers }, () => run(queue, workers === 1)));
+  if (suspects.length > 0) await run(suspects.sort((a, b) => a - b), true);
   return results;
 }
