@@ -19,7 +19,8 @@ export interface Submission {
 
 /**
  * The submission folders among the arguments: each argument is a submission (it holds a model's files) or a folder of
- * submissions (each of its sub-folders is one), in name order. Two submissions of one name are refused.
+ * submissions (each of its sub-folders is one; one with neither is a submission itself), in name order. Two
+ * submissions of one name are refused.
  */
 export function findSubmissionFolders(paths: readonly string[], config: GradingConfig): string[] {
   const files = Object.values(config.models).flatMap((m) => [m.vertex, m.fragment]);
@@ -35,7 +36,9 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
     const children = readdirSync(folder, { withFileTypes: true })
       .filter((entry) => entry.isDirectory() && !entry.name.startsWith('.') && entry.name !== 'node_modules')
       .map((entry) => join(folder, entry.name));
-    found.push(...children);
+    // A folder with neither a model's files nor sub-folders is one submission (empty, or with the wrong files): graded
+    // as such, with a coded error, rather than taken for an empty class.
+    found.push(...(children.length > 0 ? children : [folder]));
   }
   const byName = new Map<string, string>();
   for (const folder of found) {
@@ -44,7 +47,6 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
     if (other && other !== folder) throw new UsageError(`two submissions are named "${name}" (${other} and ${folder}); their results would mix`);
     byName.set(name, folder);
   }
-  if (byName.size === 0) throw new UsageError(`no submission folders in ${paths.join(', ')}`);
   return [...byName.values()].sort((a, b) => (basename(a) < basename(b) ? -1 : basename(a) > basename(b) ? 1 : 0));
 }
 

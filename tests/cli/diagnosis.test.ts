@@ -1,0 +1,91 @@
+// Proves in Node that the mistake catalogue's variants are built on the registry's reference shaders (with no change,
+// a variant draws exactly the registry's picture, in every model), that each mistake changes the picture of a scene
+// chosen for it, and that diagnose names nothing for the correct picture or a far one, names a course's own mistake
+// from its picture, and names neither of two mistakes that draw the same picture. It does not prove that GLSL programs
+// with these mistakes are diagnosed (tests/cli/mistakesClass.ts does, through the CLI in Chromium).
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { BufferGeometry } from 'three';
+import { MISTAKE_CATALOGUE, diagnose, mistakeOptions, variantShader, type Mistake } from '../../packages/shading-viewports/src/diagnosis';
+import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import { SHADING_MODELS, type ShadingModel } from '../../packages/shading-viewports/src/models/shadingModels';
+import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference/renderReferenceFrame';
+import type { ReferenceFrame, ReferenceOptions } from '../../packages/shading-viewports/src/reference/referenceTypes';
+
+let teapot: BufferGeometry;
+let sphere: BufferGeometry;
+const picture = (frame: ReferenceFrame) => ({ width: frame.width, height: frame.height, data: frame.pixels });
+const differing = (a: ReferenceFrame, b: ReferenceFrame) => a.pixels.filter((v, i) => v !== b.pixels[i]).length;
+
+beforeAll(async () => {
+  teapot = await loadMesh('teapot');
+  sphere = await loadMesh('sphere-low');
+});
+
+describe('the catalogue of mistakes', () => {
+  it('names the issue\'s ten mistakes', () => {
+    expect(MISTAKE_CATALOGUE.map((m) => m.id)).toEqual(['light-in-world-space', 'normals-by-model-view', 'not-renormalised', 'no-guard', 'reflect-sign', 'half-vector', 'per-vertex', 'view-towards-light', 'no-clamp', 'no-ambient']);
+  });
+
+  it('draws the registry\'s own picture, pixel for pixel, when a variant changes nothing', () => {
+    const scene = { geometry: teapot, width: 120, height: 100, light: { position: [-2, 3, 4] as const }, material: 'ruby' as const, rotation: [0.2, 0.3, 0, 0.93] as const };
+    for (const model of SHADING_MODELS) {
+      const own = renderReferenceFrame({ ...scene, model });
+      const variant = renderReferenceFrame({ ...scene, model, shader: variantShader(model, {}) });
+      expect(differing(own, variant), model).toBe(0);
+    }
+  });
+
+  it('changes the picture with each mistake, in a scene where it shows', () => {
+    // Non-uniform scale for the normal matrix, ambient for the clamp, the light behind for the guard.
+    const scenes: Record<string, Omit<ReferenceOptions, 'geometry' | 'model'> & { model: ShadingModel }> = {
+      'normals-by-model-view': { model: 'gouraud', width: 100, height: 100, scale: [1.5, 0.7, 1] },
+      'no-guard': { model: 'phong', width: 100, height: 100, light: { position: [1, 1.5, -4] }, material: { ambient: '#202020', diffuse: '#4060a0', specular: '#ffffff', shininess: 4 } },
+    };
+    for (const mistake of MISTAKE_CATALOGUE) {
+      const { model, ...rest } = scenes[mistake.id] ?? { model: mistake.models?.[0] ?? 'phong', width: 100, height: 100, material: { ambient: '#333333', diffuse: '#8080c0', specular: '#ffffff', shininess: 8 } };
+      const options = { geometry: mistake.id === 'per-vertex' ? sphere : teapot, model, ...rest };
+      const variant = mistakeOptions(mistake, model);
+      expect(variant, mistake.id).not.toBeNull();
+      expect(differing(renderReferenceFrame(options), renderReferenceFrame({ ...options, ...variant })), mistake.id).toBeGreaterThan(100);
+    }
+  });
+
+  it('leaves out the models a mistake cannot be made in', () => {
+    const perVertex = MISTAKE_CATALOGUE.find((m) => m.id === 'per-vertex')!;
+    expect(mistakeOptions(perVertex, 'gouraud')).toBeNull();
+    expect(mistakeOptions(perVertex, 'flat')).toBeNull();
+    expect(mistakeOptions(perVertex, 'phong')).not.toBeNull();
+  });
+});
+
+describe('diagnose', () => {
+  const scene = () => ({ geometry: teapot, light: { position: [3, 4, 5] as const }, material: 'gold' as const });
+
+  it('names nothing for the correct picture, nor for a flat grey one far from every variant', () => {
+    for (const model of ['flat', 'gouraud', 'phong'] as const) {
+      const correct = renderReferenceFrame({ ...scene(), model, width: 110, height: 90 });
+      expect(diagnose(picture(correct), scene(), model), model).toBeNull();
+      const grey = { width: 110, height: 90, data: new Uint8ClampedArray(110 * 90 * 4).fill(128) };
+      expect(diagnose(grey, scene(), model), model).toBeNull();
+    }
+  });
+
+  it('names a course\'s own mistake from its picture, with both distances', () => {
+    // A course's entry, written as a course would: two of the catalogue's changes made together.
+    const mine: Mistake = { id: 'flipped-and-no-ambient', description: 'reflect(L, N) and no ambient term', choices: { reflectSign: 1, ambient: false } };
+    const variant = mistakeOptions(mine, 'phong')!;
+    const frame = renderReferenceFrame({ ...scene(), model: 'phong', width: 110, height: 90, ...variant });
+    const found = diagnose(picture(frame), scene(), 'phong', { catalogue: [...MISTAKE_CATALOGUE, mine] });
+    expect(found?.mistake.id).toBe('flipped-and-no-ambient');
+    expect(found!.mistakeMean).toBe(0);
+    expect(found!.correctMean).toBeGreaterThan(10);
+    expect([found!.frame.width, found!.frame.height]).toEqual([110, 90]);
+  });
+
+  it('names neither of two mistakes that draw the same picture', () => {
+    const twin: Mistake = { id: 'no-ambient-again', description: 'the ambient term left out (a second entry)', choices: { ambient: false } };
+    const frame = renderReferenceFrame({ ...scene(), model: 'gouraud', width: 110, height: 90, ...mistakeOptions(twin, 'gouraud')! });
+    expect(diagnose(picture(frame), scene(), 'gouraud')?.mistake.id).toBe('no-ambient');
+    expect(diagnose(picture(frame), scene(), 'gouraud', { catalogue: [...MISTAKE_CATALOGUE, twin] })).toBeNull();
+  });
+});
