@@ -19,9 +19,10 @@ describe('grading config', () => {
   it('reads models, bindings, scenes (built-in or file meshes) and fills the defaults', () => {
     const config = check({ models: MODELS, bindings: { uniforms: { uMMatrix: 'modelMatrix' } }, scenes: [SCENE, { name: 'bunny', mesh: 'meshes/bunny.obj', width: 201.5, height: 333, rotation: [0, 1, 0, 0] }] });
     expect(config.scenes).toEqual([
-      { name: 'scene 1', mesh: 'teapot', width: 300, height: 250 },
-      { name: 'bunny', mesh: '/course/meshes/bunny.obj', width: 201.5, height: 333, rotation: [0, 1, 0, 0] },
+      { name: 'scene 1', mesh: 'teapot', width: 300, height: 250, hidden: false },
+      { name: 'bunny', mesh: '/course/meshes/bunny.obj', width: 201.5, height: 333, rotation: [0, 1, 0, 0], hidden: false },
     ]);
+    expect([config.points, config.scoring, config.timeLimit, config.mistakes]).toEqual([{}, 'pass', 60, null]);
     expect(config.tolerances).toEqual({ tolerance: 2, maxMeanError: 1, maxOffFraction: 0.005, minComparedFraction: 0.04 });
     expect(config.devicePixelRatio).toBe(1);
     expect(config.bindings).toEqual({ uniforms: { uMMatrix: 'modelMatrix' } });
@@ -37,6 +38,11 @@ describe('grading config', () => {
     ['a bad binding', { models: MODELS, bindings: { uniforms: { uM: 'modelMatrx' } }, scenes: [SCENE] }, /^the config: bindings\.uniforms\.uM is "modelMatrx"; use 'modelMatrix'/],
     ['a negative tolerance', { models: MODELS, scenes: [SCENE], tolerances: { maxMeanError: -1 } }, 'tolerances.maxMeanError must be a number of 0 or more, got -1'],
     ['a top-level key nobody reads', { models: MODELS, scenes: [SCENE], dpr: 2 }, /the config: unknown key "dpr"/],
+    ['points of an unknown model', { models: MODELS, scenes: [SCENE], points: { toon: 3 } }, /^points: unknown shading model "toon"/],
+    ['negative points', { models: MODELS, scenes: [SCENE], points: { phong: -3 } }, 'points.phong must be a number of 0 or more, got -3'],
+    ['a scoring nobody knows', { models: MODELS, scenes: [SCENE], scoring: 'curved' }, 'scoring must be "pass" or "graded", got "curved"'],
+    ['a hidden that is not a boolean', { models: MODELS, scenes: [{ ...SCENE, hidden: 'yes' }] }, 'scenes[0].hidden must be true or false, got "yes"'],
+    ['a time limit of 0', { models: MODELS, scenes: [SCENE], timeLimit: 0 }, 'timeLimit must be a positive number of seconds, got 0'],
   ];
   for (const [what, config, message] of mistakes) {
     it(`refuses ${what} with a sentence`, () => {
@@ -104,20 +110,22 @@ describe('submissions and shards', () => {
 });
 
 describe('junit.xml and the summary', () => {
-  const scene = (passed: boolean, failures: string[] = []) => ({ name: 'teapot <1>', meanError: passed ? 0.01 : 3, offFraction: passed ? 0 : 0.1, worstError: 9, compared: 900, passed, failures, width: 30, height: 30, pictures: null });
+  const scene = (passed: boolean, failures: string[] = []) => ({ name: 'teapot <1>', meanError: passed ? 0.01 : 3, offFraction: passed ? 0 : 0.1, worstError: 9, compared: 900, passed, failures, width: 30, height: 30, pictures: null, points: passed ? 1 : 0, maxPoints: 1, hidden: false, diagnosis: null });
   const results: GradingResults = {
     passed: false,
     scenes: [{ name: 'teapot <1>', mesh: 'teapot', width: 30, height: 30 }],
     shard: '1/2',
     submissions: [
-      { name: 'alice', passed: true, seconds: 2, models: { phong: { passed: true, error: null, scenes: [scene(true)] } } },
+      { name: 'alice', passed: true, seconds: 2, score: 1, maxScore: 1, models: { phong: { passed: true, error: null, scenes: [scene(true)], points: 1, maxPoints: 1 } } },
       {
         name: 'bob & co',
         passed: false,
         seconds: 4,
+        score: 0,
+        maxScore: 2,
         models: {
-          phong: { passed: false, error: null, scenes: [scene(false, ['mean error 3.000 levels is above 1'])] },
-          flat: { passed: false, error: { code: 'SHADER_COMPILE', message: 'Flat shading: your fragmentShader did not compile.', log: "ERROR: 0:5: 'dFdx'" }, scenes: [] },
+          phong: { passed: false, error: null, scenes: [scene(false, ['mean error 3.000 levels is above 1'])], points: 0, maxPoints: 1 },
+          flat: { passed: false, error: { code: 'SHADER_COMPILE', message: 'Flat shading: your fragmentShader did not compile.', log: "ERROR: 0:5: 'dFdx'" }, scenes: [], points: 0, maxPoints: 1 },
         },
       },
     ],
