@@ -2,10 +2,10 @@
 // nor a file's text in the results: links and #includes reaching outside the folder, a bindings.json linked to a
 // system file, a huge file, bytes that are not UTF-8, an empty folder; and that an #include of the student's own file
 // is put in its place. It reads folders only (the endless loop is tests/cli/courseFolder.test.ts's, in Chromium).
-import { mkdirSync, mkdtempSync, symlinkSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { checkGradingConfig } from '../../packages/shading-viewports/src/cli/gradingConfig';
 import { findSubmissionFolders, readSubmission } from '../../packages/shading-viewports/src/cli/submissions';
 
@@ -29,6 +29,10 @@ beforeAll(() => {
   klass = mkdtempSync(join(tmpdir(), 'hand-ins-'));
   secret = join(mkdtempSync(join(tmpdir(), 'outside-')), 'passwd');
   writeFileSync(secret, 'root:x:0:0:root:/root:/bin/bash\n');
+});
+afterAll(() => {
+  rmSync(klass, { recursive: true, force: true });
+  rmSync(join(secret, '..'), { recursive: true, force: true });
 });
 
 describe('what students hand in', () => {
