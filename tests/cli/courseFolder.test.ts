@@ -3,7 +3,10 @@
 // their own names bound, a correct GLSL ES 3.00 and a correct ES 1.00 submission pass every scene (odd, non-square and
 // fractional sizes), the same program with the specular sign flipped fails, report.html holds every picture,
 // junit.xml one case per submission and model, shards split the class and merge back to the same results, and the
-// exit code says 0 / 1 / 2. It does not test the reference's agreement itself (tests/visual/referenceRandom.spec.ts).
+// exit code says 0 / 1 / 2; in the same packed folder, the recipes of docs/grading.md in each system's layout
+// (gradingRecipes.ts), a class of one-mistake programs diagnosed with --jobs 1 and 2 (mistakesClass.ts), and a class
+// with an endless loop and escaping links (robustClass.ts). It does not test the reference's agreement itself
+// (tests/visual/referenceRandom.spec.ts).
 import { execFileSync, spawnSync } from 'node:child_process';
 import { cpSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -12,6 +15,9 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePng } from '../../packages/shading-viewports/src/testing';
 import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
+import { describeRecipes } from './gradingRecipes';
+import { describeMistakesClass } from './mistakesClass';
+import { describeRobustClass } from './robustClass';
 
 const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
 const fixtures = fileURLToPath(new URL('../fixtures/submissions/', import.meta.url));
@@ -79,8 +85,13 @@ describe('npx shading-viewports grade, in a course folder', () => {
     const all = results('out');
     const html = readFileSync(join(course, 'out', 'report.html'), 'utf8');
     const images = [...html.matchAll(/<img alt="(\w+)" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g)];
-    const pictured = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes.filter((scene) => scene.pictures)));
-    expect(images).toHaveLength(pictured.length * 3);
+    const scenes = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes));
+    const pictured = scenes.filter((scene) => scene.pictures);
+    expect(images.filter((m) => m[1] !== 'mistake')).toHaveLength(pictured.length * 3);
+    // A diagnosed scene shows the mistake's picture too: the flipped specular sign is diagnosed somewhere.
+    expect(images.filter((m) => m[1] === 'mistake')).toHaveLength(scenes.filter((scene) => scene.diagnosis).length);
+    expect(all.submissions.find((s) => s.name === 'own-es300-flipped-specular')!.models.phong!.scenes.map((s) => s.diagnosis?.mistake ?? null)).toContain('reflect-sign');
+    expect(html).toContain('<b>Diagnosis:</b> matches <i>reflect(L, N) in place of reflect(-L, N)</i> at a mean of 0.0 levels');
     for (const [, , base64, width, height] of images.slice(0, 9)) {
       const png = await decodePng(new Uint8Array(Buffer.from(base64!, 'base64')));
       expect([png.width, png.height]).toEqual([Number(width), Number(height)]);
@@ -144,3 +155,7 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(byName['phong-as-blinn']!.passed).toBe(false);
   }, 600_000);
 });
+
+describeRecipes(() => course);
+describeMistakesClass(() => course, cli);
+describeRobustClass(() => course, cli);
