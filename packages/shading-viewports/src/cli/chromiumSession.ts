@@ -1,4 +1,4 @@
-import type { BrowserLike, PageOfCli } from './launchChromium';
+import type { PageOfCli } from './launchChromium';
 import { launchChromium } from './launchChromium';
 
 /** A page of the grading browser with the browser generation it belongs to. */
@@ -33,33 +33,38 @@ export async function startChromiumSession(
   prepare: (page: PageOfCli) => Promise<void>,
 ): Promise<ChromiumSession> {
   const first = await launchChromium();
-  let browser: Promise<BrowserLike> = Promise.resolve(first.browser);
+  let browser: ReturnType<typeof launchChromium> = Promise.resolve(first);
   let generation = 0;
-  const closing: Promise<void>[] = [];
   return {
     executable: first.executable,
     get generation() {
       return generation;
     },
     async newPage() {
-      const born = generation;
-      const context_ = await (await browser).newContext(context);
-      const page = await context_.newPage();
-      await prepare(page);
-      return { page, generation: born, close: () => within(context_.close(), 5000) };
+      for (;;) {
+        const born = generation;
+        try {
+          const context_ = await (await browser).browser.newContext(context);
+          const page = await context_.newPage();
+          await prepare(page);
+          return { page, generation: born, close: () => within(context_.close(), 5000) };
+        } catch (error) {
+          if (born === generation) throw error; // not a restart meanwhile: a real failure
+        }
+      }
     },
     async restart(from) {
       if (from !== generation) return;
       generation++;
       const old = browser;
-      browser = launchChromium().then((launched) => launched.browser);
-      // The hung browser closes in the background (it may take seconds); the class goes on in the new one.
-      closing.push(within(old.then((b) => b.close()), 20_000));
+      // The hung browser is killed (closing it may take many seconds), then the class goes on in a new one; a page
+      // asked for meanwhile waits for the new one.
+      browser = within(old.then((b) => b.kill()), 10_000).then(() => launchChromium());
       await browser;
     },
     async close() {
-      closing.push(within(browser.then((b) => b.close()), 20_000));
-      await Promise.all(closing);
+      await within(browser.then((b) => b.browser.close()), 10_000);
+      await within(browser.then((b) => b.kill()), 10_000);
     },
   };
 }

@@ -31,7 +31,10 @@ export interface PageOfCli {
 }
 
 interface PlaywrightModule {
-  chromium: { launch(options: { executablePath?: string; args: string[]; headless: boolean }): Promise<BrowserLike> };
+  chromium: {
+    launchServer(options: { executablePath?: string; args: string[]; headless: boolean }): Promise<{ wsEndpoint(): string; kill(): Promise<void> }>;
+    connect(wsEndpoint: string): Promise<BrowserLike>;
+  };
 }
 
 /** Playwright from the user's project (`playwright`, else `playwright-core`), else from next to this package. */
@@ -52,15 +55,20 @@ async function importPlaywright(): Promise<{ module: PlaywrightModule; name: str
   throw new UsageError('grading needs Playwright in your project: npm install --save-dev playwright (or playwright-core)');
 }
 
-/** Chromium from CHROMIUM_PATH, else /usr/bin/chromium, else Playwright's own, started headless with the suite's flags. */
-export async function launchChromium(): Promise<{ browser: BrowserLike; executable: string }> {
+/**
+ * Chromium from CHROMIUM_PATH, else /usr/bin/chromium, else Playwright's own, started headless with the suite's flags,
+ * as a server the CLI connects to, so that `kill` ends it at once even when a shader hangs it (a hung browser may
+ * take many seconds to close).
+ */
+export async function launchChromium(): Promise<{ browser: BrowserLike; executable: string; kill(): Promise<void> }> {
   const { module } = await importPlaywright();
   const fromEnvironment = process.env.CHROMIUM_PATH;
   if (fromEnvironment && !existsSync(fromEnvironment)) throw new UsageError(`CHROMIUM_PATH is ${fromEnvironment}, which does not exist`);
   const executablePath = fromEnvironment ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
   try {
-    const browser = await module.chromium.launch({ ...(executablePath ? { executablePath } : {}), args: CHROMIUM_ARGS, headless: true });
-    return { browser, executable: executablePath ?? "Playwright's Chromium" };
+    const server = await module.chromium.launchServer({ ...(executablePath ? { executablePath } : {}), args: CHROMIUM_ARGS, headless: true });
+    const browser = await module.chromium.connect(server.wsEndpoint());
+    return { browser, executable: executablePath ?? "Playwright's Chromium", kill: () => server.kill() };
   } catch (error) {
     throw new UsageError(`Chromium did not start (${executablePath ?? "Playwright's own; run npx playwright install chromium, or set CHROMIUM_PATH"}): ${(error as Error).message.split('\n')[0]}`);
   }
