@@ -140,6 +140,11 @@ describe('junit.xml and the summary', () => {
     expect(xml).toContain('<error type="SHADER_COMPILE" message="Flat shading: your fragmentShader did not compile.">');
     expect(xml).toContain('ERROR: 0:5: &apos;dFdx&apos;');
   });
+  it('names the diagnosed mistake in the failure', () => {
+    const diagnosed = { ...scene(false, ['mean error 3.000 levels is above 1']), diagnosis: { mistake: 'no-ambient', description: 'no ambient term', mistakeMean: 0.04, correctMean: 26, picture: 'pictures/mistakes/x.png' } };
+    const xml = junitXml({ ...results, submissions: [{ ...results.submissions[1]!, models: { phong: { passed: false, error: null, scenes: [diagnosed], points: 0, maxPoints: 1 } } }] });
+    expect(xml).toContain('teapot &lt;1&gt;: mean error 3.000 levels is above 1; matches &quot;no ambient term&quot; at a mean of 0.0 levels (the correct shading: 26.0)</failure>');
+  });
   it('sums up each submission and the time per submission', () => {
     expect(summaryLines(results, 6.5)).toEqual([
       'PASS alice (2.0 s): phong pass',

@@ -83,7 +83,7 @@ export function junitXml(results: GradingResults): string {
         cases.push(`${open}>\n      <error type="${escapeXml(result.error.code)}" message="${escapeXml(result.error.message.split('\n')[0] ?? '')}">${escapeXml([result.error.message, result.error.log].filter(Boolean).join('\n\n'))}</error>\n    </testcase>`);
       } else if (!result.passed) {
         failures++;
-        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}`);
+        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}${s.diagnosis ? `; matches "${s.diagnosis.description}" at a mean of ${s.diagnosis.mistakeMean.toFixed(1)} levels (the correct shading: ${s.diagnosis.correctMean.toFixed(1)})` : ''}`);
         cases.push(`${open}>\n      <failure type="REFERENCE_MISMATCH" message="${escapeXml(`${lines.length} of ${result.scenes.length} scenes differ from the reference`)}">${escapeXml(lines.join('\n'))}</failure>\n    </testcase>`);
       } else {
         cases.push(`${open} />`);
