@@ -12,7 +12,7 @@ import { githubClassroomProblems, gradescopeProblems, prairieLearnProblems } fro
 const docs = readFileSync(fileURLToPath(new URL('../../docs/grading.md', import.meta.url)), 'utf8');
 
 /** The fenced block of docs/grading.md whose marker line is `# recipe: <name>`. */
-export function recipe(name: string): string {
+function recipe(name: string): string {
   const block = [...docs.matchAll(/```(?:bash|yaml)\n([\s\S]*?)```/g)].map((m) => m[1] as string).find((text) => text.includes(`# recipe: ${name}\n`));
   if (!block) throw new Error(`docs/grading.md has no recipe ${name}`);
   return block;

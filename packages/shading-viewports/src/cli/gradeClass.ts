@@ -1,5 +1,5 @@
 import type { ShadingModel } from '../models/shadingModels';
-import type { ChromiumSession } from './chromiumSession';
+import type { ChromiumSession } from './ChromiumSession';
 import { finishSubmission } from './finishSubmission';
 import { gradeSubmission } from './gradeSubmission';
 import type { GradingContext } from './GradingContext';

@@ -1,4 +1,5 @@
 import type { ModelError } from './submissions';
+import type { SceneDiagnosis } from './SceneDiagnosis';
 
 /** One scene of one model of one submission, as results.json holds it. */
 export interface SceneResult {
@@ -22,17 +23,6 @@ export interface SceneResult {
   hidden: boolean;
   /** For a failing scene, the catalogued mistake the picture clearly matches (with its picture), else null. */
   diagnosis: SceneDiagnosis | null;
-}
-
-/** A catalogued mistake a failing scene's picture matches (see src/diagnosis/). */
-export interface SceneDiagnosis {
-  mistake: string;
-  description: string;
-  /** Mean error from the mistake's picture, and from the correct one, in 8-bit levels. */
-  mistakeMean: number;
-  correctMean: number;
-  /** The mistake's picture, relative to the folder of results.json. */
-  picture: string;
 }
 
 /** One model of one submission. */

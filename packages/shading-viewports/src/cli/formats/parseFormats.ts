@@ -1,13 +1,8 @@
 import { resolve } from 'node:path';
 import { UsageError } from '../gradingConfig';
+import type { FormatRequest } from './FormatRequest';
 
-const NAMES = ['gradescope', 'prairielearn', 'github-classroom'] as const;
-
-/** A `--format` value read: the system, and the file to write for a run of one submission (or none: into --out). */
-export interface FormatRequest {
-  name: (typeof NAMES)[number];
-  file: string | null;
-}
+const NAMES: readonly FormatRequest['name'][] = ['gradescope', 'prairielearn', 'github-classroom'];
 
 /** Reads `--format` values (`gradescope`, `prairielearn=/grade/results/results.json`, or several joined by commas), or throws a UsageError. */
 export function parseFormats(values: readonly string[]): FormatRequest[] {

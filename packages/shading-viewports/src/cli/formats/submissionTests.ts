@@ -1,17 +1,5 @@
 import type { SceneResult, SubmissionResult } from '../gradingResults';
-
-/** One test as every system shows it: a model in a scene, or a model that could not be graded. */
-export interface SubmissionTest {
-  name: string;
-  points: number;
-  maxPoints: number;
-  status: 'pass' | 'fail' | 'error';
-  /** What failed, the numbers and the diagnosis, in sentences. */
-  output: string;
-  hidden: boolean;
-  /** The scene's pictures (paths in the results folder), failing scenes only. */
-  pictures: { label: string; file: string }[];
-}
+import type { SubmissionTest } from './SubmissionTest';
 
 const round = (x: number) => Math.round(x * 1000) / 1000;
 

@@ -3,7 +3,7 @@ import { dirname, join } from 'node:path';
 import type { GradingResults, SubmissionResult } from '../gradingResults';
 import { githubClassroomResults } from './githubClassroomResults';
 import { gradescopeResults } from './gradescopeResults';
-import type { FormatRequest } from './parseFormats';
+import type { FormatRequest } from './FormatRequest';
 import { prairieLearnResults } from './prairieLearnResults';
 
 const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');

@@ -2,23 +2,11 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, posix } from 'node:path';
 import type { BufferGeometry } from 'three';
 import type { Mistake } from '../diagnosis/Mistake';
-import type { ShadingModel } from '../models/shadingModels';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
 import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
 import { encodePng } from './encodePng';
 import type { GradingConfig, GradingScene } from './gradingConfig';
-
-/** The reference pictures of a class, each drawn once and written once as a PNG: the correct ones and the mistakes'. */
-export interface ReferenceCache {
-  /** The correct frame of scene `i` in `model` at the canvas's size, and its PNG's path in the results folder. */
-  correct(i: number, model: ShadingModel, width: number, height: number): { frame: ReferenceFrame; file: string };
-  /** A `render` for `diagnose` in scene `i`: the correct frame or a mistake's, cached. */
-  renderer(i: number): (options: ReferenceOptions, mistake: Mistake | null) => ReferenceFrame;
-  /** The PNG of a mistake's frame (written on first use), relative to the results folder. */
-  mistakeFile(i: number, model: ShadingModel, mistake: Mistake, frame: ReferenceFrame): string;
-  /** The scene's options for the reference, less model and size. */
-  sceneOptions(i: number): Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
-}
+import type { ReferenceCache } from './ReferenceCache';
 
 /** The class's reference cache, writing its PNGs under `out`/pictures/. */
 export function createReferenceCache(config: GradingConfig, geometries: readonly BufferGeometry[], out: string): ReferenceCache {

@@ -1,24 +1,7 @@
+import type { ChromiumSession } from './ChromiumSession';
 import type { PageOfCli } from './launchChromium';
 import { launchChromium } from './launchChromium';
 
-/** A page of the grading browser with the browser generation it belongs to. */
-interface SessionPage {
-  page: PageOfCli;
-  generation: number;
-  close(): Promise<void>;
-}
-
-/** One Chromium for the class, restarted when a submission hangs it: pages are opened in the current one. */
-export interface ChromiumSession {
-  executable: string;
-  /** Bumped at every restart: a page of an older generation is gone. */
-  readonly generation: number;
-  /** A new page (in a context of its own) of the current browser, set up by `prepare`. */
-  newPage(): Promise<SessionPage>;
-  /** Closes the browser of `generation` (unless already restarted) and starts another. */
-  restart(generation: number): Promise<void>;
-  close(): Promise<void>;
-}
 
 /** Within `ms`, or gives up waiting (a browser hung in a draw call may never answer its close). */
 async function within(promise: Promise<unknown>, ms: number): Promise<void> {
