@@ -2,8 +2,13 @@
 // a variant draws exactly the registry's picture, in every model), that each mistake changes the picture of a scene
 // chosen for it, and that diagnose names nothing for the correct picture or a far one, names a course's own mistake
 // from its picture, and names neither of two mistakes that draw the same picture. It does not prove that GLSL programs
-// with these mistakes are diagnosed (tests/cli/mistakesClass.ts does, through the CLI in Chromium).
+// with these mistakes are diagnosed (tests/cli/mistakesClass.ts does, through the CLI in Chromium). It also loads a
+// course's own mistakes from a JS module as the config's `mistakes` names it.
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { loadCourseMistakes } from '../../packages/shading-viewports/src/cli/loadCourseMistakes';
 import type { BufferGeometry } from 'three';
 import { MISTAKE_CATALOGUE, diagnose, mistakeOptions, variantShader, type Mistake } from '../../packages/shading-viewports/src/diagnosis';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
@@ -87,5 +92,22 @@ describe('diagnose', () => {
     const frame = renderReferenceFrame({ ...scene(), model: 'gouraud', width: 110, height: 90, ...mistakeOptions(twin, 'gouraud')! });
     expect(diagnose(picture(frame), scene(), 'gouraud')?.mistake.id).toBe('no-ambient');
     expect(diagnose(picture(frame), scene(), 'gouraud', { catalogue: [...MISTAKE_CATALOGUE, twin] })).toBeNull();
+  });
+});
+
+describe("a course's own mistakes, from the config's JS module", () => {
+  it('loads the default export\'s entries, and refuses a module that is not a list of mistakes with a sentence', async () => {
+    const folder = mkdtempSync(join(tmpdir(), 'course-mistakes-'));
+    try {
+      writeFileSync(join(folder, 'mine.mjs'), "export default [{ id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } }];\n");
+      writeFileSync(join(folder, 'bad.mjs'), "export default [{ id: 'x' }];\n");
+      writeFileSync(join(folder, 'none.mjs'), 'export const mistakes = [];\n');
+      expect(await loadCourseMistakes(join(folder, 'mine.mjs'))).toEqual([{ id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } }]);
+      expect(await loadCourseMistakes(null)).toEqual([]);
+      await expect(loadCourseMistakes(join(folder, 'bad.mjs'))).rejects.toThrow(/^mistakes\[0\] in .*bad\.mjs must be \{ id, description, choices \}/);
+      await expect(loadCourseMistakes(join(folder, 'none.mjs'))).rejects.toThrow(/must export default an array of mistakes, got undefined/);
+    } finally {
+      rmSync(folder, { recursive: true, force: true });
+    }
   });
 });
