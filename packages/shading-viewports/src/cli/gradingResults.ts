@@ -1,4 +1,5 @@
 import type { ModelError } from './submissions';
+import type { SceneDiagnosis } from './SceneDiagnosis';
 
 /** One scene of one model of one submission, as results.json holds it. */
 export interface SceneResult {
@@ -15,6 +16,13 @@ export interface SceneResult {
   height: number;
   /** The PNGs, relative to the folder of results.json. */
   pictures: { submission: string; reference: string; difference: string } | null;
+  /** The points it earned, and could have earned. */
+  points: number;
+  maxPoints: number;
+  /** Shown to students only after the due date. */
+  hidden: boolean;
+  /** For a failing scene, the catalogued mistake the picture clearly matches (with its picture), else null. */
+  diagnosis: SceneDiagnosis | null;
 }
 
 /** One model of one submission. */
@@ -22,6 +30,8 @@ export interface ModelResult {
   passed: boolean;
   error: ModelError | null;
   scenes: SceneResult[];
+  points: number;
+  maxPoints: number;
 }
 
 /** One submission. */
@@ -30,6 +40,9 @@ export interface SubmissionResult {
   passed: boolean;
   /** Seconds this submission took to grade (all its models and scenes). */
   seconds: number;
+  /** The points of every model and scene, earned and possible. */
+  score: number;
+  maxScore: number;
   models: Record<string, ModelResult>;
 }
 
@@ -60,7 +73,7 @@ export function junitXml(results: GradingResults): string {
         cases.push(`${open}>\n      <error type="${escapeXml(result.error.code)}" message="${escapeXml(result.error.message.split('\n')[0] ?? '')}">${escapeXml([result.error.message, result.error.log].filter(Boolean).join('\n\n'))}</error>\n    </testcase>`);
       } else if (!result.passed) {
         failures++;
-        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}`);
+        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}${s.diagnosis ? `; matches "${s.diagnosis.description}" at a mean of ${s.diagnosis.mistakeMean.toFixed(1)} levels (the correct shading: ${s.diagnosis.correctMean.toFixed(1)})` : ''}`);
         cases.push(`${open}>\n      <failure type="REFERENCE_MISMATCH" message="${escapeXml(`${lines.length} of ${result.scenes.length} scenes differ from the reference`)}">${escapeXml(lines.join('\n'))}</failure>\n    </testcase>`);
       } else {
         cases.push(`${open} />`);
