@@ -50,6 +50,19 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
   let queued = false;
   let coarse = false;
 
+  /**
+   * What the viewport shows at `width` × `height` pixels, RGBA, top row first: the reference picture, or the background
+   * alone where no mesh is loaded yet or a student program would draw (GLSL cannot run here).
+   */
+  const picture = (state: ShadingState, width: number, height: number): Uint8ClampedArray<ArrayBuffer> => {
+    const options = referenceOptions(state, model, slot, width, height);
+    if (options && !state.studentShaders[model]) return new Uint8ClampedArray(renderReferenceFrame(options).pixels);
+    const data = new Uint8ClampedArray(width * height * 4);
+    const colour = [...state.background.map((c) => Math.round(c * 255)), 255];
+    for (let i = 0; i < width * height; i++) data.set(colour, 4 * i);
+    return data;
+  };
+
   const draw = (reduced: boolean) => {
     const state = store.getState();
     const { width, height } = target;
@@ -57,24 +70,16 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     if (!context || width <= 0 || height <= 0) return;
     const w = reduced ? Math.max(1, Math.round(width * MOVING_SCALE)) : width;
     const h = reduced ? Math.max(1, Math.round(height * MOVING_SCALE)) : height;
-    const options = referenceOptions(state, model, slot, w, h);
+    const image = new ImageData(picture(state, w, h), w, h);
     context.globalCompositeOperation = 'copy';
-    if (!options || state.studentShaders[model]) {
-      const [r, g, b] = state.background.map((c) => Math.round(c * 255));
-      context.fillStyle = `rgb(${r}, ${g}, ${b})`;
-      context.fillRect(0, 0, width, height);
+    if (reduced) {
+      scratch.width = w;
+      scratch.height = h;
+      scratch.getContext('2d')?.putImageData(image, 0, 0);
+      context.imageSmoothingEnabled = true;
+      context.drawImage(scratch, 0, 0, w, h, 0, 0, width, height);
     } else {
-      const frame = renderReferenceFrame(options);
-      const image = new ImageData(new Uint8ClampedArray(frame.pixels), w, h);
-      if (reduced) {
-        scratch.width = w;
-        scratch.height = h;
-        scratch.getContext('2d')?.putImageData(image, 0, 0);
-        context.imageSmoothingEnabled = true;
-        context.drawImage(scratch, 0, 0, w, h, 0, 0, width, height);
-      } else {
-        context.putImageData(image, 0, 0);
-      }
+      context.putImageData(image, 0, 0);
     }
     target.drawn();
     if (state.mesh && !state.meshPending) onDrawn(slot, state.version);
@@ -101,12 +106,7 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
   const capture = (scale: number) => {
     const width = Math.max(1, Math.round(target.width * scale));
     const height = Math.max(1, Math.round(target.height * scale));
-    const state = store.getState();
-    const options = referenceOptions(state, model, slot, width, height);
-    const data = new Uint8ClampedArray(width * height * 4);
-    if (options && !state.studentShaders[model]) data.set(renderReferenceFrame(options).pixels);
-    else for (let i = 0; i < width * height; i++) data.set([...state.background.map((c) => Math.round(c * 255)), 255], 4 * i);
-    return { width, height, data, pixelRatio: target.pixelRatio * scale };
+    return { width, height, data: picture(store.getState(), width, height), pixelRatio: target.pixelRatio * scale };
   };
   const stopCaptures = answerCaptures(target.canvas, store, slot, capture);
   const detach = target.attach(request);
