@@ -6,6 +6,7 @@ export { diagnose } from './diagnose';
 export { mistakeOptions } from './mistakeOptions';
 export { variantShader } from './variantShader';
 export { variantLighting } from './variantLighting';
+export { differencePicture } from './differencePicture';
 export type { Mistake } from './Mistake';
 export type { MistakeChoices } from './MistakeChoices';
 export type { Diagnosis } from './Diagnosis';
