@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
 import { INCLUDES } from '../../packages/shading-viewports/src/programs/shaderSources';
-import { describeShaderFailure, INCLUDE_NAMES, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
+import { describeShaderFailure, INCLUDE_NAMES, logMarks, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
 import { prepareStudentShader, resolveIncludesKeepingLines } from '../../packages/shading-viewports/src/programs/prepareStudentShader';
 
 /** Each output line with the (source string, line) a GLSL ES 3.00 compiler gives it: `#line L S` numbers the next line L. */
@@ -76,5 +76,18 @@ describe('student shaders', () => {
     const source = Array.from({ length: 12 }, (_, i) => `line${i + 1}`).join('\n');
     expect(sourceExcerpt(source, 10)).toBe('   9 | line9\n> 10 | line10\n  11 | line11');
     expect(sourceExcerpt(source, 1)).toBe('> 1 | line1\n  2 | line2');
+  });
+});
+
+describe('logMarks: the lines of the user’s source a driver log points at', () => {
+  it('reads ANGLE’s and Mesa’s forms, moves lines back by the prefix, and leaves include files out', () => {
+    const angle = "ERROR: 0:7: 'fragColr' : undeclared identifier\nERROR: 2:3: 'x' : syntax error\nERROR: 0:9: '' : compilation terminated";
+    expect(logMarks('fragment', angle, 2)).toEqual([
+      { stage: 'fragment', line: 5, message: "'fragColr' : undeclared identifier" },
+      { stage: 'fragment', line: 7, message: "'' : compilation terminated" },
+    ]);
+    const mesa = "0:12(5): error: `foo' undeclared\n0:12(5): error: type mismatch";
+    expect(logMarks('vertex', mesa, 0).map((m) => m.line)).toEqual([12, 12]);
+    expect(logMarks('vertex', 'no line here', 3)).toEqual([]);
   });
 });

@@ -8,7 +8,7 @@ export type { AttributeProps } from './props/attributes';
 export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './core/debugViews';
 export type { DebugInput, DebugViews } from './core/debugViews';
 export { ShaderCompileError } from './programs/ShaderCompileError';
-export type { ShaderStage } from './programs/ShaderCompileError';
+export type { ShaderMark, ShaderStage } from './programs/ShaderCompileError';
 export type { ShaderBindingError } from './programs/ShaderBindingError';
 export type { StudentProgram, StudentShaders } from './programs/studentShaders';
 export type { AttributeSource, BindingConstant, ShaderBindings, UniformSource } from './props/bindingVocabulary';

@@ -62,7 +62,8 @@ export function prepareStudentShader(model: ShadingModel, program: StudentProgra
     } catch (error) {
       const what = error instanceof MissingInclude ? `line ${error.line}: ${error.message}` : String((error as Error).message);
       const log = `${key} ${what}; the includes are ${INCLUDE_NAMES.map((n) => `"${n}"`).join(', ')}`;
-      return new ShaderCompileError(model, 'include', log, `${SHADING_MODEL_LABELS[model]} shading: your ${log}`);
+      const marks = error instanceof MissingInclude ? [{ stage, line: error.line, message: error.message }] : [];
+      return new ShaderCompileError(model, 'include', log, `${SHADING_MODEL_LABELS[model]} shading: your ${log}`, marks);
     }
   }
   return { vertexShader: prepared.vertexShader as string, fragmentShader: prepared.fragmentShader as string, original: pair, complete: null, ...extra };

@@ -3,6 +3,7 @@ import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels
 import type { ShaderBindings } from '../props/bindingVocabulary';
 import type { ShaderPair, StudentProgram } from '../props/shadersProp';
 import type { DeclaredVersion } from './completeProgram';
+import type { ShaderMark } from './ShaderCompileError';
 
 export type { StudentProgram, StudentShaders } from '../props/shadersProp';
 
@@ -40,13 +41,34 @@ export function sourceExcerpt(source: string, line: number, around = 1): string 
   return out.join('\n');
 }
 
+// ANGLE and most drivers write "ERROR: 0:12: message"; Mesa (Firefox and WebKit on Linux) writes "0:12(5): error: message".
+const MARK_LINE = [/^(?:ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$/, /^(\d+):(\d+)\(\d+\):\s*(?:error|warning):\s*(.*)$/];
+
+/**
+ * The places in the user's own source (source string 0) that a driver log of `stage` points at, its line numbers moved
+ * back by `offset` (the lines put in front of a complete program); lines of our include files are left out.
+ */
+export function logMarks(stage: 'vertex' | 'fragment', log: string, offset = 0): ShaderMark[] {
+  const marks: ShaderMark[] = [];
+  for (const entry of log.split('\n')) {
+    for (const pattern of MARK_LINE) {
+      const match = pattern.exec(entry.trim());
+      if (!match) continue;
+      if (Number(match[1]) === 0) marks.push({ stage, line: Math.max(1, Number(match[2]) - offset), message: (match[3] ?? '').trim() });
+      break;
+    }
+  }
+  return marks;
+}
+
 /**
  * A driver log with the line numbers of source string 0 moved back by `offset`: a complete program is compiled with
  * three's `#version` and `#define SHADER_*` lines in front, so the driver counts `offset` lines more than the user wrote.
  */
 export function shiftLogLines(log: string, offset: number): string {
   if (offset === 0) return log;
-  return log.replace(/^(\s*(?:ERROR|WARNING):\s*0:)(\d+)(?=:)/gm, (_all, head: string, line: string) => `${head}${Math.max(1, Number(line) - offset)}`);
+  const shift = (_all: string, head: string, line: string) => `${head}${Math.max(1, Number(line) - offset)}`;
+  return log.replace(/^(\s*(?:ERROR|WARNING):\s*0:)(\d+)(?=:)/gm, shift).replace(/^(\s*0:)(\d+)(?=\(\d+\):\s*(?:error|warning))/gm, shift);
 }
 
 /**
