@@ -26,4 +26,6 @@ function courseTeapot(): Plugin {
 export default defineConfig({
   plugins: [react(), courseTeapot()],
   server: { port: 5173, strictPort: false },
+  // Two pages: the figure (index.html) and the shader lab (lab.html).
+  build: { rollupOptions: { input: { main: 'index.html', lab: 'lab.html' } } },
 });

@@ -1,0 +1,405 @@
+import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useMemo, useRef, useState, type CSSProperties, type PointerEvent as ReactPointerEvent, type Ref } from 'react';
+import { Quaternion, Vector3 } from 'three';
+import { MATERIAL_PRESET_NAMES, type StudentProgram } from '../index';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
+import type { ShaderBindings } from '../props/bindingVocabulary';
+import { completeLabState } from './defaultLabState';
+import type { EditorMark } from './editor/glslEditor';
+import type { EditorTab } from './editor/LabEditorView';
+import { loadLabConfig, type LabConfig } from './labConfig';
+import { createLabReferences } from './labReferences';
+import type { ActiveScene } from './labScene';
+import { LAB_CSS } from './labStyles';
+import { DEFAULT_TOLERANCES, type LabVerdict } from './labVerdict';
+import { EMPTY_RUN, LabModel, type ModelRun, type PictureKind } from './LabModel';
+import type { LabState } from './LabState';
+import { compileMarks, describeFailure } from './compileMarks';
+import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
+import { LabInspector } from './LabInspector';
+
+// CodeMirror comes with the first lab on the page, not with the package's entry.
+const LabEditorView = lazy(() => import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })));
+
+/** The time after the last keystroke at which the lab compiles again. */
+export const COMPILE_DELAY_MS = 300;
+
+/** `compile`: a model's program was compiled and drawn (`ok`), or failed, with its errors on the student's lines. */
+export interface LabCompileEvent {
+  model: ShadingModel;
+  ok: boolean;
+  errors: { stage: 'vertex' | 'fragment' | 'link' | 'include' | 'binding'; line: number | null; message: string }[];
+}
+
+/** `verdict`: a model's picture in a scene against the reference, in the grading CLI's numbers. */
+export type LabVerdictEvent = Pick<LabVerdict, 'model' | 'scene' | 'meanError' | 'offFraction' | 'worstError' | 'passed' | 'compared'>;
+
+/** What a `ref` of `<ShaderLab>` can do. */
+export interface ShaderLabHandle {
+  /** The values behind pixel (x, y) of `model`'s pictures (canvas pixels, row 0 at the top), or null over the background or before any picture. */
+  inspect(model: ShadingModel, x: number, y: number): LabInspection | null;
+  /** The whole state: sources, bindings, scene. */
+  getState(): LabState;
+  /** Replaces the state (or part of it). */
+  setState(state: Partial<LabState>): void;
+  /** Each model's last verdict. */
+  verdicts(): Partial<Record<ShadingModel, LabVerdictEvent>>;
+}
+
+export interface ShaderLabProps {
+  /** The state to start from (sources, bindings, scene…), completed from the starters; a new object replaces the state. */
+  initialState?: Partial<LabState>;
+  /** URL of a grading config (the CLI's): its scenes, tolerances, file names and bindings apply, default: none. */
+  config?: string | null;
+  onCompile?: (event: LabCompileEvent) => void;
+  onVerdict?: (event: LabVerdictEvent) => void;
+  /** Called after each change of the state (to keep a share link), default: none. */
+  onStateChange?: (state: LabState) => void;
+  /** Called with an error the lab shows (a config that cannot be read), default: none. */
+  onError?: (error: Error) => void;
+  /** Extra buttons for the toolbar (share, download, open: the page's own), default: the lab's. */
+  ref?: Ref<ShaderLabHandle>;
+  className?: string;
+  style?: CSSProperties;
+}
+
+type Programs = Partial<Record<ShadingModel, StudentProgram>>;
+
+function programsOf(state: LabState, configBindings: ShaderBindings | null, previous: Programs): Programs {
+  const bindings: ShaderBindings = configBindings
+    ? { attributes: { ...configBindings.attributes, ...state.bindings.attributes }, uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms } }
+    : state.bindings;
+  const next: Programs = {};
+  for (const model of state.models) {
+    const sources = state.sources[model];
+    if (!sources) continue;
+    const old = previous[model];
+    const same = old && old.vertexShader === sources.vertexShader && old.fragmentShader === sources.fragmentShader && JSON.stringify(old.bindings) === JSON.stringify(bindings);
+    next[model] = same ? old : { vertexShader: sources.vertexShader, fragmentShader: sources.fragmentShader, bindings };
+  }
+  return next;
+}
+
+function activeScene(state: LabState, config: LabConfig | null): ActiveScene {
+  const configured = config?.scenes[state.sceneIndex];
+  const { mesh, light, material, zoom, rotation, width, height } = state.scene;
+  const scene: ActiveScene = { name: configured?.name ?? 'lab scene', mesh, light, material, zoom, rotation, width, height };
+  if (configured) {
+    if (configured.scale !== undefined) scene.scale = configured.scale;
+    if (configured.normalMatrix !== undefined) scene.normalMatrix = configured.normalMatrix;
+    if (configured.background !== undefined) scene.background = configured.background;
+  }
+  return scene;
+}
+
+/** A config scene as the lab's editable scene. */
+function sceneFromConfig(config: LabConfig, index: number, old: LabState['scene']): LabState['scene'] {
+  const scene = config.scenes[index];
+  if (!scene) return old;
+  const light = (scene.light ?? {}) as { position?: [number, number, number]; color?: string };
+  return {
+    mesh: scene.mesh,
+    width: scene.width,
+    height: scene.height,
+    light: { position: light.position ?? [3, 4, 5], color: (light.color as string | undefined) ?? '#ffffff' },
+    material: (scene.material as LabState['scene']['material'] | undefined) ?? 'gold',
+    zoom: (scene.zoom as number | undefined) ?? 1,
+    rotation: (scene.rotation as [number, number, number, number] | undefined) ?? [0, 0, 0, 1],
+  };
+}
+
+const STAGES = ['vertex', 'fragment'] as const;
+const key = (stage: 'vertex' | 'fragment') => (stage === 'vertex' ? 'vertexShader' : 'fragmentShader');
+
+/**
+ * The shader lab: the student's own GLSL for each model in an editor, compiled again shortly after typing stops, drawn
+ * beside the reference renderer's picture of the same scene with the difference heat map and the grading CLI's verdict;
+ * a pixel inspector; drag to turn, sliders for the light, material and zoom, a grading config's scenes.
+ */
+export function ShaderLab({ initialState, config: configUrl = null, onCompile, onVerdict, onStateChange, onError, ref, className, style }: ShaderLabProps) {
+  const [state, setState] = useState<LabState>(() => completeLabState(initialState));
+  const [lastInitial, setLastInitial] = useState(initialState);
+  if (initialState !== lastInitial) {
+    setLastInitial(initialState);
+    setState(completeLabState(initialState));
+  }
+  const [config, setConfig] = useState<LabConfig | null>(null);
+  const [configError, setConfigError] = useState<string | null>(null);
+  const [references] = useState(createLabReferences);
+  useEffect(() => () => references.dispose(), [references]);
+  const [runs, setRuns] = useState<Partial<Record<ShadingModel, ModelRun>>>({});
+  const [moving, setMoving] = useState(false);
+  const [inspected, setInspected] = useState<{ model: ShadingModel; x: number; y: number } | null>(null);
+  const callbacks = useRef({ onCompile, onVerdict, onStateChange, onError });
+  callbacks.current = { onCompile, onVerdict, onStateChange, onError };
+
+  // The grading config: its scenes, limits, pixel ratio and bindings.
+  const wantedConfig = configUrl ?? state.configUrl;
+  useEffect(() => {
+    if (!wantedConfig) {
+      setConfig(null);
+      return undefined;
+    }
+    let current = true;
+    loadLabConfig(wantedConfig).then(
+      (loaded) => {
+        if (!current) return;
+        setConfig(loaded);
+        setConfigError(null);
+        setState((old) => ({ ...old, configUrl: wantedConfig, scene: sceneFromConfig(loaded, old.sceneIndex, old.scene), models: (Object.keys(loaded.models) as ShadingModel[]).filter((m) => old.sources[m] !== undefined || true) }));
+      },
+      (error: Error) => {
+        if (!current) return;
+        setConfigError(error.message);
+        callbacks.current.onError?.(error);
+      },
+    );
+    return () => {
+      current = false;
+    };
+  }, [wantedConfig]);
+
+  useEffect(() => callbacks.current.onStateChange?.(state), [state]);
+
+  // The programs handed to the viewports: COMPILE_DELAY_MS after the last change of the text or the bindings.
+  const [programs, setPrograms] = useState<Programs>(() => programsOf(state, null, {}));
+  useEffect(() => {
+    const timer = setTimeout(() => setPrograms((old) => programsOf(state, config?.bindings ?? null, old)), COMPILE_DELAY_MS);
+    return () => clearTimeout(timer);
+  }, [state.sources, state.bindings, state.models, config]); // eslint-disable-line react-hooks/exhaustive-deps
+
+  const scene = useMemo(() => activeScene(state, config), [state, config]);
+  const stableScene = useRef(scene);
+  if (JSON.stringify(stableScene.current) !== JSON.stringify(scene)) stableScene.current = scene;
+  const shownScene = stableScene.current;
+  const pixelRatio = config?.devicePixelRatio ?? 1;
+  const tolerances = config?.tolerances ?? DEFAULT_TOLERANCES;
+
+  const onRun = useCallback((model: ShadingModel, update: (run: ModelRun) => ModelRun) => {
+    setRuns((old) => {
+      const before = old[model] ?? EMPTY_RUN;
+      const after = update(before);
+      if (after.status !== before.status || after.verdict !== before.verdict) {
+        queueMicrotask(() => {
+          if (after.status === 'error' && before.status !== 'error') {
+            const error = after.error;
+            callbacks.current.onCompile?.({ model, ok: false, errors: error ? describeFailure(error) : [] });
+          }
+          if (after.status === 'ok' && after.verdict && after.verdict !== before.verdict) {
+            if (before.status !== 'ok') callbacks.current.onCompile?.({ model, ok: true, errors: [] });
+            const { scene: name, meanError, offFraction, worstError, passed, compared } = after.verdict;
+            callbacks.current.onVerdict?.({ model, scene: name, meanError, offFraction, worstError, passed, compared });
+          }
+        });
+      }
+      return { ...old, [model]: after };
+    });
+  }, []);
+
+  // Drag to turn every picture at once; a press without a drag (or a hover) inspects the pixel.
+  const drag = useRef<{ id: number; x: number; y: number; moved: boolean; start: LabState['scene']['rotation'] } | null>(null);
+  const onPointer = useCallback((model: ShadingModel, _kind: PictureKind, event: ReactPointerEvent<HTMLElement>, size: { width: number; height: number }) => {
+    const box = event.currentTarget.getBoundingClientRect();
+    const pixel = () => ({ model, x: Math.min(size.width - 1, Math.max(0, Math.floor(((event.clientX - box.left) / box.width) * size.width))), y: Math.min(size.height - 1, Math.max(0, Math.floor(((event.clientY - box.top) / box.height) * size.height))) });
+    const current = drag.current;
+    if (event.type === 'pointerdown') {
+      event.currentTarget.setPointerCapture?.(event.pointerId);
+      setStateRef.current((old) => {
+        drag.current = { id: event.pointerId, x: event.clientX, y: event.clientY, moved: false, start: old.scene.rotation };
+        return old;
+      });
+      return;
+    }
+    if (event.type === 'pointermove') {
+      if (!current || current.id !== event.pointerId) {
+        if (event.pointerType === 'mouse') setInspected(pixel());
+        return;
+      }
+      const dx = event.clientX - current.x;
+      const dy = event.clientY - current.y;
+      if (!current.moved && Math.hypot(dx, dy) < 4) return;
+      if (!current.moved) setMoving(true);
+      current.moved = true;
+      // A drag across the picture's width turns the mesh half a turn, about the axis perpendicular to the drag.
+      const angle = (Math.PI * Math.hypot(dx, dy)) / Math.max(1, box.width);
+      const turn = new Quaternion().setFromAxisAngle(new Vector3(dy, dx, 0).normalize(), angle);
+      const [x, y, z, w] = current.start;
+      const rotation = turn.multiply(new Quaternion(x, y, z, w)).normalize();
+      setStateRef.current((old) => ({ ...old, scene: { ...old.scene, rotation: [rotation.x, rotation.y, rotation.z, rotation.w] } }));
+      return;
+    }
+    if (event.type === 'pointerup' || event.type === 'pointercancel') {
+      if (current && !current.moved && event.type === 'pointerup') setInspected(pixel());
+      if (current?.moved) setMoving(false);
+      drag.current = null;
+    }
+  }, []);
+  const setStateRef = useRef(setState);
+
+  const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], shownScene, references) : null;
+
+  const stateRef = useRef(state);
+  stateRef.current = state;
+  const runsRef = useRef(runs);
+  runsRef.current = runs;
+  useImperativeHandle(
+    ref,
+    () => ({
+      inspect: (model, x, y) => inspectLabPixel(model, x, y, runsRef.current[model], stableScene.current, references),
+      getState: () => stateRef.current,
+      setState: (partial) => setState((old) => completeLabState({ ...old, ...partial })),
+      verdicts: () =>
+        Object.fromEntries(
+          Object.entries(runsRef.current)
+            .filter(([, run]) => run?.verdict)
+            .map(([model, run]) => {
+              const { scene: name, meanError, offFraction, worstError, passed, compared } = (run as ModelRun).verdict as LabVerdict;
+              return [model, { model: model as ShadingModel, scene: name, meanError, offFraction, worstError, passed, compared }];
+            }),
+        ),
+    }),
+    [references],
+  );
+
+  // The editor's tabs, and the errors on their lines.
+  const tabs: EditorTab[] = useMemo(
+    () =>
+      state.models.flatMap((model) =>
+        STAGES.map((stage) => ({
+          id: `${model}.${stage}`,
+          label: `${SHADING_MODEL_LABELS[model]} · ${stage}`,
+          text: state.sources[model]?.[key(stage)] ?? '',
+          failed: runs[model]?.status === 'error',
+        })),
+      ),
+    [state.models, state.sources, runs],
+  );
+  const marks = useMemo(() => {
+    const all: Record<string, EditorMark[]> = {};
+    for (const model of state.models) {
+      const run = runs[model];
+      if (run?.status !== 'error' || !run.error) continue;
+      for (const mark of compileMarks(run.error, state.sources[model])) (all[`${model}.${mark.stage}`] ??= []).push({ line: mark.line, message: mark.message });
+    }
+    return all;
+  }, [runs, state.models, state.sources]);
+  const onChange = useCallback((id: string, text: string) => {
+    const [model, stage] = id.split('.') as [ShadingModel, 'vertex' | 'fragment'];
+    setState((old) => {
+      const sources = old.sources[model] ?? { vertexShader: '', fragmentShader: '' };
+      if (sources[key(stage)] === text) return old;
+      return { ...old, sources: { ...old.sources, [model]: { ...sources, [key(stage)]: text } } };
+    });
+  }, []);
+  const failures = state.models.filter((model) => runs[model]?.status === 'error');
+  const announcement = failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`).join('\n');
+
+  const setScene = (change: Partial<LabState['scene']>) => setState((old) => ({ ...old, scene: { ...old.scene, ...change } }));
+  const light = state.scene.light;
+  const material = typeof state.scene.material === 'string' ? state.scene.material : 'custom';
+
+  return (
+    <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error') ? 'true' : 'false'}>
+      <style>{LAB_CSS}</style>
+      <div className="sv-lab-main">
+        <div className="sv-lab-scene" role="group" aria-label="Scene">
+          {config && config.scenes.length > 0 && (
+            <label>
+              scene
+              <select
+                value={state.sceneIndex}
+                onChange={(event) => {
+                  const index = Number(event.target.value);
+                  setState((old) => ({ ...old, sceneIndex: index, scene: sceneFromConfig(config, index, old.scene) }));
+                }}
+              >
+                {config.scenes.map((s, i) => (
+                  <option key={s.name} value={i}>
+                    {s.name}
+                  </option>
+                ))}
+              </select>
+            </label>
+          )}
+          {(['x', 'y', 'z'] as const).map((axis, i) => (
+            <label key={axis}>
+              light {axis}
+              <input
+                type="range"
+                min={-10}
+                max={10}
+                step={0.1}
+                value={light.position[i]}
+                onChange={(event) => {
+                  const position = [...light.position] as [number, number, number];
+                  position[i] = Number(event.target.value);
+                  setScene({ light: { ...light, position } });
+                }}
+              />
+              <output>{light.position[i]?.toFixed(1)}</output>
+            </label>
+          ))}
+          <label>
+            light colour
+            <input type="color" value={/^#[0-9a-f]{6}$/i.test(light.color) ? light.color : '#ffffff'} onChange={(event) => setScene({ light: { ...light, color: event.target.value } })} />
+          </label>
+          <label>
+            material
+            <select value={material} onChange={(event) => setScene({ material: event.target.value })}>
+              {material === 'custom' && <option value="custom">custom (from the config)</option>}
+              {MATERIAL_PRESET_NAMES.map((name) => (
+                <option key={name} value={name}>
+                  {name}
+                </option>
+              ))}
+            </select>
+          </label>
+          <label>
+            zoom
+            <input type="range" min={0.25} max={4} step={0.01} value={state.scene.zoom} onChange={(event) => setScene({ zoom: Number(event.target.value) })} />
+            <output>{state.scene.zoom.toFixed(2)}</output>
+          </label>
+          <button type="button" onClick={() => setScene({ rotation: [0, 0, 0, 1] })}>
+            reset turn
+          </button>
+        </div>
+        {configError && (
+          <p role="alert" className="sv-lab-errors">
+            {configError}
+          </p>
+        )}
+        {state.models.map((model) => {
+          const program = programs[model];
+          return program ? (
+            <LabModel
+              key={model}
+              model={model}
+              program={program}
+              scene={shownScene}
+              pixelRatio={pixelRatio}
+              references={references}
+              tolerances={tolerances}
+              moving={moving}
+              run={runs[model] ?? EMPTY_RUN}
+              onRun={onRun}
+              onPointer={onPointer}
+            />
+          ) : null;
+        })}
+        <LabInspector inspection={inspection} />
+      </div>
+      <div className="sv-lab-side">
+        <Suspense fallback={<p role="status">Loading the editor…</p>}>
+          <LabEditorView tabs={tabs} active={state.tab} onTab={(tab) => setState((old) => ({ ...old, tab }))} onChange={onChange} marks={marks} />
+        </Suspense>
+        {failures.length > 0 && (
+          <pre className="sv-lab-errors" data-lab-errors="">
+            {failures.map((model) => runs[model]?.error?.message ?? '').join('\n\n')}
+          </pre>
+        )}
+        <p className="sv-lab-visually-hidden" aria-live="polite" role="status" data-lab-announce="">
+          {announcement}
+        </p>
+      </div>
+    </div>
+  );
+}

@@ -1,0 +1,12 @@
+// shading-viewports/lab: the shader lab — students write their shaders in the page and see them beside the
+// reference, with the difference, the grader's verdict and the reason. React; CodeMirror loads with the first lab.
+export { ShaderLab, COMPILE_DELAY_MS } from './ShaderLab';
+export type { ShaderLabProps, ShaderLabHandle, LabCompileEvent, LabVerdictEvent } from './ShaderLab';
+export type { LabState, LabScene, LabSources, LabConvention } from './LabState';
+export type { LabInspection } from './inspectLabPixel';
+export type { LabVerdict, LabTolerances } from './labVerdict';
+export { DEFAULT_TOLERANCES } from './labVerdict';
+export { DEFAULT_LAB_SCENE, defaultLabState, completeLabState } from './defaultLabState';
+export { starterSources, starterBindings, LAB_CONVENTIONS } from './starters';
+export { loadLabConfig } from './labConfig';
+export type { LabConfig } from './labConfig';
