@@ -1,21 +1,6 @@
 import { readFileSync } from 'node:fs';
-import { defineConfig, type Plugin } from 'vite';
-
-/**
- * three's DRACOLoader names its own decoder files with `new URL('../libs/draco/…', import.meta.url)`, which a library
- * build inlines as base64 (over 1 MB). The package never uses those defaults (src/mesh/formats/gltf/gltfDecoders.ts points the
- * loader at dist/draco/), so here they become plain strings that nothing bundles.
- */
-function withoutThreeDracoDefaults(): Plugin {
-  return {
-    name: 'shading-viewports:without-three-draco-defaults',
-    enforce: 'pre',
-    transform(code, id) {
-      if (!/DRACOLoader\.js$/.test(id)) return null;
-      return code.replace(/new URL\(\s*('[^']+')\s*,\s*import\.meta\.url\s*\)/g, "new URL($1, 'https://unused.invalid/')");
-    },
-  };
-}
+import { defineConfig } from 'vite';
+import { withoutThreeDracoDefaults } from './vite.shared';
 
 const { version } = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { version: string };
 

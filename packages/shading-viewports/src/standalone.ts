@@ -4,8 +4,11 @@
 import { defineShadingViewportsElement } from './element/defineShadingViewportsElement';
 import { startEmbedPage } from './embed/startEmbedPage';
 import { setDefaultEmbedPage } from './export/embedCode';
+import { defineShadingLabElement } from './lab/element/defineShadingLabElement';
 
 defineShadingViewportsElement();
+// <shading-lab>: light here; the lab itself (with CodeMirror) is the file beside this one, fetched when a lab appears.
+defineShadingLabElement(() => import(/* @vite-ignore */ new URL('./shading-lab.standalone.js', import.meta.url).href));
 // The iframe of an embed code points at the embed.html beside this very file (dist/ ships them together).
 setDefaultEmbedPage(import.meta.url.replace(/[?#].*$/, '').replace(/[^/]*$/, 'embed.html'));
 if (typeof document !== 'undefined' && document.documentElement.hasAttribute('data-shading-viewports-embed')) startEmbedPage();

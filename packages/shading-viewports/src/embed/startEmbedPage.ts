@@ -3,11 +3,17 @@ import { ELEMENT_NAME } from '../element/defineShadingViewportsElement';
 import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
 
 /**
- * What embed.html posts to the page that frames it (`window.parent.postMessage(message, '*')`): `ready` each time the
+ * What embed.html (and lab.html) posts to the page that frames it (`window.parent.postMessage(message, '*')`): `ready` each time the
  * figure shows its parameters (again after a change made in its panel), `error` with the `code` and `message` of what
  * went wrong (also shown in the frame). `source` tells these from other messages.
  */
-export type EmbedMessage = { source: 'shading-viewports'; type: 'ready' } | { source: 'shading-viewports'; type: 'error'; code: string; message: string };
+export type EmbedMessage =
+  | { source: 'shading-viewports'; type: 'ready' }
+  | { source: 'shading-viewports'; type: 'error'; code: string; message: string }
+  // dist/lab.html (the shader lab) posts these too: a model compiled (or not, with its errors on the student's lines),
+  // and a model's verdict in a scene in the grading CLI's numbers.
+  | { source: 'shading-viewports'; type: 'compile'; model: string; ok: boolean; errors: { stage: string; line: number | null; message: string }[] }
+  | { source: 'shading-viewports'; type: 'verdict'; model: string; scene: string; meanError: number; offFraction: number; worstError: number; passed: boolean };
 
 const problemStyle = `margin:0 0 6px;padding:8px 10px;border-radius:4px;white-space:pre-wrap;font:13px/1.4 system-ui,sans-serif;background:${ERROR_COLORS.background};color:${ERROR_COLORS.text};border:1px solid ${ERROR_COLORS.border}`;
 

@@ -1,0 +1,20 @@
+import type { ShadingModel } from '../../models/shadingModels';
+import type { LabInspection } from '../inspectLabPixel';
+import type { LabState } from '../LabState';
+
+/** What `<shading-lab>` passes to the lab it shows: its attributes and properties, read. */
+export interface LabElementProps {
+  config: string | null;
+  state: Partial<LabState> | undefined;
+}
+
+/** The lab drawn inside an element: updated with new props, asked for values, taken down. */
+export interface LabController {
+  update(props: LabElementProps): void;
+  inspect(model: ShadingModel, x: number, y: number): LabInspection | null;
+  getState(): LabState | null;
+  unmount(): void;
+}
+
+/** Draws the lab into `host` (its light DOM), firing `compile`, `verdict`, `statechange`, `ready` and `error` on it. */
+export type AttachLab = (host: HTMLElement, props: LabElementProps) => LabController;
