@@ -1,0 +1,50 @@
+// Raw deflate (RFC 1951, no zlib header or trailer) through the web platform's CompressionStream and
+// DecompressionStream: the format of a zip entry (method 8) and of a share link's payload. 'deflate-raw' is in
+// Chromium 103+, Firefox 113+, Safari 16.4+ and Node 20 (measured on Node 20.20), so no library is needed.
+
+/** Thrown by `inflateRaw` when the data would unpack to more than the bytes allowed (a zip bomb, a forged link). */
+export class InflateLimitError extends Error {
+  override readonly name = 'InflateLimitError';
+}
+
+/** `bytes` compressed with raw deflate. */
+export async function deflateRaw(bytes: Uint8Array): Promise<Uint8Array> {
+  return drain(bytes, new CompressionStream('deflate-raw'), Infinity);
+}
+
+/**
+ * `bytes` (raw deflate) unpacked; rejects when the data is damaged or cut short, and with an `InflateLimitError` as soon
+ * as more than `maxBytes` come out, without unpacking the rest.
+ */
+export async function inflateRaw(bytes: Uint8Array, maxBytes: number): Promise<Uint8Array> {
+  return drain(bytes, new DecompressionStream('deflate-raw'), maxBytes);
+}
+
+/** Writes `bytes` into the transform and reads all it gives, stopping past `maxBytes`; every promise is awaited or caught. */
+async function drain(bytes: Uint8Array, transform: CompressionStream | DecompressionStream, maxBytes: number): Promise<Uint8Array> {
+  const writer = transform.writable.getWriter();
+  const reader = transform.readable.getReader();
+  // The writes settle only as the output is read, and reject when the stream fails: collected here, reported by the read.
+  const written = writer.write(new Uint8Array(bytes)).then(() => writer.close());
+  written.catch(() => undefined);
+  const chunks: Uint8Array[] = [];
+  let length = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    length += value.byteLength;
+    if (length > maxBytes) {
+      await reader.cancel().catch(() => undefined);
+      throw new InflateLimitError(`the data unpacks to more than ${maxBytes} bytes`);
+    }
+    chunks.push(value);
+  }
+  await written;
+  const out = new Uint8Array(length);
+  let offset = 0;
+  for (const chunk of chunks) {
+    out.set(chunk, offset);
+    offset += chunk.byteLength;
+  }
+  return out;
+}
