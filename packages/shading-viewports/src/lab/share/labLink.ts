@@ -1,7 +1,8 @@
 // A LabState as a share link's text, `lab.html#s=<text>`: a version prefix, then the state's JSON (without its
-// version), raw-deflated and written in base64url. Three typical programs make a link of about 2 000 characters
-// (tests/unit/lab/labLink.test.ts measures it), far below the ~32 000 a browser keeps in an address.
-import { InflateLimitError, deflateRaw, inflateRaw } from '../submission/rawDeflate';
+// version), deflated in the zlib framing (its Adler-32 catches a changed character) and written in base64url. Three
+// typical programs make a link of about 1 550 characters (tests/unit/lab/labLink.test.ts measures it), far below the
+// ~32 000 a browser keeps in an address.
+import { InflateLimitError, deflateBytes, inflateBytes } from '../submission/deflateBytes';
 import type { LabState } from '../LabState';
 import { fromBase64url, toBase64url } from './base64url';
 import { LabStateProblem, checkLabState } from './checkLabState';
@@ -19,7 +20,7 @@ const BROKEN = 'This share link is broken or cut short; copy the whole link agai
 export async function encodeLabState(state: LabState): Promise<string> {
   const { version: _version, ...rest } = state;
   const json = new TextEncoder().encode(JSON.stringify(rest));
-  return `${LAB_LINK_VERSION}.${toBase64url(await deflateRaw(json))}`;
+  return `${LAB_LINK_VERSION}.${toBase64url(await deflateBytes(json, 'deflate'))}`;
 }
 
 /**
@@ -29,7 +30,8 @@ export async function encodeLabState(state: LabState): Promise<string> {
  * source, …); missing optional parts are filled from DEFAULT_LAB_STATE.
  */
 export async function decodeLabState(text: string): Promise<LabState> {
-  const payload = /[#?&]s=([^&#]*)/.exec(text)?.[1] ?? text.trim();
+  const trimmed = text.trim();
+  const payload = /[#?&]s=([^&#]*)/.exec(trimmed)?.[1] ?? trimmed;
   const match = /^(\d{1,6})\.(.*)$/s.exec(payload);
   if (!match) throw new LabLinkError(BROKEN);
   const version = Number(match[1]);
@@ -41,7 +43,7 @@ export async function decodeLabState(text: string): Promise<LabState> {
   if (!packed) throw new LabLinkError(BROKEN);
   let json: unknown;
   try {
-    json = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(await inflateRaw(packed, MAX_STATE_BYTES)));
+    json = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(await inflateBytes(packed, 'deflate', MAX_STATE_BYTES)));
   } catch (error) {
     if (error instanceof InflateLimitError) throw new LabLinkError(`This share link unpacks to more than ${MAX_STATE_BYTES >> 20} MB, far more than a lab's shaders; ask whoever sent it for a new link.`);
     throw new LabLinkError(BROKEN);

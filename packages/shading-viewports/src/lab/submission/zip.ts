@@ -2,7 +2,7 @@
 // (stored) and 8 (deflate) only, no zip64, no encryption. The reader trusts the central directory, never the local
 // headers' sizes, so zips whose sizes follow the data (data descriptors: macOS Finder, Windows, `zip -` to a pipe) read.
 import { crc32 } from './crc32';
-import { InflateLimitError, deflateRaw, inflateRaw } from './rawDeflate';
+import { InflateLimitError, deflateBytes, inflateBytes } from './deflateBytes';
 import { ZipError } from './ZipError';
 
 /** One file of a zip: its path inside the zip (`/`-separated) and its bytes. */
@@ -69,7 +69,7 @@ export async function writeZip(files: readonly ZipEntry[], date: Date = new Date
     if (seen.has(file.name)) throw new ZipError(`two files are named "${file.name}"; give each file of a zip its own name`);
     seen.add(file.name);
     const name = encoder.encode(file.name);
-    const deflated = await deflateRaw(file.bytes);
+    const deflated = await deflateBytes(file.bytes, 'deflate-raw');
     const method = deflated.byteLength < file.bytes.byteLength ? 8 : 0;
     const data = method === 8 ? deflated : file.bytes;
     const crc = crc32(file.bytes);
@@ -194,7 +194,7 @@ export async function readZip(bytes: Uint8Array, limits: Partial<ZipLimits> = {}
     const data = bytes.subarray(dataAt, dataAt + packed);
     let content: Uint8Array;
     try {
-      content = method === 0 ? data : await inflateRaw(data, size);
+      content = method === 0 ? data : await inflateBytes(data, 'deflate-raw', size);
     } catch (error) {
       throw damaged(error instanceof InflateLimitError ? `"${name}" holds more than the ${size} bytes it says` : `"${name}" cannot be unpacked`);
     }
