@@ -205,7 +205,8 @@ with zipfile.ZipFile(sys.argv[1], "w") as z:
     expect(await refusal(pythonZip({ '/etc/cron.d/x': 'x' }, 'stored'))).toContain('an absolute path');
     expect(await refusal(pythonZip({ 'C:/x.glsl': 'x' }, 'stored'))).toContain('an absolute path');
     const zip = pythonZip({ 'a.glsl': 'void main() {}' }, 'stored');
-    zip[30 + 'a.glsl'.length] ^= 1;
+    const first = 30 + 'a.glsl'.length; // Python writes no extra field here: the data follows the name
+    zip[first] = (zip[first] as number) ^ 1;
     expect(await refusal(zip)).toContain('this zip is damaged ("a.glsl" does not match its checksum)');
   });
 
