@@ -16,6 +16,7 @@ import type { LabState } from './LabState';
 import { compileMarks, describeFailure } from './compileMarks';
 import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
 import { LabInspector } from './LabInspector';
+import { LabHandIn, shareLinkOf } from './LabHandIn';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
 const LabEditorView = lazy(() => import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })));
@@ -43,6 +44,8 @@ export interface ShaderLabHandle {
   setState(state: Partial<LabState>): void;
   /** Each model's last verdict. */
   verdicts(): Partial<Record<ShadingModel, LabVerdictEvent>>;
+  /** A link to this page that opens the lab as it is now (the state after `#s=`). */
+  shareLink(base?: string): Promise<string>;
 }
 
 export interface ShaderLabProps {
@@ -246,6 +249,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     () => ({
       inspect: (model, x, y) => inspectLabPixel(model, x, y, runsRef.current[model], stableScene.current, references),
       getState: () => stateRef.current,
+      shareLink: (base) => shareLinkOf(stateRef.current, base),
       setState: (partial) => setState((old) => completeLabState({ ...old, ...partial })),
       verdicts: () =>
         Object.fromEntries(
@@ -388,6 +392,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
         <LabInspector inspection={inspection} />
       </div>
       <div className="sv-lab-side">
+        <LabHandIn state={state} files={config?.models ?? {}} onOpen={(change) => setState((old) => ({ ...old, ...change }))} />
         <Suspense fallback={<p role="status">Loading the editor…</p>}>
           <LabEditorView tabs={tabs} active={state.tab} onTab={(tab) => setState((old) => ({ ...old, tab }))} onChange={onChange} marks={marks} />
         </Suspense>

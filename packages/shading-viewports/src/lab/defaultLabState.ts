@@ -1,17 +1,7 @@
 import { DEFAULT_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
-import type { LabConvention, LabScene, LabState } from './LabState';
+import { DEFAULT_LAB_SCENE } from './labDefaults';
+import type { LabConvention, LabState } from './LabState';
 import { starterBindings, starterSources } from './starters';
-
-/** The scene a lab opens on: the component's defaults, the teapot at 300 × 300 CSS pixels. */
-export const DEFAULT_LAB_SCENE: LabScene = {
-  mesh: 'teapot',
-  light: { position: [3, 4, 5], color: '#ffffff' },
-  material: 'gold',
-  zoom: 1,
-  rotation: [0, 0, 0, 1],
-  width: 300,
-  height: 300,
-};
 
 /** A new lab's state: the starters of `convention` for `models`, their bindings, the default scene. */
 export function defaultLabState(convention: LabConvention = 'course', models: readonly ShadingModel[] = DEFAULT_MODELS): LabState {
@@ -27,7 +17,7 @@ export function defaultLabState(convention: LabConvention = 'course', models: re
     sources,
     bindings: starterBindings(convention),
     convention,
-    scene: { ...DEFAULT_LAB_SCENE, light: { ...DEFAULT_LAB_SCENE.light } },
+    scene: { ...DEFAULT_LAB_SCENE, light: { ...DEFAULT_LAB_SCENE.light, position: [...DEFAULT_LAB_SCENE.light.position] }, rotation: [...DEFAULT_LAB_SCENE.rotation] },
     tab: `${first}.fragment`,
     configUrl: null,
     sceneIndex: 0,

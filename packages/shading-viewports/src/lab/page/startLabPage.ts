@@ -3,15 +3,17 @@ import { isShadingModel } from '../../models/shadingModels';
 import type { LabCompileEvent, LabVerdictEvent } from '../ShaderLab';
 import type { LabState } from '../LabState';
 import { LAB_ELEMENT_NAME } from '../element/defineShadingLabElement';
+import { followLabHash, readLabHash } from './labHash';
 
 const PARAMETERS = ['config', 'convention', 'models', 'mesh'];
 
 /**
  * The page of dist/lab.html: one `<shading-lab>` filling the page, its attributes from the URL parameters (`config`,
- * `convention`, `models`, `mesh`). It posts `ready`, `compile`, `verdict` and `error` to a page that frames it (the
+ * `convention`, `models`, `mesh`), its whole state from a share link's `#s=…` (and the address kept a share link of
+ * what is on the page). It posts `ready`, `compile`, `verdict` and `error` to a page that frames it (the
  * protocol of embed.html, EmbedMessage).
  */
-export function startLabPage(): void {
+export async function startLabPage(): Promise<void> {
   const params = new URLSearchParams(window.location.search);
   const post = (message: EmbedMessage) => {
     if (window.parent !== window) window.parent.postMessage(message, '*');
@@ -27,6 +29,12 @@ export function startLabPage(): void {
     ...(unknown.length > 0 ? [`Unknown URL parameter ${unknown.map((n) => `"${n}"`).join(', ')}: the parameters are ${PARAMETERS.join(', ')}.`] : []),
     ...(badModels.length > 0 ? [`models: ${badModels.map((m) => `"${m}"`).join(', ')} is not a shading model.`] : []),
   ];
+  try {
+    const shared = await readLabHash();
+    if (shared) lab.state = shared;
+  } catch (error) {
+    problems.push((error as Error).message);
+  }
   if (problems.length > 0) {
     const box = document.createElement('p');
     box.setAttribute('role', 'alert');
@@ -35,6 +43,8 @@ export function startLabPage(): void {
     document.body.append(box);
     post({ source: 'shading-viewports', type: 'error', code: 'PROP_INVALID', message: problems.join('\n') });
   }
+  const follow = followLabHash();
+  lab.addEventListener('statechange', (event) => follow((event as CustomEvent<LabState>).detail));
   lab.addEventListener('ready', () => post({ source: 'shading-viewports', type: 'ready' }));
   lab.addEventListener('compile', (event) => {
     const { model, ok, errors } = (event as CustomEvent<LabCompileEvent>).detail;
