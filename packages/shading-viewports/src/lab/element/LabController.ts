@@ -1,6 +1,7 @@
 import type { ShadingModel } from '../../models/shadingModels';
 import type { LabInspection } from '../inspectLabPixel';
 import type { LabState } from '../LabState';
+import type { LabVerdictEvent } from '../ShaderLab';
 
 /** What `<shading-lab>` passes to the lab it shows: its attributes and properties, read. */
 export interface LabElementProps {
@@ -13,6 +14,7 @@ export interface LabController {
   update(props: LabElementProps): void;
   inspect(model: ShadingModel, x: number, y: number): LabInspection | null;
   getState(): LabState | null;
+  verdicts(): Partial<Record<ShadingModel, LabVerdictEvent>>;
   unmount(): void;
 }
 

@@ -13,7 +13,8 @@ export const attachLab: AttachLab = (host, initial) => {
   host.appendChild(container);
   const root = createRoot(container);
   const handle = createRef<ShaderLabHandle>();
-  const fire = (type: string, detail?: unknown) => host.dispatchEvent(new CustomEvent(type, { detail }));
+  // compile, verdict, statechange and ready bubble (a page may listen on document); error does not, as on <shading-viewports>.
+  const fire = (type: string, detail?: unknown) => host.dispatchEvent(new CustomEvent(type, { detail, bubbles: type !== 'error' }));
   let readyFired = false;
   const seen = new Set<string>();
   const render = (props: LabElementProps) =>
@@ -48,6 +49,7 @@ export const attachLab: AttachLab = (host, initial) => {
     update: render,
     inspect: (model, x, y) => handle.current?.inspect(model, x, y) ?? null,
     getState: () => handle.current?.getState() ?? null,
+    verdicts: () => handle.current?.verdicts() ?? {},
     unmount: () => {
       root.unmount();
       container.remove();

@@ -2,6 +2,7 @@ import { isShadingModel, type ShadingModel } from '../../models/shadingModels';
 import type { ShaderBindings } from '../../props/bindingVocabulary';
 import type { LabInspection } from '../inspectLabPixel';
 import type { LabConvention, LabSources, LabState } from '../LabState';
+import type { LabVerdictEvent } from '../ShaderLab';
 import type { AttachLab, LabController, LabElementProps } from './LabController';
 
 /** The tag name of the lab element. */
@@ -98,6 +99,11 @@ export function defineShadingLabElement(load: () => Promise<{ attachLab: AttachL
     /** The lab's whole state now (null until it is shown). */
     getState(): LabState | null {
       return this.#controller?.getState() ?? null;
+    }
+
+    /** Each model's last verdict (the grading CLI's numbers). */
+    verdicts(): Partial<Record<ShadingModel, LabVerdictEvent>> {
+      return this.#controller?.verdicts() ?? {};
     }
 
     #props(): LabElementProps {

@@ -1,0 +1,333 @@
+// Proves the shader lab (dist/lab.html, <shading-lab>, the demo's lab page) does what a student needs of it: a wrong
+// sign in the Phong fragment shader fails and the heat map is red where the highlight is, the fix passes; an error on
+// line N is marked on line N with and without #version; a share link restores the exact state; a downloaded hand-in,
+// graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
+// and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
+// values against an oracle are in labInspector.spec.ts.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Page } from '@playwright/test';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/labDefaults';
+import type { LabState } from '../../packages/shading-viewports/src/lab/LabState';
+import { encodeLabState } from '../../packages/shading-viewports/src/lab/share/labLink';
+import { DEMO_URL, EMBED_PARENT_URL, EMBED_URL, expect, test } from './support';
+
+const MODELS = ['flat', 'gouraud', 'phong'] as const;
+const SUBMISSIONS = 'tests/fixtures/submissions';
+
+type Verdict = { model: string; scene: string; meanError: number; offFraction: number; worstError: number; passed: boolean };
+type LabElement = HTMLElement & { getState(): LabState; verdicts(): Record<string, Verdict>; inspect(model: string, x: number, y: number): unknown };
+
+/**
+ * A lab state with six files of a folder: a fixture submission in the course's names (with the course config's
+ * bindings), or the starters of three's names (shaders/starters/three, no bindings).
+ */
+function stateOf(folder: string): LabState {
+  const three = folder === 'starters/three';
+  const directory = three ? join('shaders', folder) : join(SUBMISSIONS, folder);
+  const config = JSON.parse(readFileSync(join(SUBMISSIONS, 'grading.config.json'), 'utf8')) as { bindings: LabState['bindings'] };
+  const state: LabState = structuredClone({ ...DEFAULT_LAB_STATE, convention: three ? 'three' : 'course', bindings: three ? {} : config.bindings }) as LabState;
+  for (const model of MODELS) {
+    const read = (stage: 'vert' | 'frag') => readFileSync(join(directory, `${model}.${stage}.glsl`), 'utf8');
+    state.sources[model] = { vertexShader: read('vert'), fragmentShader: read('frag') };
+  }
+  return state;
+}
+
+/** Records the lab's bubbling events (compile, verdict) on window.labEvents from the first one on. */
+async function recordEvents(page: Page) {
+  await page.addInitScript(() => {
+    const events: unknown[] = [];
+    (window as unknown as { labEvents: unknown[] }).labEvents = events;
+    for (const type of ['compile', 'verdict']) document.addEventListener(type, (event) => events.push({ type, ...(event as CustomEvent).detail }));
+  });
+}
+
+const eventsOf = (page: Page) => page.evaluate(() => (window as unknown as { labEvents: Array<Record<string, unknown>> }).labEvents);
+
+/** Opens dist/lab.html with these URL parameters and this state (a share link), and waits for every model's first verdict or error. */
+async function openLab(page: Page, state: LabState | null, query = '') {
+  await recordEvents(page);
+  const hash = state ? `#s=${await encodeLabState(state)}` : '';
+  await page.goto(`${EMBED_URL}/dist/lab.html${query ? `?${query}` : ''}${hash}`);
+  await waitSettled(page);
+}
+
+/** Every model shows a verdict or an error for its current text. */
+async function waitSettled(page: Page) {
+  await page.waitForFunction(
+    () => {
+      const statuses = [...document.querySelectorAll('[data-lab-status]')].map((e) => e.getAttribute('data-lab-status'));
+      return statuses.length > 0 && statuses.every((s) => s === 'ok' || s === 'error');
+    },
+    null,
+    { timeout: 60_000 },
+  );
+}
+
+/** Types `text` over the whole of one tab's source, from the keyboard, as a student would. */
+async function typeSource(page: Page, tab: string, text: string) {
+  await page.locator(`[data-lab-tab="${tab}"]`).click();
+  await page.locator('[data-lab-editor] .cm-content').click();
+  await page.keyboard.press('ControlOrMeta+A');
+  await page.keyboard.insertText(text);
+}
+
+/** Waits for a new verdict (or failed compile) of `model` after `count` events. */
+async function nextResult(page: Page, model: string, count: number) {
+  await page.waitForFunction(
+    ({ model, count }) => (window as unknown as { labEvents: Array<{ type: string; model: string; ok?: boolean }> }).labEvents.slice(count).some((e) => e.model === model && (e.type === 'verdict' || e.ok === false)),
+    { model, count },
+    { timeout: 30_000 },
+  );
+  const events = await eventsOf(page);
+  return events.slice(count).filter((e) => e.model === model);
+}
+
+/** A canvas's pixels, read in the page. */
+async function canvasPixels(page: Page, selector: string) {
+  return page.evaluate((selector) => {
+    const canvas = document.querySelector(selector) as HTMLCanvasElement;
+    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    return { width: canvas.width, height: canvas.height, data: Array.from(data) };
+  }, selector);
+}
+
+test('a wrong sign in the Phong fragment shader fails, the heat map is red where the highlight is, and fixing it passes', async ({ page }) => {
+  test.setTimeout(120_000);
+  const state = stateOf('own-es300');
+  state.tab = 'phong.fragment';
+  await openLab(page, state);
+  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
+
+  const correct = state.sources.phong!.fragmentShader;
+  expect(correct).toContain('normalize(-reflect(L, N))');
+  const before = (await eventsOf(page)).length;
+  await typeSource(page, 'phong.fragment', correct.replace('normalize(-reflect(L, N))', 'normalize(reflect(L, N))'));
+  const failed = await nextResult(page, 'phong', before);
+  expect(failed.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: false });
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'fail');
+  // The other models were not touched.
+  for (const model of ['flat', 'gouraud']) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
+
+  // The highlight: the reference's brightest pixels (its specular term). Red there in the heat map.
+  const reference = await canvasPixels(page, '[data-lab-model="phong"] [data-lab-picture="reference"] canvas');
+  const difference = await canvasPixels(page, '[data-lab-model="phong"] [data-lab-picture="difference"] canvas');
+  const brightness = (i: number) => reference.data[i]! + reference.data[i + 1]! + reference.data[i + 2]!;
+  const sorted = [...Array(reference.width * reference.height).keys()].map((p) => brightness(4 * p)).sort((a, b) => b - a);
+  const threshold = sorted[Math.floor(sorted.length * 0.01)]!;
+  let highlight = 0;
+  let redThere = 0;
+  let redElsewhere = 0;
+  let elsewhere = 0;
+  for (let p = 0; p < reference.width * reference.height; p++) {
+    const red = difference.data[4 * p] === 255 && difference.data[4 * p + 1] === 0 && difference.data[4 * p + 2] === 0;
+    if (brightness(4 * p) >= threshold) {
+      highlight++;
+      if (red) redThere++;
+    } else if (brightness(4 * p) > 60 && brightness(4 * p) < threshold * 0.6) {
+      elsewhere++;
+      if (red) redElsewhere++;
+    }
+  }
+  expect(highlight).toBeGreaterThan(100);
+  expect(redThere / highlight, 'share of the highlight that is red').toBeGreaterThan(0.8);
+  // Where neither the right highlight nor much light is, the flipped R changes little: mostly not red.
+  expect(redElsewhere / elsewhere, 'share of the dim, unhighlighted mesh that is red').toBeLessThan(redThere / highlight);
+
+  const count = (await eventsOf(page)).length;
+  await typeSource(page, 'phong.fragment', correct);
+  const fixed = await nextResult(page, 'phong', count);
+  expect(fixed.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: true });
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'pass');
+});
+
+test('an error on line N is marked on line N, in a #version 300 es program and in a shader body of three’s names', async ({ page }) => {
+  test.setTimeout(120_000);
+  // Course names, a complete program (three puts its own #version and defines in front of it).
+  const course = stateOf('own-es300');
+  await openLab(page, course);
+  const lines = course.sources.phong!.fragmentShader.split('\n');
+  const line = 19;
+  lines.splice(line - 1, 0, '  vec3 oops = notDeclaredAnywhere;');
+  let before = (await eventsOf(page)).length;
+  await typeSource(page, 'phong.fragment', lines.join('\n'));
+  const compile = (await nextResult(page, 'phong', before)).find((e) => e.type === 'compile') as { ok: boolean; errors: Array<{ stage: string; line: number; message: string }> };
+  expect(compile.ok).toBe(false);
+  expect(compile.errors[0]).toMatchObject({ stage: 'fragment', line });
+  expect(compile.errors[0]!.message).toContain('notDeclaredAnywhere');
+  await expectMarkedLine(page, line, 'notDeclaredAnywhere');
+  // The last good picture stays, marked out of date; the verdict says it does not compile, and the error is announced.
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-stale]')).toBeVisible();
+  await expect(page.locator('[data-lab-model="phong"] .sv-lab-last-good')).toBeVisible();
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-status', 'error');
+  await expect(page.locator('[data-lab-announce]')).toContainText('notDeclaredAnywhere');
+  await expect(page.locator('[data-lab-tab="phong.fragment"]')).toHaveClass(/sv-lab-tab-failed/);
+
+  // Three's names: the starter's shader body, which the package compiles with three's prefix and our includes.
+  await page.goto('about:blank');
+  const three = stateOf('starters/three');
+  await openLab(page, three);
+  const body = three.sources.gouraud!.vertexShader.split('\n');
+  const bodyLine = 14;
+  body.splice(bodyLine - 1, 0, '  float broken = 1.0 +;');
+  before = (await eventsOf(page)).length;
+  await typeSource(page, 'gouraud.vertex', body.join('\n'));
+  const bodyCompile = (await nextResult(page, 'gouraud', before)).find((e) => e.type === 'compile') as { ok: boolean; errors: Array<{ stage: string; line: number }> };
+  expect(bodyCompile.ok).toBe(false);
+  expect(bodyCompile.errors[0]).toMatchObject({ stage: 'vertex', line: bodyLine });
+  await expectMarkedLine(page, bodyLine, '');
+});
+
+/** The editor shows a lint mark on exactly line `line` (1-based) of the open tab, with a message holding `text`. */
+async function expectMarkedLine(page: Page, line: number, text: string) {
+  await expect(page.locator('[data-lab-editor] .cm-lintRange-error').first()).toBeVisible();
+  const marked = await page.evaluate(() => {
+    const content = document.querySelector('[data-lab-editor] .cm-content') as HTMLElement;
+    const lines = [...content.querySelectorAll(':scope > .cm-line')];
+    return [...new Set([...content.querySelectorAll('.cm-lintRange-error')].map((range) => lines.indexOf(range.closest('.cm-line') as Element) + 1))];
+  });
+  expect(marked).toEqual([line]);
+  // The gutter marker sits on the same line number.
+  const gutterLine = await page.evaluate(() => {
+    const marker = document.querySelector('[data-lab-editor] .cm-lint-marker-error') as HTMLElement;
+    const top = marker.getBoundingClientRect().top;
+    const numbers = [...document.querySelectorAll('[data-lab-editor] .cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
+    return numbers.find((n) => Math.abs(n.getBoundingClientRect().top - top) < 3)?.textContent;
+  });
+  expect(gutterLine).toBe(String(line));
+  if (text) await expect(page.locator('[data-lab-errors]')).toContainText(text);
+}
+
+test('a share link restores the exact state: sources, bindings, scene, turn, tab', async ({ page, context }) => {
+  test.setTimeout(120_000);
+  await openLab(page, null, 'convention=course');
+  await typeSource(page, 'gouraud.fragment', '#version 300 es\nprecision highp float;\n// mine, with ünïcode\nin vec3 vColor;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vColor.bgr, 1.0); }\n');
+  await page.locator('input[type="range"]').first().fill('-2.5');
+  await page.locator('.sv-lab-scene select').selectOption('ruby');
+  // A drag on a picture turns the mesh.
+  const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').boundingBox())!;
+  await page.mouse.move(picture.x + 100, picture.y + 150);
+  await page.mouse.down();
+  await page.mouse.move(picture.x + 160, picture.y + 120, { steps: 5 });
+  await page.mouse.up();
+  await waitSettled(page);
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await page.locator('[data-lab-action="share"]').click();
+  await expect(page.locator('[data-lab-message]')).toContainText('Link copied');
+  const link = page.url();
+  expect(link).toMatch(/#s=1\./);
+  const state = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState());
+  expect(state.scene.light.position[0]).toBe(-2.5);
+  expect(state.scene.material).toBe('ruby');
+  expect(state.scene.rotation).not.toEqual([0, 0, 0, 1]);
+  expect(state.tab).toBe('gouraud.fragment');
+
+  const other = await context.newPage();
+  await recordEvents(other);
+  await other.goto(link);
+  await waitSettled(other);
+  const restored = await other.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState());
+  expect(restored).toEqual(state);
+  await expect(other.locator('[data-lab-tab="gouraud.fragment"]')).toHaveAttribute('aria-selected', 'true');
+  await expect(other.locator('[data-lab-editor] .cm-content')).toContainText('ünïcode');
+});
+
+test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3 decimals in every scene of the config', async ({ page }) => {
+  test.setTimeout(240_000);
+  // A submission that fails (so the numbers are not all zero), graded in the lab with the course's config.
+  const state = stateOf('own-es300-flipped-specular');
+  await openLab(page, state, `config=${encodeURIComponent('../fixtures/submissions/grading.config.json')}`);
+  const scenes = await page.locator('.sv-lab-scene select').first().locator('option').allTextContents();
+  expect(scenes).toHaveLength(3);
+  const lab: Record<string, Verdict> = {};
+  for (const [index, name] of scenes.entries()) {
+    if (index > 0) {
+      const count = (await eventsOf(page)).length;
+      await page.locator('.sv-lab-scene select').first().selectOption(String(index));
+      for (const model of MODELS) await nextResult(page, model, count);
+      await waitSettled(page);
+    }
+    const verdicts = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).verdicts());
+    for (const model of MODELS) {
+      expect(verdicts[model]!.scene).toBe(name);
+      lab[`${name}/${model}`] = verdicts[model]!;
+    }
+  }
+
+  const download = page.waitForEvent('download');
+  await page.locator('[data-lab-action="download"]').click();
+  const zip = await download;
+  expect(zip.suggestedFilename()).toBe('submission.zip');
+  const folder = mkdtempSync(join(tmpdir(), 'lab-handin-'));
+  const zipPath = join(folder, 'submission.zip');
+  await zip.saveAs(zipPath);
+  const student = join(folder, 'class', 'student');
+  execFileSync('python3', ['-c', 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])', zipPath, student]);
+  const out = join(folder, 'out');
+  execFileSync('node', ['packages/shading-viewports/dist/cli.js', 'grade', join(folder, 'class'), '--config', join(SUBMISSIONS, 'grading.config.json'), '--out', out], { stdio: 'pipe' });
+  const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as { submissions: Array<{ models: Record<string, { scenes: Verdict[] & Array<{ name: string }> }> }> };
+  const graded = results.submissions[0]!;
+  let compared = 0;
+  for (const model of MODELS) {
+    for (const scene of graded.models[model]!.scenes as unknown as Array<Verdict & { name: string }>) {
+      const mine = lab[`${scene.name}/${model}`]!;
+      expect(mine, `${scene.name}/${model}`).toBeDefined();
+      expect(mine.meanError.toFixed(3), `${scene.name}/${model} mean`).toBe(scene.meanError.toFixed(3));
+      expect(mine.offFraction.toFixed(3), `${scene.name}/${model} off`).toBe(scene.offFraction.toFixed(3));
+      expect(mine.worstError, `${scene.name}/${model} worst`).toBe(scene.worstError);
+      expect(mine.passed).toBe(scene.passed);
+      compared++;
+    }
+  }
+  expect(compared).toBe(9);
+  // Not all equal to nothing: the flipped specular fails somewhere.
+  expect(Object.values(lab).some((v) => !v.passed)).toBe(true);
+  writeFileSync(join(folder, 'lab.json'), JSON.stringify(lab));
+});
+
+test('lab.html in a sandboxed iframe on another origin posts ready, compile and verdict messages', async ({ page }) => {
+  test.setTimeout(120_000);
+  const link = await encodeLabState(stateOf('own-es300'));
+  const src = `${EMBED_URL}/dist/lab.html#s=${link}`;
+  await page.goto(`${EMBED_PARENT_URL}/lms.html?src=${encodeURIComponent(src)}&width=1300&height=900`);
+  expect(await page.locator('iframe').getAttribute('sandbox')).toBe('allow-scripts allow-same-origin');
+  await page.waitForFunction(() => (window as unknown as { messages: Array<{ data: { type?: string } }> }).messages.some((m) => m.data.type === 'ready'), null, { timeout: 90_000 });
+  const messages = await page.evaluate(() => (window as unknown as { messages: Array<{ origin: string; data: Record<string, unknown> }> }).messages);
+  const origin = new URL(EMBED_URL).origin;
+  expect(messages.every((m) => m.origin === origin)).toBe(true);
+  const verdicts = messages.filter((m) => m.data.type === 'verdict').map((m) => m.data);
+  for (const model of MODELS) expect(verdicts.find((v) => v.model === model)).toMatchObject({ source: 'shading-viewports', model, scene: 'lab scene', passed: true });
+  expect(messages.filter((m) => m.data.type === 'compile' && m.data.ok === true)).toHaveLength(3);
+  expect(messages.filter((m) => m.data.type === 'error')).toEqual([]);
+});
+
+test('on a 390 px phone: the pictures above the editor, no sideways scroll, a tap inspects a pixel', async ({ browser }) => {
+  test.setTimeout(120_000);
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const page = await context.newPage();
+  await openLab(page, stateOf('own-es300'));
+  const width = await page.evaluate(() => ({ scroll: document.documentElement.scrollWidth, client: document.documentElement.clientWidth }));
+  expect(width.scroll, 'no sideways scroll').toBeLessThanOrEqual(width.client);
+  const lastPicture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="difference"]').boundingBox())!;
+  const editor = (await page.locator('[data-lab-editor]').boundingBox())!;
+  expect(editor.y, 'the editor is below the pictures').toBeGreaterThan(lastPicture.y + lastPicture.height);
+  for (const box of [lastPicture, editor]) expect(box.x + box.width).toBeLessThanOrEqual(390);
+  const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"]').boundingBox())!;
+  await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').tap({ position: { x: picture.width / 2, y: picture.height / 2 } });
+  await expect(page.locator('[data-lab-inspector]')).toContainText('Phong, pixel (150, 150)');
+  await context.close();
+});
+
+test('the demo app’s lab page: the starters compile and fail the verdict until the lighting is written', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto(`${DEMO_URL}/lab.html`);
+  await waitSettled(page);
+  for (const model of MODELS) {
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'fail');
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'ok');
+  }
+  await expect(page.locator('[data-lab-tab]')).toHaveCount(6);
+});
