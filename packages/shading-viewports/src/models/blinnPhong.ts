@@ -1,6 +1,10 @@
 import { blinnPhongLighting } from '../core/lightingEquation';
+import { perFragmentInputs } from './perFragmentInputs';
+import type { LightingSite } from './ReferenceShader';
 import { defineModel } from './ShadingModelEntry';
-import { normalize, vec3At } from './vectors';
+
+/** Per fragment, on the same inputs as Phong (its vertex stage is Phong's). */
+const lighting = { stage: 'fragment', equation: 'blinn-phong', inputs: perFragmentInputs } satisfies LightingSite;
 
 /**
  * Blinn-Phong shading: Phong shading (per fragment, the same vertex stage) with the half vector H = normalize(L + V)
@@ -15,6 +19,10 @@ export const blinnPhongModel = defineModel({
   reference: {
     usesNormals: true,
     vertex: (positionEye, normalEye) => [positionEye[0], positionEye[1], positionEye[2], normalEye[0], normalEye[1], normalEye[2]],
-    fragment: (v, _faceNormal, u) => blinnPhongLighting(normalize(vec3At(v, 3)), vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+    fragment: (v, faceNormal, u) => {
+      const at = lighting.inputs(v, faceNormal);
+      return blinnPhongLighting(at.normal, at.positionEye, u.lightEye, u.material, u.lightColor);
+    },
+    lighting,
   },
 });

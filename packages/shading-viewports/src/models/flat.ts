@@ -1,6 +1,10 @@
 import { phongLighting } from '../core/lightingEquation';
+import type { LightingSite } from './ReferenceShader';
 import { defineModel } from './ShadingModelEntry';
 import { vec3At } from './vectors';
+
+/** Per fragment, on the triangle's own normal and the interpolated eye-space position. */
+const lighting = { stage: 'fragment', equation: 'phong', inputs: (v, faceNormal) => ({ normal: faceNormal, positionEye: vec3At(v, 0) }) } satisfies LightingSite;
 
 /**
  * Flat shading: one normal per triangle. On the GPU the fragment stage takes
@@ -17,6 +21,10 @@ export const flatModel = defineModel({
   reference: {
     usesNormals: false,
     vertex: (positionEye) => [positionEye[0], positionEye[1], positionEye[2]],
-    fragment: (v, faceNormal, u) => phongLighting(faceNormal, vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+    fragment: (v, faceNormal, u) => {
+      const at = lighting.inputs(v, faceNormal);
+      return phongLighting(at.normal, at.positionEye, u.lightEye, u.material, u.lightColor);
+    },
+    lighting,
   },
 });

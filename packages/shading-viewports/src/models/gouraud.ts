@@ -1,6 +1,10 @@
 import { phongLighting } from '../core/lightingEquation';
+import type { LightingSite } from './ReferenceShader';
 import { defineModel } from './ShadingModelEntry';
 import { normalize, vec3At } from './vectors';
+
+/** Per vertex, on the vertex's normal made unit length and its eye-space position. */
+const lighting = { stage: 'vertex', equation: 'phong', inputs: (positionEye, normalEye) => ({ normal: normalize(normalEye), positionEye }) } satisfies LightingSite;
 
 /** Gouraud shading: the lighting equation at each corner; the rasteriser blends the three colours. */
 export const gouraudModel = defineModel({
@@ -11,7 +15,11 @@ export const gouraudModel = defineModel({
   fragment: 'gouraud.frag.glsl',
   reference: {
     usesNormals: true,
-    vertex: (positionEye, normalEye, u) => [...phongLighting(normalize(normalEye), positionEye, u.lightEye, u.material, u.lightColor)],
+    vertex: (positionEye, normalEye, u) => {
+      const at = lighting.inputs(positionEye, normalEye);
+      return [...phongLighting(at.normal, at.positionEye, u.lightEye, u.material, u.lightColor)];
+    },
     fragment: (v) => vec3At(v, 0),
+    lighting,
   },
 });

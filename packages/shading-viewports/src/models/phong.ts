@@ -1,6 +1,10 @@
 import { phongLighting } from '../core/lightingEquation';
+import type { LightingSite } from './ReferenceShader';
+import { perFragmentInputs } from './perFragmentInputs';
 import { defineModel } from './ShadingModelEntry';
-import { normalize, vec3At } from './vectors';
+
+/** Per fragment, on the interpolated normal made unit length again and the interpolated eye-space position. */
+const lighting = { stage: 'fragment', equation: 'phong', inputs: perFragmentInputs } satisfies LightingSite;
 
 /**
  * Phong shading: position and normal are blended, and the normal made unit length again per pixel (a blend of unit
@@ -15,6 +19,10 @@ export const phongModel = defineModel({
   reference: {
     usesNormals: true,
     vertex: (positionEye, normalEye) => [positionEye[0], positionEye[1], positionEye[2], normalEye[0], normalEye[1], normalEye[2]],
-    fragment: (v, _faceNormal, u) => phongLighting(normalize(vec3At(v, 3)), vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+    fragment: (v, faceNormal, u) => {
+      const at = lighting.inputs(v, faceNormal);
+      return phongLighting(at.normal, at.positionEye, u.lightEye, u.material, u.lightColor);
+    },
+    lighting,
   },
 });
