@@ -4,7 +4,7 @@ export { renderReference } from './renderReference';
 export { renderReferenceFrame } from './renderReferenceFrame';
 export type { InterpolationMode, NormalMatrixMode, ReferenceFrame, ReferenceOptions } from './referenceTypes';
 export { rasterizeTriangle } from './rasterizeTriangle';
-export type { FragmentCallback } from './rasterizeTriangle';
+export type { FragmentCallback, PixelRectangle } from './rasterizeTriangle';
 export { clipTriangle } from './clipTriangle';
 export type { ClipVertex } from './clipTriangle';
 export { perspectiveMatrix, referenceMatrices } from './referenceMatrices';

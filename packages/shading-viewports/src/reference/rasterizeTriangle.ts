@@ -4,8 +4,16 @@ import type { InterpolationMode } from './referenceTypes';
 /** Called once per pixel a triangle covers: the pixel, its window depth and the interpolated varyings. */
 export type FragmentCallback = (x: number, y: number, depth: number, varyings: Float64Array) => void;
 
+/** A rectangle of whole pixels: its top-left pixel and its size. */
+export interface PixelRectangle {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
 /** A corner in window coordinates: x to the right and y downwards in pixels, depth in [0, 1], and 1 / w. */
-interface WindowVertex {
+export interface WindowVertex {
   x: number;
   y: number;
   depth: number;
@@ -18,7 +26,7 @@ interface WindowVertex {
  * `subpixelBits` the position is rounded to 1 / 2^bits of a pixel, as a GPU's rasteriser holds it in fixed point
  * (which decides, for a sliver thinner than a pixel, which pixel centres it covers).
  */
-function toWindow(v: ClipVertex, width: number, height: number, subpixelBits: number): WindowVertex {
+export function toWindow(v: ClipVertex, width: number, height: number, subpixelBits: number): WindowVertex {
   const [x, y, z, w] = v.position;
   const inverseW = 1 / w;
   const steps = 2 ** subpixelBits;
@@ -65,6 +73,7 @@ function ownsEdge(a: WindowVertex, b: WindowVertex, orientation: number): boolea
  * v = Σλᵢ·vᵢ/wᵢ ÷ Σλᵢ/wᵢ. With `interpolation: 'affine'` they are blended with the screen weights λᵢ directly,
  * which is wrong for any triangle not parallel to the screen (textures on early consoles wobbled for this reason).
  * `subpixelBits` (default 0: exact) rounds the corners' window positions to that fixed-point precision first.
+ * `scissor` (default: the whole image) limits the pixels visited to a rectangle, as WebGL's scissor test does.
  */
 export function rasterizeTriangle(
   clipA: ClipVertex,
@@ -75,6 +84,7 @@ export function rasterizeTriangle(
   interpolation: InterpolationMode,
   emit: FragmentCallback,
   subpixelBits = 0,
+  scissor?: PixelRectangle,
 ): void {
   const a = toWindow(clipA, width, height, subpixelBits);
   const b = toWindow(clipB, width, height, subpixelBits);
@@ -87,11 +97,15 @@ export function rasterizeTriangle(
   const ownsCA = ownsEdge(c, a, orientation);
   const ownsAB = ownsEdge(a, b, orientation);
 
-  // Only the pixels whose centres can be inside: the bounding box, cut to the image.
-  const minX = Math.max(0, Math.ceil(Math.min(a.x, b.x, c.x) - 0.5));
-  const maxX = Math.min(width - 1, Math.floor(Math.max(a.x, b.x, c.x) - 0.5));
-  const minY = Math.max(0, Math.ceil(Math.min(a.y, b.y, c.y) - 0.5));
-  const maxY = Math.min(height - 1, Math.floor(Math.max(a.y, b.y, c.y) - 0.5));
+  // Only the pixels whose centres can be inside: the bounding box, cut to the image (and the scissor rectangle).
+  const left = scissor ? scissor.x : 0;
+  const top = scissor ? scissor.y : 0;
+  const right = scissor ? scissor.x + scissor.width - 1 : width - 1;
+  const bottom = scissor ? scissor.y + scissor.height - 1 : height - 1;
+  const minX = Math.max(0, left, Math.ceil(Math.min(a.x, b.x, c.x) - 0.5));
+  const maxX = Math.min(width - 1, right, Math.floor(Math.max(a.x, b.x, c.x) - 0.5));
+  const minY = Math.max(0, top, Math.ceil(Math.min(a.y, b.y, c.y) - 0.5));
+  const maxY = Math.min(height - 1, bottom, Math.floor(Math.max(a.y, b.y, c.y) - 0.5));
 
   const count = a.varyings.length;
   const varyings = new Float64Array(count);
