@@ -1,5 +1,5 @@
 // Proves the rasteriser's parts: the matrices equal three's (camera, scene graph, normal matrix), pixels on a shared
-// edge are drawn exactly once (top-left rule), varyings are perspective-correct (and affine ones are not), and
+// edge are drawn exactly once (top-left rule), a scissor rectangle cuts nothing else, varyings are perspective-correct (and affine ones are not), and
 // clipping keeps what is in front of the near plane. It does not look at lighting (renderReference.test.ts does).
 import { Group, Matrix3, Mesh, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
@@ -80,6 +80,25 @@ describe('rasterizeTriangle', () => {
     for (const [a, b, c] of [[0, 2, 1], [0, 3, 2]] as const) rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, 'perspective', count);
     expect(hits.reduce((sum, h) => sum + h, 0)).toBe(13 * 13);
     expect(Math.max(...hits)).toBe(1);
+  });
+
+  it('a scissor rectangle keeps exactly the pixels inside it, with the same depth and varyings', () => {
+    const width = 30;
+    const height = 24;
+    const a = atPixel(1.2, 2.7, width, height, [1, 0, 0]);
+    const b = atPixel(28.4, 5.1, width, height, [0, 1, 0]);
+    const c = atPixel(9.9, 22.6, width, height, [0, 0, 1]);
+    const all = new Map<string, number[]>();
+    rasterizeTriangle(a, b, c, width, height, 'perspective', (x, y, depth, v) => all.set(`${x},${y}`, [depth, ...v]), 4);
+    const scissor = { x: 7, y: 4, width: 9, height: 5 };
+    const kept = new Map<string, number[]>();
+    rasterizeTriangle(a, b, c, width, height, 'perspective', (x, y, depth, v) => kept.set(`${x},${y}`, [depth, ...v]), 4, scissor);
+    const expected = [...all].filter(([key]) => {
+      const [x, y] = key.split(',').map(Number) as [number, number];
+      return x >= 7 && x < 16 && y >= 4 && y < 9;
+    });
+    expect(expected.length).toBeGreaterThan(20);
+    expect([...kept]).toEqual(expected);
   });
 
   it('a fan of thin triangles around a point leaves no gap and draws nothing twice', () => {
