@@ -1,6 +1,7 @@
 // Proves the rasteriser's parts: the matrices equal three's (camera, scene graph, normal matrix), pixels on a shared
-// edge are drawn exactly once (top-left rule), a scissor rectangle cuts nothing else, varyings are perspective-correct (and affine ones are not), and
-// clipping keeps what is in front of the near plane. It does not look at lighting (renderReference.test.ts does).
+// edge are drawn exactly once (top-left rule), a scissor rectangle cuts nothing else, varyings are perspective-correct
+// (and affine ones are not), and clipping keeps what is in front of the near plane. It does not look at lighting
+// (renderReference.test.ts does).
 import { Group, Matrix3, Mesh, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { clipTriangle, rasterizeTriangle, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
