@@ -3,6 +3,7 @@ import { flushSync } from 'react-dom';
 import { createRoot } from 'react-dom/client';
 import { loadMesh, ShadingViewports, type ShadingViewportsHandle, type ShadingViewportsProps } from 'shading-viewports';
 import type { BufferGeometry } from 'three';
+import { activeNames } from '../../../../packages/shading-viewports/src/lab/bindings/activeNames';
 import teapot from '../../../../packages/shading-viewports/src/mesh/primitives/teapot.json';
 import type { HarnessEvent, HarnessInstance } from './harnessTypes';
 import { TEST_GEOMETRIES } from './testGeometries';
@@ -18,6 +19,8 @@ declare global {
       loadMesh: typeof loadMesh;
       /** The instance's `embedCode(options)`. */
       embedCode(id: string, options?: { embedPage?: string }): ReturnType<ShadingViewportsHandle['embedCode']>;
+      /** The lab's activeNames (src/lab/bindings), not yet a package export: a program's active names in a WebGL2 context. */
+      activeNames: typeof activeNames;
     };
   }
 }
@@ -85,4 +88,4 @@ function embedCode(id: string, options?: { embedPage?: string }) {
   return handle.embedCode(options);
 }
 
-window.harness = { render, events, toPNG, embedCode, loadMesh };
+window.harness = { render, events, toPNG, embedCode, loadMesh, activeNames };
