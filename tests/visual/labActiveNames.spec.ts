@@ -53,7 +53,7 @@ test('lists the active names of real submissions, in GLSL ES 3.00 and 1.00', asy
   if (!own.ok) return;
   expect(listed(own.uniforms)).toEqual(['objColor:vec4', 'uAmbientColor:vec3', 'uMMatrix:mat4', 'uPMatrix:mat4', 'uVMatrix:mat4', 'ulightpos:vec3']);
   const proposed = proposeBindings(own).rows;
-  for (const r of proposed) expect(r.source, r.name).toBe(r.kind === 'attribute' ? cs360.bindings.attributes[r.name] : cs360.bindings.uniforms[r.name]);
+  for (const r of proposed) expect(r.source, r.name).toBe((r.kind === 'attribute' ? cs360.bindings.attributes : cs360.bindings.uniforms)?.[r.name]);
 });
 
 test('leaves unused names out and lists an array by its name and size', async ({ page }) => {

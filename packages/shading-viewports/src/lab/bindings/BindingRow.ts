@@ -52,7 +52,7 @@ export interface BindingRow {
   source: AttributeSource | UniformSource | BindingConstant | null;
   /**
    * Who provides it: `binding` (the bindings table), `three` (three binds its own names itself: `position`,
-   * `modelMatrix`, …), `package` (the package writes its own uniforms, `uLightPosition`…, by their names); null when nothing does.
+   * `modelMatrix`, …), `package` (the package writes the uniforms of its prop table by their own names); null when nothing does.
    */
   by: 'binding' | 'three' | 'package' | null;
   /** True when the binding is a guess from the name (not in the current bindings). */
