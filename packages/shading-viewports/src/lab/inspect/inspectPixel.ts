@@ -96,7 +96,7 @@ function inspectVertex(scene: ReferenceScene, index: number, shaded: ShadedVerte
  * (flat, Phong, Blinn-Phong) or per corner (Gouraud, with the corners' colours blended as the picture blends them).
  * Every value is the reference's own: its scene, vertex stage, clipping, rasteriser and lighting functions run again
  * for this one triangle and pixel. The frame's scene is prepared on the first call and kept while the frame lives;
- * a call then takes a few microseconds.
+ * a call then takes some tens of microseconds (measured on the teapot: 30–60 µs).
  */
 export function inspectPixel(options: ReferenceOptions, frame: ReferenceFrame, x: number, y: number): PixelInspection | null {
   if (!Number.isInteger(x) || !Number.isInteger(y)) throw new TypeError(`inspectPixel: x and y must be whole pixel numbers, got ${x}, ${y}`);
