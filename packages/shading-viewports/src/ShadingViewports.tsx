@@ -1,7 +1,7 @@
 import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
 import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
-import { usePointCloudCheck } from './component/usePointCloudCheck';
+import { useModeCheck } from './component/useModeCheck';
 import { useReadiness } from './component/useReadiness';
 import { useLoadOptions, useStableProps } from './component/useStableProps';
 import { useStudentShaders } from './component/useStudentShaders';
@@ -75,7 +75,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
-  const pointCloud = usePointCloudCheck(store, reportError);
+  const modeProblem = useModeCheck(store, reportError);
   const arrangement = useArrangement(rootRef, models.length, controls);
   const layout = arrangementStyles(arrangement);
   const embedCode = useEmbedCode(store, resolved, rootRef);
@@ -90,7 +90,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     if (propErrorText) reportError(new InvalidPropError(propErrorText));
   }, [propErrorText, reportError]);
 
-  const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : '', pointCloud?.message ?? ''].filter(Boolean).join('\n');
+  const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : '', modeProblem?.message ?? ''].filter(Boolean).join('\n');
   // The leva panel comes after the first picture (bench/README.md: its render came before any GL work and delayed the
   // first frame), or at once when there is no picture to wait for (an error) or a download makes the page wait anyway.
   const panelNow =

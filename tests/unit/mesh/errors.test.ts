@@ -108,7 +108,7 @@ describe('every code', () => {
   });
 
   it('MESH_UNKNOWN_PRIMITIVE lists the names', async () => {
-    await expectMeshError(loadMesh('donut'), 'MESH_UNKNOWN_PRIMITIVE', /"donut" is neither a built-in mesh nor a URL; use one of "sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot"/);
+    await expectMeshError(loadMesh('donut'), 'MESH_UNKNOWN_PRIMITIVE', /"donut" is neither a built-in mesh nor a URL; use one of "sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot", "color-triangle"/);
   });
 
   it('MESH_ABORTED: an already aborted signal, and an abort during the download', async () => {

@@ -6,8 +6,8 @@ import { isPrimitiveName, PRIMITIVE_NAMES } from '../../../packages/shading-view
 import { corners, expectContract, expectMeshError, triangleCount } from './helpers';
 
 describe('primitives', () => {
-  it('lists the seven names and recognises exactly them', () => {
-    expect([...PRIMITIVE_NAMES]).toEqual(['sphere-low', 'sphere', 'cube', 'cylinder', 'hollow-cylinder', 'torus', 'teapot']);
+  it('lists the eight names and recognises exactly them', () => {
+    expect([...PRIMITIVE_NAMES]).toEqual(['sphere-low', 'sphere', 'cube', 'cylinder', 'hollow-cylinder', 'torus', 'teapot', 'color-triangle']);
     for (const name of PRIMITIVE_NAMES) expect(isPrimitiveName(name)).toBe(true);
     expect(isPrimitiveName('Sphere')).toBe(false);
     expect(isPrimitiveName('teapot.json')).toBe(false);
@@ -19,7 +19,8 @@ describe('primitives', () => {
     expect(a).not.toBe(b);
     expect(a.getAttribute('position')).not.toBe(b.getAttribute('position'));
     expectContract(a);
-    expect(triangleCount(a)).toBeGreaterThan(10);
+    // The colour triangle is one triangle by design.
+    expect(triangleCount(a)).toBeGreaterThan(name === 'color-triangle' ? 0 : 10);
   });
 
   it('spheres have normal = position direction; low has 16×8 segments, normal 64×32', async () => {
@@ -81,6 +82,6 @@ describe('primitives', () => {
   });
 
   it('a bare word that is not a primitive is MESH_UNKNOWN_PRIMITIVE and lists the names', async () => {
-    await expectMeshError(loadMesh('spehre'), 'MESH_UNKNOWN_PRIMITIVE', /"spehre".*"sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot"/);
+    await expectMeshError(loadMesh('spehre'), 'MESH_UNKNOWN_PRIMITIVE', /"spehre".*"sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot", "color-triangle"/);
   });
 });

@@ -18,6 +18,8 @@ export type MeshErrorCode =
   | 'MESH_NAN'
   /** A bare name that is not one of the built-in primitives. */
   | 'MESH_UNKNOWN_PRIMITIVE'
+  /** The mesh has no vertex colours, and `mode="colors"` is to draw them (reported by the component, not by loadMesh). */
+  | 'MESH_NO_COLORS'
   /** The caller's AbortSignal fired. */
   | 'MESH_ABORTED';
 

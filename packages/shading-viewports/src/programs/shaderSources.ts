@@ -50,6 +50,12 @@ export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = eachModel((verte
   fragmentShader: resolveIncludes(fragment),
 }));
 
+/** The program of `mode="colors"`, the same in every viewport: vertex colours blended, unlit (colors.*.glsl). */
+export const COLORS_SHADERS: ShaderPair = {
+  vertexShader: resolveIncludes(glslFile('colors.vert.glsl')),
+  fragmentShader: resolveIncludes(glslFile('colors.frag.glsl')),
+};
+
 /**
  * The shaders of each shading model as the files in `shaders/` are written, with their `#include "…"` lines: a starting
  * point for student shaders (the `shaders` prop resolves the same includes).

@@ -87,7 +87,7 @@ const STORE_PROPS = {
   material: materialProp,
   /** When true a drag in one viewport rotates all of them; when false only its own, default: false. */
   linked: flagProp({ default: false, attribute: 'linked', propName: 'linked', panelLabel: 'linked' }),
-  /** How the mesh is drawn: `'triangles'`, `'lines'` (each edge once) or `'points'` (each vertex once), default: `'triangles'`. */
+  /** How the mesh is drawn: `'triangles'`, `'lines'` (each edge once), `'points'` (each vertex once) or `'colors'` (the vertex colours blended, unlit), default: `'triangles'`. */
   mode: enumProp<RenderMode>({ values: RENDER_MODES, default: 'triangles', attribute: 'mode', propName: 'mode', panelLabel: 'draw as' }),
   /** Size of a point in `'points'` mode, in CSS pixels, default: 4. */
   pointSize: numberProp({

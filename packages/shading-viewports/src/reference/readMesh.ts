@@ -6,6 +6,8 @@ export interface ReferenceMesh {
   positions: ArrayLike<number>;
   /** x, y, z per vertex, or null when the geometry has no normals (flat shading does not need them). */
   normals: ArrayLike<number> | null;
+  /** Red, green, blue per vertex (the `color` attribute; alpha dropped), or null when the geometry has none. */
+  colors: ArrayLike<number> | null;
   /** Three vertex numbers per triangle (for a non-indexed geometry: 0, 1, 2, 3, 4, 5, ...). */
   indices: Uint32Array;
   /** Centre of the bounding box, which the component moves to the origin. */
@@ -26,6 +28,10 @@ export function readMesh(geometry: BufferGeometry): ReferenceMesh {
   if (normal && (normal.itemSize !== 3 || normal.count !== position.count)) {
     throw new Error('renderReference: the "normal" attribute must have 3 components and one entry per vertex');
   }
+  const color = geometry.getAttribute('color');
+  if (color && ((color.itemSize !== 3 && color.itemSize !== 4) || color.count !== position.count)) {
+    throw new Error('renderReference: the "color" attribute must have 3 or 4 components and one entry per vertex');
+  }
 
   // Attributes may be interleaved or normalised integers; reading through getX/getY/getZ handles every layout.
   const positions = new Float64Array(position.count * 3);
@@ -44,6 +50,16 @@ export function readMesh(geometry: BufferGeometry): ReferenceMesh {
     }
   }
 
+  let colors: Float64Array | null = null;
+  if (color) {
+    colors = new Float64Array(color.count * 3);
+    for (let i = 0; i < color.count; i++) {
+      colors[3 * i] = color.getX(i);
+      colors[3 * i + 1] = color.getY(i);
+      colors[3 * i + 2] = color.getZ(i);
+    }
+  }
+
   // An index lists three vertices per triangle; without one, every three consecutive vertices make a triangle.
   const index = geometry.getIndex();
   const indices = new Uint32Array(index ? index.count - (index.count % 3) : position.count - (position.count % 3));
@@ -54,5 +70,5 @@ export function readMesh(geometry: BufferGeometry): ReferenceMesh {
   if (!sphere || !(sphere.radius > 0) || !Number.isFinite(sphere.radius)) {
     throw new Error('renderReference: the mesh has no extent (all its vertices are at one point)');
   }
-  return { positions, normals, indices, center: [sphere.center.x, sphere.center.y, sphere.center.z], radius: sphere.radius };
+  return { positions, normals, colors, indices, center: [sphere.center.x, sphere.center.y, sphere.center.z], radius: sphere.radius };
 }

@@ -11,6 +11,9 @@ export type { NormalMatrixMode };
 /** How the rasteriser blends vertex values across a triangle: perspective-correct (the GPU) or affine (the classic bug). */
 export type InterpolationMode = 'perspective' | 'affine';
 
+/** What the reference draws: the shaded triangles (the component's modes `'triangles'`), or the vertex colours (`'colors'`). */
+export type ReferenceMode = 'triangles' | 'colors';
+
 /** What `renderReference` draws: the same inputs as one viewport of `<ShadingViewports>`. */
 export interface ReferenceOptions {
   /**
@@ -19,8 +22,14 @@ export interface ReferenceOptions {
    * Required.
    */
   geometry: BufferGeometry;
-  /** The shading model. Required. */
+  /** The shading model. Required (in `'colors'` mode it picks only the model's rotation of `rotation`). */
   model: ShadingModel;
+  /**
+   * As the component's `mode` prop, of the modes drawn as triangles: `'triangles'`, shaded by `model`, or `'colors'`,
+   * the geometry's `color` attribute blended across each triangle (perspective-correct, as the GPU), unlit; default:
+   * `'triangles'`.
+   */
+  mode?: ReferenceMode;
   /** Point light in world space, as the component's `light` prop; `color` a CSS colour or an RGB triple in [0, 1], default: `{ position: [3, 4, 5], color: '#ffffff' }`. */
   light?: { position?: readonly [number, number, number]; color?: ColorInput };
   /** A preset name, or `{ ambient, diffuse, specular, shininess }` with CSS colours or RGB triples, as the component's `material` prop, default: `'gold'`. */

@@ -34,6 +34,9 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     throw new TypeError(`renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`);
   }
   if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be one of ${MODEL_LIST}, got ${describe(model)}`);
+  const mode = options.mode ?? 'triangles';
+  if (mode !== 'triangles' && mode !== 'colors') throw new TypeError(`renderReference: mode must be 'triangles' or 'colors', got ${describe(mode)}`);
+  const colors = mode === 'colors';
   const shader = options.shader ?? REFERENCE_SHADERS[model];
   const scene = referenceInputs(model, options);
 
@@ -44,7 +47,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   if (options.recomputeNormals) build.recomputeNormals = true;
   const prepared = fromBufferGeometry(options.geometry, build);
   const mesh = readMesh(prepared);
-  if (shader.usesNormals && !mesh.normals) throw new TypeError(`renderReference: ${model} shading needs a "normal" attribute`);
+  if (!colors && shader.usesNormals && !mesh.normals) throw new TypeError(`renderReference: ${model} shading needs a "normal" attribute`);
+  if (colors && !mesh.colors) throw new TypeError('renderReference: mode "colors" needs a "color" attribute (the vertex colours)');
   const matrices = referenceMatrices({
     center: mesh.center,
     radius: mesh.radius,
@@ -82,7 +86,9 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     }
     // gl_Position = projectionMatrix * positionEye; for a perspective camera w = −z_eye, the distance in front.
     clip.set(p.x, p.y, p.z, 1).applyMatrix4(matrices.projection);
-    vertices[i] = { position: [clip.x, clip.y, clip.z, clip.w], varyings: shader.vertex([p.x, p.y, p.z], [n.x, n.y, n.z], uniforms) };
+    // colors.vert.glsl passes the vertex's colour on as it is; a model's vertex stage computes its varyings.
+    const varyings = colors && mesh.colors ? [mesh.colors[3 * i] as number, mesh.colors[3 * i + 1] as number, mesh.colors[3 * i + 2] as number] : shader.vertex([p.x, p.y, p.z], [n.x, n.y, n.z], uniforms);
+    vertices[i] = { position: [clip.x, clip.y, clip.z, clip.w], varyings };
   }
 
   // The framebuffer: colour cleared to the background, depth to the far plane (1), no triangle anywhere.
@@ -115,7 +121,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
         if (depth > depthBuffer[i]!) return;
         depthBuffer[i] = depth;
         triangleBuffer[i] = t;
-        const rgb = shader.fragment(varyings, faceNormal, uniforms);
+        // colors.frag.glsl writes the interpolated colour as it is.
+        const rgb = colors ? [varyings[0] as number, varyings[1] as number, varyings[2] as number] : shader.fragment(varyings, faceNormal, uniforms);
         pixels[4 * i] = toByte(rgb[0]);
         pixels[4 * i + 1] = toByte(rgb[1]);
         pixels[4 * i + 2] = toByte(rgb[2]);

@@ -1,6 +1,6 @@
 import { createStore } from 'zustand/vanilla';
 import { Quaternion, Vector3, type BufferGeometry } from 'three';
-import { buildEdgeGeometry, buildPointGeometry } from '../mesh/modes/modeGeometry';
+import { buildEdgeGeometry, buildPointGeometry, type RenderMode } from '../mesh/modes/modeGeometry';
 import { PROP_TABLE, STORE_PROP_NAMES, type StoreProps } from '../props/propTable';
 import type { RotationState } from '../props/viewportProps';
 import type { ShaderCompileError } from '../programs/ShaderCompileError';
@@ -18,10 +18,12 @@ export interface NormalizedMesh {
 }
 
 /**
- * The mesh's lines (each edge once) or points (each vertex once), built on first use and kept on the mesh, which all
- * viewports of the instance share: the first canvas to draw a mode builds it for all.
+ * The geometry a mode draws: the mesh's own for triangles and colours; its lines (each edge once) or points (each
+ * vertex once), built on first use and kept on the mesh, which all viewports of the instance share: the first canvas
+ * to draw a mode builds it for all.
  */
-export function modeGeometry(mesh: NormalizedMesh, mode: 'lines' | 'points'): BufferGeometry {
+export function modeGeometry(mesh: NormalizedMesh, mode: RenderMode): BufferGeometry {
+  if (mode === 'triangles' || mode === 'colors') return mesh.geometry;
   if (mode === 'lines') return (mesh.lines ??= buildEdgeGeometry(mesh.geometry));
   return (mesh.points ??= buildPointGeometry(mesh.geometry));
 }

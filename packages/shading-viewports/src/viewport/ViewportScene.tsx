@@ -2,7 +2,7 @@ import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useLayoutEffect, useMemo } from 'react';
 import { buildScene, type Drawable } from './buildScene';
 import { Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
-import type { ShadingChange, ShadingStore } from '../store/createShadingStore';
+import { modeGeometry, type ShadingChange, type ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../models/shadingModels';
 import { uniformsOf } from '../store/uniformsOf';
 import { captureViewport, fitCamera } from './captureViewport';
@@ -164,7 +164,7 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
     const own = view.student;
     const state = store.getState();
     const drawable = view.drawables[state.mode];
-    const geometry = state.mesh && (state.mode === 'triangles' ? state.mesh.geometry : state.mesh[state.mode]);
+    const geometry = state.mesh && modeGeometry(state.mesh, state.mode);
     if (!own || !geometry || !drawable.visible || drawable.material !== own.material || !own.needsCheck(geometry)) return;
     const result = own.check(renderer, drawable, geometry, drawCamera, scene);
     if (result.state === 'failed') {

@@ -17,13 +17,13 @@ import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
 import type { ShadingModel } from '../models/shadingModels';
 import { CAMERA } from '../core/viewConstants';
 import type { RenderMode } from '../mesh/modes/modeGeometry';
-import { SHADER_SOURCES } from '../programs/shaderSources';
+import { COLORS_SHADERS, SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 
 /** What a viewport draws its mesh as: triangles, lines or points, all with its material. */
 export type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
 
-/** The three objects and materials of one canvas, made once per model. */
+/** The objects and materials of one canvas, made once per model. */
 export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
   const shaderMaterial = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
   shaderMaterial.name = `shading-viewports/${model}`;
@@ -33,11 +33,19 @@ export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
   // drawn at the same depth, win the depth test.
   shaderMaterial.polygonOffsetFactor = 1;
   shaderMaterial.polygonOffsetUnits = 1;
-  // One object per render mode, all drawing the shared geometries with this canvas's material.
+  // Colours mode draws the vertex colours, unlit, whatever the model: its own program, the `color` attribute declared
+  // by three (vertexColors), the same polygon offset for the wireframe overlay.
+  const colorsMaterial = new ShaderMaterial({ ...COLORS_SHADERS, vertexColors: true, glslVersion: GLSL3 });
+  colorsMaterial.name = 'shading-viewports/colors';
+  colorsMaterial.toneMapped = false;
+  colorsMaterial.polygonOffsetFactor = 1;
+  colorsMaterial.polygonOffsetUnits = 1;
+  // One object per render mode, all drawing the shared geometries with this canvas's material (colours: its own).
   const byMode: Record<RenderMode, Drawable> = {
     triangles: new Mesh(new BufferGeometry(), shaderMaterial),
     lines: new LineSegments(new BufferGeometry(), shaderMaterial),
     points: new Points(new BufferGeometry(), shaderMaterial),
+    colors: new Mesh(new BufferGeometry(), colorsMaterial),
   };
   // The debug overlays draw plain colours, taken as written (the canvas is linear, colour values are linear).
   const wireframeMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.wireframe), toneMapped: false });
@@ -67,8 +75,8 @@ export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
     userScale.add(drawable);
   }
   const dispose = () => {
-    for (const material of [shaderMaterial, wireframeMaterial, lightMaterial, lightLineMaterial]) material.dispose();
+    for (const material of [shaderMaterial, colorsMaterial, wireframeMaterial, lightMaterial, lightLineMaterial]) material.dispose();
     lightLineGeometry.dispose();
   };
-  return { root, group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial, wireframe, light, marker, lightLine, dispose };
+  return { root, group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial, colorsMaterial, wireframe, light, marker, lightLine, dispose };
 }

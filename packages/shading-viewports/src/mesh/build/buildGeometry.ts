@@ -11,6 +11,8 @@ export interface RawMesh {
   normals?: Float32Array | null;
   /** Two floats per vertex, or null. */
   uvs?: Float32Array | null;
+  /** Red, green, blue per vertex (three floats, 0–1, as the canvas shows them), or null: the `color` attribute. */
+  colors?: Float32Array | null;
   /** Three vertex numbers per triangle; null means the positions are a triangle list. */
   index?: ArrayLike<number> | null;
   /** How messages name the file, e.g. "the OBJ file" or "vertexPositions". */
@@ -36,8 +38,9 @@ export interface BuildGeometryOptions {
 
 
 /**
- * Turns validated-or-not flat arrays into the geometry loadMesh promises: position + normal (+ uv), Float32,
- * indexed, triangles only, degenerate triangles dropped, normals computed when missing. Throws MeshError.
+ * Turns validated-or-not flat arrays into the geometry loadMesh promises: position + normal (+ uv, + color), Float32,
+ * indexed, triangles only, degenerate triangles dropped, normals computed when missing (vertices of different colours
+ * are not welded, so colour seams stay). Throws MeshError.
  */
 export function buildGeometry(
   raw: RawMesh,
@@ -48,6 +51,7 @@ export function buildGeometry(
   const { positions, label } = raw;
   const normals = raw.normals ?? null;
   const uvs = raw.uvs ?? null;
+  const colors = raw.colors ?? null;
   const index = raw.index ?? null;
 
   if (positions.length % 3 !== 0) {
@@ -61,6 +65,9 @@ export function buildGeometry(
   if (uvs && uvs.length !== vertexCount * 2) {
     throw new MeshError('MESH_LENGTH', `${label}: there are ${uvs.length} texture coordinates for ${vertexCount} vertices; give 2 per vertex, or none.`);
   }
+  if (colors && colors.length !== positions.length) {
+    throw new MeshError('MESH_LENGTH', `${label}: there are ${colors.length / 3} colours for ${vertexCount} vertices; give one colour (red, green, blue) per vertex, or none.`);
+  }
   if (index && index.length % 3 !== 0) {
     throw new MeshError('MESH_LENGTH', `${label}: the index has ${index.length} entries, which is not a multiple of 3 (three vertices per triangle).`);
   }
@@ -72,6 +79,7 @@ export function buildGeometry(
   if (triangleCount === 0) throw new MeshError('MESH_EMPTY', `${label} has no triangles.`);
 
   if (!raw.checked) assertChecked(positions, normals, uvs, index, vertexCount, label);
+  if (colors && !raw.checked) assertFinite(colors, 3, label, 'colour');
 
   const geometry = new THREE.BufferGeometry();
   if (normals && !options.recomputeNormals) {
@@ -82,16 +90,18 @@ export function buildGeometry(
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
     geometry.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
     if (uvs) geometry.setAttribute('uv', new THREE.BufferAttribute(uvs, 2));
+    if (colors) geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3));
     if (index || kept.length !== triangleCount * 3) geometry.setIndex(indexAttribute(kept, vertexCount));
     return geometry;
   }
 
-  const result = computeCreasedNormals(positions, uvs, index, options.creaseAngle ?? 60);
+  const result = computeCreasedNormals(positions, uvs, index, options.creaseAngle ?? 60, colors);
   if (result.index.length === 0) throw emptyError(label);
   onCreased?.(result);
   const { source } = result;
   const outPositions = new Float32Array(source.length * 3);
   const outUvs = uvs ? new Float32Array(source.length * 2) : null;
+  const outColors = colors ? new Float32Array(source.length * 3) : null;
   for (let n = 0; n < source.length; n++) {
     const s = source[n] as number;
     outPositions[3 * n] = positions[3 * s] as number;
@@ -101,10 +111,16 @@ export function buildGeometry(
       outUvs[2 * n] = uvs[2 * s] as number;
       outUvs[2 * n + 1] = uvs[2 * s + 1] as number;
     }
+    if (outColors && colors) {
+      outColors[3 * n] = colors[3 * s] as number;
+      outColors[3 * n + 1] = colors[3 * s + 1] as number;
+      outColors[3 * n + 2] = colors[3 * s + 2] as number;
+    }
   }
   geometry.setAttribute('position', new THREE.BufferAttribute(outPositions, 3));
   geometry.setAttribute('normal', new THREE.BufferAttribute(result.normals, 3));
   if (outUvs) geometry.setAttribute('uv', new THREE.BufferAttribute(outUvs, 2));
+  if (outColors) geometry.setAttribute('color', new THREE.BufferAttribute(outColors, 3));
   geometry.setIndex(indexAttribute(result.index, source.length));
   return geometry;
 }

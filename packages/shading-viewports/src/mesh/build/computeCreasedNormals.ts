@@ -9,8 +9,8 @@
  * the mesh size, area weights, and an indexed result.
  *
  * Steps: (1) every vertex gets a position id (equal positions, to a millionth of the bounding-box diagonal, share
- * one); (2) vertices with equal position id and bit-identical uv are welded, so a mesh split at every face (STL,
- * many OBJ) becomes connected while uv seams keep their two uvs; (3) degenerate triangles are dropped; (4) each
+ * one); (2) vertices with equal position id and bit-identical uv (and colour, when the mesh has colours) are welded,
+ * so a mesh split at every face (STL, many OBJ) becomes connected while uv and colour seams keep both sides; (3) degenerate triangles are dropped; (4) each
  * corner's normal sums the area-weighted normals of the faces around its position that are within the crease
  * angle of its own face, so all corners at one position on a smooth surface get bit-identical normals, seam or
  * not; (5) a welded vertex whose corners got different normals (a hard edge) is split into one vertex per normal.
@@ -20,7 +20,7 @@
 export interface CreasedNormals {
   /** Three entries per kept (non-degenerate) triangle, into the new vertices. */
   index: Uint32Array;
-  /** For each new vertex, the input vertex whose position and uv it takes. */
+  /** For each new vertex, the input vertex whose position, uv and colour it takes. */
   source: Uint32Array;
   /** Unit normal of each new vertex, three floats each. */
   normals: Float32Array;
@@ -34,6 +34,8 @@ export function computeCreasedNormals(
   uvs: Float32Array | null,
   index: ArrayLike<number> | null,
   creaseAngleDegrees: number,
+  /** RGB per vertex, or null: vertices of different colours are never welded (a colour seam stays sharp). */
+  colors: Float32Array | null = null,
 ): CreasedNormals {
   const vertexCount = Math.floor(positions.length / 3);
   const cornerCount = index ? index.length - (index.length % 3) : vertexCount - (vertexCount % 3);
@@ -78,7 +80,18 @@ export function computeCreasedNormals(
       ? weldTable.idOf(positionIds[v] as number, uvBits[2 * v] as number, uvBits[2 * v + 1] as number)
       : (positionIds[v] as number);
   }
-  const weldCount = uvBits ? weldTable.size : positionCount;
+  let weldCount = uvBits ? weldTable.size : positionCount;
+  if (colors) {
+    // A second weld: (the weld id above, the colour's id), the colour compared by its bits like the uv.
+    const colorBits = new Int32Array(colors.buffer, colors.byteOffset, vertexCount * 3);
+    const colorTable = new TripleTable(vertexCount);
+    const colorWeldTable = new TripleTable(vertexCount);
+    for (let v = 0; v < vertexCount; v++) {
+      const color = colorTable.idOf(colorBits[3 * v] as number, colorBits[3 * v + 1] as number, colorBits[3 * v + 2] as number);
+      weldIds[v] = colorWeldTable.idOf(weldIds[v] as number, color, 0);
+    }
+    weldCount = colorWeldTable.size;
+  }
 
   // (3) face normals (length = twice the area), dropping degenerate triangles.
   const minCross = diagonal * diagonal * 1e-12;

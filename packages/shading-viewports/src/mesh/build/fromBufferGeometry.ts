@@ -3,13 +3,14 @@ import { MeshError } from '../MeshError';
 import { buildGeometry, type BuildGeometryOptions } from './buildGeometry';
 import { checkTriangleCount } from './checkTriangleCount';
 import type { CreasedNormals } from './computeCreasedNormals';
-import { viewFloats } from './readFloats';
+import { isColorAttribute, rgbFloats, viewFloats } from './readFloats';
 import { buildPointCloud, isPointCloud } from '../modes/pointCloud';
 
 /**
  * A new geometry for a user's BufferGeometry, which is never mutated: the new one shares the user's attribute
  * objects (and index when no triangle is dropped) and adds computed normals as a new attribute when the user's has
- * none. Only when a crease must split a vertex that the user's index shares are position and uv copied.
+ * none. Only when a crease must split a vertex that the user's index shares are position, uv and color copied. A
+ * `color` of 3 or 4 components becomes float RGB: shared when it is already plain Float32 RGB, else converted.
  */
 export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
   const label = 'The BufferGeometry';
@@ -42,14 +43,21 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   if (uv && (uv.itemSize !== 2 || uv.count !== vertexCount)) {
     throw new MeshError('MESH_LENGTH', `${label}'s "uv" attribute has ${uv.count} items of size ${uv.itemSize}; it needs ${vertexCount} of size 2.`);
   }
+  const color = source.getAttribute('color') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
+  if (color && !isColorAttribute(color, vertexCount)) {
+    throw new MeshError('MESH_LENGTH', `${label}'s "color" attribute has ${color.count} items of size ${color.itemSize}; it needs ${vertexCount} of size 3 (RGB) or 4 (RGBA).`);
+  }
   const uvs = uv ? viewFloats(uv) : null;
+  const colors = color ? rgbFloats(color) : null;
+  // The user's own attribute when it already is float RGB; else the converted copy, once, for every path below.
+  const colorAttribute = color && colors ? (colors === (color as THREE.BufferAttribute).array ? color : new THREE.BufferAttribute(colors, 3)) : undefined;
   const index = sourceIndex ? indexValues(sourceIndex) : null;
   const useGivenNormals = normal !== undefined && !options.recomputeNormals;
 
   // Validate everything (finite, lengths, index range, at least one real triangle), writing nothing into the source.
   let creased: CreasedNormals | undefined;
   const checked = buildGeometry(
-    { positions, normals: useGivenNormals && normal ? viewFloats(normal) : null, uvs, index, label },
+    { positions, normals: useGivenNormals && normal ? viewFloats(normal) : null, uvs, colors, index, label },
     options,
     (result) => {
       creased = result;
@@ -63,6 +71,7 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
     result.setAttribute('position', position);
     result.setAttribute('normal', normal);
     if (uv) result.setAttribute('uv', uv);
+    if (colorAttribute) result.setAttribute('color', colorAttribute);
     const checkedIndex = checked.getIndex();
     const dropped = checkedIndex !== null && checkedIndex.count !== (sourceIndex ? sourceIndex.count : vertexCount);
     if (sourceIndex && !dropped) result.setIndex(sourceIndex);
@@ -86,6 +95,7 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   result.setAttribute('position', position);
   result.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
   if (uv) result.setAttribute('uv', uv);
+  if (colorAttribute) result.setAttribute('color', colorAttribute);
   result.setIndex(new THREE.BufferAttribute(vertexCount <= 65535 ? Uint16Array.from(remapped) : remapped, 1));
   return result;
 }

@@ -31,3 +31,24 @@ function convertFloats(attribute: THREE.BufferAttribute | THREE.InterleavedBuffe
   }
   return out;
 }
+
+/**
+ * Red, green and blue of a colour attribute of 3 or 4 components (alpha dropped), as floats: normalized integers
+ * (a glTF's bytes or shorts, a PLY's uchar) become 0–1. The attribute's own array when it is plain Float32 RGB (never
+ * to be written, as viewFloats), else a copy.
+ */
+export function rgbFloats(attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute): Float32Array {
+  if (attribute.itemSize === 3) return viewFloats(attribute);
+  const out = new Float32Array(attribute.count * 3);
+  for (let i = 0; i < attribute.count; i++) {
+    out[3 * i] = attribute.getComponent(i, 0);
+    out[3 * i + 1] = attribute.getComponent(i, 1);
+    out[3 * i + 2] = attribute.getComponent(i, 2);
+  }
+  return out;
+}
+
+/** Whether an attribute can be read as vertex colours: 3 (RGB) or 4 (RGBA) components, one item per vertex. */
+export function isColorAttribute(attribute: { itemSize: number; count: number } | undefined, vertexCount: number): boolean {
+  return attribute !== undefined && (attribute.itemSize === 3 || attribute.itemSize === 4) && attribute.count === vertexCount;
+}

@@ -1,14 +1,15 @@
 import * as THREE from 'three';
 import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import { MeshError } from '../MeshError';
-import { readFloats } from '../build/readFloats';
+import { isColorAttribute, readFloats, rgbFloats } from '../build/readFloats';
 
 type AnyAttribute = THREE.BufferAttribute | THREE.InterleavedBufferAttribute;
 
 /**
  * Every triangle mesh under `root` (instances included; lines and points skipped) as one geometry in root space:
  * world transforms applied in Float32 (quantized attributes would clamp), winding flipped under mirroring
- * transforms, attribute sets made compatible (normal / uv kept only when every part has them), then merged with
+ * transforms, attribute sets made compatible (normal / uv / color kept only when every part has them; colours as float
+ * RGB, alpha dropped), then merged with
  * BufferGeometryUtils.mergeGeometries. Null when there is no mesh.
  */
 export function mergeSceneMeshes(root: THREE.Object3D, label: string): THREE.BufferGeometry | null {
@@ -29,7 +30,7 @@ export function mergeSceneMeshes(root: THREE.Object3D, label: string): THREE.Buf
     }
   });
   if (parts.length === 0) return null;
-  for (const name of ['normal', 'uv']) {
+  for (const name of ['normal', 'uv', 'color']) {
     if (!parts.every((p) => p.getAttribute(name) !== undefined)) for (const p of parts) p.deleteAttribute(name);
   }
   if (parts.length === 1) return parts[0] as THREE.BufferGeometry;
@@ -52,6 +53,8 @@ function part(source: THREE.BufferGeometry, matrix: THREE.Matrix4): THREE.Buffer
   if (normal && normal.itemSize === 3 && normal.count === position.count) geometry.setAttribute('normal', new THREE.BufferAttribute(readFloats(normal), 3));
   const uv = source.getAttribute('uv') as AnyAttribute | undefined;
   if (uv && uv.itemSize === 2 && uv.count === position.count) geometry.setAttribute('uv', new THREE.BufferAttribute(readFloats(uv), 2));
+  const color = source.getAttribute('color') as AnyAttribute | undefined;
+  if (color && isColorAttribute(color, position.count)) geometry.setAttribute('color', new THREE.BufferAttribute(color.itemSize === 3 ? readFloats(color) : rgbFloats(color), 3));
   const sourceIndex = source.getIndex();
   const count = sourceIndex ? sourceIndex.count - (sourceIndex.count % 3) : position.count - (position.count % 3);
   const index = new Uint32Array(count);

@@ -1,10 +1,13 @@
 import { BufferGeometry, type BufferAttribute } from 'three';
 
-/** How the mesh is drawn: its triangles, each edge once as a line, or each vertex once as a point. */
-export type RenderMode = 'triangles' | 'lines' | 'points';
+/**
+ * How the mesh is drawn: its triangles, each edge once as a line, each vertex once as a point, or its triangles with
+ * the vertex colours blended across them, unlit (the same picture in every viewport).
+ */
+export type RenderMode = 'triangles' | 'lines' | 'points' | 'colors';
 
 /** The render modes, in the order the panel lists them. */
-export const RENDER_MODES: readonly RenderMode[] = ['triangles', 'lines', 'points'];
+export const RENDER_MODES: readonly RenderMode[] = ['triangles', 'lines', 'points', 'colors'];
 
 /** A geometry that reads the same vertex attributes as `source` (no copies), with its own index or none. */
 function sharingAttributes(source: BufferGeometry): BufferGeometry {

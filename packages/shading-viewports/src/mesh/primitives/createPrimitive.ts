@@ -9,7 +9,8 @@ import { rawMeshFromGeometry } from '../build/rawMeshFromGeometry';
 
 /**
  * Builds one of PRIMITIVE_NAMES with three's geometries (about 2 units across, centred at the origin); `teapot` is
- * the course file, loaded as a separate chunk so it is not in the main bundle. maxTriangles applies; with
+ * the course file, loaded as a separate chunk so it is not in the main bundle; `color-triangle` is the slides' colour
+ * interpolation triangle (COLOR_TRIANGLE), read as course JSON like a file. maxTriangles applies; with
  * recomputeNormals the analytic normals are replaced like a file's. Rejects with MESH_UNKNOWN_PRIMITIVE.
  */
 export async function createPrimitive(name: string, options: BuildGeometryOptions = {}): Promise<THREE.BufferGeometry> {
@@ -17,6 +18,7 @@ export async function createPrimitive(name: string, options: BuildGeometryOption
     const module = await import('./teapot.json');
     return parseCourseMesh(module.default, options);
   }
+  if (name === 'color-triangle') return parseCourseMesh(COLOR_TRIANGLE, options);
   const geometry = threePrimitive(name);
   const index = geometry.getIndex();
   try {
@@ -30,6 +32,15 @@ export async function createPrimitive(name: string, options: BuildGeometryOption
   geometry.dispose();
   return rebuilt;
 }
+
+/**
+ * One equilateral triangle in the plane z = 0, facing +z (the camera), corners red at the top, green at the bottom
+ * left and blue at the bottom right, on the unit circle: `mode="colors"` blends them by barycentric coordinates.
+ */
+const COLOR_TRIANGLE = {
+  vertexPositions: [0, 1, 0, -Math.sqrt(3) / 2, -0.5, 0, Math.sqrt(3) / 2, -0.5, 0],
+  vertexColors: [1, 0, 0, 0, 1, 0, 0, 0, 1],
+};
 
 function threePrimitive(name: string): THREE.BufferGeometry {
   switch (name) {

@@ -1,4 +1,5 @@
 import { answerCaptures } from '../answerCaptures';
+import { hasVertexColors } from '../../mesh/modes/vertexColors';
 import { renderReferenceFrame } from '../../reference/renderReferenceFrame';
 import type { ReferenceOptions } from '../../reference/referenceTypes';
 import type { ShadingModel } from '../../models/shadingModels';
@@ -19,9 +20,14 @@ const MOVING_SCALE = 0.4;
 /** How long a view must be still before its full picture is drawn. */
 const STILL_MS = 150;
 
-/** The reference renderer's options for what the store shows in `slot`. */
+/**
+ * The reference renderer's options for what the store shows in `slot`; null without a mesh, or in colours mode for a
+ * mesh without colours (the component's box says why).
+ */
 function referenceOptions(state: ShadingState, model: ShadingModel, slot: number, width: number, height: number): ReferenceOptions | null {
   if (!state.mesh) return null;
+  const colors = state.mode === 'colors';
+  if (colors && !hasVertexColors(state.mesh.geometry)) return null;
   const q = state.rotations[slot];
   return {
     geometry: state.mesh.geometry,
@@ -35,12 +41,13 @@ function referenceOptions(state: ShadingState, model: ShadingModel, slot: number
     normalMatrix: state.normalMatrix,
     background: state.background,
     rotation: q ? [q.x, q.y, q.z, q.w] : [0, 0, 0, 1],
+    ...(colors ? { mode: 'colors' as const } : {}),
   };
 }
 
 /**
  * Draws one viewport with the software reference renderer, for a page without WebGL: the same picture the GPU would
- * draw (triangles; no debug views, lines or points; a student program cannot run, so its viewport shows the
+ * draw (triangles, and colours mode; no debug views, lines or points; a student program cannot run, so its viewport shows the
  * background). A change of the props draws the full picture; a turn (drag, keys) draws at a reduced resolution at
  * once and the full picture once the view is still. Returns the function that stops it.
  */
@@ -56,7 +63,7 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
    */
   const picture = (state: ShadingState, width: number, height: number): Uint8ClampedArray<ArrayBuffer> => {
     const options = referenceOptions(state, model, slot, width, height);
-    if (options && !state.studentShaders[model]) return new Uint8ClampedArray(renderReferenceFrame(options).pixels);
+    if (options && (options.mode === 'colors' || !state.studentShaders[model])) return new Uint8ClampedArray(renderReferenceFrame(options).pixels);
     const data = new Uint8ClampedArray(width * height * 4);
     const colour = [...state.background.map((c) => Math.round(c * 255)), 255];
     for (let i = 0; i < width * height; i++) data.set(colour, 4 * i);

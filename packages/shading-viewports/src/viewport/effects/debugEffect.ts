@@ -20,6 +20,7 @@ export const debugEffect: ViewEffect = {
       view.wireframe.position.copy(state.mesh.center).multiplyScalar(-state.mesh.scale);
     }
     (view.student?.material ?? view.material).polygonOffset = debug.wireframe;
+    view.colorsMaterial.polygonOffset = debug.wireframe;
 
     view.light.visible = debug.light && !failed;
     view.marker.position.set(...state.light.position);

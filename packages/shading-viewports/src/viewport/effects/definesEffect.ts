@@ -12,7 +12,7 @@ export const definesEffect: ViewEffect = {
     const material = view.student?.material ?? view.material;
     const wanted: Record<string, string> = {};
     if (!view.student?.prepared.complete) {
-      if (state.mode !== 'triangles') wanted.NO_FACES = '';
+      if (state.mode === 'lines' || state.mode === 'points') wanted.NO_FACES = '';
       if (state.normalMatrix === 'model-view') wanted.NAIVE_NORMAL_MATRIX = '';
       if (state.debug[view.model].normals) wanted.DEBUG_NORMALS = '';
     }

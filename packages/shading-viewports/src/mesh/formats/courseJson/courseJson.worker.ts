@@ -34,6 +34,7 @@ scope.onmessage = ({ data: request }) => {
     const transfer: Transferable[] = [raw.positions.buffer];
     if (raw.normals) transfer.push(raw.normals.buffer);
     if (raw.uvs) transfer.push(raw.uvs.buffer);
+    if (raw.colors) transfer.push(raw.colors.buffer);
     if (ArrayBuffer.isView(raw.index)) transfer.push(raw.index.buffer);
     scope.postMessage({ kind: 'mesh', raw }, transfer);
   } catch (error) {

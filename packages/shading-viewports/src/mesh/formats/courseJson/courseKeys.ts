@@ -9,4 +9,5 @@ export const COURSE_KEYS = {
   normals: ['vertexNormals'],
   uvs: ['vertexTextureCoords', 'vertexTextureCoordinates', 'vertexTexCoords', 'texture_coords'],
   indices: ['indices', 'vertexIndices', 'triangleIndices'],
+  colors: ['vertexColors'],
 } as const;

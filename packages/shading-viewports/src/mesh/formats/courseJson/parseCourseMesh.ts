@@ -2,6 +2,7 @@ import type * as THREE from 'three';
 import { MeshError } from '../../MeshError';
 import { buildGeometry, type BuildGeometryOptions, type RawMesh } from '../../build/buildGeometry';
 import { checkTriangleCount } from '../../build/checkTriangleCount';
+import { colorsInUnitRange } from '../../build/colorsInUnitRange';
 import { COURSE_KEYS } from './courseKeys';
 
 export { COURSE_KEYS } from './courseKeys';
@@ -19,6 +20,11 @@ export interface CourseMesh {
   vertexTextureCoords?: number[];
   /** Three vertex numbers per triangle (also read as `vertexIndices` or `triangleIndices`); when absent the positions are a triangle list. */
   indices?: number[];
+  /**
+   * Red, green, blue (3 numbers) or red, green, blue, alpha (4) of each vertex, from 0 to 1, or whole numbers from 0
+   * to 255 throughout (divided by 255); alpha is dropped. Drawn by `mode="colors"`.
+   */
+  vertexColors?: number[];
   /** Another name of `indices` (one of the two). */
   vertexIndices?: number[];
   /** Another name of `indices` (one of the two). */
@@ -58,6 +64,7 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   const [normalsKey, normals] = aliased(data, COURSE_KEYS.normals);
   const [uvsKey, uvs] = aliased(data, COURSE_KEYS.uvs);
   const [indicesKey, indices] = aliased(data, COURSE_KEYS.indices);
+  const [colorsKey, colors] = aliased(data, COURSE_KEYS.colors);
   if (indices === undefined || indices === null) rejectUnknownIndex(data);
 
   const positionList = numberList(positions, 'vertexPositions');
@@ -74,6 +81,13 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   if (uvList && uvList.length !== vertexCount * 2) {
     throw new MeshError('MESH_LENGTH', `"${uvsKey}" has ${uvList.length} numbers for ${vertexCount} vertices; give 2 per vertex (${vertexCount * 2}), or leave it out.`);
   }
+  const colorList = colors === undefined || colors === null ? null : numberList(colors, colorsKey);
+  if (colorList && colorList.length !== vertexCount * 3 && colorList.length !== vertexCount * 4) {
+    throw new MeshError(
+      'MESH_LENGTH',
+      `"${colorsKey}" has ${colorList.length} numbers for ${vertexCount} vertices; give 3 per vertex (red, green, blue: ${vertexCount * 3}) or 4 (with alpha: ${vertexCount * 4}), or leave it out.`,
+    );
+  }
   const indexList = indices === undefined || indices === null ? null : numberList(indices, indicesKey);
   if (indexList && indexList.length % 3 !== 0) {
     throw new MeshError('MESH_LENGTH', `"${indicesKey}" has ${indexList.length} entries, which is not a multiple of 3 (three vertex numbers per triangle).`);
@@ -88,6 +102,7 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   const positionArray = toFloat32(positionList, 'vertexPositions');
   const normalArray = normalList ? toFloat32(normalList, normalsKey) : null;
   const uvArray = uvList ? toFloat32(uvList, uvsKey) : null;
+  const colorArray = colorList ? colorsInUnitRange(toFloat32(colorList, colorsKey), colorList.length === vertexCount * 3 ? 3 : 4, 'The course mesh', (i) => `${colorsKey}[${i}]`) : null;
   let indexArray: Uint16Array | Uint32Array | null = null;
   if (indexList) {
     // The type the geometry keeps (Uint16 below 65535 vertices), so buildGeometry filters it in place without a copy.
@@ -103,7 +118,7 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
       indexArray[i] = k;
     }
   }
-  return { positions: positionArray, normals: normalArray, uvs: uvArray, index: indexArray, label: 'The course mesh', checked: true };
+  return { positions: positionArray, normals: normalArray, uvs: uvArray, colors: colorArray, index: indexArray, label: 'The course mesh', checked: true };
 }
 
 /** The one key of `keys` the object has (the first name when it has none) and its value; MESH_FORMAT for two. */

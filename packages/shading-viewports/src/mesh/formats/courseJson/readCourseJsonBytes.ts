@@ -4,6 +4,7 @@
 // or what the general path would reject, it declines (undefined); the caller then runs the general path for the message.
 import type { RawMesh } from '../../build/buildGeometry';
 import { checkTriangleCount } from '../../build/checkTriangleCount';
+import { colorsInUnitRange } from '../../build/colorsInUnitRange';
 import { COURSE_KEYS } from './courseKeys';
 import { latin1 } from '../latin1';
 
@@ -32,8 +33,9 @@ const CLOSE_BRACE = 0x7d;
 
 const POSITIONS = 0;
 const INDICES = 3;
-/** Every key readCourseMesh reads, with the field it fills (0 positions, 1 normals, 2 uvs, 3 indices). */
-const KEY_BYTES = [COURSE_KEYS.positions, COURSE_KEYS.normals, COURSE_KEYS.uvs, COURSE_KEYS.indices].flatMap((keys, field) =>
+const COLORS = 4;
+/** Every key readCourseMesh reads, with the field it fills (0 positions, 1 normals, 2 uvs, 3 indices, 4 colours). */
+const KEY_BYTES = [COURSE_KEYS.positions, COURSE_KEYS.normals, COURSE_KEYS.uvs, COURSE_KEYS.indices, COURSE_KEYS.colors].flatMap((keys, field) =>
   keys.map((key) => ({ field, bytes: Uint8Array.from(key, (c) => c.charCodeAt(0)) })),
 );
 /** A known key's value was null: the same as no key for the optional fields. */
@@ -61,7 +63,7 @@ interface Growing<T extends Float32Array | Uint32Array> {
  */
 export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?: number } = {}): RawMesh | undefined {
   const n = bytes.length;
-  const found: (Growing<Float32Array> | Growing<Uint32Array> | typeof NULL | undefined)[] = [undefined, undefined, undefined, undefined];
+  const found: (Growing<Float32Array> | Growing<Uint32Array> | typeof NULL | undefined)[] = [undefined, undefined, undefined, undefined, undefined];
   let i = skipSpace(bytes, 0);
   if (bytes[i] !== OPEN_BRACE) return undefined;
   i = skipSpace(bytes, i + 1);
@@ -121,10 +123,12 @@ export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?:
   const normals = found[1] === NULL ? undefined : (found[1] as Growing<Float32Array> | undefined);
   const uvs = found[2] === NULL ? undefined : (found[2] as Growing<Float32Array> | undefined);
   const indices = found[INDICES] === NULL ? undefined : (found[INDICES] as Growing<Uint32Array> | undefined);
+  const colors = found[COLORS] === NULL ? undefined : (found[COLORS] as Growing<Float32Array> | undefined);
   if (positions.length % 3 !== 0) return undefined;
   const vertexCount = positions.length / 3;
   if (normals && normals.length !== positions.length) return undefined;
   if (uvs && uvs.length !== vertexCount * 2) return undefined;
+  if (colors && colors.length !== vertexCount * 3 && colors.length !== vertexCount * 4) return undefined;
   if (indices && indices.length % 3 !== 0) return undefined;
   if (!indices && vertexCount % 3 !== 0) return undefined;
   try {
@@ -133,6 +137,14 @@ export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?:
     return undefined;
   }
   if (indices && indices.max >= vertexCount) return undefined;
+  let rgb: Float32Array | null = null;
+  if (colors) {
+    try {
+      rgb = colorsInUnitRange(colors.data.slice(0, colors.length), colors.length === vertexCount * 3 ? 3 : 4, 'The course mesh', String);
+    } catch {
+      return undefined;
+    }
+  }
 
   let index: Uint16Array | Uint32Array | null = null;
   if (indices) {
@@ -143,6 +155,7 @@ export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?:
     positions: positions.data.slice(0, positions.length),
     normals: normals ? normals.data.slice(0, normals.length) : null,
     uvs: uvs ? uvs.data.slice(0, uvs.length) : null,
+    colors: rgb,
     index,
     label: 'The course mesh',
     checked: true,

@@ -18,7 +18,9 @@ const DRACO = 'KHR_draco_mesh_compression';
  * are counted from the accessors before the loader runs. All meshes of the default scene are merged with their
  * world transforms. Draco- and meshopt-compressed files load their decoder on first use (gltfDecoders.ts).
  * External buffers come from `context.resolveFile` (files given together) or resolve against `path` (a URL's
- * folder); a file or bytes without either cannot reach them, and say so.
+ * folder); a file or bytes without either cannot reach them, and say so. `COLOR_0` (floats or normalized integers,
+ * RGB or RGBA) becomes the `color` attribute, alpha dropped, encoded from glTF's linear values to sRGB (see
+ * srgbColors).
  */
 export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: FileContext = {}): Promise<THREE.BufferGeometry> {
   const view = new DataView(bytes);
@@ -100,10 +102,33 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   root.traverse((object) => (object as THREE.Mesh).geometry?.dispose());
   if (!merged) throw new MeshError('MESH_EMPTY', `${label} has no triangle meshes in its scene.`);
   try {
-    return buildGeometry(rawMeshFromGeometry(merged, label), options);
+    const raw = rawMeshFromGeometry(merged, label);
+    if (raw.colors) raw.colors = srgbColors(raw.colors);
+    return buildGeometry(raw, options);
   } finally {
     merged.dispose();
   }
+}
+
+/**
+ * glTF's vertex colours are linear; the canvases show the numbers they are given as sRGB (no output conversion), so
+ * each vertex's colour is encoded to sRGB here, as a glTF viewer's output stage encodes it: a vertex shows the colour
+ * its author saw. Between vertices the blend is of the encoded values (the slides' interpolation), which differs a
+ * little from a viewer that blends linear values. Written in place: the array is the merged geometry's, ours to drop.
+ */
+function srgbColors(colors: Float32Array): Float32Array {
+  const color = new THREE.Color();
+  for (let i = 0; i < colors.length; i += 3) {
+    // Set directly, not through setRGB, which would convert by the page's colour management.
+    color.r = colors[i] as number;
+    color.g = colors[i + 1] as number;
+    color.b = colors[i + 2] as number;
+    color.convertLinearToSRGB();
+    colors[i] = color.r;
+    colors[i + 1] = color.g;
+    colors[i + 2] = color.b;
+  }
+  return colors;
 }
 
 function parseJsonObject(bytes: Uint8Array, label: string): Record<string, unknown> {

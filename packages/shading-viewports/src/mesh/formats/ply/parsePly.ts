@@ -5,6 +5,7 @@ import { buildGeometry, type BuildGeometryOptions } from '../../build/buildGeome
 import { DEFAULT_MAX_TRIANGLES, checkTriangleCount } from '../../build/checkTriangleCount';
 import { buildPointCloud, pointCloudError } from '../../modes/pointCloud';
 import { rawMeshFromGeometry } from '../../build/rawMeshFromGeometry';
+import { withFileColors } from '../withFileColors';
 import { AsciiBody, BinaryBody, LABEL, SIZES, concat, type PlyElement } from './plyBody';
 
 /**
@@ -17,7 +18,9 @@ import { AsciiBody, BinaryBody, LABEL, SIZES, concat, type PlyElement } from './
  * The vertex element is read by three's PLYLoader (its property names, types and aliases), handed a file that holds
  * that element only. The faces are read here, because PLYLoader cannot keep them as the file gives them: it drops
  * polygons with more than four corners, and as soon as the faces carry texture coordinates or colours it returns a
- * triangle soup (three new vertices per face) instead of the file's shared vertices.
+ * triangle soup (three new vertices per face) instead of the file's shared vertices. Vertex colours (`red`, `green`,
+ * `blue`, also `diffuse_red`…) become the `color` attribute as the file gives them (bytes divided by 255; floats as
+ * they are; alpha dropped); per-face colours are not read.
  */
 export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
   const head = new TextDecoder('latin1').decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 65536)));
@@ -81,7 +84,7 @@ export function parsePly(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   const vertexFile = concat(new TextEncoder().encode(vertexHeader), new Uint8Array(bytes, vertexSpan.start, vertexSpan.end - vertexSpan.start));
   let geometry: THREE.BufferGeometry;
   try {
-    geometry = new PLYLoader().parse(vertexFile.buffer as ArrayBuffer);
+    geometry = withFileColors(() => new PLYLoader().parse(vertexFile.buffer as ArrayBuffer));
   } catch (error) {
     throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
   }

@@ -9,7 +9,7 @@ const LABEL = "The three.js JSON geometry";
 
 /**
  * Reads three's own geometry JSON (`BufferGeometry.toJSON()`, `{"type":"BufferGeometry","data":{"attributes":…}}`)
- * with BufferGeometryLoader. Only position, normal, uv and the index are handed to the loader, after checking
+ * with BufferGeometryLoader. Only position, normal, uv, color and the index are handed to the loader, after checking
  * their arrays hold numbers (a typed array would silently read null as 0) and the triangle count.
  */
 export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
@@ -34,7 +34,7 @@ export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}
   checkTriangleCount(Math.floor(triangles), options.maxTriangles, LABEL);
 
   const picked: Record<string, unknown> = { position };
-  for (const name of ['normal', 'uv']) {
+  for (const name of ['normal', 'uv', 'color']) {
     const attribute = field(attributes, name);
     if (attribute !== undefined) picked[name] = attribute;
   }
