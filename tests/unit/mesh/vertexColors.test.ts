@@ -95,8 +95,8 @@ describe('course JSON vertexColors', () => {
     );
     await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, 1, 0, 0, 0, 300] }), 'MESH_PARSE', /vertexColors\[8\] is 300, but other colour numbers are above 1/);
     await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, -0.5, 0, 1, 0, 0, 0, 1] }), 'MESH_PARSE', /vertexColors\[2\] is -0\.5; a colour's red, green and blue are from 0 to 1 .*never negative/);
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, '1', 0, 0, 0, 1] }), 'MESH_NAN', /vertexColors\[4\] is the string "1"/);
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: 'red' }), 'MESH_FORMAT', /"vertexColors" must be an array of numbers/);
+    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, '1', 0, 0, 0, 1] } as never), 'MESH_NAN', /vertexColors\[4\] is the string "1"/);
+    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: 'red' } as never), 'MESH_FORMAT', /"vertexColors" must be an array of numbers/);
   });
 
   it('the byte reader reads the same colours bit for bit, and declines what the general path refuses', () => {

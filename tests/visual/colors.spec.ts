@@ -1,0 +1,162 @@
+// Proves mode="colors" in a real browser: every viewport draws what the reference renderer's colors mode draws on a
+// seeded random draw of sizes (odd, non-square, fractional CSS sizes, device pixel ratio 2), rotations, zooms and
+// coloured meshes (the built-in triangle, random colours on built-in shapes, and the real PLY, OBJ and glTF fixtures by
+// URL), within the testing module's limits (mean ≤ 1 level, ≤ 0.5 % of compared pixels more than 2 levels off); the
+// colour triangle's centroid and corners are the values worked out by hand; a mesh without colours says so in the
+// viewports; the element and embed.html take mode="colors". It does not judge silhouettes (the mask leaves them out)
+// nor antialiasing (off).
+import { readFileSync } from 'node:fs';
+import type { Browser, Page } from '@playwright/test';
+import type { BufferGeometry } from 'three';
+import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import type { MeshFormat } from '../../packages/shading-viewports/src/mesh/formats/MeshFormat';
+import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
+import { compareWithReference, readViewportPixels } from '../../packages/shading-viewports/src/testing';
+import { expectedColor } from '../oracles/expectedColor';
+import { seededRandom } from '../oracles/seededRandom';
+import { EMBED_URL, HARNESS_URL, expect, harnessEvents, test } from './support';
+
+const MODELS = ['flat', 'gouraud', 'phong'] as const;
+// Chosen once, before the first run; not changed after seeing results.
+const SEED = 20261222;
+const CASES = 7;
+const MESHES = ['color-triangle', 'sphere-low', 'torus', '/real/test_pos_color_ascii.ply', '/real/cube_with_vertexcolors.obj', '/real/BoxVertexColors.gltf'] as const;
+const FORMATS: Record<string, MeshFormat> = { ply: 'ply', obj: 'obj', gltf: 'gltf' };
+
+async function harnessPage(browser: Browser, dpr: number): Promise<Page> {
+  const context = await browser.newContext({ deviceScaleFactor: dpr, viewport: { width: 1600, height: 700 } });
+  const page = await context.newPage();
+  await page.goto(HARNESS_URL);
+  await page.waitForFunction(() => typeof window.harness?.render === 'function');
+  return page;
+}
+
+/** The `mesh` prop of a draw and the geometry the Node side makes of it with the package's own loader. */
+async function meshOf(name: (typeof MESHES)[number], random: () => number): Promise<{ prop: unknown; geometry: BufferGeometry }> {
+  if (name.startsWith('/real/')) {
+    const bytes = readFileSync(`tests/fixtures${name}`);
+    const format = FORMATS[name.slice(name.lastIndexOf('.') + 1)]!;
+    return { prop: name, geometry: await loadMesh(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer, { format }) };
+  }
+  if (name === 'color-triangle') return { prop: name, geometry: await loadMesh(name) };
+  // A built-in shape as course JSON with a random colour at every vertex: the page and Node read the same object.
+  const shape = await loadMesh(name);
+  const index = shape.getIndex();
+  const data = {
+    vertexPositions: Array.from(shape.getAttribute('position').array),
+    vertexNormals: Array.from(shape.getAttribute('normal').array),
+    indices: index ? Array.from(index.array) : undefined,
+    vertexColors: Array.from({ length: shape.getAttribute('position').count * 3 }, () => Math.round(random() * 1000) / 1000),
+  };
+  return { prop: data, geometry: await loadMesh(data) };
+}
+
+test('colors mode: every viewport draws what the reference draws, on a seeded random draw of sizes, rotations, zooms and meshes', async ({ browser }) => {
+  test.setTimeout(600_000);
+  const random = seededRandom(SEED);
+  const between = (a: number, b: number) => a + (b - a) * random();
+  const pages = new Map<number, Page>();
+  const rows: string[] = [];
+  for (let index = 0; index < CASES; index++) {
+    // A uniformly random rotation (Shoemake's method), except for the triangle, which faces the camera or turns a little.
+    const [a, b, c] = [random(), random(), random()];
+    const rotation: [number, number, number, number] = [Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b), Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b), Math.sqrt(a) * Math.sin(2 * Math.PI * c), Math.sqrt(a) * Math.cos(2 * Math.PI * c)];
+    const name = MESHES[index % MESHES.length]!;
+    const turn = between(-0.5, 0.5);
+    const props = { mode: 'colors', rotation: name === 'color-triangle' ? [Math.sin(turn / 2), 0, 0, Math.cos(turn / 2)] : rotation, zoom: Math.round(between(0.8, 1.4) * 100) / 100 };
+    const dpr = index % 3 === 2 ? 2 : 1;
+    // Odd pixel counts, not square, at least 160 CSS px wide (side by side), a quarter pixel that the floor takes away.
+    const pixels = { width: Math.max(2 * Math.floor(between(80, 200)) + 1, 160 * dpr + 1), height: 2 * Math.floor(between(70, 190)) + 1 };
+    const css = { width: pixels.width / dpr + 0.25 / dpr, height: pixels.height / dpr + 0.25 / dpr };
+    const mesh = await meshOf(name, random);
+    if (!pages.has(dpr)) pages.set(dpr, await harnessPage(browser, dpr));
+    const page = pages.get(dpr)!;
+    await page.evaluate(
+      ({ css, props, mesh }) => window.harness.render([{ id: 'a', width: 3 * css.width + 4, height: css.height, props: { mesh, antialias: false, controls: false, ...props } }]),
+      { css, props, mesh: mesh.prop },
+    );
+    await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+    for (const model of MODELS) {
+      const gpu = await readViewportPixels(page, model, '#a');
+      expect([gpu.width, gpu.height], `case ${index}: the canvas's pixels`).toEqual([pixels.width, pixels.height]);
+      const frame = renderReferenceFrame({ geometry: mesh.geometry, model, mode: 'colors', width: gpu.width, height: gpu.height, rotation: props.rotation as [number, number, number, number], zoom: props.zoom });
+      const result = compareWithReference(gpu, frame, { minComparedFraction: 0 });
+      rows.push(`${index} ${name.padEnd(32)} ${`${pixels.width}x${pixels.height}@${dpr}`.padEnd(12)} ${model.padEnd(8)} mean ${result.meanError.toFixed(3)} off ${(100 * result.offFraction).toFixed(2)} % worst ${result.worstError} of ${result.compared}`);
+      expect.soft(result.compared, `case ${index} ${model}: pixels compared`).toBeGreaterThan(1000);
+      expect.soft(result.passed, `case ${index} (${name}, ${pixels.width}x${pixels.height} at ${dpr}) ${model}: ${result.failures.join('; ')}`).toBe(true);
+    }
+  }
+  console.log([`seed ${SEED}:`, ...rows].join('\n'));
+  for (const page of pages.values()) await page.context().close();
+});
+
+test("the colour triangle's centroid is a third of each colour, its corners their colours, as worked out by hand and by a ray caster", async ({ browser }) => {
+  const page = await harnessPage(browser, 1);
+  // As in tests/unit/reference/colorsMode.test.ts: in a 101 × 101 canvas the centroid lies at column 50.5, row 59.37;
+  // the centre of pixel (50, 59) is 0.13 pixel from it, 0.6 of a level of red: (85, 85, 85) within a level or two.
+  await page.evaluate(() => window.harness.render([{ id: 'a', width: 3 * 101 + 4, height: 101, props: { mesh: 'color-triangle', mode: 'colors', antialias: false, controls: false } }]));
+  const geometry = await loadMesh('color-triangle');
+  for (const model of MODELS) {
+    const picture = await readViewportPixels(page, model, '#a');
+    expect([picture.width, picture.height]).toEqual([101, 101]);
+    const at = (x: number, y: number) => [0, 1, 2].map((k) => picture.data[4 * (y * 101 + x) + k]!);
+    for (const channel of at(50, 59)) expect(Math.abs(channel - 85), `${model} centroid ${at(50, 59)}`).toBeLessThanOrEqual(2);
+    // Near each corner (inside by three pixels): mostly that corner's colour.
+    const half = (0.866025 / 1.145644 / 1.242641) * 50.5;
+    for (const { x, y, colour } of [
+      { x: 50, y: 26, colour: [255, 0, 0] },
+      { x: Math.floor(50.5 - half) + 3, y: 75, colour: [0, 255, 0] },
+      { x: Math.floor(50.5 + half) - 3, y: 75, colour: [0, 0, 255] },
+    ]) {
+      at(x, y).forEach((channel, k) => expect(Math.abs(channel - colour[k]!), `${model} (${x}, ${y}) ${at(x, y)} near ${colour}`).toBeLessThanOrEqual(30));
+    }
+    // Every pixel whose centre is two pixels inside the triangle: the ray-cast blend, within two levels.
+    let compared = 0;
+    for (let y = 2; y < 99; y++) {
+      for (let x = 2; x < 99; x++) {
+        const around = [-2, 0, 2].flatMap((dy) => [-2, 0, 2].map((dx) => expectedColor(geometry, 101, 101, x + dx, y + dy)));
+        if (around.some((c) => c === null)) continue;
+        const expected = expectedColor(geometry, 101, 101, x, y)!;
+        at(x, y).forEach((channel, k) => expect.soft(Math.abs(channel - expected[k]!), `${model} (${x}, ${y}): ${at(x, y)}, the ray caster ${expected}`).toBeLessThanOrEqual(2));
+        compared++;
+      }
+    }
+    expect(compared, 'pixels inside the triangle').toBeGreaterThan(1000);
+  }
+  await page.context().close();
+});
+
+test('a mesh without colours in colors mode says so in the viewports and to onError; another mode draws it again', async ({ page }) => {
+  await page.goto(HARNESS_URL);
+  await page.waitForFunction(() => typeof window.harness?.render === 'function');
+  const render = (mode: string) => page.evaluate((mode) => window.harness.render([{ id: 'a', width: 964, height: 300, props: { mesh: 'sphere-low', mode, antialias: false, controls: false } }]), mode);
+  await render('colors');
+  const alert = page.locator('#a [role="alert"]');
+  await expect(alert).toContainText('The mesh has no vertex colours, which mode="colors" draws.');
+  await expect(alert).toContainText('"color-triangle"');
+  // The message lies over the viewports, where the picture would be.
+  const [box, viewports] = await Promise.all([alert.boundingBox(), page.locator('#a [data-shading="phong"]').boundingBox()]);
+  expect(box && viewports && box.y < viewports.y + viewports.height && box.y + box.height > viewports.y, 'the message overlaps the viewports').toBe(true);
+  await render('triangles');
+  await expect(alert).toHaveCount(0);
+  await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  const errors = (await harnessEvents(page)).filter((e) => e.type === 'error');
+  expect(errors.map((e) => e.code)).toEqual(['MESH_NO_COLORS']);
+});
+
+test('embed.html and the element take mode=colors from the URL and the attribute', async ({ page }) => {
+  await page.goto(`${EMBED_URL}/dist/embed.html?mesh=color-triangle&mode=colors&models=phong`);
+  const root = page.locator('[data-shading-viewports]');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  const figure = await page.evaluate(() => document.querySelector('shading-viewports')?.getAttribute('mode'));
+  expect(figure).toBe('colors');
+  const picture = await readViewportPixels(page, 'phong', 'shading-viewports');
+  // The middle column, from the top: the colours go from red (near the top corner) towards green and blue.
+  const column = Math.floor(picture.width / 2);
+  const rows = Array.from({ length: picture.height }, (_, y) => 4 * (y * picture.width + column)).filter((i) => picture.data[i]! + picture.data[i + 1]! + picture.data[i + 2]! > 200);
+  expect(rows.length, 'rows of the triangle in the middle column').toBeGreaterThan(20);
+  const [top, bottom] = [rows[0]!, rows[rows.length - 1]!];
+  expect(picture.data[top]!, 'red near the top corner').toBeGreaterThan(200);
+  expect(picture.data[bottom]!, 'little red at the bottom edge').toBeLessThan(40);
+  expect(Math.abs(picture.data[bottom + 1]! - picture.data[bottom + 2]!), 'green and blue alike at the bottom edge').toBeLessThan(20);
+});
