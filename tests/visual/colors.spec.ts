@@ -92,36 +92,46 @@ test('colors mode: every viewport draws what the reference draws, on a seeded ra
 
 test("the colour triangle's centroid is a third of each colour, its corners their colours, as worked out by hand and by a ray caster", async ({ browser }) => {
   const page = await harnessPage(browser, 1);
-  // As in tests/unit/reference/colorsMode.test.ts: in a 101 × 101 canvas the centroid lies at column 50.5, row 59.37;
-  // the centre of pixel (50, 59) is 0.13 pixel from it, 0.6 of a level of red: (85, 85, 85) within a level or two.
-  await page.evaluate(() => window.harness.render([{ id: 'a', width: 3 * 101 + 4, height: 101, props: { mesh: 'color-triangle', mode: 'colors', antialias: false, controls: false } }]));
+  // As in tests/unit/reference/colorsMode.test.ts: the centroid is at NDC (0, −0.175608), so in an S × S canvas at
+  // column S / 2 and row (1 + 0.175608) / 2 · S; for S = 161 that is row 94.64, and the centre of pixel (80, 94) is
+  // 0.14 pixel above it. The triangle is 1.5 / 1.145644 / 1.242641 · S / 2 = 84.8 pixels high, so that moves red by
+  // 0.14 / 84.8 · 255 = 0.4 of a level: (85, 85, 85) within a level or two.
+  const S = 161;
+  await page.evaluate((S) => window.harness.render([{ id: 'a', width: 3 * S + 4, height: S, props: { mesh: 'color-triangle', mode: 'colors', antialias: false, controls: false } }]), S);
   const geometry = await loadMesh('color-triangle');
+  // The ray-cast blend at every pixel whose centre, and the centres two pixels around it, lie inside the triangle.
+  const oracle = Array.from({ length: S * S }, (_, i) => expectedColor(geometry, S, S, i % S, Math.floor(i / S)));
+  const inside = (x: number, y: number) => [-2, 0, 2].every((dy) => [-2, 0, 2].every((dx) => oracle[(y + dy) * S + x + dx] !== null));
+  const row = (1 + 0.175608) / 2 * S;
+  expect(Math.abs(Math.floor(row) + 0.5 - row)).toBeLessThan(0.15);
+  const half = (0.866025 / 1.145644 / 1.242641) * (S / 2);
+  const [top, bottom] = [(1 - 0.75 / 1.145644 / 1.242641) / 2 * S, (1 + 0.75 / 1.145644 / 1.242641) / 2 * S];
   for (const model of MODELS) {
     const picture = await readViewportPixels(page, model, '#a');
-    expect([picture.width, picture.height]).toEqual([101, 101]);
-    const at = (x: number, y: number) => [0, 1, 2].map((k) => picture.data[4 * (y * 101 + x) + k]!);
-    for (const channel of at(50, 59)) expect(Math.abs(channel - 85), `${model} centroid ${at(50, 59)}`).toBeLessThanOrEqual(2);
-    // Near each corner (inside by three pixels): mostly that corner's colour.
-    const half = (0.866025 / 1.145644 / 1.242641) * 50.5;
+    expect([picture.width, picture.height]).toEqual([S, S]);
+    const at = (x: number, y: number) => [0, 1, 2].map((k) => picture.data[4 * (y * S + x) + k]!);
+    const centroid = at(Math.floor(S / 2), Math.floor(row));
+    for (const channel of centroid) expect(Math.abs(channel - 85), `${model} centroid ${centroid}`).toBeLessThanOrEqual(2);
+    // Near each corner (three pixels inside): mostly that corner's colour.
     for (const { x, y, colour } of [
-      { x: 50, y: 26, colour: [255, 0, 0] },
-      { x: Math.floor(50.5 - half) + 3, y: 75, colour: [0, 255, 0] },
-      { x: Math.floor(50.5 + half) - 3, y: 75, colour: [0, 0, 255] },
+      { x: Math.floor(S / 2), y: Math.ceil(top) + 3, colour: [255, 0, 0] },
+      { x: Math.floor(S / 2 - half) + 3, y: Math.floor(bottom) - 2, colour: [0, 255, 0] },
+      { x: Math.floor(S / 2 + half) - 3, y: Math.floor(bottom) - 2, colour: [0, 0, 255] },
     ]) {
       at(x, y).forEach((channel, k) => expect(Math.abs(channel - colour[k]!), `${model} (${x}, ${y}) ${at(x, y)} near ${colour}`).toBeLessThanOrEqual(30));
     }
-    // Every pixel whose centre is two pixels inside the triangle: the ray-cast blend, within two levels.
     let compared = 0;
-    for (let y = 2; y < 99; y++) {
-      for (let x = 2; x < 99; x++) {
-        const around = [-2, 0, 2].flatMap((dy) => [-2, 0, 2].map((dx) => expectedColor(geometry, 101, 101, x + dx, y + dy)));
-        if (around.some((c) => c === null)) continue;
-        const expected = expectedColor(geometry, 101, 101, x, y)!;
-        at(x, y).forEach((channel, k) => expect.soft(Math.abs(channel - expected[k]!), `${model} (${x}, ${y}): ${at(x, y)}, the ray caster ${expected}`).toBeLessThanOrEqual(2));
+    let worst = 0;
+    for (let y = 2; y < S - 2; y++) {
+      for (let x = 2; x < S - 2; x++) {
+        if (!inside(x, y)) continue;
+        const expected = oracle[y * S + x]!;
+        at(x, y).forEach((channel, k) => (worst = Math.max(worst, Math.abs(channel - expected[k]!))));
         compared++;
       }
     }
-    expect(compared, 'pixels inside the triangle').toBeGreaterThan(1000);
+    expect(compared, 'pixels inside the triangle').toBeGreaterThan(2000);
+    expect(worst, `${model}: largest difference from the ray-cast blend`).toBeLessThanOrEqual(2);
   }
   await page.context().close();
 });
