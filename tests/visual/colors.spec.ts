@@ -3,10 +3,10 @@
 // coloured meshes (the built-in triangle, random colours on built-in shapes, and the real PLY, OBJ and glTF fixtures by
 // URL), within the testing module's limits (mean ≤ 1 level, ≤ 0.5 % of compared pixels more than 2 levels off); the
 // colour triangle's centroid and corners are the values worked out by hand; a mesh without colours says so in the
-// viewports; the element and embed.html take mode="colors". It does not judge silhouettes (the mask leaves them out)
-// nor antialiasing (off).
-import { readFileSync } from 'node:fs';
-import type { Browser, Page } from '@playwright/test';
+// viewports; the element and embed.html take mode="colors"; without WebGL the CPU draws it too. It does not judge
+// silhouettes (the mask leaves them out) nor antialiasing (off).
+import { existsSync, readFileSync } from 'node:fs';
+import { chromium, type Browser, type Page } from '@playwright/test';
 import type { BufferGeometry } from 'three';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import type { MeshFormat } from '../../packages/shading-viewports/src/mesh/formats/MeshFormat';
@@ -14,6 +14,7 @@ import { renderReferenceFrame } from '../../packages/shading-viewports/src/refer
 import { compareWithReference, readViewportPixels } from '../../packages/shading-viewports/src/testing';
 import { expectedColor } from '../oracles/expectedColor';
 import { seededRandom } from '../oracles/seededRandom';
+import { CHROMIUM_ARGS } from '../../playwright.config';
 import { EMBED_URL, HARNESS_URL, expect, harnessEvents, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -169,4 +170,30 @@ test('embed.html and the element take mode=colors from the URL and the attribute
   expect(picture.data[top]!, 'red near the top corner').toBeGreaterThan(200);
   expect(picture.data[bottom]!, 'little red at the bottom edge').toBeLessThan(40);
   expect(Math.abs(picture.data[bottom + 1]! - picture.data[bottom + 2]!), 'green and blue alike at the bottom edge').toBeLessThan(20);
+});
+
+test('without WebGL, colors mode is drawn on the CPU by the reference, and a mesh without colours says so', async () => {
+  const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
+  const cpu = await chromium.launch({ ...(executablePath && { executablePath }), args: [...CHROMIUM_ARGS, '--disable-3d-apis'] });
+  try {
+    const page = await cpu.newPage({ viewport: { width: 1300, height: 700 } });
+    await page.goto(HARNESS_URL);
+    await page.waitForFunction(() => typeof window.harness?.render === 'function');
+    const props = { mode: 'colors', rotation: [0.3, 0.2, 0, 0.933], antialias: false, controls: false };
+    const data = { vertexPositions: [-1, -1, 0, 1, -1, 0.5, 0, 1, -0.5], vertexColors: [0.9, 0.1, 0.3, 0.2, 0.8, 0.4, 0.1, 0.3, 1] };
+    await page.evaluate(({ props, data }) => window.harness.render([{ id: 'a', width: 3 * 241 + 4, height: 201, props: { ...props, mesh: data } }]), { props, data });
+    await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-renderer', 'cpu');
+    const geometry = await loadMesh(data);
+    for (const model of MODELS) {
+      const picture = await readViewportPixels(page, model, '#a');
+      const frame = renderReferenceFrame({ geometry, model, mode: 'colors', width: picture.width, height: picture.height, rotation: props.rotation as [number, number, number, number] });
+      const result = compareWithReference(picture, frame, { minComparedFraction: 0 });
+      expect(result.compared, `${model}: pixels compared`).toBeGreaterThan(3000);
+      expect(result.worstError, `${model}: the CPU picture is the reference's`).toBe(0);
+    }
+    await page.evaluate(() => window.harness.render([{ id: 'a', width: 964, height: 201, props: { mesh: 'sphere-low', mode: 'colors', controls: false } }]));
+    await expect(page.locator('#a [role="alert"]')).toContainText('The mesh has no vertex colours, which mode="colors" draws.');
+  } finally {
+    await cpu.close();
+  }
 });

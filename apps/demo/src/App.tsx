@@ -14,6 +14,7 @@ const MESHES: Record<string, MeshChoice> = {
   cylinder: { label: 'Cylinder', make: () => 'cylinder' },
   'hollow-cylinder': { label: 'Hollow cylinder', make: () => 'hollow-cylinder' },
   torus: { label: 'Torus', make: () => 'torus' },
+  'color-triangle': { label: 'Colour triangle (vertex colours: draw as "colors")', make: () => 'color-triangle' },
   'torus-knot': { label: 'Torus knot (a THREE.BufferGeometry)', make: () => new TorusKnotGeometry(0.8, 0.28, 160, 24) },
 };
 

@@ -36,7 +36,7 @@ export const MESH_FORMATS = [
     // "v" lines, in text without control characters.
     sniffs: [{ order: 60, test: (content) => /^[ \t]*v[ \t]+[-+.\d]/m.test(content.text()) && !/[\u0000-\u0008\u000e-\u001f]/.test(content.text()) }],
     parse: async (input, options) => (await import('./obj/parseObj')).parseObj(decodeText(new Uint8Array(input.bytes), 'OBJ', input.where), options),
-    docs: { format: 'OBJ', readBy: "three's `OBJLoader`", notes: 'polygons triangulated, negative indices, `vt`/`vn`' },
+    docs: { format: 'OBJ', readBy: "three's `OBJLoader`", notes: 'polygons triangulated, negative indices, `vt`/`vn`, vertex colours `v x y z r g b`' },
   },
   {
     name: 'stl',
