@@ -3,7 +3,7 @@
 // coloured meshes (the built-in triangle, random colours on built-in shapes, and the real PLY, OBJ and glTF fixtures by
 // URL), within the testing module's limits (mean ≤ 1 level, ≤ 0.5 % of compared pixels more than 2 levels off); the
 // colour triangle's centroid and corners are the values worked out by hand; a mesh without colours says so in the
-// viewports; the element and embed.html take mode="colors"; without WebGL the CPU draws it too. It does not judge
+// viewports; the element, embed.html and the demo's panel take mode="colors"; without WebGL the CPU draws it too. It does not judge
 // silhouettes (the mask leaves them out) nor antialiasing (off).
 import { existsSync, readFileSync } from 'node:fs';
 import { chromium, type Browser, type Page } from '@playwright/test';
@@ -15,7 +15,7 @@ import { compareWithReference, readViewportPixels } from '../../packages/shading
 import { expectedColor } from '../oracles/expectedColor';
 import { seededRandom } from '../oracles/seededRandom';
 import { CHROMIUM_ARGS } from '../../playwright.config';
-import { EMBED_URL, HARNESS_URL, expect, harnessEvents, test } from './support';
+import { DEMO_URL, EMBED_URL, HARNESS_URL, countDifferent, expect, expectShaded, harnessEvents, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 // Chosen once, before the first run; not changed after seeing results.
@@ -196,4 +196,31 @@ test('without WebGL, colors mode is drawn on the CPU by the reference, and a mes
   } finally {
     await cpu.close();
   }
+});
+
+test("the demo's colour triangle, drawn as colors from the panel: the same picture in every viewport", async ({ page }) => {
+  await page.goto(`${DEMO_URL}/?mesh=color-triangle`);
+  const root = page.locator('[data-shading-viewports]');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await page.getByLabel('draw as', { exact: true }).selectOption('colors');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  // The canvases' own pixels (a screenshot would hold each viewport's label).
+  const read = async (m: (typeof MODELS)[number]) => {
+    const picture = await readViewportPixels(page, m);
+    return { width: picture.width, height: picture.height, data: Buffer.from(picture.data) };
+  };
+  const [flat, gouraud, phong] = [await read('flat'), await read('gouraud'), await read('phong')];
+  expect([flat.width, gouraud.width]).toEqual([phong.width, phong.width]);
+  expectShaded(phong!, 'the colour triangle');
+  expect(countDifferent(flat!, phong!, 0), 'flat and phong show the same picture').toBe(0);
+  expect(countDifferent(gouraud!, phong!, 0), 'gouraud and phong show the same picture').toBe(0);
+  // Pure corners: a red, a green and a blue pixel somewhere (no lit material gives all three).
+  const has = (test: (r: number, g: number, b: number) => boolean) => {
+    for (let i = 0; i < phong!.data.length; i += 4) if (test(phong!.data[i]!, phong!.data[i + 1]!, phong!.data[i + 2]!)) return true;
+    return false;
+  };
+  expect(has((r, g, b) => r > 230 && g < 25 && b < 25), 'a red corner').toBe(true);
+  expect(has((r, g, b) => g > 230 && r < 25 && b < 25), 'a green corner').toBe(true);
+  expect(has((r, g, b) => b > 230 && r < 25 && g < 25), 'a blue corner').toBe(true);
 });
