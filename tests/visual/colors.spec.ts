@@ -3,7 +3,8 @@
 // coloured meshes (the built-in triangle, random colours on built-in shapes, and the real PLY, OBJ and glTF fixtures by
 // URL), within the testing module's limits (mean ≤ 1 level, ≤ 0.5 % of compared pixels more than 2 levels off); the
 // colour triangle's centroid and corners are the values worked out by hand; a mesh without colours says so in the
-// viewports; the element, embed.html and the demo's panel take mode="colors"; without WebGL the CPU draws it too. It does not judge
+// viewports; a large course-JSON file keeps its colours through the parsing worker; the element, embed.html and the
+// demo's panel take mode="colors"; without WebGL the CPU draws it too. It does not judge
 // silhouettes (the mask leaves them out) nor antialiasing (off).
 import { existsSync, readFileSync } from 'node:fs';
 import { chromium, type Browser, type Page } from '@playwright/test';
@@ -223,4 +224,47 @@ test("the demo's colour triangle, drawn as colors from the panel: the same pictu
   expect(has((r, g, b) => r > 230 && g < 25 && b < 25), 'a red corner').toBe(true);
   expect(has((r, g, b) => g > 230 && r < 25 && b < 25), 'a green corner').toBe(true);
   expect(has((r, g, b) => b > 230 && r < 25 && g < 25), 'a blue corner').toBe(true);
+});
+
+test('a course-JSON file of 1 MB or more keeps its colours through the parsing worker', async ({ page }) => {
+  await page.addInitScript(() => {
+    // Count workers the page starts.
+    const Original = window.Worker;
+    (window as unknown as { workersStarted: number }).workersStarted = 0;
+    window.Worker = class extends Original {
+      constructor(...args: ConstructorParameters<typeof Worker>) {
+        super(...args);
+        (window as unknown as { workersStarted: number }).workersStarted++;
+      }
+    };
+  });
+  await page.goto(HARNESS_URL);
+  await page.waitForFunction(() => typeof window.harness?.render === 'function');
+  // A strip of 20 000 triangles whose vertex i (of 2 per column) has the colour ((column % 256) / 255, row, 0.5).
+  const result = await page.evaluate(async () => {
+    const positions: number[] = [];
+    const colors: number[] = [];
+    for (let i = 0; i < 10_001; i++) {
+      for (const y of [0, 1]) {
+        positions.push(i / 100, y, 0);
+        colors.push((i % 256) / 255, y, 0.5);
+      }
+    }
+    const indices: number[] = [];
+    for (let i = 0; i < 10_000; i++) indices.push(2 * i, 2 * i + 2, 2 * i + 1, 2 * i + 1, 2 * i + 2, 2 * i + 3);
+    const text = JSON.stringify({ vertexPositions: positions, vertexColors: colors, indices });
+    const geometry = await window.harness.loadMesh(new Blob([text]), { format: 'course-json' });
+    const p = geometry.getAttribute('position');
+    const c = geometry.getAttribute('color');
+    let wrong = 0;
+    for (let v = 0; v < p.count; v++) {
+      const column = Math.round(p.getX(v) * 100);
+      if (Math.abs(c.getX(v) - (column % 256) / 255) > 1e-6 || c.getY(v) !== p.getY(v) || Math.abs(c.getZ(v) - 0.5) > 1e-6) wrong++;
+    }
+    return { bytes: text.length, vertices: p.count, colours: c.count, wrong, workers: (window as unknown as { workersStarted: number }).workersStarted };
+  });
+  expect(result.bytes).toBeGreaterThan(1_000_000);
+  expect(result.workers, 'the file was parsed in a worker').toBeGreaterThanOrEqual(1);
+  expect(result.colours).toBe(result.vertices);
+  expect(result.wrong, 'vertices whose colour is not the one written for their position').toBe(0);
 });
