@@ -17,6 +17,9 @@ import { compileMarks, describeFailure } from './compileMarks';
 import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
 import { LabInspector } from './LabInspector';
 import { LabHandIn, shareLinkOf } from './LabHandIn';
+import { activeScene, programsOf, sceneFromConfig, type Programs } from './labPrograms';
+import { LabSceneControls } from './LabSceneControls';
+import { useLabPointer } from './useLabPointer';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
 const LabEditorView = lazy(() => import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })));
@@ -63,51 +66,6 @@ export interface ShaderLabProps {
   ref?: Ref<ShaderLabHandle>;
   className?: string;
   style?: CSSProperties;
-}
-
-type Programs = Partial<Record<ShadingModel, StudentProgram>>;
-
-function programsOf(state: LabState, configBindings: ShaderBindings | null, previous: Programs): Programs {
-  const bindings: ShaderBindings = configBindings
-    ? { attributes: { ...configBindings.attributes, ...state.bindings.attributes }, uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms } }
-    : state.bindings;
-  const next: Programs = {};
-  for (const model of state.models) {
-    const sources = state.sources[model];
-    if (!sources) continue;
-    const old = previous[model];
-    const same = old && old.vertexShader === sources.vertexShader && old.fragmentShader === sources.fragmentShader && JSON.stringify(old.bindings) === JSON.stringify(bindings);
-    next[model] = same ? old : { vertexShader: sources.vertexShader, fragmentShader: sources.fragmentShader, bindings };
-  }
-  return next;
-}
-
-function activeScene(state: LabState, config: LabConfig | null): ActiveScene {
-  const configured = config?.scenes[state.sceneIndex];
-  const { mesh, light, material, zoom, rotation, width, height } = state.scene;
-  const scene: ActiveScene = { name: configured?.name ?? 'lab scene', mesh, light, material, zoom, rotation, width, height };
-  if (configured) {
-    if (configured.scale !== undefined) scene.scale = configured.scale;
-    if (configured.normalMatrix !== undefined) scene.normalMatrix = configured.normalMatrix;
-    if (configured.background !== undefined) scene.background = configured.background;
-  }
-  return scene;
-}
-
-/** A config scene as the lab's editable scene. */
-function sceneFromConfig(config: LabConfig, index: number, old: LabState['scene']): LabState['scene'] {
-  const scene = config.scenes[index];
-  if (!scene) return old;
-  const light = (scene.light ?? {}) as { position?: [number, number, number]; color?: string };
-  return {
-    mesh: scene.mesh,
-    width: scene.width,
-    height: scene.height,
-    light: { position: light.position ?? [3, 4, 5], color: (light.color as string | undefined) ?? '#ffffff' },
-    material: (scene.material as LabState['scene']['material'] | undefined) ?? 'gold',
-    zoom: (scene.zoom as number | undefined) ?? 1,
-    rotation: (scene.rotation as [number, number, number, number] | undefined) ?? [0, 0, 0, 1],
-  };
 }
 
 const STAGES = ['vertex', 'fragment'] as const;
@@ -198,50 +156,13 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     });
   }, []);
 
-  // Drag to turn every picture at once; a press without a drag (or a hover) inspects the pixel.
-  const drag = useRef<{ id: number; x: number; y: number; moved: boolean; start: LabState['scene']['rotation'] } | null>(null);
-  const onPointer = useCallback((model: ShadingModel, _kind: PictureKind, event: ReactPointerEvent<HTMLElement>, size: { width: number; height: number }) => {
-    const box = event.currentTarget.getBoundingClientRect();
-    const pixel = () => ({ model, x: Math.min(size.width - 1, Math.max(0, Math.floor(((event.clientX - box.left) / box.width) * size.width))), y: Math.min(size.height - 1, Math.max(0, Math.floor(((event.clientY - box.top) / box.height) * size.height))) });
-    const current = drag.current;
-    if (event.type === 'pointerdown') {
-      event.currentTarget.setPointerCapture?.(event.pointerId);
-      setStateRef.current((old) => {
-        drag.current = { id: event.pointerId, x: event.clientX, y: event.clientY, moved: false, start: old.scene.rotation };
-        return old;
-      });
-      return;
-    }
-    if (event.type === 'pointermove') {
-      if (!current || current.id !== event.pointerId) {
-        if (event.pointerType === 'mouse') setInspected(pixel());
-        return;
-      }
-      const dx = event.clientX - current.x;
-      const dy = event.clientY - current.y;
-      if (!current.moved && Math.hypot(dx, dy) < 4) return;
-      if (!current.moved) setMoving(true);
-      current.moved = true;
-      // A drag across the picture's width turns the mesh half a turn, about the axis perpendicular to the drag.
-      const angle = (Math.PI * Math.hypot(dx, dy)) / Math.max(1, box.width);
-      const turn = new Quaternion().setFromAxisAngle(new Vector3(dy, dx, 0).normalize(), angle);
-      const [x, y, z, w] = current.start;
-      const rotation = turn.multiply(new Quaternion(x, y, z, w)).normalize();
-      setStateRef.current((old) => ({ ...old, scene: { ...old.scene, rotation: [rotation.x, rotation.y, rotation.z, rotation.w] } }));
-      return;
-    }
-    if (event.type === 'pointerup' || event.type === 'pointercancel') {
-      if (current && !current.moved && event.type === 'pointerup') setInspected(pixel());
-      if (current?.moved) setMoving(false);
-      drag.current = null;
-    }
-  }, []);
-  const setStateRef = useRef(setState);
 
   const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], shownScene, references) : null;
 
   const stateRef = useRef(state);
   stateRef.current = state;
+  const rotation = useCallback(() => stateRef.current.scene.rotation, []);
+  const onPointer = useLabPointer(rotation, setState, setMoving, setInspected);
   const runsRef = useRef(runs);
   runsRef.current = runs;
   useImperativeHandle(
@@ -297,75 +218,12 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   const failures = state.models.filter((model) => runs[model]?.status === 'error');
   const announcement = failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`).join('\n');
 
-  const setScene = (change: Partial<LabState['scene']>) => setState((old) => ({ ...old, scene: { ...old.scene, ...change } }));
-  const light = state.scene.light;
-  const material = typeof state.scene.material === 'string' ? state.scene.material : 'custom';
 
   return (
     <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error') ? 'true' : 'false'}>
       <style>{LAB_CSS}</style>
       <div className="sv-lab-main">
-        <div className="sv-lab-scene" role="group" aria-label="Scene">
-          {config && config.scenes.length > 0 && (
-            <label>
-              scene
-              <select
-                value={state.sceneIndex}
-                onChange={(event) => {
-                  const index = Number(event.target.value);
-                  setState((old) => ({ ...old, sceneIndex: index, scene: sceneFromConfig(config, index, old.scene) }));
-                }}
-              >
-                {config.scenes.map((s, i) => (
-                  <option key={s.name} value={i}>
-                    {s.name}
-                  </option>
-                ))}
-              </select>
-            </label>
-          )}
-          {(['x', 'y', 'z'] as const).map((axis, i) => (
-            <label key={axis}>
-              light {axis}
-              <input
-                type="range"
-                min={-10}
-                max={10}
-                step={0.1}
-                value={light.position[i]}
-                onChange={(event) => {
-                  const position = [...light.position] as [number, number, number];
-                  position[i] = Number(event.target.value);
-                  setScene({ light: { ...light, position } });
-                }}
-              />
-              <output>{light.position[i]?.toFixed(1)}</output>
-            </label>
-          ))}
-          <label>
-            light colour
-            <input type="color" value={/^#[0-9a-f]{6}$/i.test(light.color) ? light.color : '#ffffff'} onChange={(event) => setScene({ light: { ...light, color: event.target.value } })} />
-          </label>
-          <label>
-            material
-            <select value={material} onChange={(event) => setScene({ material: event.target.value })}>
-              {material === 'custom' && <option value="custom">custom (from the config)</option>}
-              {MATERIAL_PRESET_NAMES.map((name) => (
-                <option key={name} value={name}>
-                  {name}
-                </option>
-              ))}
-            </select>
-          </label>
-          <label>
-            zoom
-            <input type="range" min={0.25} max={4} step={0.01} value={state.scene.zoom} onChange={(event) => setScene({ zoom: Number(event.target.value) })} />
-            <output>{state.scene.zoom.toFixed(2)}</output>
-          </label>
-          <button type="button" onClick={() => setScene({ rotation: [0, 0, 0, 1] })}>
-            reset turn
-          </button>
-        </div>
+        <LabSceneControls state={state} config={config} onChange={setState} />
         {configError && (
           <p role="alert" className="sv-lab-errors">
             {configError}

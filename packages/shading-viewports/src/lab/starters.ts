@@ -13,7 +13,7 @@ function file(convention: LabConvention, name: string): string | undefined {
 /** The conventions there are starters for, with a label each. */
 export const LAB_CONVENTIONS: Readonly<Record<LabConvention, string>> = {
   course: "the course's own names (WebGL2, #version 300 es: aPosition, uMMatrix, uLightPos…)",
-  three: "three's names (shader bodies: position, modelViewMatrix, our uLightPosition…)",
+  three: "three's names (shader bodies: position, modelViewMatrix and the package's own uniforms)",
 };
 
 /**
@@ -27,25 +27,11 @@ export function starterSources(convention: LabConvention, model: ShadingModel): 
   return vertexShader !== undefined && fragmentShader !== undefined ? { vertexShader, fragmentShader } : null;
 }
 
-/**
- * The bindings the course-convention starters need (the names of the course's grading config, CS360A's); none for
- * three's names, which three and the package bind themselves.
- */
+// shaders/starters/course/bindings.json: the names of the course's grading config (CS360A's), as a hand-in carries them.
+const BINDINGS = import.meta.glob<string>('../../../../shaders/starters/*/bindings.json', { query: '?raw', import: 'default', eager: true });
+
+/** The bindings the starters of `convention` need: the course's names bound; none for three's, which three and the package bind themselves. */
 export function starterBindings(convention: LabConvention): ShaderBindings {
-  if (convention === 'three') return {};
-  return {
-    attributes: { aPosition: 'position', aNormal: 'normal' },
-    uniforms: {
-      uMMatrix: 'modelMatrix',
-      uVMatrix: 'viewMatrix',
-      uPMatrix: 'projectionMatrix',
-      uNormalMatrix: 'normalMatrix',
-      uLightPos: 'lightPosition',
-      uLightColor: 'lightColor',
-      uKa: 'ambient',
-      uKd: 'diffuse',
-      uKs: 'specular',
-      uShininess: 'shininess',
-    },
-  };
+  const entry = Object.entries(BINDINGS).find(([path]) => path.endsWith(`/starters/${convention}/bindings.json`));
+  return entry ? (JSON.parse(entry[1]) as ShaderBindings) : {};
 }

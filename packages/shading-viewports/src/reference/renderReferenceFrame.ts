@@ -55,7 +55,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
         if (depth > depthBuffer[i]!) return;
         depthBuffer[i] = depth;
         triangleBuffer[i] = t;
-        const rgb = shader.fragment(varyings, faceNormal, uniforms);
+        // colors.frag.glsl writes the interpolated colour as it is.
+        const rgb = scene.colors ? [varyings[0] as number, varyings[1] as number, varyings[2] as number] : shader.fragment(varyings, faceNormal, uniforms);
         pixels[4 * i] = toByte(rgb[0]);
         pixels[4 * i + 1] = toByte(rgb[1]);
         pixels[4 * i + 2] = toByte(rgb[2]);

@@ -1,0 +1,55 @@
+import type { StudentProgram } from '../index';
+import type { ShadingModel } from '../models/shadingModels';
+import type { ShaderBindings } from '../props/bindingVocabulary';
+import type { LabConfig } from './labConfig';
+import type { ActiveScene } from './labScene';
+import type { LabState } from './LabState';
+
+/** Each model's program as the viewports get it: the student's text, the config's bindings with the student's over them. */
+export type Programs = Partial<Record<ShadingModel, StudentProgram>>;
+
+/** The programs of `state`; a model whose text and bindings did not change keeps its object (it is not compiled again). */
+export function programsOf(state: LabState, configBindings: ShaderBindings | null, previous: Programs): Programs {
+  const bindings: ShaderBindings = configBindings
+    ? { attributes: { ...configBindings.attributes, ...state.bindings.attributes }, uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms } }
+    : state.bindings;
+  const next: Programs = {};
+  for (const model of state.models) {
+    const sources = state.sources[model];
+    if (!sources) continue;
+    const old = previous[model];
+    const same = old && old.vertexShader === sources.vertexShader && old.fragmentShader === sources.fragmentShader && JSON.stringify(old.bindings) === JSON.stringify(bindings);
+    next[model] = same ? old : { vertexShader: sources.vertexShader, fragmentShader: sources.fragmentShader, bindings };
+  }
+  return next;
+}
+
+/** The scene the pictures show: the lab's, with what only a config scene sets (scale, normal matrix, background). */
+export function activeScene(state: LabState, config: LabConfig | null): ActiveScene {
+  const configured = config?.scenes[state.sceneIndex];
+  const { mesh, light, material, zoom, rotation, width, height } = state.scene;
+  const scene: ActiveScene = { name: configured?.name ?? 'lab scene', mesh, light, material, zoom, rotation, width, height };
+  if (configured) {
+    if (configured.scale !== undefined) scene.scale = configured.scale;
+    if (configured.normalMatrix !== undefined) scene.normalMatrix = configured.normalMatrix;
+    if (configured.background !== undefined) scene.background = configured.background;
+  }
+  return scene;
+}
+
+/** A config scene as the lab's editable scene. */
+export function sceneFromConfig(config: LabConfig, index: number, old: LabState['scene']): LabState['scene'] {
+  const scene = config.scenes[index];
+  if (!scene) return old;
+  const light = (scene.light ?? {}) as { position?: [number, number, number]; color?: string };
+  return {
+    mesh: scene.mesh,
+    width: scene.width,
+    height: scene.height,
+    light: { position: light.position ?? [3, 4, 5], color: (light.color as string | undefined) ?? '#ffffff' },
+    material: (scene.material as LabState['scene']['material'] | undefined) ?? 'gold',
+    zoom: (scene.zoom as number | undefined) ?? 1,
+    rotation: (scene.rotation as [number, number, number, number] | undefined) ?? [0, 0, 0, 1],
+  };
+}
+
