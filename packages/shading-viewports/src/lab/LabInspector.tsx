@@ -1,12 +1,35 @@
+import type { ReactNode } from 'react';
+import type { Vec3 } from '../core/lightingEquation';
 import { SHADING_MODEL_LABELS } from '../models/shadingModels';
 import type { LabInspection } from './inspectLabPixel';
 
-const swatch = (rgb: readonly number[]) => <span className="sv-lab-swatch" style={{ background: `rgb(${rgb.join(',')})` }} />;
+const swatch = (rgb: readonly number[]) => <span className="sv-lab-swatch" style={{ background: `rgb(${rgb.join(',')})` }} aria-hidden="true" />;
+const n = (value: number) => value.toFixed(4);
+const vec = (v: Vec3 | readonly number[] | null) => (v ? `(${Array.from(v, (c) => n(c)).join(', ')})` : '—');
+const bytes = (rgb: readonly number[]) => rgb.map((c) => Math.round(c * 255));
+const colour = (rgb: readonly number[]) => (
+  <>
+    {swatch(bytes(rgb))}
+    {vec(rgb)}
+  </>
+);
 
-/** The inspector's panel: what is behind the pixel pointed at. */
+function Row({ name, children }: { name: string; children: ReactNode }) {
+  return (
+    <tr>
+      <th scope="row">{name}</th>
+      <td>{children}</td>
+    </tr>
+  );
+}
+
+/** The inspector's panel: what is behind the pixel pointed at, as the reference computed it, beside the student's colour. */
 export function LabInspector({ inspection }: { inspection: LabInspection | null }) {
   if (!inspection) return <p className="sv-lab-inspector" data-lab-inspector="">Point at a pixel of any picture (or tap it) to see the values behind it.</p>;
-  const { model, x, y, student, reference, difference } = inspection;
+  const { model, x, y, student, reference, difference, pixel } = inspection;
+  const lighting = pixel?.lighting ?? null;
+  const weights = pixel?.weights;
+  const corners = pixel?.vertices;
   return (
     <div className="sv-lab-inspector" data-lab-inspector="" aria-live="polite">
       <div>
@@ -17,6 +40,46 @@ export function LabInspector({ inspection }: { inspection: LabInspection | null 
         {reference.join(', ')}
         {difference !== null ? ` · off by ${difference}` : ''}
       </div>
+      {!pixel && <div>the background: no triangle here</div>}
+      {pixel && (
+        <table>
+          <tbody>
+            <Row name="triangle">
+              {pixel.triangle}, corners {pixel.vertexIndices.join(', ')}
+              {pixel.clipped ? ' (cut by the near plane)' : ''}
+            </Row>
+            {lighting && (
+              <>
+                <Row name="N">{vec(lighting.N)}</Row>
+                <Row name="L">{vec(lighting.L)}</Row>
+                <Row name="V">{vec(lighting.V)}</Row>
+                {lighting.R && <Row name="R">{vec(lighting.R)}</Row>}
+                {lighting.H && <Row name="H">{vec(lighting.H)}</Row>}
+                <Row name="N·L">{n(lighting.NdotL)}</Row>
+                {lighting.RdotV !== null && <Row name="R·V">{n(lighting.RdotV)}</Row>}
+                {lighting.NdotH !== null && <Row name="N·H">{n(lighting.NdotH)}</Row>}
+                <Row name="ambient">{colour(lighting.ambient)}</Row>
+                <Row name="diffuse">{colour(lighting.diffuse)}</Row>
+                <Row name="specular">{colour(lighting.specular)}</Row>
+                <Row name="colour">{colour(lighting.color)}</Row>
+              </>
+            )}
+            {weights && corners && !lighting && (
+              <>
+                {corners.map((corner, i) => (
+                  <Row key={i} name={`c${'₀₁₂'[i]}`}>
+                    {colour(corner.lighting?.color ?? corner.varyings)}
+                    {corner.lighting ? ` · N·L ${n(corner.lighting.NdotL)}` : ''}
+                  </Row>
+                ))}
+                <Row name="α β γ">{weights.areaRatios ? `${weights.areaRatios.map(n).join(', ')} (area ratios on the screen)` : '— (clipped)'}</Row>
+                <Row name="α′ β′ γ′">{weights.perspective.map(n).join(', ')} (perspective-correct: what the picture blends with)</Row>
+                <Row name="c = Σ α′cᵢ">{colour(pixel.blendedVertexColor ?? pixel.varyings.slice(0, 3))}</Row>
+              </>
+            )}
+          </tbody>
+        </table>
+      )}
     </div>
   );
 }

@@ -22,11 +22,12 @@ export interface ModelRun {
   verdict: LabVerdict | null;
   /** The picture is of an older program or scene than the one shown now. */
   stale: boolean;
-  /** The scene the verdict is for (its key). */
+  /** The scene the verdict is for (its key), and the scene itself. */
   sceneKey: string | null;
+  scene: ActiveScene | null;
 }
 
-export const EMPTY_RUN: ModelRun = { status: 'compiling', error: null, pixels: null, frame: null, verdict: null, stale: false, sceneKey: null };
+export const EMPTY_RUN: ModelRun = { status: 'compiling', error: null, pixels: null, frame: null, verdict: null, stale: false, sceneKey: null, scene: null };
 
 export interface LabModelProps {
   model: ShadingModel;
@@ -112,7 +113,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       paint(reference.current, frame.width, frame.height, frame.pixels);
       paint(difference.current, frame.width, frame.height, verdict.difference);
       paint(lastGood.current, pixels.width, pixels.height, pixels.data);
-      onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height) }));
+      onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown }));
     }, () => undefined);
   }, [model, references, onRun]);
 

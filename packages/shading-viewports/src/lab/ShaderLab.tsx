@@ -19,6 +19,7 @@ import { LabInspector } from './LabInspector';
 import { LabHandIn, shareLinkOf } from './LabHandIn';
 import { activeScene, programsOf, sceneFromConfig, type Programs } from './labPrograms';
 import { LabSceneControls } from './LabSceneControls';
+import { LabBindings } from './LabBindings';
 import { useLabPointer } from './useLabPointer';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
@@ -157,7 +158,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   }, []);
 
 
-  const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], shownScene, references) : null;
+  const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], references) : null;
 
   const stateRef = useRef(state);
   stateRef.current = state;
@@ -168,7 +169,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   useImperativeHandle(
     ref,
     () => ({
-      inspect: (model, x, y) => inspectLabPixel(model, x, y, runsRef.current[model], stableScene.current, references),
+      inspect: (model, x, y) => inspectLabPixel(model, x, y, runsRef.current[model], references),
       getState: () => stateRef.current,
       shareLink: (base) => shareLinkOf(stateRef.current, base),
       setState: (partial) => setState((old) => completeLabState({ ...old, ...partial })),
@@ -215,6 +216,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
       return { ...old, sources: { ...old.sources, [model]: { ...sources, [key(stage)]: text } } };
     });
   }, []);
+  const onBindings = useCallback((bindings: LabState['bindings']) => setState((old) => ({ ...old, bindings })), []);
   const failures = state.models.filter((model) => runs[model]?.status === 'error');
   const announcement = failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`).join('\n');
 
@@ -254,6 +256,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
         <Suspense fallback={<p role="status">Loading the editor…</p>}>
           <LabEditorView tabs={tabs} active={state.tab} onTab={(tab) => setState((old) => ({ ...old, tab }))} onChange={onChange} marks={marks} />
         </Suspense>
+        <LabBindings models={state.models} programs={programs} bindings={state.bindings} onChange={onBindings} />
         {failures.length > 0 && (
           <pre className="sv-lab-errors" data-lab-errors="">
             {failures.map((model) => runs[model]?.error?.message ?? '').join('\n\n')}

@@ -1,5 +1,6 @@
 import type { ShadingModel } from '../models/shadingModels';
-import type { ActiveScene } from './labScene';
+import { inspectPixel } from './inspect/inspectPixel';
+import type { PixelInspection } from './inspect/PixelInspection';
 import type { LabReferences } from './labReferences';
 import type { ModelRun } from './LabModel';
 
@@ -14,6 +15,12 @@ export interface LabInspection {
   reference: [number, number, number];
   /** The largest channel difference. */
   difference: number | null;
+  /**
+   * What the reference computed there: the triangle, its corners, the barycentric weights (the slides' area ratios
+   * and the perspective-correct ones the picture uses), N, L, V, R (H), N·L, R·V (N·H), the terms, and for Gouraud
+   * the corners' colours and their blend; null over the background.
+   */
+  pixel: PixelInspection | null;
 }
 
 const rgbAt = (data: ArrayLike<number>, width: number, x: number, y: number): [number, number, number] => {
@@ -21,12 +28,15 @@ const rgbAt = (data: ArrayLike<number>, width: number, x: number, y: number): [n
   return [data[i] as number, data[i + 1] as number, data[i + 2] as number];
 };
 
-/** The values behind pixel (x, y) of `model`'s pictures, from its last verdict's frames; null before any. */
-export function inspectLabPixel(model: ShadingModel, x: number, y: number, run: ModelRun | undefined, _scene: ActiveScene, _references: LabReferences): LabInspection | null {
+/** The values behind pixel (x, y) of `model`'s pictures (canvas pixels, row 0 at the top), from its last verdict's frames; null before any or outside. */
+export function inspectLabPixel(model: ShadingModel, x: number, y: number, run: ModelRun | undefined, references: LabReferences): LabInspection | null {
   const frame = run?.frame;
-  if (!frame || x < 0 || y < 0 || x >= frame.width || y >= frame.height || !Number.isInteger(x) || !Number.isInteger(y)) return null;
+  const scene = run?.scene;
+  if (!frame || !scene || !Number.isInteger(x) || !Number.isInteger(y) || x < 0 || y < 0 || x >= frame.width || y >= frame.height) return null;
   const reference = rgbAt(frame.pixels, frame.width, x, y);
   const student = run.pixels && run.pixels.width === frame.width ? rgbAt(run.pixels.data, frame.width, x, y) : null;
   const difference = student ? Math.max(...student.map((v, c) => Math.abs(v - (reference[c] as number)))) : null;
-  return { model, x, y, student, reference, difference };
+  const geometry = references.loaded(scene.mesh);
+  const pixel = geometry ? inspectPixel({ ...references.options(scene, geometry), model, width: frame.width, height: frame.height }, frame, x, y) : null;
+  return { model, x, y, student, reference, difference, pixel };
 }

@@ -13,6 +13,8 @@ const KEPT_FRAMES = 64;
 export interface LabReferences {
   /** The mesh of `scene`, loaded and prepared as the component prepares it. */
   geometry(mesh: string): Promise<BufferGeometry>;
+  /** The mesh if it has loaded, else null. */
+  loaded(mesh: string): BufferGeometry | null;
   /** The reference renderer's options for `scene`, less model and size. */
   options(scene: ActiveScene, geometry: BufferGeometry): Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
   /** The correct frame of `model` in `scene` at `width` × `height`. */
@@ -24,6 +26,7 @@ export interface LabReferences {
 
 export function createLabReferences(): LabReferences {
   const geometries = new Map<string, Promise<BufferGeometry>>();
+  const done = new Map<string, BufferGeometry>();
   const frames = new Map<string, ReferenceFrame>();
   const keep = (key: string, make: () => ReferenceFrame): ReferenceFrame => {
     let frame = frames.get(key);
@@ -42,7 +45,10 @@ export function createLabReferences(): LabReferences {
       loading = loadMesh(mesh);
       geometries.set(mesh, loading);
       // A mesh that failed may load another time (a network error): it is not kept.
-      loading.catch(() => geometries.delete(mesh));
+      loading.then(
+        (geometry) => done.set(mesh, geometry),
+        () => geometries.delete(mesh),
+      );
     }
     return loading;
   };
@@ -50,6 +56,7 @@ export function createLabReferences(): LabReferences {
     ({ geometry: mesh, light: scene.light, material: scene.material, rotation: scene.rotation, zoom: scene.zoom, scale: scene.scale, normalMatrix: scene.normalMatrix, background: scene.background }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
   return {
     geometry,
+    loaded: (mesh) => done.get(mesh) ?? null,
     options,
     async frame(scene, model, width, height) {
       const mesh = await geometry(scene.mesh);
@@ -61,6 +68,7 @@ export function createLabReferences(): LabReferences {
     dispose() {
       for (const loading of geometries.values()) loading.then((mesh) => mesh.dispose(), () => undefined);
       geometries.clear();
+      done.clear();
       frames.clear();
     },
   };

@@ -74,7 +74,7 @@ function lightingWith(scene: ReferenceScene, inputs: LightingInputs, equation: k
 function inspectVertex(scene: ReferenceScene, index: number, shaded: ShadedVertex): InspectedVertex {
   const { mesh, shader } = scene;
   const [, , z, w] = shaded.vertex.position;
-  const site = shader.lighting;
+  const site = scene.colors ? undefined : shader.lighting;
   const window = z >= -w ? toWindow(shaded.vertex, scene.width, scene.height, scene.subpixelBits) : null;
   return {
     index,
@@ -131,7 +131,7 @@ export function inspectPixel(options: ReferenceOptions, frame: ReferenceFrame, x
   const vertices = perCorner((k) => inspectVertex(scene, indices[k], shaded[k]));
   const [wa, wb, wc] = vertices.map((v) => v.window);
   const varyings = drawn.varyings.subarray(0, count);
-  const site = shader.lighting;
+  const site = scene.colors ? undefined : shader.lighting;
   const lightingInputs = site?.stage === 'fragment' ? site.inputs(varyings, faceNormal) : null;
   const [ca, cb, cc] = vertices.map((v) => v.lighting?.color);
   return {
