@@ -4,7 +4,7 @@
 // graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
 // and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
 // values against an oracle are in labInspector.spec.ts.
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -240,16 +240,13 @@ test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3
   // A submission that fails (so the numbers are not all zero), graded in the lab with the course's config.
   const state = stateOf('own-es300-flipped-specular');
   await openLab(page, state, `config=${encodeURIComponent('../fixtures/submissions/grading.config.json')}`);
+  await expect(page.locator('.sv-lab-scene select').first().locator('option')).toHaveCount(3);
   const scenes = await page.locator('.sv-lab-scene select').first().locator('option').allTextContents();
-  expect(scenes).toHaveLength(3);
   const lab: Record<string, Verdict> = {};
   for (const [index, name] of scenes.entries()) {
-    if (index > 0) {
-      const count = (await eventsOf(page)).length;
-      await page.locator('.sv-lab-scene select').first().selectOption(String(index));
-      for (const model of MODELS) await nextResult(page, model, count);
-      await waitSettled(page);
-    }
+    if (index > 0) await page.locator('.sv-lab-scene select').first().selectOption(String(index));
+    for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict-scene', name, { timeout: 60_000 });
+    await waitSettled(page);
     const verdicts = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).verdicts());
     for (const model of MODELS) {
       expect(verdicts[model]!.scene).toBe(name);
@@ -267,12 +264,14 @@ test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3
   const student = join(folder, 'class', 'student');
   execFileSync('python3', ['-c', 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])', zipPath, student]);
   const out = join(folder, 'out');
-  execFileSync('node', ['packages/shading-viewports/dist/cli.js', 'grade', join(folder, 'class'), '--config', join(SUBMISSIONS, 'grading.config.json'), '--out', out], { stdio: 'pipe' });
+  // Exit code 1: graded, and some submission failed (this one does); 2 would be a usage error.
+  const graded = spawnSync('node', ['packages/shading-viewports/dist/cli.js', 'grade', join(folder, 'class'), '--config', join(SUBMISSIONS, 'grading.config.json'), '--out', out], { encoding: 'utf8' });
+  expect(graded.status, graded.stderr).toBe(1);
   const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as { submissions: Array<{ models: Record<string, { scenes: Verdict[] & Array<{ name: string }> }> }> };
-  const graded = results.submissions[0]!;
+  const submission = results.submissions[0]!;
   let compared = 0;
   for (const model of MODELS) {
-    for (const scene of graded.models[model]!.scenes as unknown as Array<Verdict & { name: string }>) {
+    for (const scene of submission.models[model]!.scenes as unknown as Array<Verdict & { name: string }>) {
       const mine = lab[`${scene.name}/${model}`]!;
       expect(mine, `${scene.name}/${model}`).toBeDefined();
       expect(mine.meanError.toFixed(3), `${scene.name}/${model} mean`).toBe(scene.meanError.toFixed(3));
@@ -317,7 +316,11 @@ test('on a 390 px phone: the pictures above the editor, no sideways scroll, a ta
   for (const box of [lastPicture, editor]) expect(box.x + box.width).toBeLessThanOrEqual(390);
   const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"]').boundingBox())!;
   await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').tap({ position: { x: picture.width / 2, y: picture.height / 2 } });
-  await expect(page.locator('[data-lab-inspector]')).toContainText('Phong, pixel (150, 150)');
+  // The pixel under the finger, give or take the rounding of a touch's coordinates.
+  const [, px, py] = /Phong, pixel \((\d+), (\d+)\)/.exec((await page.locator('[data-lab-inspector]').textContent()) ?? '') ?? [];
+  expect(Math.abs(Number(px) - 150)).toBeLessThanOrEqual(1);
+  expect(Math.abs(Number(py) - 150)).toBeLessThanOrEqual(1);
+  await expect(page.locator('[data-lab-inspector]')).toContainText('N·L');
   await context.close();
 });
 

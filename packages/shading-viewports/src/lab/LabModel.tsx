@@ -69,12 +69,15 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
   const lastGood = useRef<HTMLCanvasElement>(null);
   const reference = useRef<HTMLCanvasElement>(null);
   const difference = useRef<HTMLCanvasElement>(null);
-  const latest = useRef({ scene, program, tolerances, moving });
-  latest.current = { scene, program, tolerances, moving };
+  const failed = useRef<StudentProgram | null>(null);
+  const latest = useRef({ scene, program, tolerances, moving, pixelRatio });
+  latest.current = { scene, program, tolerances, moving, pixelRatio };
   const label = SHADING_MODEL_LABELS[model];
 
   // New text: compiling, the old picture out of date until the new one is shown.
-  useLayoutEffect(() => onRun(model, (old) => ({ ...old, status: 'compiling', stale: old.pixels !== null })), [program, model, onRun]);
+  useLayoutEffect(() => {
+    onRun(model, (old) => ({ ...old, status: 'compiling', stale: old.pixels !== null }));
+  }, [program, model, onRun]);
 
   const canvasSize = () => {
     const canvas = live.current?.querySelector(`[data-shading="${model}"] canvas`) as HTMLCanvasElement | null;
@@ -84,7 +87,8 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
   // The reference of the scene shown, as soon as the scene is known (before the student's program has drawn).
   useEffect(() => {
     let current = true;
-    const { width, height } = { width: Math.floor(scene.width * pixelRatio), height: Math.floor(scene.height * pixelRatio) };
+    const ratio = Math.min(window.devicePixelRatio || 1, pixelRatio);
+    const { width, height } = { width: Math.floor(scene.width * ratio), height: Math.floor(scene.height * ratio) };
     references.frame(scene, model, width, height).then(
       (frame) => current && paint(reference.current, frame.width, frame.height, frame.pixels),
       () => undefined,
@@ -94,33 +98,52 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
     };
   }, [scene, model, pixelRatio, references]);
 
-  const onReady = useCallback(() => {
-    const root = live.current;
-    if (!root || latest.current.moving) return;
-    if (root.querySelector(`[data-shading="${model}"] [data-shading-error]`)) return; // onError says what failed
-    const canvas = root.querySelector(`[data-shading="${model}"] canvas`);
-    if (!canvas) return;
-    const request: CaptureRequest = {};
-    canvas.dispatchEvent(new CustomEvent(CAPTURE_EVENT, { detail: request }));
-    const result = request.result;
-    if (!result || typeof result === 'string') return;
-    const pixels: RgbaImage = { width: result.width, height: result.height, data: new Uint8Array(result.data.buffer.slice(0)) };
-    const { scene: shown, program: drawn, tolerances: limits } = latest.current;
-    references.frame(shown, model, pixels.width, pixels.height).then((frame) => {
-      // A newer program or scene has been handed in since: its own frame will come.
-      if (latest.current.program !== drawn || latest.current.scene !== shown) return;
-      const verdict = labVerdict(model, shown.name, pixels, frame, limits);
-      paint(reference.current, frame.width, frame.height, frame.pixels);
-      paint(difference.current, frame.width, frame.height, verdict.difference);
-      paint(lastGood.current, pixels.width, pixels.height, pixels.data);
-      onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown }));
-    }, () => undefined);
-  }, [model, references, onRun]);
+  // The verdict on what the student's canvas shows: once the component says it shows the props (onReady), and after a
+  // change of size alone (which redraws without a new "ready"), once the canvas has its new size.
+  const judge = useCallback(
+    (tries = 0) => {
+      const root = live.current;
+      if (!root || latest.current.moving) return;
+      // A program that failed draws nothing: onError says what failed (its message may not be on the page yet).
+      if (failed.current === latest.current.program || root.querySelector(`[data-shading="${model}"] [data-shading-error]`)) return;
+      const canvas = root.querySelector(`[data-shading="${model}"] canvas`) as HTMLCanvasElement | null;
+      const figure = root.querySelector('[data-shading-viewports]');
+      if (!canvas || figure?.getAttribute('data-ready') !== 'true') return; // onReady comes
+      const box = (canvas.parentElement as HTMLElement).getBoundingClientRect();
+      const ratio = Math.min(window.devicePixelRatio || 1, latest.current.pixelRatio);
+      if (canvas.width !== Math.floor(box.width * ratio) || canvas.height !== Math.floor(box.height * ratio)) {
+        if (tries < 60) requestAnimationFrame(() => judge(tries + 1));
+        return;
+      }
+      const request: CaptureRequest = {};
+      canvas.dispatchEvent(new CustomEvent(CAPTURE_EVENT, { detail: request }));
+      const result = request.result;
+      if (!result || typeof result === 'string') return;
+      const pixels: RgbaImage = { width: result.width, height: result.height, data: new Uint8Array(result.data.buffer.slice(0)) };
+      const { scene: shown, program: drawn, tolerances: limits } = latest.current;
+      references.frame(shown, model, pixels.width, pixels.height).then((frame) => {
+        // A newer program or scene has been handed in since: its own frame will come.
+        if (latest.current.program !== drawn || latest.current.scene !== shown || failed.current === drawn) return;
+        const verdict = labVerdict(model, shown.name, pixels, frame, limits);
+        paint(reference.current, frame.width, frame.height, frame.pixels);
+        paint(difference.current, frame.width, frame.height, verdict.difference);
+        paint(lastGood.current, pixels.width, pixels.height, pixels.data);
+        onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown }));
+      }, () => undefined);
+    },
+    [model, references, onRun],
+  );
+  const onReady = useCallback(() => judge(), [judge]);
+  useEffect(() => {
+    const frame = requestAnimationFrame(() => judge());
+    return () => cancelAnimationFrame(frame);
+  }, [scene.width, scene.height, moving, judge]);
 
   const onError = useCallback(
     (error: Error) => {
       const failure = error as ShaderCompileError;
       if (failure.model !== model) return;
+      failed.current = latest.current.program;
       onRun(model, (old) => ({ ...old, status: 'error', error: failure, stale: old.pixels !== null }));
     },
     [model, onRun],
@@ -140,7 +163,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
     <section className="sv-lab-model" data-lab-model={model} aria-label={`${label} shading`}>
       <h3 className="sv-lab-model-title">
         {label}
-        <span className="sv-lab-verdict" data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'} data-lab-status={run.status}>
+        <span className="sv-lab-verdict" data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'} data-lab-status={run.status} data-lab-verdict-scene={verdict?.scene ?? ''}>
           {run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
           {run.stale && run.status !== 'error' ? ' (updating)' : ''}
         </span>

@@ -120,7 +120,9 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     };
   }, [wantedConfig]);
 
-  useEffect(() => callbacks.current.onStateChange?.(state), [state]);
+  useEffect(() => {
+    callbacks.current.onStateChange?.(state);
+  }, [state]);
 
   // The programs handed to the viewports: COMPILE_DELAY_MS after the last change of the text or the bindings.
   const [programs, setPrograms] = useState<Programs>(() => programsOf(state, null, {}));
