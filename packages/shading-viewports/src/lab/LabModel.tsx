@@ -212,7 +212,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       </div>
       <p className="sv-lab-numbers" data-lab-numbers="">
         {verdict
-          ? `mean error ${verdict.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(verdict.offFraction)} of ${verdict.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${verdict.worstError}`
+          ? `mean error ${verdict.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(verdict.offFraction)} of ${verdict.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${verdict.worstError}${verdict.passed ? '' : ` — ${verdict.failures.join('; ')}`}`
           : 'no verdict yet'}
       </p>
     </section>
