@@ -67,6 +67,9 @@ export default defineConfig({
     },
     rollupOptions: {
       external,
+      // The modules the element and the main entry share stay in dist/index.js (which may then export a few more,
+      // minified names) instead of a common chunk behind a re-exporting index.js: 0.3 kB less up front (measured).
+      preserveEntrySignatures: 'allow-extension',
       output: {
         // The entry is a client component for React Server Components frameworks (Next.js App Router).
         banner: (chunk) => (chunk.isEntry ? "'use client';" : ''),

@@ -1,9 +1,10 @@
 import { MODEL_REGISTRY, type ShadingModel } from '../models/shadingModels';
 import type { ShaderPair } from '../props/shadersProp';
 
-// Every file of shaders/, as text, by file name: the one place the package reads GLSL (the build inlines them).
+// Every file of shaders/ but the colours program, as text, by file name (the build inlines them). The colours program
+// (colors.*.glsl) is read by colorsShaders.ts, which only the renderer's chunk loads; the lab reads its starters.
 const FILES: Readonly<Record<string, string>> = Object.fromEntries(
-  Object.entries(import.meta.glob<string>('../../../../shaders/*.glsl', { query: '?raw', import: 'default', eager: true })).map(([path, text]) => [
+  Object.entries(import.meta.glob<string>(['../../../../shaders/*.glsl', '!../../../../shaders/colors.*.glsl'], { query: '?raw', import: 'default', eager: true })).map(([path, text]) => [
     path.slice(path.lastIndexOf('/') + 1),
     text,
   ]),
@@ -49,12 +50,6 @@ export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = eachModel((verte
   vertexShader: resolveIncludes(vertex),
   fragmentShader: resolveIncludes(fragment),
 }));
-
-/** The program of `mode="colors"`, the same in every viewport: vertex colours blended, unlit (colors.*.glsl). */
-export const COLORS_SHADERS: ShaderPair = {
-  vertexShader: resolveIncludes(glslFile('colors.vert.glsl')),
-  fragmentShader: resolveIncludes(glslFile('colors.frag.glsl')),
-};
 
 /**
  * The shaders of each shading model as the files in `shaders/` are written, with their `#include "…"` lines: a starting

@@ -12,7 +12,8 @@ export class ViewTarget {
   pixelRatio = 1;
   /** Whether the cell is on or near the screen: only then does it draw. */
   visible = true;
-  private stale = true;
+  /** Whether the picture is out of date (read by the frames; written here only). */
+  stale = true;
   private frame: (() => void) | null = null;
 
   /** @param canvas The canvas in the viewport's cell, which receives each frame. */

@@ -141,11 +141,15 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
     return answerCaptures(target.canvas, store, slot, capture);
   }, [store, slot, gl, scene, camera, uniforms, target, view]);
 
+  // A view inside [data-shading-draw-offscreen] (the shader lab, which grades every model whether it is seen or not)
+  // draws off screen too.
+  const drawsOffscreen = useMemo(() => target.canvas.closest('[data-shading-draw-offscreen]') !== null, [target]);
   // Priority 1 takes over rendering: each frame of the shared renderer, the views that are out of date and on screen
   // draw. The frame reports which version of the store it drew (read before the draw: a shader error found while
   // drawing makes a newer version, which this frame does not show).
   useFrame((three) => {
-    if (!target.needsDraw || contextLost(three.gl)) return;
+    const due = target.needsDraw || (drawsOffscreen && target.stale && target.width > 0 && target.height > 0);
+    if (!due || contextLost(three.gl)) return;
     target.drawn();
     const version = store.getState().version;
     fitCamera(three.camera, target.width, target.height);

@@ -17,7 +17,8 @@ import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
 import type { ShadingModel } from '../models/shadingModels';
 import { CAMERA } from '../core/viewConstants';
 import type { RenderMode } from '../mesh/modes/modeGeometry';
-import { COLORS_SHADERS, SHADER_SOURCES } from '../programs/shaderSources';
+import { COLORS_SHADERS } from '../programs/colorsShaders';
+import { SHADER_SOURCES } from '../programs/shaderSources';
 import type { ShadingUniforms } from '../store/shadingUniforms';
 
 /** What a viewport draws its mesh as: triangles, lines or points, all with its material. */

@@ -119,8 +119,7 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
       resize?.disconnect();
       ratioQuery?.removeEventListener('change', onRatio);
     };
-    // A view inside [data-shading-draw-offscreen] (the shader lab, which grades every model whether seen or not) always draws.
-    if (typeof IntersectionObserver === 'undefined' || cell.closest('[data-shading-draw-offscreen]')) return stopWatching;
+    if (typeof IntersectionObserver === 'undefined') return stopWatching;
     // Only viewports on or near the screen draw (the margin, half a screen, draws them before they scroll in); one off
     // screen keeps its last picture and draws what changed meanwhile when it comes back.
     const rect = cell.getBoundingClientRect();

@@ -12,6 +12,6 @@ export function hasVertexColors(geometry: BufferGeometry): boolean {
 export function noColorsError(label: string): MeshError {
   return new MeshError(
     'MESH_NO_COLORS',
-    `${label} has no vertex colours, which mode="colors" draws. Give it colours (course JSON "vertexColors", PLY red/green/blue, OBJ "v x y z r g b", glTF COLOR_0, a geometry's "color" attribute), try the built-in "color-triangle", or choose another mode.`,
+    `${label} has no vertex colours, which mode="colors" draws: add them (docs/meshes.md) or choose another mode.`,
   );
 }
