@@ -144,8 +144,8 @@ test('a mesh without colours in colors mode says so in the viewports and to onEr
   const render = (mode: string) => page.evaluate((mode) => window.harness.render([{ id: 'a', width: 964, height: 300, props: { mesh: 'sphere-low', mode, antialias: false, controls: false } }]), mode);
   await render('colors');
   const alert = page.locator('#a [role="alert"]');
-  await expect(alert).toContainText('The mesh has no vertex colours, which mode="colors" draws.');
-  await expect(alert).toContainText('"color-triangle"');
+  await expect(alert).toContainText('The mesh has no vertex colours, which mode="colors" draws: add them (docs/meshes.md)');
+  await expect(alert).toContainText('or choose another mode');
   // The message lies over the viewports, where the picture would be.
   const [box, viewports] = await Promise.all([alert.boundingBox(), page.locator('#a [data-shading="phong"]').boundingBox()]);
   expect(box && viewports && box.y < viewports.y + viewports.height && box.y + box.height > viewports.y, 'the message overlaps the viewports').toBe(true);
@@ -193,7 +193,7 @@ test('without WebGL, colors mode is drawn on the CPU by the reference, and a mes
       expect(result.worstError, `${model}: the CPU picture is the reference's`).toBe(0);
     }
     await page.evaluate(() => window.harness.render([{ id: 'a', width: 964, height: 201, props: { mesh: 'sphere-low', mode: 'colors', controls: false } }]));
-    await expect(page.locator('#a [role="alert"]')).toContainText('The mesh has no vertex colours, which mode="colors" draws.');
+    await expect(page.locator('#a [role="alert"]')).toContainText('The mesh has no vertex colours, which mode="colors" draws: add them (docs/meshes.md)');
   } finally {
     await cpu.close();
   }
