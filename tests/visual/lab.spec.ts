@@ -334,3 +334,35 @@ test('the demo app’s lab page: the starters compile and fail the verdict until
   }
   await expect(page.locator('[data-lab-tab]')).toHaveCount(6);
 });
+
+test('vertex colours in the lab: the colour triangle blended as the slides do, the inspector’s weights and corners, no verdict', async ({ page }) => {
+  test.setTimeout(120_000);
+  const state = stateOf('own-es300');
+  state.scene = { ...state.scene, mesh: 'color-triangle', mode: 'colors', width: 301, height: 301 };
+  await openLab(page, state);
+  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] .sv-lab-verdict`)).toContainText('no verdict');
+  // The GPU's blend equals the reference's (the numbers line compares them), and no verdict is reported.
+  await expect(page.locator('[data-lab-model="gouraud"] [data-lab-numbers]')).toContainText('mean error 0.0');
+  expect((await eventsOf(page)).filter((e) => e.type === 'verdict')).toEqual([]);
+  // The triangle's centroid (the built-in one is equilateral): weights a third each, the blend a third of red, green
+  // and blue. Searched for by its weights, in the middle of the picture.
+  const found = await page.evaluate(() => {
+    const lab = document.querySelector('shading-lab') as LabElement;
+    for (let y = 90; y < 230; y++)
+      for (let x = 100; x < 200; x++) {
+        const got = lab.inspect('gouraud', x, y) as { pixel: { weights: { areaRatios: number[]; perspective: number[] }; vertices: Array<{ varyings: number[] }>; varyings: number[] } | null } | null;
+        const w = got?.pixel?.weights.areaRatios;
+        if (w && w.every((v) => Math.abs(v - 1 / 3) < 0.01)) return got!.pixel;
+      }
+    return null;
+  });
+  expect(found, 'a pixel near the centroid').not.toBeNull();
+  const corners = found!.vertices.map((v) => v.varyings.slice(0, 3).map((c) => Math.round(c * 255)));
+  expect(corners.sort()).toEqual([[0, 0, 255], [0, 255, 0], [255, 0, 0]].sort());
+  for (const c of found!.varyings.slice(0, 3)) expect(Math.abs(c - 1 / 3)).toBeLessThan(0.02);
+  // The blend is the perspective weights on the corners' colours.
+  const blend = [0, 1, 2].map((i) => found!.vertices.reduce((sum, v, k) => sum + found!.weights.perspective[k]! * v.varyings[i]!, 0));
+  blend.forEach((c, i) => expect(Math.abs(c - found!.varyings[i]!)).toBeLessThan(1e-9));
+  await page.locator('[data-lab-model="gouraud"] [data-lab-picture="reference"] .sv-lab-pointer').hover();
+  await expect(page.locator('[data-lab-inspector]')).toContainText('α′ β′ γ′');
+});

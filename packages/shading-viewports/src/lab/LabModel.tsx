@@ -164,7 +164,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       <h3 className="sv-lab-model-title">
         {label}
         <span className="sv-lab-verdict" data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'} data-lab-status={run.status} data-lab-verdict-scene={verdict?.scene ?? ''}>
-          {run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
+          {scene.mode === 'colors' ? 'vertex colours: nothing of yours is drawn, no verdict' : run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
           {run.stale && run.status !== 'error' ? ' (updating)' : ''}
         </span>
       </h3>
@@ -211,6 +211,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
         </figure>
       </div>
       <p className="sv-lab-numbers" data-lab-numbers="">
+        {verdict && scene.mode === 'colors' ? 'the GPU’s blend against the reference’s: ' : ''}
         {verdict
           ? `mean error ${verdict.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(verdict.offFraction)} of ${verdict.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${verdict.worstError}${verdict.passed ? '' : ` — ${verdict.failures.join('; ')}`}`
           : 'no verdict yet'}

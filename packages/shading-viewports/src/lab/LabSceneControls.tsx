@@ -1,5 +1,5 @@
 import type { Dispatch, SetStateAction } from 'react';
-import { MATERIAL_PRESET_NAMES } from '../index';
+import { MATERIAL_PRESET_NAMES, PRIMITIVE_NAMES } from '../index';
 import type { LabConfig } from './labConfig';
 import { sceneFromConfig } from './labPrograms';
 import type { LabState } from './LabState';
@@ -35,6 +35,24 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
           </select>
         </label>
       )}
+      <label>
+        mesh
+        <select value={state.scene.mesh} onChange={(event) => setScene({ mesh: event.target.value })}>
+          {!PRIMITIVE_NAMES.includes(state.scene.mesh) && <option value={state.scene.mesh}>{state.scene.mesh.replace(/^.*\//, '')}</option>}
+          {PRIMITIVE_NAMES.map((name) => (
+            <option key={name} value={name}>
+              {name}
+            </option>
+          ))}
+        </select>
+      </label>
+      <label>
+        draw
+        <select value={state.scene.mode ?? 'triangles'} onChange={(event) => setScene({ mode: event.target.value === 'colors' ? 'colors' : undefined })} data-lab-mode="">
+          <option value="triangles">your shaders</option>
+          <option value="colors">vertex colours, interpolated (the slides' demo)</option>
+        </select>
+      </label>
       {(['x', 'y', 'z'] as const).map((axis, i) => (
         <label key={axis}>
           light {axis}

@@ -23,6 +23,11 @@ export interface LabScene {
   /** Size of each picture in CSS pixels. */
   width: number;
   height: number;
+  /**
+   * `'colors'`: the mesh's vertex colours blended across each triangle (the slides' interpolation demo; nothing of the
+   * student's is drawn, and there is no verdict); default `'triangles'`: the student's programs.
+   */
+  mode?: 'triangles' | 'colors';
 }
 
 /** Everything a share link or a hand-in carries: the sources, the bindings, the scene. */

@@ -148,7 +148,8 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
             const error = after.error;
             callbacks.current.onCompile?.({ model, ok: false, errors: error ? describeFailure(error) : [] });
           }
-          if (after.status === 'ok' && after.verdict && after.verdict !== before.verdict) {
+          // Vertex colours are the package's own picture against its own reference: no verdict on the student.
+          if (after.status === 'ok' && after.verdict && after.verdict !== before.verdict && after.scene?.mode !== 'colors') {
             if (before.status !== 'ok') callbacks.current.onCompile?.({ model, ok: true, errors: [] });
             const { scene: name, meanError, offFraction, worstError, passed, compared } = after.verdict;
             callbacks.current.onVerdict?.({ model, scene: name, meanError, offFraction, worstError, passed, compared });

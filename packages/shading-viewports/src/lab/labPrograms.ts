@@ -29,6 +29,7 @@ export function activeScene(state: LabState, config: LabConfig | null): ActiveSc
   const configured = config?.scenes[state.sceneIndex];
   const { mesh, light, material, zoom, rotation, width, height } = state.scene;
   const scene: ActiveScene = { name: configured?.name ?? 'lab scene', mesh, light, material, zoom, rotation, width, height };
+  if (state.scene.mode === 'colors') scene.mode = 'colors';
   if (configured) {
     if (configured.scale !== undefined) scene.scale = configured.scale;
     if (configured.normalMatrix !== undefined) scene.normalMatrix = configured.normalMatrix;

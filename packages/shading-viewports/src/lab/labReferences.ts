@@ -53,7 +53,7 @@ export function createLabReferences(): LabReferences {
     return loading;
   };
   const options = (scene: ActiveScene, mesh: BufferGeometry) =>
-    ({ geometry: mesh, light: scene.light, material: scene.material, rotation: scene.rotation, zoom: scene.zoom, scale: scene.scale, normalMatrix: scene.normalMatrix, background: scene.background }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+    ({ geometry: mesh, light: scene.light, material: scene.material, rotation: scene.rotation, zoom: scene.zoom, scale: scene.scale, normalMatrix: scene.normalMatrix, background: scene.background, mode: scene.mode }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
   return {
     geometry,
     loaded: (mesh) => done.get(mesh) ?? null,

@@ -80,6 +80,9 @@ function checkScene(input: unknown): LabScene {
   }
   if (width !== undefined) scene.width = positive(width) ? width : fail('scene.width', 'a positive number of CSS pixels', width);
   if (height !== undefined) scene.height = positive(height) ? height : fail('scene.height', 'a positive number of CSS pixels', height);
+  const { mode } = input;
+  if (mode === 'colors') scene.mode = 'colors';
+  else if (mode !== undefined && mode !== 'triangles') fail('scene.mode', "'triangles' or 'colors'", mode);
   const { errors } = resolveProps({ light: scene.light, material: scene.material, zoom: scene.zoom, rotation: scene.rotation });
   if (errors.length > 0) throw new LabStateProblem(`scene.${errors[0] as string}`);
   return scene;
