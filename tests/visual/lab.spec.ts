@@ -366,3 +366,22 @@ test('vertex colours in the lab: the colour triangle blended as the slides do, t
   await page.locator('[data-lab-model="gouraud"] [data-lab-picture="reference"] .sv-lab-pointer').hover();
   await expect(page.locator('[data-lab-inspector]')).toContainText('α′ β′ γ′');
 });
+
+test('<shading-lab> on a plain page that loads only the figure bundle: the lab comes on first use, with the starters of its convention', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto(`${EMBED_URL}/lab-element.html`);
+  await page.waitForFunction(() => (window as unknown as { labEvents: Array<{ type: string }> }).labEvents.some((e) => e.type === 'ready'), null, { timeout: 90_000 });
+  // Three's names: the starter is a shader body (no #version), it compiles, and, lighting left to write, fails.
+  const state = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState());
+  expect(state.convention).toBe('three');
+  expect(state.models).toEqual(['phong']);
+  expect(state.sources.phong!.fragmentShader).not.toContain('#version');
+  const events = await eventsOf(page);
+  expect(events.find((e) => e.type === 'compile')).toMatchObject({ model: 'phong', ok: true });
+  expect(events.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: false });
+  // The figure beside it is untouched.
+  await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  // The lab was fetched as its own file, once.
+  const files = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.replace(/^.*\//, '')).filter((n) => n.endsWith('.js')));
+  expect(files.filter((f) => f.startsWith('shading-lab.standalone'))).toHaveLength(1);
+});
