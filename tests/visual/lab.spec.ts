@@ -333,6 +333,13 @@ test('the demo app’s lab page: the starters compile and fail the verdict until
     await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'ok');
   }
   await expect(page.locator('[data-lab-tab]')).toHaveCount(6);
+  await expect(page.locator('[data-lab-editor] .cm-content')).toContainText('#version 300 es');
+  // Starting again in three's names: asked first, then every tab's text is the shader body of three's names.
+  await page.locator('[data-lab-starters]').selectOption('three');
+  await page.locator('[data-lab-action="starters"]').click();
+  await expect(page.locator('[data-lab-editor] .cm-content')).not.toContainText('#version');
+  await expect(page.locator('[data-lab-editor] .cm-content')).toContainText('uniform vec3 uLightPosition;');
+  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'ok');
 });
 
 test('vertex colours in the lab: the colour triangle blended as the slides do, the inspector’s weights and corners, no verdict', async ({ page }) => {

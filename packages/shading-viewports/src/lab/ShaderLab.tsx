@@ -3,7 +3,8 @@ import { Quaternion, Vector3 } from 'three';
 import { MATERIAL_PRESET_NAMES, type StudentProgram } from '../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { ShaderBindings } from '../props/bindingVocabulary';
-import { completeLabState } from './defaultLabState';
+import { completeLabState, defaultLabState } from './defaultLabState';
+import { LabStarters } from './LabStarters';
 import type { EditorMark } from './editor/glslEditor';
 import type { EditorTab } from './editor/LabEditorView';
 import { loadLabConfig, type LabConfig } from './labConfig';
@@ -256,6 +257,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
       </div>
       <div className="sv-lab-side">
         <LabHandIn state={state} files={config?.models ?? {}} onOpen={(change) => setState((old) => ({ ...old, ...change }))} />
+        <LabStarters convention={state.convention} onChoose={(convention) => setState((old) => ({ ...defaultLabState(convention, old.models), scene: old.scene, configUrl: old.configUrl, sceneIndex: old.sceneIndex, tab: old.tab }))} />
         <Suspense fallback={<p role="status">Loading the editor…</p>}>
           <LabEditorView tabs={tabs} active={state.tab} onTab={(tab) => setState((old) => ({ ...old, tab }))} onChange={onChange} marks={marks} />
         </Suspense>
