@@ -30,6 +30,10 @@ import { gzipSync } from 'node:zlib';
  * derived from the prop table and the page's no-WebGL switch; the uniform objects and the WebGL probe load with the
  * renderer), the prop table with its checks and attribute forms, our GLSL with its
  * comments (`BUILT_IN_SHADERS`) and the synchronous `embedCode()`.
+ * Vertex colours and the lab's error marks took it over 20 kB again; then the modules the element and the entry share
+ * stayed in dist/index.js (vite.config.ts `preserveEntrySignatures: 'allow-extension'`, 0.3 kB less) and the colours
+ * program moved to the renderer's chunk (`programs/colorsShaders.ts`): 19.99 kB up front with vertex colours, the lab's
+ * marks and the Blinn-Phong model.
  */
 export const SIZE_BUDGETS = { package: 20_000, standalone: 450_000 } as const;
 
