@@ -12,6 +12,9 @@ import type { Page } from '@playwright/test';
 import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/labDefaults';
 import type { LabState } from '../../packages/shading-viewports/src/lab/LabState';
 import { encodeLabState } from '../../packages/shading-viewports/src/lab/share/labLink';
+import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
+import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
+import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
 import { DEMO_URL, EMBED_PARENT_URL, EMBED_URL, expect, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -99,6 +102,8 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   test.setTimeout(120_000);
   const state = stateOf('own-es300');
   state.tab = 'phong.fragment';
+  // A light on the upper left: a scene in which the flipped R draws a picture no other catalogued mistake draws.
+  state.scene.light.position = [-3, 2, 4];
   await openLab(page, state);
   for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
 
@@ -111,37 +116,45 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'fail');
   // The other models were not touched.
   for (const model of ['flat', 'gouraud']) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
+  // The mistake is named, as the grader's diagnosis names it, and said to a screen reader.
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveAttribute('data-lab-diagnosis', 'reflect-sign');
+  await expect(page.locator('[data-lab-announce]')).toContainText('Phong fails: looks like reflect(L, N) in place of reflect(-L, N)');
 
-  // The highlight: the reference's brightest pixels (its specular term). Red there in the heat map.
-  const reference = await canvasPixels(page, '[data-lab-model="phong"] [data-lab-picture="reference"] canvas');
+  // The highlight: where the specular term adds more than 24 levels to the reference (the reference drawn here with and
+  // without the material's specular colour). Red there in the heat map.
   const difference = await canvasPixels(page, '[data-lab-model="phong"] [data-lab-picture="difference"] canvas');
-  const brightness = (i: number) => reference.data[i]! + reference.data[i + 1]! + reference.data[i + 2]!;
-  const sorted = [...Array(reference.width * reference.height).keys()].map((p) => brightness(4 * p)).sort((a, b) => b - a);
-  const threshold = sorted[Math.floor(sorted.length * 0.01)]!;
+  const teapot = await loadMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+  const gold = MATERIAL_PRESETS.gold;
+  const scene = { geometry: teapot, model: 'phong' as const, width: difference.width, height: difference.height, light: { position: state.scene.light.position } };
+  const lit = renderReferenceFrame({ ...scene, material: gold });
+  const unlit = renderReferenceFrame({ ...scene, material: { ...gold, specular: [0, 0, 0] } });
   let highlight = 0;
   let redThere = 0;
   let redElsewhere = 0;
   let elsewhere = 0;
-  for (let p = 0; p < reference.width * reference.height; p++) {
+  for (let p = 0; p < lit.width * lit.height; p++) {
+    if (lit.triangle[p]! < 0) continue;
     const red = difference.data[4 * p] === 255 && difference.data[4 * p + 1] === 0 && difference.data[4 * p + 2] === 0;
-    if (brightness(4 * p) >= threshold) {
+    const specular = Math.max(...[0, 1, 2].map((c) => lit.pixels[4 * p + c]! - unlit.pixels[4 * p + c]!));
+    if (specular > 24) {
       highlight++;
       if (red) redThere++;
-    } else if (brightness(4 * p) > 60 && brightness(4 * p) < threshold * 0.6) {
+    } else if (specular === 0) {
       elsewhere++;
       if (red) redElsewhere++;
     }
   }
   expect(highlight).toBeGreaterThan(100);
   expect(redThere / highlight, 'share of the highlight that is red').toBeGreaterThan(0.8);
-  // Where neither the right highlight nor much light is, the flipped R changes little: mostly not red.
-  expect(redElsewhere / elsewhere, 'share of the dim, unhighlighted mesh that is red').toBeLessThan(redThere / highlight);
+  // Where the right picture has no highlight at all, the flipped R is red only where it draws its own wrong one.
+  expect(redElsewhere / elsewhere, 'share of the unhighlighted mesh that is red').toBeLessThan(0.5);
 
   const count = (await eventsOf(page)).length;
   await typeSource(page, 'phong.fragment', correct);
   const fixed = await nextResult(page, 'phong', count);
   expect(fixed.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: true });
   await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'pass');
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveCount(0);
 });
 
 test('an error on line N is marked on line N, in a #version 300 es program and in a shader body of three’s names', async ({ page }) => {
@@ -205,14 +218,21 @@ test('a share link restores the exact state: sources, bindings, scene, turn, tab
   test.setTimeout(120_000);
   await openLab(page, null, 'convention=course');
   await typeSource(page, 'gouraud.fragment', '#version 300 es\nprecision highp float;\n// mine, with ünïcode\nin vec3 vColor;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vColor.bgr, 1.0); }\n');
-  await page.locator('input[type="range"]').first().fill('-2.5');
-  await page.locator('.sv-lab-scene select').selectOption('ruby');
+  await page.getByLabel('light x').fill('-2.5');
+  await page.locator('[data-lab-control="material"]').selectOption('ruby');
   // A drag on a picture turns the mesh.
   const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').boundingBox())!;
   await page.mouse.move(picture.x + 100, picture.y + 150);
   await page.mouse.down();
   await page.mouse.move(picture.x + 160, picture.y + 120, { steps: 5 });
   await page.mouse.up();
+  await waitSettled(page);
+  // The arrow keys on a focused picture turn it too.
+  const rotationNow = () => page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState().scene.rotation);
+  const dragged = await rotationNow();
+  await page.locator('[data-lab-model="flat"] [data-lab-picture="difference"] .sv-lab-pointer').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(rotationNow).not.toEqual(dragged);
   await waitSettled(page);
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await page.locator('[data-lab-action="share"]').click();
@@ -240,11 +260,11 @@ test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3
   // A submission that fails (so the numbers are not all zero), graded in the lab with the course's config.
   const state = stateOf('own-es300-flipped-specular');
   await openLab(page, state, `config=${encodeURIComponent('../fixtures/submissions/grading.config.json')}`);
-  await expect(page.locator('.sv-lab-scene select').first().locator('option')).toHaveCount(3);
-  const scenes = await page.locator('.sv-lab-scene select').first().locator('option').allTextContents();
+  await expect(page.locator('[data-lab-control="scene"]').locator('option')).toHaveCount(3);
+  const scenes = await page.locator('[data-lab-control="scene"]').locator('option').allTextContents();
   const lab: Record<string, Verdict> = {};
   for (const [index, name] of scenes.entries()) {
-    if (index > 0) await page.locator('.sv-lab-scene select').first().selectOption(String(index));
+    if (index > 0) await page.locator('[data-lab-control="scene"]').selectOption(String(index));
     for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict-scene', name, { timeout: 60_000 });
     await waitSettled(page);
     const verdicts = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).verdicts());

@@ -1,4 +1,4 @@
-import { useEffect, useMemo } from 'react';
+import { useEffect, useMemo, useRef } from 'react';
 import type { StudentProgram } from '../index';
 import type { ShadingModel } from '../models/shadingModels';
 import { programForm } from '../programs/completeProgram';
@@ -44,20 +44,27 @@ export interface LabBindingsProps {
  * programs, its value proposed from the name where it is obvious (and taken), editable, and a wrong one explained.
  */
 export function LabBindings({ models, programs, bindings, onChange }: LabBindingsProps) {
+  // Each program's names, or its last ones while its new text does not compile (a table of a failing program would
+  // say that every binding is of a name it lacks).
+  const lastNames = useRef<Partial<Record<ShadingModel, ActiveNames>>>({});
   const active = useMemo(() => {
     const gl = probeContext();
     const lists: ActiveNames[] = [];
     let complete = 0;
+    let unknown = 0;
     for (const model of models) {
       const program = programs[model];
       if (!program || !programForm(program).complete) continue;
       complete++;
       const names = gl ? activeNames(gl, program.vertexShader, program.fragmentShader) : null;
-      if (names?.ok) lists.push(names);
+      if (names?.ok) lastNames.current[model] = names;
+      const known = lastNames.current[model];
+      if (known) lists.push(known);
+      else unknown++;
     }
-    return complete === 0 ? null : { list: mergeActiveNames(...lists), probed: gl !== null };
+    return complete === 0 ? null : { list: mergeActiveNames(...lists), probed: gl !== null, complete: unknown === 0 };
   }, [models, programs]);
-  const proposal = useMemo(() => (active ? proposeBindings(active.list, bindings) : null), [active, bindings]);
+  const proposal = useMemo(() => (active?.complete ? proposeBindings(active.list, bindings) : null), [active, bindings]);
 
   // Obvious names are bound as soon as they are seen; the table marks them as guesses.
   useEffect(() => {
@@ -66,6 +73,7 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
 
   if (!active) return null;
   if (!active.probed) return <p className="sv-lab-bindings">Without WebGL here the lab cannot list the programs' names; the bindings are those of the starters or the hand-in.</p>;
+  if (!active.complete) return <p className="sv-lab-bindings">The bindings table fills once every program has compiled.</p>;
   const rows = (proposal?.rows ?? []).filter((row) => row.by !== 'three');
   return (
     <details className="sv-lab-bindings" open={rows.some((row) => row.problem !== null)} data-lab-bindings="">

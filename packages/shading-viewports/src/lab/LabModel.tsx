@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useLayoutEffect, useRef, type PointerEvent as ReactPointerEvent } from 'react';
+import { useCallback, useEffect, useLayoutEffect, useRef, type KeyboardEvent, type PointerEvent as ReactPointerEvent } from 'react';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 import { ShadingViewports, type ShaderCompileError, type StudentProgram } from '../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
@@ -7,6 +7,8 @@ import type { RgbaImage } from '../testing/decodePng';
 import { sceneKey, sceneProps, type ActiveScene } from './labScene';
 import type { LabReferences } from './labReferences';
 import { labVerdict, type LabTolerances, type LabVerdict } from './labVerdict';
+import { diagnose } from '../diagnosis/diagnose';
+import type { Diagnosis } from '../diagnosis/Diagnosis';
 
 /** Which of a model's pictures a pointer is on. */
 export type PictureKind = 'student' | 'reference' | 'difference';
@@ -25,9 +27,11 @@ export interface ModelRun {
   /** The scene the verdict is for (its key), and the scene itself. */
   sceneKey: string | null;
   scene: ActiveScene | null;
+  /** For a failing verdict, the catalogued mistake the picture clearly matches (the grader's diagnosis), once found; null when none does. */
+  diagnosis: Diagnosis | null;
 }
 
-export const EMPTY_RUN: ModelRun = { status: 'compiling', error: null, pixels: null, frame: null, verdict: null, stale: false, sceneKey: null, scene: null };
+export const EMPTY_RUN: ModelRun = { status: 'compiling', error: null, pixels: null, frame: null, verdict: null, stale: false, sceneKey: null, scene: null, diagnosis: null };
 
 export interface LabModelProps {
   model: ShadingModel;
@@ -42,6 +46,8 @@ export interface LabModelProps {
   run: ModelRun;
   onRun: (model: ShadingModel, update: (run: ModelRun) => ModelRun) => void;
   onPointer: (model: ShadingModel, kind: PictureKind, event: ReactPointerEvent<HTMLElement>, size: { width: number; height: number }) => void;
+  /** A key pressed on a focused picture (the arrows turn the mesh); true when it was used. */
+  onKey: (key: string) => boolean;
 }
 
 function paint(canvas: HTMLCanvasElement | null, width: number, height: number, data: ArrayLike<number> | null): void {
@@ -64,7 +70,7 @@ const pct = (fraction: number) => `${(100 * fraction).toFixed(2)} %`;
  * over it, marked out of date, while the new text fails), the reference renderer's frame of the same scene and size,
  * the difference heat map, and the verdict in the grading CLI's numbers.
  */
-export function LabModel({ model, program, scene, pixelRatio, references, tolerances, moving, run, onRun, onPointer }: LabModelProps) {
+export function LabModel({ model, program, scene, pixelRatio, references, tolerances, moving, run, onRun, onPointer, onKey }: LabModelProps) {
   const live = useRef<HTMLDivElement>(null);
   const lastGood = useRef<HTMLCanvasElement>(null);
   const reference = useRef<HTMLCanvasElement>(null);
@@ -98,6 +104,18 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
     };
   }, [scene, model, pixelRatio, references]);
 
+  // Which catalogued mistake a failing picture matches, as the grading CLI names it (its frames drawn once per scene).
+  const findMistake = useCallback(
+    (pixels: RgbaImage, shown: ActiveScene, verdict: LabVerdict) => {
+      if (latest.current.scene !== shown) return;
+      const geometry = references.loaded(shown.mesh);
+      if (!geometry) return;
+      const found = diagnose(pixels, references.options(shown, geometry), model, { render: references.renderer(shown) });
+      onRun(model, (old) => (old.verdict === verdict ? { ...old, diagnosis: found } : old));
+    },
+    [model, references, onRun],
+  );
+
   // The verdict on what the student's canvas shows: once the component says it shows the props (onReady), and after a
   // change of size alone (which redraws without a new "ready"), once the canvas has its new size.
   const judge = useCallback(
@@ -128,7 +146,8 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
         paint(reference.current, frame.width, frame.height, frame.pixels);
         paint(difference.current, frame.width, frame.height, verdict.difference);
         paint(lastGood.current, pixels.width, pixels.height, pixels.data);
-        onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown }));
+        onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown, diagnosis: null }));
+        if (!verdict.passed && shown.mode !== 'colors') setTimeout(() => findMistake(pixels, shown, verdict), 0);
       }, () => undefined);
     },
     [model, references, onRun],
@@ -155,6 +174,10 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
     onPointerMove: (event: ReactPointerEvent<HTMLElement>) => onPointer(model, kind, event, canvasSize()),
     onPointerUp: (event: ReactPointerEvent<HTMLElement>) => onPointer(model, kind, event, canvasSize()),
     onPointerCancel: (event: ReactPointerEvent<HTMLElement>) => onPointer(model, kind, event, canvasSize()),
+    onKeyDown: (event: KeyboardEvent<HTMLElement>) => {
+      if (onKey(event.key)) event.preventDefault();
+    },
+    tabIndex: 0,
   });
   const verdict = run.verdict;
   const showLastGood = run.stale && run.pixels !== null;
@@ -191,7 +214,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
                 out of date
               </span>
             )}
-            <div className="sv-lab-pointer" {...pointer('student')} role="img" aria-label={`Your ${label} picture: drag to turn the mesh, point to inspect a pixel`} />
+            <div className="sv-lab-pointer" {...pointer('student')} role="img" aria-label={`Your ${label} picture: drag or arrow keys to turn the mesh, point to inspect a pixel`} />
           </div>
           <figcaption>yours</figcaption>
         </figure>
@@ -212,10 +235,16 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       </div>
       <p className="sv-lab-numbers" data-lab-numbers="">
         {verdict && scene.mode === 'colors' ? 'the GPU’s blend against the reference’s: ' : ''}
+        {verdict && run.stale ? 'the last good picture: ' : ''}
         {verdict
           ? `mean error ${verdict.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(verdict.offFraction)} of ${verdict.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${verdict.worstError}${verdict.passed ? '' : ` — ${verdict.failures.join('; ')}`}`
           : 'no verdict yet'}
       </p>
+      {run.diagnosis && !run.stale && (
+        <p className="sv-lab-diagnosis" data-lab-diagnosis={run.diagnosis.mistake.id}>
+          Looks like: {run.diagnosis.mistake.description} (your picture is {run.diagnosis.mistakeMean.toFixed(1)} levels from that mistake, {run.diagnosis.correctMean.toFixed(1)} from the correct shading)
+        </p>
+      )}
     </section>
   );
 }

@@ -21,23 +21,27 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
         <label>
           scene
           <select
+            data-lab-control="scene"
             value={state.sceneIndex}
             onChange={(event) => {
               const index = Number(event.target.value);
               setState((old) => ({ ...old, sceneIndex: index, scene: sceneFromConfig(config, index, old.scene) }));
             }}
           >
-            {config.scenes.map((s, i) => (
-              <option key={s.name} value={i}>
-                {s.name}
-              </option>
-            ))}
+            {config.scenes.map((s, i) =>
+              // A hidden scene is graded but shown to students only after the due date: not in the lab either.
+              s.hidden ? null : (
+                <option key={s.name} value={i}>
+                  {s.name}
+                </option>
+              ),
+            )}
           </select>
         </label>
       )}
       <label>
         mesh
-        <select value={state.scene.mesh} onChange={(event) => setScene({ mesh: event.target.value })}>
+        <select data-lab-control="mesh" value={state.scene.mesh} onChange={(event) => setScene({ mesh: event.target.value })}>
           {!PRIMITIVE_NAMES.includes(state.scene.mesh) && <option value={state.scene.mesh}>{state.scene.mesh.replace(/^.*\//, '')}</option>}
           {PRIMITIVE_NAMES.map((name) => (
             <option key={name} value={name}>
@@ -77,7 +81,7 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
       </label>
       <label>
         material
-        <select value={material} onChange={(event) => setScene({ material: event.target.value })}>
+        <select data-lab-control="material" value={material} onChange={(event) => setScene({ material: event.target.value })}>
           {material === 'custom' && <option value="custom">custom (from the config)</option>}
           {MATERIAL_PRESET_NAMES.map((name) => (
             <option key={name} value={name}>

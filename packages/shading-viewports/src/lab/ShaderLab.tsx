@@ -5,6 +5,7 @@ import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels
 import type { ShaderBindings } from '../props/bindingVocabulary';
 import { completeLabState, defaultLabState } from './defaultLabState';
 import { LabStarters } from './LabStarters';
+import { starterSources } from './starters';
 import type { EditorMark } from './editor/glslEditor';
 import type { EditorTab } from './editor/LabEditorView';
 import { loadLabConfig, type LabConfig } from './labConfig';
@@ -21,7 +22,7 @@ import { LabHandIn, shareLinkOf } from './LabHandIn';
 import { activeScene, programsOf, sceneFromConfig, type Programs } from './labPrograms';
 import { LabSceneControls } from './LabSceneControls';
 import { LabBindings } from './LabBindings';
-import { useLabPointer } from './useLabPointer';
+import { turnByKey, useLabPointer } from './useLabPointer';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
 const LabEditorView = lazy(() => import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })));
@@ -64,7 +65,7 @@ export interface ShaderLabProps {
   onStateChange?: (state: LabState) => void;
   /** Called with an error the lab shows (a config that cannot be read), default: none. */
   onError?: (error: Error) => void;
-  /** Extra buttons for the toolbar (share, download, open: the page's own), default: the lab's. */
+  /** Receives the handle: inspect, getState, setState, verdicts, shareLink. */
   ref?: Ref<ShaderLabHandle>;
   className?: string;
   style?: CSSProperties;
@@ -108,7 +109,15 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
         if (!current) return;
         setConfig(loaded);
         setConfigError(null);
-        setState((old) => ({ ...old, configUrl: wantedConfig, scene: sceneFromConfig(loaded, old.sceneIndex, old.scene), models: (Object.keys(loaded.models) as ShadingModel[]).filter((m) => old.sources[m] !== undefined || true) }));
+        setState((old) => {
+          // The scene shown: the state's, unless it is hidden (graded, shown to students after the due date).
+          const index = loaded.scenes[old.sceneIndex]?.hidden === false ? old.sceneIndex : Math.max(0, loaded.scenes.findIndex((s) => !s.hidden));
+          const models = Object.keys(loaded.models) as ShadingModel[];
+          // A model the config grades and the state has no text for starts from its starter.
+          const sources = { ...old.sources };
+          for (const model of models) sources[model] ??= starterSources(old.convention, model) ?? { vertexShader: '', fragmentShader: '' };
+          return { ...old, configUrl: wantedConfig, sceneIndex: index, scene: sceneFromConfig(loaded, index, old.scene), models, sources };
+        });
       },
       (error: Error) => {
         if (!current) return;
@@ -168,6 +177,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   stateRef.current = state;
   const rotation = useCallback(() => stateRef.current.scene.rotation, []);
   const onPointer = useLabPointer(rotation, setState, setMoving, setInspected);
+  const onKey = useCallback((key: string) => turnByKey(key, setState), []);
   const runsRef = useRef(runs);
   runsRef.current = runs;
   useImperativeHandle(
@@ -190,19 +200,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     [references],
   );
 
-  // The editor's tabs, and the errors on their lines.
-  const tabs: EditorTab[] = useMemo(
-    () =>
-      state.models.flatMap((model) =>
-        STAGES.map((stage) => ({
-          id: `${model}.${stage}`,
-          label: `${SHADING_MODEL_LABELS[model]} · ${stage}`,
-          text: state.sources[model]?.[key(stage)] ?? '',
-          failed: runs[model]?.status === 'error',
-        })),
-      ),
-    [state.models, state.sources, runs],
-  );
+  // The errors on the students' lines, and the editor's tabs (a tab with an error, or both tabs of a program that did not link, marked).
   const marks = useMemo(() => {
     const all: Record<string, EditorMark[]> = {};
     for (const model of state.models) {
@@ -212,6 +210,18 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     }
     return all;
   }, [runs, state.models, state.sources]);
+  const tabs: EditorTab[] = useMemo(
+    () =>
+      state.models.flatMap((model) =>
+        STAGES.map((stage) => ({
+          id: `${model}.${stage}`,
+          label: `${SHADING_MODEL_LABELS[model]} · ${stage}`,
+          text: state.sources[model]?.[key(stage)] ?? '',
+          failed: runs[model]?.status === 'error' && ((marks[`${model}.${stage}`]?.length ?? 0) > 0 || !(marks[`${model}.vertex`] || marks[`${model}.fragment`])),
+        })),
+      ),
+    [state.models, state.sources, runs, marks],
+  );
   const onChange = useCallback((id: string, text: string) => {
     const [model, stage] = id.split('.') as [ShadingModel, 'vertex' | 'fragment'];
     setState((old) => {
@@ -222,7 +232,11 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   }, []);
   const onBindings = useCallback((bindings: LabState['bindings']) => setState((old) => ({ ...old, bindings })), []);
   const failures = state.models.filter((model) => runs[model]?.status === 'error');
-  const announcement = failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`).join('\n');
+  const verdictWords = state.models.map((model) => {
+    const run = runs[model];
+    return run?.status === 'ok' && run.verdict && run.scene?.mode !== 'colors' ? `${SHADING_MODEL_LABELS[model]} ${run.verdict.passed ? 'passes' : 'fails'}${run.diagnosis ? `: looks like ${run.diagnosis.mistake.description}` : ''}.` : '';
+  });
+  const announcement = [...verdictWords.filter(Boolean), ...failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`)].join('\n');
 
 
   return (
@@ -250,6 +264,7 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
               run={runs[model] ?? EMPTY_RUN}
               onRun={onRun}
               onPointer={onPointer}
+              onKey={onKey}
             />
           ) : null;
         })}

@@ -18,6 +18,7 @@ export const LAB_CSS = `
 .sv-lab-source .cm-editor { height: 100%; }
 .sv-lab-errors { margin: 0; padding: 8px 10px; border-radius: 4px; white-space: pre-wrap; overflow-wrap: anywhere; font: 12px/1.4 ui-monospace, Menlo, Consolas, monospace; background: #3c0c0c; color: #ffe9e9; border: 1px solid #7a2020; max-height: 240px; overflow: auto; }
 .sv-lab-toolbar { display: flex; flex-wrap: wrap; gap: 6px 10px; align-items: center; }
+.sv-lab-toolbar select { max-width: 100%; }
 .sv-lab button, .sv-lab select, .sv-lab input { font: 13px system-ui, sans-serif; }
 .sv-lab button { padding: 4px 10px; border-radius: 4px; border: 1px solid #555; background: #2a2a2a; color: #eee; cursor: pointer; }
 .sv-lab-scene { display: flex; flex-wrap: wrap; gap: 6px 14px; align-items: center; margin: 0 0 8px; }
@@ -35,9 +36,9 @@ export const LAB_CSS = `
 .sv-lab-picture { position: relative; background: #262626; max-width: 100%; }
 .sv-lab-live, .sv-lab-live > * { position: absolute; inset: 0; }
 .sv-lab-canvas, .sv-lab-last-good { position: absolute; inset: 0; width: 100%; height: 100%; image-rendering: pixelated; }
-.sv-lab-last-good { opacity: 0.75; }
-.sv-lab-badge { position: absolute; top: 4px; left: 4px; padding: 1px 6px; border-radius: 3px; background: #7a5a00; color: #fff; font-size: 12px; }
-.sv-lab-pointer { position: absolute; inset: 0; touch-action: none; cursor: crosshair; }
+.sv-lab-last-good { opacity: 0.75; z-index: 2; }
+.sv-lab-badge { z-index: 3; position: absolute; top: 4px; left: 4px; padding: 1px 6px; border-radius: 3px; background: #7a5a00; color: #fff; font-size: 12px; }
+.sv-lab-pointer { z-index: 4; position: absolute; inset: 0; touch-action: none; cursor: crosshair; }
 .sv-lab-numbers { margin: 4px 0 0; font-size: 12px; color: #cfcfcf; overflow-wrap: anywhere; }
 .sv-lab-diagnosis { margin: 4px 0 0; font-size: 13px; color: #ffd27a; }
 .sv-lab-inspector { font: 12px/1.45 ui-monospace, Menlo, Consolas, monospace; background: #1d1d1d; border: 1px solid #3a3a3a; border-radius: 4px; padding: 8px 10px; overflow-x: auto; }

@@ -47,3 +47,21 @@ export function useLabPointer(rotation: () => LabState['scene']['rotation'], set
     }
   }, [rotation, setState, setMoving, setInspected]);
 }
+
+const KEY_TURNS: Readonly<Record<string, [number, number]>> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
+
+/**
+ * The keyboard's turn of a focused picture: each arrow key turns the mesh 5° about the screen's vertical (left, right)
+ * or horizontal axis (up, down), in every picture at once. Returns whether the key was one of them.
+ */
+export function turnByKey(key: string, setState: Dispatch<SetStateAction<LabState>>): boolean {
+  const axis = KEY_TURNS[key];
+  if (!axis) return false;
+  const turn = new Quaternion().setFromAxisAngle(new Vector3(axis[0], axis[1], 0), (5 * Math.PI) / 180);
+  setState((old) => {
+    const [x, y, z, w] = old.scene.rotation;
+    const rotation = turn.clone().multiply(new Quaternion(x, y, z, w)).normalize();
+    return { ...old, scene: { ...old.scene, rotation: [rotation.x, rotation.y, rotation.z, rotation.w] } };
+  });
+  return true;
+}
