@@ -5,10 +5,11 @@
 // and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
 // values against an oracle are in labInspector.spec.ts.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import type { Page } from '@playwright/test';
+import { chromium, type Page } from '@playwright/test';
+import { CHROMIUM_ARGS } from '../../playwright.config';
 import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/labDefaults';
 import type { LabState } from '../../packages/shading-viewports/src/lab/LabState';
 import { encodeLabState } from '../../packages/shading-viewports/src/lab/share/labLink';
@@ -63,7 +64,7 @@ async function waitSettled(page: Page) {
   await page.waitForFunction(
     () => {
       const statuses = [...document.querySelectorAll('[data-lab-status]')].map((e) => e.getAttribute('data-lab-status'));
-      return statuses.length > 0 && statuses.every((s) => s === 'ok' || s === 'error');
+      return statuses.length > 0 && statuses.every((s) => s === 'ok' || s === 'error' || s === 'unavailable');
     },
     null,
     { timeout: 60_000 },
@@ -411,4 +412,27 @@ test('<shading-lab> on a plain page that loads only the figure bundle: the lab c
   // The lab was fetched as its own file, once.
   const files = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.replace(/^.*\//, '')).filter((n) => n.endsWith('.js')));
   expect(files.filter((f) => f.startsWith('shading-lab.standalone'))).toHaveLength(1);
+});
+
+test('without WebGL the lab says so and gives no verdict (the CPU picture is the reference, not the student’s program)', async () => {
+  test.setTimeout(120_000);
+  // A Chromium with no WebGL at all, as on a school computer with the GPU blocked.
+  const browser = await chromium.launch({ executablePath: existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined, args: [...CHROMIUM_ARGS, '--disable-3d-apis'] });
+  try {
+    const page = await browser.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    await openLab(page, stateOf('own-es300'));
+    for (const model of MODELS) {
+      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'unavailable');
+      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'none');
+    }
+    await expect(page.locator('[data-lab-no-webgl]')).toContainText('no WebGL 2');
+    const events = await eventsOf(page);
+    expect(events.filter((e) => e.type === 'verdict')).toEqual([]);
+    expect(events.filter((e) => e.type === 'compile' && e.ok === false)).toHaveLength(3);
+    expect(errors).toEqual([]);
+  } finally {
+    await browser.close();
+  }
 });

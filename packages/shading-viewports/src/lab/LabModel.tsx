@@ -15,8 +15,8 @@ export type PictureKind = 'student' | 'reference' | 'difference';
 
 /** What the lab knows of one model's program now. */
 export interface ModelRun {
-  /** `compiling` from new text until its picture or its error is shown. */
-  status: 'compiling' | 'ok' | 'error';
+  /** `compiling` from new text until its picture or its error is shown; `unavailable` without WebGL (nothing of the student's can run). */
+  status: 'compiling' | 'ok' | 'error' | 'unavailable';
   error: ShaderCompileError | null;
   /** The last good picture of the student's program and the verdict on it (kept, marked out of date, after an error). */
   pixels: RgbaImage | null;
@@ -127,6 +127,11 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       const canvas = root.querySelector(`[data-shading="${model}"] canvas`) as HTMLCanvasElement | null;
       const figure = root.querySelector('[data-shading-viewports]');
       if (!canvas || figure?.getAttribute('data-ready') !== 'true') return; // onReady comes
+      // Without WebGL the component draws the reference on the CPU: that is not the student's program, and gets no verdict.
+      if (figure.getAttribute('data-renderer') === 'cpu') {
+        onRun(model, (old) => (old.status === 'unavailable' ? old : { ...EMPTY_RUN, status: 'unavailable' }));
+        return;
+      }
       const box = (canvas.parentElement as HTMLElement).getBoundingClientRect();
       const ratio = Math.min(window.devicePixelRatio || 1, latest.current.pixelRatio);
       if (canvas.width !== Math.floor(box.width * ratio) || canvas.height !== Math.floor(box.height * ratio)) {
@@ -187,7 +192,7 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       <h3 className="sv-lab-model-title">
         {label}
         <span className="sv-lab-verdict" data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'} data-lab-status={run.status} data-lab-verdict-scene={verdict?.scene ?? ''}>
-          {scene.mode === 'colors' ? 'vertex colours: nothing of yours is drawn, no verdict' : run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
+          {run.status === 'unavailable' ? 'no WebGL here: your shaders cannot run' : scene.mode === 'colors' ? 'vertex colours: nothing of yours is drawn, no verdict' : run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
           {run.stale && run.status !== 'error' ? ' (updating)' : ''}
         </span>
       </h3>

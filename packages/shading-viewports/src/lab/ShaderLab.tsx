@@ -5,6 +5,7 @@ import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels
 import type { ShaderBindings } from '../props/bindingVocabulary';
 import { completeLabState, defaultLabState } from './defaultLabState';
 import { LabStarters } from './LabStarters';
+import { NO_WEBGL } from './labMessages';
 import { starterSources } from './starters';
 import type { EditorMark } from './editor/glslEditor';
 import type { EditorTab } from './editor/LabEditorView';
@@ -154,6 +155,9 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
       const after = update(before);
       if (after.status !== before.status || after.verdict !== before.verdict) {
         queueMicrotask(() => {
+          if (after.status === 'unavailable' && before.status !== 'unavailable') {
+            callbacks.current.onCompile?.({ model, ok: false, errors: [{ stage: 'link', line: null, message: NO_WEBGL }] });
+          }
           if (after.status === 'error' && before.status !== 'error') {
             const error = after.error;
             callbacks.current.onCompile?.({ model, ok: false, errors: error ? describeFailure(error) : [] });
@@ -240,10 +244,15 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
 
 
   return (
-    <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error') ? 'true' : 'false'}>
+    <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error' || runs[m]?.status === 'unavailable') ? 'true' : 'false'}>
       <style>{LAB_CSS}</style>
       <div className="sv-lab-main">
         <LabSceneControls state={state} config={config} onChange={setState} />
+        {state.models.some((m) => runs[m]?.status === 'unavailable') && (
+          <p role="alert" className="sv-lab-errors" data-lab-no-webgl="">
+            {NO_WEBGL}
+          </p>
+        )}
         {configError && (
           <p role="alert" className="sv-lab-errors">
             {configError}
