@@ -174,7 +174,6 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     });
   }, []);
 
-
   const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], references) : null;
 
   const stateRef = useRef(state);
@@ -241,7 +240,6 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     return run?.status === 'ok' && run.verdict && run.scene?.mode !== 'colors' ? `${SHADING_MODEL_LABELS[model]} ${run.verdict.passed ? 'passes' : 'fails'}${run.diagnosis ? `: looks like ${run.diagnosis.mistake.description}` : ''}.` : '';
   });
   const announcement = [...verdictWords.filter(Boolean), ...failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`)].join('\n');
-
 
   return (
     <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error' || runs[m]?.status === 'unavailable') ? 'true' : 'false'}>
