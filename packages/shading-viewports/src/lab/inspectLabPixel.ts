@@ -1,4 +1,5 @@
 import type { ShadingModel } from '../models/shadingModels';
+import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
 import { inspectPixel } from './inspect/inspectPixel';
 import type { PixelInspection } from './inspect/PixelInspection';
 import type { LabReferences } from './labReferences';
@@ -23,6 +24,10 @@ export interface LabInspection {
   pixel: PixelInspection | null;
 }
 
+// The options each frame was drawn with, made once per frame: inspectPixel prepares its scene once per options object,
+// so a pointer moving over one picture reuses it instead of preparing the mesh again at every move.
+const optionsOfFrame = new WeakMap<ReferenceFrame, ReferenceOptions>();
+
 const rgbAt = (data: ArrayLike<number>, width: number, x: number, y: number): [number, number, number] => {
   const i = 4 * (y * width + x);
   return [data[i] as number, data[i + 1] as number, data[i + 2] as number];
@@ -37,6 +42,11 @@ export function inspectLabPixel(model: ShadingModel, x: number, y: number, run: 
   const student = run.pixels && run.pixels.width === frame.width ? rgbAt(run.pixels.data, frame.width, x, y) : null;
   const difference = student ? Math.max(...student.map((v, c) => Math.abs(v - (reference[c] as number)))) : null;
   const geometry = references.loaded(scene.mesh);
-  const pixel = geometry ? inspectPixel({ ...references.options(scene, geometry), model, width: frame.width, height: frame.height }, frame, x, y) : null;
+  let options = optionsOfFrame.get(frame);
+  if (!options && geometry) {
+    options = { ...references.options(scene, geometry), model, width: frame.width, height: frame.height };
+    optionsOfFrame.set(frame, options);
+  }
+  const pixel = options ? inspectPixel(options, frame, x, y) : null;
   return { model, x, y, student, reference, difference, pixel };
 }
