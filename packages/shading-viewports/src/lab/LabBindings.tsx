@@ -76,7 +76,8 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
   if (!active.complete) return <p className="sv-lab-bindings">The bindings table fills once every program has compiled.</p>;
   const rows = (proposal?.rows ?? []).filter((row) => row.by !== 'three');
   return (
-    <details className="sv-lab-bindings" open={rows.some((row) => row.problem !== null)} data-lab-bindings="">
+    // A binding of a name the programs do not use (yet: a starter declares uniforms its TODO will read) is no problem.
+    <details className="sv-lab-bindings" open={rows.some((row) => row.problem !== null && row.problem !== 'not-in-program')} data-lab-bindings="">
       <summary>Bindings: your names → the package's values ({rows.length})</summary>
       <table>
         <thead>
@@ -91,7 +92,8 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
           {rows.map((row) => {
             const sources = row.kind === 'attribute' ? ATTRIBUTE_SOURCES : UNIFORM_SOURCES;
             const constant = row.source !== null && typeof row.source !== 'string';
-            const problem = explainBinding(row);
+            const unused = row.problem === 'not-in-program';
+            const problem = unused ? null : explainBinding(row);
             return (
               <tr key={`${row.kind}:${row.name}`} data-lab-binding={row.name}>
                 <td>
@@ -134,7 +136,7 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
                     </>
                   )}
                 </td>
-                <td className={problem ? 'sv-lab-problem' : undefined}>{problem ?? (row.guessed ? 'guessed from the name: check it' : '')}</td>
+                <td className={problem ? 'sv-lab-problem' : undefined}>{problem ?? (unused ? 'not used by the programs (yet)' : row.guessed ? 'guessed from the name: check it' : '')}</td>
               </tr>
             );
           })}
