@@ -59,6 +59,7 @@ const PLAN = options.quick
       dragSteps: 14,
       parse: [{ name: 'teapot', file: 'teapot.json', rounds: 5, perRound: 10 }],
       handoff: { triangles: 10_000, sizes: [398], frames: 6, sharedSize: 0 },
+      figureHandoff: [{ triangles: 10_000, size: 398, frames: 5 }],
       wall: { triangles: 10_000, instances: 8, columns: 2, repeats: 1, timeoutMs: 20_000, stallMs: 2_000 },
     }
   : {
@@ -77,6 +78,11 @@ const PLAN = options.quick
       // The hand-off of one viewport's frame: sizes in device pixels, drawn into a shared WebGL canvas of the
       // viewport's size (0: as the component's is when its viewports have one size).
       handoff: { triangles: 10_000, sizes: [200, 398, 800], frames: 40, sharedSize: 0 },
+      // The hand-off of a three-view figure's frame: a WebGL canvas per view, copies, transfers (figureHandoff.ts).
+      figureHandoff: [
+        { triangles: 10_000, size: 398, frames: 40 },
+        { triangles: 100_000, size: 398, frames: 20 },
+      ],
       // Eight figures on one 1920×1340 screen; a run stops after timeoutMs, or stallMs without a new draw or ready figure.
       wall: { triangles: 100_000, instances: 8, columns: 2, repeats: 2, timeoutMs: 120_000, stallMs: 15_000 },
     };
@@ -139,6 +145,7 @@ let results = {
   idle: null,
   drag: null,
   handoff: null,
+  figureHandoff: null,
   wall: null,
   parse: { node: [], browser: [] },
   size: null,
@@ -419,6 +426,33 @@ async function measureHandoff(page) {
 }
 
 /**
+ * The hand-off of a three-view figure's frame (bench/pages/src/figureHandoff.ts): a WebGL canvas per view (as the
+ * baseline), one context copying into 2D canvases, one OffscreenCanvas transferring its frames; medians of blocks.
+ */
+async function measureFigureHandoff(page) {
+  await page.open('handoff.html');
+  results.figureHandoff = [];
+  for (const plan of PLAN.figureHandoff) {
+    const s = await page.evaluate((o) => window.figureHandoffBench.run(o), plan);
+    const own = summary(s.samples.own);
+    const copy = summary(s.samples.copy);
+    const transfer = summary(s.samples.transfer);
+    results.figureHandoff.push({
+      triangles: s.triangles,
+      size: s.size,
+      own,
+      copy,
+      transfer,
+      copyRatio: copy.median / own.median,
+      transferRatio: transfer.median / own.median,
+      pixelMismatches: s.pixelMismatches,
+      samples: s.samples,
+    });
+    log(`figure hand-off ${s.triangles} triangles, ${s.size} px: own ${own.median.toFixed(1)}, copy ${copy.median.toFixed(1)}, transfer ${transfer.median.toFixed(1)} ms`);
+  }
+}
+
+/**
  * Eight three-view figures on one 1920×1340 screen (bench/pages/src/wall.tsx), a fresh page each repeat: the time
  * from mount until all 24 viewports are ready and shaded, or how many were drawn when the run stopped.
  */
@@ -695,6 +729,11 @@ function report() {
     row(`  per viewport: hand-off cost (difference of medians); vs a WebGL canvas of its own`, `${fmt(h.costPerViewportMs, 2)} ms`, spread(h.own), fmt(h.ratioToOwnCanvas, 3), '', undefined);
     row(`  pixel mismatches between the three variants`, `${h.pixelMismatches} of ${h.handoff.n}`, '', '', '0', h.pixelMismatches === 0);
   }
+  for (const f of results.figureHandoff ?? []) {
+    row(`figure hand-off ${f.triangles / 1000}k, 3 views of ${f.size} px: one context copying (drawImage) vs a WebGL canvas per view ms`, spread(f.copy), spread(f.own), fmt(f.copyRatio, 3), '', undefined);
+    row(`  one OffscreenCanvas transferring its frames (transferToImageBitmap) vs a WebGL canvas per view`, spread(f.transfer), spread(f.own), fmt(f.transferRatio, 3), '', undefined);
+    row(`  blocks whose last pixels differed between the variants`, String(f.pixelMismatches), '', '', '0', f.pixelMismatches === 0);
+  }
   if (results.wall) {
     const w = results.wall;
     const runs = w.runs.map((r) => (r.allReadyMs === null ? `${r.viewportsDrawn} of ${r.viewports} drawn, ${r.instancesReady} ready (${r.stopped} at ${fmt(r.elapsedMs / 1000)} s)` : `${fmt(r.allReadyMs, 0)}`)).join('; ');
@@ -802,6 +841,7 @@ async function main() {
       }
     }
     await measureHandoff(pages.baseline);
+    await measureFigureHandoff(pages.baseline);
     await measureWall(browsers.component, base);
     await measureParseInBrowser(pages.baseline);
     if (options.profile) await measureProfiles(pages);

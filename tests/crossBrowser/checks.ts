@@ -92,13 +92,20 @@ interface CanvasPicture {
   data: Uint8Array;
 }
 
-/** Every viewport's canvas, read with getImageData (each is a 2D canvas the shared renderer fills), as base64. */
+/**
+ * Every viewport's canvas as base64: drawn into a 2D canvas of its own and read with getImageData (the viewport's
+ * canvas shows bitmaps transferred from the shared renderer, or is a 2D canvas it copies into).
+ */
 const READ_CANVASES = `() => [...document.querySelectorAll('#figure [data-shading]')].map((cell) => {
   const model = cell.getAttribute('data-shading');
   const canvas = cell.querySelector('canvas');
   if (!canvas) return { model, error: 'no canvas' };
-  const context = canvas.getContext('2d');
-  if (!context) return { model, error: 'the canvas has no 2D context' };
+  const copy = document.createElement('canvas');
+  copy.width = canvas.width;
+  copy.height = canvas.height;
+  const context = copy.getContext('2d');
+  if (!context) return { model, error: 'no 2D context to read the canvas with' };
+  context.drawImage(canvas, 0, 0);
   const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
   let binary = '';
   for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode(...data.subarray(i, i + 0x8000));

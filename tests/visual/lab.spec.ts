@@ -94,7 +94,13 @@ async function nextResult(page: Page, model: string, count: number) {
 async function canvasPixels(page: Page, selector: string) {
   return page.evaluate((selector) => {
     const canvas = document.querySelector(selector) as HTMLCanvasElement;
-    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    // Drawn into a 2D canvas of its own: read the same whatever context the canvas has (2D, or transferred bitmaps).
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0);
+    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
     return { width: canvas.width, height: canvas.height, data: Array.from(data) };
   }, selector);
 }

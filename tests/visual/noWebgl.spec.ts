@@ -142,13 +142,16 @@ test('a GPU figure whose context is lost for good turns to the CPU and keeps the
   allowConsoleErrors(/WebGL|webgl/);
   await p.addInitScript(() => {
     const contexts: WebGL2RenderingContext[] = [];
-    const original = HTMLCanvasElement.prototype.getContext as (this: HTMLCanvasElement, ...args: unknown[]) => RenderingContext | null;
-    (HTMLCanvasElement.prototype as unknown as { getContext: unknown }).getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
-      if (args[0] === 'webgl2' && (window as unknown as { blockWebGL?: boolean }).blockWebGL) return null;
-      const context = original.apply(this, args);
-      if (args[0] === 'webgl2' && context) contexts.push(context as WebGL2RenderingContext);
-      return context;
-    };
+    // On HTMLCanvasElement and OffscreenCanvas alike: the shared renderer draws on an OffscreenCanvas where it can.
+    for (const proto of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype]) {
+      const original = proto.getContext as (this: EventTarget, ...args: unknown[]) => RenderingContext | null;
+      (proto as unknown as { getContext: unknown }).getContext = function (this: EventTarget, ...args: unknown[]) {
+        if (args[0] === 'webgl2' && (window as unknown as { blockWebGL?: boolean }).blockWebGL) return null;
+        const context = original.apply(this, args);
+        if (args[0] === 'webgl2' && context) contexts.push(context as WebGL2RenderingContext);
+        return context;
+      };
+    }
     (window as unknown as { webglContexts: WebGL2RenderingContext[] }).webglContexts = contexts;
   });
   await p.goto(HARNESS_URL);

@@ -263,9 +263,9 @@ test.describe('one shared renderer for every viewport of the page', () => {
     // every viewport draws a shaded picture again when asked (the capture event draws anew: an old picture kept by a
     // canvas would not pass), and says how long that took (or what was still wrong after 5 s).
     const recovery = await page.evaluate(async (event) => {
-      const record = (window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, unknown> } }).__webgl;
+      const record = (window as unknown as { __webgl: { lostByTest: WebGLRenderingContext[] } }).__webgl;
       const state = () => {
-        const stillLost = [...record.entries.keys()].filter((gl) => gl.isContextLost()).length;
+        const stillLost = record.lostByTest.filter((gl) => gl.isContextLost()).length;
         const notReady = [...document.querySelectorAll('[data-shading-viewports]')].filter((root) => root.getAttribute('data-ready') !== 'true').length;
         let unshaded = 0;
         if (stillLost === 0 && notReady === 0) {

@@ -10,12 +10,15 @@ import { expect, openHarness, renderInstances, test, waitReady } from './support
 async function keepContexts(page: Page) {
   await page.addInitScript(() => {
     const contexts: WebGL2RenderingContext[] = [];
-    const original = HTMLCanvasElement.prototype.getContext as (this: HTMLCanvasElement, ...args: unknown[]) => RenderingContext | null;
-    (HTMLCanvasElement.prototype as unknown as { getContext: unknown }).getContext = function (this: HTMLCanvasElement, ...args: unknown[]) {
-      const context = original.apply(this, args);
-      if (args[0] === 'webgl2' && context && !contexts.includes(context as WebGL2RenderingContext)) contexts.push(context as WebGL2RenderingContext);
-      return context;
-    };
+    // On HTMLCanvasElement and OffscreenCanvas alike: the shared renderer draws on an OffscreenCanvas where it can.
+    for (const proto of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype]) {
+      const original = proto.getContext as (this: EventTarget, ...args: unknown[]) => RenderingContext | null;
+      (proto as unknown as { getContext: unknown }).getContext = function (this: EventTarget, ...args: unknown[]) {
+        const context = original.apply(this, args);
+        if (args[0] === 'webgl2' && context && !contexts.includes(context as WebGL2RenderingContext)) contexts.push(context as WebGL2RenderingContext);
+        return context;
+      };
+    }
     (window as unknown as { kept: WebGL2RenderingContext[] }).kept = contexts;
   });
 }
@@ -44,15 +47,19 @@ test('a devicePixelRatio change alone redraws every canvas at the new ratio', as
 test('the shared drawing buffer shrinks when the large figure leaves', async ({ page }) => {
   await keepContexts(page);
   await openHarness(page);
+  // The large figure draws alone first, so that the buffer is its size whether the buffer grows to the largest view
+  // (frames copied) or is sized to each view as it draws (frames transferred).
+  await renderInstances(page, [{ id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } }]);
+  await waitReady(page, 'big');
+  const big = await readViewportPixels(page, 'flat', '#big');
+  expect(await sharedSizes(page)).toEqual([[big.width, big.height]]);
   await renderInstances(page, [
     { id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } },
     { id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } },
   ]);
-  await waitReady(page, 'big');
   await waitReady(page, 'small');
-  const [[bigWidth]] = (await sharedSizes(page)) as [[number, number]];
   const small = await readViewportPixels(page, 'flat', '#small');
-  expect(bigWidth).toBeGreaterThan(small.width * 2);
+  expect(big.width).toBeGreaterThan(small.width * 2);
   await renderInstances(page, [{ id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } }]);
   await waitReady(page, 'small');
   await expect.poll(async () => (await sharedSizes(page))[0]).toEqual([small.width, small.height]);
@@ -73,7 +80,14 @@ test('views moved to the other context by an antialias toggle keep drawing every
   const shown = await page.locator('#a [data-shading] canvas').evaluateAll((canvases) =>
     canvases.map((c) => {
       const canvas = c as HTMLCanvasElement;
-      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      // Drawn into a 2D canvas of its own: the viewport's canvas shows transferred bitmaps (or, without
+      // OffscreenCanvas, is a 2D canvas itself).
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const context = copy.getContext('2d')!;
+      context.drawImage(canvas, 0, 0);
+      const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
       let sum = 0;
       for (let i = 0; i < data.length; i += 4) sum += data[i]!;
       return sum;

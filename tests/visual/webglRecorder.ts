@@ -133,18 +133,22 @@ export async function webglSummary(page: Page): Promise<WebGlSummary> {
 /**
  * Loses every live recorded context with WEBGL_lose_context, as a GPU reset or the browser would, and, after
  * `restoreAfterMs`, restores them (as the browser does when the page asked for it by preventing the default of
- * webglcontextlost). Resolves with the number of contexts lost once restoreContext has been called on them.
+ * webglcontextlost). Resolves with the number of contexts lost once restoreContext has been called on them; the page
+ * keeps them in `__webgl.lostByTest`.
  */
 export async function loseAndRestoreContexts(page: Page, restoreAfterMs: number): Promise<number> {
   return page.evaluate(async (delay) => {
-    const record = (window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, unknown> } }).__webgl;
+    const record = (window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, unknown>; lostByTest?: WebGLRenderingContext[] } }).__webgl;
     const extensions: WEBGL_lose_context[] = [];
+    // The contexts lost here (not the page's own probe, lost by the package on purpose), for a check that they came back.
+    record.lostByTest = [];
     for (const gl of record.entries.keys()) {
       if (gl.isContextLost()) continue;
       const extension = gl.getExtension('WEBGL_lose_context');
       if (!extension) continue;
       extension.loseContext();
       extensions.push(extension);
+      record.lostByTest.push(gl);
     }
     await new Promise((resolve) => setTimeout(resolve, delay));
     for (const extension of extensions) extension.restoreContext();

@@ -41,8 +41,8 @@ export function tableUniforms(): Record<string, IUniform> {
 }
 
 /** A renderer on `canvas` with the component's options, its drawing buffer `width`×`height` CSS pixels. */
-export function createBareRenderer(canvas: HTMLCanvasElement, width: number, height: number): WebGLRenderer {
-  const renderer = new WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
+export function createBareRenderer(canvas: HTMLCanvasElement, width: number, height: number, antialias = true): WebGLRenderer {
+  const renderer = new WebGLRenderer({ canvas, antialias, alpha: true, powerPreference: 'high-performance' });
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(width, height, false);
   renderer.outputColorSpace = LinearSRGBColorSpace;

@@ -136,3 +136,4 @@ declare global {
 }
 
 window.handoffBench = { run };
+import './figureHandoff';

@@ -49,6 +49,7 @@ function byteSize(data: unknown, srcOffset?: number, length?: number): number {
 export type CanvasContext =
   | { kind: 'webgl'; context: WebGL2RenderingContext | WebGLRenderingContext }
   | { kind: '2d'; context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D }
+  | { kind: 'bitmap'; context: ImageBitmapRenderingContext }
   | { kind: 'other'; context: unknown };
 
 type AnyCanvas = HTMLCanvasElement | OffscreenCanvas;
@@ -69,6 +70,7 @@ for (const Canvas of [HTMLCanvasElement, typeof OffscreenCanvas === 'undefined' 
         webglCounters.contextsCreated++;
         this.addEventListener('webglcontextlost', () => webglCounters.contextsLost++);
       } else if (kind === '2d') canvasContexts.set(this, { kind: '2d', context: context as CanvasRenderingContext2D });
+      else if (kind === 'bitmaprenderer') canvasContexts.set(this, { kind: 'bitmap', context: context as ImageBitmapRenderingContext });
       else canvasContexts.set(this, { kind: 'other', context });
     }
     return context;

@@ -1,7 +1,8 @@
 // The one way both pages say "this frame is on the canvases": a root's `data-ready` turning "true", after which one
-// pixel is read back from every canvas. readPixels (a WebGL canvas) and getImageData (a 2D canvas fed by drawImage)
-// wait for the GPU (here SwiftShader) to finish the frame, so the time measured is the whole frame, not just the time
-// to issue its commands.
+// pixel is read back from every canvas. readPixels (a WebGL canvas), getImageData (a 2D canvas fed by drawImage) and
+// a one-pixel drawImage of a canvas showing a transferred bitmap into a 2D canvas, read with getImageData, wait for the
+// GPU (here SwiftShader) to finish the frame, so the time measured is the whole frame, not just the time to issue its
+// commands.
 
 import { canvasContext, firstLiveWebGLContext, lastFrameCallbackStart } from './instrumentWebGL';
 
@@ -19,7 +20,8 @@ export interface SyncedFrame {
 /**
  * The centre pixel (RGBA) of one canvas, or null when it has no context: a WebGL canvas is read with readPixels (which
  * waits for its GPU work), a 2D canvas (a viewport that receives its frame from a shared WebGL context by drawImage)
- * with getImageData. Both read the same pixel: row h/2 counted from the bottom.
+ * with getImageData, a `bitmaprenderer` canvas (a viewport that receives transferred frames) by drawing its pixel into
+ * a 1×1 2D canvas. All read the same pixel: row h/2 counted from the bottom.
  */
 export function readPixel(canvas: HTMLCanvasElement, x = canvas.width >> 1, yFromBottom = canvas.height >> 1): number[] | null {
   const entry = canvasContext(canvas);
@@ -31,7 +33,26 @@ export function readPixel(canvas: HTMLCanvasElement, x = canvas.width >> 1, yFro
     return Array.from(out);
   }
   if (entry.kind === '2d') return Array.from(entry.context.getImageData(x, canvas.height - 1 - yFromBottom, 1, 1).data);
+  if (entry.kind === 'bitmap' && canvas instanceof HTMLCanvasElement) {
+    const probe = pixelProbe();
+    probe.clearRect(0, 0, 1, 1);
+    probe.drawImage(canvas, x, canvas.height - 1 - yFromBottom, 1, 1, 0, 0, 1, 1);
+    return Array.from(probe.getImageData(0, 0, 1, 1).data);
+  }
   return null;
+}
+
+let probeContext: CanvasRenderingContext2D | null = null;
+/** A 1×1 2D canvas kept on the CPU (willReadFrequently), into which a bitmap canvas's pixel is drawn to be read. */
+function pixelProbe(): CanvasRenderingContext2D {
+  if (!probeContext) {
+    const probe = document.createElement('canvas');
+    probe.width = 1;
+    probe.height = 1;
+    probeContext = probe.getContext('2d', { willReadFrequently: true });
+    if (!probeContext) throw new Error('no 2D context for the pixel probe');
+  }
+  return probeContext;
 }
 
 /** Reads the centre pixel of every canvas under `host` that has a context; each read waits for that canvas's frame. */

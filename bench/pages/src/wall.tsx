@@ -3,8 +3,8 @@
 // from `root.render` until every instance's `data-ready` is "true" with each of its viewports shaded, or until the
 // run stops (a time limit, or no new draw and no new ready instance for a while), saying how many were drawn.
 //
-// A viewport is shaded when its canvas shows the mesh: a 2D canvas (fed by drawImage from a shared context) when its
-// centre pixel is opaque and differs from its corner (the background); a WebGL canvas when its context has made a
+// A viewport is shaded when its canvas shows the mesh: a 2D canvas (fed by drawImage from a shared context) or a
+// canvas showing transferred bitmaps when its centre pixel is opaque and differs from its corner (the background); a WebGL canvas when its context has made a
 // draw call and is not lost (its drawing buffer is cleared once presented, so a canvas that drew in an earlier frame
 // than its instance's last one cannot be read back; when it can be, its centre must differ from its corner too).
 import './instrumentWebGL';
@@ -70,7 +70,7 @@ function shaded(cell: Element): boolean {
     const centre = readPixel(canvas);
     const corner = readPixel(canvas, 0, 0);
     const shows = !!centre && !!corner && centre[3]! > 0 && centre.join() !== corner.join();
-    if (entry.kind === '2d') return shows;
+    if (entry.kind === '2d' || entry.kind === 'bitmap') return shows;
     if (entry.kind === 'webgl') {
       if (entry.context.isContextLost() || drawsOf(entry.context) === 0) return false;
       return centre?.[3] === 0 ? true : shows;

@@ -1,5 +1,5 @@
 /**
- * Where one viewport's picture goes, and the one owner of the view's state in the shared renderer: its visible 2D
+ * Where one viewport's picture goes, and the one owner of the view's state in the shared renderer: its visible
  * canvas, its size in device pixels, whether it is on screen, and whether its picture is out of date. The viewport's
  * cell sizes it and says when it is on screen; the scene drawn into it attaches its frame request; frames take the
  * draw. Nobody else writes these fields.

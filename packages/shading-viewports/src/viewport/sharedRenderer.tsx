@@ -9,9 +9,46 @@ import { WebGLUnavailableError, type WebGLUnavailableReason } from './WebGLUnava
 /**
  * One WebGL context per page (two at most: with and without antialiasing) draws every viewport of every instance.
  * Each context is an r3f root on a canvas that is never in the document; each viewport is a portal into it with its
- * own scene and camera, and copies its frame into the 2D canvas it shows (drawImage, in the same task as the draw).
- * A mesh drawn by several viewports is uploaded once, and a program is compiled once per page per shader text.
+ * own scene and camera. Where the browser can (an OffscreenCanvas's transferToImageBitmap), the context's canvas is an
+ * OffscreenCanvas of the view's size and each frame is handed whole, without a copy, to the canvas the viewport shows
+ * (a `bitmaprenderer` context); elsewhere the frame is copied into the viewport's 2D canvas (drawImage). Either way in
+ * the same task as the draw. A mesh drawn by several viewports is uploaded once, and a program is compiled once per
+ * page per shader text.
  */
+
+/** The shared context's canvas: an OffscreenCanvas whose frames are transferred, or a canvas whose frames are copied. */
+type SharedCanvas = HTMLCanvasElement | OffscreenCanvas;
+
+/**
+ * Whether frames can be handed over without a copy (bench/README.md, the figure hand-off, measures the three ways: a
+ * transfer, a copy, and a WebGL canvas per view).
+ */
+const TRANSFERS =
+  typeof OffscreenCanvas === 'function' &&
+  typeof OffscreenCanvas.prototype.transferToImageBitmap === 'function' &&
+  typeof ImageBitmapRenderingContext === 'function';
+let pageHasWebGL: boolean | null = null;
+
+/**
+ * Whether the page may use WebGL, asked once of a canvas element: an OffscreenCanvas can make a context where the
+ * browser has turned WebGL off for pages (Chromium's --disable-3d-apis and its Disable3DAPIs policy block only the
+ * element's), and such a page draws on the CPU. The probe's context is lost at once, so it never counts as a live one.
+ */
+function webglAllowed(): boolean {
+  if (pageHasWebGL === null) {
+    const probe = document.createElement('canvas');
+    probe.width = 1;
+    probe.height = 1;
+    const gl = probe.getContext('webgl2', { antialias: false, depth: false, stencil: false });
+    pageHasWebGL = gl !== null;
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+  return pageHasWebGL;
+}
+
+// Set when an OffscreenCanvas could not make a WebGL context where a canvas element may (WebGL on OffscreenCanvas
+// came later than OffscreenCanvas in some browsers): from then on the page copies its frames.
+let transferFailed = false;
 
 /** One viewport in the shared root: what it draws (a portal's contents) into which scene, seen by which camera. */
 export interface SharedView {
@@ -25,8 +62,8 @@ export interface SharedView {
 /** A page-wide context: its r3f root, its views, and who listens for changes of their list. */
 interface SharedContext {
   antialias: boolean;
-  canvas: HTMLCanvasElement;
-  root: ReconcilerRoot<HTMLCanvasElement>;
+  canvas: SharedCanvas;
+  root: ReconcilerRoot<SharedCanvas>;
   views: Map<number, SharedView>;
   list: [number, SharedView][];
   listeners: Set<() => void>;
@@ -110,6 +147,7 @@ function changed(context: SharedContext): void {
  */
 function shrinkToViews(context: SharedContext): void {
   const gl = context.gl;
+  // An OffscreenCanvas is sized to each view as it draws; it too gives back the pixels of a large view that left.
   if (!gl || context.views.size === 0) return;
   let width = 1;
   let height = 1;
@@ -127,7 +165,8 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     window.clearTimeout(existing.closeTimer);
     return existing;
   }
-  const canvas = document.createElement('canvas');
+  const transfers = TRANSFERS && !transferFailed && webglAllowed();
+  const canvas: SharedCanvas = transfers ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
   // r3f makes a THREE.Clock for each root, which three reports as deprecated, and three reports a context it cannot
   // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
   const previous = getConsoleFunction();
@@ -137,7 +176,7 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     else console[kind](message, ...rest);
   });
   const quiet = () => setConsoleFunction(previous as Parameters<typeof setConsoleFunction>[0]);
-  let root: ReconcilerRoot<HTMLCanvasElement>;
+  let root: ReconcilerRoot<SharedCanvas>;
   try {
     root = createRoot(canvas);
   } catch (error) {
@@ -146,9 +185,16 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
   }
   const context: SharedContext = { antialias, canvas, root, views: new Map(), list: [], listeners: new Set(), gl: null, closeTimer: 0 };
   contexts.set(antialias, context);
-  // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU.
+  // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU;
+  // one that an OffscreenCanvas cannot make is tried once more on a canvas element, with the same views.
   const fail = (error: unknown) => {
-    if (contexts.get(antialias) === context) contexts.delete(antialias);
+    if (contexts.get(antialias) !== context) return;
+    contexts.delete(antialias);
+    if (transfers) {
+      transferFailed = true;
+      moveViews(context, contextFor(antialias, failure));
+      return;
+    }
     reportWebGLFailure(new WebGLUnavailableError(failure, { cause: error }));
   };
   let configured: Promise<unknown>;
@@ -203,13 +249,8 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
     timer = window.setTimeout(() => {
       if (contexts.get(context.antialias) !== context || !gl.getContext().isContextLost()) return;
       contexts.delete(context.antialias);
-      const views = [...context.views.values()];
       context.root.unmount();
-      const replacement = contextFor(context.antialias, 'lost');
-      // The views keep their ids' order; their scenes are mounted again into the new root.
-      for (const [id, view] of context.views) replacement.views.set(id, view);
-      changed(replacement);
-      for (const view of views) view.target.requestDraw();
+      moveViews(context, contextFor(context.antialias, 'lost'));
     }, RESTORE_AFTER_MS);
   });
   canvas.addEventListener('webglcontextrestored', () => {
@@ -217,6 +258,13 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
     window.clearTimeout(timer);
     for (const view of context.views.values()) view.target.requestDraw();
   });
+}
+
+/** Mounts `from`'s views again into the context that replaces it; they keep their ids' order, and draw anew. */
+function moveViews(from: SharedContext, to: SharedContext): void {
+  for (const [id, view] of from.views) to.views.set(id, view);
+  changed(to);
+  for (const view of from.views.values()) view.target.requestDraw();
 }
 
 /** The shared root's contents: a portal per view, each with the view's scene and camera. */
@@ -238,12 +286,24 @@ function SharedViews({ context }: { context: SharedContext }) {
 }
 
 /**
- * Draws `scene` into the bottom-left `target.width` × `target.height` pixels of the shared canvas and copies them to
- * the target's canvas, in the same task (the shared drawing buffer is not preserved between frames).
+ * Draws `scene` for `target` and hands the frame to the target's canvas in the same task (the shared drawing buffer is
+ * not preserved between frames): an OffscreenCanvas is drawn at the target's size and its picture transferred whole;
+ * a canvas element is drawn in its bottom-left `target.width` × `target.height` pixels, which are copied.
  */
 export function drawView(gl: WebGLRenderer, scene: Scene, camera: Camera, target: ViewTarget): void {
   const { width, height } = target;
-  const shared = gl.domElement;
+  const shared = gl.domElement as SharedCanvas;
+  if (!(shared instanceof HTMLCanvasElement)) {
+    if (shared.width !== width || shared.height !== height) gl.setSize(width, height, false);
+    gl.setViewport(0, 0, width, height);
+    gl.setScissor(0, 0, width, height);
+    gl.render(scene, camera);
+    const bitmap = shared.transferToImageBitmap();
+    const context = target.canvas.getContext('bitmaprenderer');
+    if (context) context.transferFromImageBitmap(bitmap);
+    else bitmap.close();
+    return;
+  }
   if (shared.width < width || shared.height < height) gl.setSize(Math.max(shared.width, width), Math.max(shared.height, height), false);
   gl.setViewport(0, 0, width, height);
   gl.setScissor(0, 0, width, height);

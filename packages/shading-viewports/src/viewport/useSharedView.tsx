@@ -33,7 +33,8 @@ export interface SharedViewOptions {
  * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
  */
 export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu }: SharedViewOptions): string | null {
-  // The 2D canvas this viewport shows, filled by the page's shared renderer; made with the cell, kept for its life.
+  // The canvas this viewport shows, filled by the page's shared renderer (transferred bitmaps, or copies); made with
+  // the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
   const [drawing, setDrawing] = useState<Renderer | null>(renderer.loaded);
   const [drawingFailed, setDrawingFailed] = useState<string | null>(null);

@@ -73,8 +73,14 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
   const draw = (reduced: boolean) => {
     const state = store.getState();
     const { width, height } = target;
-    const context = target.canvas.getContext('2d');
-    if (!context || width <= 0 || height <= 0) return;
+    if (width <= 0 || height <= 0) return;
+    // A canvas the GPU renderer drew before its context was lost for good shows transferred bitmaps: the picture is
+    // made on an OffscreenCanvas and transferred too.
+    const own = target.canvas.getContext('2d');
+    const bitmaps = own ? null : target.canvas.getContext('bitmaprenderer');
+    const offscreen = bitmaps && typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : null;
+    const context = own ?? offscreen?.getContext('2d');
+    if (!context) return;
     const w = reduced ? Math.max(1, Math.round(width * MOVING_SCALE)) : width;
     const h = reduced ? Math.max(1, Math.round(height * MOVING_SCALE)) : height;
     const image = new ImageData(picture(state, w, h), w, h);
@@ -88,6 +94,7 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     } else {
       context.putImageData(image, 0, 0);
     }
+    if (offscreen && bitmaps) bitmaps.transferFromImageBitmap(offscreen.transferToImageBitmap());
     target.drawn();
     if (state.mesh && !state.meshPending) onDrawn(slot, state.version);
   };
