@@ -3,6 +3,7 @@ import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
 import { recordShaderFailure } from './shaderFailure';
 import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
 import type { ViewTarget } from './ViewTarget';
+import { stopTransfers, transfersFrames, type SharedCanvas } from './frameHandoff';
 import { reportWebGLFailure } from './webglSupport';
 import { WebGLUnavailableError, type WebGLUnavailableReason } from './WebGLUnavailableError';
 
@@ -15,40 +16,6 @@ import { WebGLUnavailableError, type WebGLUnavailableReason } from './WebGLUnava
  * the same task as the draw. A mesh drawn by several viewports is uploaded once, and a program is compiled once per
  * page per shader text.
  */
-
-/** The shared context's canvas: an OffscreenCanvas whose frames are transferred, or a canvas whose frames are copied. */
-type SharedCanvas = HTMLCanvasElement | OffscreenCanvas;
-
-/**
- * Whether frames can be handed over without a copy (bench/README.md, the figure hand-off, measures the three ways: a
- * transfer, a copy, and a WebGL canvas per view).
- */
-const TRANSFERS =
-  typeof OffscreenCanvas === 'function' &&
-  typeof OffscreenCanvas.prototype.transferToImageBitmap === 'function' &&
-  typeof ImageBitmapRenderingContext === 'function';
-let pageHasWebGL: boolean | null = null;
-
-/**
- * Whether the page may use WebGL, asked once of a canvas element: an OffscreenCanvas can make a context where the
- * browser has turned WebGL off for pages (Chromium's --disable-3d-apis and its Disable3DAPIs policy block only the
- * element's), and such a page draws on the CPU. The probe's context is lost at once, so it never counts as a live one.
- */
-function webglAllowed(): boolean {
-  if (pageHasWebGL === null) {
-    const probe = document.createElement('canvas');
-    probe.width = 1;
-    probe.height = 1;
-    const gl = probe.getContext('webgl2', { antialias: false, depth: false, stencil: false });
-    pageHasWebGL = gl !== null;
-    gl?.getExtension('WEBGL_lose_context')?.loseContext();
-  }
-  return pageHasWebGL;
-}
-
-// Set when an OffscreenCanvas could not make a WebGL context where a canvas element may (WebGL on OffscreenCanvas
-// came later than OffscreenCanvas in some browsers): from then on the page copies its frames.
-let transferFailed = false;
 
 /** One viewport in the shared root: what it draws (a portal's contents) into which scene, seen by which camera. */
 export interface SharedView {
@@ -165,7 +132,7 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     window.clearTimeout(existing.closeTimer);
     return existing;
   }
-  const transfers = TRANSFERS && !transferFailed && webglAllowed();
+  const transfers = transfersFrames();
   const canvas: SharedCanvas = transfers ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
   // r3f makes a THREE.Clock for each root, which three reports as deprecated, and three reports a context it cannot
   // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
@@ -191,7 +158,7 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     if (contexts.get(antialias) !== context) return;
     contexts.delete(antialias);
     if (transfers) {
-      transferFailed = true;
+      stopTransfers();
       moveViews(context, contextFor(antialias, failure));
       return;
     }
@@ -283,33 +250,4 @@ function SharedViews({ context }: { context: SharedContext }) {
       ))}
     </>
   );
-}
-
-/**
- * Draws `scene` for `target` and hands the frame to the target's canvas in the same task (the shared drawing buffer is
- * not preserved between frames): an OffscreenCanvas is drawn at the target's size and its picture transferred whole;
- * a canvas element is drawn in its bottom-left `target.width` × `target.height` pixels, which are copied.
- */
-export function drawView(gl: WebGLRenderer, scene: Scene, camera: Camera, target: ViewTarget): void {
-  const { width, height } = target;
-  const shared = gl.domElement as SharedCanvas;
-  if (!(shared instanceof HTMLCanvasElement)) {
-    if (shared.width !== width || shared.height !== height) gl.setSize(width, height, false);
-    gl.setViewport(0, 0, width, height);
-    gl.setScissor(0, 0, width, height);
-    gl.render(scene, camera);
-    const bitmap = shared.transferToImageBitmap();
-    const context = target.canvas.getContext('bitmaprenderer');
-    if (context) context.transferFromImageBitmap(bitmap);
-    else bitmap.close();
-    return;
-  }
-  if (shared.width < width || shared.height < height) gl.setSize(Math.max(shared.width, width), Math.max(shared.height, height), false);
-  gl.setViewport(0, 0, width, height);
-  gl.setScissor(0, 0, width, height);
-  gl.render(scene, camera);
-  const context = target.canvas.getContext('2d');
-  if (!context) return;
-  context.globalCompositeOperation = 'copy';
-  context.drawImage(shared, 0, shared.height - height, width, height, 0, 0, width, height);
 }
