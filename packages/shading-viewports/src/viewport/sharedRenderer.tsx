@@ -84,7 +84,7 @@ let nextId = 1;
  */
 export function addSharedView(antialias: boolean, view: SharedView): { update(view: SharedView): void; remove(): void } {
   const id = nextId++;
-  let context = contextFor(antialias);
+  let context = contextFor(antialias, 'no-context', view.target);
   context.views.set(id, view);
   changed(context);
   return {
@@ -126,14 +126,20 @@ function shrinkToViews(context: SharedContext): void {
   if (shared.width > width || shared.height > height) gl.setSize(Math.min(shared.width, width), Math.min(shared.height, height), false);
 }
 
-function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-context'): SharedContext {
+/**
+ * The page's context for `antialias`, made on first use. `first` is the view it is made for: its drawing buffer starts
+ * at that view's size, so the first frame does not allocate it twice.
+ */
+function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-context', first?: ViewTarget): SharedContext {
   const existing = contexts.get(antialias);
   if (existing) {
     window.clearTimeout(existing.closeTimer);
     return existing;
   }
   const transfers = transfersFrames();
-  const canvas: SharedCanvas = transfers ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
+  const width = Math.max(1, first?.width ?? 1);
+  const height = Math.max(1, first?.height ?? 1);
+  const canvas: SharedCanvas = transfers ? new OffscreenCanvas(width, height) : document.createElement('canvas');
   // r3f makes a THREE.Clock for each root, which three reports as deprecated, and three reports a context it cannot
   // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
   const previous = getConsoleFunction();
@@ -173,7 +179,7 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
       frameloop: 'never',
       flat: true,
       linear: true,
-      size: { width: 1, height: 1, top: 0, left: 0 },
+      size: { width, height, top: 0, left: 0 },
       onCreated: (state) => {
         context.gl = state.gl;
         const frame = framer(state);
