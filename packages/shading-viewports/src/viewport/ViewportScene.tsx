@@ -1,7 +1,7 @@
 import { useFrame, useThree } from '@react-three/fiber';
-import { useEffect, useLayoutEffect, useMemo } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import { buildScene, type Drawable } from './buildScene';
-import { Color, Object3D, PerspectiveCamera, type Camera, type WebGLRenderer } from 'three';
+import { BufferAttribute, BufferGeometry, Color, Object3D, PerspectiveCamera, type Camera, type Scene, type WebGLRenderer } from 'three';
 import { modeGeometry, type ShadingChange, type ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../models/shadingModels';
 import { uniformsOf } from '../store/uniformsOf';
@@ -28,6 +28,11 @@ export interface ViewportSceneProps {
   /** The viewport's canvas, size and visibility. */
   target: ViewTarget;
 }
+
+/** A geometry with a mesh's attributes (never drawn nor uploaded), to compile a program for before the mesh is here. */
+const STAND_IN = new BufferGeometry();
+STAND_IN.setAttribute('position', new BufferAttribute(new Float32Array(9), 3));
+STAND_IN.setAttribute('normal', new BufferAttribute(new Float32Array(9), 3));
 
 /**
  * The contents of one viewport, a portal in the page's shared renderer: the instance's geometry under this viewport's
@@ -148,9 +153,12 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
   // Priority 1 takes over rendering: each frame of the shared renderer, the views that are out of date and on screen
   // draw. The frame reports which version of the store it drew (read before the draw: a shader error found while
   // drawing makes a newer version, which this frame does not show).
+  // Whether this view's program has been handed to the driver ahead of its first picture.
+  const compiled = useRef(false);
   useFrame((three) => {
     const due = target.needsDraw || (drawsOffscreen && target.stale && target.width > 0 && target.height > 0);
     if (!due || contextLost(three.gl)) return;
+    if (compileAhead(three.gl, three.scene, three.camera)) return;
     target.drawn();
     const version = store.getState().version;
     fitCamera(three.camera, target.width, target.height);
@@ -160,6 +168,30 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
     checkShaderFailure(three.gl, view.drawables[store.getState().mode].material);
     if (!view.waiting) onDrawn(slot, version);
   }, 1);
+
+  /**
+   * While the first mesh is on its way, nothing is drawn (the cell shows its background) and the triangles' program is
+   * compiled and linked instead, once, without waiting for the driver: the GPU compiles while the mesh is read and
+   * checked, and the first picture does not wait for both in turn. three keys a program by the attributes the
+   * geometry has too, so it is compiled for a stand-in with a mesh's (positions and normals). A student program is left
+   * to its own check. Returns whether the frame is to end here (the view stays out of date, and draws when the mesh
+   * comes).
+   */
+  function compileAhead(renderer: WebGLRenderer, drawScene: Scene, drawCamera: Camera): boolean {
+    const state = store.getState();
+    if (state.mesh || !state.meshPending) return false;
+    if (!compiled.current && state.mode === 'triangles' && !view.student && !view.waiting) {
+      compiled.current = true;
+      const drawable = view.drawables.triangles;
+      const shown = drawable.geometry;
+      drawable.geometry = STAND_IN;
+      renderer.compile(drawable, drawCamera, drawScene);
+      drawable.geometry = shown;
+      // Sent to the GPU now, not at the end of the task that may go on to read the mesh.
+      renderer.getContext().flush();
+    }
+    return true;
+  }
 
   /**
    * Before a student program's first draw of a geometry: compile it, and check its attributes and uniforms against
