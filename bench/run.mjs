@@ -95,8 +95,8 @@ if (options.triangles) {
 const TARGETS = {
   frameRatio: 1.05,
   propFrameRatio: 1.05,
-  // By mesh size (triangles): 1.0 at 1M, where the mesh's upload and checks dominate; 1.2 elsewhere.
-  firstFrameRatio: { 10000: 1.2, 100000: 1.2, 1000000: 1.0 },
+  // By mesh size (triangles): 1.0 at 100k and 1M (the renderer issue's), 1.2 at 10k.
+  firstFrameRatio: { 10000: 1.2, 100000: 1.0, 1000000: 1.0 },
   idleDraws: 0,
   dragCommits: 0,
   dragDrawsPerStep: 3,
