@@ -10,13 +10,10 @@ import { ViewTarget } from './ViewTarget';
 type Renderer = typeof import('./renderer');
 // The renderer's code, loaded once a page: when the first viewport mounts, or before, once the page is idle after the
 // package has loaded (three's renderer and r3f are then read before a figure needs them, as an app that imports three
-// itself has them; a page that never shows a figure fetches them too, in idle time).
+// itself has them; a page that never shows a figure fetches them too, in idle time; a browser without
+// requestIdleCallback, at the first mount).
 const renderer = onFirstUse(() => import('./renderer'));
-if (typeof window !== 'undefined' && typeof document !== 'undefined') {
-  const prefetch = () => void renderer.load().catch(() => undefined);
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(prefetch, { timeout: 2000 });
-  else setTimeout(prefetch, 50);
-}
+globalThis.requestIdleCallback?.(() => renderer.load().catch(() => {}));
 // Drawing on the CPU (no WebGL): the reference renderer's code, loaded only on such a page.
 const cpuRenderer = onFirstUse(() => import('./cpu/startCpuView'));
 
