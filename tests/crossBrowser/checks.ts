@@ -110,7 +110,9 @@ const READ_CANVASES = `() => [...document.querySelectorAll('#figure [data-shadin
   let binary = '';
   for (let i = 0; i < data.length; i += 0x8000) binary += String.fromCharCode(...data.subarray(i, i + 0x8000));
   const box = canvas.getBoundingClientRect();
-  return { model, width: canvas.width, height: canvas.height, box: { x: box.x, y: box.y, width: box.width, height: box.height }, base64: btoa(binary) };
+  // The canvas has drawn, so this creates no context: its own 2D one (frames copied), or null (frames transferred).
+  const context2d = canvas.getContext('2d') ? '2d' : 'bitmaprenderer';
+  return { model, width: canvas.width, height: canvas.height, box: { x: box.x, y: box.y, width: box.width, height: box.height }, base64: btoa(binary), context: context2d };
 })`;
 
 /** The browser's user agent and its WebGL 2 renderer, for the log. */
@@ -121,13 +123,18 @@ const BROWSER_NAME = `() => {
   return navigator.userAgent + '; WebGL 2: ' + renderer;
 }`;
 
-type Transferred = Omit<CanvasPicture, 'data'> & { base64?: string; error?: string };
+type Transferred = Omit<CanvasPicture, 'data'> & { base64?: string; error?: string; context?: string };
+
+/** The context each viewport canvas showed its frames with, at the last read (for the log). */
+let lastContexts: string[] = [];
 
 async function readCanvases(session: BrowserSession): Promise<Map<string, CanvasPicture>> {
   const pictures = new Map<string, CanvasPicture>();
-  for (const each of await session.run<Transferred[]>(READ_CANVASES)) {
+  const read = await session.run<Transferred[]>(READ_CANVASES);
+  lastContexts = read.map((each) => each.context ?? '?');
+  for (const each of read) {
     if (each.error || each.base64 === undefined) throw new Error(`the ${each.model} viewport: ${each.error ?? 'no pixels'}`);
-    const { base64, ...rest } = each;
+    const { base64, context: _context, ...rest } = each;
     pictures.set(each.model, { ...rest, data: new Uint8Array(Buffer.from(base64, 'base64')) });
   }
   return pictures;
@@ -167,7 +174,7 @@ export async function checkTeapotPixels(session: BrowserSession, server: EmbedSe
   expect(state.alert, 'an error shown in the figure').toBeNull();
   const pictures = await readCanvases(session);
   expect([...pictures.keys()]).toEqual([...MODELS]);
-  console.log(`${await session.run<string>(BROWSER_NAME)}; canvases ${MODELS.map((m) => `${pictures.get(m)!.width} x ${pictures.get(m)!.height}`).join(', ')}`);
+  console.log(`${await session.run<string>(BROWSER_NAME)}; canvases ${MODELS.map((m) => `${pictures.get(m)!.width} x ${pictures.get(m)!.height}`).join(', ')}; canvases' contexts ${lastContexts.join(', ')}`);
   const results = {} as Comparisons;
   for (const model of MODELS) {
     const picture = pictures.get(model)!;
