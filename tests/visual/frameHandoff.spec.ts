@@ -7,7 +7,7 @@
 import type { Browser, Page } from '@playwright/test';
 import { readViewportPixels } from '../../packages/shading-viewports/src/testing';
 import { seededRandom } from '../oracles/seededRandom';
-import { expect, openHarness, renderInstances, test, waitReady } from './support';
+import { expect, openHarness, renderInstances, shownPictures, test, waitReady, type ShownPicture } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -25,23 +25,6 @@ const WAYS = {
   },
 } as const;
 type Way = keyof typeof WAYS;
-
-/** Each viewport canvas of `#id`: the kind of context it shows frames with, and its pixels (drawn into a 2D canvas). */
-function shownPictures(page: Page, id: string) {
-  return page.locator(`#${id} [data-shading] canvas`).evaluateAll((canvases) =>
-    canvases.map((c) => {
-      const canvas = c as HTMLCanvasElement;
-      const copy = document.createElement('canvas');
-      copy.width = canvas.width;
-      copy.height = canvas.height;
-      const context = copy.getContext('2d')!;
-      context.drawImage(canvas, 0, 0);
-      const data = Array.from(context.getImageData(0, 0, canvas.width, canvas.height).data);
-      // The canvas has drawn, so asking for a 2D context creates none: it is its own, or null beside a bitmaprenderer.
-      return { kind: canvas.getContext('2d') ? '2d' : 'bitmaprenderer', width: canvas.width, height: canvas.height, data };
-    }),
-  );
-}
 
 async function openWay(browser: Browser, way: Way): Promise<{ page: Page; problems: string[] }> {
   const page = await browser.newPage();
@@ -61,7 +44,7 @@ test('transferred or copied, each viewport canvas shows exactly the picture it d
   const width = 700 + Math.round(random() * 300) + 0.5;
   const light = { position: [random() * 8 - 4, random() * 8 - 4, 2 + random() * 4] };
   const props = { controls: false, antialias: false, light, mesh: 'teapot' };
-  const shown: Partial<Record<Way, Awaited<ReturnType<typeof shownPictures>>>> = {};
+  const shown: Partial<Record<Way, ShownPicture[]>> = {};
   for (const way of Object.keys(WAYS) as Way[]) {
     const { page, problems } = await openWay(browser, way);
     await renderInstances(page, [{ id: 'a', width, props }]);
@@ -71,8 +54,8 @@ test('transferred or copied, each viewport canvas shows exactly the picture it d
     await page.locator('#a [data-shading="gouraud"] canvas').press('ArrowUp');
     await waitReady(page, 'a');
     await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-renderer', 'gpu');
-    const pictures = await shownPictures(page, 'a');
-    expect(pictures.map((p) => p.kind), `${way}: the canvases' contexts`).toEqual(MODELS.map(() => (way === 'transfer' ? 'bitmaprenderer' : '2d')));
+    const pictures = await shownPictures(page.locator('#a [data-shading] canvas'));
+    expect(pictures.map((p) => p.context), `${way}: the canvases' contexts`).toEqual(MODELS.map(() => (way === 'transfer' ? 'bitmaprenderer' : '2d')));
     for (const [i, model] of MODELS.entries()) {
       const drawn = await readViewportPixels(page, model, '#a');
       const picture = pictures[i]!;

@@ -16,7 +16,7 @@ import { encodeLabState } from '../../packages/shading-viewports/src/lab/share/l
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
-import { DEMO_URL, EMBED_PARENT_URL, EMBED_URL, expect, test } from './support';
+import { DEMO_URL, EMBED_PARENT_URL, EMBED_URL, expect, shownPictures, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 const SUBMISSIONS = 'tests/fixtures/submissions';
@@ -92,17 +92,9 @@ async function nextResult(page: Page, model: string, count: number) {
 
 /** A canvas's pixels, read in the page. */
 async function canvasPixels(page: Page, selector: string) {
-  return page.evaluate((selector) => {
-    const canvas = document.querySelector(selector) as HTMLCanvasElement;
-    // Drawn into a 2D canvas of its own: read the same whatever context the canvas has (2D, or transferred bitmaps).
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(canvas, 0, 0);
-    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
-    return { width: canvas.width, height: canvas.height, data: Array.from(data) };
-  }, selector);
+  const [picture] = await shownPictures(page.locator(selector));
+  if (!picture) throw new Error(`no canvas ${selector}`);
+  return picture;
 }
 
 test('a wrong sign in the Phong fragment shader fails, the heat map is red where the highlight is, and fixing it passes', async ({ page }) => {

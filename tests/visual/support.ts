@@ -114,6 +114,35 @@ export function canvasOf(page: Page, id: string, model: string, nth = 0): Locato
   return page.locator(`#${id} [data-shading="${model}"]`).nth(nth).locator('canvas');
 }
 
+/** What a canvas on the page shows: its size, RGBA top row first, and the kind of context it has. */
+export interface ShownPicture {
+  width: number;
+  height: number;
+  data: number[];
+  /** '2d' (frames copied into it, or drawn on the CPU) or 'bitmaprenderer' (frames transferred to it). */
+  context: '2d' | 'bitmaprenderer';
+}
+
+/**
+ * The pictures the canvases of `locator` show, each drawn into a 2D canvas of the test's own and read there (the same
+ * whatever context the canvas has). Call it on canvases that have drawn: asking one for its 2D context then creates
+ * none (it returns the canvas's own, or null beside a bitmaprenderer).
+ */
+export function shownPictures(locator: Locator): Promise<ShownPicture[]> {
+  return locator.evaluateAll((canvases) =>
+    canvases.map((c) => {
+      const canvas = c as HTMLCanvasElement;
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const context = copy.getContext('2d')!;
+      context.drawImage(canvas, 0, 0);
+      const data = Array.from(context.getImageData(0, 0, canvas.width, canvas.height).data);
+      return { width: canvas.width, height: canvas.height, data, context: canvas.getContext('2d') ? ('2d' as const) : ('bitmaprenderer' as const) };
+    }),
+  );
+}
+
 /** Events (onReady / onError) the harness has recorded. */
 export async function harnessEvents(page: Page) {
   return page.evaluate(() => window.harness.events.slice());

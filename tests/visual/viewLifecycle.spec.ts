@@ -4,7 +4,7 @@
 // new). It does not check the pictures against the reference (reference*.spec.ts do).
 import type { Page } from '@playwright/test';
 import { readViewportPixels } from '../../packages/shading-viewports/src/testing';
-import { expect, openHarness, renderInstances, test, waitReady } from './support';
+import { expect, openHarness, renderInstances, shownPictures, test, waitReady } from './support';
 
 /** Keeps every WebGL2 context the page makes, to read its canvas's size from outside. */
 async function keepContexts(page: Page) {
@@ -77,21 +77,8 @@ test('views moved to the other context by an antialias toggle keep drawing every
   await waitReady(page, 'a');
   const after = await Promise.all((['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')));
   // The canvases themselves, not a fresh capture: each shows the new light.
-  const shown = await page.locator('#a [data-shading] canvas').evaluateAll((canvases) =>
-    canvases.map((c) => {
-      const canvas = c as HTMLCanvasElement;
-      // Drawn into a 2D canvas of its own: the viewport's canvas shows transferred bitmaps (or, without
-      // OffscreenCanvas, is a 2D canvas itself).
-      const copy = document.createElement('canvas');
-      copy.width = canvas.width;
-      copy.height = canvas.height;
-      const context = copy.getContext('2d')!;
-      context.drawImage(canvas, 0, 0);
-      const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
-      let sum = 0;
-      for (let i = 0; i < data.length; i += 4) sum += data[i]!;
-      return sum;
-    }),
+  const shown = (await shownPictures(page.locator('#a [data-shading] canvas'))).map((picture) =>
+    picture.data.reduce((sum, value, index) => (index % 4 === 0 ? sum + value : sum), 0),
   );
   for (const [i, model] of (['flat', 'gouraud', 'phong'] as const).entries()) {
     expect(Buffer.compare(Buffer.from(after[i]!.data), Buffer.from(before[i]!.data)), `${model} drew the new light`).not.toBe(0);
