@@ -165,7 +165,7 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     contexts.delete(antialias);
     if (transfers) {
       stopTransfers();
-      moveViews(context, contextFor(antialias, failure));
+      moveViews(context, contextFor(antialias, failure, first));
       return;
     }
     reportWebGLFailure(new WebGLUnavailableError(failure, { cause: error }));

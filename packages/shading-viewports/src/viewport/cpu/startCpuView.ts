@@ -53,6 +53,8 @@ function referenceOptions(state: ShadingState, model: ShadingModel, slot: number
  */
 export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOptions): () => void {
   const scratch = document.createElement('canvas');
+  // The picture of a canvas that shows transferred bitmaps is made here first (one for the view's life).
+  let transferred: OffscreenCanvas | null = null;
   let stillTimer = 0;
   let queued = false;
   let coarse = false;
@@ -78,7 +80,11 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     // made on an OffscreenCanvas and transferred too.
     const own = target.canvas.getContext('2d');
     const bitmaps = own ? null : target.canvas.getContext('bitmaprenderer');
-    const offscreen = bitmaps && typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(width, height) : null;
+    const offscreen = bitmaps && typeof OffscreenCanvas === 'function' ? (transferred ??= new OffscreenCanvas(width, height)) : null;
+    if (offscreen && (offscreen.width !== width || offscreen.height !== height)) {
+      offscreen.width = width;
+      offscreen.height = height;
+    }
     const context = own ?? offscreen?.getContext('2d');
     if (!context) return;
     const w = reduced ? Math.max(1, Math.round(width * MOVING_SCALE)) : width;
