@@ -133,14 +133,16 @@ function exportEntries(distDir: string): { subpath: string; file: string }[] {
   const entries: { subpath: string; file: string }[] = [];
   for (const [subpath, target] of Object.entries(exports)) {
     const file = typeof target === 'string' ? target : (target as { import?: unknown } | null)?.import;
-    if (typeof file === 'string' && file.startsWith('./dist/') && file.endsWith('.js')) entries.push({ subpath, file: file.slice('./dist/'.length) });
+    if (typeof file === 'string' && file.startsWith('./dist/') && file.endsWith('.js'))
+      entries.push({ subpath, file: file.slice('./dist/'.length) });
   }
   return entries;
 }
 
 /** Measures dist/ (see the header for what counts). Throws when dist/index.js is missing. */
 export function measureDist(distDir: string): DistSizes {
-  if (!existsSync(join(distDir, 'index.js'))) throw new Error(`${distDir}/index.js is missing: run \`npm run build\` first`);
+  if (!existsSync(join(distDir, 'index.js')))
+    throw new Error(`${distDir}/index.js is missing: run \`npm run build\` first`);
   const files: DistFile[] = [];
   for (const [file, loaded] of closure(distDir, 'index.js')) {
     const path = join(distDir, file);
@@ -148,7 +150,7 @@ export function measureDist(distDir: string): DistSizes {
     const entry: DistFile = { file, bytes: readFileSync(path).byteLength, gzip: gzipOf(path), loaded, counted: true };
     if (TEAPOT_CHUNK.test(file)) {
       entry.counted = false;
-      entry.note = "the built-in teapot's data, loaded only for mesh=\"teapot\"";
+      entry.note = 'the built-in teapot\'s data, loaded only for mesh="teapot"';
     }
     files.push(entry);
   }
@@ -175,9 +177,17 @@ export function measureDist(distDir: string): DistSizes {
   for (const { subpath, file } of exportEntries(distDir)) {
     if (subpath === '.' || file === STANDALONE_FILE || !existsSync(join(distDir, file))) continue;
     let gzip = 0;
-    for (const f of closure(distDir, file).keys()) if (!TEAPOT_CHUNK.test(f) && existsSync(join(distDir, f))) gzip += gzipOf(join(distDir, f));
+    for (const f of closure(distDir, file).keys())
+      if (!TEAPOT_CHUNK.test(f) && existsSync(join(distDir, f))) gzip += gzipOf(join(distDir, f));
     others.push({ subpath, file, gzip });
   }
   const standalone = join(distDir, STANDALONE_FILE);
-  return { files, packageGzip, upFrontGzip, firstMeshGzip, others, standaloneGzip: existsSync(standalone) ? gzipOf(standalone) : null };
+  return {
+    files,
+    packageGzip,
+    upFrontGzip,
+    firstMeshGzip,
+    others,
+    standaloneGzip: existsSync(standalone) ? gzipOf(standalone) : null,
+  };
 }

@@ -22,21 +22,39 @@ const server = createServer((request, response) => {
   const path = new URL(request.url ?? '/', 'http://x').pathname;
   const file = path.startsWith('/dist/') ? join(dist, path.slice(6)) : '';
   if (!file || !existsSync(file) || !statSync(file).isFile()) return void response.writeHead(404).end();
-  response.writeHead(200, { 'Content-Type': file.endsWith('.js') ? 'text/javascript' : file.endsWith('.html') ? 'text/html' : 'application/octet-stream' });
+  response.writeHead(200, {
+    'Content-Type': file.endsWith('.js')
+      ? 'text/javascript'
+      : file.endsWith('.html')
+        ? 'text/html'
+        : 'application/octet-stream',
+  });
   createReadStream(file).pipe(response);
 });
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 
 const state = defaultLabState('course');
 for (const model of MODELS) {
-  const read = (stage) => readFileSync(join(root, 'tests/fixtures/submissions/own-es300', `${model}.${stage}.glsl`), 'utf8');
+  const read = (stage) =>
+    readFileSync(join(root, 'tests/fixtures/submissions/own-es300', `${model}.${stage}.glsl`), 'utf8');
   state.sources[model] = { vertexShader: read('vert'), fragmentShader: read('frag') };
 }
 const url = `http://127.0.0.1:${server.address().port}/dist/lab.html#s=${await encodeLabState(state)}`;
 
 // The test suite's browser flags (CHROMIUM_ARGS in playwright.config.ts).
-const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+const CHROMIUM_ARGS = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: CHROMIUM_ARGS,
+});
 const first = [];
 const edit = [];
 for (let round = 0; round < rounds; round++) {
@@ -44,11 +62,15 @@ for (let round = 0; round < rounds; round++) {
   await page.addInitScript(() => {
     window.benchVerdicts = [];
     window.benchStart = performance.now();
-    document.addEventListener('verdict', (event) => window.benchVerdicts.push({ model: event.detail.model, passed: event.detail.passed, at: performance.now() }));
+    document.addEventListener('verdict', (event) =>
+      window.benchVerdicts.push({ model: event.detail.model, passed: event.detail.passed, at: performance.now() }),
+    );
     document.addEventListener('keydown', () => (window.benchLastKey = performance.now()), true);
   });
   await page.goto(url);
-  await page.waitForFunction((models) => models.every((m) => window.benchVerdicts.some((v) => v.model === m)), MODELS, { timeout: 120_000 });
+  await page.waitForFunction((models) => models.every((m) => window.benchVerdicts.some((v) => v.model === m)), MODELS, {
+    timeout: 120_000,
+  });
   first.push(await page.evaluate(() => Math.max(...window.benchVerdicts.map((v) => v.at)) - window.benchStart));
   const before = await page.evaluate(() => window.benchVerdicts.length);
   for (const model of MODELS) {
@@ -57,7 +79,12 @@ for (let round = 0; round < rounds; round++) {
     await page.keyboard.press('ControlOrMeta+End');
     await page.keyboard.type('\n// checked', { delay: 40 });
   }
-  await page.waitForFunction(({ models, before }) => models.every((m) => window.benchVerdicts.slice(before).some((v) => v.model === m && v.at > window.benchLastKey)), { models: MODELS, before }, { timeout: 60_000 });
+  await page.waitForFunction(
+    ({ models, before }) =>
+      models.every((m) => window.benchVerdicts.slice(before).some((v) => v.model === m && v.at > window.benchLastKey)),
+    { models: MODELS, before },
+    { timeout: 60_000 },
+  );
   const { latency, passed } = await page.evaluate(
     ({ models, before }) => {
       const after = window.benchVerdicts.slice(before).filter((v) => v.at > window.benchLastKey);
@@ -66,7 +93,8 @@ for (let round = 0; round < rounds; round++) {
     },
     { models: MODELS, before },
   );
-  if (!passed) throw new Error('the correct programs did not pass after the edit: the measurement would not be of a verdict');
+  if (!passed)
+    throw new Error('the correct programs did not pass after the edit: the measurement would not be of a verdict');
   edit.push(latency);
   await page.close();
 }

@@ -10,7 +10,8 @@ import { chromium } from '@playwright/test';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const million = join(root, 'node_modules/.cache/shading-viewports-bench-data/sphere-1m-v1.json');
-if (!existsSync(million)) throw new Error(`${million} is missing: run \`node --expose-gc bench/run.mjs --quick\` once to generate it`);
+if (!existsSync(million))
+  throw new Error(`${million} is missing: run \`node --expose-gc bench/run.mjs --quick\` once to generate it`);
 const dist = join(root, 'packages/shading-viewports/dist');
 const rounds = Number(process.argv[2] ?? 3);
 
@@ -22,15 +23,29 @@ const server = createServer((request, response) => {
   if (path === '/') return void response.writeHead(200, { 'Content-Type': 'text/html' }).end(page);
   const file = path === '/million.json' ? million : path.startsWith('/dist/') ? join(dist, path.slice(6)) : '';
   if (!file || !existsSync(file) || !statSync(file).isFile()) return void response.writeHead(404).end();
-  response.writeHead(200, { 'Content-Type': file.endsWith('.js') ? 'text/javascript' : 'application/json', 'Content-Length': statSync(file).size });
+  response.writeHead(200, {
+    'Content-Type': file.endsWith('.js') ? 'text/javascript' : 'application/json',
+    'Content-Length': statSync(file).size,
+  });
   createReadStream(file).pipe(response);
 });
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 const url = `http://127.0.0.1:${server.address().port}/`;
 
 // The test suite's browser flags (CHROMIUM_ARGS in playwright.config.ts).
-const CHROMIUM_ARGS = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+const CHROMIUM_ARGS = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: CHROMIUM_ARGS,
+});
 const times = [];
 for (let round = 0; round < rounds; round++) {
   const tab = await browser.newPage({ viewport: { width: 1280, height: 800 } });
@@ -51,6 +66,8 @@ for (let round = 0; round < rounds; round++) {
   await tab.close();
 }
 times.sort((a, b) => a - b);
-console.log(`1M triangles, course JSON (${(statSync(million).size / 1e6).toFixed(0)} MB): median ${(times[Math.floor(times.length / 2)] / 1000).toFixed(2)} s, min ${(times[0] / 1000).toFixed(2)} s, max ${(times[times.length - 1] / 1000).toFixed(2)} s`);
+console.log(
+  `1M triangles, course JSON (${(statSync(million).size / 1e6).toFixed(0)} MB): median ${(times[Math.floor(times.length / 2)] / 1000).toFixed(2)} s, min ${(times[0] / 1000).toFixed(2)} s, max ${(times[times.length - 1] / 1000).toFixed(2)} s`,
+);
 await browser.close();
 server.close();

@@ -27,7 +27,15 @@ const log = (...parts) => console.error('[loadPaths]', ...parts);
 /** The browser cases: a name and the fixture files of one mesh (several files are given as File[]). */
 const BROWSER_CASES = [
   ['Draco GLB, Box_Draco.glb (real)', ['real/Box_Draco.glb']],
-  ['Draco glTF as files, BoxMetaDraco (.gltf + .bin + 2 PNG, real)', ['real/BoxMetaDraco/BoxMetaDraco.gltf', 'real/BoxMetaDraco/buffer0.bin', 'real/BoxMetaDraco/Texture0_MeshFeatures.png', 'real/BoxMetaDraco/Texture1_MeshFeatures.png']],
+  [
+    'Draco glTF as files, BoxMetaDraco (.gltf + .bin + 2 PNG, real)',
+    [
+      'real/BoxMetaDraco/BoxMetaDraco.gltf',
+      'real/BoxMetaDraco/buffer0.bin',
+      'real/BoxMetaDraco/Texture0_MeshFeatures.png',
+      'real/BoxMetaDraco/Texture1_MeshFeatures.png',
+    ],
+  ],
   ['uncompressed GLB, Box.glb (the Draco file’s twin, real)', ['real/Box.glb']],
   ['meshopt GLB, pirate.glb (real)', ['real/pirate.glb']],
   ['PLY binary, texcoord per face, texturedknot.ply (real)', ['real/texturedknot.ply']],
@@ -45,7 +53,13 @@ const ms = (v) => `${v.toFixed(v < 10 ? 2 : 1)} ms`;
 async function main() {
   const results = { node: [], browser: [] };
   // A dev server rather than runnerImport: loadMesh imports its parsers on first use.
-  const server = await createServer({ root: ROOT, configFile: false, logLevel: 'silent', appType: 'custom', server: { middlewareMode: true, ws: false } });
+  const server = await createServer({
+    root: ROOT,
+    configFile: false,
+    logLevel: 'silent',
+    appType: 'custom',
+    server: { middlewareMode: true, ws: false },
+  });
   try {
     const bench = await server.ssrLoadModule(join(ROOT, 'bench/loadPathsBench.ts'));
     log('Node');
@@ -53,7 +67,8 @@ async function main() {
   } finally {
     await server.close();
   }
-  if (!existsSync(join(ROOT, 'packages/shading-viewports/dist/index.js'))) throw new Error('packages/shading-viewports/dist is missing: run `npm run build` first');
+  if (!existsSync(join(ROOT, 'packages/shading-viewports/dist/index.js')))
+    throw new Error('packages/shading-viewports/dist is missing: run `npm run build` first');
   if (!options['no-build'] || !existsSync(join(OUT_DIR, 'loadPaths.html'))) {
     log('building the bench pages');
     await build({ configFile: PAGES_CONFIG, logLevel: 'warn' });
@@ -64,7 +79,11 @@ async function main() {
       copyFileSync(join(ROOT, 'tests/fixtures', file), join(OUT_DIR, 'data', file));
     }
   }
-  const pages = await preview({ configFile: PAGES_CONFIG, logLevel: 'warn', preview: { host: '127.0.0.1', port: 5190, strictPort: false, open: false } });
+  const pages = await preview({
+    configFile: PAGES_CONFIG,
+    logLevel: 'warn',
+    preview: { host: '127.0.0.1', port: 5190, strictPort: false, open: false },
+  });
   const base = pages.resolvedUrls.local[0].replace(/\/$/, '');
   const browser = await chromium.launch(await launchOptions());
   try {
@@ -77,10 +96,19 @@ async function main() {
       page.on('pageerror', (error) => errors.push(error.message));
       await page.goto(`${base}/loadPaths.html`);
       await page.waitForFunction(() => window.loadPathsBench !== undefined);
-      const s = await page.evaluate(([urls, rounds]) => window.loadPathsBench.run(urls, rounds), [files.map((f) => `/data/${f}`), options.quick ? 3 : 15]);
+      const s = await page.evaluate(
+        ([urls, rounds]) => window.loadPathsBench.run(urls, rounds),
+        [files.map((f) => `/data/${f}`), options.quick ? 3 : 15],
+      );
       await context.close();
       if (errors.length) throw new Error(`${name}: ${errors.join('; ')}`);
-      results.browser.push({ name, triangles: s.triangles, firstMs: s.first, warmMedianMs: median(s.warm), warm: s.warm });
+      results.browser.push({
+        name,
+        triangles: s.triangles,
+        firstMs: s.first,
+        warmMedianMs: median(s.warm),
+        warm: s.warm,
+      });
     }
   } finally {
     await browser.close();
@@ -90,10 +118,17 @@ async function main() {
   console.log('\nLoading paths of real files — Node (loadMesh of the bytes, median of the runs after one warm-up)');
   console.log(`${'file'.padEnd(92)} ${'size'.padStart(10)} ${'items'.padStart(9)}  median (min–max)`);
   for (const r of results.node) {
-    console.log(`${r.name.padEnd(92)} ${`${(r.bytes / 1000).toFixed(1)} kB`.padStart(10)} ${String(r.items).padStart(9)}  ${ms(r.medianMs)} (${ms(r.minMs)}–${ms(r.maxMs)}), ${r.runs} runs`);
+    console.log(
+      `${r.name.padEnd(92)} ${`${(r.bytes / 1000).toFixed(1)} kB`.padStart(10)} ${String(r.items).padStart(9)}  ${ms(r.medianMs)} (${ms(r.minMs)}–${ms(r.maxMs)}), ${r.runs} runs`,
+    );
   }
-  console.log('\nChromium (loadMesh by URL; several files as File[]): first load of a fresh page, then the median of the loads after it');
-  for (const r of results.browser) console.log(`${r.name.padEnd(92)} ${String(r.triangles).padStart(9)} tris  first ${ms(r.firstMs)}, then ${ms(r.warmMedianMs)}`);
+  console.log(
+    '\nChromium (loadMesh by URL; several files as File[]): first load of a fresh page, then the median of the loads after it',
+  );
+  for (const r of results.browser)
+    console.log(
+      `${r.name.padEnd(92)} ${String(r.triangles).padStart(9)} tris  first ${ms(r.firstMs)}, then ${ms(r.warmMedianMs)}`,
+    );
   mkdirSync(dirname(options.out), { recursive: true });
   writeFileSync(options.out, `${JSON.stringify(results, null, 2)}\n`);
   log(`wrote ${options.out}`);

@@ -34,8 +34,25 @@ function knotPly(tubular: number, radial: number, extras: boolean): ArrayBuffer 
   const knot = new TorusKnotGeometry(1, 0.35, tubular, radial);
   const p = knot.getAttribute('position');
   const faces = tubular * radial;
-  const head = ['ply', 'format binary_little_endian 1.0', `element vertex ${p.count}`, 'property float x', 'property float y', 'property float z', `element face ${faces}`, 'property list uchar int vertex_indices'];
-  if (extras) head.push('property list uchar float texcoord', 'property uchar red', 'property uchar green', 'property uchar blue', 'property uchar alpha', 'property int flags');
+  const head = [
+    'ply',
+    'format binary_little_endian 1.0',
+    `element vertex ${p.count}`,
+    'property float x',
+    'property float y',
+    'property float z',
+    `element face ${faces}`,
+    'property list uchar int vertex_indices',
+  ];
+  if (extras)
+    head.push(
+      'property list uchar float texcoord',
+      'property uchar red',
+      'property uchar green',
+      'property uchar blue',
+      'property uchar alpha',
+      'property int flags',
+    );
   head.push('end_header', '');
   const headBytes = new TextEncoder().encode(head.join('\n'));
   const faceBytes = 1 + 16 + (extras ? 1 + 32 + 4 + 4 : 0);
@@ -69,7 +86,16 @@ function knotPly(tubular: number, radial: number, extras: boolean): ArrayBuffer 
 
 /** A binary PLY point cloud of `count` points with normals (on a sphere), no faces. */
 function cloudPly(count: number): ArrayBuffer {
-  const head = new TextEncoder().encode(['ply', 'format binary_little_endian 1.0', `element vertex ${count}`, ...['x', 'y', 'z', 'nx', 'ny', 'nz'].map((n) => `property float ${n}`), 'end_header', ''].join('\n'));
+  const head = new TextEncoder().encode(
+    [
+      'ply',
+      'format binary_little_endian 1.0',
+      `element vertex ${count}`,
+      ...['x', 'y', 'z', 'nx', 'ny', 'nz'].map((n) => `property float ${n}`),
+      'end_header',
+      '',
+    ].join('\n'),
+  );
   const out = new Uint8Array(head.length + count * 24);
   out.set(head);
   const view = new DataView(out.buffer);
@@ -88,11 +114,24 @@ function cloudPly(count: number): ArrayBuffer {
 
 function summarise(name: string, bytes: number, items: number, samples: number[]): LoadRow {
   const sorted = [...samples].sort((a, b) => a - b);
-  return { name, bytes, items, runs: samples.length, medianMs: sorted[Math.floor(sorted.length / 2)] as number, minMs: sorted[0] as number, maxMs: sorted[sorted.length - 1] as number };
+  return {
+    name,
+    bytes,
+    items,
+    runs: samples.length,
+    medianMs: sorted[Math.floor(sorted.length / 2)] as number,
+    minMs: sorted[0] as number,
+    maxMs: sorted[sorted.length - 1] as number,
+  };
 }
 
 /** Times `load` (after one warm-up) `runs` times. */
-async function timeLoads(name: string, bytes: number, runs: number, load: () => Promise<{ items: number }>): Promise<LoadRow> {
+async function timeLoads(
+  name: string,
+  bytes: number,
+  runs: number,
+  load: () => Promise<{ items: number }>,
+): Promise<LoadRow> {
   const { items } = await load();
   const samples: number[] = [];
   for (let r = 0; r < runs; r++) {
@@ -103,13 +142,22 @@ async function timeLoads(name: string, bytes: number, runs: number, load: () => 
   return summarise(name, bytes, items, samples);
 }
 
-function itemsOf(geometry: { getIndex(): { count: number } | null; getAttribute(name: string): { count: number } }, points = false): number {
+function itemsOf(
+  geometry: { getIndex(): { count: number } | null; getAttribute(name: string): { count: number } },
+  points = false,
+): number {
   if (points) return geometry.getAttribute('position').count;
   const index = geometry.getIndex();
   return (index ? index.count : geometry.getAttribute('position').count) / 3;
 }
 
-async function loadRow(name: string, bytes: ArrayBuffer, runs: number, options: LoadMeshOptions = {}, make: (copy: ArrayBuffer) => MeshSource = (copy) => copy): Promise<LoadRow> {
+async function loadRow(
+  name: string,
+  bytes: ArrayBuffer,
+  runs: number,
+  options: LoadMeshOptions = {},
+  make: (copy: ArrayBuffer) => MeshSource = (copy) => copy,
+): Promise<LoadRow> {
   return timeLoads(name, bytes.byteLength, runs, async () => {
     const geometry = await loadMesh(make(bytes.slice(0)), options);
     geometry.dispose();
@@ -122,25 +170,60 @@ export async function benchLoadPathsInNode(quick: boolean, millionFile?: string)
   const runs = quick ? 3 : 15;
   const rows: LoadRow[] = [];
   rows.push(await loadRow('meshopt GLB, pirate.glb (real)', read('tests/fixtures/real/pirate.glb'), runs));
-  rows.push(await loadRow('PLY binary, texcoord per face, texturedknot.ply (real)', read('tests/fixtures/real/texturedknot.ply'), runs));
-  rows.push(await loadRow('PLY ASCII, texcoord per face, uccello200.ply (real)', read('tests/fixtures/real/uccello200.ply'), runs));
-  rows.push(await loadRow('PLY binary, VCG faces and n-gons, knot-vcg-binary.ply', read('tests/fixtures/meshes/knot-vcg-binary.ply'), runs));
-  rows.push(await loadRow('PLY ASCII, VCG faces and n-gons, knot-vcg-ascii.ply', read('tests/fixtures/meshes/knot-vcg-ascii.ply'), runs));
+  rows.push(
+    await loadRow(
+      'PLY binary, texcoord per face, texturedknot.ply (real)',
+      read('tests/fixtures/real/texturedknot.ply'),
+      runs,
+    ),
+  );
+  rows.push(
+    await loadRow(
+      'PLY ASCII, texcoord per face, uccello200.ply (real)',
+      read('tests/fixtures/real/uccello200.ply'),
+      runs,
+    ),
+  );
+  rows.push(
+    await loadRow(
+      'PLY binary, VCG faces and n-gons, knot-vcg-binary.ply',
+      read('tests/fixtures/meshes/knot-vcg-binary.ply'),
+      runs,
+    ),
+  );
+  rows.push(
+    await loadRow(
+      'PLY ASCII, VCG faces and n-gons, knot-vcg-ascii.ply',
+      read('tests/fixtures/meshes/knot-vcg-ascii.ply'),
+      runs,
+    ),
+  );
   const big = quick ? [200, 50] : [1000, 100];
   const withExtras = knotPly(big[0]!, big[1]!, true);
   const plain = knotPly(big[0]!, big[1]!, false);
   const tris = 2 * big[0]! * big[1]!;
-  rows.push(await loadRow(`PLY binary, ${tris / 1000}k triangles as quads, texcoord + RGBA + flags per face`, withExtras, runs));
+  rows.push(
+    await loadRow(`PLY binary, ${tris / 1000}k triangles as quads, texcoord + RGBA + flags per face`, withExtras, runs),
+  );
   rows.push(await loadRow(`PLY binary, the same ${tris / 1000}k triangles, index only`, plain, runs));
   rows.push(
-    await timeLoads(`three's PLYLoader.parse alone, the ${tris / 1000}k file with per-face data (a soup)`, withExtras.byteLength, runs, async () => {
-      const geometry = new PLYLoader().parse(withExtras.slice(0));
-      geometry.dispose();
-      return { items: geometry.getAttribute('position').count / 3 };
-    }),
+    await timeLoads(
+      `three's PLYLoader.parse alone, the ${tris / 1000}k file with per-face data (a soup)`,
+      withExtras.byteLength,
+      runs,
+      async () => {
+        const geometry = new PLYLoader().parse(withExtras.slice(0));
+        geometry.dispose();
+        return { items: geometry.getAttribute('position').count / 3 };
+      },
+    ),
   );
   const cloud = cloudPly(quick ? 100_000 : 1_000_000);
-  rows.push(await loadRow(`PLY point cloud, ${quick ? '100k' : '1M'} points with normals (allowPoints)`, cloud, runs, { allowPoints: true }));
+  rows.push(
+    await loadRow(`PLY point cloud, ${quick ? '100k' : '1M'} points with normals (allowPoints)`, cloud, runs, {
+      allowPoints: true,
+    }),
+  );
   rows.push(
     await timeLoads(`three's PLYLoader.parse alone, the same cloud`, cloud.byteLength, runs, async () => {
       const geometry = new PLYLoader().parse(cloud.slice(0));
@@ -150,17 +233,44 @@ export async function benchLoadPathsInNode(quick: boolean, millionFile?: string)
   );
   const gltf = read('tests/fixtures/real/Box/Box.gltf');
   const bin = read('tests/fixtures/real/Box/Box0.bin');
-  rows.push(await loadRow('several files: Box.gltf + Box0.bin (real) as File[]', gltf, runs, {}, (copy) => [new File([copy], 'Box.gltf'), new File([bin], 'Box0.bin')]));
+  rows.push(
+    await loadRow('several files: Box.gltf + Box0.bin (real) as File[]', gltf, runs, {}, (copy) => [
+      new File([copy], 'Box.gltf'),
+      new File([bin], 'Box0.bin'),
+    ]),
+  );
   const teapot = readFileSync(new URL('packages/shading-viewports/src/mesh/primitives/teapot.json', root), 'utf8');
-  const renamed = teapot.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
+  const renamed = teapot
+    .replace('"indices"', '"vertexIndices"')
+    .replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
   rows.push(await loadRow('course JSON, teapot', new TextEncoder().encode(teapot).buffer as ArrayBuffer, runs));
-  rows.push(await loadRow('course JSON, teapot with vertexIndices / vertexTextureCoordinates', new TextEncoder().encode(renamed).buffer as ArrayBuffer, runs));
+  rows.push(
+    await loadRow(
+      'course JSON, teapot with vertexIndices / vertexTextureCoordinates',
+      new TextEncoder().encode(renamed).buffer as ArrayBuffer,
+      runs,
+    ),
+  );
   if (millionFile) {
     const text = readFileSync(millionFile, 'utf8');
     const millionRuns = quick ? 2 : 5;
-    rows.push(await loadRow('course JSON, 1M triangles (byte reader)', new TextEncoder().encode(text).buffer as ArrayBuffer, millionRuns));
-    const renamedMillion = text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
-    rows.push(await loadRow('course JSON, 1M triangles, renamed keys (byte reader)', new TextEncoder().encode(renamedMillion).buffer as ArrayBuffer, millionRuns));
+    rows.push(
+      await loadRow(
+        'course JSON, 1M triangles (byte reader)',
+        new TextEncoder().encode(text).buffer as ArrayBuffer,
+        millionRuns,
+      ),
+    );
+    const renamedMillion = text
+      .replace('"indices"', '"vertexIndices"')
+      .replace('"vertexTextureCoords"', '"vertexTextureCoordinates"');
+    rows.push(
+      await loadRow(
+        'course JSON, 1M triangles, renamed keys (byte reader)',
+        new TextEncoder().encode(renamedMillion).buffer as ArrayBuffer,
+        millionRuns,
+      ),
+    );
   }
   return rows;
 }

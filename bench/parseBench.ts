@@ -69,27 +69,52 @@ async function countGeometries(run: () => Promise<void>): Promise<number> {
 const gc = (globalThis as { gc?: () => void }).gc;
 
 /** Times the three operations on the file at `path`: `rounds` samples each, `perRound` calls averaged per sample. */
-export async function benchParseFile(name: string, path: string, rounds: number, perRound: number): Promise<ParseSamples> {
+export async function benchParseFile(
+  name: string,
+  path: string,
+  rounds: number,
+  perRound: number,
+): Promise<ParseSamples> {
   const buffer = readFileSync(path);
   const text = buffer.toString('utf8');
   const bytes = buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) as ArrayBuffer;
   const probe = parseCourseMesh(JSON.parse(text));
   const index = probe.getIndex();
   const triangles = (index ? index.count : probe.getAttribute('position').count) / 3;
-  const samples: ParseSamples = { name, bytes: buffer.byteLength, triangles, jsonParse: [], parseCourseMesh: [], loadMeshBytes: [], geometriesPerLoad: 0 };
+  const samples: ParseSamples = {
+    name,
+    bytes: buffer.byteLength,
+    triangles,
+    jsonParse: [],
+    parseCourseMesh: [],
+    loadMeshBytes: [],
+    geometriesPerLoad: 0,
+  };
   // A warm-up of each, so the first round does not pay for compiling the parser.
   JSON.parse(text);
   parseCourseMesh(JSON.parse(text)).dispose();
   (await loadMesh(bytes.slice(0))).dispose();
   for (let round = 0; round < rounds; round++) {
     gc?.();
-    samples.jsonParse.push(time(() => { for (let i = 0; i < perRound; i++) JSON.parse(text); }) / perRound);
+    samples.jsonParse.push(
+      time(() => {
+        for (let i = 0; i < perRound; i++) JSON.parse(text);
+      }) / perRound,
+    );
     gc?.();
-    samples.parseCourseMesh.push(time(() => { for (let i = 0; i < perRound; i++) parseCourseMesh(JSON.parse(text)); }) / perRound);
+    samples.parseCourseMesh.push(
+      time(() => {
+        for (let i = 0; i < perRound; i++) parseCourseMesh(JSON.parse(text));
+      }) / perRound,
+    );
     gc?.();
     // loadMesh may transfer or keep the buffer, so each call gets its own copy (copied outside the timing).
     const copies = Array.from({ length: perRound }, () => bytes.slice(0));
-    samples.loadMeshBytes.push((await timeAsync(async () => { for (const copy of copies) await loadMesh(copy); })) / perRound);
+    samples.loadMeshBytes.push(
+      (await timeAsync(async () => {
+        for (const copy of copies) await loadMesh(copy);
+      })) / perRound,
+    );
   }
   samples.geometriesPerLoad = await countGeometries(() => loadMesh(bytes.slice(0)).then((g) => g.dispose()));
   return samples;

@@ -129,7 +129,9 @@ let results = {
   meta: {
     command: `node bench/run.mjs ${process.argv.slice(2).join(' ')}`.trim(),
     gitHead: gitHead(),
-    distBuilt: existsSync(join(ROOT, 'packages/shading-viewports/dist/index.js')) ? statSync(join(ROOT, 'packages/shading-viewports/dist/index.js')).mtime.toISOString() : null,
+    distBuilt: existsSync(join(ROOT, 'packages/shading-viewports/dist/index.js'))
+      ? statSync(join(ROOT, 'packages/shading-viewports/dist/index.js')).mtime.toISOString()
+      : null,
     date: new Date().toISOString(),
     quick: options.quick,
     node: process.version,
@@ -154,7 +156,8 @@ let results = {
   checks: [],
 };
 
-const log = (...parts) => console.error(`[bench ${((Date.now() - started) / 1000).toFixed(0).padStart(3)} s]`, ...parts);
+const log = (...parts) =>
+  console.error(`[bench ${((Date.now() - started) / 1000).toFixed(0).padStart(3)} s]`, ...parts);
 
 // ---------------------------------------------------------------------------------------------------------------
 // Set-up: launch options from playwright.config.ts, the pages built and served, the data files in place.
@@ -168,14 +171,16 @@ async function launchOptions() {
 }
 
 async function servePages() {
-  if (!existsSync(join(DIST, 'index.js'))) throw new Error('packages/shading-viewports/dist is missing: run `npm run build` first');
+  if (!existsSync(join(DIST, 'index.js')))
+    throw new Error('packages/shading-viewports/dist is missing: run `npm run build` first');
   if (!options['no-build'] || !existsSync(join(OUT_DIR, 'component.html'))) {
     log('building the bench pages');
     await build({ configFile: PAGES_CONFIG, logLevel: 'warn' });
   }
   mkdirSync(join(OUT_DIR, 'data'), { recursive: true });
   copyFileSync(TEAPOT, join(OUT_DIR, 'data/teapot.json'));
-  if (PLAN.parse.some((p) => p.file === MILLION_FILE)) copyFileSync(join(DATA_CACHE, MILLION_FILE), join(OUT_DIR, 'data', MILLION_FILE));
+  if (PLAN.parse.some((p) => p.file === MILLION_FILE))
+    copyFileSync(join(DATA_CACHE, MILLION_FILE), join(OUT_DIR, 'data', MILLION_FILE));
   const server = await preview({
     configFile: PAGES_CONFIG,
     logLevel: 'warn',
@@ -219,7 +224,9 @@ class BenchPage {
       this.cdp = await context.newCDPSession(this.page);
     }
     await this.page.goto(`${this.base}/${path}`);
-    await this.page.waitForFunction(() => ['bench', 'parseBench', 'handoffBench', 'wallBench'].some((name) => window[name] !== undefined));
+    await this.page.waitForFunction(() =>
+      ['bench', 'parseBench', 'handoffBench', 'wallBench'].some((name) => window[name] !== undefined),
+    );
   }
 
   evaluate(fn, arg) {
@@ -230,7 +237,11 @@ class BenchPage {
     await this.cdp.send('HeapProfiler.collectGarbage');
     await this.cdp.send('HeapProfiler.collectGarbage');
     const usage = await this.cdp.send('Runtime.getHeapUsage');
-    return { usedSize: usage.usedSize, backingStorageSize: usage.backingStorageSize ?? null, totalSize: usage.totalSize };
+    return {
+      usedSize: usage.usedSize,
+      backingStorageSize: usage.backingStorageSize ?? null,
+      totalSize: usage.totalSize,
+    };
   }
 
   async startProfile() {
@@ -252,7 +263,11 @@ class BenchPage {
   }
 }
 
-const pageFor = { component: 'component.html', baseline: 'baseline.html', componentNoPanel: 'component.html?controls=0' };
+const pageFor = {
+  component: 'component.html',
+  baseline: 'baseline.html',
+  componentNoPanel: 'component.html?controls=0',
+};
 /** The browser each page kind runs in (the panel-less component shares the component's). */
 const browserOf = { component: 'component', baseline: 'baseline', componentNoPanel: 'component' };
 
@@ -299,7 +314,8 @@ async function measureSize(pages, size) {
           jsHeapUsed: heapAfter.usedSize,
           jsHeapUsedByMount: heapAfter.usedSize - heapBefore.usedSize,
           backingStore: heapAfter.backingStorageSize,
-          backingStoreByMount: heapAfter.backingStorageSize === null ? null : heapAfter.backingStorageSize - heapBefore.backingStorageSize,
+          backingStoreByMount:
+            heapAfter.backingStorageSize === null ? null : heapAfter.backingStorageSize - heapBefore.backingStorageSize,
           gpuBufferBytes: counters.webgl.bufferBytesLive,
           gpuBufferBytesUploaded: counters.webgl.bufferBytesUploaded,
           contexts: counters.webgl.contexts,
@@ -312,8 +328,12 @@ async function measureSize(pages, size) {
     component: last.component.counters.geometries,
     baseline: last.baseline.counters.geometries,
     canvases: { component: last.component.mount.canvases, baseline: last.baseline.mount.canvases },
-    contextAttributes: { component: last.component.mount.contextAttributes, baseline: last.baseline.mount.contextAttributes },
-    sameContextAttributes: JSON.stringify(last.component.mount.contextAttributes) === JSON.stringify(last.baseline.mount.contextAttributes),
+    contextAttributes: {
+      component: last.component.mount.contextAttributes,
+      baseline: last.baseline.mount.contextAttributes,
+    },
+    sameContextAttributes:
+      JSON.stringify(last.component.mount.contextAttributes) === JSON.stringify(last.baseline.mount.contextAttributes),
   };
 
   // Frames: both pages are mounted with the same mesh and turned the same number of steps, so their pixels agree.
@@ -331,24 +351,34 @@ async function measureSize(pages, size) {
     if (JSON.stringify(pair.component.pixels) !== JSON.stringify(pair.baseline.pixels)) pixelMismatches++;
   }
   const draws = {};
-  for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  for (const kind of ['component', 'baseline'])
+    draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
   // Both pages must send the GPU the same drawing calls per frame (every WebGL2 method counted over two more frames):
   // all but the read-back (readPixels of WebGL canvases on the baseline, getImageData of 2D canvases on the component)
   // and the program and vertex-array switches of the component's one context, whose three views draw one geometry
   // with three programs where the baseline's three contexts keep one each bound.
   const census = {};
-  for (const kind of ['component', 'baseline']) census[kind] = await pages[kind].evaluate(() => window.bench.glCensus(2));
+  for (const kind of ['component', 'baseline'])
+    census[kind] = await pages[kind].evaluate(() => window.bench.glCensus(2));
   const ms = (kind) => frames[kind].map((f) => f.ms);
   results.frames[key] = {
     ...compare(ms('component'), ms('baseline'), TARGETS.frameRatio),
-    waitForFrameMs: { component: summary(frames.component.map((f) => f.waitMs)), baseline: summary(frames.baseline.map((f) => f.waitMs)) },
-    readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
+    waitForFrameMs: {
+      component: summary(frames.component.map((f) => f.waitMs)),
+      baseline: summary(frames.baseline.map((f) => f.waitMs)),
+    },
+    readBackMs: {
+      component: summary(frames.component.map((f) => f.readMs)),
+      baseline: summary(frames.baseline.map((f) => f.readMs)),
+    },
     drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
     pixelMismatches,
     glCallsPer2Frames: census,
     sameGlCalls: JSON.stringify(drawingCalls(census.component)) === JSON.stringify(drawingCalls(census.baseline)),
   };
-  log(`${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`);
+  log(
+    `${key} triangles: frame median ${results.frames[key].component.median.toFixed(1)} vs ${results.frames[key].baseline.median.toFixed(1)} ms`,
+  );
   await measurePropFrames(pages, size);
 }
 
@@ -374,17 +404,26 @@ async function measurePropFrames(pages, size) {
     if (JSON.stringify(pair.component.pixels) !== JSON.stringify(pair.baseline.pixels)) pixelMismatches++;
   }
   const draws = {};
-  for (const kind of ['component', 'baseline']) draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
+  for (const kind of ['component', 'baseline'])
+    draws[kind] = (await pages[kind].evaluate(() => window.bench.counters())).webgl.draws;
   const ms = (kind) => frames[kind].map((f) => f.ms);
   results.propFrames[key] = {
     prop: 'light',
     ...compare(ms('component'), ms('baseline'), TARGETS.propFrameRatio),
-    waitForFrameMs: { component: summary(frames.component.map((f) => f.waitMs)), baseline: summary(frames.baseline.map((f) => f.waitMs)) },
-    readBackMs: { component: summary(frames.component.map((f) => f.readMs)), baseline: summary(frames.baseline.map((f) => f.readMs)) },
+    waitForFrameMs: {
+      component: summary(frames.component.map((f) => f.waitMs)),
+      baseline: summary(frames.baseline.map((f) => f.waitMs)),
+    },
+    readBackMs: {
+      component: summary(frames.component.map((f) => f.readMs)),
+      baseline: summary(frames.baseline.map((f) => f.readMs)),
+    },
     drawsPerFrame: { component: draws.component / size.frames, baseline: draws.baseline / size.frames },
     pixelMismatches,
   };
-  log(`${key} triangles: prop-change redraw median ${results.propFrames[key].component.median.toFixed(1)} vs ${results.propFrames[key].baseline.median.toFixed(1)} ms`);
+  log(
+    `${key} triangles: prop-change redraw median ${results.propFrames[key].component.median.toFixed(1)} vs ${results.propFrames[key].baseline.median.toFixed(1)} ms`,
+  );
 }
 
 /** Ratio of medians (the figure with the target), and the median of pairwise ratios (robust to slow drift). */
@@ -393,7 +432,15 @@ function compare(component, baseline, target) {
   const b = summary(baseline);
   const ratio = c.median / b.median;
   const pairs = component.slice(0, baseline.length).map((v, i) => v / baseline[i]);
-  return { component: c, baseline: b, ratio, pairedRatio: summary(pairs), target, pass: ratio <= target, samples: { component, baseline } };
+  return {
+    component: c,
+    baseline: b,
+    ratio,
+    pairedRatio: summary(pairs),
+    target,
+    pass: ratio <= target,
+    samples: { component, baseline },
+  };
 }
 
 /**
@@ -422,7 +469,10 @@ async function measureHandoff(page) {
       samples: { own: s.own, shared: s.shared, handoff: s.handoff },
     };
   });
-  for (const h of results.handoff) log(`hand-off ${h.size} px: ${h.handoff.median.toFixed(1)} vs ${h.shared.median.toFixed(1)} ms (own canvas ${h.own.median.toFixed(1)})`);
+  for (const h of results.handoff)
+    log(
+      `hand-off ${h.size} px: ${h.handoff.median.toFixed(1)} vs ${h.shared.median.toFixed(1)} ms (own canvas ${h.own.median.toFixed(1)})`,
+    );
 }
 
 /**
@@ -448,7 +498,9 @@ async function measureFigureHandoff(page) {
       pixelMismatches: s.pixelMismatches,
       samples: s.samples,
     });
-    log(`figure hand-off ${s.triangles} triangles, ${s.size} px: own ${own.median.toFixed(1)}, copy ${copy.median.toFixed(1)}, transfer ${transfer.median.toFixed(1)} ms`);
+    log(
+      `figure hand-off ${s.triangles} triangles, ${s.size} px: own ${own.median.toFixed(1)}, copy ${copy.median.toFixed(1)}, transfer ${transfer.median.toFixed(1)} ms`,
+    );
   }
 }
 
@@ -465,7 +517,9 @@ async function measureWall(browser, base) {
     await page.evaluate((n) => window.wallBench.makeMesh(n), options.triangles);
     const run = await page.evaluate((o) => window.wallBench.run(o), options);
     runs.push(run);
-    log(`wall: ${run.viewportsDrawn} of ${run.viewports} viewports drawn, ${run.instancesReady} of ${run.instances} figures ready (${run.stopped} after ${run.elapsedMs.toFixed(0)} ms), ${run.contextsCreated} contexts`);
+    log(
+      `wall: ${run.viewportsDrawn} of ${run.viewports} viewports drawn, ${run.instancesReady} of ${run.instances} figures ready (${run.stopped} after ${run.elapsedMs.toFixed(0)} ms), ${run.contextsCreated} contexts`,
+    );
     await page.page.context().close();
   }
   const last = runs[runs.length - 1];
@@ -492,8 +546,16 @@ async function measureWall(browser, base) {
 }
 
 async function measureIdle(pages) {
-  const [component, baseline] = await Promise.all(['component', 'baseline'].map((kind) => pages[kind].evaluate((ms) => window.bench.idle(ms), PLAN.idleMs)));
-  results.idle = { ms: PLAN.idleMs, component, baseline, target: TARGETS.idleDraws, pass: component <= TARGETS.idleDraws };
+  const [component, baseline] = await Promise.all(
+    ['component', 'baseline'].map((kind) => pages[kind].evaluate((ms) => window.bench.idle(ms), PLAN.idleMs)),
+  );
+  results.idle = {
+    ms: PLAN.idleMs,
+    component,
+    baseline,
+    target: TARGETS.idleDraws,
+    pass: component <= TARGETS.idleDraws,
+  };
 }
 
 /** The light-x slider drag, on the profiling page (React's profiling build, so <Profiler onRender> runs). */
@@ -503,7 +565,9 @@ async function measureDrag(pages) {
   await page.evaluate(() => window.bench.makeMesh(10_000));
   await page.evaluate(() => window.bench.mount());
   // The panel mounts once the first picture is on screen.
-  await page.page.waitForFunction(() => [...document.querySelectorAll('label')].some((l) => l.textContent?.trim() === 'light x'));
+  await page.page.waitForFunction(() =>
+    [...document.querySelectorAll('label')].some((l) => l.textContent?.trim() === 'light x'),
+  );
   const slider = await page.evaluate(() => {
     const label = [...document.querySelectorAll('label')].find((l) => l.textContent?.trim() === 'light x');
     const input = label && document.getElementById(label.htmlFor);
@@ -541,7 +605,9 @@ async function measureDrag(pages) {
     await mouse.up();
     // Let any frame still asked for land, then a little more: extra frames would show up here.
     await page.evaluate(() => new Promise((done) => setTimeout(done, 200)));
-    await page.page.waitForFunction(() => document.querySelector('[data-shading-viewports]')?.getAttribute('data-ready') === 'true');
+    await page.page.waitForFunction(
+      () => document.querySelector('[data-shading-viewports]')?.getAttribute('data-ready') === 'true',
+    );
     await page.evaluate(() => new Promise((done) => setTimeout(done, 500)));
     const wallMs = Date.now() - t0;
     const counters = await page.evaluate(() => window.bench.counters());
@@ -585,7 +651,10 @@ async function measureParseInBrowser(page) {
   for (const worker of [true, false]) {
     await page.open(worker ? 'parse.html' : 'parse.html?worker=0');
     for (const item of PLAN.parse) {
-      const s = await page.evaluate(([url, rounds, perRound]) => window.parseBench.run(url, rounds, perRound), [`/data/${item.file}`, item.rounds, item.perRound]);
+      const s = await page.evaluate(
+        ([url, rounds, perRound]) => window.parseBench.run(url, rounds, perRound),
+        [`/data/${item.file}`, item.rounds, item.perRound],
+      );
       const j = summary(s.jsonParse);
       const l = summary(s.loadMeshBytes);
       const name = worker ? item.name : `${item.name}, Worker unavailable`;
@@ -625,7 +694,9 @@ async function measureParseInNode(parseModule) {
       pass: p.median / j.median <= TARGETS.parseRatio && l.median / j.median <= TARGETS.parseRatio,
       geometriesPerLoad: s.geometriesPerLoad,
     });
-    log(`node parse ${item.name}: parseCourseMesh ${p.median.toFixed(1)} / loadMesh ${l.median.toFixed(1)} vs JSON.parse ${j.median.toFixed(1)} ms`);
+    log(
+      `node parse ${item.name}: parseCourseMesh ${p.median.toFixed(1)} / loadMesh ${l.median.toFixed(1)} vs JSON.parse ${j.median.toFixed(1)} ms`,
+    );
   }
 }
 
@@ -681,35 +752,137 @@ function check(name, value, target, pass) {
 
 function report() {
   const rows = [];
-  const row = (metric, component, baseline, ratio, target, pass) => rows.push([metric, component, baseline, ratio, target, pass === undefined ? '' : pass ? 'pass' : 'FAIL']);
+  const row = (metric, component, baseline, ratio, target, pass) =>
+    rows.push([metric, component, baseline, ratio, target, pass === undefined ? '' : pass ? 'pass' : 'FAIL']);
   for (const [n, f] of Object.entries(results.frames)) {
-    row(`frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
-    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
+    row(
+      `frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`,
+      spread(f.component),
+      spread(f.baseline),
+      fmt(f.ratio, 3),
+      `≤ ${f.target}`,
+      f.pass,
+    );
+    row(
+      `  paired ratios min/med/max; ratio of minima`,
+      `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`,
+      '',
+      fmt(f.component.min / f.baseline.min, 3),
+      '',
+      undefined,
+    );
     check(`frame time ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
-    row(`  of which wait for rAF (median)`, fmt(f.waitForFrameMs.component.median), fmt(f.waitForFrameMs.baseline.median), '', '', undefined);
-    row(`  of which read-back/GPU (median)`, fmt(f.readBackMs.component.median), fmt(f.readBackMs.baseline.median), '', '', undefined);
-    row(`  draws per frame; pixel mismatches`, `${fmt(f.drawsPerFrame.component, 2)}`, `${fmt(f.drawsPerFrame.baseline, 2)}`, `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+    row(
+      `  of which wait for rAF (median)`,
+      fmt(f.waitForFrameMs.component.median),
+      fmt(f.waitForFrameMs.baseline.median),
+      '',
+      '',
+      undefined,
+    );
+    row(
+      `  of which read-back/GPU (median)`,
+      fmt(f.readBackMs.component.median),
+      fmt(f.readBackMs.baseline.median),
+      '',
+      '',
+      undefined,
+    );
+    row(
+      `  draws per frame; pixel mismatches`,
+      `${fmt(f.drawsPerFrame.component, 2)}`,
+      `${fmt(f.drawsPerFrame.baseline, 2)}`,
+      `${f.pixelMismatches} of ${f.component.n}`,
+      '3; 0',
+      f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0,
+    );
     if (f.glCallsPer2Frames) {
-      const calls = (c) => Object.entries(c).map(([k, v]) => `${k} ${v}`).join(', ');
-      row(`  WebGL calls in 2 frames (drawing calls the same on both pages: ${f.sameGlCalls})`, calls(f.glCallsPer2Frames.component), f.sameGlCalls ? 'same' : calls(f.glCallsPer2Frames.baseline), '', 'same', f.sameGlCalls);
+      const calls = (c) =>
+        Object.entries(c)
+          .map(([k, v]) => `${k} ${v}`)
+          .join(', ');
+      row(
+        `  WebGL calls in 2 frames (drawing calls the same on both pages: ${f.sameGlCalls})`,
+        calls(f.glCallsPer2Frames.component),
+        f.sameGlCalls ? 'same' : calls(f.glCallsPer2Frames.baseline),
+        '',
+        'same',
+        f.sameGlCalls,
+      );
       check(`same WebGL calls per frame ${label(n)}`, f.sameGlCalls, 'true', f.sameGlCalls);
     }
   }
   for (const [n, f] of Object.entries(results.propFrames ?? {})) {
-    row(`redraw after a prop change (${f.prop}) ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
-    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
-    row(`  of which wait for rAF (median); read-back/GPU (median)`, `${fmt(f.waitForFrameMs.component.median)}; ${fmt(f.readBackMs.component.median)}`, `${fmt(f.waitForFrameMs.baseline.median)}; ${fmt(f.readBackMs.baseline.median)}`, '', '', undefined);
-    row(`  draws per redraw; pixel mismatches`, fmt(f.drawsPerFrame.component, 2), fmt(f.drawsPerFrame.baseline, 2), `${f.pixelMismatches} of ${f.component.n}`, '3; 0', f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0);
+    row(
+      `redraw after a prop change (${f.prop}) ${label(n)} ms (min/med/p95/max, n=${f.component.n})`,
+      spread(f.component),
+      spread(f.baseline),
+      fmt(f.ratio, 3),
+      `≤ ${f.target}`,
+      f.pass,
+    );
+    row(
+      `  paired ratios min/med/max; ratio of minima`,
+      `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`,
+      '',
+      fmt(f.component.min / f.baseline.min, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  of which wait for rAF (median); read-back/GPU (median)`,
+      `${fmt(f.waitForFrameMs.component.median)}; ${fmt(f.readBackMs.component.median)}`,
+      `${fmt(f.waitForFrameMs.baseline.median)}; ${fmt(f.readBackMs.baseline.median)}`,
+      '',
+      '',
+      undefined,
+    );
+    row(
+      `  draws per redraw; pixel mismatches`,
+      fmt(f.drawsPerFrame.component, 2),
+      fmt(f.drawsPerFrame.baseline, 2),
+      `${f.pixelMismatches} of ${f.component.n}`,
+      '3; 0',
+      f.drawsPerFrame.component <= 3 && f.pixelMismatches === 0,
+    );
     check(`prop-change redraw ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
   }
   for (const [n, f] of Object.entries(results.firstFrame)) {
-    row(`first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`, spread(f.component), spread(f.baseline), fmt(f.ratio, 3), `≤ ${f.target}`, f.pass);
-    row(`  component with controls={false} (no panel)`, spread(f.componentNoPanel), '', fmt(f.componentNoPanel.median / f.baseline.median, 3), '', undefined);
-    row(`  paired ratios min/med/max; ratio of minima`, `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`, '', fmt(f.component.min / f.baseline.min, 3), '', undefined);
+    row(
+      `first frame ${label(n)} ms (min/med/p95/max, n=${f.component.n})`,
+      spread(f.component),
+      spread(f.baseline),
+      fmt(f.ratio, 3),
+      `≤ ${f.target}`,
+      f.pass,
+    );
+    row(
+      `  component with controls={false} (no panel)`,
+      spread(f.componentNoPanel),
+      '',
+      fmt(f.componentNoPanel.median / f.baseline.median, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  paired ratios min/med/max; ratio of minima`,
+      `${fmt(f.pairedRatio.min, 2)} / ${fmt(f.pairedRatio.median, 3)} / ${fmt(f.pairedRatio.max, 2)}`,
+      '',
+      fmt(f.component.min / f.baseline.min, 3),
+      '',
+      undefined,
+    );
     check(`first frame ratio ${label(n)}`, f.ratio, `≤ ${f.target}`, f.pass);
   }
   if (results.idle) {
-    row(`idle draws in ${results.idle.ms / 1000} s`, String(results.idle.component), String(results.idle.baseline), '', `${results.idle.target}`, results.idle.pass);
+    row(
+      `idle draws in ${results.idle.ms / 1000} s`,
+      String(results.idle.component),
+      String(results.idle.baseline),
+      '',
+      `${results.idle.target}`,
+      results.idle.pass,
+    );
     check('idle draws', results.idle.component, `${results.idle.target}`, results.idle.pass);
   }
   if (results.drag) {
@@ -717,78 +890,298 @@ function report() {
       const what = d.paced ? 'paced (waits for each frame)' : 'fast (no waiting)';
       const passCommits = d.componentTreeCommits <= TARGETS.dragCommits;
       const passDraws = d.drawsPerStep <= TARGETS.dragDrawsPerStep;
-      row(`drag ${d.steps} steps ${what}: component-tree commits`, String(d.componentTreeCommits), '', '', `${TARGETS.dragCommits}`, passCommits);
-      row(`  Profiler onRender calls / panel-only commits / r3f commits`, `${d.profilerCommits} / ${d.panelOnlyCommits} / ${d.canvasRendererCommits}`, '', '', '', undefined);
-      row(`  draws (per step); stalled steps`, `${d.draws} (${fmt(d.drawsPerStep, 2)}); ${d.stalledSteps}`, '', '', `≤ ${TARGETS.dragDrawsPerStep}/step`, passDraws);
-      check(`drag ${d.paced ? 'paced' : 'fast'} component-tree commits`, d.componentTreeCommits, `${TARGETS.dragCommits}`, passCommits);
-      check(`drag ${d.paced ? 'paced' : 'fast'} draws per step`, d.drawsPerStep, `≤ ${TARGETS.dragDrawsPerStep}`, passDraws);
+      row(
+        `drag ${d.steps} steps ${what}: component-tree commits`,
+        String(d.componentTreeCommits),
+        '',
+        '',
+        `${TARGETS.dragCommits}`,
+        passCommits,
+      );
+      row(
+        `  Profiler onRender calls / panel-only commits / r3f commits`,
+        `${d.profilerCommits} / ${d.panelOnlyCommits} / ${d.canvasRendererCommits}`,
+        '',
+        '',
+        '',
+        undefined,
+      );
+      row(
+        `  draws (per step); stalled steps`,
+        `${d.draws} (${fmt(d.drawsPerStep, 2)}); ${d.stalledSteps}`,
+        '',
+        '',
+        `≤ ${TARGETS.dragDrawsPerStep}/step`,
+        passDraws,
+      );
+      check(
+        `drag ${d.paced ? 'paced' : 'fast'} component-tree commits`,
+        d.componentTreeCommits,
+        `${TARGETS.dragCommits}`,
+        passCommits,
+      );
+      check(
+        `drag ${d.paced ? 'paced' : 'fast'} draws per step`,
+        d.drawsPerStep,
+        `≤ ${TARGETS.dragDrawsPerStep}`,
+        passDraws,
+      );
     }
   }
   for (const h of results.handoff ?? []) {
-    row(`hand-off ${h.size}×${h.size} px (in a ${h.sharedSize}² shared canvas): render+drawImage+read-back vs render+read-back ms`, spread(h.handoff), spread(h.shared), fmt(h.ratio, 3), '', undefined);
-    row(`  per viewport: hand-off cost (difference of medians); vs a WebGL canvas of its own`, `${fmt(h.costPerViewportMs, 2)} ms`, spread(h.own), fmt(h.ratioToOwnCanvas, 3), '', undefined);
-    row(`  pixel mismatches between the three variants`, `${h.pixelMismatches} of ${h.handoff.n}`, '', '', '0', h.pixelMismatches === 0);
+    row(
+      `hand-off ${h.size}×${h.size} px (in a ${h.sharedSize}² shared canvas): render+drawImage+read-back vs render+read-back ms`,
+      spread(h.handoff),
+      spread(h.shared),
+      fmt(h.ratio, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  per viewport: hand-off cost (difference of medians); vs a WebGL canvas of its own`,
+      `${fmt(h.costPerViewportMs, 2)} ms`,
+      spread(h.own),
+      fmt(h.ratioToOwnCanvas, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  pixel mismatches between the three variants`,
+      `${h.pixelMismatches} of ${h.handoff.n}`,
+      '',
+      '',
+      '0',
+      h.pixelMismatches === 0,
+    );
   }
   for (const f of results.figureHandoff ?? []) {
-    row(`figure hand-off ${f.triangles / 1000}k, 3 views of ${f.size} px: one context copying (drawImage) vs a WebGL canvas per view ms`, spread(f.copy), spread(f.own), fmt(f.copyRatio, 3), '', undefined);
-    row(`  one OffscreenCanvas transferring its frames (transferToImageBitmap) vs a WebGL canvas per view`, spread(f.transfer), spread(f.own), fmt(f.transferRatio, 3), '', undefined);
-    row(`  blocks whose last pixels differed between the variants`, String(f.pixelMismatches), '', '', '0', f.pixelMismatches === 0);
+    row(
+      `figure hand-off ${f.triangles / 1000}k, 3 views of ${f.size} px: one context copying (drawImage) vs a WebGL canvas per view ms`,
+      spread(f.copy),
+      spread(f.own),
+      fmt(f.copyRatio, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  one OffscreenCanvas transferring its frames (transferToImageBitmap) vs a WebGL canvas per view`,
+      spread(f.transfer),
+      spread(f.own),
+      fmt(f.transferRatio, 3),
+      '',
+      undefined,
+    );
+    row(
+      `  blocks whose last pixels differed between the variants`,
+      String(f.pixelMismatches),
+      '',
+      '',
+      '0',
+      f.pixelMismatches === 0,
+    );
   }
   if (results.wall) {
     const w = results.wall;
-    const runs = w.runs.map((r) => (r.allReadyMs === null ? `${r.viewportsDrawn} of ${r.viewports} drawn, ${r.instancesReady} ready (${r.stopped} at ${fmt(r.elapsedMs / 1000)} s)` : `${fmt(r.allReadyMs, 0)}`)).join('; ');
-    row(`wall: ${w.instances} figures, ${w.window.width}×${w.window.height}, ${label(w.triangles)}: mount to all ${w.expectedViewports} viewports ready and shaded ms`, w.allReadyMs ? spread(w.allReadyMs) : 'not all drawn', '', '', `${w.expectedViewports} of ${w.expectedViewports}`, w.passDrawn);
+    const runs = w.runs
+      .map((r) =>
+        r.allReadyMs === null
+          ? `${r.viewportsDrawn} of ${r.viewports} drawn, ${r.instancesReady} ready (${r.stopped} at ${fmt(r.elapsedMs / 1000)} s)`
+          : `${fmt(r.allReadyMs, 0)}`,
+      )
+      .join('; ');
+    row(
+      `wall: ${w.instances} figures, ${w.window.width}×${w.window.height}, ${label(w.triangles)}: mount to all ${w.expectedViewports} viewports ready and shaded ms`,
+      w.allReadyMs ? spread(w.allReadyMs) : 'not all drawn',
+      '',
+      '',
+      `${w.expectedViewports} of ${w.expectedViewports}`,
+      w.passDrawn,
+    );
     row(`  each run`, runs, '', '', '', undefined);
-    row(`  WebGL contexts created (lost); viewport CSS px (canvas px)`, `${w.contextsCreated} (${w.contextsLost}); ${fmt(w.runs[0].viewportCssWidth)} (${w.runs[0].canvasWidth})`, '', '', '', undefined);
-    row(`  GPU buffer bytes live vs one copy of the mesh per figure`, MB(w.gpuBufferBytesLive), `${w.instances} × ${MB(w.meshBytes)}`, fmt(w.bufferRatio, 3), `≤ ${w.targets.bufferRatio}`, w.passBuffers);
+    row(
+      `  WebGL contexts created (lost); viewport CSS px (canvas px)`,
+      `${w.contextsCreated} (${w.contextsLost}); ${fmt(w.runs[0].viewportCssWidth)} (${w.runs[0].canvasWidth})`,
+      '',
+      '',
+      '',
+      undefined,
+    );
+    row(
+      `  GPU buffer bytes live vs one copy of the mesh per figure`,
+      MB(w.gpuBufferBytesLive),
+      `${w.instances} × ${MB(w.meshBytes)}`,
+      fmt(w.bufferRatio, 3),
+      `≤ ${w.targets.bufferRatio}`,
+      w.passBuffers,
+    );
     check('wall viewports drawn', w.viewportsDrawn, `${w.expectedViewports}`, w.passDrawn);
     check('wall GPU buffer ratio', w.bufferRatio, `≤ ${w.targets.bufferRatio}`, w.passBuffers);
   }
   for (const p of results.parse.node) {
     row(`parse (Node) ${p.name}: JSON.parse ms`, '', spread(p.jsonParse), '', '', undefined);
-    row(`  parseCourseMesh(JSON.parse) ms`, spread(p.parseCourseMesh), '', fmt(p.ratioParseCourseMesh, 3), `≤ ${p.target}`, p.ratioParseCourseMesh <= p.target);
-    row(`  loadMesh(bytes) ms; geometries per load`, `${spread(p.loadMeshBytes)}; ${p.geometriesPerLoad}`, '', fmt(p.ratioLoadMesh, 3), `≤ ${p.target}; 1`, p.ratioLoadMesh <= p.target && p.geometriesPerLoad === 1);
-    check(`parse Node ${p.name} parseCourseMesh ratio`, p.ratioParseCourseMesh, `≤ ${p.target}`, p.ratioParseCourseMesh <= p.target);
+    row(
+      `  parseCourseMesh(JSON.parse) ms`,
+      spread(p.parseCourseMesh),
+      '',
+      fmt(p.ratioParseCourseMesh, 3),
+      `≤ ${p.target}`,
+      p.ratioParseCourseMesh <= p.target,
+    );
+    row(
+      `  loadMesh(bytes) ms; geometries per load`,
+      `${spread(p.loadMeshBytes)}; ${p.geometriesPerLoad}`,
+      '',
+      fmt(p.ratioLoadMesh, 3),
+      `≤ ${p.target}; 1`,
+      p.ratioLoadMesh <= p.target && p.geometriesPerLoad === 1,
+    );
+    check(
+      `parse Node ${p.name} parseCourseMesh ratio`,
+      p.ratioParseCourseMesh,
+      `≤ ${p.target}`,
+      p.ratioParseCourseMesh <= p.target,
+    );
     check(`parse Node ${p.name} loadMesh ratio`, p.ratioLoadMesh, `≤ ${p.target}`, p.ratioLoadMesh <= p.target);
   }
   for (const p of results.parse.browser) {
-    row(`parse (browser) ${p.name}: loadMesh(bytes) vs JSON.parse ms`, spread(p.loadMeshBytes), spread(p.jsonParse), fmt(p.ratio, 3), `≤ ${p.target}`, p.pass);
+    row(
+      `parse (browser) ${p.name}: loadMesh(bytes) vs JSON.parse ms`,
+      spread(p.loadMeshBytes),
+      spread(p.jsonParse),
+      fmt(p.ratio, 3),
+      `≤ ${p.target}`,
+      p.pass,
+    );
     if (p.worker !== false) check(`parse browser ${p.name} loadMesh ratio`, p.ratio, `≤ ${p.target}`, p.pass);
   }
   for (const [n, g] of Object.entries(results.geometries)) {
     const pass = g.component.rendered === TARGETS.geometriesPerMesh;
-    row(`context attributes equal (antialias ${g.contextAttributes.component?.antialias}, alpha ${g.contextAttributes.component?.alpha})`, String(g.sameContextAttributes), '', '', 'true', g.sameContextAttributes);
+    row(
+      `context attributes equal (antialias ${g.contextAttributes.component?.antialias}, alpha ${g.contextAttributes.component?.alpha})`,
+      String(g.sameContextAttributes),
+      '',
+      '',
+      'true',
+      g.sameContextAttributes,
+    );
     check(`same context attributes ${label(n)}`, g.sameContextAttributes, 'true', g.sameContextAttributes);
-    row(`CPU geometries ${label(n)}: drawn by the 3 canvases (created)`, `${g.component.rendered} (${g.component.createdLarge} large)`, `${g.baseline.rendered} (${g.baseline.createdLarge} large)`, '', '1', pass);
+    row(
+      `CPU geometries ${label(n)}: drawn by the 3 canvases (created)`,
+      `${g.component.rendered} (${g.component.createdLarge} large)`,
+      `${g.baseline.rendered} (${g.baseline.createdLarge} large)`,
+      '',
+      '1',
+      pass,
+    );
     check(`geometries drawn ${label(n)}`, g.component.rendered, '1', pass);
   }
   for (const [n, m] of Object.entries(results.memory)) {
     const c = m.component;
     const b = m.baseline;
-    row(`memory ${label(n)}: JS heap after mount (added by mount)`, `${MB(c.jsHeapUsed)} (${MB(c.jsHeapUsedByMount)})`, `${MB(b.jsHeapUsed)} (${MB(b.jsHeapUsedByMount)})`, fmt(c.jsHeapUsed / b.jsHeapUsed, 2), '', undefined);
-    row(`  array buffers (added by mount)`, `${MB(c.backingStore)} (${MB(c.backingStoreByMount)})`, `${MB(b.backingStore)} (${MB(b.backingStoreByMount)})`, c.backingStore && b.backingStore ? fmt(c.backingStore / b.backingStore, 2) : '', '', undefined);
-    row(`  GPU buffer bytes (live, 3 contexts)`, MB(c.gpuBufferBytes), MB(b.gpuBufferBytes), fmt(c.gpuBufferBytes / b.gpuBufferBytes, 3), '', undefined);
+    row(
+      `memory ${label(n)}: JS heap after mount (added by mount)`,
+      `${MB(c.jsHeapUsed)} (${MB(c.jsHeapUsedByMount)})`,
+      `${MB(b.jsHeapUsed)} (${MB(b.jsHeapUsedByMount)})`,
+      fmt(c.jsHeapUsed / b.jsHeapUsed, 2),
+      '',
+      undefined,
+    );
+    row(
+      `  array buffers (added by mount)`,
+      `${MB(c.backingStore)} (${MB(c.backingStoreByMount)})`,
+      `${MB(b.backingStore)} (${MB(b.backingStoreByMount)})`,
+      c.backingStore && b.backingStore ? fmt(c.backingStore / b.backingStore, 2) : '',
+      '',
+      undefined,
+    );
+    row(
+      `  GPU buffer bytes (live, 3 contexts)`,
+      MB(c.gpuBufferBytes),
+      MB(b.gpuBufferBytes),
+      fmt(c.gpuBufferBytes / b.gpuBufferBytes, 3),
+      '',
+      undefined,
+    );
   }
   if (results.size) {
     const s = results.size;
     const upFront = s.upFrontGzip ?? s.packageGzip;
-    row(`size: gzip the main entry loads up front (entry + static imports; peers excluded)`, kB(upFront), '', '', `≤ ${kB(s.budgets.package)}`, upFront <= s.budgets.package);
+    row(
+      `size: gzip the main entry loads up front (entry + static imports; peers excluded)`,
+      kB(upFront),
+      '',
+      '',
+      `≤ ${kB(s.budgets.package)}`,
+      upFront <= s.budgets.package,
+    );
     if (s.firstMeshGzip) {
-      row(`  with what the first picture of a BufferGeometry needs`, kB(s.firstMeshGzip.geometry), '', '', '', undefined);
-      row(`  with what the first picture of mesh="teapot" needs (its data excluded)`, kB(s.firstMeshGzip.teapot), '', '', '', undefined);
+      row(
+        `  with what the first picture of a BufferGeometry needs`,
+        kB(s.firstMeshGzip.geometry),
+        '',
+        '',
+        '',
+        undefined,
+      );
+      row(
+        `  with what the first picture of mesh="teapot" needs (its data excluded)`,
+        kB(s.firstMeshGzip.teapot),
+        '',
+        '',
+        '',
+        undefined,
+      );
     }
-    row(`  everything the entry can load (every format, worker, export; teapot data excluded)`, kB(s.packageGzip), '', '', '', undefined);
-    for (const f of s.files) row(`  ${f.file}${f.loaded ? ` (${f.loaded})` : ''}${f.counted ? '' : ` (not counted: ${f.note})`}`, kB(f.gzip), '', '', '', undefined);
-    for (const o of s.others ?? []) row(`  other entry ${o.subpath} (${o.file}, with its chunks; not in the budget)`, kB(o.gzip), '', '', '', undefined);
-    row(`size: standalone element bundle gzip`, s.standaloneGzip === null ? 'not built yet' : kB(s.standaloneGzip), '', '', `≤ ${kB(s.budgets.standalone)}`, s.standaloneGzip === null ? undefined : s.standaloneGzip <= s.budgets.standalone);
+    row(
+      `  everything the entry can load (every format, worker, export; teapot data excluded)`,
+      kB(s.packageGzip),
+      '',
+      '',
+      '',
+      undefined,
+    );
+    for (const f of s.files)
+      row(
+        `  ${f.file}${f.loaded ? ` (${f.loaded})` : ''}${f.counted ? '' : ` (not counted: ${f.note})`}`,
+        kB(f.gzip),
+        '',
+        '',
+        '',
+        undefined,
+      );
+    for (const o of s.others ?? [])
+      row(
+        `  other entry ${o.subpath} (${o.file}, with its chunks; not in the budget)`,
+        kB(o.gzip),
+        '',
+        '',
+        '',
+        undefined,
+      );
+    row(
+      `size: standalone element bundle gzip`,
+      s.standaloneGzip === null ? 'not built yet' : kB(s.standaloneGzip),
+      '',
+      '',
+      `≤ ${kB(s.budgets.standalone)}`,
+      s.standaloneGzip === null ? undefined : s.standaloneGzip <= s.budgets.standalone,
+    );
     check('size dist gzip up front', upFront, `≤ ${s.budgets.package}`, upFront <= s.budgets.package);
-    if (s.standaloneGzip !== null) check('size standalone gzip', s.standaloneGzip, `≤ ${s.budgets.standalone}`, s.standaloneGzip <= s.budgets.standalone);
+    if (s.standaloneGzip !== null)
+      check(
+        'size standalone gzip',
+        s.standaloneGzip,
+        `≤ ${s.budgets.standalone}`,
+        s.standaloneGzip <= s.budgets.standalone,
+      );
   }
   const header = ['metric', 'component', 'baseline', 'ratio', 'target', ''];
   const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => String(r[i]).length)));
   const line = (r) => r.map((c, i) => String(c).padEnd(widths[i])).join(' | ');
   console.log(`\n${results.meta.command} — ${results.meta.renderer}`);
-  console.log(`load average ${results.meta.loadAverageStart.join(' ')} → ${results.meta.loadAverageEnd.join(' ')} on ${results.meta.cpus} cores; ${results.meta.durationS} s\n`);
+  console.log(
+    `load average ${results.meta.loadAverageStart.join(' ')} → ${results.meta.loadAverageEnd.join(' ')} on ${results.meta.cpus} cores; ${results.meta.durationS} s\n`,
+  );
   console.log(line(header));
   console.log(widths.map((w) => '-'.repeat(w)).join('-|-'));
   for (const r of rows) console.log(line(r));
@@ -802,7 +1195,9 @@ function report() {
   }
   if (results.pageErrors.length > 0) console.log(`\npage errors:\n  ${results.pageErrors.join('\n  ')}`);
   const failed = results.checks.filter((c) => !c.pass);
-  console.log(`\n${results.checks.length - failed.length} of ${results.checks.length} targets met${failed.length ? `; not met: ${failed.map((c) => c.name).join(', ')}` : ''}`);
+  console.log(
+    `\n${results.checks.length - failed.length} of ${results.checks.length} targets met${failed.length ? `; not met: ${failed.map((c) => c.name).join(', ')}` : ''}`,
+  );
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -810,7 +1205,13 @@ function report() {
 async function main() {
   const launch = await launchOptions();
   // A dev server rather than runnerImport: loadMesh imports its parsers on first use, after runnerImport has closed.
-  const nodeModules = await createServer({ root: ROOT, configFile: false, logLevel: 'silent', appType: 'custom', server: { middlewareMode: true, ws: false } });
+  const nodeModules = await createServer({
+    root: ROOT,
+    configFile: false,
+    logLevel: 'silent',
+    appType: 'custom',
+    server: { middlewareMode: true, ws: false },
+  });
   const parseModule = await nodeModules.ssrLoadModule(join(ROOT, 'bench/parseBench.ts'));
   const { module: sizeModule } = await runnerImport(join(ROOT, 'bench/distSizes.ts'));
   await ensureMillionFile(parseModule);
@@ -821,7 +1222,10 @@ async function main() {
     results.meta.args = launch.args;
     results.meta.renderer = await rendererString(browsers.component);
     log(results.meta.renderer);
-    const pages = { component: new BenchPage('component', browsers.component, base), baseline: new BenchPage('baseline', browsers.baseline, base) };
+    const pages = {
+      component: new BenchPage('component', browsers.component, base),
+      baseline: new BenchPage('baseline', browsers.baseline, base),
+    };
 
     if (PLAN.warmMount) {
       // One discarded first frame per page: compiles the shaders once (the GPU process caches programs for the run).
@@ -837,7 +1241,9 @@ async function main() {
         await measureIdle(pages);
         log(`idle: ${results.idle.component} draws (component), ${results.idle.baseline} (baseline)`);
         await measureDrag(pages);
-        log(`drag: ${results.drag.paced.componentTreeCommits} component-tree commits, ${results.drag.paced.draws} draws (paced)`);
+        log(
+          `drag: ${results.drag.paced.componentTreeCommits} component-tree commits, ${results.drag.paced.draws} draws (paced)`,
+        );
       }
     }
     await measureHandoff(pages.baseline);
@@ -865,7 +1271,8 @@ if (options.report) {
   results = JSON.parse(readFileSync(options.report, 'utf8'));
   results.checks = [];
   report();
-} else main().catch((error) => {
-  console.error(error);
-  process.exit(1);
-});
+} else
+  main().catch((error) => {
+    console.error(error);
+    process.exit(1);
+  });

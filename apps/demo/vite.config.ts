@@ -5,7 +5,9 @@ import { defineConfig, type Plugin } from 'vite';
 
 // The course teapot, as a file the demo loads by URL (the "course JSON file" choice): the package's own copy, served
 // in development and emitted into the build, so the repository holds it once.
-const TEAPOT = fileURLToPath(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url));
+const TEAPOT = fileURLToPath(
+  new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url),
+);
 
 function courseTeapot(): Plugin {
   return {

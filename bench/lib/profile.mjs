@@ -39,7 +39,11 @@ export function summariseProfile(profile, fileOf, root, top = 20) {
     functions.set(key, (functions.get(key) ?? 0) + ms);
     modules.set(module, (modules.get(module) ?? 0) + ms);
   }
-  const sorted = (map) => [...map].sort((a, b) => b[1] - a[1]).slice(0, top).map(([k, ms]) => ({ what: k, ms: Math.round(ms * 10) / 10 }));
+  const sorted = (map) =>
+    [...map]
+      .sort((a, b) => b[1] - a[1])
+      .slice(0, top)
+      .map(([k, ms]) => ({ what: k, ms: Math.round(ms * 10) / 10 }));
   return { totalMs: Math.round(total), functions: sorted(functions), modules: sorted(modules) };
 }
 

@@ -10,7 +10,8 @@ function distSourceMaps(): Plugin {
   return {
     name: 'bench-dist-source-maps',
     load(id) {
-      if (!/[\\/]packages[\\/]shading-viewports[\\/]dist[\\/][^\\/]+\.js$/.test(id) || !existsSync(`${id}.map`)) return null;
+      if (!/[\\/]packages[\\/]shading-viewports[\\/]dist[\\/][^\\/]+\.js$/.test(id) || !existsSync(`${id}.map`))
+        return null;
       return { code: readFileSync(id, 'utf8'), map: JSON.parse(readFileSync(`${id}.map`, 'utf8')) as never };
     },
   };

@@ -7,7 +7,14 @@ const { version } = JSON.parse(readFileSync(new URL('./package.json', import.met
 
 // Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies left as imports so the
 // user's single copy of three, React, r3f and leva is the one used.
-const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/];
+const external = [
+  /^three($|\/)/,
+  /^react($|\/)/,
+  /^react-dom($|\/)/,
+  /^@react-three\/fiber($|\/)/,
+  /^leva($|\/)/,
+  /^zustand($|\/)/,
+];
 
 /**
  * Ships the Draco decoder (three's glTF build of it) in dist/draco/, where src/mesh/formats/gltf/gltfDecoders.ts finds it with
@@ -16,12 +23,18 @@ const external = [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-t
  * app's bundler sees the plain `new URL('./draco/…', import.meta.url)` pattern and copies the files along.
  */
 function dracoDecoderFiles(): Plugin {
-  const folder = join(dirname(createRequire(import.meta.url).resolve('three/examples/jsm/loaders/DRACOLoader.js')), '../libs/draco/gltf');
+  const folder = join(
+    dirname(createRequire(import.meta.url).resolve('three/examples/jsm/loaders/DRACOLoader.js')),
+    '../libs/draco/gltf',
+  );
   return {
     name: 'shading-viewports:draco-decoder',
     renderChunk(code) {
       if (!code.includes('./draco/')) return null;
-      return code.replace(/new URL\(\s*\/\* @vite-ignore \*\/\s*("\.\/draco\/[\w.]+")\s*,\s*import\.meta\.url\s*\)/g, 'new URL($1, import.meta.url)');
+      return code.replace(
+        /new URL\(\s*\/\* @vite-ignore \*\/\s*("\.\/draco\/[\w.]+")\s*,\s*import\.meta\.url\s*\)/g,
+        'new URL($1, import.meta.url)',
+      );
     },
     generateBundle() {
       for (const file of ['draco_wasm_wrapper.js', 'draco_decoder.wasm']) {

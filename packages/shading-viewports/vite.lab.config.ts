@@ -32,7 +32,17 @@ export default defineConfig({
     target: 'es2022',
     lib: { entry: { lab: 'src/lab/index.ts' }, formats: ['es'] },
     rollupOptions: {
-      external: [/^three($|\/)/, /^react($|\/)/, /^react-dom($|\/)/, /^@react-three\/fiber($|\/)/, /^leva($|\/)/, /^zustand($|\/)/, /^@codemirror\//, /^@lezer\//, /^shading-viewports$/],
+      external: [
+        /^three($|\/)/,
+        /^react($|\/)/,
+        /^react-dom($|\/)/,
+        /^@react-three\/fiber($|\/)/,
+        /^leva($|\/)/,
+        /^zustand($|\/)/,
+        /^@codemirror\//,
+        /^@lezer\//,
+        /^shading-viewports$/,
+      ],
       output: {
         chunkFileNames: 'lab/[name]-[hash].js',
         banner: (chunk) => (chunk.isEntry ? "'use client';" : ''),

@@ -9,7 +9,10 @@ const { version } = JSON.parse(readFileSync(new URL('./package.json', import.met
 // Built after the figure bundle, which copies static/ (lab.html with embed.html) into dist/.
 export default defineConfig({
   plugins: [withoutThreeDracoDefaults()],
-  define: { 'process.env.NODE_ENV': JSON.stringify('production'), __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version) },
+  define: {
+    'process.env.NODE_ENV': JSON.stringify('production'),
+    __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version),
+  },
   publicDir: false,
   build: {
     outDir: 'dist',

@@ -11,8 +11,10 @@ export function withoutThreeDracoDefaults(): Plugin {
     enforce: 'pre',
     transform(code, id) {
       if (!/DRACOLoader\.js$/.test(id)) return null;
-      return code.replace(/new URL\(\s*('[^']+')\s*,\s*import\.meta\.url\s*\)/g, "new URL($1, 'https://unused.invalid/')");
+      return code.replace(
+        /new URL\(\s*('[^']+')\s*,\s*import\.meta\.url\s*\)/g,
+        "new URL($1, 'https://unused.invalid/')",
+      );
     },
   };
 }
-

@@ -9,7 +9,10 @@ const { version } = JSON.parse(readFileSync(new URL('./package.json', import.met
 // page (static/embed.html) copied beside it.
 export default defineConfig({
   plugins: [withoutThreeDracoDefaults()],
-  define: { 'process.env.NODE_ENV': JSON.stringify('production'), __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version) },
+  define: {
+    'process.env.NODE_ENV': JSON.stringify('production'),
+    __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version),
+  },
   publicDir: 'static',
   build: {
     outDir: 'dist',

@@ -9,14 +9,22 @@ import { measureDist, SIZE_BUDGETS, SIZE_TOLERANCE } from '../../bench/distSizes
 const dist = fileURLToPath(new URL('../../packages/shading-viewports/dist', import.meta.url));
 const sizes = measureDist(dist);
 const kB = (bytes: number) => `${(bytes / 1000).toFixed(2)} kB`;
-const listing = sizes.files.map((f) => `  ${f.file} (${f.loaded}): ${kB(f.gzip)} gzip${f.counted ? '' : ` (not counted: ${f.note})`}`).join('\n');
+const listing = sizes.files
+  .map((f) => `  ${f.file} (${f.loaded}): ${kB(f.gzip)} gzip${f.counted ? '' : ` (not counted: ${f.note})`}`)
+  .join('\n');
 
 describe('dist size budgets', () => {
   it(`main entry up front ≤ ${kB(SIZE_BUDGETS.package)} gzip (fails above ${kB(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE))})`, () => {
-    expect(sizes.upFrontGzip, `up front ${kB(sizes.upFrontGzip)}, everything ${kB(sizes.packageGzip)}:\n${listing}`).toBeLessThanOrEqual(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE));
+    expect(
+      sizes.upFrontGzip,
+      `up front ${kB(sizes.upFrontGzip)}, everything ${kB(sizes.packageGzip)}:\n${listing}`,
+    ).toBeLessThanOrEqual(SIZE_BUDGETS.package * (1 + SIZE_TOLERANCE));
   });
 
-  it.skipIf(sizes.standaloneGzip === null)(`standalone element bundle ≤ ${kB(SIZE_BUDGETS.standalone)} gzip (fails above ${kB(SIZE_BUDGETS.standalone * (1 + SIZE_TOLERANCE))})`, () => {
-    expect(sizes.standaloneGzip ?? 0).toBeLessThanOrEqual(SIZE_BUDGETS.standalone * (1 + SIZE_TOLERANCE));
-  });
+  it.skipIf(sizes.standaloneGzip === null)(
+    `standalone element bundle ≤ ${kB(SIZE_BUDGETS.standalone)} gzip (fails above ${kB(SIZE_BUDGETS.standalone * (1 + SIZE_TOLERANCE))})`,
+    () => {
+      expect(sizes.standaloneGzip ?? 0).toBeLessThanOrEqual(SIZE_BUDGETS.standalone * (1 + SIZE_TOLERANCE));
+    },
+  );
 });

@@ -17,12 +17,35 @@ interface Summary {
   median: number;
 }
 interface Results {
-  frames: Record<string, { component: Summary; baseline: Summary; pixelMismatches: number; drawsPerFrame: { component: number; baseline: number } }>;
+  frames: Record<
+    string,
+    {
+      component: Summary;
+      baseline: Summary;
+      pixelMismatches: number;
+      drawsPerFrame: { component: number; baseline: number };
+    }
+  >;
   firstFrame: Record<string, { component: Summary; baseline: Summary }>;
   idle: { component: number; baseline: number };
-  drag: Record<'paced' | 'fast', { componentTreeCommits: number; drawsPerStep: number; stalledSteps: number; valueBefore: string; valueAfter: string }>;
-  geometries: Record<string, { component: { rendered: number }; canvases: Record<string, { width: number; height: number }[]> }>;
-  parse: { node: { name: string; jsonParse: Summary; loadMeshBytes: Summary; geometriesPerLoad: number }[]; browser: { name: string }[] };
+  drag: Record<
+    'paced' | 'fast',
+    {
+      componentTreeCommits: number;
+      drawsPerStep: number;
+      stalledSteps: number;
+      valueBefore: string;
+      valueAfter: string;
+    }
+  >;
+  geometries: Record<
+    string,
+    { component: { rendered: number }; canvases: Record<string, { width: number; height: number }[]> }
+  >;
+  parse: {
+    node: { name: string; jsonParse: Summary; loadMeshBytes: Summary; geometriesPerLoad: number }[];
+    browser: { name: string }[];
+  };
   size: { packageGzip: number };
   pageErrors: string[];
 }
@@ -30,7 +53,11 @@ interface Results {
 let results: Results;
 
 beforeAll(() => {
-  const run = spawnSync(process.execPath, ['--expose-gc', 'bench/run.mjs', '--quick', '--out', out], { cwd: root, encoding: 'utf8', timeout: 170_000 });
+  const run = spawnSync(process.execPath, ['--expose-gc', 'bench/run.mjs', '--quick', '--out', out], {
+    cwd: root,
+    encoding: 'utf8',
+    timeout: 170_000,
+  });
   if (run.status !== 0) throw new Error(`bench/run.mjs --quick failed (${run.status}):\n${run.stderr}\n${run.stdout}`);
   results = JSON.parse(readFileSync(out, 'utf8')) as Results;
 }, 175_000);
@@ -40,9 +67,14 @@ describe('bench/run.mjs --quick', () => {
     const frames = results.frames['10000'];
     const first = results.firstFrame['10000'];
     expect(frames && first).toBeTruthy();
-    for (const s of [frames!.component, frames!.baseline, first!.component, first!.baseline]) expect(s.median).toBeGreaterThan(0);
+    for (const s of [frames!.component, frames!.baseline, first!.component, first!.baseline])
+      expect(s.median).toBeGreaterThan(0);
     for (const canvases of Object.values(results.geometries['10000']!.canvases)) {
-      expect(canvases).toEqual([{ width: 400, height: 400 }, { width: 400, height: 400 }, { width: 400, height: 400 }]);
+      expect(canvases).toEqual([
+        { width: 400, height: 400 },
+        { width: 400, height: 400 },
+        { width: 400, height: 400 },
+      ]);
     }
   });
 

@@ -21,25 +21,41 @@ import { describeRobustClass } from './robustClass';
 
 const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
 const fixtures = fileURLToPath(new URL('../fixtures/submissions/', import.meta.url));
-const playwrightVersion = (JSON.parse(readFileSync(fileURLToPath(new URL('../../node_modules/playwright/package.json', import.meta.url)), 'utf8')) as { version: string }).version;
+const playwrightVersion = (
+  JSON.parse(
+    readFileSync(fileURLToPath(new URL('../../node_modules/playwright/package.json', import.meta.url)), 'utf8'),
+  ) as { version: string }
+).version;
 let course = '';
 
 /** `npx shading-viewports …` in the course folder: exit code and output. */
 function cli(...args: string[]) {
-  const run = spawnSync('npx', ['--no-install', 'shading-viewports', ...args], { cwd: course, encoding: 'utf8', timeout: 600_000 });
+  const run = spawnSync('npx', ['--no-install', 'shading-viewports', ...args], {
+    cwd: course,
+    encoding: 'utf8',
+    timeout: 600_000,
+  });
   return { code: run.status, stdout: run.stdout, stderr: run.stderr };
 }
 const results = (dir: string) => JSON.parse(readFileSync(join(course, dir, 'results.json'), 'utf8')) as GradingResults;
 
 beforeAll(() => {
   course = mkdtempSync(join(tmpdir(), 'shading-viewports-course-'));
-  const run = (command: string, args: string[], cwd: string) => execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  const run = (command: string, args: string[], cwd: string) =>
+    execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
   run('npm', ['pack', '--pack-destination', course], packageDir);
   const tarball = readdirSync(course).find((name) => name.endsWith('.tgz'))!;
   writeFileSync(join(course, 'package.json'), JSON.stringify({ name: 'course', private: true, type: 'module' }));
-  run('npm', ['install', '--no-audit', '--no-fund', `./${tarball}`, 'three@~0.187.0', `playwright@${playwrightVersion}`], course);
+  run(
+    'npm',
+    ['install', '--no-audit', '--no-fund', `./${tarball}`, 'three@~0.187.0', `playwright@${playwrightVersion}`],
+    course,
+  );
   // The class: every fixture submission folder; the config beside it.
-  cpSync(fixtures, join(course, 'submissions'), { recursive: true, filter: (source) => !source.endsWith('grading.config.json') });
+  cpSync(fixtures, join(course, 'submissions'), {
+    recursive: true,
+    filter: (source) => !source.endsWith('grading.config.json'),
+  });
   cpSync(join(fixtures, 'grading.config.json'), join(course, 'grading.json'));
 }, 600_000);
 
@@ -55,14 +71,28 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(code, 'some submission failed').toBe(1);
     const all = results('out');
     const byName = Object.fromEntries(all.submissions.map((s) => [s.name, s]));
-    expect(Object.keys(byName)).toEqual(['cs360-m0nil', 'ntu-icg-s3131212', 'own-es100', 'own-es300', 'own-es300-flipped-specular']);
+    expect(Object.keys(byName)).toEqual([
+      'cs360-m0nil',
+      'ntu-icg-s3131212',
+      'own-es100',
+      'own-es300',
+      'own-es300-flipped-specular',
+    ]);
     // The scenes are odd, non-square and fractional; the canvases have floor(CSS size) pixels.
-    expect(all.scenes.map((s) => [s.width, s.height])).toEqual([[301, 257], [299, 298], [240.5, 333.25]]);
+    expect(all.scenes.map((s) => [s.width, s.height])).toEqual([
+      [301, 257],
+      [299, 298],
+      [240.5, 333.25],
+    ]);
     for (const name of ['own-es300', 'own-es100']) {
       expect(byName[name]!.passed, name).toBe(true);
       for (const [model, result] of Object.entries(byName[name]!.models)) {
         expect(result.error, `${name} ${model}`).toBeNull();
-        expect(result.scenes.map((s) => [s.width, s.height, s.passed])).toEqual([[301, 257, true], [299, 298, true], [240, 333, true]]);
+        expect(result.scenes.map((s) => [s.width, s.height, s.passed])).toEqual([
+          [301, 257, true],
+          [299, 298, true],
+          [240, 333, true],
+        ]);
       }
     }
     const flipped = byName['own-es300-flipped-specular']!;
@@ -78,20 +108,30 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(ntu.models.flat!.error?.code).toBe('SHADER_COMPILE');
     expect(ntu.models.flat!.error?.message).toContain("'dFdx' : no matching overloaded function found");
     expect(ntu.models.gouraud!.error).toBeNull();
-    expect(stdout).toMatch(/2 of 5 submissions passed; [\d.]+ s in all, [\d.]+ s per submission \(3 models × 3 scenes\)/);
+    expect(stdout).toMatch(
+      /2 of 5 submissions passed; [\d.]+ s in all, [\d.]+ s per submission \(3 models × 3 scenes\)/,
+    );
   }, 600_000);
 
   it('writes a report with every picture inlined, and junit.xml with one case per submission and model', async () => {
     const all = results('out');
     const html = readFileSync(join(course, 'out', 'report.html'), 'utf8');
-    const images = [...html.matchAll(/<img alt="(\w+)" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g)];
+    const images = [
+      ...html.matchAll(/<img alt="(\w+)" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g),
+    ];
     const scenes = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes));
     const pictured = scenes.filter((scene) => scene.pictures);
     expect(images.filter((m) => m[1] !== 'mistake')).toHaveLength(pictured.length * 3);
     // A diagnosed scene shows the mistake's picture too: the flipped specular sign is diagnosed somewhere.
     expect(images.filter((m) => m[1] === 'mistake')).toHaveLength(scenes.filter((scene) => scene.diagnosis).length);
-    expect(all.submissions.find((s) => s.name === 'own-es300-flipped-specular')!.models.phong!.scenes.map((s) => s.diagnosis?.mistake ?? null)).toContain('reflect-sign');
-    expect(html).toContain('<b>Diagnosis:</b> matches <i>reflect(L, N) in place of reflect(-L, N)</i> at a mean of 0.0 levels');
+    expect(
+      all.submissions
+        .find((s) => s.name === 'own-es300-flipped-specular')!
+        .models.phong!.scenes.map((s) => s.diagnosis?.mistake ?? null),
+    ).toContain('reflect-sign');
+    expect(html).toContain(
+      '<b>Diagnosis:</b> matches <i>reflect(L, N) in place of reflect(-L, N)</i> at a mean of 0.0 levels',
+    );
     for (const [, , base64, width, height] of images.slice(0, 9)) {
       const png = await decodePng(new Uint8Array(Buffer.from(base64!, 'base64')));
       expect([png.width, png.height]).toEqual([Number(width), Number(height)]);
@@ -120,13 +160,24 @@ describe('npx shading-viewports grade, in a course folder', () => {
   }, 600_000);
 
   it('exits 0 when every graded submission passes, and 2 with a sentence for a usage or config mistake', () => {
-    expect(cli('grade', 'submissions/own-es300', 'submissions/own-es100', '--config', 'grading.json', '--out', 'good').code).toBe(0);
-    writeFileSync(join(course, 'bad.json'), JSON.stringify({ models: { phong: { vertex: 'a', fragment: 'b' } }, scenes: [{ mesh: 'teapot', width: 100, height: 100, material: 'cardboard' }] }));
+    expect(
+      cli('grade', 'submissions/own-es300', 'submissions/own-es100', '--config', 'grading.json', '--out', 'good').code,
+    ).toBe(0);
+    writeFileSync(
+      join(course, 'bad.json'),
+      JSON.stringify({
+        models: { phong: { vertex: 'a', fragment: 'b' } },
+        scenes: [{ mesh: 'teapot', width: 100, height: 100, material: 'cardboard' }],
+      }),
+    );
     const bad = cli('grade', 'submissions', '--config', 'bad.json', '--out', 'bad');
     expect(bad.code).toBe(2);
     expect(bad.stderr).toMatch(/shading-viewports: scenes\[0\]: material "cardboard" is not a preset/);
     const missing = cli('grade', 'submissions', '--out', 'x');
-    expect([missing.code, missing.stderr.trim()]).toEqual([2, 'shading-viewports: grade needs --config <grading.json>']);
+    expect([missing.code, missing.stderr.trim()]).toEqual([
+      2,
+      'shading-viewports: grade needs --config <grading.json>',
+    ]);
     expect(cli('grde').code).toBe(2);
   }, 600_000);
 
@@ -135,10 +186,15 @@ describe('npx shading-viewports grade, in a course folder', () => {
     // and the Phong fragment shader as it is.
     const own = join(course, 'submissions', 'own-es300');
     const phongFragment = readFileSync(join(own, 'phong.frag.glsl'), 'utf8');
-    const blinnFragment = phongFragment.replace('vec3 R = normalize(-reflect(L, N));', 'vec3 H = normalize(L + V);').replace('pow(max(dot(R, V), 0.0), uShininess)', 'pow(max(dot(N, H), 0.0), uShininess)');
+    const blinnFragment = phongFragment
+      .replace('vec3 R = normalize(-reflect(L, N));', 'vec3 H = normalize(L + V);')
+      .replace('pow(max(dot(R, V), 0.0), uShininess)', 'pow(max(dot(N, H), 0.0), uShininess)');
     expect(blinnFragment).not.toBe(phongFragment);
     expect(blinnFragment).toContain('dot(N, H)');
-    for (const [name, fragment] of [['half-vector', blinnFragment], ['phong-as-blinn', phongFragment]] as const) {
+    for (const [name, fragment] of [
+      ['half-vector', blinnFragment],
+      ['phong-as-blinn', phongFragment],
+    ] as const) {
       const folder = join(course, 'blinn-class', name);
       cpSync(join(own, 'phong.vert.glsl'), join(folder, 'blinn-phong.vert.glsl'));
       writeFileSync(join(folder, 'blinn-phong.frag.glsl'), fragment);

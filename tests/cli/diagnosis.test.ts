@@ -10,7 +10,13 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadCourseMistakes } from '../../packages/shading-viewports/src/cli/loadCourseMistakes';
 import type { BufferGeometry } from 'three';
-import { MISTAKE_CATALOGUE, diagnose, mistakeOptions, variantShader, type Mistake } from '../../packages/shading-viewports/src/diagnosis';
+import {
+  MISTAKE_CATALOGUE,
+  diagnose,
+  mistakeOptions,
+  variantShader,
+  type Mistake,
+} from '../../packages/shading-viewports/src/diagnosis';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { SHADING_MODELS, type ShadingModel } from '../../packages/shading-viewports/src/models/shadingModels';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference/renderReferenceFrame';
@@ -27,12 +33,30 @@ beforeAll(async () => {
 });
 
 describe('the catalogue of mistakes', () => {
-  it('names the issue\'s ten mistakes', () => {
-    expect(MISTAKE_CATALOGUE.map((m) => m.id)).toEqual(['light-in-world-space', 'normals-by-model-view', 'not-renormalised', 'no-guard', 'reflect-sign', 'half-vector', 'per-vertex', 'view-towards-light', 'no-clamp', 'no-ambient']);
+  it("names the issue's ten mistakes", () => {
+    expect(MISTAKE_CATALOGUE.map((m) => m.id)).toEqual([
+      'light-in-world-space',
+      'normals-by-model-view',
+      'not-renormalised',
+      'no-guard',
+      'reflect-sign',
+      'half-vector',
+      'per-vertex',
+      'view-towards-light',
+      'no-clamp',
+      'no-ambient',
+    ]);
   });
 
-  it('draws the registry\'s own picture, pixel for pixel, when a variant changes nothing', () => {
-    const scene = { geometry: teapot, width: 120, height: 100, light: { position: [-2, 3, 4] as const }, material: 'ruby' as const, rotation: [0.2, 0.3, 0, 0.93] as const };
+  it("draws the registry's own picture, pixel for pixel, when a variant changes nothing", () => {
+    const scene = {
+      geometry: teapot,
+      width: 120,
+      height: 100,
+      light: { position: [-2, 3, 4] as const },
+      material: 'ruby' as const,
+      rotation: [0.2, 0.3, 0, 0.93] as const,
+    };
     for (const model of SHADING_MODELS) {
       const own = renderReferenceFrame({ ...scene, model });
       const variant = renderReferenceFrame({ ...scene, model, shader: variantShader(model, {}) });
@@ -44,14 +68,28 @@ describe('the catalogue of mistakes', () => {
     // Non-uniform scale for the normal matrix, ambient for the clamp, the light behind for the guard.
     const scenes: Record<string, Omit<ReferenceOptions, 'geometry' | 'model'> & { model: ShadingModel }> = {
       'normals-by-model-view': { model: 'gouraud', width: 100, height: 100, scale: [1.5, 0.7, 1] },
-      'no-guard': { model: 'phong', width: 100, height: 100, light: { position: [1, 1.5, -4] }, material: { ambient: '#202020', diffuse: '#4060a0', specular: '#ffffff', shininess: 4 } },
+      'no-guard': {
+        model: 'phong',
+        width: 100,
+        height: 100,
+        light: { position: [1, 1.5, -4] },
+        material: { ambient: '#202020', diffuse: '#4060a0', specular: '#ffffff', shininess: 4 },
+      },
     };
     for (const mistake of MISTAKE_CATALOGUE) {
-      const { model, ...rest } = scenes[mistake.id] ?? { model: mistake.models?.[0] ?? 'phong', width: 100, height: 100, material: { ambient: '#333333', diffuse: '#8080c0', specular: '#ffffff', shininess: 8 } };
+      const { model, ...rest } = scenes[mistake.id] ?? {
+        model: mistake.models?.[0] ?? 'phong',
+        width: 100,
+        height: 100,
+        material: { ambient: '#333333', diffuse: '#8080c0', specular: '#ffffff', shininess: 8 },
+      };
       const options = { geometry: mistake.id === 'per-vertex' ? sphere : teapot, model, ...rest };
       const variant = mistakeOptions(mistake, model);
       expect(variant, mistake.id).not.toBeNull();
-      expect(differing(renderReferenceFrame(options), renderReferenceFrame({ ...options, ...variant })), mistake.id).toBeGreaterThan(100);
+      expect(
+        differing(renderReferenceFrame(options), renderReferenceFrame({ ...options, ...variant })),
+        mistake.id,
+      ).toBeGreaterThan(100);
     }
   });
 
@@ -75,9 +113,13 @@ describe('diagnose', () => {
     }
   });
 
-  it('names a course\'s own mistake from its picture, with both distances', () => {
+  it("names a course's own mistake from its picture, with both distances", () => {
     // A course's entry, written as a course would: two of the catalogue's changes made together.
-    const mine: Mistake = { id: 'flipped-and-no-ambient', description: 'reflect(L, N) and no ambient term', choices: { reflectSign: 1, ambient: false } };
+    const mine: Mistake = {
+      id: 'flipped-and-no-ambient',
+      description: 'reflect(L, N) and no ambient term',
+      choices: { reflectSign: 1, ambient: false },
+    };
     const variant = mistakeOptions(mine, 'phong')!;
     const frame = renderReferenceFrame({ ...scene(), model: 'phong', width: 110, height: 90, ...variant });
     const found = diagnose(picture(frame), scene(), 'phong', { catalogue: [...MISTAKE_CATALOGUE, mine] });
@@ -88,24 +130,43 @@ describe('diagnose', () => {
   });
 
   it('names neither of two mistakes that draw the same picture', () => {
-    const twin: Mistake = { id: 'no-ambient-again', description: 'the ambient term left out (a second entry)', choices: { ambient: false } };
-    const frame = renderReferenceFrame({ ...scene(), model: 'gouraud', width: 110, height: 90, ...mistakeOptions(twin, 'gouraud')! });
+    const twin: Mistake = {
+      id: 'no-ambient-again',
+      description: 'the ambient term left out (a second entry)',
+      choices: { ambient: false },
+    };
+    const frame = renderReferenceFrame({
+      ...scene(),
+      model: 'gouraud',
+      width: 110,
+      height: 90,
+      ...mistakeOptions(twin, 'gouraud')!,
+    });
     expect(diagnose(picture(frame), scene(), 'gouraud')?.mistake.id).toBe('no-ambient');
     expect(diagnose(picture(frame), scene(), 'gouraud', { catalogue: [...MISTAKE_CATALOGUE, twin] })).toBeNull();
   });
 });
 
 describe("a course's own mistakes, from the config's JS module", () => {
-  it('loads the default export\'s entries, and refuses a module that is not a list of mistakes with a sentence', async () => {
+  it("loads the default export's entries, and refuses a module that is not a list of mistakes with a sentence", async () => {
     const folder = mkdtempSync(join(tmpdir(), 'course-mistakes-'));
     try {
-      writeFileSync(join(folder, 'mine.mjs'), "export default [{ id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } }];\n");
+      writeFileSync(
+        join(folder, 'mine.mjs'),
+        "export default [{ id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } }];\n",
+      );
       writeFileSync(join(folder, 'bad.mjs'), "export default [{ id: 'x' }];\n");
       writeFileSync(join(folder, 'none.mjs'), 'export const mistakes = [];\n');
-      expect(await loadCourseMistakes(join(folder, 'mine.mjs'))).toEqual([{ id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } }]);
+      expect(await loadCourseMistakes(join(folder, 'mine.mjs'))).toEqual([
+        { id: 'x', description: 'the light flipped', models: ['phong'], choices: { reflectSign: 1 } },
+      ]);
       expect(await loadCourseMistakes(null)).toEqual([]);
-      await expect(loadCourseMistakes(join(folder, 'bad.mjs'))).rejects.toThrow(/^mistakes\[0\] in .*bad\.mjs must be \{ id, description, choices \}/);
-      await expect(loadCourseMistakes(join(folder, 'none.mjs'))).rejects.toThrow(/must export default an array of mistakes, got undefined/);
+      await expect(loadCourseMistakes(join(folder, 'bad.mjs'))).rejects.toThrow(
+        /^mistakes\[0\] in .*bad\.mjs must be \{ id, description, choices \}/,
+      );
+      await expect(loadCourseMistakes(join(folder, 'none.mjs'))).rejects.toThrow(
+        /must export default an array of mistakes, got undefined/,
+      );
     } finally {
       rmSync(folder, { recursive: true, force: true });
     }

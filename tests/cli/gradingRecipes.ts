@@ -13,14 +13,19 @@ const docs = readFileSync(fileURLToPath(new URL('../../docs/grading.md', import.
 
 /** The fenced block of docs/grading.md whose marker line is `# recipe: <name>`. */
 function recipe(name: string): string {
-  const block = [...docs.matchAll(/```(?:bash|yaml)\n([\s\S]*?)```/g)].map((m) => m[1] as string).find((text) => text.includes(`# recipe: ${name}\n`));
+  const block = [...docs.matchAll(/```(?:bash|yaml)\n([\s\S]*?)```/g)]
+    .map((m) => m[1] as string)
+    .find((text) => text.includes(`# recipe: ${name}\n`));
   if (!block) throw new Error(`docs/grading.md has no recipe ${name}`);
   return block;
 }
 
 /** The course's config cut to two scenes, the second hidden, with points and graded scoring: enough to see points, partial credit, a diagnosis and visibility. */
 function recipeConfig(course: string): string {
-  const config = JSON.parse(readFileSync(join(course, 'grading.json'), 'utf8')) as { scenes: Record<string, unknown>[]; points?: unknown };
+  const config = JSON.parse(readFileSync(join(course, 'grading.json'), 'utf8')) as {
+    scenes: Record<string, unknown>[];
+    points?: unknown;
+  };
   config.scenes = [config.scenes[1]!, { ...config.scenes[0]!, hidden: true }];
   config.points = { flat: 2, gouraud: 3, phong: 5 };
   (config as { scoring?: string }).scoring = 'graded';
@@ -35,24 +40,36 @@ function bash(script: string, cwd: string, env: Record<string, string>) {
 
 /** Registers the recipes' tests; `course()` is the packed course folder (installed in courseFolder.test.ts's beforeAll). */
 export function describeRecipes(course: () => string): void {
-  describe('the recipes of docs/grading.md, run in each system\'s layout', () => {
-    it('Gradescope: setup.sh installs the course, run_autograder writes results.json that fits Gradescope\'s schema', () => {
+  describe("the recipes of docs/grading.md, run in each system's layout", () => {
+    it("Gradescope: setup.sh installs the course, run_autograder writes results.json that fits Gradescope's schema", () => {
       const root = join(course(), 'gradescope-root');
       mkdirSync(join(root, 'source'), { recursive: true });
-      for (const file of readdirSync(course()).filter((f) => f.endsWith('.tgz') || f.startsWith('package'))) cpSync(join(course(), file), join(root, 'source', file));
+      for (const file of readdirSync(course()).filter((f) => f.endsWith('.tgz') || f.startsWith('package')))
+        cpSync(join(course(), file), join(root, 'source', file));
       writeFileSync(join(root, 'source', 'grading.json'), recipeConfig(course()));
-      cpSync(join(course(), 'submissions', 'own-es300-flipped-specular'), join(root, 'submission'), { recursive: true });
+      cpSync(join(course(), 'submissions', 'own-es300-flipped-specular'), join(root, 'submission'), {
+        recursive: true,
+      });
       const setup = bash(recipe('gradescope/setup.sh'), join(root, 'source'), { AUTOGRADER_ROOT: root });
       expect(setup.status, setup.stderr).toBe(0);
       expect(existsSync(join(root, 'source', 'node_modules', 'shading-viewports', 'dist', 'cli.js'))).toBe(true);
       const run = bash(recipe('gradescope/run_autograder'), root, { AUTOGRADER_ROOT: root });
       expect(run.status, run.stderr).toBe(0);
-      const results = JSON.parse(readFileSync(join(root, 'results', 'results.json'), 'utf8')) as { score: number; tests: { name: string; score: number; max_score: number; output: string; visibility: string }[] };
+      const results = JSON.parse(readFileSync(join(root, 'results', 'results.json'), 'utf8')) as {
+        score: number;
+        tests: { name: string; score: number; max_score: number; output: string; visibility: string }[];
+      };
       expect(gradescopeProblems(results)).toEqual([]);
       expect(results.tests.reduce((sum, t) => sum + t.max_score, 0)).toBe(10);
       expect(results.score).toBeLessThan(10);
-      expect(results.tests.filter((t) => t.visibility === 'after_due_date').map((t) => t.name)).toEqual(['flat: teapot, 301 x 257', 'gouraud: teapot, 301 x 257', 'phong: teapot, 301 x 257']);
-      expect(results.tests.find((t) => t.name.startsWith('phong: teapot, orange'))!.output).toContain('Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)"');
+      expect(results.tests.filter((t) => t.visibility === 'after_due_date').map((t) => t.name)).toEqual([
+        'flat: teapot, 301 x 257',
+        'gouraud: teapot, 301 x 257',
+        'phong: teapot, 301 x 257',
+      ]);
+      expect(results.tests.find((t) => t.name.startsWith('phong: teapot, orange'))!.output).toContain(
+        'Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)"',
+      );
     }, 600_000);
 
     it('PrairieLearn: the external grader writes /grade/results/results.json within its schema and 1 MB, with pictures', () => {
@@ -67,17 +84,21 @@ export function describeRecipes(course: () => string): void {
       const results = JSON.parse(text) as { score: number; images: { label: string }[] };
       expect(results.score).toBeGreaterThan(0);
       expect(results.score).toBeLessThan(1);
-      expect(results.images.map((i) => i.label)).toContain('phong, teapot, orange light, CSS colours, turned, 299 x 298: your picture');
+      expect(results.images.map((i) => i.label)).toContain(
+        'phong, teapot, orange light, CSS colours, turned, 299 x 298: your picture',
+      );
     }, 600_000);
 
-    it('GitHub Classroom: the workflow\'s grading step writes the reporter\'s base64 result as the step output', () => {
+    it("GitHub Classroom: the workflow's grading step writes the reporter's base64 result as the step output", () => {
       const workspace = join(course(), 'github-workspace');
       mkdirSync(join(workspace, '.github', 'grading'), { recursive: true });
       writeFileSync(join(workspace, '.github', 'grading', 'grading.json'), recipeConfig(course()));
       cpSync(join(course(), 'submissions', 'own-es300'), join(workspace, 'shaders'), { recursive: true });
       // The workflow's install step (npm ci) stands here for the course's installed folder.
       symlinkSync(join(course(), 'node_modules'), join(workspace, 'node_modules'));
-      const step = /- name: Shading\n\s+id: shading\n\s+run: (.+)\n/.exec(recipe('github-classroom/classroom.yml'))?.[1];
+      const step = /- name: Shading\n\s+id: shading\n\s+run: (.+)\n/.exec(
+        recipe('github-classroom/classroom.yml'),
+      )?.[1];
       expect(step).toBeDefined();
       const output = join(workspace, 'github-output');
       writeFileSync(output, '');
@@ -85,7 +106,10 @@ export function describeRecipes(course: () => string): void {
       expect(run.status, run.stderr).toBe(0);
       const result = /^result=(.+)$/m.exec(readFileSync(output, 'utf8'))?.[1] ?? '';
       expect(githubClassroomProblems(result)).toEqual([]);
-      const parsed = JSON.parse(Buffer.from(result, 'base64').toString()) as { max_score: number; tests: { score: number; status: string }[] };
+      const parsed = JSON.parse(Buffer.from(result, 'base64').toString()) as {
+        max_score: number;
+        tests: { score: number; status: string }[];
+      };
       expect(parsed.max_score).toBe(10);
       expect(parsed.tests.every((t) => t.status === 'pass')).toBe(true);
       expect(parsed.tests.reduce((sum, t) => sum + t.score, 0)).toBeCloseTo(10, 6);

@@ -11,26 +11,82 @@ import type { GradingResults } from '../../packages/shading-viewports/src/cli/gr
 type Edit = [file: string, from: string, to: string];
 const LIGHT = '(uVMatrix * vec4(uLightPos, 1.0)).xyz';
 const EDITS: Record<string, Edit[]> = {
-  'light-in-world-space': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [f, LIGHT, 'uLightPos']),
-  'normals-by-model-view': ['gouraud.vert.glsl', 'phong.vert.glsl'].map((f) => [f, 'mat3(uNormalMatrix) * aNormal', 'mat3(uVMatrix * uMMatrix) * aNormal']),
+  'light-in-world-space': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [
+    f,
+    LIGHT,
+    'uLightPos',
+  ]),
+  'normals-by-model-view': ['gouraud.vert.glsl', 'phong.vert.glsl'].map((f) => [
+    f,
+    'mat3(uNormalMatrix) * aNormal',
+    'mat3(uVMatrix * uMMatrix) * aNormal',
+  ]),
   'not-renormalised': [['phong.frag.glsl', 'vec3 N = normalize(vNormalEye);', 'vec3 N = vNormalEye;']],
-  'no-guard': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [f, 'if (NdotL > 0.0) color +=', 'color +=']),
-  'reflect-sign': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [f, 'normalize(-reflect(L, N))', 'normalize(reflect(L, N))']),
-  'half-vector': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].flatMap((f): Edit[] => [[f, 'vec3 R = normalize(-reflect(L, N));', 'vec3 H = normalize(L + V);'], [f, 'dot(R, V)', 'dot(N, H)']]),
-  'view-towards-light': [['flat.frag.glsl', 'vec3 V = normalize(-vPosEye);', 'vec3 V = L;'], ['gouraud.vert.glsl', 'vec3 V = normalize(-posEye.xyz);', 'vec3 V = L;'], ['phong.frag.glsl', 'vec3 V = normalize(-vPosEye);', 'vec3 V = L;']],
-  'no-clamp': [...['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f): Edit => [f, 'max(NdotL, 0.0)', 'NdotL']), ['gouraud.vert.glsl', 'vColor = clamp(color, 0.0, 1.0);', 'vColor = color;']],
+  'no-guard': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [
+    f,
+    'if (NdotL > 0.0) color +=',
+    'color +=',
+  ]),
+  'reflect-sign': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [
+    f,
+    'normalize(-reflect(L, N))',
+    'normalize(reflect(L, N))',
+  ]),
+  'half-vector': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].flatMap((f): Edit[] => [
+    [f, 'vec3 R = normalize(-reflect(L, N));', 'vec3 H = normalize(L + V);'],
+    [f, 'dot(R, V)', 'dot(N, H)'],
+  ]),
+  'view-towards-light': [
+    ['flat.frag.glsl', 'vec3 V = normalize(-vPosEye);', 'vec3 V = L;'],
+    ['gouraud.vert.glsl', 'vec3 V = normalize(-posEye.xyz);', 'vec3 V = L;'],
+    ['phong.frag.glsl', 'vec3 V = normalize(-vPosEye);', 'vec3 V = L;'],
+  ],
+  'no-clamp': [
+    ...['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f): Edit => [f, 'max(NdotL, 0.0)', 'NdotL']),
+    ['gouraud.vert.glsl', 'vColor = clamp(color, 0.0, 1.0);', 'vColor = color;'],
+  ],
   'per-vertex': [],
-  'no-ambient': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [f, 'vec3 color = uKa + ', 'vec3 color = ']),
+  'no-ambient': ['flat.frag.glsl', 'gouraud.vert.glsl', 'phong.frag.glsl'].map((f) => [
+    f,
+    'vec3 color = uKa + ',
+    'vec3 color = ',
+  ]),
 };
 const SCENES = [
   { name: 'teapot', mesh: 'teapot', width: 221, height: 190 },
-  { name: 'turned, orange light', mesh: 'teapot', width: 209, height: 208, light: { position: [-4, 1, 3], color: '#ff8040' }, material: { ambient: '#1a1a1a', diffuse: 'rgb(60, 120, 200)', specular: '#cccccc', shininess: 24 }, rotation: [0.2, 0.3, 0, 0.93] },
-  { name: 'squashed sphere, grey ambient', mesh: 'sphere-low', width: 200, height: 200, scale: [1.5, 0.7, 1], light: { position: [-3, 2, -1] }, material: { ambient: '#333333', diffuse: '#8080c0', specular: '#ffffff', shininess: 8 } },
-  { name: 'sphere lit from behind', mesh: 'sphere', width: 180, height: 180, light: { position: [1, 1.5, -4] }, material: { ambient: '#202020', diffuse: '#4060a0', specular: '#ffffff', shininess: 4 } },
+  {
+    name: 'turned, orange light',
+    mesh: 'teapot',
+    width: 209,
+    height: 208,
+    light: { position: [-4, 1, 3], color: '#ff8040' },
+    material: { ambient: '#1a1a1a', diffuse: 'rgb(60, 120, 200)', specular: '#cccccc', shininess: 24 },
+    rotation: [0.2, 0.3, 0, 0.93],
+  },
+  {
+    name: 'squashed sphere, grey ambient',
+    mesh: 'sphere-low',
+    width: 200,
+    height: 200,
+    scale: [1.5, 0.7, 1],
+    light: { position: [-3, 2, -1] },
+    material: { ambient: '#333333', diffuse: '#8080c0', specular: '#ffffff', shininess: 8 },
+  },
+  {
+    name: 'sphere lit from behind',
+    mesh: 'sphere',
+    width: 180,
+    height: 180,
+    light: { position: [1, 1.5, -4] },
+    material: { ambient: '#202020', diffuse: '#4060a0', specular: '#ffffff', shininess: 4 },
+  },
 ];
 
 /** Registers the test; `course()` is the packed course folder, `cli` runs `npx shading-viewports` there. */
-export function describeMistakesClass(course: () => string, cli: (...args: string[]) => { code: number | null; stdout: string; stderr: string }): void {
+export function describeMistakesClass(
+  course: () => string,
+  cli: (...args: string[]) => { code: number | null; stdout: string; stderr: string },
+): void {
   describe('feedback that names the mistake', () => {
     it('diagnoses each one-change submission as its mistake, and the correct one as nothing; --jobs 2 gives the same results', () => {
       const own = join(course(), 'submissions', 'own-es300');

@@ -11,7 +11,10 @@ import type { GradingResults } from '../../packages/shading-viewports/src/cli/gr
 const LIMIT = 15;
 
 /** Registers the test; `course()` is the packed course folder, `cli` runs `npx shading-viewports` there. */
-export function describeRobustClass(course: () => string, cli: (...args: string[]) => { code: number | null; stdout: string; stderr: string }): void {
+export function describeRobustClass(
+  course: () => string,
+  cli: (...args: string[]) => { code: number | null; stdout: string; stderr: string },
+): void {
   describe('a class with hand-ins that hang or escape', () => {
     it('reports the endless loop as TIME_LIMIT within the limit and grades the rest; leaks no linked file', () => {
       const own = join(course(), 'submissions', 'own-es300');
@@ -22,13 +25,22 @@ export function describeRobustClass(course: () => string, cli: (...args: string[
       const end = '  fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);';
       expect(text).toContain(end);
       // A loop the compiler cannot remove: its counter reaches the colour, its exit is never taken.
-      writeFileSync(fragment, text.replace(end, `  float spin = 0.0;\n  while (uShininess > 0.0) { spin += 1.0; if (spin < -1.0 + sin(spin) * 0.0) break; }\n${end}\n  if (spin > 1e30) fragColor.r = 0.0;`));
+      writeFileSync(
+        fragment,
+        text.replace(
+          end,
+          `  float spin = 0.0;\n  while (uShininess > 0.0) { spin += 1.0; if (spin < -1.0 + sin(spin) * 0.0) break; }\n${end}\n  if (spin > 1e30) fragColor.r = 0.0;`,
+        ),
+      );
       cpSync(own, join(klass, 'b-good'), { recursive: true });
       cpSync(own, join(klass, 'c-linked-bindings'), { recursive: true });
       symlinkSync('/etc/passwd', join(klass, 'c-linked-bindings', 'bindings.json'));
       mkdirSync(join(klass, 'd-empty'));
       const config = JSON.parse(readFileSync(join(course(), 'grading.json'), 'utf8')) as { scenes: unknown[] };
-      writeFileSync(join(course(), 'robust.json'), JSON.stringify({ ...config, scenes: config.scenes.slice(0, 1), timeLimit: LIMIT }));
+      writeFileSync(
+        join(course(), 'robust.json'),
+        JSON.stringify({ ...config, scenes: config.scenes.slice(0, 1), timeLimit: LIMIT }),
+      );
 
       const started = performance.now();
       const run = cli('grade', 'robust-class', '--config', 'robust.json', '--out', 'robust-out', '--jobs', '2');
@@ -40,12 +52,15 @@ export function describeRobustClass(course: () => string, cli: (...args: string[
       expect(Object.keys(byName)).toEqual(['a-loop', 'b-good', 'c-linked-bindings', 'd-empty']);
       const loop = byName['a-loop']!;
       expect(Object.values(loop.models).map((m) => m.error?.code)).toEqual(['TIME_LIMIT', 'TIME_LIMIT', 'TIME_LIMIT']);
-      expect(loop.models.phong!.error!.message).toBe(`a-loop ran past the time limit of ${LIMIT} s (a shader that loops forever or runs too long); it is not graded`);
+      expect(loop.models.phong!.error!.message).toBe(
+        `a-loop ran past the time limit of ${LIMIT} s (a shader that loops forever or runs too long); it is not graded`,
+      );
       expect(loop.seconds).toBeLessThan(LIMIT + 1);
       expect(byName['b-good']!.passed).toBe(true);
       expect(byName['c-linked-bindings']!.models.phong!.error!.code).toBe('OUTSIDE_FOLDER');
       expect(byName['d-empty']!.models.phong!.error!.code).toBe('EMPTY_FOLDER');
-      for (const file of ['results.json', 'report.html', 'junit.xml']) expect(readFileSync(join(course(), 'robust-out', file), 'utf8'), file).not.toContain('root:x');
+      for (const file of ['results.json', 'report.html', 'junit.xml'])
+        expect(readFileSync(join(course(), 'robust-out', file), 'utf8'), file).not.toContain('root:x');
       // The loop is met twice (drawn beside another, then alone), each time stopped at the limit.
       expect(seconds).toBeLessThan(4 * LIMIT + 60);
     }, 600_000);

@@ -29,32 +29,81 @@ function noisePng(file: string): string {
   writeFileSync(join(folder, file), encodePng(300, 300, pixels));
   return file;
 }
-const pictures = { submission: noisePng('pictures/a.png'), reference: noisePng('pictures/b.png'), difference: noisePng('pictures/c.png') };
+const pictures = {
+  submission: noisePng('pictures/a.png'),
+  reference: noisePng('pictures/b.png'),
+  difference: noisePng('pictures/c.png'),
+};
 const scene = (name: string, passed: boolean, extra: Partial<SceneResult> = {}): SceneResult => ({
-  name, meanError: passed ? 0.01 : 7.5, offFraction: passed ? 0 : 0.2, worstError: passed ? 1 : 70, compared: 9000, passed,
-  failures: passed ? [] : ['mean error 7.500 levels is above 1'], width: 300, height: 300, pictures, points: passed ? 2 : 0, maxPoints: 2, hidden: false, diagnosis: null, ...extra,
+  name,
+  meanError: passed ? 0.01 : 7.5,
+  offFraction: passed ? 0 : 0.2,
+  worstError: passed ? 1 : 70,
+  compared: 9000,
+  passed,
+  failures: passed ? [] : ['mean error 7.500 levels is above 1'],
+  width: 300,
+  height: 300,
+  pictures,
+  points: passed ? 2 : 0,
+  maxPoints: 2,
+  hidden: false,
+  diagnosis: null,
+  ...extra,
 });
 const submission: SubmissionResult = {
-  name: 'alice', passed: false, seconds: 3, score: 4, maxScore: 10,
+  name: 'alice',
+  passed: false,
+  seconds: 3,
+  score: 4,
+  maxScore: 10,
   models: {
     phong: {
-      passed: false, error: null, points: 4, maxPoints: 6,
+      passed: false,
+      error: null,
+      points: 4,
+      maxPoints: 6,
       scenes: [
         scene('teapot', true),
-        scene('turned', false, { diagnosis: { mistake: 'reflect-sign', description: 'reflect(L, N) in place of reflect(-L, N)', mistakeMean: 0.04, correctMean: 7.5, picture: noisePng('pictures/d.png') } }),
+        scene('turned', false, {
+          diagnosis: {
+            mistake: 'reflect-sign',
+            description: 'reflect(L, N) in place of reflect(-L, N)',
+            mistakeMean: 0.04,
+            correctMean: 7.5,
+            picture: noisePng('pictures/d.png'),
+          },
+        }),
         scene('secret', true, { hidden: true }),
       ],
     },
-    flat: { passed: false, error: { code: 'SHADER_COMPILE', message: 'Flat shading: your fragmentShader did not compile.', log: "ERROR: 0:5: 'dFdx'" }, scenes: [], points: 0, maxPoints: 4 },
+    flat: {
+      passed: false,
+      error: {
+        code: 'SHADER_COMPILE',
+        message: 'Flat shading: your fragmentShader did not compile.',
+        log: "ERROR: 0:5: 'dFdx'",
+      },
+      scenes: [],
+      points: 0,
+      maxPoints: 4,
+    },
   },
 };
 const scenes = [{ name: 'teapot' }, { name: 'turned' }, { name: 'secret' }];
 
 describe("each system's file", () => {
-  it('Gradescope: fits its schema, with each test\'s points, output, diagnosis and visibility', () => {
+  it("Gradescope: fits its schema, with each test's points, output, diagnosis and visibility", () => {
     const file = gradescopeResults(submission, scenes);
     expect(gradescopeProblems(file)).toEqual([]);
-    const tests = file.tests as { name: string; score: number; max_score: number; status: string; output: string; visibility: string }[];
+    const tests = file.tests as {
+      name: string;
+      score: number;
+      max_score: number;
+      status: string;
+      output: string;
+      visibility: string;
+    }[];
     expect(tests.map((t) => [t.name, t.score, t.max_score, t.status, t.visibility])).toEqual([
       ['phong: teapot', 2, 2, 'passed', 'visible'],
       ['phong: turned', 0, 2, 'failed', 'visible'],
@@ -64,14 +113,23 @@ describe("each system's file", () => {
       ['flat: secret', 0, 1.333, 'failed', 'visible'],
     ]);
     expect(file.score).toBe(4);
-    expect(tests[1]!.output).toContain('Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)" at a mean of 0.0 levels; the correct shading is 7.5 levels away.');
-    expect(tests[3]!.output).toContain("SHADER_COMPILE\nFlat shading: your fragmentShader did not compile.\nERROR: 0:5: 'dFdx'");
+    expect(tests[1]!.output).toContain(
+      'Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)" at a mean of 0.0 levels; the correct shading is 7.5 levels away.',
+    );
+    expect(tests[3]!.output).toContain(
+      "SHADER_COMPILE\nFlat shading: your fragmentShader did not compile.\nERROR: 0:5: 'dFdx'",
+    );
   });
 
-  it('PrairieLearn: fits its schema within 1 MB, the failing scene\'s pictures as data URIs as far as they fit', () => {
+  it("PrairieLearn: fits its schema within 1 MB, the failing scene's pictures as data URIs as far as they fit", () => {
     const text = JSON.stringify(prairieLearnResults(submission, scenes, folder));
     expect(prairieLearnProblems(text)).toEqual([]);
-    const file = JSON.parse(text) as { score: number; message: string; images: { label: string }[]; tests: { name: string; output: string }[] };
+    const file = JSON.parse(text) as {
+      score: number;
+      message: string;
+      images: { label: string }[];
+      tests: { name: string; output: string }[];
+    };
     expect(file.score).toBe(0.4);
     // Four pictures of about 480 kB each as base64: two fit.
     expect(file.images.map((i) => i.label)).toEqual(['phong, turned: your picture', 'phong, turned: reference']);
@@ -82,28 +140,55 @@ describe("each system's file", () => {
   it('GitHub Classroom: base64 of its schema; a hidden scene keeps its score, not its output', () => {
     const base64 = Buffer.from(JSON.stringify(githubClassroomResults(submission, scenes))).toString('base64');
     expect(githubClassroomProblems(base64)).toEqual([]);
-    const file = JSON.parse(Buffer.from(base64, 'base64').toString()) as { max_score: number; tests: { name: string; score: number; status: string; message: string }[] };
+    const file = JSON.parse(Buffer.from(base64, 'base64').toString()) as {
+      max_score: number;
+      tests: { name: string; score: number; status: string; message: string }[];
+    };
     expect(file.max_score).toBe(10);
     const secret = file.tests.find((t) => t.name === 'phong: secret')!;
-    expect([secret.score, secret.status, secret.message]).toEqual([2, 'pass', 'This scene is hidden until after the due date; it is graded.']);
+    expect([secret.score, secret.status, secret.message]).toEqual([
+      2,
+      'pass',
+      'This scene is hidden until after the due date; it is graded.',
+    ]);
     expect(file.tests.filter((t) => t.status === 'error')).toHaveLength(3);
   });
 
   it('the schema checks themselves find what is wrong', () => {
-    expect(gradescopeProblems({ tests: [{ name: 'x', score: '1', max_score: 1, status: 'ok', output: '', visibility: 'visible' }] })).toEqual(['results.score is missing', 'tests[0].score is "1"', 'tests[0].status is "ok"']);
-    expect(prairieLearnProblems(JSON.stringify({ gradable: true, score: 2, images: [{ label: 'a', url: 'http://x' }] }))).toEqual(['results.score is 2', 'images[0].url is "http://x"']);
-    expect(prairieLearnProblems(JSON.stringify({ gradable: true, score: 1, pad: 'x'.repeat(1_000_001) }))[0]).toMatch(/more than 1 MB/);
+    expect(
+      gradescopeProblems({
+        tests: [{ name: 'x', score: '1', max_score: 1, status: 'ok', output: '', visibility: 'visible' }],
+      }),
+    ).toEqual(['results.score is missing', 'tests[0].score is "1"', 'tests[0].status is "ok"']);
+    expect(
+      prairieLearnProblems(JSON.stringify({ gradable: true, score: 2, images: [{ label: 'a', url: 'http://x' }] })),
+    ).toEqual(['results.score is 2', 'images[0].url is "http://x"']);
+    expect(prairieLearnProblems(JSON.stringify({ gradable: true, score: 1, pad: 'x'.repeat(1_000_001) }))[0]).toMatch(
+      /more than 1 MB/,
+    );
     expect(githubClassroomProblems('{"max_score": 1}')).toEqual(['the result is not base64']);
   });
 });
 
 describe('points', () => {
-  const config = checkGradingConfig({
-    models: { phong: { vertex: 'a', fragment: 'b' }, flat: { vertex: 'c', fragment: 'd' }, gouraud: { vertex: 'e', fragment: 'f' } },
-    scenes: [{ mesh: 'teapot', width: 9, height: 9, points: { phong: 6 } }, { mesh: 'teapot', width: 9, height: 9, name: 'b' }, { mesh: 'teapot', width: 9, height: 9, name: 'c', points: 1 }],
-    points: { phong: 10, flat: 4 },
-  }, '/', (f) => f);
-  it('gives a scene its own points, else a share of what its model\'s points leave, else 1', () => {
+  const config = checkGradingConfig(
+    {
+      models: {
+        phong: { vertex: 'a', fragment: 'b' },
+        flat: { vertex: 'c', fragment: 'd' },
+        gouraud: { vertex: 'e', fragment: 'f' },
+      },
+      scenes: [
+        { mesh: 'teapot', width: 9, height: 9, points: { phong: 6 } },
+        { mesh: 'teapot', width: 9, height: 9, name: 'b' },
+        { mesh: 'teapot', width: 9, height: 9, name: 'c', points: 1 },
+      ],
+      points: { phong: 10, flat: 4 },
+    },
+    '/',
+    (f) => f,
+  );
+  it("gives a scene its own points, else a share of what its model's points leave, else 1", () => {
     expect([0, 1, 2].map((i) => scenePoints(config, i, 'phong'))).toEqual([6, 3, 1]);
     expect([0, 1, 2].map((i) => scenePoints(config, i, 'flat'))).toEqual([1.5, 1.5, 1]);
     expect([0, 1, 2].map((i) => scenePoints(config, i, 'gouraud'))).toEqual([1, 1, 1]);
@@ -120,6 +205,8 @@ describe('points', () => {
       { name: 'prairielearn', file: null },
       { name: 'github-classroom', file: null },
     ]);
-    expect(() => parseFormats(['canvas'])).toThrow('--format must be one of gradescope, prairielearn, github-classroom (optionally =<file>), got "canvas"');
+    expect(() => parseFormats(['canvas'])).toThrow(
+      '--format must be one of gradescope, prairielearn, github-classroom (optionally =<file>), got "canvas"',
+    );
   });
 });

@@ -4,9 +4,16 @@ const isNumber = (v: unknown): v is number => typeof v === 'number' && Number.is
 const isString = (v: unknown): v is string => typeof v === 'string';
 const isObject = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
 
-function fields(where: string, value: unknown, spec: Record<string, (v: unknown) => boolean>, required: readonly string[]): string[] {
+function fields(
+  where: string,
+  value: unknown,
+  spec: Record<string, (v: unknown) => boolean>,
+  required: readonly string[],
+): string[] {
   if (!isObject(value)) return [`${where} is not an object`];
-  const wrong = Object.entries(spec).filter(([key, ok]) => key in value && !ok(value[key])).map(([key]) => `${where}.${key} is ${JSON.stringify(value[key])?.slice(0, 60)}`);
+  const wrong = Object.entries(spec)
+    .filter(([key, ok]) => key in value && !ok(value[key]))
+    .map(([key]) => `${where}.${key} is ${JSON.stringify(value[key])?.slice(0, 60)}`);
   return [...wrong, ...required.filter((key) => !(key in value)).map((key) => `${where}.${key} is missing`)];
 }
 
@@ -14,26 +21,38 @@ const GRADESCOPE_VISIBILITY = ['hidden', 'after_due_date', 'after_published', 'v
 
 /** Gradescope's /autograder/results/results.json: score, output, visibility, stdout_visibility, tests[] (name, score, max_score, status, output, output_format, visibility). */
 export function gradescopeProblems(file: unknown): string[] {
-  const top = fields('results', file, {
-    score: isNumber,
-    output: isString,
-    output_format: (v) => ['text', 'html', 'simple_format', 'md', 'ansi'].includes(v as string),
-    visibility: (v) => GRADESCOPE_VISIBILITY.includes(v as string),
-    stdout_visibility: (v) => GRADESCOPE_VISIBILITY.includes(v as string),
-    tests: Array.isArray,
-  }, ['score', 'tests']);
-  const tests = isObject(file) && Array.isArray(file.tests) ? file.tests : [];
-  return [
-    ...top,
-    ...tests.flatMap((test, i) => fields(`tests[${i}]`, test, {
-      name: isString,
+  const top = fields(
+    'results',
+    file,
+    {
       score: isNumber,
-      max_score: isNumber,
-      status: (v) => v === 'passed' || v === 'failed',
       output: isString,
       output_format: (v) => ['text', 'html', 'simple_format', 'md', 'ansi'].includes(v as string),
       visibility: (v) => GRADESCOPE_VISIBILITY.includes(v as string),
-    }, ['name', 'score', 'max_score', 'status', 'output', 'visibility'])),
+      stdout_visibility: (v) => GRADESCOPE_VISIBILITY.includes(v as string),
+      tests: Array.isArray,
+    },
+    ['score', 'tests'],
+  );
+  const tests = isObject(file) && Array.isArray(file.tests) ? file.tests : [];
+  return [
+    ...top,
+    ...tests.flatMap((test, i) =>
+      fields(
+        `tests[${i}]`,
+        test,
+        {
+          name: isString,
+          score: isNumber,
+          max_score: isNumber,
+          status: (v) => v === 'passed' || v === 'failed',
+          output: isString,
+          output_format: (v) => ['text', 'html', 'simple_format', 'md', 'ansi'].includes(v as string),
+          visibility: (v) => GRADESCOPE_VISIBILITY.includes(v as string),
+        },
+        ['name', 'score', 'max_score', 'status', 'output', 'visibility'],
+      ),
+    ),
   ];
 }
 
@@ -41,12 +60,37 @@ export function gradescopeProblems(file: unknown): string[] {
 export function prairieLearnProblems(text: string): string[] {
   if (Buffer.byteLength(text) > 1_000_000) return [`the file has ${Buffer.byteLength(text)} bytes, more than 1 MB`];
   const file: unknown = JSON.parse(text);
-  const top = fields('results', file, { gradable: (v) => typeof v === 'boolean', score: (v) => isNumber(v) && v >= 0 && v <= 1, message: isString, tests: Array.isArray, images: Array.isArray }, ['gradable', 'score']);
+  const top = fields(
+    'results',
+    file,
+    {
+      gradable: (v) => typeof v === 'boolean',
+      score: (v) => isNumber(v) && v >= 0 && v <= 1,
+      message: isString,
+      tests: Array.isArray,
+      images: Array.isArray,
+    },
+    ['gradable', 'score'],
+  );
   const list = (key: string) => (isObject(file) && Array.isArray(file[key]) ? (file[key] as unknown[]) : []);
   return [
     ...top,
-    ...list('tests').flatMap((test, i) => fields(`tests[${i}]`, test, { name: isString, points: isNumber, max_points: isNumber, message: isString, output: isString }, ['name', 'points', 'max_points'])),
-    ...list('images').flatMap((image, i) => fields(`images[${i}]`, image, { label: isString, url: (v) => isString(v) && /^data:image\/png;base64,[A-Za-z0-9+/]+=*$/.test(v) }, ['label', 'url'])),
+    ...list('tests').flatMap((test, i) =>
+      fields(
+        `tests[${i}]`,
+        test,
+        { name: isString, points: isNumber, max_points: isNumber, message: isString, output: isString },
+        ['name', 'points', 'max_points'],
+      ),
+    ),
+    ...list('images').flatMap((image, i) =>
+      fields(
+        `images[${i}]`,
+        image,
+        { label: isString, url: (v) => isString(v) && /^data:image\/png;base64,[A-Za-z0-9+/]+=*$/.test(v) },
+        ['label', 'url'],
+      ),
+    ),
   ];
 }
 
@@ -57,6 +101,18 @@ export function githubClassroomProblems(base64: string): string[] {
   const tests = isObject(file) && Array.isArray(file.tests) ? file.tests : [];
   return [
     ...fields('result', file, { max_score: isNumber, tests: Array.isArray }, ['max_score', 'tests']),
-    ...tests.flatMap((test, i) => fields(`tests[${i}]`, test, { name: isString, status: (v) => ['pass', 'fail', 'error'].includes(v as string), score: isNumber, message: isString }, ['name', 'status', 'score', 'message'])),
+    ...tests.flatMap((test, i) =>
+      fields(
+        `tests[${i}]`,
+        test,
+        {
+          name: isString,
+          status: (v) => ['pass', 'fail', 'error'].includes(v as string),
+          score: isNumber,
+          message: isString,
+        },
+        ['name', 'status', 'score', 'message'],
+      ),
+    ),
   ];
 }

@@ -1,10 +1,22 @@
 // The describe blocks of the cross-browser spec: whether a browser runs, its session, and the checks of a browser with WebGL.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { LLVMPIPE_SUBPIXEL_BITS, checkDragTurnsOneViewport, checkMissingMesh, checkSandboxedIframe, checkTeapotPixels, describeComparisons, startEmbedServer, type EmbedServer } from './checks';
+import {
+  LLVMPIPE_SUBPIXEL_BITS,
+  checkDragTurnsOneViewport,
+  checkMissingMesh,
+  checkSandboxedIframe,
+  checkTeapotPixels,
+  describeComparisons,
+  startEmbedServer,
+  type EmbedServer,
+} from './checks';
 import { missing, type BrowserSession } from './sessions';
 
 /** Whether a browser's block runs: skipped with a printed reason when it is missing, unless SV_REQUIRE_BROWSERS=1 (CI). */
-export function availability(name: string, browser: Parameters<typeof missing>[0]): { skip: boolean; why: string | null } {
+export function availability(
+  name: string,
+  browser: Parameters<typeof missing>[0],
+): { skip: boolean; why: string | null } {
   const why = missing(browser);
   const required = process.env.SV_REQUIRE_BROWSERS === '1';
   if (why && !required) console.log(`cross-browser spec: ${name} skipped: ${why}`);
@@ -13,7 +25,10 @@ export function availability(name: string, browser: Parameters<typeof missing>[0
 }
 
 /** The server and one browser session for a describe block, opened before its tests and closed after. */
-export function useBrowser(browser: Parameters<typeof missing>[0], open: () => Promise<BrowserSession>): { session: () => BrowserSession; server: () => EmbedServer } {
+export function useBrowser(
+  browser: Parameters<typeof missing>[0],
+  open: () => Promise<BrowserSession>,
+): { session: () => BrowserSession; server: () => EmbedServer } {
   let session: BrowserSession | null = null;
   let server: EmbedServer | null = null;
   beforeAll(async () => {
@@ -30,7 +45,11 @@ export function useBrowser(browser: Parameters<typeof missing>[0], open: () => P
 }
 
 /** The four checks of a browser with WebGL (the teapot's pixels, a drag, a 404 mesh, the sandboxed iframe) in one describe block. */
-export function describeBrowserWithWebGL(name: string, browser: 'firefox' | 'webkit', open: () => Promise<BrowserSession>): void {
+export function describeBrowserWithWebGL(
+  name: string,
+  browser: 'firefox' | 'webkit',
+  open: () => Promise<BrowserSession>,
+): void {
   describe.skipIf(availability(name, browser).skip)(name, () => {
     const { session, server } = useBrowser(browser, open);
 

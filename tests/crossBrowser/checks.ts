@@ -39,7 +39,11 @@ export interface EmbedServer {
 export async function startEmbedServer(): Promise<EmbedServer> {
   if (!existsSync(DIST_BUNDLE)) throw new Error(`${DIST_BUNDLE} is missing: run npm run build first`);
   const [port, parentPort] = [await freePort(), await freePort()];
-  const child: ChildProcess = spawn(process.execPath, ['tests/embed/server.mjs', '--port', String(port), '--parent-port', String(parentPort)], { stdio: 'ignore' });
+  const child: ChildProcess = spawn(
+    process.execPath,
+    ['tests/embed/server.mjs', '--port', String(port), '--parent-port', String(parentPort)],
+    { stdio: 'ignore' },
+  );
   const url = `http://127.0.0.1:${port}`;
   try {
     await waitForUrl(`${url}/browsers.html`, 10_000, (response) => response.ok);
@@ -51,12 +55,19 @@ export async function startEmbedServer(): Promise<EmbedServer> {
 }
 
 /** Polls a page script until `accept` takes its result; fails after `timeout` ms with the last result. */
-async function waitFor<T>(session: BrowserSession, what: string, source: string, accept: (value: T) => boolean, timeout = 60_000): Promise<T> {
+async function waitFor<T>(
+  session: BrowserSession,
+  what: string,
+  source: string,
+  accept: (value: T) => boolean,
+  timeout = 60_000,
+): Promise<T> {
   const end = Date.now() + timeout;
   for (;;) {
     const value = await session.run<T>(source);
     if (accept(value)) return value;
-    if (Date.now() > end) throw new Error(`${what}: not within ${timeout / 1000} s; last seen ${JSON.stringify(value)}`);
+    if (Date.now() > end)
+      throw new Error(`${what}: not within ${timeout / 1000} s; last seen ${JSON.stringify(value)}`);
     await new Promise((resolve) => setTimeout(resolve, 200));
   }
 }
@@ -133,7 +144,8 @@ async function readCanvases(session: BrowserSession): Promise<Map<string, Canvas
   const read = await session.run<Transferred[]>(READ_CANVASES);
   lastContexts = read.map((each) => each.context ?? '?');
   for (const each of read) {
-    if (each.error || each.base64 === undefined) throw new Error(`the ${each.model} viewport: ${each.error ?? 'no pixels'}`);
+    if (each.error || each.base64 === undefined)
+      throw new Error(`the ${each.model} viewport: ${each.error ?? 'no pixels'}`);
     const { base64, context: _context, ...rest } = each;
     pictures.set(each.model, { ...rest, data: new Uint8Array(Buffer.from(base64, 'base64')) });
   }
@@ -146,8 +158,21 @@ const references = new Map<string, ReferenceFrame>();
 function referenceOf(model: Model, width: number, height: number, subpixelBits: number): ReferenceFrame {
   const key = `${model} ${width}x${height} ${subpixelBits}`;
   if (!references.has(key)) {
-    teapot ??= parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
-    references.set(key, renderReferenceFrame({ geometry: teapot, model, width, height, light: { position: SCENE.light }, material: SCENE.material, subpixelBits }));
+    teapot ??= parseCourseMesh(
+      JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')),
+    );
+    references.set(
+      key,
+      renderReferenceFrame({
+        geometry: teapot,
+        model,
+        width,
+        height,
+        light: { position: SCENE.light },
+        material: SCENE.material,
+        subpixelBits,
+      }),
+    );
   }
   return references.get(key)!;
 }
@@ -168,28 +193,48 @@ export type Comparisons = Record<Model, ReferenceComparison>;
  * Opens the teapot (antialias off), waits for `data-ready`, and compares each viewport's canvas with the reference
  * renderer's frame of the same props at the canvas's own pixel size. Returns the comparisons (for the log).
  */
-export async function checkTeapotPixels(session: BrowserSession, server: EmbedServer, subpixelBits: number): Promise<Comparisons> {
+export async function checkTeapotPixels(
+  session: BrowserSession,
+  server: EmbedServer,
+  subpixelBits: number,
+): Promise<Comparisons> {
   await session.goto(`${server.url}/browsers.html?${TEAPOT_QUERY}`);
-  const state = await waitFor<FigureState>(session, 'the teapot is ready', FIGURE_STATE, (s) => s.ready === 'true' || s.alert !== null);
+  const state = await waitFor<FigureState>(
+    session,
+    'the teapot is ready',
+    FIGURE_STATE,
+    (s) => s.ready === 'true' || s.alert !== null,
+  );
   expect(state.alert, 'an error shown in the figure').toBeNull();
   const pictures = await readCanvases(session);
   expect([...pictures.keys()]).toEqual([...MODELS]);
-  console.log(`${await session.run<string>(BROWSER_NAME)}; canvases ${MODELS.map((m) => `${pictures.get(m)!.width} x ${pictures.get(m)!.height}`).join(', ')}; canvases' contexts ${lastContexts.join(', ')}`);
+  console.log(
+    `${await session.run<string>(BROWSER_NAME)}; canvases ${MODELS.map((m) => `${pictures.get(m)!.width} x ${pictures.get(m)!.height}`).join(', ')}; canvases' contexts ${lastContexts.join(', ')}`,
+  );
   const results = {} as Comparisons;
   for (const model of MODELS) {
     const picture = pictures.get(model)!;
     const reference = referenceOf(model, picture.width, picture.height, subpixelBits);
     const result = compareWithReference(picture, reference, { sameTriangle: model === 'flat' });
     results[model] = result;
-    expect.soft(result.passed, `${model} (${picture.width} x ${picture.height}): ${result.failures.join('; ')}`).toBe(true);
+    expect
+      .soft(result.passed, `${model} (${picture.width} x ${picture.height}): ${result.failures.join('; ')}`)
+      .toBe(true);
   }
   // The comparison can fail: the Phong canvas is not the Gouraud model's reference (its highlight is another).
   const phong = pictures.get('phong')!;
   const wrong = compareWithReference(phong, referenceOf('gouraud', phong.width, phong.height, subpixelBits));
-  expect(wrong.passed, `the Phong canvas against the Gouraud reference: mean ${wrong.meanError.toFixed(3)}`).toBe(false);
-  console.log(`the Phong canvas against the Gouraud model's reference (must fail): mean ${wrong.meanError.toFixed(3)} levels, ${(100 * wrong.offFraction).toFixed(2)} % > 2 levels`);
+  expect(wrong.passed, `the Phong canvas against the Gouraud reference: mean ${wrong.meanError.toFixed(3)}`).toBe(
+    false,
+  );
+  console.log(
+    `the Phong canvas against the Gouraud model's reference (must fail): mean ${wrong.meanError.toFixed(3)} levels, ${(100 * wrong.offFraction).toFixed(2)} % > 2 levels`,
+  );
   const after = await session.run<FigureState>(FIGURE_STATE);
-  expect(after.events.filter((e) => e.type === 'error'), 'error events').toEqual([]);
+  expect(
+    after.events.filter((e) => e.type === 'error'),
+    'error events',
+  ).toEqual([]);
   expect(after.events.filter((e) => e.type === 'ready').length, 'ready events').toBeGreaterThanOrEqual(1);
   expect(after.problems, 'errors in the page').toEqual([]);
   return results;
@@ -214,9 +259,15 @@ export async function checkDragTurnsOneViewport(session: BrowserSession): Promis
     after = await readCanvases(session);
     changed = countDifferent(target, after.get('gouraud')!);
   }
-  await session.run<null>('() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(null))))');
+  await session.run<null>(
+    '() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve(null))))',
+  );
   after = await readCanvases(session);
-  for (const model of ['flat', 'phong']) expect(countDifferent(before.get(model)!, after.get(model)!, 0), `${model}: pixels changed by a drag over Gouraud`).toBe(0);
+  for (const model of ['flat', 'phong'])
+    expect(
+      countDifferent(before.get(model)!, after.get(model)!, 0),
+      `${model}: pixels changed by a drag over Gouraud`,
+    ).toBe(0);
   expect((await session.run<FigureState>(FIGURE_STATE)).problems, 'errors in the page').toEqual([]);
   return changed;
 }
@@ -226,7 +277,11 @@ export async function checkMissingMesh(session: BrowserSession, server: EmbedSer
   await session.goto(`${server.url}/browsers.html?mesh=/no/such/mesh.json&controls=false`);
   const state = await waitFor<FigureState>(session, 'the 404 mesh message', FIGURE_STATE, (s) => s.alert !== null);
   expect(state.alert).toContain('/no/such/mesh.json');
-  const errors = (await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) => s.events.some((e) => e.type === 'error'))).events.filter((e) => e.type === 'error');
+  const errors = (
+    await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) =>
+      s.events.some((e) => e.type === 'error'),
+    )
+  ).events.filter((e) => e.type === 'error');
   expect(errors.map((e) => e.code)).toEqual(['MESH_FETCH']);
   // A console line about the failed fetch is fair; an uncaught error is not.
   expect(state.problems.filter((p) => !p.startsWith('console.error'))).toEqual([]);
@@ -240,7 +295,10 @@ interface ParentState {
 }
 
 /** dist/embed.html in a sandboxed iframe of a page on the server's second port (another origin) posts `ready`. */
-export async function checkSandboxedIframe(session: BrowserSession, server: EmbedServer): Promise<ParentState['messages']> {
+export async function checkSandboxedIframe(
+  session: BrowserSession,
+  server: EmbedServer,
+): Promise<ParentState['messages']> {
   const src = `${server.url}/dist/embed.html?${TEAPOT_QUERY}`;
   await session.goto(`${server.parentUrl}/lms.html?src=${encodeURIComponent(src)}`);
   const state = await waitFor<ParentState>(
@@ -263,19 +321,33 @@ export async function checkSandboxedIframe(session: BrowserSession, server: Embe
  */
 export async function checkCpuFallback(session: BrowserSession, server: EmbedServer): Promise<Comparisons> {
   await session.goto(`${server.url}/browsers.html?${TEAPOT_QUERY}`);
-  const noWebGL = await session.run<boolean>(`() => !document.createElement('canvas').getContext('webgl2') && !document.createElement('canvas').getContext('webgl')`);
+  const noWebGL = await session.run<boolean>(
+    `() => !document.createElement('canvas').getContext('webgl2') && !document.createElement('canvas').getContext('webgl')`,
+  );
   expect(noWebGL, 'this browser should have no WebGL, or the check proves nothing').toBe(true);
-  const state = await waitFor<FigureState>(session, 'the CPU picture is ready', FIGURE_STATE, (s) => s.renderer === 'cpu' && s.ready === 'true', 30_000);
+  const state = await waitFor<FigureState>(
+    session,
+    'the CPU picture is ready',
+    FIGURE_STATE,
+    (s) => s.renderer === 'cpu' && s.ready === 'true',
+    30_000,
+  );
   expect(state.notices).toHaveLength(3);
   for (const notice of state.notices) expect(notice, 'a notice that is a sentence').toMatch(/^\s*\S.{15,}[.!]\s*$/s);
-  const events = (await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) => s.events.some((e) => e.type === 'error'))).events;
+  const events = (
+    await waitFor<FigureState>(session, 'the error event', FIGURE_STATE, (s) =>
+      s.events.some((e) => e.type === 'error'),
+    )
+  ).events;
   expect(events.filter((e) => e.type === 'error').map((e) => e.code)).toEqual(['WEBGL_UNAVAILABLE']);
   const pictures = await readCanvases(session);
   const results = {} as Comparisons;
   for (const model of MODELS) {
     const picture = pictures.get(model);
     expect(picture, `the ${model} canvas`).toBeDefined();
-    const result = compareWithReference(picture!, referenceOf(model, picture!.width, picture!.height, 4), { sameTriangle: model === 'flat' });
+    const result = compareWithReference(picture!, referenceOf(model, picture!.width, picture!.height, 4), {
+      sameTriangle: model === 'flat',
+    });
     results[model] = result;
     expect.soft(result.passed, `${model} CPU picture: ${result.failures.join('; ')}`).toBe(true);
   }
@@ -284,5 +356,8 @@ export async function checkCpuFallback(session: BrowserSession, server: EmbedSer
 
 /** One line per model for the log: mean error, share of pixels more than 2 levels off, pixels compared. */
 export function describeComparisons(browser: string, results: Comparisons): string {
-  return MODELS.map((m) => `${browser} ${m}: mean ${results[m].meanError.toFixed(3)} levels, ${(100 * results[m].offFraction).toFixed(2)} % > 2 levels, worst ${results[m].worstError}, ${results[m].compared} px compared`).join('\n');
+  return MODELS.map(
+    (m) =>
+      `${browser} ${m}: mean ${results[m].meanError.toFixed(3)} levels, ${(100 * results[m].offFraction).toFixed(2)} % > 2 levels, worst ${results[m].worstError}, ${results[m].compared} px compared`,
+  ).join('\n');
 }

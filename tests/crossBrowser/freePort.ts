@@ -8,13 +8,19 @@ export function freePort(): Promise<number> {
     server.once('error', reject);
     server.listen(0, '127.0.0.1', () => {
       const address = server.address();
-      server.close(() => (address && typeof address === 'object' ? resolve(address.port) : reject(new Error('no port'))));
+      server.close(() =>
+        address && typeof address === 'object' ? resolve(address.port) : reject(new Error('no port')),
+      );
     });
   });
 }
 
 /** Resolves once the URL gives any HTTP answer that `accept` takes, or rejects after `timeout` ms. */
-export async function waitForUrl(url: string, timeout: number, accept: (response: Response) => boolean = () => true): Promise<void> {
+export async function waitForUrl(
+  url: string,
+  timeout: number,
+  accept: (response: Response) => boolean = () => true,
+): Promise<void> {
   const end = Date.now() + timeout;
   for (;;) {
     try {

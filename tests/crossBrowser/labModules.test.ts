@@ -25,8 +25,14 @@ afterAll(() => rmSync(DIR, { recursive: true, force: true }));
 const STATE: LabState = {
   ...structuredClone(DEFAULT_LAB_STATE),
   sources: {
-    flat: { vertexShader: '#version 300 es\r\n// Schattierung — 陰影 🎨\r\nin vec3 aPosition;\r\nvoid main() {}\r\n', fragmentShader: '' },
-    phong: { vertexShader: 'void main() {}\n'.repeat(40), fragmentShader: 'out vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n' },
+    flat: {
+      vertexShader: '#version 300 es\r\n// Schattierung — 陰影 🎨\r\nin vec3 aPosition;\r\nvoid main() {}\r\n',
+      fragmentShader: '',
+    },
+    phong: {
+      vertexShader: 'void main() {}\n'.repeat(40),
+      fragmentShader: 'out vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n',
+    },
   },
   bindings: { attributes: { aPosition: 'position' }, uniforms: { uMMatrix: 'modelMatrix', uWeight: 0.5 } },
   tab: 'phong.fragment',
@@ -64,7 +70,12 @@ interface PageResult {
 let bundle = '';
 beforeAll(async () => {
   const entry = join(DIR, 'entry.ts');
-  writeFileSync(entry, ['share/labLink', 'submission/zip', 'submission/submissionFiles', 'submission/readSubmissionFiles'].map((m) => `export * from ${JSON.stringify(join(LAB, m))};`).join('\n'));
+  writeFileSync(
+    entry,
+    ['share/labLink', 'submission/zip', 'submission/submissionFiles', 'submission/readSubmissionFiles']
+      .map((m) => `export * from ${JSON.stringify(join(LAB, m))};`)
+      .join('\n'),
+  );
   const build = await rolldown({ input: entry, platform: 'browser', logLevel: 'warn' });
   bundle = (await build.generate({ format: 'iife', name: 'lab' })).output[0].code;
 });
@@ -72,11 +83,15 @@ beforeAll(async () => {
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
 async function openChromium(): Promise<BrowserSession> {
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: ['--no-first-run', '--disable-background-networking'] });
+  const browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    args: ['--no-first-run', '--disable-background-networking'],
+  });
   const page = await browser.newPage();
   return {
     goto: async (url) => void (await page.goto(url)),
-    run: async <T,>(source: string, ...args: Json[]) => (await page.evaluate(`(${source})(...${JSON.stringify(args)})`)) as T,
+    run: async <T>(source: string, ...args: Json[]) =>
+      (await page.evaluate(`(${source})(...${JSON.stringify(args)})`)) as T,
     drag: async () => undefined,
     close: () => browser.close(),
   };
@@ -89,7 +104,8 @@ const BROWSERS: [string, Parameters<typeof availability>[1] | null, () => Promis
 ];
 
 for (const [name, kind, open] of BROWSERS) {
-  const skip = kind === null ? !existsSync(CHROMIUM) && process.env.SV_REQUIRE_BROWSERS !== '1' : availability(name, kind).skip;
+  const skip =
+    kind === null ? !existsSync(CHROMIUM) && process.env.SV_REQUIRE_BROWSERS !== '1' : availability(name, kind).skip;
   if (kind === null && skip) console.log(`cross-browser spec: ${name} skipped: ${CHROMIUM} not installed`);
   describe.skipIf(skip)(name, () => {
     it('makes and reads links and zips that Node reads and makes', async () => {
@@ -99,17 +115,39 @@ for (const [name, kind, open] of BROWSERS) {
         const nodeLink = await encodeLabState(STATE);
         const nodeZip = Buffer.from(await submissionZip(STATE)).toString('base64');
         const result = await session.run<PageResult>(PAGE, bundle, STATE as unknown as Json, nodeLink, nodeZip);
-        console.log(`${name}: link of ${result.link.length} characters (Node's: ${nodeLink.length}); zip of ${Buffer.from(result.zip, 'base64').length} bytes`);
+        console.log(
+          `${name}: link of ${result.link.length} characters (Node's: ${nodeLink.length}); zip of ${Buffer.from(result.zip, 'base64').length} bytes`,
+        );
         expect(result.back).toStrictEqual(STATE);
         expect(result.fromNode).toStrictEqual(STATE);
         expect(await decodeLabState(result.link)).toStrictEqual(STATE);
-        expect(result.refusal).toBe('LabLinkError: This share link is broken or cut short; copy the whole link again, up to its last character.');
-        expect(result.fromNodeZip).toStrictEqual({ sources: STATE.sources, bindings: STATE.bindings, folder: '', problems: [] });
-        expect(result.zipRefusal).toBe('ZipError: this file is not a zip; hand in a .zip file, or pick the folder itself');
+        expect(result.refusal).toBe(
+          'LabLinkError: This share link is broken or cut short; copy the whole link again, up to its last character.',
+        );
+        expect(result.fromNodeZip).toStrictEqual({
+          sources: STATE.sources,
+          bindings: STATE.bindings,
+          folder: '',
+          problems: [],
+        });
+        expect(result.zipRefusal).toBe(
+          'ZipError: this file is not a zip; hand in a .zip file, or pick the folder itself',
+        );
         const zip = Buffer.from(result.zip, 'base64');
-        expect(readSubmissionFiles(await readZip(new Uint8Array(zip)))).toStrictEqual({ sources: STATE.sources, bindings: STATE.bindings, folder: '', problems: [] });
+        expect(readSubmissionFiles(await readZip(new Uint8Array(zip)))).toStrictEqual({
+          sources: STATE.sources,
+          bindings: STATE.bindings,
+          folder: '',
+          problems: [],
+        });
         writeFileSync(join(DIR, 'browser.zip'), zip);
-        expect(execFileSync('python3', ['-c', 'import sys, zipfile; print(zipfile.ZipFile(sys.argv[1]).testzip())', join(DIR, 'browser.zip')], { encoding: 'utf8' }).trim()).toBe('None');
+        expect(
+          execFileSync(
+            'python3',
+            ['-c', 'import sys, zipfile; print(zipfile.ZipFile(sys.argv[1]).testzip())', join(DIR, 'browser.zip')],
+            { encoding: 'utf8' },
+          ).trim(),
+        ).toBe('None');
       } finally {
         await session.close();
       }

@@ -31,8 +31,10 @@ export interface BrowserSession {
 export function missing(browser: 'firefox' | 'firefox-headless' | 'webkit'): string | null {
   const files = browser === 'webkit' ? [WEBKIT_DRIVER, MINIBROWSER] : [FIREFOX];
   const absent = files.filter((file) => !existsSync(file));
-  if (absent.length) return `${absent.join(' and ')} not installed (apt-get install firefox-esr webkit2gtk-driver xvfb; .ci/run does)`;
-  if (browser !== 'firefox-headless' && !process.env.DISPLAY) return 'no X display (run it under xvfb-run -a, as npm run test:browsers does)';
+  if (absent.length)
+    return `${absent.join(' and ')} not installed (apt-get install firefox-esr webkit2gtk-driver xvfb; .ci/run does)`;
+  if (browser !== 'firefox-headless' && !process.env.DISPLAY)
+    return 'no X display (run it under xvfb-run -a, as npm run test:browsers does)';
   return null;
 }
 
@@ -102,9 +104,17 @@ export async function openWebKit(): Promise<BrowserSession> {
       return (await driver.executeScript(`return (${source})(...arguments)`, ...args)) as T;
     },
     async drag(x, y, dx, dy) {
-      let actions = driver.actions({ async: true }).move({ x: Math.round(x), y: Math.round(y), origin: Origin.VIEWPORT }).press();
+      let actions = driver
+        .actions({ async: true })
+        .move({ x: Math.round(x), y: Math.round(y), origin: Origin.VIEWPORT })
+        .press();
       for (let step = 1; step <= STEPS; step++) {
-        actions = actions.move({ x: Math.round(x + (dx * step) / STEPS), y: Math.round(y + (dy * step) / STEPS), origin: Origin.VIEWPORT, duration: 50 });
+        actions = actions.move({
+          x: Math.round(x + (dx * step) / STEPS),
+          y: Math.round(y + (dy * step) / STEPS),
+          origin: Origin.VIEWPORT,
+          duration: 50,
+        });
       }
       await actions.release().perform();
     },

@@ -9,7 +9,8 @@ import { extname, join, normalize, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = resolve(fileURLToPath(new URL('../..', import.meta.url)));
-const option = (name, fallback) => (process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : fallback);
+const option = (name, fallback) =>
+  process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : fallback;
 const port = option('--port', 5175);
 const parentPort = option('--parent-port', 0);
 const mounts = [
@@ -18,7 +19,13 @@ const mounts = [
   ['/teapot.json', join(root, 'packages/shading-viewports/src/mesh/primitives/teapot.json')],
   ['/', join(root, 'tests/embed/pages')],
 ];
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.obj': 'text/plain', '.map': 'application/json' };
+const types = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.json': 'application/json',
+  '.obj': 'text/plain',
+  '.map': 'application/json',
+};
 
 function serve(request, response) {
   const path = decodeURIComponent(new URL(request.url ?? '/', 'http://localhost').pathname);

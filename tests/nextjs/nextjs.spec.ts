@@ -52,7 +52,8 @@ test.beforeAll(async () => {
   test.setTimeout(900_000);
   app = mkdtempSync(join(tmpdir(), 'shading-viewports-nextjs-'));
   const env = { ...process.env, NEXT_TELEMETRY_DISABLED: '1' };
-  const run = (command: string, args: string[], cwd: string) => execFileSync(command, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  const run = (command: string, args: string[], cwd: string) =>
+    execFileSync(command, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
   run('npm', ['pack', '--pack-destination', app], packageDir);
   const tarball = readdirSync(app).find((name) => name.endsWith('.tgz'))!;
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'nextjs-recipe', private: true }));
@@ -61,13 +62,29 @@ test.beforeAll(async () => {
   writeFileSync(join(app, 'app/layout.jsx'), LAYOUT);
   run(
     'npm',
-    ['install', '--no-audit', '--no-fund', `./${tarball}`, 'next@16', 'react@~19.3.0', 'react-dom@~19.3.0', 'three@~0.187.0', '@react-three/fiber@^9.8.0', 'leva@^0.10.1'],
+    [
+      'install',
+      '--no-audit',
+      '--no-fund',
+      `./${tarball}`,
+      'next@16',
+      'react@~19.3.0',
+      'react-dom@~19.3.0',
+      'three@~0.187.0',
+      '@react-three/fiber@^9.8.0',
+      'leva@^0.10.1',
+    ],
     app,
   );
   run('npx', ['next', 'build'], app);
   const port = await freePort();
   url = `http://127.0.0.1:${port}/`;
-  server = spawn('npx', ['next', 'start', '-p', String(port), '-H', '127.0.0.1'], { cwd: app, env, stdio: 'ignore', detached: true });
+  server = spawn('npx', ['next', 'start', '-p', String(port), '-H', '127.0.0.1'], {
+    cwd: app,
+    env,
+    stdio: 'ignore',
+    detached: true,
+  });
   for (let tries = 0; ; tries++) {
     try {
       if ((await fetch(url)).ok) break;
@@ -85,11 +102,14 @@ test.afterAll(() => {
   if (app) rmSync(app, { recursive: true, force: true });
 });
 
-test('a Server Component page imports the component: next build, server-rendered HTML, then shaded pictures', async ({ page }) => {
+test('a Server Component page imports the component: next build, server-rendered HTML, then shaded pictures', async ({
+  page,
+}) => {
   const html = await (await fetch(url)).text();
   expect(html).toContain('data-shading-viewports');
   expect(html.match(/data-shading="(flat|gouraud|phong)"/g)).toHaveLength(3);
   await page.goto(url);
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  for (const model of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(page.locator(`[data-shading="${model}"] canvas`)), model);
+  for (const model of ['flat', 'gouraud', 'phong'])
+    expectShaded(await pixelsOf(page.locator(`[data-shading="${model}"] canvas`)), model);
 });

@@ -5,7 +5,13 @@
 import { Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Vector2, Vector3, type BufferGeometry } from 'three';
 
 /** The 8-bit RGB of pixel (x, y) of a `width` × `height` viewport, or null where its centre misses the mesh. */
-export function expectedColor(geometry: BufferGeometry, width: number, height: number, x: number, y: number): [number, number, number] | null {
+export function expectedColor(
+  geometry: BufferGeometry,
+  width: number,
+  height: number,
+  x: number,
+  y: number,
+): [number, number, number] | null {
   // Contract: centred on its bounding box, scaled to a unit bounding sphere; camera on +Z at distance 3, fov 45.
   geometry.computeBoundingSphere();
   const sphere = geometry.boundingSphere!;
@@ -24,6 +30,8 @@ export function expectedColor(geometry: BufferGeometry, width: number, height: n
   const corners = [hit.face.a, hit.face.b, hit.face.c];
   const weights = [hit.barycoord.x, hit.barycoord.y, hit.barycoord.z];
   const rgb = new Vector3();
-  corners.forEach((corner, k) => rgb.add(new Vector3().fromBufferAttribute(color, corner).multiplyScalar(weights[k] as number)));
+  corners.forEach((corner, k) =>
+    rgb.add(new Vector3().fromBufferAttribute(color, corner).multiplyScalar(weights[k] as number)),
+  );
   return [rgb.x, rgb.y, rgb.z].map((c) => Math.round(Math.min(1, Math.max(0, c)) * 255)) as [number, number, number];
 }

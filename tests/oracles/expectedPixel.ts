@@ -1,7 +1,17 @@
 // The pixel a viewport should show, computed in Node from the course's equations and nothing of the shaders:
 // the same camera and normalisation as the component's contract, a ray through the pixel's centre, and the lighting
 // equation evaluated per face (flat), per vertex then interpolated (Gouraud) or per fragment (Phong).
-import { Matrix3, Mesh, MeshBasicMaterial, PerspectiveCamera, Raycaster, Triangle, Vector2, Vector3, type BufferGeometry } from 'three';
+import {
+  Matrix3,
+  Mesh,
+  MeshBasicMaterial,
+  PerspectiveCamera,
+  Raycaster,
+  Triangle,
+  Vector2,
+  Vector3,
+  type BufferGeometry,
+} from 'three';
 import { phongLighting, type Vec3 } from '../../packages/shading-viewports/src/core/lightingEquation';
 import type { PhongMaterial, Rgb } from '../../packages/shading-viewports/src/core/materialPresets';
 
@@ -45,17 +55,23 @@ export function expectedPixel(input: ExpectedPixelInput): { rgb: [number, number
   const normal = geometry.getAttribute('normal');
   const corners = [hit.face.a, hit.face.b, hit.face.c];
   const cornerEye = corners.map((i) => new Vector3().fromBufferAttribute(position, i).applyMatrix4(modelView));
-  const normalEye = corners.map((i) => new Vector3().fromBufferAttribute(normal, i).applyMatrix3(normalMatrix).normalize());
+  const normalEye = corners.map((i) =>
+    new Vector3().fromBufferAttribute(normal, i).applyMatrix3(normalMatrix).normalize(),
+  );
   const lightEye = tuple(new Vector3(...input.light).applyMatrix4(camera.matrixWorldInverse));
   const hitEye = hit.point.clone().applyMatrix4(camera.matrixWorldInverse);
   // Barycentric weights of the true ray-triangle intersection are the perspective-correct interpolation weights.
   const weights = new Triangle(...(cornerEye as [Vector3, Vector3, Vector3])).getBarycoord(hitEye, new Vector3())!;
   const w = [weights.x, weights.y, weights.z];
-  const shade = (n: Vector3, p: Vector3) => phongLighting(tuple(n), tuple(p), lightEye, input.material, input.lightColor);
+  const shade = (n: Vector3, p: Vector3) =>
+    phongLighting(tuple(n), tuple(p), lightEye, input.material, input.lightColor);
 
   let colour: Rgb;
   if (input.model === 'flat') {
-    const face = new Vector3().subVectors(cornerEye[1]!, cornerEye[0]!).cross(new Vector3().subVectors(cornerEye[2]!, cornerEye[0]!)).normalize();
+    const face = new Vector3()
+      .subVectors(cornerEye[1]!, cornerEye[0]!)
+      .cross(new Vector3().subVectors(cornerEye[2]!, cornerEye[0]!))
+      .normalize();
     // Derivatives give the normal that faces the viewer.
     if (face.dot(hitEye) > 0) face.negate();
     colour = shade(face, hitEye);

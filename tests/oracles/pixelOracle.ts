@@ -2,16 +2,25 @@
 // options' meaning: the scene graph and camera of the contract, window positions on the rasteriser's sub-pixel grid,
 // area-ratio and perspective-correct barycentric weights, and the Phong (or Blinn-Phong) equation with the shaders'
 // N·L > 0 guard. The oracle of the lab's inspector (tests/unit/lab/inspectPixel.test.ts, tests/visual/labInspector.spec.ts).
-import { Group, Matrix3, Object3D, PerspectiveCamera, Vector3, Vector4, type BufferGeometry, type Matrix4 } from 'three';
+import {
+  Group,
+  Matrix3,
+  Object3D,
+  PerspectiveCamera,
+  Vector3,
+  Vector4,
+  type BufferGeometry,
+  type Matrix4,
+} from 'three';
 import type { PhongMaterial, Rgb } from '../../packages/shading-viewports/src/core/materialPresets';
 
 export type V3 = [number, number, number];
 
-
 export const v3 = (v: Vector3): V3 => [v.x, v.y, v.z];
 const dot = (a: V3, b: V3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const unit = (a: V3): V3 => v3(new Vector3(...a).normalize());
-const blend = (w: readonly number[], values: V3[]): V3 => [0, 1, 2].map((i) => w[0]! * values[0]![i]! + w[1]! * values[1]![i]! + w[2]! * values[2]![i]!) as V3;
+const blend = (w: readonly number[], values: V3[]): V3 =>
+  [0, 1, 2].map((i) => w[0]! * values[0]![i]! + w[1]! * values[1]![i]! + w[2]! * values[2]![i]!) as V3;
 /** GLSL's reflect(I, N) = I − 2 (N·I) N. */
 const reflect = (I: V3, N: V3): V3 => I.map((x, i) => x - 2 * dot(N, I) * N[i]!) as V3;
 
@@ -29,7 +38,9 @@ export function lightingOracle(N: V3, P: V3, lightEye: V3, m: PhongMaterial, lc:
   const L = unit([lightEye[0] - P[0], lightEye[1] - P[1], lightEye[2] - P[2]]);
   const V = unit([-P[0], -P[1], -P[2]]);
   const NdotL = dot(N, L);
-  const highlightBase = blinn ? dot(N, unit([L[0] + V[0], L[1] + V[1], L[2] + V[2]])) : dot(unit(reflect(L, N).map((x) => -x) as V3), V);
+  const highlightBase = blinn
+    ? dot(N, unit([L[0] + V[0], L[1] + V[1], L[2] + V[2]]))
+    : dot(unit(reflect(L, N).map((x) => -x) as V3), V);
   const highlight = NdotL > 0 ? Math.pow(Math.max(highlightBase, 0), m.shininess) : 0;
   const ambient = [...m.ambient] as V3;
   const diffuse = [0, 1, 2].map((i) => lc[i]! * m.diffuse[i]! * Math.max(NdotL, 0)) as V3;
@@ -72,11 +83,23 @@ export function oracleCamera(geometry: BufferGeometry, s: Scene) {
   camera.updateProjectionMatrix();
   camera.updateMatrixWorld(true);
   const modelView: Matrix4 = camera.matrixWorldInverse.clone().multiply(mesh.matrixWorld);
-  return { camera, modelView, normalMatrix: new Matrix3().getNormalMatrix(modelView), lightEye: v3(new Vector3(...s.light).applyMatrix4(camera.matrixWorldInverse)) };
+  return {
+    camera,
+    modelView,
+    normalMatrix: new Matrix3().getNormalMatrix(modelView),
+    lightEye: v3(new Vector3(...s.light).applyMatrix4(camera.matrixWorldInverse)),
+  };
 }
 
 /** Everything the slides compute for pixel (x, y) of triangle (a, b, c). */
-export function pixelOracle(geometry: BufferGeometry, s: Scene, model: 'flat' | 'gouraud' | 'phong' | 'blinn-phong', corners: readonly number[], x: number, y: number) {
+export function pixelOracle(
+  geometry: BufferGeometry,
+  s: Scene,
+  model: 'flat' | 'gouraud' | 'phong' | 'blinn-phong',
+  corners: readonly number[],
+  x: number,
+  y: number,
+) {
   const { camera, modelView, normalMatrix, lightEye } = oracleCamera(geometry, s);
   const position = geometry.getAttribute('position');
   const normal = geometry.getAttribute('normal');
@@ -88,10 +111,15 @@ export function pixelOracle(geometry: BufferGeometry, s: Scene, model: 'flat' | 
   // Clip space, the divide by w, and the viewport: x to the right, y down, in pixels.
   const windowOf = (p: V3) => {
     const clip = new Vector4(p[0], p[1], p[2], 1).applyMatrix4(camera.projectionMatrix);
-    return { x: snap(((clip.x / clip.w + 1) / 2) * s.width), y: snap(((1 - clip.y / clip.w) / 2) * s.height), w: clip.w };
+    return {
+      x: snap(((clip.x / clip.w + 1) / 2) * s.width),
+      y: snap(((1 - clip.y / clip.w) / 2) * s.height),
+      w: clip.w,
+    };
   };
   const win = eye.map(windowOf);
-  const area = (p: { x: number; y: number }, q: { x: number; y: number }, r: { x: number; y: number }) => ((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x)) / 2;
+  const area = (p: { x: number; y: number }, q: { x: number; y: number }, r: { x: number; y: number }) =>
+    ((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x)) / 2;
   const P = { x: x + 0.5, y: y + 0.5 };
   const [A, B, C] = win as [(typeof win)[0], (typeof win)[0], (typeof win)[0]];
   const whole = area(A, B, C);
@@ -105,7 +133,9 @@ export function pixelOracle(geometry: BufferGeometry, s: Scene, model: 'flat' | 
   let vertexColors: V3[] | null = null;
   let color: V3;
   if (model === 'gouraud') {
-    const atCorners = eye.map((p, k) => lightingOracle(unit(normalEye[k] as V3), p as V3, lightEye, s.material, s.lightColor, false));
+    const atCorners = eye.map((p, k) =>
+      lightingOracle(unit(normalEye[k] as V3), p as V3, lightEye, s.material, s.lightColor, false),
+    );
     vertexColors = atCorners.map((t) => t.color);
     color = blend(used, vertexColors);
   } else {
@@ -123,4 +153,3 @@ export function pixelOracle(geometry: BufferGeometry, s: Scene, model: 'flat' | 
   }
   return { areaRatios, perspective, win, terms, vertexColors, color, lightEye };
 }
-

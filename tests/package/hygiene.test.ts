@@ -8,7 +8,8 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
 const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
-const run = (command: string, args: string[]) => execFileSync(command, args, { cwd: packageDir, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const run = (command: string, args: string[]) =>
+  execFileSync(command, args, { cwd: packageDir, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 
 describe('package hygiene', () => {
   it('publint --strict reports nothing', () => {
@@ -24,7 +25,9 @@ describe('package hygiene', () => {
   });
 
   it('ships only dist, the README and package.json', () => {
-    const listing = JSON.parse(run('npm', ['pack', '--dry-run', '--json'])) as Array<{ files: Array<{ path: string }> }>;
+    const listing = JSON.parse(run('npm', ['pack', '--dry-run', '--json'])) as Array<{
+      files: Array<{ path: string }>;
+    }>;
     const files = listing[0]!.files.map((f) => f.path);
     expect(files.filter((f) => !f.startsWith('dist/') && f !== 'README.md' && f !== 'package.json')).toEqual([]);
     expect(files).toContain('dist/shading-viewports.standalone.js');

@@ -54,14 +54,19 @@ export function importCycles(graph: ReadonlyMap<string, readonly string[]>): str
       onStack.delete(member);
       component.push(member);
     } while (member !== node);
-    if (component.length > 1 || (graph.get(node) ?? []).includes(node)) cycles.push(pathThrough(graph, new Set(component), node));
+    if (component.length > 1 || (graph.get(node) ?? []).includes(node))
+      cycles.push(pathThrough(graph, new Set(component), node));
   };
   for (const node of graph.keys()) if (!index.has(node)) visit(node);
   return cycles;
 }
 
 /** One cycle inside a strongly connected component, found by a breadth-first walk from `start` back to it. */
-function pathThrough(graph: ReadonlyMap<string, readonly string[]>, component: ReadonlySet<string>, start: string): string[] {
+function pathThrough(
+  graph: ReadonlyMap<string, readonly string[]>,
+  component: ReadonlySet<string>,
+  start: string,
+): string[] {
   const from = new Map<string, string>();
   const queue = [start];
   while (queue.length > 0) {
@@ -70,7 +75,8 @@ function pathThrough(graph: ReadonlyMap<string, readonly string[]>, component: R
       if (!component.has(next)) continue;
       if (next === start) {
         const path = [start];
-        for (let at: string | undefined = node; at !== undefined && at !== start; at = from.get(at)) path.splice(1, 0, at);
+        for (let at: string | undefined = node; at !== undefined && at !== start; at = from.get(at))
+          path.splice(1, 0, at);
         return [...path, start];
       }
       if (!from.has(next)) {

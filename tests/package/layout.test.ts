@@ -36,8 +36,25 @@ describe('source layout', () => {
     expect(cycles.map((cycle) => cycle.join(' → '))).toEqual([]);
   });
   it('finds a cycle of three files, and none in a chain (the check itself)', () => {
-    expect(importCycles(new Map([['a', ['b']], ['b', ['c']], ['c', ['a']], ['d', ['a']]]))).toEqual([['a', 'b', 'c', 'a']]);
-    expect(importCycles(new Map([['a', ['b']], ['b', ['c']], ['c', []]]))).toEqual([]);
+    expect(
+      importCycles(
+        new Map([
+          ['a', ['b']],
+          ['b', ['c']],
+          ['c', ['a']],
+          ['d', ['a']],
+        ]),
+      ),
+    ).toEqual([['a', 'b', 'c', 'a']]);
+    expect(
+      importCycles(
+        new Map([
+          ['a', ['b']],
+          ['b', ['c']],
+          ['c', []],
+        ]),
+      ),
+    ).toEqual([]);
   });
   it('keeps only hooks in component/ (one use… file each)', () => {
     const files = readdirSync(join(SRC, 'component'));
@@ -46,13 +63,18 @@ describe('source layout', () => {
   it('keeps core/, models/, props/, mesh/ and reference/ free of React', () => {
     for (const folder of ['core', 'models', 'props', 'mesh', 'reference']) {
       for (const file of sourceFiles(join(SRC, folder))) {
-        expect(importsOf(file).bare.filter((s) => REACT.test(s)), relative(SRC, file)).toEqual([]);
+        expect(
+          importsOf(file).bare.filter((s) => REACT.test(s)),
+          relative(SRC, file),
+        ).toEqual([]);
       }
     }
   });
   it('lets reference/ import only core/, models/, props/, mesh/ and itself', () => {
     for (const file of sourceFiles(join(SRC, 'reference'))) {
-      const outside = importsOf(file).folders.filter((f) => !['core', 'models', 'props', 'mesh', 'reference'].includes(f));
+      const outside = importsOf(file).folders.filter(
+        (f) => !['core', 'models', 'props', 'mesh', 'reference'].includes(f),
+      );
       expect(outside, relative(SRC, file)).toEqual([]);
     }
   });

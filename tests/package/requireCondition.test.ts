@@ -8,7 +8,9 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
 const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
-const { exports } = JSON.parse(readFileSync(join(packageDir, 'package.json'), 'utf8')) as { exports: Record<string, string | { import?: string }> };
+const { exports } = JSON.parse(readFileSync(join(packageDir, 'package.json'), 'utf8')) as {
+  exports: Record<string, string | { import?: string }>;
+};
 // Resolved from the package's own folder, as a file inside it would be: self-reference goes through the exports map.
 const require = createRequire(join(packageDir, 'package.json'));
 

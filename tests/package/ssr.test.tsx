@@ -21,7 +21,9 @@ describe('the package in Node', () => {
     expect(html).toMatch(/data-shading="flat"[\s\S]*data-shading="gouraud"[\s\S]*data-shading="phong"/);
     // One plain canvas per viewport, focusable and labelled from the first paint; the shared WebGL renderer that
     // fills them exists only in the browser.
-    expect(html.match(/<canvas[^>]*tabindex="0"[^>]*aria-label="(Flat|Gouraud|Phong) shading viewport[^"]*"/g)).toHaveLength(3);
+    expect(
+      html.match(/<canvas[^>]*tabindex="0"[^>]*aria-label="(Flat|Gouraud|Phong) shading viewport[^"]*"/g),
+    ).toHaveLength(3);
   });
 
   it('marks the entry as a client component for React Server Components', () => {

@@ -22,11 +22,22 @@ const recipes = readRecipes(join(repo, 'docs/embedding.md'));
 
 /** The generators installed from npm into the cache, pinned to the versions the doc names. */
 const NPM_GENERATORS: Record<string, string[]> = {
-  docusaurus: ['@docusaurus/core@~3.10.0', '@docusaurus/preset-classic@~3.10.0', 'react@~19.2.0', 'react-dom@~19.2.0', '@mdx-js/react@^3', 'three@~0.187.0', '@react-three/fiber@^9.8.0', 'leva@^0.10.1', 'zustand@^5'],
+  docusaurus: [
+    '@docusaurus/core@~3.10.0',
+    '@docusaurus/preset-classic@~3.10.0',
+    'react@~19.2.0',
+    'react-dom@~19.2.0',
+    '@mdx-js/react@^3',
+    'three@~0.187.0',
+    '@react-three/fiber@^9.8.0',
+    'leva@^0.10.1',
+    'zustand@^5',
+  ],
   vitepress: ['vitepress@~1.6.0', 'reveal.js@^6'],
 };
 
-const run = (command: string, args: string[], cwd: string) => execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const run = (command: string, args: string[], cwd: string) =>
+  execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 const installed = (command: string) => {
   try {
     execFileSync('sh', ['-c', `command -v ${command}`], { stdio: 'ignore' });
@@ -43,7 +54,10 @@ function npmFolder(name: string): string {
   const stamp = join(folder, 'installed.txt');
   if (!existsSync(stamp) || readFileSync(stamp, 'utf8') !== wanted.join(' ')) {
     mkdirSync(folder, { recursive: true });
-    writeFileSync(join(folder, 'package.json'), JSON.stringify({ name: `platform-${name}`, private: true, type: 'module' }));
+    writeFileSync(
+      join(folder, 'package.json'),
+      JSON.stringify({ name: `platform-${name}`, private: true, type: 'module' }),
+    );
     run('npm', ['install', '--no-audit', '--no-fund', ...wanted], folder);
     writeFileSync(stamp, wanted.join(' '));
   }
@@ -57,7 +71,11 @@ function npmFolder(name: string): string {
 }
 
 /** Writes the recipe blocks of `name` into `site`; `edit` changes a block's text (the base path), and must apply. */
-function writeRecipes(name: string, site: string, edit: (path: string, text: string) => string = (_path, text) => text) {
+function writeRecipes(
+  name: string,
+  site: string,
+  edit: (path: string, text: string) => string = (_path, text) => text,
+) {
   const files = recipes[name];
   if (!files) throw new Error(`docs/embedding.md has no <!-- recipe: ${name}/… --> blocks`);
   for (const [path, text] of Object.entries(files)) {
@@ -131,7 +149,9 @@ const PLATFORMS: Record<string, Platform> = {
       const site = fresh(join(folder, 'site'));
       // A Docusaurus site's own package.json: CommonJS by default (webpack reads its .js files as modules of either kind).
       writeFileSync(join(site, 'package.json'), JSON.stringify({ name: 'course', private: true }));
-      writeRecipes('docusaurus', site, (path, text) => (path === 'docusaurus.config.js' ? replaced(text, "baseUrl: '/',", `baseUrl: '${prefix}',`) : text));
+      writeRecipes('docusaurus', site, (path, text) =>
+        path === 'docusaurus.config.js' ? replaced(text, "baseUrl: '/',", `baseUrl: '${prefix}',`) : text,
+      );
       // Its home page, which the navbar's title links to.
       writeFileSync(join(site, 'docs/index.md'), '# Course\n');
       run(join(folder, 'node_modules/.bin/docusaurus'), ['build', site, '--out-dir', join(site, 'out')], folder);
@@ -146,7 +166,9 @@ const PLATFORMS: Record<string, Platform> = {
     build(prefix) {
       const folder = npmFolder('vitepress');
       const site = fresh(join(folder, 'site'));
-      writeRecipes('vitepress', site, (path, text) => (path === '.vitepress/config.mjs' ? replaced(text, "base: '/',", `base: '${prefix}',`) : text));
+      writeRecipes('vitepress', site, (path, text) =>
+        path === '.vitepress/config.mjs' ? replaced(text, "base: '/',", `base: '${prefix}',`) : text,
+      );
       run(join(folder, 'node_modules/.bin/vitepress'), ['build', site, '--outDir', join(site, 'out')], folder);
       return join(site, 'out');
     },
@@ -159,7 +181,11 @@ const PLATFORMS: Record<string, Platform> = {
       writeRecipes('jekyll', site);
       writeFileSync(join(site, '_config.yml'), 'title: Course\n');
       copyBundle(join(site, 'js'));
-      run('jekyll', ['build', '--quiet', '-s', site, '-d', join(site, '_site'), '--baseurl', prefix.replace(/\/$/, '')], site);
+      run(
+        'jekyll',
+        ['build', '--quiet', '-s', site, '-d', join(site, '_site'), '--baseurl', prefix.replace(/\/$/, '')],
+        site,
+      );
       return join(site, '_site');
     },
     pages: [['lecture-12.html', 1]],
@@ -170,13 +196,21 @@ const PLATFORMS: Record<string, Platform> = {
       const site = fresh(join(work, 'hugo'));
       writeRecipes('hugo', site);
       // A site with no theme needs a page layout of its own; a themed site has one.
-      writeFileSync(join(site, 'config.toml'), 'title = "Course"\ndisableKinds = ["taxonomy", "term", "RSS", "sitemap"]\n');
+      writeFileSync(
+        join(site, 'config.toml'),
+        'title = "Course"\ndisableKinds = ["taxonomy", "term", "RSS", "sitemap"]\n',
+      );
       mkdirSync(join(site, 'layouts/_default'), { recursive: true });
-      const layout = '<!doctype html><html><head><meta charset="utf-8"><title>{{ .Title }}</title></head><body>{{ .Content }}</body></html>\n';
+      const layout =
+        '<!doctype html><html><head><meta charset="utf-8"><title>{{ .Title }}</title></head><body>{{ .Content }}</body></html>\n';
       writeFileSync(join(site, 'layouts/_default/single.html'), layout);
       writeFileSync(join(site, 'layouts/_default/list.html'), layout);
       copyBundle(join(site, 'static/js'));
-      run('hugo', ['--quiet', '-s', site, '-d', join(site, 'public'), '--baseURL', `http://course.example${prefix}`], site);
+      run(
+        'hugo',
+        ['--quiet', '-s', site, '-d', join(site, 'public'), '--baseURL', `http://course.example${prefix}`],
+        site,
+      );
       return join(site, 'public');
     },
     pages: [['lecture-12/', 1]],
@@ -207,9 +241,14 @@ const PLATFORMS: Record<string, Platform> = {
       await page.keyboard.press('ArrowRight');
       const frame = page.frameLocator('iframe');
       await expect(frame.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-      const sizes = await frame.locator('[data-shading] canvas').evaluateAll((canvases) => canvases.map((c) => [(c as HTMLElement).offsetWidth, (c as HTMLElement).offsetHeight]));
+      const sizes = await frame
+        .locator('[data-shading] canvas')
+        .evaluateAll((canvases) =>
+          canvases.map((c) => [(c as HTMLElement).offsetWidth, (c as HTMLElement).offsetHeight]),
+        );
       expect(sizes).toHaveLength(2);
-      for (const [width = 0, height = 0] of sizes) expect(Math.abs(width - height), `a ${width} × ${height} viewport`).toBeLessThanOrEqual(2);
+      for (const [width = 0, height = 0] of sizes)
+        expect(Math.abs(width - height), `a ${width} × ${height} viewport`).toBeLessThanOrEqual(2);
     },
   },
 };
@@ -223,7 +262,10 @@ test.afterAll(() => {
 for (const [name, platform] of Object.entries(PLATFORMS)) {
   for (const prefix of ['/', '/course/']) {
     test(`${name} at ${prefix}: the recipe builds and its figures show`, async ({ page }) => {
-      const missing = platform.needs && !installed(platform.needs) ? `${platform.needs} is not installed (apt-get install ${name})` : '';
+      const missing =
+        platform.needs && !installed(platform.needs)
+          ? `${platform.needs} is not installed (apt-get install ${name})`
+          : '';
       if (missing) skipped.push(`${name} at ${prefix}: ${missing}`);
       test.skip(missing !== '', missing);
       const out = platform.build(prefix);
@@ -233,7 +275,11 @@ for (const [name, platform] of Object.entries(PLATFORMS)) {
       const HLJS = 'window.hljs = new Proxy({}, { get: () => () => {} });';
       await page.route(
         (url) => url.hostname !== '127.0.0.1',
-        (route) => route.fulfill({ status: 200, body: /highlight(\.min)?\.js$/.test(new URL(route.request().url()).pathname) ? HLJS : '' }),
+        (route) =>
+          route.fulfill({
+            status: 200,
+            body: /highlight(\.min)?\.js$/.test(new URL(route.request().url()).pathname) ? HLJS : '',
+          }),
       );
       const warnings: string[] = [];
       page.on('console', (message) => {

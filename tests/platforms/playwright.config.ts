@@ -11,5 +11,10 @@ export default defineConfig({
   retries: 0,
   reporter: [['list']],
   // No step waits without end: a hung page fails its test in a minute rather than at the test's own limit.
-  use: { ...base.use, actionTimeout: 60_000, navigationTimeout: 60_000, launchOptions: { ...base.use?.launchOptions, args: CHROMIUM_ARGS } },
+  use: {
+    ...base.use,
+    actionTimeout: 60_000,
+    navigationTimeout: 60_000,
+    launchOptions: { ...base.use?.launchOptions, args: CHROMIUM_ARGS },
+  },
 });

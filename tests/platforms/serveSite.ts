@@ -27,7 +27,9 @@ export async function serveSite(folder: string, prefix: string): Promise<{ url: 
     if (path.endsWith('/favicon.ico')) return void response.writeHead(204).end();
     if (!path.startsWith(prefix)) return void response.writeHead(404).end('not found');
     const local = normalize(join(folder, path.slice(prefix.length)));
-    const file = [local, join(local, 'index.html'), `${local}.html`].find((each) => existsSync(each) && statSync(each).isFile());
+    const file = [local, join(local, 'index.html'), `${local}.html`].find(
+      (each) => existsSync(each) && statSync(each).isFile(),
+    );
     if (!file || !file.startsWith(folder)) return void response.writeHead(404).end('not found');
     response.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream' });
     createReadStream(file).pipe(response);

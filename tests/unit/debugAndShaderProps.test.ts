@@ -5,7 +5,10 @@ import { resolveProps } from '../../packages/shading-viewports/src/props/resolve
 import { PROP_TABLE } from '../../packages/shading-viewports/src/props/propTable';
 
 const OFF = { normals: false, wireframe: false, light: false };
-const SHADER = { vertexShader: 'void main() { gl_Position = vec4(position, 1.0); }', fragmentShader: 'out vec4 c; void main() { c = vec4(1.0); }' };
+const SHADER = {
+  vertexShader: 'void main() { gl_Position = vec4(position, 1.0); }',
+  fragmentShader: 'out vec4 c; void main() { c = vec4(1.0); }',
+};
 
 describe('debug prop', () => {
   it('is off for every model by default', () => {
@@ -14,7 +17,9 @@ describe('debug prop', () => {
     expect(resolved.debug).toEqual({ flat: OFF, gouraud: OFF, phong: OFF, 'blinn-phong': OFF });
   });
   it('turns on the views it names, per model', () => {
-    const { resolved, errors } = resolveProps({ debug: { phong: { normals: true, light: true }, flat: { wireframe: true, normals: false } } });
+    const { resolved, errors } = resolveProps({
+      debug: { phong: { normals: true, light: true }, flat: { wireframe: true, normals: false } },
+    });
     expect(errors).toEqual([]);
     expect(resolved.debug.phong).toEqual({ normals: true, wireframe: false, light: true });
     expect(resolved.debug.flat).toEqual({ normals: false, wireframe: true, light: false });
@@ -66,7 +71,12 @@ describe('shaders prop', () => {
   });
   it('names each bad entry; a model with a bad entry keeps the built-in shaders', () => {
     const { resolved, errors } = resolveProps({
-      shaders: { phong: { vertexShader: SHADER.vertexShader }, gouraud: { ...SHADER, uniforms: {} }, toon: SHADER, flat: 'void main() {}' },
+      shaders: {
+        phong: { vertexShader: SHADER.vertexShader },
+        gouraud: { ...SHADER, uniforms: {} },
+        toon: SHADER,
+        flat: 'void main() {}',
+      },
     });
     expect(errors).toEqual([
       'shaders.phong.fragmentShader must be a non-empty string of GLSL, got undefined; phong keeps the built-in shaders',
@@ -77,7 +87,11 @@ describe('shaders prop', () => {
     expect(resolved.shaders).toEqual({ gouraud: SHADER });
   });
   it('refuses empty source and what is not an object', () => {
-    expect(resolveProps({ shaders: { phong: { vertexShader: '  ', fragmentShader: SHADER.fragmentShader } } }).errors[0]).toMatch(/shaders\.phong\.vertexShader must be a non-empty string/);
-    expect(resolveProps({ shaders: 'phong.glsl' }).errors[0]).toMatch(/^shaders must be an object such as \{ phong: \{ vertexShader, fragmentShader \} \}/);
+    expect(
+      resolveProps({ shaders: { phong: { vertexShader: '  ', fragmentShader: SHADER.fragmentShader } } }).errors[0],
+    ).toMatch(/shaders\.phong\.vertexShader must be a non-empty string/);
+    expect(resolveProps({ shaders: 'phong.glsl' }).errors[0]).toMatch(
+      /^shaders must be an object such as \{ phong: \{ vertexShader, fragmentShader \} \}/,
+    );
   });
 });

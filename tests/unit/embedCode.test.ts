@@ -7,7 +7,12 @@ import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { embedCode } from '../../packages/shading-viewports/src/export/embedCode';
 import { attributesToProps } from '../../packages/shading-viewports/src/props/attributes';
-import { PROP_NAMES, sameValue, STORE_PROP_NAMES, type ResolvedProps } from '../../packages/shading-viewports/src/props/propTable';
+import {
+  PROP_NAMES,
+  sameValue,
+  STORE_PROP_NAMES,
+  type ResolvedProps,
+} from '../../packages/shading-viewports/src/props/propTable';
 import { resolveProps } from '../../packages/shading-viewports/src/props/resolveProps';
 import { createShadingStore } from '../../packages/shading-viewports/src/store/createShadingStore';
 
@@ -26,11 +31,19 @@ function changedFigure(props: Record<string, unknown>) {
 }
 
 /** Every prop the code should give back: the resolved props with the store's state over them. */
-function expectSameProps(back: ResolvedProps, resolved: ResolvedProps, state: ReturnType<typeof changedFigure>['state'], turn: Quaternion) {
+function expectSameProps(
+  back: ResolvedProps,
+  resolved: ResolvedProps,
+  state: ReturnType<typeof changedFigure>['state'],
+  turn: Quaternion,
+) {
   for (const name of PROP_NAMES) {
     if (name === 'shaders' || name === 'rotation') continue;
     const want = (STORE_PROP_NAMES as string[]).includes(name) ? state[name as keyof typeof state] : resolved[name];
-    expect(sameValue(name, back[name], want), `${name}: ${JSON.stringify(back[name])} should be ${JSON.stringify(want)}`).toBe(true);
+    expect(
+      sameValue(name, back[name], want),
+      `${name}: ${JSON.stringify(back[name])} should be ${JSON.stringify(want)}`,
+    ).toBe(true);
   }
   const model = state.models[1]!;
   const q = back.rotation[model];
@@ -58,7 +71,10 @@ const PROPS = {
 describe('embedCode', () => {
   it('gives an iframe whose URL parameters read back as the current props', () => {
     const { resolved, state, turn } = changedFigure(PROPS);
-    const code = embedCode({ resolved, state, size: { width: 900, height: 450 } }, { embedPage: 'https://course.example/static/embed.html' });
+    const code = embedCode(
+      { resolved, state, size: { width: 900, height: 450 } },
+      { embedPage: 'https://course.example/static/embed.html' },
+    );
     const src = /src="([^"]*)"/.exec(code.iframe)![1]!.replace(/&amp;/g, '&');
     const url = new URL(src);
     expect(url.origin + url.pathname).toBe('https://course.example/static/embed.html');
@@ -74,8 +90,13 @@ describe('embedCode', () => {
   it('gives JSX that, compiled and evaluated, has the current props', () => {
     const { resolved, state, turn } = changedFigure(PROPS);
     const { jsx } = embedCode({ resolved, state });
-    const js = ts.transpileModule(`const element = ${jsx};`, { compilerOptions: { jsx: ts.JsxEmit.React, jsxFactory: 'h', target: ts.ScriptTarget.ES2022 } }).outputText;
-    const props = new Function('h', 'ShadingViewports', `${js}; return element;`)((_type: unknown, p: Record<string, unknown>) => p, 'ShadingViewports');
+    const js = ts.transpileModule(`const element = ${jsx};`, {
+      compilerOptions: { jsx: ts.JsxEmit.React, jsxFactory: 'h', target: ts.ScriptTarget.ES2022 },
+    }).outputText;
+    const props = new Function('h', 'ShadingViewports', `${js}; return element;`)(
+      (_type: unknown, p: Record<string, unknown>) => p,
+      'ShadingViewports',
+    );
     const back = resolveProps(props);
     expect(back.errors).toEqual([]);
     expectSameProps(back.resolved, resolved, state, turn);
@@ -93,7 +114,9 @@ describe('embedCode', () => {
     const file = new File(['{}'], 'bunny.obj');
     const withFile = changedFigure({ mesh: file });
     const fileCode = embedCode(withFile);
-    expect(fileCode.html).toMatch(/^<!-- shading-viewports: the mesh was the local file "bunny.obj"[^\n]* -->\n<shading-viewports mesh="bunny.obj"/);
+    expect(fileCode.html).toMatch(
+      /^<!-- shading-viewports: the mesh was the local file "bunny.obj"[^\n]* -->\n<shading-viewports mesh="bunny.obj"/,
+    );
     expect(fileCode.iframe).toContain('?mesh=bunny.obj&amp;');
     expect(fileCode.jsx).toMatch(/^\{\/\* shading-viewports: the mesh was the local file "bunny.obj"/);
 

@@ -6,7 +6,14 @@ import { resolveExportOptions } from '../../packages/shading-viewports/src/expor
 
 describe('exportLayout', () => {
   it('three 320 px viewports at pixel ratio 1: side by side, 2 px apart, 964 x 320', () => {
-    const layout = exportLayout([{ width: 320, height: 320 }, { width: 320, height: 320 }, { width: 320, height: 320 }], 1);
+    const layout = exportLayout(
+      [
+        { width: 320, height: 320 },
+        { width: 320, height: 320 },
+        { width: 320, height: 320 },
+      ],
+      1,
+    );
     expect([layout.width, layout.height, layout.gap]).toEqual([964, 320, 2]);
     expect(layout.cells.map((c) => c.x)).toEqual([0, 322, 644]);
     expect(layout.cells.every((c) => c.y === 0 && c.width === 320 && c.height === 320)).toBe(true);
@@ -16,13 +23,25 @@ describe('exportLayout', () => {
     expect(layout.cells[0]!.label.y).toBeCloseTo(6 + 1.2 + 9.6, 10);
   });
   it('scales gaps and labels with the pixel ratio (canvas ratio times the export scale)', () => {
-    const layout = exportLayout([{ width: 640, height: 640 }, { width: 640, height: 640 }], 2);
+    const layout = exportLayout(
+      [
+        { width: 640, height: 640 },
+        { width: 640, height: 640 },
+      ],
+      2,
+    );
     expect([layout.width, layout.height, layout.gap]).toEqual([1284, 640, 4]);
     expect(layout.cells.map((c) => c.x)).toEqual([0, 644]);
     expect(layout.cells[1]!.label).toEqual({ x: 660, y: 2 * (6 + 1.2 + 9.6), fontSize: 24 });
   });
   it('rounds the gap to whole pixels and keeps the viewports top-aligned when heights differ', () => {
-    const layout = exportLayout([{ width: 479, height: 480 }, { width: 478, height: 479 }], 1.5);
+    const layout = exportLayout(
+      [
+        { width: 479, height: 480 },
+        { width: 478, height: 479 },
+      ],
+      1.5,
+    );
     expect(layout.gap).toBe(3);
     expect(layout.cells.map((c) => c.x)).toEqual([0, 482]);
     expect([layout.width, layout.height]).toEqual([960, 480]);
@@ -41,7 +60,9 @@ describe('resolveExportOptions', () => {
     expect(resolveExportOptions({ scale: 2.5, labels: false })).toEqual({ scale: 2.5, labels: false });
   });
   it('refuses bad values with a sentence', () => {
-    expect(() => resolveExportOptions({ scale: 0 })).toThrow('toPNG: scale must be a positive number (1 = the canvas resolution), got 0');
+    expect(() => resolveExportOptions({ scale: 0 })).toThrow(
+      'toPNG: scale must be a positive number (1 = the canvas resolution), got 0',
+    );
     expect(() => resolveExportOptions({ scale: Number.NaN })).toThrow(/scale must be a positive number/);
     expect(() => resolveExportOptions({ scale: '2' })).toThrow(/got "2"/);
     expect(() => resolveExportOptions({ labels: 1 })).toThrow('toPNG: labels must be true or false, got 1');

@@ -5,7 +5,12 @@ import { phongLighting } from '../../packages/shading-viewports/src/core/lightin
 import type { PhongMaterial } from '../../packages/shading-viewports/src/core/materialPresets';
 
 const white = [1, 1, 1] as const;
-const material: PhongMaterial = { ambient: [0.1, 0.2, 0.3], diffuse: [0.5, 0.4, 0.3], specular: [0.2, 0.3, 0.4], shininess: 10 };
+const material: PhongMaterial = {
+  ambient: [0.1, 0.2, 0.3],
+  diffuse: [0.5, 0.4, 0.3],
+  specular: [0.2, 0.3, 0.4],
+  shininess: 10,
+};
 
 describe('phongLighting', () => {
   it('light and viewer straight along the normal: ka + kd + ks', () => {
@@ -21,7 +26,8 @@ describe('phongLighting', () => {
     const L = [Math.sin(Math.PI / 3), 0, Math.cos(Math.PI / 3)] as const;
     const lightEye = [L[0] * 100, L[1] * 100, -2 + L[2] * 100] as const;
     // R = 2(N·L)N − L = (−sin60, 0, cos60); V = +z; R·V = cos60 = 0.5.
-    const expected = (i: 0 | 1 | 2) => material.ambient[i] + material.diffuse[i] * 0.5 + material.specular[i] * Math.pow(0.5, 10);
+    const expected = (i: 0 | 1 | 2) =>
+      material.ambient[i] + material.diffuse[i] * 0.5 + material.specular[i] * Math.pow(0.5, 10);
     const c = phongLighting([0, 0, 1], [0, 0, -2], lightEye, material, white);
     [0, 1, 2].forEach((i) => expect(c[i as 0]).toBeCloseTo(expected(i as 0), 9));
   });
@@ -38,7 +44,12 @@ describe('phongLighting', () => {
   });
 
   it('clamps to [0, 1]', () => {
-    const bright: PhongMaterial = { ambient: [0.9, 0.9, 0.9], diffuse: [0.9, 0.9, 0.9], specular: [0.9, 0.9, 0.9], shininess: 1 };
+    const bright: PhongMaterial = {
+      ambient: [0.9, 0.9, 0.9],
+      diffuse: [0.9, 0.9, 0.9],
+      specular: [0.9, 0.9, 0.9],
+      shininess: 1,
+    };
     expect(phongLighting([0, 0, 1], [0, 0, -2], [0, 0, 5], bright, white)).toEqual([1, 1, 1]);
   });
 });

@@ -57,8 +57,14 @@ describe('normal matrix', () => {
 
   it('for a uniform scale both choices give the same normal direction', () => {
     const uniform = { ...input, scale: [1.5, 1.5, 1.5] as const };
-    const a = normal.clone().applyMatrix3(referenceMatrices({ ...uniform, normalMatrix: 'inverse-transpose' }).normalMatrix).normalize();
-    const b = normal.clone().applyMatrix3(referenceMatrices({ ...uniform, normalMatrix: 'model-view' }).normalMatrix).normalize();
+    const a = normal
+      .clone()
+      .applyMatrix3(referenceMatrices({ ...uniform, normalMatrix: 'inverse-transpose' }).normalMatrix)
+      .normalize();
+    const b = normal
+      .clone()
+      .applyMatrix3(referenceMatrices({ ...uniform, normalMatrix: 'model-view' }).normalMatrix)
+      .normalize();
     expect(a.distanceTo(b)).toBeLessThan(1e-12);
   });
 });

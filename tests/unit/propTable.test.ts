@@ -6,18 +6,31 @@ import { describe, expect, it } from 'vitest';
 import { MATERIAL_PRESET_NAMES, MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';
 import { SHADING_MODELS } from '../../packages/shading-viewports/src/models/shadingModels';
 import { toHex } from '../../packages/shading-viewports/src/core/parseColor';
-import { ATTRIBUTE_NAMES, attributesToProps, propsToAttributes } from '../../packages/shading-viewports/src/props/attributes';
-import { PROP_NAMES, PROP_TABLE, STORE_PROP_NAMES, sameValue, type ResolvedProps } from '../../packages/shading-viewports/src/props/propTable';
+import {
+  ATTRIBUTE_NAMES,
+  attributesToProps,
+  propsToAttributes,
+} from '../../packages/shading-viewports/src/props/attributes';
+import {
+  PROP_NAMES,
+  PROP_TABLE,
+  STORE_PROP_NAMES,
+  sameValue,
+  type ResolvedProps,
+} from '../../packages/shading-viewports/src/props/propTable';
 import { resolveProps } from '../../packages/shading-viewports/src/props/resolveProps';
 import { createShadingStore } from '../../packages/shading-viewports/src/store/createShadingStore';
 import { seededRandom } from '../oracles/seededRandom';
 
 /** Random props as a user might pass them: each prop set or not, hex colours, presets or custom materials. */
 function randomProps(random: () => number): Record<string, unknown> {
-  const pick = <T,>(items: readonly T[]): T => items[Math.floor(random() * items.length)] as T;
+  const pick = <T>(items: readonly T[]): T => items[Math.floor(random() * items.length)] as T;
   const maybe = (p = 0.5) => random() < p;
   const number = (lo: number, hi: number) => Math.round((lo + random() * (hi - lo)) * 1000) / 1000;
-  const hex = () => `#${Math.floor(random() * 0xffffff).toString(16).padStart(6, '0')}`;
+  const hex = () =>
+    `#${Math.floor(random() * 0xffffff)
+      .toString(16)
+      .padStart(6, '0')}`;
   const quaternion = () => {
     const q = [number(-1, 1), number(-1, 1), number(-1, 1), number(-1, 1)];
     return q.every((x) => x === 0) ? [0, 0, 0, 1] : q;
@@ -25,16 +38,23 @@ function randomProps(random: () => number): Record<string, unknown> {
   const props: Record<string, unknown> = {};
   if (maybe()) props.mesh = pick(['teapot', 'sphere', 'meshes/bunny.obj', 'https://example.org/a b.json']);
   if (maybe()) props.models = SHADING_MODELS.filter(() => maybe(0.7)).concat(['phong']);
-  if (maybe()) props.light = { position: [number(-20, 20), number(-20, 20), number(-20, 20)], ...(maybe() && { color: hex() }) };
+  if (maybe())
+    props.light = { position: [number(-20, 20), number(-20, 20), number(-20, 20)], ...(maybe() && { color: hex() }) };
   if (maybe()) props.zoom = number(0.25, 4);
-  if (maybe()) props.material = maybe() ? pick(MATERIAL_PRESET_NAMES) : { ambient: hex(), diffuse: hex(), specular: hex(), shininess: number(1, 200) };
+  if (maybe())
+    props.material = maybe()
+      ? pick(MATERIAL_PRESET_NAMES)
+      : { ambient: hex(), diffuse: hex(), specular: hex(), shininess: number(1, 200) };
   if (maybe()) props.linked = maybe();
   if (maybe()) props.mode = pick(['triangles', 'lines', 'points']);
   if (maybe()) props.pointSize = number(1, 16);
   if (maybe()) props.scale = [number(0.1, 3), number(0.1, 3), number(0.1, 3)];
   if (maybe()) props.normalMatrix = pick(['inverse-transpose', 'model-view']);
   if (maybe()) props.debug = { [pick(SHADING_MODELS)]: { normals: maybe(), wireframe: maybe(), light: maybe() } };
-  if (maybe()) props.rotation = maybe() ? quaternion() : { [pick(SHADING_MODELS)]: quaternion(), [pick(SHADING_MODELS)]: quaternion() };
+  if (maybe())
+    props.rotation = maybe()
+      ? quaternion()
+      : { [pick(SHADING_MODELS)]: quaternion(), [pick(SHADING_MODELS)]: quaternion() };
   if (maybe()) props.background = hex();
   if (maybe()) props.controls = maybe();
   if (maybe()) props.antialias = maybe();
@@ -65,8 +85,14 @@ describe('prop table', () => {
       expect(again.errors, `case ${n}`).toEqual([]);
       for (const name of PROP_NAMES) {
         if (name === 'shaders') continue; // JavaScript only: no attribute.
-        const same = name === 'rotation' ? closeRotation(resolved.rotation, again.resolved.rotation) : sameValue(name, resolved[name], again.resolved[name]);
-        expect(same, `case ${n}, ${name}: ${JSON.stringify(resolved[name])} came back as ${JSON.stringify(again.resolved[name])} via ${JSON.stringify([...attributes])}`).toBe(true);
+        const same =
+          name === 'rotation'
+            ? closeRotation(resolved.rotation, again.resolved.rotation)
+            : sameValue(name, resolved[name], again.resolved[name]);
+        expect(
+          same,
+          `case ${n}, ${name}: ${JSON.stringify(resolved[name])} came back as ${JSON.stringify(again.resolved[name])} via ${JSON.stringify([...attributes])}`,
+        ).toBe(true);
       }
     }
   });
@@ -88,13 +114,50 @@ describe('prop table', () => {
   });
 
   it('reads the attributes the element has always documented, and the new ones', () => {
-    const documented = ['mesh', 'models', 'light', 'light-color', 'material', 'ambient', 'diffuse', 'specular', 'shininess', 'zoom', 'linked', 'controls'];
-    const more = ['background', 'mode', 'point-size', 'scale', 'normal-matrix', 'format', 'crease-angle', 'recompute-normals', 'max-triangles', 'antialias', 'debug', 'rotation', 'draco-path', 'pixel-ratio'];
+    const documented = [
+      'mesh',
+      'models',
+      'light',
+      'light-color',
+      'material',
+      'ambient',
+      'diffuse',
+      'specular',
+      'shininess',
+      'zoom',
+      'linked',
+      'controls',
+    ];
+    const more = [
+      'background',
+      'mode',
+      'point-size',
+      'scale',
+      'normal-matrix',
+      'format',
+      'crease-angle',
+      'recompute-normals',
+      'max-triangles',
+      'antialias',
+      'debug',
+      'rotation',
+      'draco-path',
+      'pixel-ratio',
+    ];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });
 
   it('reads attributes as a page author writes them', () => {
-    const attributes: Record<string, string> = { light: ' 1, 2 3 ', 'light-color': '#ff0000', material: 'bronze', shininess: '10', controls: 'false', linked: '', debug: 'phong:normals,wireframe flat:light', rotation: 'phong:0,1,0,1' };
+    const attributes: Record<string, string> = {
+      light: ' 1, 2 3 ',
+      'light-color': '#ff0000',
+      material: 'bronze',
+      shininess: '10',
+      controls: 'false',
+      linked: '',
+      debug: 'phong:normals,wireframe flat:light',
+      rotation: 'phong:0,1,0,1',
+    };
     const { props, problems } = attributesToProps((name) => attributes[name]);
     expect(problems).toEqual([]);
     const { resolved, errors } = resolveProps(props);
@@ -110,7 +173,13 @@ describe('prop table', () => {
   });
 
   it('names each attribute it cannot read and keeps the default', () => {
-    const attributes: Record<string, string> = { zoom: 'big', light: '1,2', ambient: 'greenish', rotation: '1,2', debug: 'phong' };
+    const attributes: Record<string, string> = {
+      zoom: 'big',
+      light: '1,2',
+      ambient: 'greenish',
+      rotation: '1,2',
+      debug: 'phong',
+    };
     const { props, problems } = attributesToProps((name) => attributes[name]);
     expect(problems).toEqual([
       'light="1,2" must be three numbers such as "3,4,5"',
@@ -134,7 +203,8 @@ describe('prop table', () => {
 
   it('starts the store at the table defaults', () => {
     const state = createShadingStore().getState();
-    for (const name of STORE_PROP_NAMES) expect(sameValue(name, state[name], PROP_TABLE[name].default), name).toBe(true);
+    for (const name of STORE_PROP_NAMES)
+      expect(sameValue(name, state[name], PROP_TABLE[name].default), name).toBe(true);
   });
 
   it('starts each viewport at its model’s rotation, and a double-click goes back there', () => {

@@ -14,7 +14,8 @@ describe('parseColor', () => {
     expect(toHex([128 / 255, 85 / 255, 51 / 255])).toBe('#805533');
   });
   it('refuses what it cannot read', () => {
-    for (const bad of ['', 'nope', '#12345', 'rgb(300, 0, 0)', 42, null, [1, 2], [0, 0, 2]]) expect(parseColor(bad)).toBeNull();
+    for (const bad of ['', 'nope', '#12345', 'rgb(300, 0, 0)', 42, null, [1, 2], [0, 0, 2]])
+      expect(parseColor(bad)).toBeNull();
   });
 });
 
@@ -28,9 +29,17 @@ describe('resolveProps', () => {
     expect(resolved.zoom).toBe(1);
   });
   it('reads a custom material', () => {
-    const { resolved, errors } = resolveProps({ material: { ambient: '#000000', diffuse: [0.5, 0.25, 0], specular: '#ffffff', shininess: 8 } });
+    const { resolved, errors } = resolveProps({
+      material: { ambient: '#000000', diffuse: [0.5, 0.25, 0], specular: '#ffffff', shininess: 8 },
+    });
     expect(errors).toEqual([]);
-    expect(resolved.material).toEqual({ ambient: [0, 0, 0], diffuse: [0.5, 0.25, 0], specular: [1, 1, 1], shininess: 8, name: 'custom' });
+    expect(resolved.material).toEqual({
+      ambient: [0, 0, 0],
+      diffuse: [0.5, 0.25, 0],
+      specular: [1, 1, 1],
+      shininess: 8,
+      name: 'custom',
+    });
   });
   it('names each bad prop and keeps a default for it', () => {
     const { resolved, errors } = resolveProps({

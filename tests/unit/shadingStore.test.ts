@@ -1,7 +1,10 @@
 // Proves the store's parts that the debug views, student shaders and the export rely on: each such change bumps the
 // version (so data-ready waits for it), and a canvas that unmounts late cannot unregister its replacement's capture.
 import { describe, expect, it } from 'vitest';
-import { createShadingStore, type ViewportCapture } from '../../packages/shading-viewports/src/store/createShadingStore';
+import {
+  createShadingStore,
+  type ViewportCapture,
+} from '../../packages/shading-viewports/src/store/createShadingStore';
 
 describe('shading store', () => {
   it('starts with no debug view, no student shader, no shader error', () => {

@@ -17,7 +17,14 @@ function meshLoader() {
       reject = rej;
     });
   });
-  return { geometry, dispose, load, signals, resolve: () => resolve({ geometry, center: new Vector3(), scale: 1 }), reject: (e: Error) => reject(e) };
+  return {
+    geometry,
+    dispose,
+    load,
+    signals,
+    resolve: () => resolve({ geometry, center: new Vector3(), scale: 1 }),
+    reject: (e: Error) => reject(e),
+  };
 }
 
 const settle = () => new Promise((r) => setTimeout(r, 0));

@@ -18,11 +18,22 @@ import { describeShaderFailure } from '../../packages/shading-viewports/src/prog
 import { prepareStudentShader } from '../../packages/shading-viewports/src/programs/prepareStudentShader';
 import { createShadingUniforms } from '../../packages/shading-viewports/src/store/shadingUniforms';
 
-const GL = { float: 0x1406, vec2: 0x8b50, vec3: 0x8b51, vec4: 0x8b52, int: 0x1404, mat3: 0x8b5b, mat4: 0x8b5c, sampler2D: 0x8b5e } as const;
+const GL = {
+  float: 0x1406,
+  vec2: 0x8b50,
+  vec3: 0x8b51,
+  vec4: 0x8b52,
+  int: 0x1404,
+  mat3: 0x8b5b,
+  mat4: 0x8b5c,
+  sampler2D: 0x8b5e,
+} as const;
 const v = (name: string, type: keyof typeof GL, size = 1): ActiveVariable => ({ name, type: GL[type], size });
 
-const ES3_VERTEX = '#version 300 es\nin vec3 aPosition;\nuniform mat4 uMVP;\nvoid main() { gl_Position = uMVP * vec4(aPosition, 1.0); }\n';
-const ES3_FRAGMENT = '#version 300 es\nprecision mediump float;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n';
+const ES3_VERTEX =
+  '#version 300 es\nin vec3 aPosition;\nuniform mat4 uMVP;\nvoid main() { gl_Position = uMVP * vec4(aPosition, 1.0); }\n';
+const ES3_FRAGMENT =
+  '#version 300 es\nprecision mediump float;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n';
 
 describe('complete programs and shader bodies', () => {
   it('finds the #version line after blank lines and comments only', () => {
@@ -33,30 +44,56 @@ describe('complete programs and shader bodies', () => {
   });
   it('keeps a complete program as written, with only its #version line blanked (three writes that line)', () => {
     const form = programForm({ vertexShader: ES3_VERTEX, fragmentShader: ES3_FRAGMENT });
-    expect(form).toEqual({ complete: true, version: '300 es', vertexShader: ES3_VERTEX.replace('#version 300 es', ''), fragmentShader: ES3_FRAGMENT.replace('#version 300 es', '') });
+    expect(form).toEqual({
+      complete: true,
+      version: '300 es',
+      vertexShader: ES3_VERTEX.replace('#version 300 es', ''),
+      fragmentShader: ES3_FRAGMENT.replace('#version 300 es', ''),
+    });
     // Same number of lines, so the driver's line n is line n of what the user wrote, after three's own lines.
     if ('vertexShader' in form) expect(form.vertexShader.split('\n').length).toBe(ES3_VERTEX.split('\n').length);
   });
   it('takes GLSL ES 1.00 without a #version line as complete, by its attribute declarations or gl_FragColor', () => {
-    const es1 = { vertexShader: 'attribute vec3 aPosition;\nvoid main() { gl_Position = vec4(aPosition, 1.0); }', fragmentShader: 'precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }' };
+    const es1 = {
+      vertexShader: 'attribute vec3 aPosition;\nvoid main() { gl_Position = vec4(aPosition, 1.0); }',
+      fragmentShader: 'precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }',
+    };
     expect(programForm(es1)).toMatchObject({ complete: true, version: null, vertexShader: es1.vertexShader });
     expect(programForm({ ...es1, vertexShader: 'void main() {}' })).toMatchObject({ complete: true, version: null });
   });
   it("takes a program in three's names (no #version, in/out) as a shader body, as before", () => {
-    expect(programForm({ vertexShader: 'out vec3 vN;\nvoid main() { vN = normal; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }', fragmentShader: 'in vec3 vN;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vN, 1.0); }' })).toEqual({ complete: false });
+    expect(
+      programForm({
+        vertexShader:
+          'out vec3 vN;\nvoid main() { vN = normal; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }',
+        fragmentShader: 'in vec3 vN;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vN, 1.0); }',
+      }),
+    ).toEqual({ complete: false });
   });
   it('refuses stages of two GLSL versions, and versions WebGL does not have, with a sentence', () => {
-    const mixed = prepareStudentShader('phong', { vertexShader: ES3_VERTEX, fragmentShader: 'precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }' });
+    const mixed = prepareStudentShader('phong', {
+      vertexShader: ES3_VERTEX,
+      fragmentShader: 'precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }',
+    });
     expect(mixed).toBeInstanceOf(ShaderCompileError);
     expect((mixed as ShaderCompileError).message).toBe(
       'Phong shading: the vertex shader has #version 300 es but the fragment shader has no #version line (GLSL ES 1.00); both stages must be the same GLSL version.',
     );
-    const desktop = prepareStudentShader('flat', { vertexShader: '#version 330 core\nvoid main() {}', fragmentShader: '#version 330 core\nvoid main() {}' });
-    expect((desktop as ShaderCompileError).message).toMatch(/#version 330 core is not a WebGL version; write #version 300 es \(GLSL ES 3\.00\) or #version 100/);
+    const desktop = prepareStudentShader('flat', {
+      vertexShader: '#version 330 core\nvoid main() {}',
+      fragmentShader: '#version 330 core\nvoid main() {}',
+    });
+    expect((desktop as ShaderCompileError).message).toMatch(
+      /#version 330 core is not a WebGL version; write #version 300 es \(GLSL ES 3\.00\) or #version 100/,
+    );
   });
   it('prepares a complete program without our includes or #line directives, and keeps its bindings', () => {
     const bindings = { uniforms: { uMVP: 'modelViewMatrix' as const } };
-    const prepared = prepareStudentShader('gouraud', { vertexShader: ES3_VERTEX, fragmentShader: ES3_FRAGMENT, bindings });
+    const prepared = prepareStudentShader('gouraud', {
+      vertexShader: ES3_VERTEX,
+      fragmentShader: ES3_FRAGMENT,
+      bindings,
+    });
     if (prepared instanceof ShaderCompileError) throw prepared;
     expect(prepared.complete).toEqual({ version: '300 es' });
     expect(prepared.vertexShader).not.toMatch(/#line|#version/);
@@ -71,14 +108,28 @@ describe('bindings in the shaders prop', () => {
   it('keeps valid bindings and names each bad one, which is left out', () => {
     const errors: string[] = [];
     const shaders = resolveShaders(
-      { phong: { ...pair, bindings: { attributes: { aPosition: 'position', aColour: [1, 0, 0], aBad: 'colour' }, uniforms: { uMVP: 'modelViewMatrix', k: 0.5, m: [1, 2, 3, 4, 5], u: 'lightPos' }, extra: 1 } } },
+      {
+        phong: {
+          ...pair,
+          bindings: {
+            attributes: { aPosition: 'position', aColour: [1, 0, 0], aBad: 'colour' },
+            uniforms: { uMVP: 'modelViewMatrix', k: 0.5, m: [1, 2, 3, 4, 5], u: 'lightPos' },
+            extra: 1,
+          },
+        },
+      },
       errors,
     );
-    expect(shaders.phong?.bindings).toEqual({ attributes: { aPosition: 'position', aColour: [1, 0, 0] }, uniforms: { uMVP: 'modelViewMatrix', k: 0.5 } });
+    expect(shaders.phong?.bindings).toEqual({
+      attributes: { aPosition: 'position', aColour: [1, 0, 0] },
+      uniforms: { uMVP: 'modelViewMatrix', k: 0.5 },
+    });
     expect(errors).toEqual([
       'shaders.phong.bindings: unknown key "extra"; only attributes and uniforms are read',
       `shaders.phong.bindings.attributes.aBad is "colour"; use 'position', 'normal', 'uv', or a constant (a number or an array of 1, 2, 3, 4 numbers)`,
-      expect.stringMatching(/^shaders\.phong\.bindings\.uniforms\.m is \[1,2,3,4,5\]; use 'modelMatrix', 'viewMatrix', .*'pointSize', or a constant \(a number or an array of 1, 2, 3, 4, 9, 16 numbers\)$/),
+      expect.stringMatching(
+        /^shaders\.phong\.bindings\.uniforms\.m is \[1,2,3,4,5\]; use 'modelMatrix', 'viewMatrix', .*'pointSize', or a constant \(a number or an array of 1, 2, 3, 4, 9, 16 numbers\)$/,
+      ),
       expect.stringMatching(/^shaders\.phong\.bindings\.uniforms\.u is "lightPos"; use 'modelMatrix'/),
     ]);
   });
@@ -94,11 +145,24 @@ describe('checkBindings', () => {
   it('passes a CS360A-style program whose names are all bound, and plans aliases, constants and uniform writes', () => {
     const program = {
       attributes: [v('aPosition', 'vec3'), v('aNormal', 'vec3'), v('aColour', 'vec4'), v('gl_VertexID', 'int')],
-      uniforms: [v('uMMatrix', 'mat4'), v('uNormalMatrix', 'mat4'), v('objColor', 'vec4'), v('lightIntensity', 'float'), v('uShininess', 'float'), v('viewMatrix', 'mat4')],
+      uniforms: [
+        v('uMMatrix', 'mat4'),
+        v('uNormalMatrix', 'mat4'),
+        v('objColor', 'vec4'),
+        v('lightIntensity', 'float'),
+        v('uShininess', 'float'),
+        v('viewMatrix', 'mat4'),
+      ],
     };
     const bindings = {
       attributes: { aPosition: 'position', aNormal: 'normal', aColour: [1, 1, 1, 1], unused: 'uv' },
-      uniforms: { uMMatrix: 'modelMatrix', uNormalMatrix: 'normalMatrix', objColor: 'diffuse', lightIntensity: 1, notInTheProgram: 'ambient' },
+      uniforms: {
+        uMMatrix: 'modelMatrix',
+        uNormalMatrix: 'normalMatrix',
+        objColor: 'diffuse',
+        lightIntensity: 1,
+        notInTheProgram: 'ambient',
+      },
     } as const;
     const { problems, plan } = checkBindings(program, bindings, mesh);
     expect(problems).toEqual([]);
@@ -115,15 +179,29 @@ describe('checkBindings', () => {
   it('names every attribute and uniform left unbound or bound to something of the wrong type', () => {
     const program = {
       attributes: [v('aPosition', 'vec3'), v('aTex', 'vec2'), v('aNormal', 'vec2')],
-      uniforms: [v('ulightpos', 'vec3'), v('uKs', 'vec3'), v('uShine', 'vec3'), v('uLightPosition', 'vec4'), v('lights[0]', 'vec3', 2), v('uTex', 'sampler2D'), v('normalMatrix', 'mat4'), v('k', 'vec3')],
+      uniforms: [
+        v('ulightpos', 'vec3'),
+        v('uKs', 'vec3'),
+        v('uShine', 'vec3'),
+        v('uLightPosition', 'vec4'),
+        v('lights[0]', 'vec3', 2),
+        v('uTex', 'sampler2D'),
+        v('normalMatrix', 'mat4'),
+        v('k', 'vec3'),
+      ],
     };
-    const bindings = { attributes: { aTex: 'uv', aNormal: 'normal' }, uniforms: { uKs: 'shininess', uShine: 'shininess', k: [1, 2] } } as const;
+    const bindings = {
+      attributes: { aTex: 'uv', aNormal: 'normal' },
+      uniforms: { uKs: 'shininess', uShine: 'shininess', k: [1, 2] },
+    } as const;
     const { problems } = checkBindings(program, bindings, mesh);
     expect(problems).toEqual([
       `attribute vec3 aPosition is not bound: add bindings.attributes.aPosition = 'position', 'normal', 'uv' or a constant`,
       "attribute vec2 aTex is bound to 'uv', but the mesh has no texture coordinates (uv)",
       "attribute vec2 aNormal is bound to 'normal', which it can read as vec3 or vec4, not as vec2",
-      expect.stringMatching(/^uniform vec3 ulightpos is not bound: add bindings\.uniforms\.ulightpos = 'modelMatrix', .* or a constant \(a number, or an array of numbers\)$/),
+      expect.stringMatching(
+        /^uniform vec3 ulightpos is not bound: add bindings\.uniforms\.ulightpos = 'modelMatrix', .* or a constant \(a number, or an array of numbers\)$/,
+      ),
       "uniform vec3 uKs is bound to 'shininess', which is written as float, not as vec3",
       "uniform vec3 uShine is bound to 'shininess', which is written as float, not as vec3",
       'uniform vec4 uLightPosition: the package writes uLightPosition as a vec3; declare it so, or bind it',
@@ -136,7 +214,9 @@ describe('checkBindings', () => {
     expect(error.code).toBe('SHADER_BINDING');
     expect(error.stage).toBe('binding');
     expect(error).toBeInstanceOf(ShaderCompileError);
-    expect(error.message.split('\n')[0]).toBe("Phong shading: the program's attributes and uniforms do not match its bindings.");
+    expect(error.message.split('\n')[0]).toBe(
+      "Phong shading: the program's attributes and uniforms do not match its bindings.",
+    );
     expect(error.message).toContain('- uniform vec3 uKs is bound to');
   });
 });
@@ -164,7 +244,9 @@ describe('bound uniform values', () => {
 
   it('writes the light in world space, or in eye space (the camera sits at z = 3), as a vec3 or with w = 1', () => {
     expect((value('p', 'vec3', 'lightPosition') as Vector3).toArray()).toEqual([3, 4, 5]);
-    expect((value('p', 'vec4', 'lightPositionEye') as Vector4).toArray().map((x) => +x.toFixed(12))).toEqual([3, 4, 2, 1]);
+    expect((value('p', 'vec4', 'lightPositionEye') as Vector4).toArray().map((x) => +x.toFixed(12))).toEqual([
+      3, 4, 2, 1,
+    ]);
     expect((value('c', 'vec4', 'diffuse') as Vector4).toArray()).toEqual([0.1, 0.2, 0.3, 1]);
     expect(value('s', 'float', 'shininess')).toBe(51.2);
     expect((value('e', 'vec3', 'cameraPosition') as Vector3).toArray().map((x) => +x.toFixed(12))).toEqual([0, 0, 3]);
@@ -181,10 +263,14 @@ describe('bound uniform values', () => {
     // The naive choice of the normal-matrix lesson: the model-view's own upper 3x3.
     const naive = createBoundUniform({ name: 'n', type: 'mat3', source: 'normalMatrix' });
     naive.write({ ...context, normalMatrix: 'model-view' });
-    (naive.uniform.value as Matrix3).elements.forEach((x, i) => expect(x).toBeCloseTo(new Matrix3().setFromMatrix4(modelView).elements[i]!, 12));
+    (naive.uniform.value as Matrix3).elements.forEach((x, i) =>
+      expect(x).toBeCloseTo(new Matrix3().setFromMatrix4(modelView).elements[i]!, 12),
+    );
   });
   it('writes the matrices of the draw, and constants as given', () => {
-    expect((value('m', 'mat4', 'modelViewMatrix') as Matrix4).elements).toEqual(new Matrix4().multiplyMatrices(camera.matrixWorldInverse, object.matrixWorld).elements);
+    expect((value('m', 'mat4', 'modelViewMatrix') as Matrix4).elements).toEqual(
+      new Matrix4().multiplyMatrices(camera.matrixWorldInverse, object.matrixWorld).elements,
+    );
     expect((value('m', 'mat4', 'projectionMatrix') as Matrix4).elements).toEqual(camera.projectionMatrix.elements);
     expect(value('k', 'float', 0.8)).toBe(0.8);
     expect(value('b', 'bool', 1)).toBe(true);
@@ -195,12 +281,22 @@ describe('bound uniform values', () => {
 
 describe('errors of complete programs', () => {
   it("renumbers the driver's lines by the lines three put in front, and explains ES 1.00's missing derivatives", () => {
-    const fragment = '#extension GL_OES_standard_derivatives : enable\nprecision highp float;\nvarying vec3 p;\nvoid main() {\n  vec3 n = dFdx(p);\n  gl_FragColor = vec4(n, 1.0);\n}';
-    const log = "WARNING: 0:3: 'GL_OES_standard_derivatives' : extension is not supported\nERROR: 0:7: 'dFdx' : no matching overloaded function found\n";
-    const message = describeShaderFailure('flat', 'fragment', log, { vertexShader: '', fragmentShader: fragment }, { lineOffset: 2, version: null });
+    const fragment =
+      '#extension GL_OES_standard_derivatives : enable\nprecision highp float;\nvarying vec3 p;\nvoid main() {\n  vec3 n = dFdx(p);\n  gl_FragColor = vec4(n, 1.0);\n}';
+    const log =
+      "WARNING: 0:3: 'GL_OES_standard_derivatives' : extension is not supported\nERROR: 0:7: 'dFdx' : no matching overloaded function found\n";
+    const message = describeShaderFailure(
+      'flat',
+      'fragment',
+      log,
+      { vertexShader: '', fragmentShader: fragment },
+      { lineOffset: 2, version: null },
+    );
     expect(message).toContain("WARNING: 0:1: 'GL_OES_standard_derivatives'");
     expect(message).toContain("ERROR: 0:5: 'dFdx'");
-    expect(message).toContain('fragmentShader, line 5:\n  4 | void main() {\n> 5 |   vec3 n = dFdx(p);\n  6 |   gl_FragColor = vec4(n, 1.0);');
+    expect(message).toContain(
+      'fragmentShader, line 5:\n  4 | void main() {\n> 5 |   vec3 n = dFdx(p);\n  6 |   gl_FragColor = vec4(n, 1.0);',
+    );
     expect(message).toContain('This program is GLSL ES 1.00, to which WebGL2 offers no derivatives');
     expect(message).toContain('(In "ERROR: 0:n", n is the line of your fragmentShader.)');
   });

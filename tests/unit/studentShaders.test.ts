@@ -4,8 +4,16 @@
 import { describe, expect, it } from 'vitest';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
 import { INCLUDES } from '../../packages/shading-viewports/src/programs/shaderSources';
-import { describeShaderFailure, INCLUDE_NAMES, logMarks, sourceExcerpt } from '../../packages/shading-viewports/src/programs/studentShaders';
-import { prepareStudentShader, resolveIncludesKeepingLines } from '../../packages/shading-viewports/src/programs/prepareStudentShader';
+import {
+  describeShaderFailure,
+  INCLUDE_NAMES,
+  logMarks,
+  sourceExcerpt,
+} from '../../packages/shading-viewports/src/programs/studentShaders';
+import {
+  prepareStudentShader,
+  resolveIncludesKeepingLines,
+} from '../../packages/shading-viewports/src/programs/prepareStudentShader';
 
 /** Each output line with the (source string, line) a GLSL ES 3.00 compiler gives it: `#line L S` numbers the next line L. */
 function numbered(source: string): { text: string; file: number; line: number }[] {
@@ -25,7 +33,16 @@ function numbered(source: string): { text: string; file: number; line: number }[
   return out;
 }
 
-const STUDENT = ['// my shader', '#include "lighting.glsl"', '#include "light.glsl"', 'in vec3 vN;', 'out vec4 fragColor;', 'void main() {', '  fragColor = vec4(1.0);', '}'].join('\n');
+const STUDENT = [
+  '// my shader',
+  '#include "lighting.glsl"',
+  '#include "light.glsl"',
+  'in vec3 vN;',
+  'out vec4 fragColor;',
+  'void main() {',
+  '  fragColor = vec4(1.0);',
+  '}',
+].join('\n');
 
 describe('student shaders', () => {
   it('resolves our includes and keeps every line of the user numbered as written', () => {
@@ -36,20 +53,36 @@ describe('student shaders', () => {
     const lines = numbered(prepared.fragmentShader);
     STUDENT.split('\n').forEach((text, i) => {
       if (text.startsWith('#include')) return;
-      expect(lines.find((l) => l.text === text && l.file === 0), text).toMatchObject({ line: i + 1 });
+      expect(
+        lines.find((l) => l.text === text && l.file === 0),
+        text,
+      ).toMatchObject({ line: i + 1 });
     });
     // Included lines count as lines of their own file, numbered from 1.
     const lighting = INCLUDES['lighting.glsl']!.split('\n');
     const declared = lighting.findIndex((l) => l.startsWith('uniform vec3 uAmbient'));
-    expect(lines.find((l) => l.text === lighting[declared])).toEqual({ text: lighting[declared], file: INCLUDE_NAMES.indexOf('lighting.glsl') + 1, line: declared + 1 });
+    expect(lines.find((l) => l.text === lighting[declared])).toEqual({
+      text: lighting[declared],
+      file: INCLUDE_NAMES.indexOf('lighting.glsl') + 1,
+      line: declared + 1,
+    });
     expect(prepared.original.fragmentShader).toBe(STUDENT);
   });
   it('numbers the includes 1, 2, … in a fixed order', () => {
-    expect(INCLUDE_NAMES).toEqual(['blinn-phong-lighting.glsl', 'light.glsl', 'lighting.glsl', 'normal.glsl', 'point.glsl']);
+    expect(INCLUDE_NAMES).toEqual([
+      'blinn-phong-lighting.glsl',
+      'light.glsl',
+      'lighting.glsl',
+      'normal.glsl',
+      'point.glsl',
+    ]);
     expect(resolveIncludesKeepingLines('#include "point.glsl"\nx')).toMatch(/^#line 1 5\n[\s\S]*\n#line 2 0\nx$/);
   });
   it('fails at once on an unknown include, naming the stage, the line and the includes there are', () => {
-    const failed = prepareStudentShader('gouraud', { vertexShader: 'void main() {}\n#include "lightning.glsl"', fragmentShader: 'void main() {}' });
+    const failed = prepareStudentShader('gouraud', {
+      vertexShader: 'void main() {}\n#include "lightning.glsl"',
+      fragmentShader: 'void main() {}',
+    });
     expect(failed).toBeInstanceOf(ShaderCompileError);
     const error = failed as ShaderCompileError;
     expect(error.code).toBe('SHADER_COMPILE');
@@ -66,10 +99,15 @@ describe('student shaders', () => {
     expect(message).toContain("ERROR: 0:7: 'colour' : undeclared identifier");
     expect(message).toContain('fragmentShader, line 7:\n  6 | void main() {\n> 7 |   fragColor = vec4(1.0);\n  8 | }');
     expect(message).toContain('\n\nlighting.glsl, line 14:');
-    expect(message).toContain('0 = your fragmentShader, 1 = blinn-phong-lighting.glsl, 2 = light.glsl, 3 = lighting.glsl');
+    expect(message).toContain(
+      '0 = your fragmentShader, 1 = blinn-phong-lighting.glsl, 2 = light.glsl, 3 = lighting.glsl',
+    );
   });
   it('a link message holds the program log', () => {
-    const message = describeShaderFailure('flat', 'link', 'Varying vX not written\n', { vertexShader: '', fragmentShader: '' });
+    const message = describeShaderFailure('flat', 'link', 'Varying vX not written\n', {
+      vertexShader: '',
+      fragmentShader: '',
+    });
     expect(message).toBe('Flat shading: the vertex and fragment shaders did not link.\n\nVarying vX not written');
   });
   it('numbers excerpts with aligned widths and marks the line', () => {
@@ -81,7 +119,8 @@ describe('student shaders', () => {
 
 describe('logMarks: the lines of the user’s source a driver log points at', () => {
   it('reads ANGLE’s and Mesa’s forms, moves lines back by the prefix, and leaves include files out', () => {
-    const angle = "ERROR: 0:7: 'fragColr' : undeclared identifier\nERROR: 2:3: 'x' : syntax error\nERROR: 0:9: '' : compilation terminated";
+    const angle =
+      "ERROR: 0:7: 'fragColr' : undeclared identifier\nERROR: 2:3: 'x' : syntax error\nERROR: 0:9: '' : compilation terminated";
     expect(logMarks('fragment', angle, 2)).toEqual([
       { stage: 'fragment', line: 5, message: "'fragColr' : undeclared identifier" },
       { stage: 'fragment', line: 7, message: "'' : compilation terminated" },

@@ -72,7 +72,9 @@ describe('compareWithReference', () => {
     expect(() => compareWithReference({ width: 95, height: 96, data: new Uint8Array(95 * 96 * 4) }, frame)).toThrow(
       'compareWithReference: the picture is 95 x 96 but the reference is 96 x 96; render the reference at the canvas size',
     );
-    expect(() => compareWithReference({ width: 96, height: 96, data: frame.pixels }, frame, { mask: new Uint8Array(3) })).toThrow(/mask has 3 entries/);
+    expect(() =>
+      compareWithReference({ width: 96, height: 96, data: frame.pixels }, frame, { mask: new Uint8Array(3) }),
+    ).toThrow(/mask has 3 entries/);
   });
 });
 
@@ -88,12 +90,26 @@ describe('referenceMask', () => {
     }
     const geometry = new BufferGeometry();
     geometry.setAttribute('position', new BufferAttribute(new Float32Array(positions), 3));
-    geometry.setAttribute('normal', new BufferAttribute(new Float32Array(positions.length).map((_, i) => (i % 3 === 2 ? 1 : 0)), 3));
+    geometry.setAttribute(
+      'normal',
+      new BufferAttribute(
+        new Float32Array(positions.length).map((_, i) => (i % 3 === 2 ? 1 : 0)),
+        3,
+      ),
+    );
     geometry.setIndex(index);
     return geometry;
   }
   // A big quad and, nearer the camera, a small one over its middle that touches it nowhere: its outline is an occlusion edge.
-  const frame = renderReferenceFrame({ geometry: quads([[-1, -1, 1, 1, 0], [-0.3, -0.3, 0.3, 0.3, 0.5]]), model: 'phong', width: 64, height: 64 });
+  const frame = renderReferenceFrame({
+    geometry: quads([
+      [-1, -1, 1, 1, 0],
+      [-0.3, -0.3, 0.3, 0.3, 0.5],
+    ]),
+    model: 'phong',
+    width: 64,
+    height: 64,
+  });
   const at = (mask: Uint8Array, x: number, y: number) => mask[y * 64 + x];
   const mask = referenceMask(frame);
   // Where the small quad's border lies, from the frame itself: the first column of the row through the middle it covers.
@@ -103,15 +119,23 @@ describe('referenceMask', () => {
     expect(border).toBeGreaterThan(10);
     expect(at(mask, border + 4, row), 'inside the near quad').toBe(1);
     expect(at(mask, border - 4, row), 'the far quad, beside the near one').toBe(1);
-    expect([border - 1, border].map((x) => at(mask, x, row)), 'both sides of the occlusion edge').toEqual([0, 0]);
+    expect(
+      [border - 1, border].map((x) => at(mask, x, row)),
+      'both sides of the occlusion edge',
+    ).toEqual([0, 0]);
     const left = Array.from({ length: 64 }, (_, x) => frame.triangle[row * 64 + x]!).findIndex((t) => t >= 0);
-    expect([left - 1, left].map((x) => at(mask, x, row)), 'the silhouette').toEqual([0, 0]);
+    expect(
+      [left - 1, left].map((x) => at(mask, x, row)),
+      'the silhouette',
+    ).toEqual([0, 0]);
   });
   it("keeps the edge between a quad's two triangles, which touch; with sameTriangle it leaves that out too", () => {
     // On the near quad's diagonal: a pixel whose neighbourhood holds both of its triangles.
     let diagonal = -1;
     for (let x = border + 2; x < 64 - border - 2 && diagonal < 0; x++) {
-      const ids = new Set([-1, 0, 1].flatMap((dy) => [-1, 0, 1].map((dx) => frame.triangle[(row + dy) * 64 + x + dx]!)));
+      const ids = new Set(
+        [-1, 0, 1].flatMap((dy) => [-1, 0, 1].map((dx) => frame.triangle[(row + dy) * 64 + x + dx]!)),
+      );
       if (ids.has(2) && ids.has(3)) diagonal = x;
     }
     expect(diagonal).toBeGreaterThan(0);

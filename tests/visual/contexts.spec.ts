@@ -44,7 +44,11 @@ async function countWebGl(page: Page) {
     };
     wrapGetContext(HTMLCanvasElement.prototype);
     if (typeof OffscreenCanvas !== 'undefined') wrapGetContext(OffscreenCanvas.prototype);
-    const wrap = (create: keyof WebGL2RenderingContext, remove: keyof WebGL2RenderingContext, key: 'buffers' | 'programs' | 'textures') => {
+    const wrap = (
+      create: keyof WebGL2RenderingContext,
+      remove: keyof WebGL2RenderingContext,
+      key: 'buffers' | 'programs' | 'textures',
+    ) => {
       const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
       const originalCreate = proto[create]!;
       const originalRemove = proto[remove]!;
@@ -69,14 +73,33 @@ async function countWebGl(page: Page) {
 async function webglSummary(page: Page) {
   return page.evaluate(() => {
     type Counts = { buffers: number; programs: number; textures: number };
-    const { created, maxLive, held, atLoss } = (window as unknown as { webgl: { created: number; maxLive: number; atLoss: Counts; held: Map<WebGL2RenderingContext, Counts & { lost: boolean }> } }).webgl;
+    const { created, maxLive, held, atLoss } = (
+      window as unknown as {
+        webgl: {
+          created: number;
+          maxLive: number;
+          atLoss: Counts;
+          held: Map<WebGL2RenderingContext, Counts & { lost: boolean }>;
+        };
+      }
+    ).webgl;
     const live = [...held.entries()].filter(([context, h]) => !h.lost && !context.isContextLost());
     const sum = (key: 'buffers' | 'programs' | 'textures') => live.reduce((total, [, h]) => total + h[key], 0);
-    return { created, maxLive, live: live.length, buffers: sum('buffers'), programs: sum('programs'), textures: sum('textures'), atLoss: { ...atLoss } };
+    return {
+      created,
+      maxLive,
+      live: live.length,
+      buffers: sum('buffers'),
+      programs: sum('programs'),
+      textures: sum('textures'),
+      atLoss: { ...atLoss },
+    };
   });
 }
 
-test('every context of the page lost and never restored: the viewports are drawn again within a second, with the same pictures', async ({ page }) => {
+test('every context of the page lost and never restored: the viewports are drawn again within a second, with the same pictures', async ({
+  page,
+}) => {
   await countWebGl(page);
   await openHarness(page);
   await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { controls: false } }]);
@@ -106,7 +129,8 @@ test('every context of the page lost and never restored: the viewports are drawn
           const result = request.result;
           const colours = new Set<number>();
           if (result && typeof result !== 'string') {
-            for (let i = 0; i < result.data.length; i += 4) colours.add((result.data[i]! << 16) | (result.data[i + 1]! << 8) | result.data[i + 2]!);
+            for (let i = 0; i < result.data.length; i += 4)
+              colours.add((result.data[i]! << 16) | (result.data[i + 1]! << 8) | result.data[i + 2]!);
           }
           if (colours.size > 50) shaded++;
         }
@@ -122,22 +146,37 @@ test('every context of the page lost and never restored: the viewports are drawn
   }, CAPTURE_EVENT);
   console.log(`after losing every context: ${JSON.stringify(recovery)}`);
   expect(recovery.lost).toBeGreaterThan(0);
-  expect({ ...recovery, ms: undefined }, 'a live context, ready, and three shaded viewports again').toMatchObject({ live: true, ready: true, shaded: 3 });
+  expect({ ...recovery, ms: undefined }, 'a live context, ready, and three shaded viewports again').toMatchObject({
+    live: true,
+    ready: true,
+    shaded: 3,
+  });
   expect(recovery.ms, 'milliseconds from the loss until the viewports are drawn again').toBeLessThanOrEqual(1000);
   await waitReady(page, 'a');
   for (const [i, model] of (['flat', 'gouraud', 'phong'] as const).entries()) {
     await expect(page.locator(`#a [data-shading="${model}"] canvas`)).toHaveCount(1);
     // Drawn again by a new context, the same props give the very same picture.
-    expect((await pixelsOf(canvasOf(page, 'a', model))).data.equals(before[i]!.data), `${model} after the loss`).toBe(true);
+    expect((await pixelsOf(canvasOf(page, 'a', model))).data.equals(before[i]!.data), `${model} after the loss`).toBe(
+      true,
+    );
   }
 });
 
-test('100 mount/unmount cycles leave no buffers or programs behind, with one context alive at a time', async ({ page }) => {
+test('100 mount/unmount cycles leave no buffers or programs behind, with one context alive at a time', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   await countWebGl(page);
   await openHarness(page);
   for (let cycle = 0; cycle < 100; cycle++) {
-    await renderInstances(page, [{ id: 'a', geometry: cycle % 2 ? 'sphere' : 'cube', width: 700, props: { controls: cycle % 10 === 0, antialias: false } }]);
+    await renderInstances(page, [
+      {
+        id: 'a',
+        geometry: cycle % 2 ? 'sphere' : 'cube',
+        width: 700,
+        props: { controls: cycle % 10 === 0, antialias: false },
+      },
+    ]);
     await waitReady(page, 'a');
     await renderInstances(page, []);
     await expect(page.locator('[data-shading-viewports]')).toHaveCount(0);

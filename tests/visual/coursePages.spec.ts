@@ -35,7 +35,9 @@ test('the fallback text goes when the figure shows, and comes back when the figu
   await expect(figure).not.toContainText('If this text stays');
 });
 
-test('a server-rendered React page that defines the element after hydrating logs no recoverable error', async ({ page }) => {
+test('a server-rendered React page that defines the element after hydrating logs no recoverable error', async ({
+  page,
+}) => {
   await page.goto(`${HARNESS_URL}/ssr.html`);
   const figure = page.locator('#figure');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
@@ -44,7 +46,10 @@ test('a server-rendered React page that defines the element after hydrating logs
   // The auto fixture fails the test on the console.error that onRecoverableError writes.
 });
 
-test('control: the element defined before hydration gives React a recoverable hydration error (#418)', async ({ page, allowConsoleErrors }) => {
+test('control: the element defined before hydration gives React a recoverable hydration error (#418)', async ({
+  page,
+  allowConsoleErrors,
+}) => {
   allowConsoleErrors(/recoverable React error/);
   const recoverable = page.waitForEvent('console', (message) => message.text().startsWith('recoverable React error'));
   await page.goto(`${HARNESS_URL}/ssr.html?define=before-hydration`);
@@ -52,13 +57,16 @@ test('control: the element defined before hydration gives React a recoverable hy
 });
 
 for (const standalone of [false, true]) {
-  test(`the component and the element from the bundler: ${standalone ? 'with the standalone bundle too, three warns of two copies' : 'one three.js, no warning'}`, async ({ page }) => {
+  test(`the component and the element from the bundler: ${standalone ? 'with the standalone bundle too, three warns of two copies' : 'one three.js, no warning'}`, async ({
+    page,
+  }) => {
     const warnings: string[] = [];
     page.on('console', (message) => {
       if (message.text().includes('Multiple instances of Three.js')) warnings.push(message.text());
     });
     await page.goto(`${HARNESS_URL}/both.html${standalone ? '?standalone=1' : ''}`);
-    for (const id of ['#component', '#element']) await expect(page.locator(`${id} [data-shading-viewports]`)).toHaveAttribute('data-ready', 'true');
+    for (const id of ['#component', '#element'])
+      await expect(page.locator(`${id} [data-shading-viewports]`)).toHaveAttribute('data-ready', 'true');
     expectShaded(await pixelsOf(page.locator('#element [data-shading="phong"] canvas')), 'phong');
     expect(warnings.length > 0).toBe(standalone);
   });

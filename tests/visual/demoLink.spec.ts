@@ -12,7 +12,10 @@ async function pictures(page: Page): Promise<Pixels[]> {
   return out;
 }
 
-test('a link to the demo reopens the figure as it was: panel changes, mesh and each viewport’s rotation', async ({ page, context }) => {
+test('a link to the demo reopens the figure as it was: panel changes, mesh and each viewport’s rotation', async ({
+  page,
+  context,
+}) => {
   await page.goto(DEMO_URL);
   const root = page.locator('[data-shading-viewports]');
   await expect(root).toHaveAttribute('data-ready', 'true');
@@ -27,7 +30,9 @@ test('a link to the demo reopens the figure as it was: panel changes, mesh and e
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 20, { steps: 4 });
   await page.mouse.up();
-  await expect.poll(() => new URL(page.url()).searchParams.get('rotation')).toMatch(/^flat:0,0,0,1 gouraud:\S+ phong:0,0,0,1$/);
+  await expect
+    .poll(() => new URL(page.url()).searchParams.get('rotation'))
+    .toMatch(/^flat:0,0,0,1 gouraud:\S+ phong:0,0,0,1$/);
   const url = new URL(page.url());
   expect(url.searchParams.get('mesh')).toBe('torus');
   expect(url.searchParams.get('light')).toBe('-6,4,5');

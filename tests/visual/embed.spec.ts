@@ -9,7 +9,12 @@ import { EMBED_URL, expect, expectShaded, pixelsOf, test, countDifferent } from 
 /** Records the elements' `ready` and `error` events and the page's live WebGL contexts, from before any script runs. */
 async function instrument(page: Page) {
   await page.addInitScript(() => {
-    const log = { events: [] as Array<{ id: string; type: string; message?: string }>, live: 0, maxLive: 0, created: 0 };
+    const log = {
+      events: [] as Array<{ id: string; type: string; message?: string }>,
+      live: 0,
+      maxLive: 0,
+      created: 0,
+    };
     (window as unknown as { embedLog: typeof log }).embedLog = log;
     for (const type of ['ready', 'error']) {
       document.addEventListener(
@@ -25,7 +30,9 @@ async function instrument(page: Page) {
     const getContext = HTMLCanvasElement.prototype.getContext;
     const seen = new WeakSet<object>();
     HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
-      const context = (getContext as (this: HTMLCanvasElement, k: string, ...r: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
+      const context = (
+        getContext as (this: HTMLCanvasElement, k: string, ...r: unknown[]) => RenderingContext | null
+      ).call(this, kind, ...rest);
       if (context && kind.startsWith('webgl') && !seen.has(context)) {
         seen.add(context);
         log.created++;
@@ -38,7 +45,12 @@ async function instrument(page: Page) {
   });
 }
 
-type EmbedLog = { events: Array<{ id: string; type: string; message?: string }>; live: number; maxLive: number; created: number };
+type EmbedLog = {
+  events: Array<{ id: string; type: string; message?: string }>;
+  live: number;
+  maxLive: number;
+  created: number;
+};
 const embedLog = (page: Page) => page.evaluate(() => (window as unknown as { embedLog: EmbedLog }).embedLog);
 
 test('one script tag and one element: the figure renders and fires ready', async ({ page }) => {
@@ -48,7 +60,8 @@ test('one script tag and one element: the figure renders and fires ready', async
   await page.goto(`${EMBED_URL}/element.html`);
   const figure = page.locator('#figure');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  for (const model of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(figure.locator(`[data-shading="${model}"] canvas`)), model);
+  for (const model of ['flat', 'gouraud', 'phong'])
+    expectShaded(await pixelsOf(figure.locator(`[data-shading="${model}"] canvas`)), model);
   expect((await embedLog(page)).events.filter((e) => e.type === 'ready')).toHaveLength(1);
   expect(await page.evaluate(() => customElements.get('shading-viewports') !== undefined)).toBe(true);
   // The second copy of the script found the element defined and left it alone.
@@ -92,7 +105,9 @@ test('a broken mesh fires error with the message that the element shows', async 
   await instrument(page);
   await page.goto(`${EMBED_URL}/element.html`);
   await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  await page.evaluate(() => document.getElementById('figure')!.setAttribute('mesh', '/fixtures/broken/index-out-of-range.json'));
+  await page.evaluate(() =>
+    document.getElementById('figure')!.setAttribute('mesh', '/fixtures/broken/index-out-of-range.json'),
+  );
   const alert = page.locator('#figure [role="alert"]');
   await expect(alert).toContainText('indices[2] = 7 but the mesh has 3 vertices');
   const errors = (await embedLog(page)).events.filter((e) => e.type === 'error');
@@ -117,7 +132,9 @@ test('a bad attribute warns in the console and in the element, and the figure st
   expectShaded(await pixelsOf(page.locator('#figure [data-shading="phong"] canvas')), 'phong');
 });
 
-test('every prop is a property of the element: it wins over the attribute, works when set before the element is defined, and toPNG exports', async ({ page }) => {
+test('every prop is a property of the element: it wins over the attribute, works when set before the element is defined, and toPNG exports', async ({
+  page,
+}) => {
   await instrument(page);
   // A property set on the element before the script defines it (the upgrade case) must still arrive.
   await page.addInitScript(() => {
@@ -171,7 +188,9 @@ test('works under a strict Content-Security-Policy (script-src self, no eval)', 
   expect(violations).toEqual([]);
 });
 
-test('twelve figures on one page: each renders when scrolled to, and back up, within the context limit', async ({ page }) => {
+test('twelve figures on one page: each renders when scrolled to, and back up, within the context limit', async ({
+  page,
+}) => {
   // 24 visits of three viewports each: about 80 s on two shared cores, too close to the default 90 s.
   test.setTimeout(180_000);
   const messages: string[] = [];
@@ -191,7 +210,9 @@ test('twelve figures on one page: each renders when scrolled to, and back up, wi
   for (const id of ids) await visit(id);
   for (const id of [...ids].reverse()) await visit(id);
   const log = await embedLog(page);
-  console.log(`12 figures: at most ${log.maxLive} live WebGL contexts, ${log.created} created while scrolling down and back up`);
+  console.log(
+    `12 figures: at most ${log.maxLive} live WebGL contexts, ${log.created} created while scrolling down and back up`,
+  );
   expect(log.maxLive).toBeLessThanOrEqual(15);
   expect(messages.filter((m) => /too many active webgl contexts/i.test(m))).toEqual([]);
   // An off-screen figure keeps its one canvas (no still image swapped in), and that canvas still shows its last
@@ -203,5 +224,6 @@ test('twelve figures on one page: each renders when scrolled to, and back up, wi
     await expect(page.locator(`#f12 [data-shading="${model}"] img`)).toHaveCount(0);
   }
   await page.locator('#f12').scrollIntoViewIfNeeded();
-  for (const model of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(page.locator(`#f12 [data-shading="${model}"] canvas`)), `f12 ${model} scrolled back`);
+  for (const model of ['flat', 'gouraud', 'phong'])
+    expectShaded(await pixelsOf(page.locator(`#f12 [data-shading="${model}"] canvas`)), `f12 ${model} scrolled back`);
 });

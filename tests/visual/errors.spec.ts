@@ -1,9 +1,24 @@
 // Proves that bad input never breaks the page: a broken or unreachable mesh and a bad prop each show a message in the
 // instance's own alert box and reach onError, while the other instances on the page keep rendering.
 // The message texts of every mesh error code are checked by the unit tests, not here.
-import { canvasOf, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, test, waitReady } from './support';
+import {
+  canvasOf,
+  expect,
+  expectShaded,
+  harnessEvents,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+} from './support';
 
-const good = (id: string) => ({ id, geometry: 'sphere' as const, width: 900, props: { controls: false, antialias: false } });
+const good = (id: string) => ({
+  id,
+  geometry: 'sphere' as const,
+  width: 900,
+  props: { controls: false, antialias: false },
+});
 
 test('a broken mesh shows its message and fires onError; the good instances keep rendering', async ({ page }) => {
   await openHarness(page);
@@ -22,7 +37,8 @@ test('a broken mesh shows its message and fires onError; the good instances keep
   expect(events.map((e) => e.type)).toEqual(['error']);
   expect(events[0]!.code).toBe('MESH_PARSE');
   await expect(alert).toHaveText(events[0]!.message!);
-  for (const id of ['good1', 'good2']) for (const m of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(canvasOf(page, id, m)), `${id} ${m}`);
+  for (const id of ['good1', 'good2'])
+    for (const m of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(canvasOf(page, id, m)), `${id} ${m}`);
   await expect(page.locator('#good1 [role="alert"]')).toHaveCount(0);
 });
 
@@ -44,7 +60,9 @@ test('an unreachable mesh URL says so', async ({ page, allowConsoleErrors }) => 
 
 test('bad props show a message and the valid viewports still render', async ({ page }) => {
   await openHarness(page);
-  await renderInstances(page, [{ ...good('a'), props: { controls: false, models: ['flat', 'toon', 'phong'], material: 'unobtainium' } }]);
+  await renderInstances(page, [
+    { ...good('a'), props: { controls: false, models: ['flat', 'toon', 'phong'], material: 'unobtainium' } },
+  ]);
   await waitReady(page, 'a');
   const alert = page.locator('#a [role="alert"]');
   await expect(alert).toContainText('unknown shading model "toon"');
@@ -55,6 +73,8 @@ test('bad props show a message and the valid viewports still render', async ({ p
   expect(event?.code).toBe('PROP_INVALID');
 
   // Fixing the prop clears the message.
-  await renderInstances(page, [{ ...good('a'), props: { controls: false, models: ['flat', 'phong'], material: 'gold' } }]);
+  await renderInstances(page, [
+    { ...good('a'), props: { controls: false, models: ['flat', 'phong'], material: 'gold' } },
+  ]);
   await expect(alert).toHaveCount(0);
 });

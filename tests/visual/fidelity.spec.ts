@@ -106,13 +106,24 @@ const instance = (id: string, geometry: 'sphere' | 'cube' | 'teapot', props: Rec
 
 /** The reference frame of `model` for a harness geometry at the default view. */
 function reference(geometry: 'sphere' | 'teapot', model: (typeof MODELS)[number], light = LIGHT) {
-  return renderReferenceFrame({ geometry: sceneGeometry(geometry), model, light, material: 'gold', width: SIZE, height: SIZE });
+  return renderReferenceFrame({
+    geometry: sceneGeometry(geometry),
+    model,
+    light,
+    material: 'gold',
+    width: SIZE,
+    height: SIZE,
+  });
 }
 
 /** Pixels of one viewport of instance `id`, read through shading-viewports/testing. */
-const viewport = (page: Page, id: string, model: string) => readViewportPixels(page, model as (typeof MODELS)[number], `#${id}`);
+const viewport = (page: Page, id: string, model: string) =>
+  readViewportPixels(page, model as (typeof MODELS)[number], `#${id}`);
 
-function count(image: { width: number; height: number; data: ArrayLike<number> }, rgb: readonly [number, number, number]): number {
+function count(
+  image: { width: number; height: number; data: ArrayLike<number> },
+  rgb: readonly [number, number, number],
+): number {
   let n = 0;
   for (let i = 0; i < image.width * image.height; i++) {
     if (image.data[4 * i] === rgb[0] && image.data[4 * i + 1] === rgb[1] && image.data[4 * i + 2] === rgb[2]) n++;
@@ -121,7 +132,9 @@ function count(image: { width: number; height: number; data: ArrayLike<number> }
 }
 
 test.describe('student shaders graded against the reference', () => {
-  test("readViewportPixels reads the canvas's own pixels: a decoded screenshot's, but for the label drawn over the canvas", async ({ page }) => {
+  test("readViewportPixels reads the canvas's own pixels: a decoded screenshot's, but for the label drawn over the canvas", async ({
+    page,
+  }) => {
     await openHarness(page);
     await renderInstances(page, [instance('a', 'teapot')]);
     await waitForShadingReady(page, '#a');
@@ -132,8 +145,15 @@ test.describe('student shaders graded against the reference', () => {
       expect([ours.width, ours.height]).toEqual([SIZE, SIZE]);
       // The model's name is an element over the canvas: in the screenshot, not in the canvas's pixels.
       const canvasBox = (await canvasOf(page, 'a', model).boundingBox())!;
-      const label = (await page.locator(`#a [data-shading="${model}"]`).getByText(/^(Flat|Gouraud|Phong)$/).boundingBox())!;
-      const under = (x: number, y: number) => x >= label.x - canvasBox.x - 3 && x <= label.x - canvasBox.x + label.width + 3 && y >= label.y - canvasBox.y - 3 && y <= label.y - canvasBox.y + label.height + 3;
+      const label = (await page
+        .locator(`#a [data-shading="${model}"]`)
+        .getByText(/^(Flat|Gouraud|Phong)$/)
+        .boundingBox())!;
+      const under = (x: number, y: number) =>
+        x >= label.x - canvasBox.x - 3 &&
+        x <= label.x - canvasBox.x + label.width + 3 &&
+        y >= label.y - canvasBox.y - 3 &&
+        y <= label.y - canvasBox.y + label.height + 3;
       let differing = 0;
       let underLabel = 0;
       for (let p = 0; p < SIZE * SIZE; p++) {
@@ -150,18 +170,27 @@ test.describe('student shaders graded against the reference', () => {
   test('a correct student Phong shader passes; the same with the wrong specular sign fails', async ({ page }) => {
     await openHarness(page);
     for (const geometry of ['sphere', 'teapot'] as const) {
-      await renderInstances(page, [instance('good', geometry, { shaders: { phong: CORRECT } }), instance('bad', geometry, { shaders: { phong: WRONG_SPECULAR_SIGN } })]);
+      await renderInstances(page, [
+        instance('good', geometry, { shaders: { phong: CORRECT } }),
+        instance('bad', geometry, { shaders: { phong: WRONG_SPECULAR_SIGN } }),
+      ]);
       const frame = reference(geometry, 'phong');
       const good = compareWithReference(await viewport(page, 'good', 'phong'), frame);
       const bad = compareWithReference(await viewport(page, 'bad', 'phong'), frame);
-      console.log(`${geometry}: correct student Phong: mean ${good.meanError.toFixed(3)}, off ${(100 * good.offFraction).toFixed(3)} %, max ${good.worstError}, ${good.compared} px`);
-      console.log(`${geometry}: wrong specular sign:   mean ${bad.meanError.toFixed(3)}, off ${(100 * bad.offFraction).toFixed(3)} %, max ${bad.worstError}: ${bad.failures.join('; ')}`);
+      console.log(
+        `${geometry}: correct student Phong: mean ${good.meanError.toFixed(3)}, off ${(100 * good.offFraction).toFixed(3)} %, max ${good.worstError}, ${good.compared} px`,
+      );
+      console.log(
+        `${geometry}: wrong specular sign:   mean ${bad.meanError.toFixed(3)}, off ${(100 * bad.offFraction).toFixed(3)} %, max ${bad.worstError}: ${bad.failures.join('; ')}`,
+      );
       expect(good.failures).toEqual([]);
       expect(good.passed).toBe(true);
       expect(bad.passed).toBe(false);
       expect(bad.offFraction).toBeGreaterThan(0.01);
       // The other viewports keep the built-in shaders.
-      const flat = compareWithReference(await viewport(page, 'good', 'flat'), reference(geometry, 'flat'), { sameTriangle: true });
+      const flat = compareWithReference(await viewport(page, 'good', 'flat'), reference(geometry, 'flat'), {
+        sameTriangle: true,
+      });
       expect(flat.passed, flat.failures.join('; ')).toBe(true);
     }
     expect((await harnessEvents(page)).filter((e) => e.type === 'error')).toEqual([]);
@@ -174,7 +203,9 @@ test.describe('student shaders graded against the reference', () => {
     expect(result.passed, result.failures.join('; ')).toBe(true);
   });
 
-  test('a compile error shows the log in its viewport and fires SHADER_COMPILE; the other viewports keep rendering', async ({ page }) => {
+  test('a compile error shows the log in its viewport and fires SHADER_COMPILE; the other viewports keep rendering', async ({
+    page,
+  }) => {
     await openHarness(page);
     await renderInstances(page, [instance('a', 'sphere', { shaders: { phong: UNDECLARED } })]);
     await waitReady(page, 'a');
@@ -185,7 +216,9 @@ test.describe('student shaders graded against the reference', () => {
     await expect(message).toContainText('fragmentShader, line 7:');
     await expect(message).toContainText('>  7 |   fragColor = vec4(colour, 1.0);');
     await expect(message).toHaveAttribute('data-shading-error', 'fragment');
-    await expect(page.locator('#a [data-shading="flat"] [data-shading-error], #a [data-shading="gouraud"] [data-shading-error]')).toHaveCount(0);
+    await expect(
+      page.locator('#a [data-shading="flat"] [data-shading-error], #a [data-shading="gouraud"] [data-shading-error]'),
+    ).toHaveCount(0);
     for (const model of ['flat', 'gouraud'] as const) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);
     const events = (await harnessEvents(page)).filter((e) => e.type === 'error');
     expect(events.map((e) => e.code)).toEqual(['SHADER_COMPILE']);
@@ -194,7 +227,10 @@ test.describe('student shaders graded against the reference', () => {
     await message.evaluate((element) => ((element as HTMLElement).style.visibility = 'hidden'));
     const phong = await pixelsOf(canvasOf(page, 'a', 'phong'));
     expect(rgbAt(phong, SIZE / 2, SIZE / 2)).toEqual([0x26, 0x26, 0x26]);
-    expect(countDifferent(phong, { ...phong, data: Buffer.alloc(phong.data.length, 0x26) }, 0) - 26 * 90, 'only the label over the background').toBeLessThanOrEqual(0);
+    expect(
+      countDifferent(phong, { ...phong, data: Buffer.alloc(phong.data.length, 0x26) }, 0) - 26 * 90,
+      'only the label over the background',
+    ).toBeLessThanOrEqual(0);
     await message.evaluate((element) => ((element as HTMLElement).style.visibility = ''));
 
     // Fixed: the message goes and the picture is right again, with no second report.
@@ -207,9 +243,18 @@ test.describe('student shaders graded against the reference', () => {
 
   test('link errors, vertex errors and unknown includes are reported the same way', async ({ page }) => {
     await openHarness(page);
-    const linkError = { vertexShader: STUDENT_VERTEX, fragmentShader: 'in vec3 vMissing;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vMissing, 1.0); }\n' };
-    const vertexError = { vertexShader: 'void main() {\n  gl_Position = vec4(position, 1.0)\n}\n', fragmentShader: CORRECT.fragmentShader };
-    const missingInclude = { vertexShader: STUDENT_VERTEX, fragmentShader: '#include "lightning.glsl"\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n' };
+    const linkError = {
+      vertexShader: STUDENT_VERTEX,
+      fragmentShader: 'in vec3 vMissing;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vMissing, 1.0); }\n',
+    };
+    const vertexError = {
+      vertexShader: 'void main() {\n  gl_Position = vec4(position, 1.0)\n}\n',
+      fragmentShader: CORRECT.fragmentShader,
+    };
+    const missingInclude = {
+      vertexShader: STUDENT_VERTEX,
+      fragmentShader: '#include "lightning.glsl"\nout vec4 fragColor;\nvoid main() { fragColor = vec4(1.0); }\n',
+    };
     await renderInstances(page, [
       instance('link', 'cube', { shaders: { gouraud: linkError } }),
       instance('vertex', 'cube', { shaders: { flat: vertexError } }),
@@ -225,10 +270,15 @@ test.describe('student shaders graded against the reference', () => {
       const message = page.locator(`#${id} [data-shading="${model}"] [data-shading-error]`);
       await expect(message).toHaveAttribute('data-shading-error', stage);
       await expect(message).toContainText(text);
-      for (const other of MODELS.filter((m) => m !== model)) expectShaded(await pixelsOf(canvasOf(page, id, other)), `${id} ${other}`);
+      for (const other of MODELS.filter((m) => m !== model))
+        expectShaded(await pixelsOf(canvasOf(page, id, other)), `${id} ${other}`);
     }
     const events = await harnessEvents(page);
-    for (const { id } of cases) expect(events.filter((e) => e.id === id && e.type === 'error').map((e) => e.code), id).toEqual(['SHADER_COMPILE']);
+    for (const { id } of cases)
+      expect(
+        events.filter((e) => e.id === id && e.type === 'error').map((e) => e.code),
+        id,
+      ).toEqual(['SHADER_COMPILE']);
   });
 });
 
@@ -251,12 +301,16 @@ function projectToPixel(point: readonly [number, number, number]): [number, numb
 }
 
 test.describe('debug views', () => {
-  test('normals as colour: the eye-space normal N * 0.5 + 0.5 in every model; off gives the lit picture back', async ({ page }) => {
+  test('normals as colour: the eye-space normal N * 0.5 + 0.5 in every model; off gives the lit picture back', async ({
+    page,
+  }) => {
     await openHarness(page);
     await renderInstances(page, [instance('a', 'sphere')]);
     const lit = await pictures(page, 'a');
     const all = { normals: true };
-    const ready = await renderInstances(page, [instance('a', 'sphere', { debug: { flat: all, gouraud: all, phong: all } })]);
+    const ready = await renderInstances(page, [
+      instance('a', 'sphere', { debug: { flat: all, gouraud: all, phong: all } }),
+    ]);
     expect(ready.a, 'data-ready turns "false" in the commit that changes a debug view').toBe('false');
     const normals = await pictures(page, 'a');
     for (const model of MODELS) {
@@ -284,12 +338,18 @@ test.describe('debug views', () => {
     await renderInstances(page, [instance('a', 'sphere')]);
     const plain = await pictures(page, 'a');
     for (const model of MODELS) expect(count(plain[model]!, [0, 0, 0]), model).toBe(0);
-    await renderInstances(page, [instance('a', 'sphere', { debug: { flat: { wireframe: true }, gouraud: { wireframe: true }, phong: { wireframe: true } } })]);
+    await renderInstances(page, [
+      instance('a', 'sphere', {
+        debug: { flat: { wireframe: true }, gouraud: { wireframe: true }, phong: { wireframe: true } },
+      }),
+    ]);
     const wired = await pictures(page, 'a');
     for (const model of MODELS) {
       const edges = count(wired[model]!, [0, 0, 0]);
       const sphere = SIZE * SIZE - count(plain[model]!, [0x26, 0x26, 0x26]);
-      console.log(`wireframe ${model}: ${edges} black pixels, ${((100 * edges) / sphere).toFixed(1)} % of the sphere's`);
+      console.log(
+        `wireframe ${model}: ${edges} black pixels, ${((100 * edges) / sphere).toFixed(1)} % of the sphere's`,
+      );
       // Measured: 21 % of the sphere's pixels. Without the polygon offset about half of them lose the depth test to
       // their own triangles (12 %); drawn without the depth test the back half shows through (47 %).
       expect(edges / sphere, `${model}: the front edges are drawn whole`).toBeGreaterThan(0.17);
@@ -300,14 +360,18 @@ test.describe('debug views', () => {
     }
   });
 
-  test('light marker: a yellow square where the light is, fixed in world space while the model turns', async ({ page }) => {
+  test('light marker: a yellow square where the light is, fixed in world space while the model turns', async ({
+    page,
+  }) => {
     await openHarness(page);
     const position: [number, number, number] = [0.5, 0.4, 1.6];
     const light = { position, color: '#ffffff' };
     await renderInstances(page, [instance('a', 'sphere', { light })]);
     const plain = await pictures(page, 'a');
     for (const model of MODELS) expect(count(plain[model]!, [255, 255, 0]), model).toBe(0);
-    await renderInstances(page, [instance('a', 'sphere', { light, debug: { phong: { light: true }, flat: { light: true } } })]);
+    await renderInstances(page, [
+      instance('a', 'sphere', { light, debug: { phong: { light: true }, flat: { light: true } } }),
+    ]);
     const marked = await pictures(page, 'a');
     const [x, y] = projectToPixel(position);
     for (const model of ['flat', 'phong']) {
@@ -322,13 +386,20 @@ test.describe('debug views', () => {
     expect(rgbAt(turned.phong!, x, y), 'the marker stayed').toEqual([255, 255, 0]);
   });
 
-  test('the panel has a folder of debug views per model; a checkbox changes only its own viewport', async ({ page }) => {
+  test('the panel has a folder of debug views per model; a checkbox changes only its own viewport', async ({
+    page,
+  }) => {
     await openHarness(page);
-    await renderInstances(page, [{ ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true }, width: 1240 }]);
+    await renderInstances(page, [
+      { ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true }, width: 1240 },
+    ]);
     const before = await pictures(page, 'a');
     await page.locator('#a [data-shading-panel]').getByText('debug gouraud', { exact: true }).click();
     const checkbox = page.locator('#a [data-shading-panel] input[type="checkbox"][id*="gouraudNormals"]');
-    await page.locator(`#a [data-shading-panel] label[for="${await checkbox.getAttribute('id')}"]`).first().click();
+    await page
+      .locator(`#a [data-shading-panel] label[for="${await checkbox.getAttribute('id')}"]`)
+      .first()
+      .click();
     await expect(checkbox).toBeChecked();
     await expect(instanceRoot(page, 'a')).toHaveAttribute('data-ready', 'true');
     const after = await pictures(page, 'a');
@@ -336,9 +407,15 @@ test.describe('debug views', () => {
     expect(rgbAt(after.gouraud!, SIZE / 2, SIZE / 2)[2]).toBeGreaterThanOrEqual(250);
   });
 
-  test("the panel lists debug folders for the instance's own models only, and follows a change of models", async ({ page }) => {
+  test("the panel lists debug folders for the instance's own models only, and follows a change of models", async ({
+    page,
+  }) => {
     await openHarness(page);
-    const withModels = (models: string[]) => ({ ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true, models }, width: 1240 });
+    const withModels = (models: string[]) => ({
+      ...instance('a', 'sphere'),
+      props: { ...instance('a', 'sphere').props, controls: true, models },
+      width: 1240,
+    });
     const folders = page.locator('#a [data-shading-panel]').getByText(/^debug (flat|gouraud|phong)$/);
     await renderInstances(page, [withModels(['phong'])]);
     await waitReady(page, 'a');
@@ -364,7 +441,9 @@ test.describe('PNG export', () => {
 
   function crop(image: { width: number; data: ArrayLike<number> }, x0: number, width: number, height: number): Pixels {
     const data = Buffer.alloc(width * height * 4);
-    for (let y = 0; y < height; y++) for (let x = 0; x < width * 4; x++) data[y * width * 4 + x] = image.data[(y * image.width + x0) * 4 + x] as number;
+    for (let y = 0; y < height; y++)
+      for (let x = 0; x < width * 4; x++)
+        data[y * width * 4 + x] = image.data[(y * image.width + x0) * 4 + x] as number;
     return { width, height, data };
   }
 
@@ -381,7 +460,9 @@ test.describe('PNG export', () => {
     return n;
   }
 
-  test('toPNG: the viewports side by side at canvas resolution, labelled; scale 2 draws them again twice as large', async ({ page }) => {
+  test('toPNG: the viewports side by side at canvas resolution, labelled; scale 2 draws them again twice as large', async ({
+    page,
+  }) => {
     await openHarness(page);
     await renderInstances(page, [instance('a', 'teapot', { debug: { flat: { wireframe: true } } })]);
     const screen = await pictures(page, 'a');
@@ -397,8 +478,14 @@ test.describe('PNG export', () => {
     const labelled = await exported(page, 'a');
     MODELS.forEach((model, i) => {
       const cell = crop(labelled, i * (SIZE + 2), SIZE, SIZE);
-      expect(countDifferent(crop(labelled, i * (SIZE + 2), 90, 26), crop(one, i * (SIZE + 2), 90, 26), 40), `${model} has a label`).toBeGreaterThan(20);
-      expect(differentOutsideLabel(cell, crop(one, i * (SIZE + 2), SIZE, SIZE)), `${model}: the label changes only its corner`).toBe(0);
+      expect(
+        countDifferent(crop(labelled, i * (SIZE + 2), 90, 26), crop(one, i * (SIZE + 2), 90, 26), 40),
+        `${model} has a label`,
+      ).toBeGreaterThan(20);
+      expect(
+        differentOutsideLabel(cell, crop(one, i * (SIZE + 2), SIZE, SIZE)),
+        `${model}: the label changes only its corner`,
+      ).toBe(0);
     });
 
     const two = await exported(page, 'a', { scale: 2, labels: false });
@@ -431,9 +518,18 @@ test.describe('PNG export', () => {
     const image = await exported(page, 'a', { labels: false });
     const phong = crop(image, 2 * (SIZE + 2), SIZE, SIZE);
     // The box (6 px in from the sides and bottom, 26 px from the top): dark red at 0.94 over the 0x262626 background.
-    const expected = [Math.round(60 * 0.94 + 0x26 * 0.06), Math.round(12 * 0.94 + 0x26 * 0.06), Math.round(12 * 0.94 + 0x26 * 0.06)];
-    for (const [x, y] of [[SIZE - 12, SIZE - 12], [12, SIZE - 12]] as const) {
-      rgbAt(phong, x, y).forEach((v, c) => expect(Math.abs(v - expected[c]!), `box at (${x}, ${y})`).toBeLessThanOrEqual(2));
+    const expected = [
+      Math.round(60 * 0.94 + 0x26 * 0.06),
+      Math.round(12 * 0.94 + 0x26 * 0.06),
+      Math.round(12 * 0.94 + 0x26 * 0.06),
+    ];
+    for (const [x, y] of [
+      [SIZE - 12, SIZE - 12],
+      [12, SIZE - 12],
+    ] as const) {
+      rgbAt(phong, x, y).forEach((v, c) =>
+        expect(Math.abs(v - expected[c]!), `box at (${x}, ${y})`).toBeLessThanOrEqual(2),
+      );
     }
     expect(rgbAt(phong, 3, SIZE / 2), 'the background outside the box').toEqual([0x26, 0x26, 0x26]);
     // The message's text: light pixels inside the box.
@@ -441,16 +537,27 @@ test.describe('PNG export', () => {
     for (let y = 26; y < 80; y++) for (let x = 6; x < SIZE - 6; x++) if (rgbAt(phong, x, y)[0] > 200) light++;
     expect(light, 'text in the box').toBeGreaterThan(100);
     for (const [i, model] of (['flat', 'gouraud'] as const).entries()) {
-      expect(differentOutsideLabel(crop(image, i * (SIZE + 2), SIZE, SIZE), screen[model]!), `${model}: export equals the canvas`).toBe(0);
+      expect(
+        differentOutsideLabel(crop(image, i * (SIZE + 2), SIZE, SIZE), screen[model]!),
+        `${model}: export equals the canvas`,
+      ).toBe(0);
     }
   });
 
-  test('toPNG refuses bad options with a sentence; the panel button downloads shading-viewports.png', async ({ page }) => {
+  test('toPNG refuses bad options with a sentence; the panel button downloads shading-viewports.png', async ({
+    page,
+  }) => {
     await openHarness(page);
-    await renderInstances(page, [{ ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true }, width: 1240 }]);
+    await renderInstances(page, [
+      { ...instance('a', 'sphere'), props: { ...instance('a', 'sphere').props, controls: true }, width: 1240 },
+    ]);
     await waitReady(page, 'a');
-    expect(await page.evaluate(() => window.harness.toPNG('a', { scale: -1 }))).toBe('error: toPNG: scale must be a positive number (1 = the canvas resolution), got -1');
-    expect(await page.evaluate(() => window.harness.toPNG('a', { labels: 'yes' }))).toMatch(/^error: toPNG: labels must be true or false/);
+    expect(await page.evaluate(() => window.harness.toPNG('a', { scale: -1 }))).toBe(
+      'error: toPNG: scale must be a positive number (1 = the canvas resolution), got -1',
+    );
+    expect(await page.evaluate(() => window.harness.toPNG('a', { labels: 'yes' }))).toMatch(
+      /^error: toPNG: labels must be true or false/,
+    );
     const download = page.waitForEvent('download');
     await page.locator('#a [data-shading-panel]').getByRole('button', { name: 'export PNG' }).click();
     const file = await download;
@@ -459,7 +566,9 @@ test.describe('PNG export', () => {
     const chunks: Buffer[] = [];
     for await (const chunk of stream) chunks.push(chunk as Buffer);
     const png = await decodePng(Buffer.concat(chunks));
-    expect(png.height).toBe(await canvasOf(page, 'a', 'flat').evaluate((canvas) => (canvas as HTMLCanvasElement).height));
+    expect(png.height).toBe(
+      await canvasOf(page, 'a', 'flat').evaluate((canvas) => (canvas as HTMLCanvasElement).height),
+    );
     expect(png.width).toBeGreaterThan(3 * png.height);
   });
 });

@@ -19,7 +19,10 @@ const WAYS = {
   },
   'an OffscreenCanvas without WebGL': () => {
     const original = OffscreenCanvas.prototype.getContext as (this: OffscreenCanvas, ...args: unknown[]) => unknown;
-    (OffscreenCanvas.prototype as unknown as { getContext: unknown }).getContext = function (this: OffscreenCanvas, ...args: unknown[]) {
+    (OffscreenCanvas.prototype as unknown as { getContext: unknown }).getContext = function (
+      this: OffscreenCanvas,
+      ...args: unknown[]
+    ) {
       return args[0] === 'webgl2' || args[0] === 'webgl' ? null : original.apply(this, args);
     };
   },
@@ -37,7 +40,9 @@ async function openWay(browser: Browser, way: Way): Promise<{ page: Page; proble
   return { page, problems };
 }
 
-test('transferred or copied, each viewport canvas shows exactly the picture it draws, and the ways agree', async ({ browser }) => {
+test('transferred or copied, each viewport canvas shows exactly the picture it draws, and the ways agree', async ({
+  browser,
+}) => {
   test.setTimeout(120_000);
   const random = seededRandom(2112);
   // A fractional width (canvases of floor(CSS × ratio) pixels), a seeded light and turn.
@@ -55,7 +60,10 @@ test('transferred or copied, each viewport canvas shows exactly the picture it d
     await waitReady(page, 'a');
     await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-renderer', 'gpu');
     const pictures = await shownPictures(page.locator('#a [data-shading] canvas'));
-    expect(pictures.map((p) => p.context), `${way}: the canvases' contexts`).toEqual(MODELS.map(() => (way === 'transfer' ? 'bitmaprenderer' : '2d')));
+    expect(
+      pictures.map((p) => p.context),
+      `${way}: the canvases' contexts`,
+    ).toEqual(MODELS.map(() => (way === 'transfer' ? 'bitmaprenderer' : '2d')));
     for (const [i, model] of MODELS.entries()) {
       const drawn = await readViewportPixels(page, model, '#a');
       const picture = pictures[i]!;
@@ -70,7 +78,10 @@ test('transferred or copied, each viewport canvas shows exactly the picture it d
   }
   for (const way of ['no OffscreenCanvas', 'an OffscreenCanvas without WebGL'] as const) {
     for (const [i, model] of MODELS.entries()) {
-      expect(Buffer.compare(Buffer.from(shown[way]![i]!.data), Buffer.from(shown.transfer![i]!.data)), `${model}: ${way} shows what a transfer shows`).toBe(0);
+      expect(
+        Buffer.compare(Buffer.from(shown[way]![i]!.data), Buffer.from(shown.transfer![i]!.data)),
+        `${model}: ${way} shows what a transfer shows`,
+      ).toBe(0);
     }
   }
 });

@@ -14,7 +14,9 @@ type Message = { origin: string; data: { source?: string; type?: string; code?: 
 /** Opens the LMS page (other origin) framing embed.html with these URL parameters, in a frame of this size. */
 async function openFramed(page: Page, query: string, size = { width: 964, height: 320 }) {
   const src = `${EMBED_URL}/dist/embed.html?${query}`;
-  await page.goto(`${EMBED_PARENT_URL}/lms.html?src=${encodeURIComponent(src)}&width=${size.width}&height=${size.height}`);
+  await page.goto(
+    `${EMBED_PARENT_URL}/lms.html?src=${encodeURIComponent(src)}&width=${size.width}&height=${size.height}`,
+  );
   return page.frameLocator('iframe');
 }
 
@@ -30,7 +32,9 @@ const SAMPLES: Array<[number, number]> = [
   [0.56, 0.57],
 ];
 
-test('in a sandboxed iframe on another origin: the pixels are the lighting equation of the URL’s light and material', async ({ page }) => {
+test('in a sandboxed iframe on another origin: the pixels are the lighting equation of the URL’s light and material', async ({
+  page,
+}) => {
   const light: [number, number, number] = [-2, 3, 4];
   const lightColor = '#ffe0c0';
   const material = MATERIAL_PRESETS.jade;
@@ -49,7 +53,17 @@ test('in a sandboxed iframe on another origin: the pixels are the lighting equat
     expect([image.width, image.height], model).toEqual([320, 320]);
     expectShaded(image, model);
     const expectAt = (x: number, y: number) =>
-      expectedPixel({ geometry, model, light, lightColor: parseColor(lightColor)!, material, width: image.width, height: image.height, x, y });
+      expectedPixel({
+        geometry,
+        model,
+        light,
+        lightColor: parseColor(lightColor)!,
+        material,
+        width: image.width,
+        height: image.height,
+        x,
+        y,
+      });
     for (const [fx, fy] of SAMPLES) {
       const x = Math.floor(image.width * fx);
       const y = Math.floor(image.height * fy);
@@ -60,23 +74,31 @@ test('in a sandboxed iframe on another origin: the pixels are the lighting equat
       if (model === 'flat' && neighbours.some((n) => n?.face !== expected!.face)) continue;
       const actual = rgbAt(image, x, y);
       const worst = Math.max(...actual.map((c, i) => Math.abs(c - expected!.rgb[i]!)));
-      expect(worst, `${model} at (${x}, ${y}): got ${actual}, the equation gives ${expected!.rgb}`).toBeLessThanOrEqual(2);
+      expect(worst, `${model} at (${x}, ${y}): got ${actual}, the equation gives ${expected!.rgb}`).toBeLessThanOrEqual(
+        2,
+      );
       checked++;
     }
   }
   expect(checked).toBeGreaterThanOrEqual(12);
 
   const messages = await messagesOf(page);
-  expect(messages.filter((m) => m.data.type === 'ready')).toEqual([{ origin: new URL(EMBED_URL).origin, data: { source: 'shading-viewports', type: 'ready' } }]);
+  expect(messages.filter((m) => m.data.type === 'ready')).toEqual([
+    { origin: new URL(EMBED_URL).origin, data: { source: 'shading-viewports', type: 'ready' } },
+  ]);
   expect(messages.filter((m) => m.data.type === 'error')).toEqual([]);
 });
 
 test('a relative mesh URL resolves against embed.html; the panel and the figure fill the frame', async ({ page }) => {
   // From dist/embed.html, ../fixtures/… is the test fixture beside dist on the same server.
-  const frame = await openFramed(page, 'mesh=../fixtures/meshes/octahedron.course.json&models=gouraud,phong', { width: 900, height: 400 });
+  const frame = await openFramed(page, 'mesh=../fixtures/meshes/octahedron.course.json&models=gouraud,phong', {
+    width: 900,
+    height: 400,
+  });
   await expect(frame.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   await expect(frame.locator('[data-shading]')).toHaveCount(2);
-  for (const model of ['gouraud', 'phong']) expectShaded(await pixelsOf(frame.locator(`[data-shading="${model}"] canvas`)), model);
+  for (const model of ['gouraud', 'phong'])
+    expectShaded(await pixelsOf(frame.locator(`[data-shading="${model}"] canvas`)), model);
   const root = (await frame.locator('[data-shading-viewports]').boundingBox())!;
   expect([root.width, root.height]).toEqual([900, 400]);
   await expect(frame.getByLabel('light x', { exact: true })).toBeVisible();
@@ -88,10 +110,17 @@ test('a mesh that fails: the message is in the frame and posted to the parent as
   await expect(alert).toContainText('indices[2] = 7 but the mesh has 3 vertices');
   await expect.poll(async () => (await messagesOf(page)).filter((m) => m.data.type === 'error')).toHaveLength(1);
   const [error] = (await messagesOf(page)).filter((m) => m.data.type === 'error');
-  expect(error!.data).toEqual({ source: 'shading-viewports', type: 'error', code: 'MESH_INDEX_RANGE', message: await alert.textContent() });
+  expect(error!.data).toEqual({
+    source: 'shading-viewports',
+    type: 'error',
+    code: 'MESH_INDEX_RANGE',
+    message: await alert.textContent(),
+  });
 });
 
-test('an unknown or unreadable parameter is said in the frame and posted; the figure still renders', async ({ page }) => {
+test('an unknown or unreadable parameter is said in the frame and posted; the figure still renders', async ({
+  page,
+}) => {
   const frame = await openFramed(page, 'mesh=sphere&lihgt=1,2,3&zoom=big&controls=false');
   await expect(frame.locator('[data-shading-embed-problems]')).toContainText('Unknown URL parameter "lihgt"');
   await expect(frame.locator('[data-shading-attributes]')).toContainText('zoom="big" is not a number');

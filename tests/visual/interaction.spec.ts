@@ -1,7 +1,17 @@
 // Proves exclusive interaction: a drag, an arrow key or a double-click changes only its own viewport, all three when
 // linked; a leva control changes the picture and follows the props. It does not check rotation angles exactly.
 import type { Page } from '@playwright/test';
-import { canvasOf, countDifferent, expect, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import {
+  canvasOf,
+  countDifferent,
+  expect,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+  type Pixels,
+} from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -26,7 +36,9 @@ async function drag(page: Page, model: string, dx: number, dy: number) {
   await page.mouse.up();
 }
 
-const teapot = (props: Record<string, unknown> = {}) => [{ id: 'a', geometry: 'teapot' as const, width: 1100, props: { antialias: false, ...props } }];
+const teapot = (props: Record<string, unknown> = {}) => [
+  { id: 'a', geometry: 'teapot' as const, width: 1100, props: { antialias: false, ...props } },
+];
 
 test('a drag rotates only its own viewport; double-click resets it', async ({ page }) => {
   await openHarness(page);
@@ -59,7 +71,8 @@ test('when linked, a drag in one viewport rotates all three alike', async ({ pag
   await snapshot(page);
   for (const m of MODELS) await drag(page, m, 90, -20);
   const separately = await snapshot(page);
-  for (const m of MODELS) expect(countDifferent(after[m]!, separately[m]!, 2), m).toBeLessThan(after[m]!.width * after[m]!.height * 0.002);
+  for (const m of MODELS)
+    expect(countDifferent(after[m]!, separately[m]!, 2), m).toBeLessThan(after[m]!.width * after[m]!.height * 0.002);
 });
 
 test('arrow keys rotate the focused viewport only', async ({ page }) => {
@@ -92,18 +105,27 @@ test('a leva control moves the light in all viewports, and the panel follows the
   await expect(page.locator('#a').getByLabel('light z', { exact: true })).toHaveValue('3.0');
 });
 
-test('the rotation prop starts a viewport where the arrow keys would take it; drags turn from there, a double-click goes back', async ({ page }) => {
+test('the rotation prop starts a viewport where the arrow keys would take it; drags turn from there, a double-click goes back', async ({
+  page,
+}) => {
   await openHarness(page);
   // One press of ArrowRight turns the view by KEY_ROTATION_RADIANS (10°) about the screen's vertical. Width 964:
   // whole-pixel 320 px viewports, so the second instance's screenshots are not resampled at a fractional offset.
   const half = Math.PI / 36;
   await renderInstances(page, [
-    { id: 'a', geometry: 'teapot', width: 964, props: { antialias: false, rotation: { phong: [0, Math.sin(half), 0, Math.cos(half)] }, controls: false } },
+    {
+      id: 'a',
+      geometry: 'teapot',
+      width: 964,
+      props: { antialias: false, rotation: { phong: [0, Math.sin(half), 0, Math.cos(half)] }, controls: false },
+    },
     { id: 'b', geometry: 'teapot', width: 964, props: { antialias: false, controls: false } },
   ]);
   const shots = async (id: string) => {
     await waitReady(page, id);
-    return Object.fromEntries(await Promise.all(MODELS.map(async (m) => [m, await pixelsOf(canvasOf(page, id, m))] as const)));
+    return Object.fromEntries(
+      await Promise.all(MODELS.map(async (m) => [m, await pixelsOf(canvasOf(page, id, m))] as const)),
+    );
   };
   const a = await shots('a');
   const unturned = await shots('b');

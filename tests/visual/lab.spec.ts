@@ -21,8 +21,19 @@ import { DEMO_URL, EMBED_PARENT_URL, EMBED_URL, expect, shownPictures, test } fr
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 const SUBMISSIONS = 'tests/fixtures/submissions';
 
-type Verdict = { model: string; scene: string; meanError: number; offFraction: number; worstError: number; passed: boolean };
-type LabElement = HTMLElement & { getState(): LabState; verdicts(): Record<string, Verdict>; inspect(model: string, x: number, y: number): unknown };
+type Verdict = {
+  model: string;
+  scene: string;
+  meanError: number;
+  offFraction: number;
+  worstError: number;
+  passed: boolean;
+};
+type LabElement = HTMLElement & {
+  getState(): LabState;
+  verdicts(): Record<string, Verdict>;
+  inspect(model: string, x: number, y: number): unknown;
+};
 
 /**
  * A lab state with six files of a folder: a fixture submission in the course's names (with the course config's
@@ -31,8 +42,14 @@ type LabElement = HTMLElement & { getState(): LabState; verdicts(): Record<strin
 function stateOf(folder: string): LabState {
   const three = folder === 'starters/three';
   const directory = three ? join('shaders', folder) : join(SUBMISSIONS, folder);
-  const config = JSON.parse(readFileSync(join(SUBMISSIONS, 'grading.config.json'), 'utf8')) as { bindings: LabState['bindings'] };
-  const state: LabState = structuredClone({ ...DEFAULT_LAB_STATE, convention: three ? 'three' : 'course', bindings: three ? {} : config.bindings }) as LabState;
+  const config = JSON.parse(readFileSync(join(SUBMISSIONS, 'grading.config.json'), 'utf8')) as {
+    bindings: LabState['bindings'];
+  };
+  const state: LabState = structuredClone({
+    ...DEFAULT_LAB_STATE,
+    convention: three ? 'three' : 'course',
+    bindings: three ? {} : config.bindings,
+  }) as LabState;
   for (const model of MODELS) {
     const read = (stage: 'vert' | 'frag') => readFileSync(join(directory, `${model}.${stage}.glsl`), 'utf8');
     state.sources[model] = { vertexShader: read('vert'), fragmentShader: read('frag') };
@@ -45,11 +62,13 @@ async function recordEvents(page: Page) {
   await page.addInitScript(() => {
     const events: unknown[] = [];
     (window as unknown as { labEvents: unknown[] }).labEvents = events;
-    for (const type of ['compile', 'verdict']) document.addEventListener(type, (event) => events.push({ type, ...(event as CustomEvent).detail }));
+    for (const type of ['compile', 'verdict'])
+      document.addEventListener(type, (event) => events.push({ type, ...(event as CustomEvent).detail }));
   });
 }
 
-const eventsOf = (page: Page) => page.evaluate(() => (window as unknown as { labEvents: Array<Record<string, unknown>> }).labEvents);
+const eventsOf = (page: Page) =>
+  page.evaluate(() => (window as unknown as { labEvents: Array<Record<string, unknown>> }).labEvents);
 
 /** Opens dist/lab.html with these URL parameters and this state (a share link), and waits for every model's first verdict or error. */
 async function openLab(page: Page, state: LabState | null, query = '') {
@@ -63,7 +82,9 @@ async function openLab(page: Page, state: LabState | null, query = '') {
 async function waitSettled(page: Page) {
   await page.waitForFunction(
     () => {
-      const statuses = [...document.querySelectorAll('[data-lab-status]')].map((e) => e.getAttribute('data-lab-status'));
+      const statuses = [...document.querySelectorAll('[data-lab-status]')].map((e) =>
+        e.getAttribute('data-lab-status'),
+      );
       return statuses.length > 0 && statuses.every((s) => s === 'ok' || s === 'error' || s === 'unavailable');
     },
     null,
@@ -82,7 +103,10 @@ async function typeSource(page: Page, tab: string, text: string) {
 /** Waits for a new verdict (or failed compile) of `model` after `count` events. */
 async function nextResult(page: Page, model: string, count: number) {
   await page.waitForFunction(
-    ({ model, count }) => (window as unknown as { labEvents: Array<{ type: string; model: string; ok?: boolean }> }).labEvents.slice(count).some((e) => e.model === model && (e.type === 'verdict' || e.ok === false)),
+    ({ model, count }) =>
+      (window as unknown as { labEvents: Array<{ type: string; model: string; ok?: boolean }> }).labEvents
+        .slice(count)
+        .some((e) => e.model === model && (e.type === 'verdict' || e.ok === false)),
     { model, count },
     { timeout: 30_000 },
   );
@@ -97,14 +121,20 @@ async function canvasPixels(page: Page, selector: string) {
   return picture;
 }
 
-test('a wrong sign in the Phong fragment shader fails, the heat map is red where the highlight is, and fixing it passes', async ({ page }) => {
+test('a wrong sign in the Phong fragment shader fails, the heat map is red where the highlight is, and fixing it passes', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   const state = stateOf('own-es300');
   state.tab = 'phong.fragment';
   // A light on the upper left: a scene in which the flipped R draws a picture no other catalogued mistake draws.
   state.scene.light.position = [-3, 2, 4];
   await openLab(page, state);
-  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
+  for (const model of MODELS)
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+      'data-lab-verdict',
+      'pass',
+    );
 
   const correct = state.sources.phong!.fragmentShader;
   expect(correct).toContain('normalize(-reflect(L, N))');
@@ -114,17 +144,34 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   expect(failed.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: false });
   await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'fail');
   // The other models were not touched.
-  for (const model of ['flat', 'gouraud']) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'pass');
+  for (const model of ['flat', 'gouraud'])
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+      'data-lab-verdict',
+      'pass',
+    );
   // The mistake is named, as the grader's diagnosis names it, and said to a screen reader.
-  await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveAttribute('data-lab-diagnosis', 'reflect-sign');
-  await expect(page.locator('[data-lab-announce]')).toContainText('Phong fails: looks like reflect(L, N) in place of reflect(-L, N)');
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveAttribute(
+    'data-lab-diagnosis',
+    'reflect-sign',
+  );
+  await expect(page.locator('[data-lab-announce]')).toContainText(
+    'Phong fails: looks like reflect(L, N) in place of reflect(-L, N)',
+  );
 
   // The highlight: where the specular term adds more than 24 levels to the reference (the reference drawn here with and
   // without the material's specular colour). Red there in the heat map.
   const difference = await canvasPixels(page, '[data-lab-model="phong"] [data-lab-picture="difference"] canvas');
-  const teapot = await loadMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+  const teapot = await loadMesh(
+    JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')),
+  );
   const gold = MATERIAL_PRESETS.gold;
-  const scene = { geometry: teapot, model: 'phong' as const, width: difference.width, height: difference.height, light: { position: state.scene.light.position } };
+  const scene = {
+    geometry: teapot,
+    model: 'phong' as const,
+    width: difference.width,
+    height: difference.height,
+    light: { position: state.scene.light.position },
+  };
   const lit = renderReferenceFrame({ ...scene, material: gold });
   const unlit = renderReferenceFrame({ ...scene, material: { ...gold, specular: [0, 0, 0] } });
   let highlight = 0;
@@ -156,7 +203,9 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveCount(0);
 });
 
-test('an error on line N is marked on line N, in a #version 300 es program and in a shader body of three’s names', async ({ page }) => {
+test('an error on line N is marked on line N, in a #version 300 es program and in a shader body of three’s names', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   // Course names, a complete program (three puts its own #version and defines in front of it).
   const course = stateOf('own-es300');
@@ -166,7 +215,10 @@ test('an error on line N is marked on line N, in a #version 300 es program and i
   lines.splice(line - 1, 0, '  vec3 oops = notDeclaredAnywhere;');
   let before = (await eventsOf(page)).length;
   await typeSource(page, 'phong.fragment', lines.join('\n'));
-  const compile = (await nextResult(page, 'phong', before)).find((e) => e.type === 'compile') as { ok: boolean; errors: Array<{ stage: string; line: number; message: string }> };
+  const compile = (await nextResult(page, 'phong', before)).find((e) => e.type === 'compile') as {
+    ok: boolean;
+    errors: Array<{ stage: string; line: number; message: string }>;
+  };
   expect(compile.ok).toBe(false);
   expect(compile.errors[0]).toMatchObject({ stage: 'fragment', line });
   expect(compile.errors[0]!.message).toContain('notDeclaredAnywhere');
@@ -187,7 +239,10 @@ test('an error on line N is marked on line N, in a #version 300 es program and i
   body.splice(bodyLine - 1, 0, '  float broken = 1.0 +;');
   before = (await eventsOf(page)).length;
   await typeSource(page, 'gouraud.vertex', body.join('\n'));
-  const bodyCompile = (await nextResult(page, 'gouraud', before)).find((e) => e.type === 'compile') as { ok: boolean; errors: Array<{ stage: string; line: number }> };
+  const bodyCompile = (await nextResult(page, 'gouraud', before)).find((e) => e.type === 'compile') as {
+    ok: boolean;
+    errors: Array<{ stage: string; line: number }>;
+  };
   expect(bodyCompile.ok).toBe(false);
   expect(bodyCompile.errors[0]).toMatchObject({ stage: 'vertex', line: bodyLine });
   await expectMarkedLine(page, bodyLine, '');
@@ -199,14 +254,22 @@ async function expectMarkedLine(page: Page, line: number, text: string) {
   const marked = await page.evaluate(() => {
     const content = document.querySelector('[data-lab-editor] .cm-content') as HTMLElement;
     const lines = [...content.querySelectorAll(':scope > .cm-line')];
-    return [...new Set([...content.querySelectorAll('.cm-lintRange-error')].map((range) => lines.indexOf(range.closest('.cm-line') as Element) + 1))];
+    return [
+      ...new Set(
+        [...content.querySelectorAll('.cm-lintRange-error')].map(
+          (range) => lines.indexOf(range.closest('.cm-line') as Element) + 1,
+        ),
+      ),
+    ];
   });
   expect(marked).toEqual([line]);
   // The gutter marker sits on the same line number.
   const gutterLine = await page.evaluate(() => {
     const marker = document.querySelector('[data-lab-editor] .cm-lint-marker-error') as HTMLElement;
     const top = marker.getBoundingClientRect().top;
-    const numbers = [...document.querySelectorAll('[data-lab-editor] .cm-lineNumbers .cm-gutterElement')] as HTMLElement[];
+    const numbers = [
+      ...document.querySelectorAll('[data-lab-editor] .cm-lineNumbers .cm-gutterElement'),
+    ] as HTMLElement[];
     return numbers.find((n) => Math.abs(n.getBoundingClientRect().top - top) < 3)?.textContent;
   });
   expect(gutterLine).toBe(String(line));
@@ -216,18 +279,25 @@ async function expectMarkedLine(page: Page, line: number, text: string) {
 test('a share link restores the exact state: sources, bindings, scene, turn, tab', async ({ page, context }) => {
   test.setTimeout(120_000);
   await openLab(page, null, 'convention=course');
-  await typeSource(page, 'gouraud.fragment', '#version 300 es\nprecision highp float;\n// mine, with ünïcode\nin vec3 vColor;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vColor.bgr, 1.0); }\n');
+  await typeSource(
+    page,
+    'gouraud.fragment',
+    '#version 300 es\nprecision highp float;\n// mine, with ünïcode\nin vec3 vColor;\nout vec4 fragColor;\nvoid main() { fragColor = vec4(vColor.bgr, 1.0); }\n',
+  );
   await page.getByLabel('light x').fill('-2.5');
   await page.locator('[data-lab-control="material"]').selectOption('ruby');
   // A drag on a picture turns the mesh.
-  const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').boundingBox())!;
+  const picture = (await page
+    .locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer')
+    .boundingBox())!;
   await page.mouse.move(picture.x + 100, picture.y + 150);
   await page.mouse.down();
   await page.mouse.move(picture.x + 160, picture.y + 120, { steps: 5 });
   await page.mouse.up();
   await waitSettled(page);
   // The arrow keys on a focused picture turn it too.
-  const rotationNow = () => page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState().scene.rotation);
+  const rotationNow = () =>
+    page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState().scene.rotation);
   const dragged = await rotationNow();
   await page.locator('[data-lab-model="flat"] [data-lab-picture="difference"] .sv-lab-pointer').focus();
   await page.keyboard.press('ArrowRight');
@@ -254,7 +324,9 @@ test('a share link restores the exact state: sources, bindings, scene, turn, tab
   await expect(other.locator('[data-lab-editor] .cm-content')).toContainText('ünïcode');
 });
 
-test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3 decimals in every scene of the config', async ({ page }) => {
+test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3 decimals in every scene of the config', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   // A submission that fails (so the numbers are not all zero), graded in the lab with the course's config.
   const state = stateOf('own-es300-flipped-specular');
@@ -264,7 +336,12 @@ test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3
   const lab: Record<string, Verdict> = {};
   for (const [index, name] of scenes.entries()) {
     if (index > 0) await page.locator('[data-lab-control="scene"]').selectOption(String(index));
-    for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict-scene', name, { timeout: 60_000 });
+    for (const model of MODELS)
+      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+        'data-lab-verdict-scene',
+        name,
+        { timeout: 60_000 },
+      );
     await waitSettled(page);
     const verdicts = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).verdicts());
     for (const model of MODELS) {
@@ -281,12 +358,31 @@ test('a downloaded submission, graded by the CLI, gives the lab’s numbers to 3
   const zipPath = join(folder, 'submission.zip');
   await zip.saveAs(zipPath);
   const student = join(folder, 'class', 'student');
-  execFileSync('python3', ['-c', 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])', zipPath, student]);
+  execFileSync('python3', [
+    '-c',
+    'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])',
+    zipPath,
+    student,
+  ]);
   const out = join(folder, 'out');
   // Exit code 1: graded, and some submission failed (this one does); 2 would be a usage error.
-  const graded = spawnSync('node', ['packages/shading-viewports/dist/cli.js', 'grade', join(folder, 'class'), '--config', join(SUBMISSIONS, 'grading.config.json'), '--out', out], { encoding: 'utf8' });
+  const graded = spawnSync(
+    'node',
+    [
+      'packages/shading-viewports/dist/cli.js',
+      'grade',
+      join(folder, 'class'),
+      '--config',
+      join(SUBMISSIONS, 'grading.config.json'),
+      '--out',
+      out,
+    ],
+    { encoding: 'utf8' },
+  );
   expect(graded.status, graded.stderr).toBe(1);
-  const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as { submissions: Array<{ models: Record<string, { scenes: Verdict[] & Array<{ name: string }> }> }> };
+  const results = JSON.parse(readFileSync(join(out, 'results.json'), 'utf8')) as {
+    submissions: Array<{ models: Record<string, { scenes: Verdict[] & Array<{ name: string }> }> }>;
+  };
   const submission = results.submissions[0]!;
   let compared = 0;
   for (const model of MODELS) {
@@ -312,44 +408,80 @@ test('lab.html in a sandboxed iframe on another origin posts ready, compile and 
   const src = `${EMBED_URL}/dist/lab.html#s=${link}`;
   await page.goto(`${EMBED_PARENT_URL}/lms.html?src=${encodeURIComponent(src)}&width=1300&height=900`);
   expect(await page.locator('iframe').getAttribute('sandbox')).toBe('allow-scripts allow-same-origin');
-  await page.waitForFunction(() => (window as unknown as { messages: Array<{ data: { type?: string } }> }).messages.some((m) => m.data.type === 'ready'), null, { timeout: 90_000 });
-  const messages = await page.evaluate(() => (window as unknown as { messages: Array<{ origin: string; data: Record<string, unknown> }> }).messages);
+  await page.waitForFunction(
+    () =>
+      (window as unknown as { messages: Array<{ data: { type?: string } }> }).messages.some(
+        (m) => m.data.type === 'ready',
+      ),
+    null,
+    { timeout: 90_000 },
+  );
+  const messages = await page.evaluate(
+    () => (window as unknown as { messages: Array<{ origin: string; data: Record<string, unknown> }> }).messages,
+  );
   const origin = new URL(EMBED_URL).origin;
   expect(messages.every((m) => m.origin === origin)).toBe(true);
   const verdicts = messages.filter((m) => m.data.type === 'verdict').map((m) => m.data);
-  for (const model of MODELS) expect(verdicts.find((v) => v.model === model)).toMatchObject({ source: 'shading-viewports', model, scene: 'lab scene', passed: true });
+  for (const model of MODELS)
+    expect(verdicts.find((v) => v.model === model)).toMatchObject({
+      source: 'shading-viewports',
+      model,
+      scene: 'lab scene',
+      passed: true,
+    });
   expect(messages.filter((m) => m.data.type === 'compile' && m.data.ok === true)).toHaveLength(3);
   expect(messages.filter((m) => m.data.type === 'error')).toEqual([]);
 });
 
-test('on a 390 px phone: the pictures above the editor, no sideways scroll, a tap inspects a pixel', async ({ browser }) => {
+test('on a 390 px phone: the pictures above the editor, no sideways scroll, a tap inspects a pixel', async ({
+  browser,
+}) => {
   test.setTimeout(120_000);
-  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const context = await browser.newContext({
+    viewport: { width: 390, height: 844 },
+    deviceScaleFactor: 2,
+    isMobile: true,
+    hasTouch: true,
+  });
   const page = await context.newPage();
   await openLab(page, stateOf('own-es300'));
-  const width = await page.evaluate(() => ({ scroll: document.documentElement.scrollWidth, client: document.documentElement.clientWidth }));
+  const width = await page.evaluate(() => ({
+    scroll: document.documentElement.scrollWidth,
+    client: document.documentElement.clientWidth,
+  }));
   expect(width.scroll, 'no sideways scroll').toBeLessThanOrEqual(width.client);
   const lastPicture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="difference"]').boundingBox())!;
   const editor = (await page.locator('[data-lab-editor]').boundingBox())!;
   expect(editor.y, 'the editor is below the pictures').toBeGreaterThan(lastPicture.y + lastPicture.height);
   for (const box of [lastPicture, editor]) expect(box.x + box.width).toBeLessThanOrEqual(390);
   const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"]').boundingBox())!;
-  await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer').tap({ position: { x: picture.width / 2, y: picture.height / 2 } });
+  await page
+    .locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer')
+    .tap({ position: { x: picture.width / 2, y: picture.height / 2 } });
   // The pixel under the finger, give or take the rounding of a touch's coordinates.
-  const [, px, py] = /Phong, pixel \((\d+), (\d+)\)/.exec((await page.locator('[data-lab-inspector]').textContent()) ?? '') ?? [];
+  const [, px, py] =
+    /Phong, pixel \((\d+), (\d+)\)/.exec((await page.locator('[data-lab-inspector]').textContent()) ?? '') ?? [];
   expect(Math.abs(Number(px) - 150)).toBeLessThanOrEqual(1);
   expect(Math.abs(Number(py) - 150)).toBeLessThanOrEqual(1);
   await expect(page.locator('[data-lab-inspector]')).toContainText('N·L');
   await context.close();
 });
 
-test('the demo app’s lab page: the starters compile and fail the verdict until the lighting is written', async ({ page }) => {
+test('the demo app’s lab page: the starters compile and fail the verdict until the lighting is written', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await page.goto(`${DEMO_URL}/lab.html`);
   await waitSettled(page);
   for (const model of MODELS) {
-    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'fail');
-    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'ok');
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+      'data-lab-verdict',
+      'fail',
+    );
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+      'data-lab-status',
+      'ok',
+    );
   }
   await expect(page.locator('[data-lab-tab]')).toHaveCount(6);
   await expect(page.locator('[data-lab-editor] .cm-content')).toContainText('#version 300 es');
@@ -358,15 +490,22 @@ test('the demo app’s lab page: the starters compile and fail the verdict until
   await page.locator('[data-lab-action="starters"]').click();
   await expect(page.locator('[data-lab-editor] .cm-content')).not.toContainText('#version');
   await expect(page.locator('[data-lab-editor] .cm-content')).toContainText('uniform vec3 uLightPosition;');
-  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'ok');
+  for (const model of MODELS)
+    await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+      'data-lab-status',
+      'ok',
+    );
 });
 
-test('vertex colours in the lab: the colour triangle blended as the slides do, the inspector’s weights and corners, no verdict', async ({ page }) => {
+test('vertex colours in the lab: the colour triangle blended as the slides do, the inspector’s weights and corners, no verdict', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   const state = stateOf('own-es300');
   state.scene = { ...state.scene, mesh: 'color-triangle', mode: 'colors', width: 301, height: 301 };
   await openLab(page, state);
-  for (const model of MODELS) await expect(page.locator(`[data-lab-model="${model}"] .sv-lab-verdict`)).toContainText('no verdict');
+  for (const model of MODELS)
+    await expect(page.locator(`[data-lab-model="${model}"] .sv-lab-verdict`)).toContainText('no verdict');
   // The GPU's blend equals the reference's (the numbers line compares them), and no verdict is reported.
   await expect(page.locator('[data-lab-model="gouraud"] [data-lab-numbers]')).toContainText('mean error 0.0');
   expect((await eventsOf(page)).filter((e) => e.type === 'verdict')).toEqual([]);
@@ -376,7 +515,13 @@ test('vertex colours in the lab: the colour triangle blended as the slides do, t
     const lab = document.querySelector('shading-lab') as LabElement;
     for (let y = 90; y < 230; y++)
       for (let x = 100; x < 200; x++) {
-        const got = lab.inspect('gouraud', x, y) as { pixel: { weights: { areaRatios: number[]; perspective: number[] }; vertices: Array<{ varyings: number[] }>; varyings: number[] } | null } | null;
+        const got = lab.inspect('gouraud', x, y) as {
+          pixel: {
+            weights: { areaRatios: number[]; perspective: number[] };
+            vertices: Array<{ varyings: number[] }>;
+            varyings: number[];
+          } | null;
+        } | null;
         const w = got?.pixel?.weights.areaRatios;
         if (w && w.every((v) => Math.abs(v - 1 / 3) < 0.01)) return got!.pixel;
       }
@@ -384,19 +529,33 @@ test('vertex colours in the lab: the colour triangle blended as the slides do, t
   });
   expect(found, 'a pixel near the centroid').not.toBeNull();
   const corners = found!.vertices.map((v) => v.varyings.slice(0, 3).map((c) => Math.round(c * 255)));
-  expect(corners.sort()).toEqual([[0, 0, 255], [0, 255, 0], [255, 0, 0]].sort());
+  expect(corners.sort()).toEqual(
+    [
+      [0, 0, 255],
+      [0, 255, 0],
+      [255, 0, 0],
+    ].sort(),
+  );
   for (const c of found!.varyings.slice(0, 3)) expect(Math.abs(c - 1 / 3)).toBeLessThan(0.02);
   // The blend is the perspective weights on the corners' colours.
-  const blend = [0, 1, 2].map((i) => found!.vertices.reduce((sum, v, k) => sum + found!.weights.perspective[k]! * v.varyings[i]!, 0));
+  const blend = [0, 1, 2].map((i) =>
+    found!.vertices.reduce((sum, v, k) => sum + found!.weights.perspective[k]! * v.varyings[i]!, 0),
+  );
   blend.forEach((c, i) => expect(Math.abs(c - found!.varyings[i]!)).toBeLessThan(1e-9));
   await page.locator('[data-lab-model="gouraud"] [data-lab-picture="reference"] .sv-lab-pointer').hover();
   await expect(page.locator('[data-lab-inspector]')).toContainText('α′ β′ γ′');
 });
 
-test('<shading-lab> on a plain page that loads only the figure bundle: the lab comes on first use, with the starters of its convention', async ({ page }) => {
+test('<shading-lab> on a plain page that loads only the figure bundle: the lab comes on first use, with the starters of its convention', async ({
+  page,
+}) => {
   test.setTimeout(120_000);
   await page.goto(`${EMBED_URL}/lab-element.html`);
-  await page.waitForFunction(() => (window as unknown as { labEvents: Array<{ type: string }> }).labEvents.some((e) => e.type === 'ready'), null, { timeout: 90_000 });
+  await page.waitForFunction(
+    () => (window as unknown as { labEvents: Array<{ type: string }> }).labEvents.some((e) => e.type === 'ready'),
+    null,
+    { timeout: 90_000 },
+  );
   // Three's names: the starter is a shader body (no #version), it compiles, and, lighting left to write, fails.
   const state = await page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState());
   expect(state.convention).toBe('three');
@@ -408,22 +567,36 @@ test('<shading-lab> on a plain page that loads only the figure bundle: the lab c
   // The figure beside it is untouched.
   await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   // The lab was fetched as its own file, once.
-  const files = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.replace(/^.*\//, '')).filter((n) => n.endsWith('.js')));
+  const files = await page.evaluate(() =>
+    performance
+      .getEntriesByType('resource')
+      .map((e) => e.name.replace(/^.*\//, ''))
+      .filter((n) => n.endsWith('.js')),
+  );
   expect(files.filter((f) => f.startsWith('shading-lab.standalone'))).toHaveLength(1);
 });
 
 test('without WebGL the lab says so and gives no verdict (the CPU picture is the reference, not the student’s program)', async () => {
   test.setTimeout(120_000);
   // A Chromium with no WebGL at all, as on a school computer with the GPU blocked.
-  const browser = await chromium.launch({ executablePath: existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined, args: [...CHROMIUM_ARGS, '--disable-3d-apis'] });
+  const browser = await chromium.launch({
+    executablePath: existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined,
+    args: [...CHROMIUM_ARGS, '--disable-3d-apis'],
+  });
   try {
     const page = await browser.newPage();
     const errors: string[] = [];
     page.on('pageerror', (error) => errors.push(error.message));
     await openLab(page, stateOf('own-es300'));
     for (const model of MODELS) {
-      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-status', 'unavailable');
-      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute('data-lab-verdict', 'none');
+      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+        'data-lab-status',
+        'unavailable',
+      );
+      await expect(page.locator(`[data-lab-model="${model}"] [data-lab-verdict]`)).toHaveAttribute(
+        'data-lab-verdict',
+        'none',
+      );
     }
     await expect(page.locator('[data-lab-no-webgl]')).toContainText('no WebGL 2');
     const events = await eventsOf(page);

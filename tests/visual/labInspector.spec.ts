@@ -20,7 +20,13 @@ import { EMBED_URL, expect, test } from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 const hex = (random: () => number, lo: number, hi: number) =>
-  `#${[0, 1, 2].map(() => Math.round(255 * (lo + random() * (hi - lo))).toString(16).padStart(2, '0')).join('')}`;
+  `#${[0, 1, 2]
+    .map(() =>
+      Math.round(255 * (lo + random() * (hi - lo)))
+        .toString(16)
+        .padStart(2, '0'),
+    )
+    .join('')}`;
 
 /** A seeded lab scene and the same scene as the oracle reads it. */
 function randomScene(random: () => number) {
@@ -30,7 +36,12 @@ function randomScene(random: () => number) {
   const lab: LabState['scene'] = {
     mesh: 'teapot',
     light: { position: [(random() - 0.5) * 10, (random() - 0.5) * 10, 2 + random() * 6], color: hex(random, 0.5, 1) },
-    material: { ambient: hex(random, 0, 0.2), diffuse: hex(random, 0.2, 0.9), specular: hex(random, 0.2, 1), shininess: 4 + Math.round(random() * 80) },
+    material: {
+      ambient: hex(random, 0, 0.2),
+      diffuse: hex(random, 0.2, 0.9),
+      specular: hex(random, 0.2, 1),
+      shininess: 4 + Math.round(random() * 80),
+    },
     zoom: 1.3 + random() * 0.5,
     rotation: [q.x, q.y, q.z, q.w],
     width,
@@ -42,7 +53,12 @@ function randomScene(random: () => number) {
     height,
     light: lab.light.position,
     lightColor: parseColor(lab.light.color)!,
-    material: { ambient: parseColor(material.ambient)!, diffuse: parseColor(material.diffuse)!, specular: parseColor(material.specular)!, shininess: material.shininess },
+    material: {
+      ambient: parseColor(material.ambient)!,
+      diffuse: parseColor(material.diffuse)!,
+      specular: parseColor(material.specular)!,
+      shininess: material.shininess,
+    },
     rotation: lab.rotation,
     zoom: lab.zoom,
     scale: [1, 1, 1],
@@ -53,13 +69,19 @@ function randomScene(random: () => number) {
 }
 
 const close = (got: readonly number[], want: readonly number[], tolerance: number, what: string) =>
-  got.forEach((g, i) => expect(Math.abs(g - want[i]!), `${what}[${i}]: ${g} vs ${want[i]}`).toBeLessThanOrEqual(tolerance));
+  got.forEach((g, i) =>
+    expect(Math.abs(g - want[i]!), `${what}[${i}]: ${g} vs ${want[i]}`).toBeLessThanOrEqual(tolerance),
+  );
 
-test('lab.inspect(model, x, y): N·L, the terms and the barycentrics at seeded pixels equal the slides’ computation', async ({ page }) => {
+test('lab.inspect(model, x, y): N·L, the terms and the barycentrics at seeded pixels equal the slides’ computation', async ({
+  page,
+}) => {
   test.setTimeout(180_000);
   const random = seededRandom(0x1ab);
   // The built-in teapot is the course file; read here as its JSON (the package's dynamic import of it is a bundler's).
-  const teapot = await loadMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+  const teapot = await loadMesh(
+    JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')),
+  );
   const index = teapot.getIndex()!;
   let checked = 0;
   for (let round = 0; round < 2; round++) {
@@ -67,28 +89,64 @@ test('lab.inspect(model, x, y): N·L, the terms and the barycentrics at seeded p
     const state: LabState = structuredClone({ ...DEFAULT_LAB_STATE, scene: lab }) as LabState;
     // The student's programs do not matter to the inspector's reference values; the course's correct ones are used.
     for (const model of MODELS) {
-      const read = (stage: string) => readFileSync(join('tests/fixtures/submissions/own-es300', `${model}.${stage}.glsl`), 'utf8');
+      const read = (stage: string) =>
+        readFileSync(join('tests/fixtures/submissions/own-es300', `${model}.${stage}.glsl`), 'utf8');
       state.sources[model] = { vertexShader: read('vert'), fragmentShader: read('frag') };
     }
-    state.bindings = (JSON.parse(readFileSync('tests/fixtures/submissions/grading.config.json', 'utf8')) as { bindings: LabState['bindings'] }).bindings;
+    state.bindings = (
+      JSON.parse(readFileSync('tests/fixtures/submissions/grading.config.json', 'utf8')) as {
+        bindings: LabState['bindings'];
+      }
+    ).bindings;
     // A new document each round (a change of the hash alone does not load the page again).
     await page.goto('about:blank');
     await page.goto(`${EMBED_URL}/dist/lab.html#s=${await encodeLabState(state)}`);
-    await page.waitForFunction(() => [...document.querySelectorAll('[data-lab-verdict]')].filter((e) => e.getAttribute('data-lab-status') === 'ok').length === 3, null, { timeout: 60_000 });
+    await page.waitForFunction(
+      () =>
+        [...document.querySelectorAll('[data-lab-verdict]')].filter((e) => e.getAttribute('data-lab-status') === 'ok')
+          .length === 3,
+      null,
+      { timeout: 60_000 },
+    );
     // The course's correct programs pass in this scene too.
-    const verdicts = await page.evaluate(() => [...document.querySelectorAll('[data-lab-model]')].map((e) => `${e.getAttribute('data-lab-model')}: ${e.querySelector('[data-lab-verdict]')!.getAttribute('data-lab-verdict')} ${e.querySelector('[data-lab-numbers]')!.textContent}`));
-    expect(verdicts.every((v) => / pass /.test(v)), verdicts.join('\n')).toBe(true);
+    const verdicts = await page.evaluate(() =>
+      [...document.querySelectorAll('[data-lab-model]')].map(
+        (e) =>
+          `${e.getAttribute('data-lab-model')}: ${e.querySelector('[data-lab-verdict]')!.getAttribute('data-lab-verdict')} ${e.querySelector('[data-lab-numbers]')!.textContent}`,
+      ),
+    );
+    expect(
+      verdicts.every((v) => / pass /.test(v)),
+      verdicts.join('\n'),
+    ).toBe(true);
 
     for (const model of MODELS) {
       // Which pixels show the mesh: the reference of the same scene, drawn here.
-      const frame = renderReferenceFrame({ geometry: teapot, model, width: lab.width, height: lab.height, light: lab.light, material: lab.material as never, zoom: lab.zoom, rotation: lab.rotation });
+      const frame = renderReferenceFrame({
+        geometry: teapot,
+        model,
+        width: lab.width,
+        height: lab.height,
+        light: lab.light,
+        material: lab.material as never,
+        zoom: lab.zoom,
+        rotation: lab.rotation,
+      });
       const covered = [...frame.triangle.keys()].filter((p) => frame.triangle[p]! >= 0);
       for (let n = 0; n < 6; n++) {
         const pixel = covered[Math.floor(random() * covered.length)]!;
         const x = pixel % lab.width;
         const y = Math.floor(pixel / lab.width);
         const where = `round ${round} ${model} (${x}, ${y}) of ${lab.width}x${lab.height}`;
-        const got = await page.evaluate(({ model, x, y }) => (document.querySelector('shading-lab') as HTMLElement & { inspect(m: string, x: number, y: number): { pixel: PixelInspection } | null }).inspect(model, x, y), { model, x, y });
+        const got = await page.evaluate(
+          ({ model, x, y }) =>
+            (
+              document.querySelector('shading-lab') as HTMLElement & {
+                inspect(m: string, x: number, y: number): { pixel: PixelInspection } | null;
+              }
+            ).inspect(model, x, y),
+          { model, x, y },
+        );
         expect(got, where).not.toBeNull();
         const inspected = got!.pixel;
         const t = inspected.triangle;
@@ -103,7 +161,9 @@ test('lab.inspect(model, x, y): N·L, the terms and the barycentrics at seeded p
           close(inspected.blendedVertexColor!, o.color, 1e-5, `${where} c = Σ α′cᵢ`);
         } else {
           expect(Math.abs(inspected.lighting!.NdotL - o.terms!.NdotL), `${where} N·L`).toBeLessThanOrEqual(1e-5);
-          expect(Math.abs(inspected.lighting!.RdotV! - o.terms!.highlightBase), `${where} R·V`).toBeLessThanOrEqual(1e-5);
+          expect(Math.abs(inspected.lighting!.RdotV! - o.terms!.highlightBase), `${where} R·V`).toBeLessThanOrEqual(
+            1e-5,
+          );
           close(inspected.lighting!.ambient, o.terms!.ambient, 1e-5, `${where} ambient`);
           close(inspected.lighting!.diffuse, o.terms!.diffuse, 1e-5, `${where} diffuse`);
           close(inspected.lighting!.specular, o.terms!.specular, 1e-5, `${where} specular`);

@@ -9,7 +9,11 @@ test('default: equal squares side by side, left to right flat, Gouraud, Phong, o
   await waitReady(page, 'a');
   const cells = page.locator('#a [data-shading]');
   await expect(cells).toHaveCount(3);
-  expect(await cells.evaluateAll((els) => els.map((e) => e.getAttribute('data-shading')))).toEqual(['flat', 'gouraud', 'phong']);
+  expect(await cells.evaluateAll((els) => els.map((e) => e.getAttribute('data-shading')))).toEqual([
+    'flat',
+    'gouraud',
+    'phong',
+  ]);
   const boxes = [];
   for (let i = 0; i < 3; i++) {
     await expect(cells.nth(i).locator('canvas')).toHaveCount(1);
@@ -39,7 +43,10 @@ test('a 380 px high container: the viewports share its height and the panel sits
     expect(box.y + box.height).toBeLessThanOrEqual(root.y + root.height + 0.5);
     // Not covered: the canvas ends left of the panel.
     expect(box.x + box.width, `${model} is not under the panel`).toBeLessThanOrEqual(panel.x + 0.5);
-    const topmost = await page.evaluate(({ x, y }) => document.elementFromPoint(x, y)?.tagName, { x: box.x + box.width / 2, y: box.y + box.height / 2 });
+    const topmost = await page.evaluate(({ x, y }) => document.elementFromPoint(x, y)?.tagName, {
+      x: box.x + box.width / 2,
+      y: box.y + box.height / 2,
+    });
     expect(topmost).toBe('CANVAS');
   }
 });
@@ -69,7 +76,11 @@ test('each canvas is focusable and labelled with its shading model', async ({ pa
   await openHarness(page);
   await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 1100, props: { controls: false } }]);
   await waitReady(page, 'a');
-  for (const [model, name] of [['flat', 'Flat'], ['gouraud', 'Gouraud'], ['phong', 'Phong']]) {
+  for (const [model, name] of [
+    ['flat', 'Flat'],
+    ['gouraud', 'Gouraud'],
+    ['phong', 'Phong'],
+  ]) {
     const canvas = page.locator(`#a [data-shading="${model}"] canvas`);
     await expect(canvas).toHaveAttribute('tabindex', '0');
     await expect(canvas).toHaveAttribute('aria-label', new RegExp(`^${name} shading`));
@@ -96,12 +107,25 @@ async function layoutOf(page: import('@playwright/test').Page, id: string) {
     root.scrollIntoView({ block: 'start' });
     const canvases = [...root.querySelectorAll('[data-shading]')].map((cell, i) => {
       const canvas = cell.querySelectorAll('canvas');
-      return { ...box(canvas[0] ?? cell), model: cell.getAttribute('data-shading') ?? '', canvasCount: canvas.length, uncovered: uncovered[i] };
+      return {
+        ...box(canvas[0] ?? cell),
+        model: cell.getAttribute('data-shading') ?? '',
+        canvasCount: canvas.length,
+        uncovered: uncovered[i],
+      };
     });
     const panel = root.querySelector('[data-shading-panel]');
     // Sideways overflow would make the root (or the panel) wider inside than out; what a folded panel clips is not overflow.
     const overflow = Math.max(root.scrollWidth - root.clientWidth, panel ? panel.scrollWidth - panel.clientWidth : 0);
-    return { root: box(root), arrangement: root.getAttribute('data-arrangement'), canvases, panel: panel && box(panel), overflow, pageWidth: document.documentElement.scrollWidth, windowWidth: innerWidth };
+    return {
+      root: box(root),
+      arrangement: root.getAttribute('data-arrangement'),
+      canvases,
+      panel: panel && box(panel),
+      overflow,
+      pageWidth: document.documentElement.scrollWidth,
+      windowWidth: innerWidth,
+    };
   }, id);
 }
 
@@ -117,7 +141,9 @@ const NARROW_CASES = [
   { width: 483, controls: false, arrangement: 'rows', perRow: 2 },
 ] as const;
 
-test('narrow containers: every viewport at least 160 px wide (rows of squares), the panel below them, nothing sideways', async ({ page }) => {
+test('narrow containers: every viewport at least 160 px wide (rows of squares), the panel below them, nothing sideways', async ({
+  page,
+}) => {
   await openHarness(page);
   for (const { width, controls, arrangement, perRow } of NARROW_CASES) {
     const what = `${width} px, controls ${controls}`;
@@ -125,16 +151,26 @@ test('narrow containers: every viewport at least 160 px wide (rows of squares), 
     const id = `w${width}${controls ? 'c' : ''}`;
     await renderInstances(page, [{ id, geometry: 'sphere', width, props: { controls } }]);
     await waitReady(page, id);
-    await expect(page.locator(`#${id} [data-shading-viewports]`), what).toHaveAttribute('data-arrangement', arrangement);
+    await expect(page.locator(`#${id} [data-shading-viewports]`), what).toHaveAttribute(
+      'data-arrangement',
+      arrangement,
+    );
     const layout = await layoutOf(page, id);
-    expect(layout.canvases.map((c) => c.model), what).toEqual(['flat', 'gouraud', 'phong']);
+    expect(
+      layout.canvases.map((c) => c.model),
+      what,
+    ).toEqual(['flat', 'gouraud', 'phong']);
     for (const c of layout.canvases) {
       expect(c.canvasCount, `${what}: ${c.model} holds one canvas`).toBe(1);
-      expect(c.width, `${what}: ${c.model} is at least 160 px wide, or as wide as the container`).toBeGreaterThanOrEqual(Math.min(160, width) - 0.5);
+      expect(
+        c.width,
+        `${what}: ${c.model} is at least 160 px wide, or as wide as the container`,
+      ).toBeGreaterThanOrEqual(Math.min(160, width) - 0.5);
       expect(c.x, `${what}: ${c.model} inside the root`).toBeGreaterThanOrEqual(layout.root.x - 0.5);
       expect(c.right, `${what}: ${c.model} inside the root`).toBeLessThanOrEqual(layout.root.right + 0.5);
       expect(c.uncovered, `${what}: nothing covers ${c.model}`).toBe(true);
-      if (arrangement === 'rows') expect(Math.abs(c.width - c.height), `${what}: ${c.model} is square`).toBeLessThanOrEqual(1);
+      if (arrangement === 'rows')
+        expect(Math.abs(c.width - c.height), `${what}: ${c.model} is square`).toBeLessThanOrEqual(1);
     }
     // perRow viewports share the first row; the rest sit below, none overlapping another.
     const rows = [...new Set(layout.canvases.map((c) => Math.round(c.y)))];
@@ -150,13 +186,18 @@ test('narrow containers: every viewport at least 160 px wide (rows of squares), 
       expect(layout.panel!.y, `${what}: the panel is below the pictures`).toBeGreaterThanOrEqual(lowest - 0.5);
       expect(layout.panel!.width, `${what}: the panel takes the root's width`).toBeCloseTo(layout.root.width, 0);
     }
-    if (controls && arrangement === 'beside') expect(layout.panel!.x, `${what}: the panel is beside the pictures`).toBeGreaterThanOrEqual(Math.max(...layout.canvases.map((c) => c.right)) - 0.5);
+    if (controls && arrangement === 'beside')
+      expect(layout.panel!.x, `${what}: the panel is beside the pictures`).toBeGreaterThanOrEqual(
+        Math.max(...layout.canvases.map((c) => c.right)) - 0.5,
+      );
     expect(layout.overflow, `${what}: nothing in the figure reaches past its right edge`).toBeLessThanOrEqual(0);
     expect(layout.pageWidth, `${what}: the page does not scroll sideways`).toBeLessThanOrEqual(layout.windowWidth);
   }
 });
 
-test('narrow: the panel starts folded below the pictures and opens there, not over them and fitting 320 px', async ({ page }) => {
+test('narrow: the panel starts folded below the pictures and opens there, not over them and fitting 320 px', async ({
+  page,
+}) => {
   await openHarness(page);
   // 320 px: the narrowest phones in use (iPhone SE, first generation).
   await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 320, props: {} }]);
@@ -184,10 +225,14 @@ test('a container resized narrow rearranges its viewports live, and back', async
   await expect(root).toHaveAttribute('data-arrangement', 'beside');
   await page.locator('#a').evaluate((container) => (container.style.width = '390px'));
   await expect(root).toHaveAttribute('data-arrangement', 'rows');
-  await expect.poll(async () => (await layoutOf(page, 'a')).canvases.map((c) => Math.round(c.width))).toEqual([194, 194, 194]);
+  await expect
+    .poll(async () => (await layoutOf(page, 'a')).canvases.map((c) => Math.round(c.width)))
+    .toEqual([194, 194, 194]);
   await page.locator('#a').evaluate((container) => (container.style.width = '1100px'));
   await expect(root).toHaveAttribute('data-arrangement', 'beside');
-  await expect.poll(async () => (await layoutOf(page, 'a')).canvases.map((c) => Math.round(c.width))).toEqual([272, 272, 272]);
+  await expect
+    .poll(async () => (await layoutOf(page, 'a')).canvases.map((c) => Math.round(c.width)))
+    .toEqual([272, 272, 272]);
 });
 
 test('narrow with a fixed height: the figure keeps its squares and scrolls inside the container', async ({ page }) => {

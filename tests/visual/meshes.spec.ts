@@ -14,7 +14,22 @@ import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import type { LoadMeshOptions } from '../../packages/shading-viewports/src/mesh/LoadMeshOptions';
 import type { MeshSource } from '../../packages/shading-viewports/src/mesh/MeshSource';
 import { expectedPixel } from '../oracles/expectedPixel';
-import { canvasOf, countDifferent, DEMO_URL, EMBED_URL, expect, expectShaded, harnessEvents, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady, type Pixels } from './support';
+import {
+  canvasOf,
+  countDifferent,
+  DEMO_URL,
+  EMBED_URL,
+  expect,
+  expectShaded,
+  harnessEvents,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  rgbAt,
+  test,
+  waitReady,
+  type Pixels,
+} from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -22,7 +37,13 @@ const MODELS = ['flat', 'gouraud', 'phong'] as const;
 function covered(image: Pixels, background: [number, number, number] = [38, 38, 38]): number {
   let count = 0;
   for (let i = 0; i < image.data.length; i += 4) {
-    if (Math.abs(image.data[i]! - background[0]) + Math.abs(image.data[i + 1]! - background[1]) + Math.abs(image.data[i + 2]! - background[2]) > 6) count++;
+    if (
+      Math.abs(image.data[i]! - background[0]) +
+        Math.abs(image.data[i + 1]! - background[1]) +
+        Math.abs(image.data[i + 2]! - background[2]) >
+      6
+    )
+      count++;
   }
   return count;
 }
@@ -32,7 +53,9 @@ test('the teapot in triangles, lines and points mode, in every model', async ({ 
   const coverage: Record<string, number[]> = {};
   const images: Record<string, Pixels[]> = {};
   for (const mode of ['triangles', 'lines', 'points'] as const) {
-    await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: 'teapot', mode, antialias: false, controls: false } }]);
+    await renderInstances(page, [
+      { id: 'a', width: 964, props: { mesh: 'teapot', mode, antialias: false, controls: false } },
+    ]);
     await waitReady(page, 'a');
     images[mode] = [];
     coverage[mode] = [];
@@ -45,7 +68,9 @@ test('the teapot in triangles, lines and points mode, in every model', async ({ 
   }
   for (let m = 0; m < 3; m++) {
     // Lines leave the inside of the triangles empty, points even more so.
-    expect(coverage.lines![m]!, `${MODELS[m]}: lines cover less than triangles`).toBeLessThan(coverage.triangles![m]! * 0.8);
+    expect(coverage.lines![m]!, `${MODELS[m]}: lines cover less than triangles`).toBeLessThan(
+      coverage.triangles![m]! * 0.8,
+    );
     expect(coverage.points![m]!, `${MODELS[m]}: points cover less than lines`).toBeLessThan(coverage.lines![m]!);
     expect(coverage.points![m]!, `${MODELS[m]}: points are visible`).toBeGreaterThan(500);
   }
@@ -89,12 +114,21 @@ test('several files dropped on the demo (a .gltf with its .bin and an image) sho
   await page.goto(DEMO_URL);
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   const before = await pixelsOf(page.locator('[data-shading="phong"] canvas'));
-  const base64 = (path: string) => readFileSync(new URL(`../fixtures/real/${path}`, import.meta.url)).toString('base64');
-  const dataTransfer = await page.evaluateHandle((parts) => {
-    const transfer = new DataTransfer();
-    for (const [name, data] of parts) transfer.items.add(new File([Uint8Array.from(atob(data), (c) => c.charCodeAt(0))], name));
-    return transfer;
-  }, [['Box.gltf', base64('Box/Box.gltf')], ['Box0.bin', base64('Box/Box0.bin')], ['a.png', base64('BoxMetaDraco/Texture0_MeshFeatures.png')]] as [string, string][]);
+  const base64 = (path: string) =>
+    readFileSync(new URL(`../fixtures/real/${path}`, import.meta.url)).toString('base64');
+  const dataTransfer = await page.evaluateHandle(
+    (parts) => {
+      const transfer = new DataTransfer();
+      for (const [name, data] of parts)
+        transfer.items.add(new File([Uint8Array.from(atob(data), (c) => c.charCodeAt(0))], name));
+      return transfer;
+    },
+    [
+      ['Box.gltf', base64('Box/Box.gltf')],
+      ['Box0.bin', base64('Box/Box0.bin')],
+      ['a.png', base64('BoxMetaDraco/Texture0_MeshFeatures.png')],
+    ] as [string, string][],
+  );
   await page.dispatchEvent('main', 'dragover', { dataTransfer });
   await page.dispatchEvent('main', 'drop', { dataTransfer });
   await expect(page.locator('#mesh option:checked')).toHaveText('Box.gltf (+2 files)');
@@ -109,7 +143,9 @@ test('the file picker of the demo takes several files, and its folder picker a f
   await page.goto(DEMO_URL);
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   const folder = new URL('../fixtures/real/BoxMetaDraco/', import.meta.url).pathname;
-  await page.locator('#file').setInputFiles(['BoxMetaDraco.gltf', 'buffer0.bin', 'Texture0_MeshFeatures.png'].map((f) => folder + f));
+  await page
+    .locator('#file')
+    .setInputFiles(['BoxMetaDraco.gltf', 'buffer0.bin', 'Texture0_MeshFeatures.png'].map((f) => folder + f));
   await expect(page.locator('#mesh option:checked')).toHaveText('BoxMetaDraco.gltf (+2 files)');
   await expect(page.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   expectShaded(await pixelsOf(page.locator('[data-shading="phong"] canvas')), 'picked files');
@@ -138,7 +174,11 @@ test.describe('a large mesh', () => {
     );
     size = body.length;
     server = createServer((request, response) => {
-      response.writeHead(200, { 'Content-Type': 'application/json', 'Content-Length': body.length, 'Access-Control-Allow-Origin': '*' });
+      response.writeHead(200, {
+        'Content-Type': 'application/json',
+        'Content-Length': body.length,
+        'Access-Control-Allow-Origin': '*',
+      });
       let offset = 0;
       const step = () => {
         if (offset >= body.length) return void response.end();
@@ -172,7 +212,9 @@ test.describe('a large mesh', () => {
     await expect(progress).toContainText(/Downloading mesh: \d+\.\d MB of \d+\.\d MB \(\d+ %\)/);
     await waitReady(page, 'a');
     await expect(progress).toHaveCount(0);
-    expect(await page.evaluate(() => (window as unknown as { workersStarted: number }).workersStarted)).toBeGreaterThanOrEqual(1);
+    expect(
+      await page.evaluate(() => (window as unknown as { workersStarted: number }).workersStarted),
+    ).toBeGreaterThanOrEqual(1);
     for (const model of MODELS) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);
   });
 });
@@ -194,7 +236,17 @@ const WHITE: [number, number, number] = [1, 1, 1];
 function expectLit(image: Pixels, geometry: BufferGeometry, model: (typeof MODELS)[number], what: string): void {
   expectShaded(image, what);
   const at = (x: number, y: number) =>
-    expectedPixel({ geometry, model, light: LIGHT, lightColor: WHITE, material: MATERIAL_PRESETS.gold, width: image.width, height: image.height, x, y });
+    expectedPixel({
+      geometry,
+      model,
+      light: LIGHT,
+      lightColor: WHITE,
+      material: MATERIAL_PRESETS.gold,
+      width: image.width,
+      height: image.height,
+      x,
+      y,
+    });
   let checked = 0;
   for (let gy = 1; gy < 16; gy++) {
     for (let gx = 1; gx < 16; gx++) {
@@ -205,7 +257,9 @@ function expectLit(image: Pixels, geometry: BufferGeometry, model: (typeof MODEL
       if ([at(x - 1, y), at(x + 1, y), at(x, y - 1), at(x, y + 1)].some((n) => n?.face !== expected.face)) continue;
       const actual = rgbAt(image, x, y);
       const worst = Math.max(...actual.map((c, i) => Math.abs(c - expected.rgb[i]!)));
-      expect(worst, `${what} at (${x}, ${y}): got ${actual}, the equation gives ${expected.rgb}`).toBeLessThanOrEqual(3);
+      expect(worst, `${what} at (${x}, ${y}): got ${actual}, the equation gives ${expected.rgb}`).toBeLessThanOrEqual(
+        3,
+      );
       checked++;
     }
   }
@@ -218,24 +272,45 @@ async function nodeGeometry(source: MeshSource, options?: LoadMeshOptions): Prom
 
 const KINDS: { name: string; url: string; oracle: () => Promise<BufferGeometry> }[] = [
   // The Draco file's uncompressed twin (the same Khronos box, from the same folder of the Draco repository) lights the same.
-  { name: 'Draco GLB (Box_Draco.glb)', url: '/real/Box_Draco.glb', oracle: () => nodeGeometry(fixture('real/Box.glb')) },
+  {
+    name: 'Draco GLB (Box_Draco.glb)',
+    url: '/real/Box_Draco.glb',
+    oracle: () => nodeGeometry(fixture('real/Box.glb')),
+  },
   { name: 'meshopt GLB (pirate.glb)', url: '/real/pirate.glb', oracle: () => nodeGeometry(fixture('real/pirate.glb')) },
-  { name: 'binary PLY with texcoord per face (texturedknot.ply)', url: '/real/texturedknot.ply', oracle: () => nodeGeometry(fixture('real/texturedknot.ply')) },
-  { name: 'ASCII PLY with texcoord per face (uccello200.ply)', url: '/real/uccello200.ply', oracle: () => nodeGeometry(fixture('real/uccello200.ply')) },
-  { name: 'binary PLY with texcoord, colour, flags and n-gons per face (knot-vcg-binary.ply)', url: '/meshes/knot-vcg-binary.ply', oracle: () => nodeGeometry(fixture('meshes/knot-vcg-binary.ply')) },
+  {
+    name: 'binary PLY with texcoord per face (texturedknot.ply)',
+    url: '/real/texturedknot.ply',
+    oracle: () => nodeGeometry(fixture('real/texturedknot.ply')),
+  },
+  {
+    name: 'ASCII PLY with texcoord per face (uccello200.ply)',
+    url: '/real/uccello200.ply',
+    oracle: () => nodeGeometry(fixture('real/uccello200.ply')),
+  },
+  {
+    name: 'binary PLY with texcoord, colour, flags and n-gons per face (knot-vcg-binary.ply)',
+    url: '/meshes/knot-vcg-binary.ply',
+    oracle: () => nodeGeometry(fixture('meshes/knot-vcg-binary.ply')),
+  },
 ];
 
 for (const kind of KINDS) {
   test(`${kind.name} loads and is lit as the lighting equation says, in every model`, async ({ page }) => {
     await openHarness(page);
-    await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: kind.url, antialias: false, controls: false } }]);
+    await renderInstances(page, [
+      { id: 'a', width: 964, props: { mesh: kind.url, antialias: false, controls: false } },
+    ]);
     await waitReady(page, 'a');
     const geometry = await kind.oracle();
-    for (const model of MODELS) expectLit(await pixelsOf(canvasOf(page, 'a', model)), geometry, model, `${kind.name}, ${model}`);
+    for (const model of MODELS)
+      expectLit(await pixelsOf(canvasOf(page, 'a', model)), geometry, model, `${kind.name}, ${model}`);
   });
 }
 
-test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equals its uncompressed twin given as files', async ({ page }) => {
+test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equals its uncompressed twin given as files', async ({
+  page,
+}) => {
   await openHarness(page);
   await page.evaluate(async () => {
     const file = async (url: string, name: string) => new File([await (await fetch(url)).arrayBuffer()], name);
@@ -248,13 +323,24 @@ test('a .gltf with its .bin and images given as files (BoxMetaDraco, Draco) equa
     window.harness.render([{ id: 'a', width: 964, props: { mesh: files, antialias: false, controls: false } }]);
   });
   await waitReady(page, 'a');
-  const twin = await nodeGeometry([new File([fixture('real/BoxMeta/BoxMeta.gltf')], 'BoxMeta.gltf'), new File([fixture('real/BoxMeta/buffer0.bin')], 'buffer0.bin')]);
-  for (const model of MODELS) expectLit(await pixelsOf(canvasOf(page, 'a', model)), twin, model, `BoxMetaDraco as files, ${model}`);
+  const twin = await nodeGeometry([
+    new File([fixture('real/BoxMeta/BoxMeta.gltf')], 'BoxMeta.gltf'),
+    new File([fixture('real/BoxMeta/buffer0.bin')], 'buffer0.bin'),
+  ]);
+  for (const model of MODELS)
+    expectLit(await pixelsOf(canvasOf(page, 'a', model)), twin, model, `BoxMetaDraco as files, ${model}`);
 });
 
-test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({ page }) => {
-  const text = readFileSync(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url), 'utf8');
-  const renamed = JSON.parse(text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"')) as Record<string, unknown>;
+test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinates) looks exactly like the teapot', async ({
+  page,
+}) => {
+  const text = readFileSync(
+    new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url),
+    'utf8',
+  );
+  const renamed = JSON.parse(
+    text.replace('"indices"', '"vertexIndices"').replace('"vertexTextureCoords"', '"vertexTextureCoordinates"'),
+  ) as Record<string, unknown>;
   expect(Object.keys(renamed)).toContain('vertexIndices');
   await openHarness(page);
   await renderInstances(page, [
@@ -271,7 +357,11 @@ test('the teapot with its arrays renamed (vertexIndices, vertexTextureCoordinate
 });
 
 /** The colour the equation gives each isolated point of a cloud (no other point within 6 px), and where it lands. */
-function expectedPoints(geometry: BufferGeometry, width: number, height: number): { x: number; y: number; rgb: number[] }[] {
+function expectedPoints(
+  geometry: BufferGeometry,
+  width: number,
+  height: number,
+): { x: number; y: number; rgb: number[] }[] {
   geometry.computeBoundingSphere();
   const sphere = geometry.boundingSphere!;
   const camera = new PerspectiveCamera(45, width / height, 0.1, 100);
@@ -293,15 +383,25 @@ function expectedPoints(geometry: BufferGeometry, width: number, height: number)
     .map((a) => ({
       x: Math.floor(a.x),
       y: Math.floor(a.y),
-      rgb: phongLighting([a.normal.x, a.normal.y, a.normal.z], [a.eye.x, a.eye.y, a.eye.z], [lightEye.x, lightEye.y, lightEye.z], MATERIAL_PRESETS.gold, WHITE).map((c) => Math.round(c * 255)),
+      rgb: phongLighting(
+        [a.normal.x, a.normal.y, a.normal.z],
+        [a.eye.x, a.eye.y, a.eye.z],
+        [lightEye.x, lightEye.y, lightEye.z],
+        MATERIAL_PRESETS.gold,
+        WHITE,
+      ).map((c) => Math.round(c * 255)),
     }));
 }
 
-test('a PLY point cloud with normals, loaded with allowPoints, shows in points mode with each point lit by its normal', async ({ page }) => {
+test('a PLY point cloud with normals, loaded with allowPoints, shows in points mode with each point lit by its normal', async ({
+  page,
+}) => {
   await openHarness(page);
   await page.evaluate(async () => {
     const cloud = await window.harness.loadMesh('/meshes/knot-cloud-normals.ply', { allowPoints: true });
-    window.harness.render([{ id: 'a', width: 964, props: { mesh: cloud, mode: 'points', antialias: false, controls: false } }]);
+    window.harness.render([
+      { id: 'a', width: 964, props: { mesh: cloud, mode: 'points', antialias: false, controls: false } },
+    ]);
   });
   await waitReady(page, 'a');
   const geometry = await nodeGeometry(fixture('meshes/knot-cloud-normals.ply'), { allowPoints: true });
@@ -312,20 +412,29 @@ test('a PLY point cloud with normals, loaded with allowPoints, shows in points m
     expect(samples.length, 'isolated points').toBeGreaterThan(10);
     for (const { x, y, rgb } of samples) {
       const actual = rgbAt(image, x, y);
-      expect(Math.max(...actual.map((c, i) => Math.abs(c - rgb[i]!))), `${model} point at (${x}, ${y}): got ${actual}, the equation gives ${rgb}`).toBeLessThanOrEqual(3);
+      expect(
+        Math.max(...actual.map((c, i) => Math.abs(c - rgb[i]!))),
+        `${model} point at (${x}, ${y}): got ${actual}, the equation gives ${rgb}`,
+      ).toBeLessThanOrEqual(3);
     }
   }
 });
 
-test('a point cloud by URL shows in points mode; in triangles mode it says to use points mode (once in onError), and shows again back in points mode', async ({ page }) => {
+test('a point cloud by URL shows in points mode; in triangles mode it says to use points mode (once in onError), and shows again back in points mode', async ({
+  page,
+}) => {
   await openHarness(page);
-  const cloud = (mode: string) => [{ id: 'a', width: 964, props: { mesh: '/meshes/knot-cloud-ascii.ply', mode, antialias: false, controls: false } }];
+  const cloud = (mode: string) => [
+    { id: 'a', width: 964, props: { mesh: '/meshes/knot-cloud-ascii.ply', mode, antialias: false, controls: false } },
+  ];
   await renderInstances(page, cloud('points'));
   await waitReady(page, 'a');
   for (const model of MODELS) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), `cloud ${model}`);
   await expect(page.locator('#a [role="alert"]')).toHaveCount(0);
   await renderInstances(page, cloud('triangles'));
-  await expect(page.locator('#a [role="alert"]')).toContainText('it is a point cloud of 1,261 points. Show it with mode="points"');
+  await expect(page.locator('#a [role="alert"]')).toContainText(
+    'it is a point cloud of 1,261 points. Show it with mode="points"',
+  );
   await renderInstances(page, cloud('points'));
   await waitReady(page, 'a');
   await expect(page.locator('#a [role="alert"]')).toHaveCount(0);
@@ -360,11 +469,16 @@ for (const [name, url] of [
   });
 }
 
-test('under a Content-Security-Policy without wasm-unsafe-eval, a Draco file says what to allow', async ({ page, allowConsoleErrors }) => {
+test('under a Content-Security-Policy without wasm-unsafe-eval, a Draco file says what to allow', async ({
+  page,
+  allowConsoleErrors,
+}) => {
   // Chromium reports the refused WebAssembly compile on the console; the sentence in the element is what is tested.
   allowConsoleErrors(/WebAssembly|Content Security Policy|wasm-unsafe-eval|unsafe-eval/i);
   await page.goto(`${EMBED_URL}/csp-element.html`);
   await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   await page.evaluate(() => document.getElementById('figure')!.setAttribute('mesh', '/fixtures/real/Box_Draco.glb'));
-  await expect(page.locator('#figure [role="alert"]')).toContainText("needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src");
+  await expect(page.locator('#figure [role="alert"]')).toContainText(
+    "needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src",
+  );
 });

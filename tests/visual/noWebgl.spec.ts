@@ -16,17 +16,29 @@ import { EMBED_URL, HARNESS_URL, expect, test } from './support';
 
 const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
-const PROPS = { light: { position: [-2, 5, 4] as [number, number, number], color: '#ffe0c0' }, material: 'jade', rotation: [0.2, 0.3, 0.1, 0.927] as [number, number, number, number], zoom: 1.2, scale: [1.3, 0.8, 1] as [number, number, number] };
+const PROPS = {
+  light: { position: [-2, 5, 4] as [number, number, number], color: '#ffe0c0' },
+  material: 'jade',
+  rotation: [0.2, 0.3, 0.1, 0.927] as [number, number, number, number],
+  zoom: 1.2,
+  scale: [1.3, 0.8, 1] as [number, number, number],
+};
 
 /** The mesh on the Node side as the page gets it (the teapot from its file, through the same course-JSON reader). */
 function geometryOf(mesh: string): Promise<BufferGeometry> {
-  if (mesh === 'teapot') return Promise.resolve(parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8'))));
+  if (mesh === 'teapot')
+    return Promise.resolve(
+      parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8'))),
+    );
   return loadMesh(mesh);
 }
 
 let browser: Browser;
 test.beforeAll(async () => {
-  browser = await chromium.launch({ ...(executablePath && { executablePath }), args: [...CHROMIUM_ARGS, '--disable-3d-apis'] });
+  browser = await chromium.launch({
+    ...(executablePath && { executablePath }),
+    args: [...CHROMIUM_ARGS, '--disable-3d-apis'],
+  });
 });
 test.afterAll(async () => browser?.close());
 
@@ -39,18 +51,34 @@ async function page(): Promise<{ page: Page; problems: string[] }> {
   page.on('console', (message) => message.type() === 'error' && problems.push(`console.error: ${message.text()}`));
   await page.addInitScript(() => {
     (window as unknown as { errorCodes: string[] }).errorCodes = [];
-    document.addEventListener('error', (event) => {
-      const code = (event as unknown as CustomEvent<{ code?: string }>).detail?.code;
-      if (code) (window as unknown as { errorCodes: string[] }).errorCodes.push(code);
-    }, true);
+    document.addEventListener(
+      'error',
+      (event) => {
+        const code = (event as unknown as CustomEvent<{ code?: string }>).detail?.code;
+        if (code) (window as unknown as { errorCodes: string[] }).errorCodes.push(code);
+      },
+      true,
+    );
   });
   return { page, problems };
 }
 
-async function expectReferencePictures(page: Page, selector: string, geometry: BufferGeometry, props: object, models: readonly string[] = MODELS) {
+async function expectReferencePictures(
+  page: Page,
+  selector: string,
+  geometry: BufferGeometry,
+  props: object,
+  models: readonly string[] = MODELS,
+) {
   for (const model of models) {
     const picture = await readViewportPixels(page, model as (typeof MODELS)[number], selector);
-    const frame = renderReferenceFrame({ geometry, model: model as (typeof MODELS)[number], width: picture.width, height: picture.height, ...props });
+    const frame = renderReferenceFrame({
+      geometry,
+      model: model as (typeof MODELS)[number],
+      width: picture.width,
+      height: picture.height,
+      ...props,
+    });
     const result = compareWithReference(picture, frame, { minComparedFraction: 0 });
     expect(result.compared, `${model}: pixels compared`).toBeGreaterThan(5000);
     expect(result.meanError, `${model}: mean error`).toBeLessThanOrEqual(1);
@@ -63,7 +91,13 @@ test('the component without WebGL says so in every viewport, reports WEBGL_UNAVA
   await p.goto(HARNESS_URL);
   await p.waitForFunction(() => typeof window.harness?.render === 'function');
   expect(await p.evaluate(() => document.createElement('canvas').getContext('webgl2'))).toBeNull();
-  await p.evaluate((props) => window.harness.render([{ id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false, ...props } }]), PROPS);
+  await p.evaluate(
+    (props) =>
+      window.harness.render([
+        { id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false, ...props } },
+      ]),
+    PROPS,
+  );
   const root = p.locator('#a [data-shading-viewports]');
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(root).toHaveAttribute('data-renderer', 'cpu');
@@ -86,14 +120,19 @@ test('a drag on the CPU turns one viewport only, coarse while it moves and refin
     window.addEventListener('pointermove', () => (moved = performance.now()), true);
     for (const method of ['drawImage', 'putImageData'] as const) {
       const original = CanvasRenderingContext2D.prototype[method] as (...args: unknown[]) => void;
-      (CanvasRenderingContext2D.prototype as unknown as Record<string, unknown>)[method] = function (this: CanvasRenderingContext2D, ...args: unknown[]) {
+      (CanvasRenderingContext2D.prototype as unknown as Record<string, unknown>)[method] = function (
+        this: CanvasRenderingContext2D,
+        ...args: unknown[]
+      ) {
         original.apply(this, args);
         if (moved && this.canvas.isConnected) times.push({ method, ms: performance.now() - moved });
       };
     }
     (window as unknown as { frameTimes: { method: string; ms: number }[] }).frameTimes = times;
   });
-  await p.evaluate(() => window.harness.render([{ id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false } }]));
+  await p.evaluate(() =>
+    window.harness.render([{ id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false } }]),
+  );
   const root = p.locator('#a [data-shading-viewports]');
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   const before = await Promise.all(MODELS.map((model) => readViewportPixels(p, model, '#a')));
@@ -109,8 +148,13 @@ test('a drag on the CPU turns one viewport only, coarse while it moves and refin
   expect(Buffer.compare(Buffer.from(after[2]!.data), Buffer.from(before[2]!.data)), 'phong is unchanged').toBe(0);
   expect(Buffer.compare(Buffer.from(after[1]!.data), Buffer.from(before[1]!.data)), 'gouraud turned').not.toBe(0);
   // Reduced frames are scaled up with drawImage; the full picture once still is put with putImageData.
-  const times = await p.evaluate(() => (window as unknown as { frameTimes: { method: string; ms: number }[] }).frameTimes);
-  const coarse = times.filter((t) => t.method === 'drawImage').map((t) => t.ms).sort((a, b) => a - b);
+  const times = await p.evaluate(
+    () => (window as unknown as { frameTimes: { method: string; ms: number }[] }).frameTimes,
+  );
+  const coarse = times
+    .filter((t) => t.method === 'drawImage')
+    .map((t) => t.ms)
+    .sort((a, b) => a - b);
   const full = times.filter((t) => t.method === 'putImageData').map((t) => t.ms);
   console.log(
     `CPU frames while dragging the teapot (${box.width}x${box.height} px): ${coarse.length} reduced, median ${coarse[Math.floor(coarse.length / 2)]?.toFixed(1)} ms, worst ${coarse.at(-1)?.toFixed(1)} ms after the move; the full picture ${full.map((ms) => ms.toFixed(0)).join(', ')} ms after the last move (150 ms of it the wait for stillness)`,
@@ -126,18 +170,34 @@ test('the element and embed.html without WebGL fire WEBGL_UNAVAILABLE and show t
   const figure = p.locator('#figure [data-shading-viewports]');
   await expect(figure).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(figure).toHaveAttribute('data-renderer', 'cpu');
-  expect(await p.evaluate(() => (window as unknown as { errorCodes: string[] }).errorCodes)).toEqual(['WEBGL_UNAVAILABLE']);
-  await expectReferencePictures(p, '#figure', await geometryOf('teapot'), { light: { position: [3, 4, 5] }, material: 'bronze' });
+  expect(await p.evaluate(() => (window as unknown as { errorCodes: string[] }).errorCodes)).toEqual([
+    'WEBGL_UNAVAILABLE',
+  ]);
+  await expectReferencePictures(p, '#figure', await geometryOf('teapot'), {
+    light: { position: [3, 4, 5] },
+    material: 'bronze',
+  });
 
-  await p.goto(`${EMBED_URL}/dist/embed.html?mesh=sphere&light=-3,2,4&material=ruby&models=gouraud,blinn-phong&controls=false`);
+  await p.goto(
+    `${EMBED_URL}/dist/embed.html?mesh=sphere&light=-3,2,4&material=ruby&models=gouraud,blinn-phong&controls=false`,
+  );
   const embedded = p.locator('[data-shading-viewports]');
   await expect(embedded).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(embedded.locator('[data-shading-notice="webgl-unavailable"]')).toHaveCount(2);
-  await expectReferencePictures(p, 'body', await geometryOf('sphere'), { light: { position: [-3, 2, 4] }, material: 'ruby' }, ['gouraud', 'blinn-phong']);
+  await expectReferencePictures(
+    p,
+    'body',
+    await geometryOf('sphere'),
+    { light: { position: [-3, 2, 4] }, material: 'ruby' },
+    ['gouraud', 'blinn-phong'],
+  );
   expect(problems).toEqual([]);
 });
 
-test('a GPU figure whose context is lost for good turns to the CPU and keeps the right pictures', async ({ page: p, allowConsoleErrors }) => {
+test('a GPU figure whose context is lost for good turns to the CPU and keeps the right pictures', async ({
+  page: p,
+  allowConsoleErrors,
+}) => {
   // three says so when it cannot make the replacement context.
   allowConsoleErrors(/WebGL|webgl/);
   await p.addInitScript(() => {
@@ -156,13 +216,20 @@ test('a GPU figure whose context is lost for good turns to the CPU and keeps the
   });
   await p.goto(HARNESS_URL);
   await p.waitForFunction(() => typeof window.harness?.render === 'function');
-  await p.evaluate((props) => window.harness.render([{ id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false, antialias: false, ...props } }]), PROPS);
+  await p.evaluate(
+    (props) =>
+      window.harness.render([
+        { id: 'a', width: 1000, height: 330, props: { mesh: 'teapot', controls: false, antialias: false, ...props } },
+      ]),
+    PROPS,
+  );
   const root = p.locator('#a [data-shading-viewports]');
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(root).toHaveAttribute('data-renderer', 'gpu');
   await p.evaluate(() => {
     (window as unknown as { blockWebGL: boolean }).blockWebGL = true;
-    for (const context of (window as unknown as { webglContexts: WebGL2RenderingContext[] }).webglContexts) context.getExtension('WEBGL_lose_context')?.loseContext();
+    for (const context of (window as unknown as { webglContexts: WebGL2RenderingContext[] }).webglContexts)
+      context.getExtension('WEBGL_lose_context')?.loseContext();
   });
   await expect(root).toHaveAttribute('data-renderer', 'cpu', { timeout: 10_000 });
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });

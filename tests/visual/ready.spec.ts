@@ -5,7 +5,19 @@ import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/mate
 import { expectedPixel } from '../oracles/expectedPixel';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import type { HarnessInstance } from './harness/src/harnessTypes';
-import { canvasOf, countDifferent, expect, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, rgbAt, test, waitReady } from './support';
+import {
+  canvasOf,
+  countDifferent,
+  expect,
+  harnessEvents,
+  instanceRoot,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  rgbAt,
+  test,
+  waitReady,
+} from './support';
 
 const base = (props: Record<string, unknown>): HarnessInstance => ({
   id: 'a',
@@ -19,7 +31,9 @@ async function centre(page: import('@playwright/test').Page, model: string) {
   return { image, rgb: rgbAt(image, Math.floor(image.width / 2), Math.floor(image.height / 2)) };
 }
 
-test('data-ready turns false in the commit of each prop change and true once the new frame is drawn', async ({ page }) => {
+test('data-ready turns false in the commit of each prop change and true once the new frame is drawn', async ({
+  page,
+}) => {
   await openHarness(page);
   expect((await renderInstances(page, [base({})])).a).toBe('false');
   await waitReady(page, 'a');
@@ -31,8 +45,20 @@ test('data-ready turns false in the commit of each prop change and true once the
     ['light colour', { light: { position: [-3, 2, 6], color: '#40ff80' } }],
     ['material', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper' }],
     ['zoom', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3 }],
-    ['background', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3, background: '#805533' }],
-    ['models', { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3, background: '#805533', models: ['phong', 'flat'] }],
+    [
+      'background',
+      { light: { position: [-3, 2, 6], color: '#40ff80' }, material: 'copper', zoom: 1.3, background: '#805533' },
+    ],
+    [
+      'models',
+      {
+        light: { position: [-3, 2, 6], color: '#40ff80' },
+        material: 'copper',
+        zoom: 1.3,
+        background: '#805533',
+        models: ['phong', 'flat'],
+      },
+    ],
   ];
   let expectedReady = 1;
   for (const [what, props] of changes) {

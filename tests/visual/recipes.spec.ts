@@ -5,7 +5,9 @@
 // Docusaurus, Quarto or Jupyter Book (the Next.js recipe has its own test: npm run test:nextjs).
 import { EMBED_URL, expect, expectShaded, pixelsOf, test } from './support';
 
-test('on a slide scaled by a transform, the figure lays out at the slide’s size and its canvases fill their cells', async ({ page }) => {
+test('on a slide scaled by a transform, the figure lays out at the slide’s size and its canvases fill their cells', async ({
+  page,
+}) => {
   await page.goto(`${EMBED_URL}/slides.html`);
   const root = page.locator('#figure [data-shading-viewports]');
   await expect(root).toHaveAttribute('data-ready', 'true');
@@ -14,7 +16,11 @@ test('on a slide scaled by a transform, the figure lays out at the slide’s siz
   const cells = await page.locator('#figure [data-shading]').evaluateAll((elements) =>
     (elements as HTMLElement[]).map((cell) => {
       const canvas = cell.querySelector('canvas')!;
-      return { cell: [cell.offsetWidth, cell.offsetHeight], canvas: [canvas.offsetWidth, canvas.offsetHeight], pixels: canvas.width };
+      return {
+        cell: [cell.offsetWidth, cell.offsetHeight],
+        canvas: [canvas.offsetWidth, canvas.offsetHeight],
+        pixels: canvas.width,
+      };
     }),
   );
   for (const { cell, canvas, pixels } of cells) {
@@ -24,7 +30,9 @@ test('on a slide scaled by a transform, the figure lays out at the slide’s siz
   expectShaded(await pixelsOf(page.locator('#figure [data-shading="phong"] canvas')), 'phong');
 });
 
-test('text set as a property reads as its attribute: JSX and MDX in React 19 set custom-element props as properties', async ({ page }) => {
+test('text set as a property reads as its attribute: JSX and MDX in React 19 set custom-element props as properties', async ({
+  page,
+}) => {
   await page.goto(`${EMBED_URL}/element.html`);
   const figure = page.locator('#figure');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');

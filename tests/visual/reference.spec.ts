@@ -5,7 +5,11 @@
 import { writeFileSync } from 'node:fs';
 import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
-import { compareWithReference, referenceMask, type ReferenceComparison } from '../../packages/shading-viewports/src/testing';
+import {
+  compareWithReference,
+  referenceMask,
+  type ReferenceComparison,
+} from '../../packages/shading-viewports/src/testing';
 import type { NormalMatrixMode } from '../../packages/shading-viewports/src/props/resolveProps';
 import {
   diffPng,
@@ -17,7 +21,18 @@ import {
   type ReferenceLight,
   type ReferenceScene,
 } from './referenceScenes';
-import { canvasOf, countDifferent, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import {
+  canvasOf,
+  countDifferent,
+  expect,
+  expectShaded,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+  type Pixels,
+} from './support';
 import type { Page, TestInfo } from '@playwright/test';
 
 // Three 320 px canvases and two 2 px gaps: whole pixels, so each screenshot pixel is one canvas pixel.
@@ -32,7 +47,13 @@ const row = (scene: string, model: string, c: ReferenceComparison) =>
 const HEADER = `${'scene'.padEnd(40)} ${'model'.padEnd(8)} ${'mean'.padStart(6)} ${'off'.padStart(9)} ${'max'.padStart(4)} ${'pixels'.padStart(7)}`;
 
 /** Renders `scene` under `light` in the harness and returns each model's screenshot. */
-async function gpuPictures(page: Page, scene: ReferenceScene, light: ReferenceLight, normalMatrix: NormalMatrixMode, id = 'a'): Promise<Record<string, Pixels>> {
+async function gpuPictures(
+  page: Page,
+  scene: ReferenceScene,
+  light: ReferenceLight,
+  normalMatrix: NormalMatrixMode,
+  id = 'a',
+): Promise<Record<string, Pixels>> {
   await renderInstances(page, [
     {
       id,
@@ -67,7 +88,13 @@ async function gpuPictures(page: Page, scene: ReferenceScene, light: ReferenceLi
 }
 
 /** The reference frame of one model of a scene, at the size of the screenshot. */
-function referenceFor(scene: ReferenceScene, light: ReferenceLight, model: (typeof MODELS)[number], image: Pixels, normalMatrix: NormalMatrixMode) {
+function referenceFor(
+  scene: ReferenceScene,
+  light: ReferenceLight,
+  model: (typeof MODELS)[number],
+  image: Pixels,
+  normalMatrix: NormalMatrixMode,
+) {
   return renderReferenceFrame({
     geometry: sceneGeometry(scene.geometry),
     model,
@@ -82,12 +109,23 @@ function referenceFor(scene: ReferenceScene, light: ReferenceLight, model: (type
 }
 
 /** Compares every model of a scene with the reference; logs the figures and writes a diff PNG for any failure. */
-function expectMatchesReference(testInfo: TestInfo, label: string, scene: ReferenceScene, light: ReferenceLight, pictures: Record<string, Pixels>, normalMatrix: NormalMatrixMode) {
+function expectMatchesReference(
+  testInfo: TestInfo,
+  label: string,
+  scene: ReferenceScene,
+  light: ReferenceLight,
+  pictures: Record<string, Pixels>,
+  normalMatrix: NormalMatrixMode,
+) {
   for (const model of MODELS) {
     const image = pictures[model]!;
     const frame = referenceFor(scene, light, model, image, normalMatrix);
     const sameTriangle = model === 'flat';
-    const result = compareWithReference(image, frame, { sameTriangle, maxMeanError: MAX_MEAN_ERROR, maxOffFraction: MAX_FRACTION_OFF });
+    const result = compareWithReference(image, frame, {
+      sameTriangle,
+      maxMeanError: MAX_MEAN_ERROR,
+      maxOffFraction: MAX_FRACTION_OFF,
+    });
     rows.push(row(label, model, result));
     console.log(row(label, model, result));
     if (!result.passed) {
@@ -96,14 +134,21 @@ function expectMatchesReference(testInfo: TestInfo, label: string, scene: Refere
       console.log(`  diff (GPU | reference | error): ${file}`);
     }
     // A mask that kept almost nothing would let any picture pass.
-    expect.soft(result.compared, `${label} ${model}: pixels compared`).toBeGreaterThan(image.width * image.height * 0.04);
-    expect.soft(result.meanError, `${label} ${model}: mean absolute error (levels)`).toBeLessThanOrEqual(MAX_MEAN_ERROR);
-    expect.soft(result.offFraction, `${label} ${model}: fraction of pixels more than 2 levels off`).toBeLessThanOrEqual(MAX_FRACTION_OFF);
+    expect
+      .soft(result.compared, `${label} ${model}: pixels compared`)
+      .toBeGreaterThan(image.width * image.height * 0.04);
+    expect
+      .soft(result.meanError, `${label} ${model}: mean absolute error (levels)`)
+      .toBeLessThanOrEqual(MAX_MEAN_ERROR);
+    expect
+      .soft(result.offFraction, `${label} ${model}: fraction of pixels more than 2 levels off`)
+      .toBeLessThanOrEqual(MAX_FRACTION_OFF);
   }
 }
 
 test.afterAll(() => {
-  if (rows.length > 0) console.log(['GPU against reference (mean and max error in 8-bit levels):', HEADER, ...rows].join('\n'));
+  if (rows.length > 0)
+    console.log(['GPU against reference (mean and max error in 8-bit levels):', HEADER, ...rows].join('\n'));
 });
 
 for (const scene of SCENES) {
@@ -117,7 +162,9 @@ for (const scene of SCENES) {
   }
 }
 
-test('the naive normal matrix visibly changes the scaled teapot, and the GPU and the reference agree on it', async ({ page }, testInfo) => {
+test('the naive normal matrix visibly changes the scaled teapot, and the GPU and the reference agree on it', async ({
+  page,
+}, testInfo) => {
   const scene = SCENES.find((s) => s.scale)!;
   const light = LIGHTS[0]!;
   await openHarness(page);
@@ -127,7 +174,9 @@ test('the naive normal matrix visibly changes the scaled teapot, and the GPU and
   for (const model of MODELS) {
     const total = right[model]!.width * right[model]!.height;
     const changed = countDifferent(right[model]!, naive[model]!, 2);
-    console.log(`naive against right normal matrix, ${model}: ${changed} pixels (${((100 * changed) / total).toFixed(1)} %) more than 2 levels apart`);
+    console.log(
+      `naive against right normal matrix, ${model}: ${changed} pixels (${((100 * changed) / total).toFixed(1)} %) more than 2 levels apart`,
+    );
     // Flat shading takes its normal from the triangle's plane, so the normal matrix cannot matter there.
     if (model === 'flat') expect.soft(changed, 'flat').toBe(0);
     else expect.soft(changed, model).toBeGreaterThan(total * 0.03);

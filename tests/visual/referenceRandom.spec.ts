@@ -11,7 +11,12 @@ import { MATERIAL_PRESET_NAMES } from '../../packages/shading-viewports/src/core
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference';
-import { compareWithReference, decodePng, readViewportPixels, referenceMask } from '../../packages/shading-viewports/src/testing';
+import {
+  compareWithReference,
+  decodePng,
+  readViewportPixels,
+  referenceMask,
+} from '../../packages/shading-viewports/src/testing';
 import { seededRandom } from '../oracles/seededRandom';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import { diffPng } from './referenceScenes';
@@ -29,11 +34,22 @@ interface Case {
   /** Canvas pixels, and the device pixel ratio; the CSS size is pixels / ratio plus a fraction that floors away. */
   pixels: { width: number; height: number };
   dpr: 1 | 2;
-  props: { light: { position: [number, number, number]; color: string }; material: unknown; rotation: [number, number, number, number]; zoom: number };
+  props: {
+    light: { position: [number, number, number]; color: string };
+    material: unknown;
+    rotation: [number, number, number, number];
+    zoom: number;
+  };
 }
 
 function hex(random: () => number): string {
-  return `#${[0, 1, 2].map(() => Math.floor(random() * 256).toString(16).padStart(2, '0')).join('')}`;
+  return `#${[0, 1, 2]
+    .map(() =>
+      Math.floor(random() * 256)
+        .toString(16)
+        .padStart(2, '0'),
+    )
+    .join('')}`;
 }
 
 function drawCases(): Case[] {
@@ -44,14 +60,27 @@ function drawCases(): Case[] {
     const [u, v] = [between(-1, 1), between(0, 2 * Math.PI)];
     const r = between(2.5, 8);
     const s = Math.sqrt(1 - u * u);
-    const light = { position: [r * s * Math.cos(v), r * s * Math.sin(v), r * u] as [number, number, number], color: `rgb(${[0, 1, 2].map(() => Math.round(between(140, 255))).join(', ')})` };
+    const light = {
+      position: [r * s * Math.cos(v), r * s * Math.sin(v), r * u] as [number, number, number],
+      color: `rgb(${[0, 1, 2].map(() => Math.round(between(140, 255))).join(', ')})`,
+    };
     const material =
       random() < 0.5
         ? MATERIAL_PRESET_NAMES[Math.floor(random() * MATERIAL_PRESET_NAMES.length)]
-        : { ambient: `rgb(${[0, 1, 2].map(() => Math.round(between(0, 60))).join(', ')})`, diffuse: hex(random), specular: hex(random), shininess: Math.round(between(2, 128)) };
+        : {
+            ambient: `rgb(${[0, 1, 2].map(() => Math.round(between(0, 60))).join(', ')})`,
+            diffuse: hex(random),
+            specular: hex(random),
+            shininess: Math.round(between(2, 128)),
+          };
     // A uniformly random rotation (Shoemake's method).
     const [a, b, c] = [random(), random(), random()];
-    const rotation: [number, number, number, number] = [Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b), Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b), Math.sqrt(a) * Math.sin(2 * Math.PI * c), Math.sqrt(a) * Math.cos(2 * Math.PI * c)];
+    const rotation: [number, number, number, number] = [
+      Math.sqrt(1 - a) * Math.sin(2 * Math.PI * b),
+      Math.sqrt(1 - a) * Math.cos(2 * Math.PI * b),
+      Math.sqrt(a) * Math.sin(2 * Math.PI * c),
+      Math.sqrt(a) * Math.cos(2 * Math.PI * c),
+    ];
     const drawn: Case = {
       index,
       mesh: MESHES[Math.floor(random() * MESHES.length)]!,
@@ -72,8 +101,17 @@ const geometries = new Map<string, Promise<BufferGeometry>>();
  * module there, from its file through the same course-JSON reader), or the harness's geometry.
  */
 function geometryOf(mesh: Case['mesh']): Promise<BufferGeometry> {
-  const teapot = () => parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
-  if (!geometries.has(mesh)) geometries.set(mesh, mesh === 'bare-sphere' ? Promise.resolve(TEST_GEOMETRIES['bare-sphere']()) : mesh === 'teapot' ? Promise.resolve(teapot()) : loadMesh(mesh));
+  const teapot = () =>
+    parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+  if (!geometries.has(mesh))
+    geometries.set(
+      mesh,
+      mesh === 'bare-sphere'
+        ? Promise.resolve(TEST_GEOMETRIES['bare-sphere']())
+        : mesh === 'teapot'
+          ? Promise.resolve(teapot())
+          : loadMesh(mesh),
+    );
   return geometries.get(mesh)!;
 }
 
@@ -97,7 +135,12 @@ async function gpuPictures(page: Page, c: Case) {
           ...(c.mesh === 'bare-sphere' ? { geometry: 'bare-sphere' as const } : {}),
           width: 3 * css.width + 4,
           height: css.height,
-          props: { ...(c.mesh === 'bare-sphere' ? {} : { mesh: c.mesh }), antialias: false, controls: false, ...c.props },
+          props: {
+            ...(c.mesh === 'bare-sphere' ? {} : { mesh: c.mesh }),
+            antialias: false,
+            controls: false,
+            ...c.props,
+          },
         },
       ]),
     { c, css },
@@ -108,7 +151,9 @@ async function gpuPictures(page: Page, c: Case) {
   return pictures;
 }
 
-test('GPU and reference agree on a seeded random draw of sizes, lights, materials, rotations and meshes', async ({ browser }, testInfo) => {
+test('GPU and reference agree on a seeded random draw of sizes, lights, materials, rotations and meshes', async ({
+  browser,
+}, testInfo) => {
   test.setTimeout(900_000);
   const cases = drawCases();
   const pages = new Map<number, Page>();
@@ -122,8 +167,17 @@ test('GPU and reference agree on a seeded random draw of sizes, lights, material
     const geometry = await geometryOf(c.mesh);
     for (const model of MODELS) {
       const pixels = pictures[model]!;
-      expect([pixels.width, pixels.height], `case ${c.index}: the canvas's pixels`).toEqual([c.pixels.width, c.pixels.height]);
-      const frame = renderReferenceFrame({ geometry, model, width: pixels.width, height: pixels.height, ...(c.props as object) } as Parameters<typeof renderReferenceFrame>[0]);
+      expect([pixels.width, pixels.height], `case ${c.index}: the canvas's pixels`).toEqual([
+        c.pixels.width,
+        c.pixels.height,
+      ]);
+      const frame = renderReferenceFrame({
+        geometry,
+        model,
+        width: pixels.width,
+        height: pixels.height,
+        ...(c.props as object),
+      } as Parameters<typeof renderReferenceFrame>[0]);
       // Every case counts, however little of it the mask keeps (a teapot 180 pixels high in flat shading keeps few):
       // the claim is about the pixels compared, so the minimum share is asked of the whole draw instead, below.
       const result = compareWithReference(pixels, frame, { sameTriangle: model === 'flat', minComparedFraction: 0 });
@@ -140,11 +194,20 @@ test('GPU and reference agree on a seeded random draw of sizes, lights, material
         writeFileSync(file, diffPng(pixels, frame.pixels, referenceMask(frame, { sameTriangle: model === 'flat' })));
         console.log(`  case ${c.index} ${model}: GPU | reference | difference in ${file}`);
       }
-      expect.soft(result.passed, `case ${c.index} (${c.mesh}, ${c.pixels.width}x${c.pixels.height} at ratio ${c.dpr}) ${model}: ${result.failures.join('; ')}`).toBe(true);
+      expect
+        .soft(
+          result.passed,
+          `case ${c.index} (${c.mesh}, ${c.pixels.width}x${c.pixels.height} at ratio ${c.dpr}) ${model}: ${result.failures.join('; ')}`,
+        )
+        .toBe(true);
     }
   }
   console.log(
-    [`seed ${SEED}, ${CASES} cases: case mesh size@dpr material model mean off compared`, ...rows, `all: mean ${(meanSum / compared).toFixed(3)} levels, ${((100 * off) / compared).toFixed(3)} % of ${compared} pixels more than 2 levels off`].join('\n'),
+    [
+      `seed ${SEED}, ${CASES} cases: case mesh size@dpr material model mean off compared`,
+      ...rows,
+      `all: mean ${(meanSum / compared).toFixed(3)} levels, ${((100 * off) / compared).toFixed(3)} % of ${compared} pixels more than 2 levels off`,
+    ].join('\n'),
   );
   expect(compared, 'pixels compared over the whole draw').toBeGreaterThan(1_000_000);
   expect(meanSum / compared).toBeLessThanOrEqual(1);
@@ -152,20 +215,35 @@ test('GPU and reference agree on a seeded random draw of sizes, lights, material
   for (const page of pages.values()) await page.context().close();
 });
 
-test('the canvas shows on screen exactly what readViewportPixels reads, at a fractional size and at ratio 2', async ({ browser }) => {
+test('the canvas shows on screen exactly what readViewportPixels reads, at a fractional size and at ratio 2', async ({
+  browser,
+}) => {
   for (const dpr of [1, 2] as const) {
     const page = await pageWithRatio(browser, dpr);
     const css = { width: 241.6, height: 187.3 };
-    const props = { mesh: 'teapot', antialias: false, controls: false, models: ['phong'], rotation: [0.1, 0.4, 0, 0.9] };
-    await page.evaluate(({ css, props }) => window.harness.render([{ id: 'a', width: css.width, height: css.height, props }]), { css, props });
+    const props = {
+      mesh: 'teapot',
+      antialias: false,
+      controls: false,
+      models: ['phong'],
+      rotation: [0.1, 0.4, 0, 0.9],
+    };
+    await page.evaluate(
+      ({ css, props }) => window.harness.render([{ id: 'a', width: css.width, height: css.height, props }]),
+      { css, props },
+    );
     await expect(page.locator('#a [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
     // The drawing buffer itself, read in the frame that drew it, before any read-back has drawn the viewport again:
     // a prop change makes the canvas ask for a frame; a later animation-frame callback runs right after that draw.
     const onScreen = await page.evaluate(
       ({ css, props }) =>
         new Promise<string>((resolve) => {
-          window.harness.render([{ id: 'a', width: css.width, height: css.height, props: { ...props, background: '#262627' } }]);
-          requestAnimationFrame(() => resolve((document.querySelector('#a canvas') as HTMLCanvasElement).toDataURL('image/png')));
+          window.harness.render([
+            { id: 'a', width: css.width, height: css.height, props: { ...props, background: '#262627' } },
+          ]);
+          requestAnimationFrame(() =>
+            resolve((document.querySelector('#a canvas') as HTMLCanvasElement).toDataURL('image/png')),
+          );
         }),
       { css, props },
     );

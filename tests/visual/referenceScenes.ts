@@ -52,7 +52,10 @@ export const LIGHTS: ReferenceLight[] = [
 
 /** The geometry a scene shows, built in Node exactly as the harness page builds it. */
 export function sceneGeometry(name: ReferenceScene['geometry']): BufferGeometry {
-  if (name === 'teapot') return parseCourseMesh(JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')));
+  if (name === 'teapot')
+    return parseCourseMesh(
+      JSON.parse(readFileSync('packages/shading-viewports/src/mesh/primitives/teapot.json', 'utf8')),
+    );
   return TEST_GEOMETRIES[name]();
 }
 
@@ -61,7 +64,12 @@ export function sceneGeometry(name: ReferenceScene['geometry']): BufferGeometry 
  * rotation on the left by a turn about the screen's y (left/right) and then its x (up/down) axis.
  */
 export function rotationAfterKeys(keys: readonly string[] = []): [number, number, number, number] {
-  const arrows: Record<string, readonly [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+  const arrows: Record<string, readonly [number, number]> = {
+    ArrowLeft: [-1, 0],
+    ArrowRight: [1, 0],
+    ArrowUp: [0, -1],
+    ArrowDown: [0, 1],
+  };
   const current = new Quaternion();
   for (const key of keys) {
     const [yaw, pitch] = arrows[key] ?? [0, 0];

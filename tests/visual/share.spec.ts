@@ -3,7 +3,19 @@
 // and shows all three forms; the element's embedCode() says the same; a File mesh is named in the snippet. The
 // iframe and JSX forms are read back in tests/unit/embedCode.test.ts; the iframe page itself in iframe.spec.ts.
 import type { Page } from '@playwright/test';
-import { EMBED_URL, canvasOf, countDifferent, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import {
+  EMBED_URL,
+  canvasOf,
+  countDifferent,
+  expect,
+  expectShaded,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+  type Pixels,
+} from './support';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
 
@@ -51,7 +63,10 @@ async function pictures(page: Page, root: string): Promise<Record<string, Pixels
   return out;
 }
 
-test('embedCode().html pasted into a plain page shows the same three pictures as the changed instance', async ({ page, context }) => {
+test('embedCode().html pasted into a plain page shows the same three pictures as the changed instance', async ({
+  page,
+  context,
+}) => {
   await changedInstance(page);
   const original = await pictures(page, '#a');
   const code = await page.evaluate(() => window.harness.embedCode('a'));
@@ -66,11 +81,19 @@ test('embedCode().html pasted into a plain page shows the same three pictures as
   const again = await pictures(pasted, '#slot');
   for (const model of MODELS) {
     expectShaded(again[model]!, model);
-    expect([again[model]!.width, again[model]!.height], model).toEqual([original[model]!.width, original[model]!.height]);
-    expect(countDifferent(original[model]!, again[model]!, 1), `${model} differs from the instance it was copied from`).toBe(0);
+    expect([again[model]!.width, again[model]!.height], model).toEqual([
+      original[model]!.width,
+      original[model]!.height,
+    ]);
+    expect(
+      countDifferent(original[model]!, again[model]!, 1),
+      `${model} differs from the instance it was copied from`,
+    ).toBe(0);
   }
   // And it is not the default figure: the instance had changed.
-  await pasted.locator('#slot').evaluate((slot) => (slot.innerHTML = '<shading-viewports mesh="teapot"></shading-viewports>'));
+  await pasted
+    .locator('#slot')
+    .evaluate((slot) => (slot.innerHTML = '<shading-viewports mesh="teapot"></shading-viewports>'));
   await expect(pasted.locator('#slot [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
   const plain = await pictures(pasted, '#slot');
   for (const model of MODELS) expect(countDifferent(original[model]!, plain[model]!, 1), model).toBeGreaterThan(1000);
@@ -105,16 +128,23 @@ test('the element’s embedCode() is its current state; a File mesh is named in 
   await lightX.fill('-6');
   await lightX.press('Enter');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  const code = await figure.evaluate((element) => (element as unknown as { embedCode(): { html: string; iframe: string } }).embedCode());
+  const code = await figure.evaluate((element) =>
+    (element as unknown as { embedCode(): { html: string; iframe: string } }).embedCode(),
+  );
   expect(code.html).toBe('<shading-viewports mesh="teapot" light="-6,4,5" material="bronze"></shading-viewports>');
   // The standalone bundle points the iframe at the embed.html beside it.
   expect(code.iframe).toContain(`src="${EMBED_URL}/dist/embed.html?mesh=teapot&amp;light=-6,4,5&amp;material=bronze"`);
 
   await figure.evaluate((element) => {
-    (element as unknown as { mesh: unknown }).mesh = new File(['{"vertexPositions":[0,0,0,1,0,0,0,1,0],"indices":[0,1,2]}'], 'triangle.json');
+    (element as unknown as { mesh: unknown }).mesh = new File(
+      ['{"vertexPositions":[0,0,0,1,0,0,0,1,0],"indices":[0,1,2]}'],
+      'triangle.json',
+    );
   });
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  const withFile = await figure.evaluate((element) => (element as unknown as { embedCode(): { html: string; jsx: string } }).embedCode());
+  const withFile = await figure.evaluate((element) =>
+    (element as unknown as { embedCode(): { html: string; jsx: string } }).embedCode(),
+  );
   expect(withFile.html).toContain('<!-- shading-viewports: the mesh was the local file "triangle.json"');
   expect(withFile.html).toContain('<shading-viewports mesh="triangle.json"');
   expect(withFile.jsx).toContain('{/* shading-viewports: the mesh was the local file "triangle.json"');

@@ -10,7 +10,19 @@ import { CAPTURE_EVENT } from '../../packages/shading-viewports/src/core/capture
 import { createPrimitive } from '../../packages/shading-viewports/src/mesh/primitives/createPrimitive';
 import { parseCourseMesh } from '../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
 import { seededRandom } from '../oracles/seededRandom';
-import { canvasOf, countDifferent, EMBED_URL, expect, expectShaded, openHarness, pixelsOf, renderInstances, test, waitReady, type Pixels } from './support';
+import {
+  canvasOf,
+  countDifferent,
+  EMBED_URL,
+  expect,
+  expectShaded,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+  type Pixels,
+} from './support';
 import { loseAndRestoreContexts, recordWebGl, webglSummary } from './webglRecorder';
 import type { HarnessInstance } from './harness/src/harnessTypes';
 
@@ -21,11 +33,18 @@ type Figure = Record<string, string>;
  * Serves a plain HTML page of standalone elements at EMBED_URL/generated/<name>.html (the package's script comes from
  * the embed server's /dist, as on a course website), laid out as a grid of `columns` columns, and opens it.
  */
-async function openFigurePage(page: Page, name: string, figures: Figure[], layout: { columns: number; width: number; gap: number }) {
+async function openFigurePage(
+  page: Page,
+  name: string,
+  figures: Figure[],
+  layout: { columns: number; width: number; gap: number },
+) {
   const attribute = (value: string) => value.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
   const tags = figures
     .map((figure, i) => {
-      const attributes = Object.entries({ id: `f${i + 1}`, ...figure }).map(([key, value]) => `${key}="${attribute(value)}"`);
+      const attributes = Object.entries({ id: `f${i + 1}`, ...figure }).map(
+        ([key, value]) => `${key}="${attribute(value)}"`,
+      );
       return `<shading-viewports ${attributes.join(' ')}></shading-viewports>`;
     })
     .join('\n    ');
@@ -84,10 +103,19 @@ async function expectEveryViewportShaded(page: Page, count: number): Promise<Pix
 async function expectAtMostTwoContexts(page: Page) {
   const summary = await webglSummary(page);
   console.log(`${summary.created} WebGL contexts created, at most ${summary.maxLive} alive at once`);
-  expect.soft(summary.created, 'WebGL contexts created on the page (one shared renderer per antialias setting)').toBeLessThanOrEqual(2);
+  expect
+    .soft(summary.created, 'WebGL contexts created on the page (one shared renderer per antialias setting)')
+    .toBeLessThanOrEqual(2);
   const livePerSetting: Record<string, number> = {};
-  for (const context of summary.contexts) if (!context.lost) livePerSetting[`antialias ${context.antialias}`] = (livePerSetting[`antialias ${context.antialias}`] ?? 0) + 1;
-  expect.soft(Math.max(0, ...Object.values(livePerSetting)), `live contexts of one antialias setting (${JSON.stringify(livePerSetting)})`).toBeLessThanOrEqual(1);
+  for (const context of summary.contexts)
+    if (!context.lost)
+      livePerSetting[`antialias ${context.antialias}`] = (livePerSetting[`antialias ${context.antialias}`] ?? 0) + 1;
+  expect
+    .soft(
+      Math.max(0, ...Object.values(livePerSetting)),
+      `live contexts of one antialias setting (${JSON.stringify(livePerSetting)})`,
+    )
+    .toBeLessThanOrEqual(1);
 }
 
 /** Bytes of one upload of a built-in mesh: positions and normals (float32) and the index, as built from its name. */
@@ -95,7 +123,14 @@ async function meshBytes(name: string): Promise<number> {
   // The teapot is the course file; Node reads it here (createPrimitive's JSON import is for bundlers).
   const geometry =
     name === 'teapot'
-      ? parseCourseMesh(JSON.parse(readFileSync(new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url), 'utf8')))
+      ? parseCourseMesh(
+          JSON.parse(
+            readFileSync(
+              new URL('../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url),
+              'utf8',
+            ),
+          ),
+        )
       : await createPrimitive(name);
   const position = geometry.getAttribute('position');
   const normal = geometry.getAttribute('normal');
@@ -128,7 +163,9 @@ const WALL_LAYOUT = { columns: 2, width: 950, gap: 6 };
 test.describe('one shared renderer for every viewport of the page', () => {
   test.setTimeout(180_000);
 
-  test('gallery: one figure per material preset, all on one screen, each shaded in its own material, with at most 2 contexts', async ({ page }) => {
+  test('gallery: one figure per material preset, all on one screen, each shaded in its own material, with at most 2 contexts', async ({
+    page,
+  }) => {
     const messages: string[] = [];
     page.on('console', (message) => messages.push(message.text()));
     await recordWebGl(page);
@@ -136,7 +173,13 @@ test.describe('one shared renderer for every viewport of the page', () => {
     const random = seededRandom(18);
     const light = randomLight(random);
     // The same mesh and light everywhere, so that only the material differs between figures.
-    const figures = MATERIAL_PRESET_NAMES.map((material) => ({ mesh: 'sphere', models: 'phong', material, light, controls: 'false' }));
+    const figures = MATERIAL_PRESET_NAMES.map((material) => ({
+      mesh: 'sphere',
+      models: 'phong',
+      material,
+      light,
+      controls: 'false',
+    }));
     await openFigurePage(page, 'gallery', figures, { columns: 6, width: 200, gap: 8 });
     // All on one screen: no figure may be off screen and wait to be scrolled to.
     for (let i = 0; i < figures.length; i++) await expect(page.locator(`#f${i + 1}`)).toBeInViewport({ ratio: 1 });
@@ -149,12 +192,17 @@ test.describe('one shared renderer for every viewport of the page', () => {
     // Each shows its own material: every two presets differ in many pixels.
     for (let a = 0; a < pictures.length; a++) {
       for (let b = a + 1; b < pictures.length; b++) {
-        expect(countDifferent(pictures[a]!, pictures[b]!, 2), `${MATERIAL_PRESET_NAMES[a]} and ${MATERIAL_PRESET_NAMES[b]} look the same`).toBeGreaterThan(500);
+        expect(
+          countDifferent(pictures[a]!, pictures[b]!, 2),
+          `${MATERIAL_PRESET_NAMES[a]} and ${MATERIAL_PRESET_NAMES[b]} look the same`,
+        ).toBeGreaterThan(500);
       }
     }
   });
 
-  test('wall: 8 three-view figures on one 1920 × 1340 screen, all 24 viewports shaded with at most 2 contexts', async ({ page }) => {
+  test('wall: 8 three-view figures on one 1920 × 1340 screen, all 24 viewports shaded with at most 2 contexts', async ({
+    page,
+  }) => {
     await recordWebGl(page);
     await page.setViewportSize({ width: 1920, height: 1340 });
     const figures = wallFigures();
@@ -162,7 +210,9 @@ test.describe('one shared renderer for every viewport of the page', () => {
     for (let i = 0; i < figures.length; i++) await expect(page.locator(`#f${i + 1}`)).toBeInViewport({ ratio: 1 });
     const readyAt = await page
       .waitForFunction(
-        (count) => document.querySelectorAll('[data-shading-viewports][data-ready="true"]').length === count && performance.now(),
+        (count) =>
+          document.querySelectorAll('[data-shading-viewports][data-ready="true"]').length === count &&
+          performance.now(),
         figures.length,
         { timeout: 45_000, polling: 50 },
       )
@@ -233,13 +283,19 @@ test.describe('one shared renderer for every viewport of the page', () => {
     // Soft: the bytes are judged against all 8 figures' meshes even when some figures never got drawn.
     await expectAllReady(page, figures.length, 45_000, true);
     const summary = await webglSummary(page);
-    console.log(`wall: ${summary.bufferBytes} bytes in ${summary.buffers} live buffers; one copy of each figure's mesh is ${onceEach} bytes`);
-    expect(summary.bufferBytes, 'live buffer bytes against one copy of the mesh per figure').toBeLessThanOrEqual(1.5 * onceEach);
+    console.log(
+      `wall: ${summary.bufferBytes} bytes in ${summary.buffers} live buffers; one copy of each figure's mesh is ${onceEach} bytes`,
+    );
+    expect(summary.bufferBytes, 'live buffer bytes against one copy of the mesh per figure').toBeLessThanOrEqual(
+      1.5 * onceEach,
+    );
     // And the meshes are there at all (a renderer that uploaded nothing would pass the bound above).
     expect(summary.bufferBytes).toBeGreaterThanOrEqual(0.5 * onceEach);
   });
 
-  test('the shared context lost and restored by the browser: every figure is shaded and ready again within a second', async ({ page }) => {
+  test('the shared context lost and restored by the browser: every figure is shaded and ready again within a second', async ({
+    page,
+  }) => {
     await recordWebGl(page);
     await page.setViewportSize({ width: 1280, height: 900 });
     const random = seededRandom(6);
@@ -255,7 +311,9 @@ test.describe('one shared renderer for every viewport of the page', () => {
     await openFigurePage(page, 'lost', figures, { columns: 2, width: 620, gap: 8 });
     await expectAllReady(page, figures.length);
     const before = await webglSummary(page);
-    expect.soft(before.created, 'contexts before the loss: the shared renderers, one per antialias setting').toBeLessThanOrEqual(2);
+    expect
+      .soft(before.created, 'contexts before the loss: the shared renderers, one per antialias setting')
+      .toBeLessThanOrEqual(2);
 
     const lost = await loseAndRestoreContexts(page, 100);
     expect(lost).toBeGreaterThan(0);
@@ -266,7 +324,9 @@ test.describe('one shared renderer for every viewport of the page', () => {
       const record = (window as unknown as { __webgl: { lostByTest: WebGLRenderingContext[] } }).__webgl;
       const state = () => {
         const stillLost = record.lostByTest.filter((gl) => gl.isContextLost()).length;
-        const notReady = [...document.querySelectorAll('[data-shading-viewports]')].filter((root) => root.getAttribute('data-ready') !== 'true').length;
+        const notReady = [...document.querySelectorAll('[data-shading-viewports]')].filter(
+          (root) => root.getAttribute('data-ready') !== 'true',
+        ).length;
         let unshaded = 0;
         if (stillLost === 0 && notReady === 0) {
           for (const canvas of document.querySelectorAll('[data-shading] canvas')) {
@@ -275,7 +335,8 @@ test.describe('one shared renderer for every viewport of the page', () => {
             const result = request.result;
             const colours = new Set<number>();
             if (result && typeof result !== 'string') {
-              for (let i = 0; i < result.data.length; i += 4) colours.add((result.data[i]! << 16) | (result.data[i + 1]! << 8) | result.data[i + 2]!);
+              for (let i = 0; i < result.data.length; i += 4)
+                colours.add((result.data[i]! << 16) | (result.data[i + 1]! << 8) | result.data[i + 2]!);
             }
             if (colours.size <= 50) unshaded++;
           }
@@ -293,23 +354,41 @@ test.describe('one shared renderer for every viewport of the page', () => {
       }
     }, CAPTURE_EVENT);
     console.log(`after restoreContext: ${JSON.stringify(recovery)}`);
-    expect({ ...recovery, ms: undefined }, 'every figure ready and shaded again after the restore').toEqual({ stillLost: 0, notReady: 0, unshaded: 0, ms: undefined });
-    expect(recovery.ms, 'milliseconds from restoreContext until every figure is ready and shaded again').toBeLessThanOrEqual(1000);
+    expect({ ...recovery, ms: undefined }, 'every figure ready and shaded again after the restore').toEqual({
+      stillLost: 0,
+      notReady: 0,
+      unshaded: 0,
+      ms: undefined,
+    });
+    expect(
+      recovery.ms,
+      'milliseconds from restoreContext until every figure is ready and shaded again',
+    ).toBeLessThanOrEqual(1000);
     for (let i = 0; i < figures.length; i++) {
-      for (const model of ['flat', 'gouraud', 'phong']) await expect(page.locator(`#f${i + 1} [data-shading="${model}"] canvas`)).toHaveCount(1);
+      for (const model of ['flat', 'gouraud', 'phong'])
+        await expect(page.locator(`#f${i + 1} [data-shading="${model}"] canvas`)).toHaveCount(1);
     }
     // The restored renderer draws new props too: a new light on every figure changes every picture.
-    const phongBefore = await Promise.all(figures.map((_, i) => pixelsOf(page.locator(`#f${i + 1} [data-shading="phong"] canvas`))));
-    await page.evaluate(() => document.querySelectorAll('shading-viewports').forEach((element) => element.setAttribute('light', '-4,-3,2')));
+    const phongBefore = await Promise.all(
+      figures.map((_, i) => pixelsOf(page.locator(`#f${i + 1} [data-shading="phong"] canvas`))),
+    );
+    await page.evaluate(() =>
+      document.querySelectorAll('shading-viewports').forEach((element) => element.setAttribute('light', '-4,-3,2')),
+    );
     await expectAllReady(page, figures.length);
     for (let i = 0; i < figures.length; i++) {
       const after = await pixelsOf(page.locator(`#f${i + 1} [data-shading="phong"] canvas`));
       expectShaded(after, `f${i + 1} phong after the restore`);
-      expect(countDifferent(phongBefore[i]!, after, 2), `f${i + 1} phong follows the new light after the restore`).toBeGreaterThan(500);
+      expect(
+        countDifferent(phongBefore[i]!, after, 2),
+        `f${i + 1} phong follows the new light after the restore`,
+      ).toBeGreaterThan(500);
     }
   });
 
-  test('one mesh source, two instances: the mesh is uploaded once, and nothing is left after both unmount', async ({ page }) => {
+  test('one mesh source, two instances: the mesh is uploaded once, and nothing is left after both unmount', async ({
+    page,
+  }) => {
     await recordWebGl(page);
     await openHarness(page);
     const once = await meshBytes('teapot');
@@ -320,8 +399,12 @@ test.describe('one shared renderer for every viewport of the page', () => {
     await waitReady(page, 'a');
     await waitReady(page, 'b');
     const shown = await webglSummary(page);
-    console.log(`two teapots: ${shown.bufferBytes} bytes in ${shown.buffers} live buffers, ${shown.programs} programs; one copy is ${once} bytes`);
-    expect.soft(shown.bufferBytes, 'live buffer bytes against one copy of the teapot for both instances').toBeLessThanOrEqual(1.5 * once);
+    console.log(
+      `two teapots: ${shown.bufferBytes} bytes in ${shown.buffers} live buffers, ${shown.programs} programs; one copy is ${once} bytes`,
+    );
+    expect
+      .soft(shown.bufferBytes, 'live buffer bytes against one copy of the teapot for both instances')
+      .toBeLessThanOrEqual(1.5 * once);
     expect.soft(shown.bufferBytes).toBeGreaterThanOrEqual(0.5 * once);
     await expectAtMostTwoContexts(page);
 
@@ -329,10 +412,13 @@ test.describe('one shared renderer for every viewport of the page', () => {
     await expect(page.locator('[data-shading-viewports]')).toHaveCount(0);
     // The shared renderer may keep its context a little while, but nothing drawn with it.
     await expect
-      .poll(async () => {
-        const { buffers, programs } = await webglSummary(page);
-        return { buffers, programs };
-      }, { message: 'live buffers and programs after both instances unmounted', timeout: 3000 })
+      .poll(
+        async () => {
+          const { buffers, programs } = await webglSummary(page);
+          return { buffers, programs };
+        },
+        { message: 'live buffers and programs after both instances unmounted', timeout: 3000 },
+      )
       .toEqual({ buffers: 0, programs: 0 });
   });
 });
@@ -371,12 +457,18 @@ test('a change redraws only the viewports of its own instance, and an idle page 
   await waitReady(page, 'b');
   await page.waitForTimeout(500);
   // b's three viewports draw their mesh once each; a draws nothing (the captures below draw, so count first).
-  expect(await draws() - start, 'draw calls after changing the light of b only').toBe(3);
-  expect(countDifferent(before, await pixelsOf(canvasOf(page, 'b', 'phong')), 2), 'b follows its new light').toBeGreaterThan(500);
+  expect((await draws()) - start, 'draw calls after changing the light of b only').toBe(3);
+  expect(
+    countDifferent(before, await pixelsOf(canvasOf(page, 'b', 'phong')), 2),
+    'b follows its new light',
+  ).toBeGreaterThan(500);
   expect(countDifferent(aBefore, await pixelsOf(canvasOf(page, 'a', 'phong')), 0), 'a keeps its picture').toBe(0);
 });
 
-test('a renderer chunk that cannot be fetched is said in every viewport, not left blank', async ({ page, allowConsoleErrors }) => {
+test('a renderer chunk that cannot be fetched is said in every viewport, not left blank', async ({
+  page,
+  allowConsoleErrors,
+}) => {
   allowConsoleErrors(/could not load its renderer|Failed to load resource/);
   const messages: string[] = [];
   page.on('console', (m) => messages.push(m.text()));

@@ -9,7 +9,19 @@ import { renderReferenceFrame } from 'shading-viewports/reference';
 import { compareWithReference, readViewportPixels } from 'shading-viewports/testing';
 import { TEST_GEOMETRIES } from './harness/src/testGeometries';
 import { SUBMISSIONS_DIR, submissionShaders } from './submissionFixtures';
-import { canvasOf, distinctColours, expect, expectShaded, harnessEvents, instanceRoot, openHarness, pixelsOf, renderInstances, test, waitReady } from './support';
+import {
+  canvasOf,
+  distinctColours,
+  expect,
+  expectShaded,
+  harnessEvents,
+  instanceRoot,
+  openHarness,
+  pixelsOf,
+  renderInstances,
+  test,
+  waitReady,
+} from './support';
 import type { Page } from '@playwright/test';
 
 const MODELS = ['flat', 'gouraud', 'phong'] as const;
@@ -20,7 +32,13 @@ const LIGHT = { position: [-3, 2, 4] as [number, number, number], color: '#ffe0c
 
 async function show(page: Page, shaders: Record<string, unknown>, props: Record<string, unknown> = {}) {
   await renderInstances(page, [
-    { id: 'a', geometry: 'bare-sphere', width: INSTANCE_WIDTH, height: CELL.height, props: { antialias: false, controls: false, light: LIGHT, material: 'jade', shaders, ...props } },
+    {
+      id: 'a',
+      geometry: 'bare-sphere',
+      width: INSTANCE_WIDTH,
+      height: CELL.height,
+      props: { antialias: false, controls: false, light: LIGHT, material: 'jade', shaders, ...props },
+    },
   ]);
   await waitReady(page, 'a');
 }
@@ -30,52 +48,97 @@ async function compareAll(page: Page, label: string, scene: { light?: unknown; m
   const results: Record<string, ReturnType<typeof compareWithReference>> = {};
   for (const model of MODELS) {
     const pixels = await readViewportPixels(page, model, '#a');
-    expect([pixels.width, pixels.height], 'the canvas has floor(CSS size) pixels').toEqual([Math.floor(CELL.width), Math.floor(CELL.height)]);
-    const frame = renderReferenceFrame({ geometry: TEST_GEOMETRIES['bare-sphere'](), model, width: pixels.width, height: pixels.height, light: LIGHT, material: 'jade', ...scene } as Parameters<typeof renderReferenceFrame>[0]);
+    expect([pixels.width, pixels.height], 'the canvas has floor(CSS size) pixels').toEqual([
+      Math.floor(CELL.width),
+      Math.floor(CELL.height),
+    ]);
+    const frame = renderReferenceFrame({
+      geometry: TEST_GEOMETRIES['bare-sphere'](),
+      model,
+      width: pixels.width,
+      height: pixels.height,
+      light: LIGHT,
+      material: 'jade',
+      ...scene,
+    } as Parameters<typeof renderReferenceFrame>[0]);
     results[model] = compareWithReference(pixels, frame, { sameTriangle: model === 'flat' });
     const r = results[model]!;
-    console.log(`${label.padEnd(34)} ${model.padEnd(8)} mean ${r.meanError.toFixed(3)}  off ${(100 * r.offFraction).toFixed(2)} %  of ${r.compared}`);
+    console.log(
+      `${label.padEnd(34)} ${model.padEnd(8)} mean ${r.meanError.toFixed(3)}  off ${(100 * r.offFraction).toFixed(2)} %  of ${r.compared}`,
+    );
   }
   return results;
 }
 
 test.describe('complete student programs', () => {
   for (const name of ['own-es300', 'own-es100']) {
-    test(`${name}: draws what the reference draws in every model, at a fractional non-square size, on a mesh without normals`, async ({ page }) => {
+    test(`${name}: draws what the reference draws in every model, at a fractional non-square size, on a mesh without normals`, async ({
+      page,
+    }) => {
       await openHarness(page);
       await show(page, submissionShaders(name));
       for (const model of MODELS) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);
       const results = await compareAll(page, name);
-      for (const model of MODELS) expect(results[model]!.passed, `${name} ${model}: ${results[model]!.failures.join('; ')}`).toBe(true);
+      for (const model of MODELS)
+        expect(results[model]!.passed, `${name} ${model}: ${results[model]!.failures.join('; ')}`).toBe(true);
       expect((await harnessEvents(page)).filter((e) => e.type === 'error')).toEqual([]);
     });
   }
 
   test('the same ES 3.00 program with the specular sign flipped fails against the reference', async ({ page }) => {
     await openHarness(page);
-    await show(page, submissionShaders('own-es300-flipped-specular'), { light: { position: [0.5, 1, 6] }, material: 'chrome' });
-    const results = await compareAll(page, 'flipped specular', { light: { position: [0.5, 1, 6] }, material: 'chrome' });
+    await show(page, submissionShaders('own-es300-flipped-specular'), {
+      light: { position: [0.5, 1, 6] },
+      material: 'chrome',
+    });
+    const results = await compareAll(page, 'flipped specular', {
+      light: { position: [0.5, 1, 6] },
+      material: 'chrome',
+    });
     expect(results.phong!.passed).toBe(false);
     expect(results.gouraud!.passed).toBe(false);
   });
 
-  test('the panel moves a bound uniform: after light x and shininess change there, the program still matches the reference', async ({ page }) => {
+  test('the panel moves a bound uniform: after light x and shininess change there, the program still matches the reference', async ({
+    page,
+  }) => {
     await openHarness(page);
     await renderInstances(page, [
-      { id: 'a', geometry: 'bare-sphere', width: INSTANCE_WIDTH + 280, height: 400, props: { antialias: false, light: LIGHT, material: 'jade', shaders: submissionShaders('own-es300') } },
+      {
+        id: 'a',
+        geometry: 'bare-sphere',
+        width: INSTANCE_WIDTH + 280,
+        height: 400,
+        props: { antialias: false, light: LIGHT, material: 'jade', shaders: submissionShaders('own-es300') },
+      },
     ]);
     await waitReady(page, 'a');
     const before = await readViewportPixels(page, 'phong', '#a');
     const panel = page.locator('#a [data-shading-panel]');
-    for (const [label, value] of [['light x', '2'], ['shininess', '90']] as const) {
+    for (const [label, value] of [
+      ['light x', '2'],
+      ['shininess', '90'],
+    ] as const) {
       const input = panel.getByLabel(label, { exact: true });
       await input.fill(value);
       await input.press('Enter');
     }
     await waitReady(page, 'a');
     const after = await readViewportPixels(page, 'phong', '#a');
-    const jade = { ambient: [0.135, 0.2225, 0.1575] as const, diffuse: [0.54, 0.89, 0.63] as const, specular: [0.316228, 0.316228, 0.316228] as const, shininess: 90 };
-    const frame = renderReferenceFrame({ geometry: TEST_GEOMETRIES['bare-sphere'](), model: 'phong', width: after.width, height: after.height, light: { ...LIGHT, position: [2, 2, 4] }, material: jade });
+    const jade = {
+      ambient: [0.135, 0.2225, 0.1575] as const,
+      diffuse: [0.54, 0.89, 0.63] as const,
+      specular: [0.316228, 0.316228, 0.316228] as const,
+      shininess: 90,
+    };
+    const frame = renderReferenceFrame({
+      geometry: TEST_GEOMETRIES['bare-sphere'](),
+      model: 'phong',
+      width: after.width,
+      height: after.height,
+      light: { ...LIGHT, position: [2, 2, 4] },
+      material: jade,
+    });
     const result = compareWithReference(after, frame);
     expect(result.passed, result.failures.join('; ')).toBe(true);
     expect(compareWithReference(before, frame).passed, 'the picture before the change is not the new one').toBe(false);
@@ -83,7 +146,9 @@ test.describe('complete student programs', () => {
 });
 
 test.describe('the code that prepares student programs', () => {
-  test('is fetched only for the shaders prop; until it has run the instance is not ready, and then it draws the program', async ({ page }) => {
+  test('is fetched only for the shaders prop; until it has run the instance is not ready, and then it draws the program', async ({
+    page,
+  }) => {
     const fetched: string[] = [];
     let release = () => {};
     const held = new Promise<void>((resolve) => (release = resolve));
@@ -93,13 +158,29 @@ test.describe('the code that prepares student programs', () => {
       await route.continue();
     });
     await openHarness(page);
-    await renderInstances(page, [{ id: 'b', geometry: 'bare-sphere', width: INSTANCE_WIDTH, height: CELL.height, props: { antialias: false, controls: false } }]);
+    await renderInstances(page, [
+      {
+        id: 'b',
+        geometry: 'bare-sphere',
+        width: INSTANCE_WIDTH,
+        height: CELL.height,
+        props: { antialias: false, controls: false },
+      },
+    ]);
     await waitReady(page, 'b');
     expect(fetched, 'an instance without the shaders prop does not fetch it').toEqual([]);
 
     const scene = { light: { position: [0.5, 1, 6] }, material: 'chrome' };
     const shaders = submissionShaders('own-es300-flipped-specular');
-    await renderInstances(page, [{ id: 'a', geometry: 'bare-sphere', width: INSTANCE_WIDTH, height: CELL.height, props: { antialias: false, controls: false, ...scene, shaders } }]);
+    await renderInstances(page, [
+      {
+        id: 'a',
+        geometry: 'bare-sphere',
+        width: INSTANCE_WIDTH,
+        height: CELL.height,
+        props: { antialias: false, controls: false, ...scene, shaders },
+      },
+    ]);
     await expect.poll(() => fetched.length, 'the shaders prop fetches it').toBe(1);
     // The mesh is drawn (with our shaders) while the code is held back; that picture must not count as ready.
     await expect.poll(async () => distinctColours(await pixelsOf(canvasOf(page, 'a', 'phong')))).toBeGreaterThan(8);
@@ -114,7 +195,10 @@ test.describe('the code that prepares student programs', () => {
 });
 
 test.describe('errors of student programs', () => {
-  test("an ES 1.00 flat shader's dFdx fails to compile: the driver's log on the user's own lines, in its own viewport", async ({ page, allowConsoleErrors }) => {
+  test("an ES 1.00 flat shader's dFdx fails to compile: the driver's log on the user's own lines, in its own viewport", async ({
+    page,
+    allowConsoleErrors,
+  }) => {
     allowConsoleErrors(/WebGL|shader|program/i);
     await openHarness(page);
     await show(page, submissionShaders('ntu-icg-s3131212'));
@@ -132,7 +216,9 @@ test.describe('errors of student programs', () => {
     for (const model of ['gouraud', 'phong']) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);
   });
 
-  test('an unbound uniform and a uniform bound to the wrong type are a SHADER_BINDING error naming both, in that viewport only', async ({ page }) => {
+  test('an unbound uniform and a uniform bound to the wrong type are a SHADER_BINDING error naming both, in that viewport only', async ({
+    page,
+  }) => {
     await openHarness(page);
     const shaders = submissionShaders('own-es300');
     const phong = shaders.phong!;
@@ -143,7 +229,9 @@ test.describe('errors of student programs', () => {
     await expect(box).toHaveAttribute('data-shading-error', 'binding');
     await expect(box).toContainText("Phong shading: the program's attributes and uniforms do not match its bindings.");
     await expect(box).toContainText('uniform vec3 uKs is not bound: add bindings.uniforms.uKs =');
-    await expect(box).toContainText("uniform float uShininess is bound to 'ambient', which is written as vec3 or vec4, not as float");
+    await expect(box).toContainText(
+      "uniform float uShininess is bound to 'ambient', which is written as vec3 or vec4, not as float",
+    );
     const events = (await harnessEvents(page)).filter((e) => e.type === 'error');
     expect(events.map((e) => e.code)).toEqual(['SHADER_BINDING']);
     for (const model of ['flat', 'gouraud']) expectShaded(await pixelsOf(canvasOf(page, 'a', model)), model);

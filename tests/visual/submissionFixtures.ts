@@ -10,10 +10,16 @@ type Bindings = { attributes?: Record<string, unknown>; uniforms?: Record<string
 
 /** A fixture submission's programs, per model, with their bindings. */
 export function submissionShaders(name: string, models: readonly string[] = ['flat', 'gouraud', 'phong']) {
-  const config = JSON.parse(readFileSync(join(SUBMISSIONS_DIR, 'grading.config.json'), 'utf8')) as { bindings: Bindings; models: Record<string, { vertex: string; fragment: string }> };
+  const config = JSON.parse(readFileSync(join(SUBMISSIONS_DIR, 'grading.config.json'), 'utf8')) as {
+    bindings: Bindings;
+    models: Record<string, { vertex: string; fragment: string }>;
+  };
   const ownFile = join(SUBMISSIONS_DIR, name, 'bindings.json');
   const own: Bindings = existsSync(ownFile) ? (JSON.parse(readFileSync(ownFile, 'utf8')) as Bindings) : {};
-  const bindings = { attributes: { ...config.bindings.attributes, ...own.attributes }, uniforms: { ...config.bindings.uniforms, ...own.uniforms } };
+  const bindings = {
+    attributes: { ...config.bindings.attributes, ...own.attributes },
+    uniforms: { ...config.bindings.uniforms, ...own.uniforms },
+  };
   const shaders: Record<string, { vertexShader: string; fragmentShader: string; bindings: Bindings }> = {};
   for (const model of models) {
     const files = config.models[model]!;

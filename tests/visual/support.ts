@@ -18,7 +18,8 @@ export const test = base.extend<{ allowConsoleErrors: (pattern: RegExp) => void 
       const allowed: RegExp[] = [];
       const problems: string[] = [];
       page.on('console', (message) => {
-        if (message.type() === 'error' && !allowed.some((p) => p.test(message.text()))) problems.push(`console.error: ${message.text()}`);
+        if (message.type() === 'error' && !allowed.some((p) => p.test(message.text())))
+          problems.push(`console.error: ${message.text()}`);
       });
       page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
       await use((pattern) => allowed.push(pattern));
@@ -90,11 +91,17 @@ export async function openHarness(page: Page) {
 }
 
 /** Renders instances synchronously (one React commit) and returns each root's `data-ready` right after it. */
-export async function renderInstances(page: Page, instances: HarnessInstance[]): Promise<Record<string, string | null>> {
+export async function renderInstances(
+  page: Page,
+  instances: HarnessInstance[],
+): Promise<Record<string, string | null>> {
   return page.evaluate((list) => {
     window.harness.render(list);
     return Object.fromEntries(
-      list.map((instance) => [instance.id, document.querySelector(`#${instance.id} [data-shading-viewports]`)?.getAttribute('data-ready') ?? null]),
+      list.map((instance) => [
+        instance.id,
+        document.querySelector(`#${instance.id} [data-shading-viewports]`)?.getAttribute('data-ready') ?? null,
+      ]),
     );
   }, instances);
 }
@@ -138,7 +145,12 @@ export function shownPictures(locator: Locator): Promise<ShownPicture[]> {
       const context = copy.getContext('2d')!;
       context.drawImage(canvas, 0, 0);
       const data = Array.from(context.getImageData(0, 0, canvas.width, canvas.height).data);
-      return { width: canvas.width, height: canvas.height, data, context: canvas.getContext('2d') ? ('2d' as const) : ('bitmaprenderer' as const) };
+      return {
+        width: canvas.width,
+        height: canvas.height,
+        data,
+        context: canvas.getContext('2d') ? ('2d' as const) : ('bitmaprenderer' as const),
+      };
     }),
   );
 }

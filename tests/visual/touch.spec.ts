@@ -11,16 +11,19 @@ const { defaultBrowserType: _browser, ...iPhone } = devices['iPhone 13'];
 
 /** One finger (or several) down, moved in `steps` straight steps to their ends, and lifted. */
 async function touchGesture(cdp: CDPSession, from: Array<[number, number]>, to: Array<[number, number]>, steps = 10) {
-  const at = (t: number) => from.map(([x, y], i) => ({ x: x + (to[i]![0] - x) * t, y: y + (to[i]![1] - y) * t, id: i }));
+  const at = (t: number) =>
+    from.map(([x, y], i) => ({ x: x + (to[i]![0] - x) * t, y: y + (to[i]![1] - y) * t, id: i }));
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
-  for (let step = 1; step <= steps; step++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(step / steps) });
+  for (let step = 1; step <= steps; step++)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(step / steps) });
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
 
 /** Pixels that are not the background (#262626): how much of the canvas the model covers. */
 function coverage(image: Pixels): number {
   let count = 0;
-  for (let i = 0; i < image.data.length; i += 4) if (Math.abs((image.data[i] as number) - 38) + Math.abs((image.data[i + 2] as number) - 38) > 12) count++;
+  for (let i = 0; i < image.data.length; i += 4)
+    if (Math.abs((image.data[i] as number) - 38) + Math.abs((image.data[i + 2] as number) - 38) > 12) count++;
   return count;
 }
 
@@ -33,7 +36,13 @@ async function openPhonePage(page: Page) {
 
 /** The figure's attributes as its embed code writes them now: `rotation` and `zoom` appear once a gesture changed them. */
 const stateOf = (page: Page) =>
-  page.locator('#figure').evaluate((figure) => Object.fromEntries((figure as unknown as { embedCode(): { attributes: [string, string][] } }).embedCode().attributes));
+  page
+    .locator('#figure')
+    .evaluate((figure) =>
+      Object.fromEntries(
+        (figure as unknown as { embedCode(): { attributes: [string, string][] } }).embedCode().attributes,
+      ),
+    );
 
 const centreOf = async (page: Page, model: string): Promise<[number, number]> => {
   const box = (await page.locator(`#figure [data-shading="${model}"] canvas`).boundingBox())!;
@@ -43,12 +52,20 @@ const centreOf = async (page: Page, model: string): Promise<[number, number]> =>
 test.describe('on a 390 px touch phone', () => {
   test.use({ ...iPhone, viewport: { width: 390, height: 844 } });
 
-  test('the figure fits: each viewport at least 160 px wide, nothing sideways, canvases at 2 device pixels per px', async ({ page }) => {
+  test('the figure fits: each viewport at least 160 px wide, nothing sideways, canvases at 2 device pixels per px', async ({
+    page,
+  }) => {
     await openPhonePage(page);
     expect(await page.evaluate(() => devicePixelRatio)).toBe(3);
-    const sizes = await page.locator('#figure canvas').evaluateAll((canvases) =>
-      canvases.map((c) => ({ css: c.getBoundingClientRect().width, width: (c as HTMLCanvasElement).width, right: c.getBoundingClientRect().right })),
-    );
+    const sizes = await page
+      .locator('#figure canvas')
+      .evaluateAll((canvases) =>
+        canvases.map((c) => ({
+          css: c.getBoundingClientRect().width,
+          width: (c as HTMLCanvasElement).width,
+          right: c.getBoundingClientRect().right,
+        })),
+      );
     expect(sizes).toHaveLength(3);
     for (const size of sizes) {
       expect(size.css).toBeGreaterThanOrEqual(160);
@@ -56,12 +73,16 @@ test.describe('on a 390 px touch phone', () => {
       expect(size.width).toBe(Math.round(size.css * 2));
     }
     expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
-    for (const model of ['flat', 'gouraud', 'phong']) expectShaded(await pixelsOf(page.locator(`#figure [data-shading="${model}"] canvas`)), model);
+    for (const model of ['flat', 'gouraud', 'phong'])
+      expectShaded(await pixelsOf(page.locator(`#figure [data-shading="${model}"] canvas`)), model);
   });
 
   test('pixel-ratio sets the cap: 3 draws at the phone’s 3, 1 at one pixel per px', async ({ page }) => {
     await openPhonePage(page);
-    const ratio = () => page.locator('#figure [data-shading="phong"] canvas').evaluate((c) => (c as HTMLCanvasElement).width / c.getBoundingClientRect().width);
+    const ratio = () =>
+      page
+        .locator('#figure [data-shading="phong"] canvas')
+        .evaluate((c) => (c as HTMLCanvasElement).width / c.getBoundingClientRect().width);
     await page.locator('#figure').evaluate((figure) => figure.setAttribute('pixel-ratio', '3'));
     await expect.poll(ratio).toBeCloseTo(3, 2);
     await page.locator('#figure').evaluate((figure) => figure.setAttribute('pixel-ratio', '1'));
@@ -113,7 +134,17 @@ test.describe('on a 390 px touch phone', () => {
     const before = coverage(await pixelsOf(phong));
     const scroll = await page.evaluate(() => scrollY);
     const [x, y] = await centreOf(page, 'phong');
-    await touchGesture(cdp, [[x - 20, y - 20], [x + 20, y + 20]], [[x - 70, y - 70], [x + 70, y + 70]]);
+    await touchGesture(
+      cdp,
+      [
+        [x - 20, y - 20],
+        [x + 20, y + 20],
+      ],
+      [
+        [x - 70, y - 70],
+        [x + 70, y + 70],
+      ],
+    );
     await expect.poll(async () => coverage(await pixelsOf(phong))).toBeGreaterThan(before * 1.5);
     expect(await page.evaluate(() => visualViewport?.scale)).toBe(1);
     expect(await page.evaluate(() => scrollY)).toBe(scroll);

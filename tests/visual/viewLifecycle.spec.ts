@@ -15,7 +15,8 @@ async function keepContexts(page: Page) {
       const original = proto.getContext as (this: EventTarget, ...args: unknown[]) => RenderingContext | null;
       (proto as unknown as { getContext: unknown }).getContext = function (this: EventTarget, ...args: unknown[]) {
         const context = original.apply(this, args);
-        if (args[0] === 'webgl2' && context && !contexts.includes(context as WebGL2RenderingContext)) contexts.push(context as WebGL2RenderingContext);
+        if (args[0] === 'webgl2' && context && !contexts.includes(context as WebGL2RenderingContext))
+          contexts.push(context as WebGL2RenderingContext);
         return context;
       };
     }
@@ -25,7 +26,11 @@ async function keepContexts(page: Page) {
 
 /** The drawing-buffer size of the live shared contexts (the probe's released one left out). */
 const sharedSizes = (page: Page) =>
-  page.evaluate(() => (window as unknown as { kept: WebGL2RenderingContext[] }).kept.filter((gl) => !gl.isContextLost()).map((gl) => [gl.canvas.width, gl.canvas.height]));
+  page.evaluate(() =>
+    (window as unknown as { kept: WebGL2RenderingContext[] }).kept
+      .filter((gl) => !gl.isContextLost())
+      .map((gl) => [gl.canvas.width, gl.canvas.height]),
+  );
 
 test('a devicePixelRatio change alone redraws every canvas at the new ratio', async ({ page }) => {
   await openHarness(page);
@@ -36,11 +41,18 @@ test('a devicePixelRatio change alone redraws every canvas at the new ratio', as
   // metrics change, so the height moves by one pixel too; the figure's own size does not change, so no element is
   // resized and only the ratio's media query can tell).
   const session = await page.context().newCDPSession(page);
-  await session.send('Emulation.setDeviceMetricsOverride', { width: 1280, height: 801, deviceScaleFactor: 2, mobile: false });
+  await session.send('Emulation.setDeviceMetricsOverride', {
+    width: 1280,
+    height: 801,
+    deviceScaleFactor: 2,
+    mobile: false,
+  });
   await expect.poll(() => page.evaluate(() => window.devicePixelRatio)).toBe(2);
   await expect.poll(async () => (await readViewportPixels(page, 'phong', '#a')).width).toBe(2 * before.width);
   await waitReady(page, 'a');
-  const widths = await page.locator('#a [data-shading] canvas').evaluateAll((canvases) => canvases.map((c) => (c as HTMLCanvasElement).width));
+  const widths = await page
+    .locator('#a [data-shading] canvas')
+    .evaluateAll((canvases) => canvases.map((c) => (c as HTMLCanvasElement).width));
   expect(widths).toEqual([2 * before.width, 2 * before.width, 2 * before.width]);
 });
 
@@ -49,7 +61,9 @@ test('the shared drawing buffer shrinks when the large figure leaves', async ({ 
   await openHarness(page);
   // The large figure draws alone first, so that the buffer is its size whether the buffer grows to the largest view
   // (frames copied) or is sized to each view as it draws (frames transferred).
-  await renderInstances(page, [{ id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } }]);
+  await renderInstances(page, [
+    { id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } },
+  ]);
   await waitReady(page, 'big');
   const big = await readViewportPixels(page, 'flat', '#big');
   expect(await sharedSizes(page)).toEqual([[big.width, big.height]]);
@@ -60,7 +74,9 @@ test('the shared drawing buffer shrinks when the large figure leaves', async ({ 
   await waitReady(page, 'small');
   const small = await readViewportPixels(page, 'flat', '#small');
   expect(big.width).toBeGreaterThan(small.width * 2);
-  await renderInstances(page, [{ id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } }]);
+  await renderInstances(page, [
+    { id: 'small', geometry: 'sphere', width: 500, props: { controls: false, antialias: false } },
+  ]);
   await waitReady(page, 'small');
   await expect.poll(async () => (await sharedSizes(page))[0]).toEqual([small.width, small.height]);
 });
@@ -72,16 +88,25 @@ test('views moved to the other context by an antialias toggle keep drawing every
   await waitReady(page, 'a');
   await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { ...props, antialias: false } }]);
   await waitReady(page, 'a');
-  const before = await Promise.all((['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')));
-  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props: { ...props, antialias: false, light: { position: [-4, 1, 3] } } }]);
+  const before = await Promise.all(
+    (['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')),
+  );
+  await renderInstances(page, [
+    { id: 'a', geometry: 'sphere', width: 964, props: { ...props, antialias: false, light: { position: [-4, 1, 3] } } },
+  ]);
   await waitReady(page, 'a');
-  const after = await Promise.all((['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')));
+  const after = await Promise.all(
+    (['flat', 'gouraud', 'phong'] as const).map((model) => readViewportPixels(page, model, '#a')),
+  );
   // The canvases themselves, not a fresh capture: each shows the new light.
   const shown = (await shownPictures(page.locator('#a [data-shading] canvas'))).map((picture) =>
     picture.data.reduce((sum, value, index) => (index % 4 === 0 ? sum + value : sum), 0),
   );
   for (const [i, model] of (['flat', 'gouraud', 'phong'] as const).entries()) {
-    expect(Buffer.compare(Buffer.from(after[i]!.data), Buffer.from(before[i]!.data)), `${model} drew the new light`).not.toBe(0);
+    expect(
+      Buffer.compare(Buffer.from(after[i]!.data), Buffer.from(before[i]!.data)),
+      `${model} drew the new light`,
+    ).not.toBe(0);
     const expected = after[i]!.data.reduce((sum, value, index) => (index % 4 === 0 ? sum + value : sum), 0);
     expect(shown[i], `${model}'s canvas shows what it draws`).toBe(expected);
   }

@@ -37,7 +37,8 @@ export async function recordWebGl(page: Page) {
     (window as unknown as { __webgl: typeof record }).__webgl = record;
     const liveCount = () => [...entries.entries()].filter(([gl, entry]) => !entry.lost && !gl.isContextLost()).length;
     const isWebGl = (context: unknown): context is Gl =>
-      context instanceof WebGLRenderingContext || (typeof WebGL2RenderingContext !== 'undefined' && context instanceof WebGL2RenderingContext);
+      context instanceof WebGLRenderingContext ||
+      (typeof WebGL2RenderingContext !== 'undefined' && context instanceof WebGL2RenderingContext);
 
     type GetContext = (this: EventTarget, kind: string, ...rest: unknown[]) => unknown;
     const wrapGetContext = (proto: { getContext: unknown }, canvas: 'html' | 'offscreen') => {
@@ -76,7 +77,10 @@ export async function recordWebGl(page: Page) {
       if (data instanceof ArrayBuffer) return data.byteLength;
       return 0;
     };
-    const protos = [WebGLRenderingContext.prototype, ...(typeof WebGL2RenderingContext !== 'undefined' ? [WebGL2RenderingContext.prototype] : [])];
+    const protos = [
+      WebGLRenderingContext.prototype,
+      ...(typeof WebGL2RenderingContext !== 'undefined' ? [WebGL2RenderingContext.prototype] : []),
+    ];
     for (const proto of protos) {
       const methods = proto as unknown as Record<string, (this: Gl, ...args: unknown[]) => unknown>;
       const wrap = (name: string, after: (gl: Gl, entry: Entry, args: unknown[], result: unknown) => void) => {
@@ -88,10 +92,13 @@ export async function recordWebGl(page: Page) {
           return result;
         };
       };
-      wrap('bindBuffer', (_gl, entry, [target, buffer]) => entry.bound.set(target as number, (buffer as WebGLBuffer | null) ?? null));
+      wrap('bindBuffer', (_gl, entry, [target, buffer]) =>
+        entry.bound.set(target as number, (buffer as WebGLBuffer | null) ?? null),
+      );
       wrap('bufferData', (_gl, entry, [target, data, , srcOffset, length]) => {
         const buffer = entry.bound.get(target as number);
-        if (buffer) entry.buffers.set(buffer, byteSize(data, srcOffset as number | undefined, length as number | undefined));
+        if (buffer)
+          entry.buffers.set(buffer, byteSize(data, srcOffset as number | undefined, length as number | undefined));
       });
       wrap('deleteBuffer', (_gl, entry, [buffer]) => {
         if (buffer) entry.buffers.delete(buffer as WebGLBuffer);
@@ -109,8 +116,16 @@ export async function recordWebGl(page: Page) {
 /** What the recorder has seen so far. */
 export async function webglSummary(page: Page): Promise<WebGlSummary> {
   return page.evaluate(() => {
-    type Entry = { kind: string; canvas: 'html' | 'offscreen'; lost: boolean; buffers: Map<WebGLBuffer, number>; programs: Set<WebGLProgram> };
-    const record = (window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, Entry>; created: number; maxLive: number } }).__webgl;
+    type Entry = {
+      kind: string;
+      canvas: 'html' | 'offscreen';
+      lost: boolean;
+      buffers: Map<WebGLBuffer, number>;
+      programs: Set<WebGLProgram>;
+    };
+    const record = (
+      window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, Entry>; created: number; maxLive: number } }
+    ).__webgl;
     const all = [...record.entries.entries()];
     const live = all.filter(([gl, entry]) => !entry.lost && !gl.isContextLost());
     return {
@@ -138,7 +153,11 @@ export async function webglSummary(page: Page): Promise<WebGlSummary> {
  */
 export async function loseAndRestoreContexts(page: Page, restoreAfterMs: number): Promise<number> {
   return page.evaluate(async (delay) => {
-    const record = (window as unknown as { __webgl: { entries: Map<WebGLRenderingContext, unknown>; lostByTest?: WebGLRenderingContext[] } }).__webgl;
+    const record = (
+      window as unknown as {
+        __webgl: { entries: Map<WebGLRenderingContext, unknown>; lostByTest?: WebGLRenderingContext[] };
+      }
+    ).__webgl;
     const extensions: WEBGL_lose_context[] = [];
     // The contexts lost here (not the page's own probe, lost by the package on purpose), for a check that they came back.
     record.lostByTest = [];

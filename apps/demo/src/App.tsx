@@ -29,7 +29,8 @@ const ACCEPT = '.json,.obj,.mtl,.stl,.ply,.gltf,.glb,.bin,.png,.jpg,.jpeg,.webp,
 /** The files of a drop, folders walked into (a dropped folder's files come as entries, not in `files`). */
 async function droppedFiles(transfer: DataTransfer): Promise<File[]> {
   const entries = Array.from(transfer.items, (item) => item.webkitGetAsEntry?.() ?? null);
-  if (entries.some((entry) => entry === null) || !entries.some((entry) => entry?.isDirectory)) return Array.from(transfer.files);
+  if (entries.some((entry) => entry === null) || !entries.some((entry) => entry?.isDirectory))
+    return Array.from(transfer.files);
   const files: File[] = [];
   const walk = async (entry: FileSystemEntry): Promise<void> => {
     if (entry.isFile) {
@@ -60,7 +61,10 @@ export function App() {
   const [files, setFiles] = useState<File[] | null>(null);
   const [dragging, setDragging] = useState(false);
   // One file is given as a File, several (a .gltf with its .bin and images) as the list.
-  const mesh = useMemo(() => (files ? (files.length === 1 ? files[0]! : files) : (MESHES[choice]?.make() ?? '/teapot.json')), [choice, files]);
+  const mesh = useMemo(
+    () => (files ? (files.length === 1 ? files[0]! : files) : (MESHES[choice]?.make() ?? '/teapot.json')),
+    [choice, files],
+  );
   const pick = (list: FileList | File[] | null | undefined) => {
     const picked = list ? Array.from(list) : [];
     if (picked.length > 0) setFiles(picked);
@@ -87,8 +91,8 @@ export function App() {
       <h1>Flat · Gouraud · Phong</h1>
       <p>
         One mesh, one point light, the Phong lighting model evaluated per face, per vertex and per fragment. Drag a
-        viewport to turn its model (arrow keys too); double-click to reset. The panel moves the light, zooms, changes the
-        material and draws the mesh as lines or points.
+        viewport to turn its model (arrow keys too); double-click to reset. The panel moves the light, zooms, changes
+        the material and draws the mesh as lines or points.
       </p>
       <div className="toolbar">
         <span>
@@ -118,7 +122,8 @@ export function App() {
           <input id="folder" type="file" {...{ webkitdirectory: '' }} onChange={(event) => pick(event.target.files)} />
         </span>
         <span className="hint">
-          or drop files or a folder (course JSON, OBJ, STL, PLY, glTF/GLB; a .gltf with its .bin and images) anywhere on the page
+          or drop files or a folder (course JSON, OBJ, STL, PLY, glTF/GLB; a .gltf with its .bin and images) anywhere on
+          the page
         </span>
       </div>
       <ShadingViewports {...link.props} mesh={mesh} ref={figure} onReady={link.onReady} />

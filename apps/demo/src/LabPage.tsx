@@ -19,8 +19,8 @@ export function LabPage() {
     <main>
       <h1>Shader lab</h1>
       <p>
-        Write the flat, Gouraud and Phong shaders; each is compiled again 0.3 s after you stop typing and drawn beside the
-        reference, with the difference and the grader's verdict. <a href="/">Back to the figure</a>
+        Write the flat, Gouraud and Phong shaders; each is compiled again 0.3 s after you stop typing and drawn beside
+        the reference, with the difference and the grader's verdict. <a href="/">Back to the figure</a>
       </p>
       {shared?.problem && <p role="alert">{shared.problem}</p>}
       {shared && <ShaderLab config={config} initialState={shared.state} onStateChange={follow} />}

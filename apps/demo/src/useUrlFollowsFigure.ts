@@ -4,7 +4,8 @@ import { attributesToProps, type ShadingViewportsHandle, type ShadingViewportsPr
 type FigureProps = Omit<ShadingViewportsProps, 'mesh'>;
 
 /** A URL parameter's value with the commas, colons and slashes of the attribute forms left readable. */
-const parameter = (text: string) => encodeURIComponent(text).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%2F/g, '/');
+const parameter = (text: string) =>
+  encodeURIComponent(text).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%2F/g, '/');
 
 /**
  * The demo's address follows its figure, so a link reopens it as it was: the figure's attributes (its embed code's,
@@ -13,9 +14,14 @@ const parameter = (text: string) => encodeURIComponent(text).replace(/%2C/g, ','
  * opened with; `onReady`, which fires after every change the figure draws (a prop, the panel, a drag, a key), brings
  * the address up to date.
  */
-export function useUrlFollowsFigure(figure: RefObject<ShadingViewportsHandle | null>, meshName: string | null): { props: FigureProps; onReady: () => void } {
+export function useUrlFollowsFigure(
+  figure: RefObject<ShadingViewportsHandle | null>,
+  meshName: string | null,
+): { props: FigureProps; onReady: () => void } {
   const [props] = useState(() => {
-    const { mesh: _mesh, ...read } = attributesToProps((name) => new URLSearchParams(window.location.search).get(name)).props;
+    const { mesh: _mesh, ...read } = attributesToProps((name) =>
+      new URLSearchParams(window.location.search).get(name),
+    ).props;
     return read as FigureProps;
   });
   const meshRef = useRef(meshName);

@@ -41,7 +41,12 @@ export function tableUniforms(): Record<string, IUniform> {
 }
 
 /** A renderer on `canvas` with the component's options, its drawing buffer `width`×`height` CSS pixels. */
-export function createBareRenderer(canvas: HTMLCanvasElement, width: number, height: number, antialias = true): WebGLRenderer {
+export function createBareRenderer(
+  canvas: HTMLCanvasElement,
+  width: number,
+  height: number,
+  antialias = true,
+): WebGLRenderer {
   const renderer = new WebGLRenderer({ canvas, antialias, alpha: true, powerPreference: 'high-performance' });
   renderer.setPixelRatio(window.devicePixelRatio);
   renderer.setSize(width, height, false);
@@ -53,7 +58,11 @@ export function createBareRenderer(canvas: HTMLCanvasElement, width: number, hei
 }
 
 /** The scene of one shading model for `mesh` (whose bounding sphere is computed here if missing). */
-export function createBareScene(model: ShadingModel, mesh: BufferGeometry, uniforms: Record<string, IUniform>): BareScene {
+export function createBareScene(
+  model: ShadingModel,
+  mesh: BufferGeometry,
+  uniforms: Record<string, IUniform>,
+): BareScene {
   if (!mesh.boundingSphere) mesh.computeBoundingSphere();
   const sphere = mesh.boundingSphere;
   if (!sphere) throw new Error('no bounding sphere');

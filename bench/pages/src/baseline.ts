@@ -83,7 +83,11 @@ const bench: BenchPage = {
     });
     renderAll();
     const frame = await drawn;
-    return { ...frame, canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })), contextAttributes: contextAttributesOf(host) };
+    return {
+      ...frame,
+      canvases: views.map((v) => ({ width: v.renderer.domElement.width, height: v.renderer.domElement.height })),
+      contextAttributes: contextAttributesOf(host),
+    };
   },
   ...sharedDriver(host),
   propFrame(step) {

@@ -107,7 +107,10 @@ async function run(options: FigureHandoffOptions): Promise<FigureHandoffSamples>
       const variant = VARIANTS[(k + block) % VARIANTS.length]!;
       for (let frame = 0; frame <= BLOCK; frame++) {
         // Every variant is turned the same, so that the last frames of a block show the same picture.
-        const delta = new Quaternion().setFromAxisAngle(Y_AXIS, frame === BLOCK ? 0 : KEY_ROTATION_RADIANS * (frame % 2 ? 1 : -1));
+        const delta = new Quaternion().setFromAxisAngle(
+          Y_AXIS,
+          frame === BLOCK ? 0 : KEY_ROTATION_RADIANS * (frame % 2 ? 1 : -1),
+        );
         for (const s of scenes[variant]) s.group.quaternion.premultiply(delta).normalize();
         await nextFrame();
         const start = performance.now();

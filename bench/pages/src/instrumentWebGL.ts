@@ -15,7 +15,14 @@ export interface WebGLCounters {
   bufferBytesLive: number;
 }
 
-export const webglCounters: WebGLCounters = { draws: 0, contexts: 0, contextsCreated: 0, contextsLost: 0, bufferBytesUploaded: 0, bufferBytesLive: 0 };
+export const webglCounters: WebGLCounters = {
+  draws: 0,
+  contexts: 0,
+  contextsCreated: 0,
+  contextsLost: 0,
+  bufferBytesUploaded: 0,
+  bufferBytesLive: 0,
+};
 
 const liveBuffers = new Map<WebGLBuffer, number>();
 const bound = new WeakMap<WebGL2RenderingContext, Map<number, WebGLBuffer | null>>();
@@ -37,7 +44,8 @@ function boundOf(gl: WebGL2RenderingContext): Map<number, WebGLBuffer | null> {
 function byteSize(data: unknown, srcOffset?: number, length?: number): number {
   if (typeof data === 'number') return data;
   if (ArrayBuffer.isView(data)) {
-    const bytesPerElement = 'BYTES_PER_ELEMENT' in data ? (data as unknown as { BYTES_PER_ELEMENT: number }).BYTES_PER_ELEMENT : 1;
+    const bytesPerElement =
+      'BYTES_PER_ELEMENT' in data ? (data as unknown as { BYTES_PER_ELEMENT: number }).BYTES_PER_ELEMENT : 1;
     if (length !== undefined && length > 0) return length * bytesPerElement;
     return data.byteLength - (srcOffset ?? 0) * bytesPerElement;
   }
@@ -70,7 +78,8 @@ for (const Canvas of [HTMLCanvasElement, typeof OffscreenCanvas === 'undefined' 
         webglCounters.contextsCreated++;
         this.addEventListener('webglcontextlost', () => webglCounters.contextsLost++);
       } else if (kind === '2d') canvasContexts.set(this, { kind: '2d', context: context as CanvasRenderingContext2D });
-      else if (kind === 'bitmaprenderer') canvasContexts.set(this, { kind: 'bitmap', context: context as ImageBitmapRenderingContext });
+      else if (kind === 'bitmaprenderer')
+        canvasContexts.set(this, { kind: 'bitmap', context: context as ImageBitmapRenderingContext });
       else canvasContexts.set(this, { kind: 'other', context });
     }
     return context;
@@ -96,7 +105,13 @@ export function drawsOf(context: object): number {
 
 const proto = WebGL2RenderingContext.prototype;
 type DrawName = 'drawElements' | 'drawArrays' | 'drawElementsInstanced' | 'drawArraysInstanced' | 'drawRangeElements';
-for (const name of ['drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced', 'drawRangeElements'] as DrawName[]) {
+for (const name of [
+  'drawElements',
+  'drawArrays',
+  'drawElementsInstanced',
+  'drawArraysInstanced',
+  'drawRangeElements',
+] as DrawName[]) {
   const original = proto[name] as (...args: unknown[]) => void;
   (proto as unknown as Record<string, unknown>)[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
     webglCounters.draws++;

@@ -18,7 +18,14 @@ declare global {
 
 async function run(urls: string[], rounds: number): Promise<LoadPathSamples> {
   // Several URLs are several files of one mesh, fetched before the clock starts; one URL is loaded by its URL.
-  const files = urls.length > 1 ? await Promise.all(urls.map(async (url) => new File([await (await fetch(url)).arrayBuffer()], url.slice(url.lastIndexOf('/') + 1)))) : null;
+  const files =
+    urls.length > 1
+      ? await Promise.all(
+          urls.map(
+            async (url) => new File([await (await fetch(url)).arrayBuffer()], url.slice(url.lastIndexOf('/') + 1)),
+          ),
+        )
+      : null;
   const load = async () => {
     const geometry = await loadMesh(files ?? (urls[0] as string));
     const index = geometry.getIndex();

@@ -27,7 +27,12 @@ declare global {
 async function run(url: string, rounds: number, perRound: number): Promise<BrowserParseSamples> {
   const bytes = await (await fetch(url)).arrayBuffer();
   const text = new TextDecoder().decode(bytes);
-  const samples: BrowserParseSamples = { bytes: bytes.byteLength, jsonParse: [], loadMeshBytes: [], geometriesPerLoad: 0 };
+  const samples: BrowserParseSamples = {
+    bytes: bytes.byteLength,
+    jsonParse: [],
+    loadMeshBytes: [],
+    geometriesPerLoad: 0,
+  };
   JSON.parse(text);
   (await loadMesh(bytes.slice(0))).dispose();
   for (let round = 0; round < rounds; round++) {

@@ -49,7 +49,8 @@ function walk(root: Fiber, record: CommitRecord): void {
     const name = nameOf(fiber.type);
     const isComponent = typeof fiber.type === 'function' || (typeof fiber.type === 'object' && fiber.type !== null);
     const panel = inPanel || name === 'LevaPanel';
-    if (fresh && isComponent && (fiber.flags & PERFORMED_WORK) !== 0) (panel ? record.panel : record.other).push(name ?? '(anonymous)');
+    if (fresh && isComponent && (fiber.flags & PERFORMED_WORK) !== 0)
+      (panel ? record.panel : record.other).push(name ?? '(anonymous)');
     if (fiber.sibling) stack.push([fiber.sibling, inPanel]);
     if (fiber.child) stack.push([fiber.child, panel]);
   }

@@ -23,7 +23,11 @@ export interface SyncedFrame {
  * with getImageData, a `bitmaprenderer` canvas (a viewport that receives transferred frames) by drawing its pixel into
  * a 1×1 2D canvas. All read the same pixel: row h/2 counted from the bottom.
  */
-export function readPixel(canvas: HTMLCanvasElement, x = canvas.width >> 1, yFromBottom = canvas.height >> 1): number[] | null {
+export function readPixel(
+  canvas: HTMLCanvasElement,
+  x = canvas.width >> 1,
+  yFromBottom = canvas.height >> 1,
+): number[] | null {
   const entry = canvasContext(canvas);
   if (!entry) return null;
   if (entry.kind === 'webgl') {
@@ -84,7 +88,12 @@ export function whenReadyAndDrawn(host: Element, start: number, timeoutMs = 120_
       const readStart = performance.now();
       const pixels = readCentres(host);
       const end = performance.now();
-      resolve({ ms: end - start, waitMs: frameStart > start ? frameStart - start : 0, readMs: end - readStart, pixels });
+      resolve({
+        ms: end - start,
+        waitMs: frameStart > start ? frameStart - start : 0,
+        readMs: end - readStart,
+        pixels,
+      });
     });
     observer.observe(host, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
   });

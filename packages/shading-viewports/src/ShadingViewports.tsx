@@ -1,4 +1,14 @@
-import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useRef, useState, type CSSProperties, type Ref } from 'react';
+import {
+  lazy,
+  Suspense,
+  useCallback,
+  useEffect,
+  useImperativeHandle,
+  useRef,
+  useState,
+  type CSSProperties,
+  type Ref,
+} from 'react';
 import { useMeshGeometry } from './component/useMeshGeometry';
 import { usePropsInStore } from './component/usePropsInStore';
 import { useModeCheck } from './component/useModeCheck';
@@ -72,7 +82,9 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const loadOptions = useLoadOptions(resolved);
   const meshStatus = useMeshGeometry(props.mesh, store, loadOptions, reportError);
   const webgl = useWebGLFailure(reportError);
-  const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () => callbacks.current.onReady?.());
+  const { onDrawn, firstPictureShown } = useReadiness(store, rootRef, models.length, () =>
+    callbacks.current.onReady?.(),
+  );
   usePropsInStore(store, resolved);
   const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
   const modeProblem = useModeCheck(store, reportError);
@@ -82,7 +94,10 @@ export function ShadingViewports(props: ShadingViewportsProps) {
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
-  const toPNG = useCallback((options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options), [store]);
+  const toPNG = useCallback(
+    (options?: ExportPngOptions) => exportViewportsPng(store, modelsRef.current, options),
+    [store],
+  );
   useImperativeHandle(ref, () => ({ toPNG, embedCode }), [toPNG, embedCode]);
 
   const propErrorText = propErrors.join('\n');
@@ -90,18 +105,35 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     if (propErrorText) reportError(new InvalidPropError(propErrorText));
   }, [propErrorText, reportError]);
 
-  const alert = [propErrorText, meshStatus.state === 'error' ? meshStatus.error.message : '', modeProblem?.message ?? ''].filter(Boolean).join('\n');
+  const alert = [
+    propErrorText,
+    meshStatus.state === 'error' ? meshStatus.error.message : '',
+    modeProblem?.message ?? '',
+  ]
+    .filter(Boolean)
+    .join('\n');
   // The leva panel comes after the first picture (bench/README.md: its render came before any GL work and delayed the
   // first frame), or at once when there is no picture to wait for (an error) or a download makes the page wait anyway.
   const panelNow =
-    firstPictureShown || alert !== '' || Object.values(shaderErrors).some(Boolean) || (meshStatus.state === 'loading' && meshStatus.progress?.phase === 'download');
+    firstPictureShown ||
+    alert !== '' ||
+    Object.values(shaderErrors).some(Boolean) ||
+    (meshStatus.state === 'loading' && meshStatus.progress?.phase === 'download');
   const [panelShown, setPanelShown] = useState(false);
   useEffect(() => {
     if (panelNow && !panelShown) setPanelShown(true);
   }, [panelNow, panelShown]);
 
   return (
-    <div ref={rootRef} className={className} style={{ ...layout.root, ...style }} data-shading-viewports="" data-ready="false" data-arrangement={arrangement.kind} data-renderer={webgl ? 'cpu' : 'gpu'}>
+    <div
+      ref={rootRef}
+      className={className}
+      style={{ ...layout.root, ...style }}
+      data-shading-viewports=""
+      data-ready="false"
+      data-arrangement={arrangement.kind}
+      data-renderer={webgl ? 'cpu' : 'gpu'}
+    >
       <div style={layout.viewports}>
         {models.map((model, slot) => (
           <Viewport
@@ -140,7 +172,14 @@ export function ShadingViewports(props: ShadingViewportsProps) {
           <div style={layout.panelScroll} ref={keepPanelAtTopUntilUsed}>
             {(panelShown || panelNow) && (
               <Suspense fallback={null}>
-                <ShadingPanel store={store} toPNG={toPNG} onError={reportError} embedCode={embedCode} collapsed={arrangement.kind === 'rows'} models={models} />
+                <ShadingPanel
+                  store={store}
+                  toPNG={toPNG}
+                  onError={reportError}
+                  embedCode={embedCode}
+                  collapsed={arrangement.kind === 'rows'}
+                  models={models}
+                />
               </Suspense>
             )}
           </div>

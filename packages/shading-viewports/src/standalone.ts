@@ -11,7 +11,8 @@ defineShadingViewportsElement();
 defineShadingLabElement(() => import(/* @vite-ignore */ new URL('./shading-lab.standalone.js', import.meta.url).href));
 // The iframe of an embed code points at the embed.html beside this very file (dist/ ships them together).
 setDefaultEmbedPage(import.meta.url.replace(/[?#].*$/, '').replace(/[^/]*$/, 'embed.html'));
-if (typeof document !== 'undefined' && document.documentElement.hasAttribute('data-shading-viewports-embed')) startEmbedPage();
+if (typeof document !== 'undefined' && document.documentElement.hasAttribute('data-shading-viewports-embed'))
+  startEmbedPage();
 
 export * from './element';
 export * from './index';

@@ -15,12 +15,17 @@ import { seededRandom } from '../../oracles/seededRandom';
 
 const FIXTURES = resolve(import.meta.dirname, '../../fixtures/submissions');
 const fixture = (name: string) => readFileSync(join(FIXTURES, 'own-es300', name), 'utf8');
-const CONFIG = JSON.parse(readFileSync(join(FIXTURES, 'grading.config.json'), 'utf8')) as { bindings: LabState['bindings'] };
+const CONFIG = JSON.parse(readFileSync(join(FIXTURES, 'grading.config.json'), 'utf8')) as {
+  bindings: LabState['bindings'];
+};
 
 /** The state of a student who has written all three programs of the own-es300 fixture, with the course's bindings. */
 function fullState(): LabState {
   const sources = Object.fromEntries(
-    (['flat', 'gouraud', 'phong'] as const).map((m) => [m, { vertexShader: fixture(`${m}.vert.glsl`), fragmentShader: fixture(`${m}.frag.glsl`) }]),
+    (['flat', 'gouraud', 'phong'] as const).map((m) => [
+      m,
+      { vertexShader: fixture(`${m}.vert.glsl`), fragmentShader: fixture(`${m}.frag.glsl`) },
+    ]),
   );
   return {
     version: 1,
@@ -28,7 +33,15 @@ function fullState(): LabState {
     sources,
     bindings: CONFIG.bindings,
     convention: 'course',
-    scene: { mesh: 'teapot', light: { position: [-4, 1, 3], color: '#ff8040' }, material: { ambient: '#1a1a1a', diffuse: 'rgb(60, 120, 200)', specular: '#cccccc', shininess: 24 }, zoom: 1.3, rotation: [0.2, 0.3, 0, 0.93], width: 301, height: 257 },
+    scene: {
+      mesh: 'teapot',
+      light: { position: [-4, 1, 3], color: '#ff8040' },
+      material: { ambient: '#1a1a1a', diffuse: 'rgb(60, 120, 200)', specular: '#cccccc', shininess: 24 },
+      zoom: 1.3,
+      rotation: [0.2, 0.3, 0, 0.93],
+      width: 301,
+      height: 257,
+    },
     tab: 'phong.fragment',
     configUrl: 'https://course.example/grading.config.json',
     sceneIndex: 2,
@@ -36,7 +49,8 @@ function fullState(): LabState {
 }
 
 /** A link made by hand from any JSON value: zlib (Node's), base64url (Node's Buffer), the version prefix. */
-const handLink = (value: unknown, version = 1) => `${version}.${deflateSync(Buffer.from(JSON.stringify(value))).toString('base64url')}`;
+const handLink = (value: unknown, version = 1) =>
+  `${version}.${deflateSync(Buffer.from(JSON.stringify(value))).toString('base64url')}`;
 
 /** The sentence a refused link gets, or a failure when it is not a LabLinkError. */
 async function refusal(text: string): Promise<string> {
@@ -96,7 +110,9 @@ describe('share links', () => {
     const state = fullState();
     const link = await encodeLabState(state);
     const json = JSON.stringify(state).length;
-    console.log(`share link of three programs (own-es300, ${json} characters of JSON): ${link.length} characters, lab.html#s=… ${link.length + 11}`);
+    console.log(
+      `share link of three programs (own-es300, ${json} characters of JSON): ${link.length} characters, lab.html#s=… ${link.length + 11}`,
+    );
     expect(link.length).toBeLessThan(4000);
   });
 
@@ -109,7 +125,7 @@ describe('share links', () => {
     expect(await decodeLabState(`lab.html#tab=2&s=${link}&other=3`)).toStrictEqual(state);
   });
 
-  it('fill missing parts with the defaults: the component\'s own (light [3, 4, 5] white, gold, zoom 1, no turn), teapot, 300 × 300', async () => {
+  it("fill missing parts with the defaults: the component's own (light [3, 4, 5] white, gold, zoom 1, no turn), teapot, 300 × 300", async () => {
     const sources = { flat: { vertexShader: 'v', fragmentShader: 'f' } };
     const state = await decodeLabState(handLink({ sources, scene: { zoom: 2, light: { position: [1, 2, 3] } } }));
     expect(state).toStrictEqual({
@@ -118,7 +134,15 @@ describe('share links', () => {
       sources,
       bindings: {},
       convention: 'course',
-      scene: { mesh: 'teapot', light: { position: [1, 2, 3], color: '#ffffff' }, material: 'gold', zoom: 2, rotation: [0, 0, 0, 1], width: 300, height: 300 },
+      scene: {
+        mesh: 'teapot',
+        light: { position: [1, 2, 3], color: '#ffffff' },
+        material: 'gold',
+        zoom: 2,
+        rotation: [0, 0, 0, 1],
+        width: 300,
+        height: 300,
+      },
       tab: 'flat.vertex',
       configUrl: null,
       sceneIndex: 0,
@@ -126,10 +150,16 @@ describe('share links', () => {
     expect(await decodeLabState(handLink({}))).toStrictEqual(DEFAULT_LAB_STATE);
     // The lab's defaults are the component's: they resolve to what the prop table gives when the props are left out.
     const scene = DEFAULT_LAB_SCENE;
-    const given = resolveProps({ light: scene.light, material: scene.material, zoom: scene.zoom, rotation: scene.rotation });
+    const given = resolveProps({
+      light: scene.light,
+      material: scene.material,
+      zoom: scene.zoom,
+      rotation: scene.rotation,
+    });
     const left = resolveProps({});
     expect(given.errors).toEqual([]);
-    for (const key of ['light', 'material', 'zoom', 'rotation'] as const) expect(given.resolved[key], key).toStrictEqual(left.resolved[key]);
+    for (const key of ['light', 'material', 'zoom', 'rotation'] as const)
+      expect(given.resolved[key], key).toStrictEqual(left.resolved[key]);
   });
 
   it('refuse a cut, a changed or a broken link with one sentence', async () => {
@@ -148,7 +178,9 @@ describe('share links', () => {
       if (Buffer.from(changed.slice(2), 'base64url').equals(Buffer.from(link.slice(2), 'base64url'))) continue;
       expectSentence(await refusal(changed));
     }
-    expect(await refusal(link.slice(0, 100))).toBe('This share link is broken or cut short; copy the whole link again, up to its last character.');
+    expect(await refusal(link.slice(0, 100))).toBe(
+      'This share link is broken or cut short; copy the whole link again, up to its last character.',
+    );
     expectSentence(await refusal(`1.${link.slice(2)}%20`));
     expectSentence(await refusal(`1.${Buffer.from('not deflate at all').toString('base64url')}`));
     expectSentence(await refusal(`1.${deflateSync(Buffer.from('{"sources": ')).toString('base64url')}`));
@@ -169,8 +201,14 @@ describe('share links', () => {
       [{ models: [] }, 'models must be a non-empty list'],
       [{ models: ['flat', 'flat'] }, 'models[1] must be a model not listed before it'],
       [{ sources: { toon: { vertexShader: '', fragmentShader: '' } } }, 'a model of sources must be one of'],
-      [JSON.parse('{ "sources": { "__proto__": { "vertexShader": "", "fragmentShader": "" } } }'), 'a model of sources must be one of'],
-      [{ sources: { phong: { vertexShader: 1, fragmentShader: '' } } }, 'sources.phong.vertexShader must be a string of GLSL, got 1'],
+      [
+        JSON.parse('{ "sources": { "__proto__": { "vertexShader": "", "fragmentShader": "" } } }'),
+        'a model of sources must be one of',
+      ],
+      [
+        { sources: { phong: { vertexShader: 1, fragmentShader: '' } } },
+        'sources.phong.vertexShader must be a string of GLSL, got 1',
+      ],
       [{ sources: { phong: { vertexShader: '' } } }, 'sources.phong.fragmentShader must be a string'],
       [{ sources: { phong: 'void main(){}' } }, 'sources.phong must be { vertexShader, fragmentShader }'],
       [{ convention: 'webgl' }, "convention must be 'course' or 'three'"],
@@ -181,10 +219,16 @@ describe('share links', () => {
       [{ scene: { width: 0 } }, 'scene.width must be a positive number'],
       [{ scene: { mesh: '' } }, 'scene.mesh must be a built-in mesh name or a URL'],
       [{ scene: { rotation: [0, 0, 0] } }, 'scene.rotation must be a quaternion'],
-      [{ scene: { rotation: [0, 0, 0, 0] } }, 'scene.rotation must be a quaternion [x, y, z, w] of four finite numbers, not all zero'],
+      [
+        { scene: { rotation: [0, 0, 0, 0] } },
+        'scene.rotation must be a quaternion [x, y, z, w] of four finite numbers, not all zero',
+      ],
       [{ scene: { light: { position: [1, 2, 3], color: 'not a colour' } } }, 'scene.light'],
       [{ scene: { material: 'wood' } }, 'scene.material "wood" is not a preset'],
-      [{ scene: { material: { ambient: [0, 0, 0], diffuse: '#fff', specular: '#fff', shininess: 2 } } }, 'scene.material must be a preset name or'],
+      [
+        { scene: { material: { ambient: [0, 0, 0], diffuse: '#fff', specular: '#fff', shininess: 2 } } },
+        'scene.material must be a preset name or',
+      ],
       [{ bindings: { uniforms: { uM: 'modelMatrixx' } } }, 'bindings.uniforms.uM is "modelMatrixx"; use'],
       [{ bindings: { textures: {} } }, 'bindings: unknown key "textures"; only attributes and uniforms are read'],
     ];
@@ -206,12 +250,28 @@ describe('share links', () => {
   it('never crash on garbage: random text, random bytes behind the prefix, random JSON values', async () => {
     const random = seededRandom(1919);
     const pick = (s: string) => s[Math.floor(random() * s.length)] as string;
-    const values: unknown[] = [null, 0, 'x', [], { scene: null }, { scene: [] }, { models: 'flat' }, { sources: [] }, { bindings: 5 }, { scene: { light: 5 } }, { scene: { material: 5 } }];
+    const values: unknown[] = [
+      null,
+      0,
+      'x',
+      [],
+      { scene: null },
+      { scene: [] },
+      { models: 'flat' },
+      { sources: [] },
+      { bindings: 5 },
+      { scene: { light: 5 } },
+      { scene: { material: 5 } },
+    ];
     for (let i = 0; i < 200; i++) {
       const length = Math.floor(random() * 80);
       const text = Array.from({ length }, () => pick('1.0A-_zZ9#s=&%é ')).join('');
       const bytes = Buffer.from(Array.from({ length }, () => Math.floor(random() * 256)));
-      for (const candidate of [text, `1.${bytes.toString('base64url')}`, `1.${deflateSync(bytes).toString('base64url')}`]) {
+      for (const candidate of [
+        text,
+        `1.${bytes.toString('base64url')}`,
+        `1.${deflateSync(bytes).toString('base64url')}`,
+      ]) {
         await decodeLabState(candidate).then(
           (state) => expect(state.version).toBe(1),
           (error) => expect(error, candidate).toBeInstanceOf(LabLinkError),

@@ -13,7 +13,10 @@ import { checkGradingConfig } from '../../../packages/shading-viewports/src/cli/
 import { readSubmission } from '../../../packages/shading-viewports/src/cli/submissions';
 import { DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/labDefaults';
 import type { LabState } from '../../../packages/shading-viewports/src/lab/LabState';
-import { MAX_SUBMISSION_FILE_BYTES, readSubmissionFiles } from '../../../packages/shading-viewports/src/lab/submission/readSubmissionFiles';
+import {
+  MAX_SUBMISSION_FILE_BYTES,
+  readSubmissionFiles,
+} from '../../../packages/shading-viewports/src/lab/submission/readSubmissionFiles';
 import { submissionFiles, submissionZip } from '../../../packages/shading-viewports/src/lab/submission/submissionFiles';
 import { readZip, type ZipEntry } from '../../../packages/shading-viewports/src/lab/submission/zip';
 
@@ -22,11 +25,19 @@ const FIXTURES = join(ROOT, 'tests/fixtures/submissions');
 const CONFIG_JSON = JSON.parse(readFileSync(join(FIXTURES, 'grading.config.json'), 'utf8'));
 const DIR = mkdtempSync(join(tmpdir(), 'lab-submission-'));
 afterAll(() => rmSync(DIR, { recursive: true, force: true }));
-const FILE_NAMES = ['flat.vert.glsl', 'flat.frag.glsl', 'gouraud.vert.glsl', 'gouraud.frag.glsl', 'phong.vert.glsl', 'phong.frag.glsl'];
+const FILE_NAMES = [
+  'flat.vert.glsl',
+  'flat.frag.glsl',
+  'gouraud.vert.glsl',
+  'gouraud.frag.glsl',
+  'phong.vert.glsl',
+  'phong.frag.glsl',
+];
 const text = (s: string) => new TextEncoder().encode(s);
 
 /** A grading config as the CLI makes it from the fixture's, with `changes` over it. */
-const config = (changes: Record<string, unknown> = {}) => checkGradingConfig({ ...CONFIG_JSON, ...changes }, FIXTURES, (f) => resolve(FIXTURES, f));
+const config = (changes: Record<string, unknown> = {}) =>
+  checkGradingConfig({ ...CONFIG_JSON, ...changes }, FIXTURES, (f) => resolve(FIXTURES, f));
 
 /** The own-es300 fixture as a lab state, with a unicode comment and CRLF line ends added to one source. */
 function fixtureState(): LabState {
@@ -36,9 +47,15 @@ function fixtureState(): LabState {
     sources: {
       flat: { vertexShader: read('flat.vert.glsl'), fragmentShader: read('flat.frag.glsl') },
       gouraud: { vertexShader: read('gouraud.vert.glsl'), fragmentShader: read('gouraud.frag.glsl') },
-      phong: { vertexShader: read('phong.vert.glsl'), fragmentShader: `// Glanzlicht — 高光 ✨\r\n${read('phong.frag.glsl').replace(/\n/g, '\r\n')}` },
+      phong: {
+        vertexShader: read('phong.vert.glsl'),
+        fragmentShader: `// Glanzlicht — 高光 ✨\r\n${read('phong.frag.glsl').replace(/\n/g, '\r\n')}`,
+      },
     },
-    bindings: { ...CONFIG_JSON.bindings, uniforms: { ...CONFIG_JSON.bindings.uniforms, uAmbientWeight: 0.5, uTint: [1, 0.5, 0.25] } },
+    bindings: {
+      ...CONFIG_JSON.bindings,
+      uniforms: { ...CONFIG_JSON.bindings.uniforms, uAmbientWeight: 0.5, uTint: [1, 0.5, 0.25] },
+    },
   };
 }
 
@@ -53,20 +70,27 @@ function writeFolder(files: readonly ZipEntry[], name: string): string {
 }
 
 describe('submissionFiles', () => {
-  it('writes each model under the config\'s names, the sources byte for byte, then bindings.json as formatted JSON', () => {
+  it("writes each model under the config's names, the sources byte for byte, then bindings.json as formatted JSON", () => {
     const state = fixtureState();
     const files = submissionFiles(state);
     expect(files.map((f) => f.name)).toEqual([...FILE_NAMES, 'bindings.json']);
-    for (const name of FILE_NAMES.slice(0, 5)) expect(Buffer.from(files.find((f) => f.name === name)!.bytes).equals(readFileSync(join(FIXTURES, 'own-es300', name))), name).toBe(true);
+    for (const name of FILE_NAMES.slice(0, 5))
+      expect(
+        Buffer.from(files.find((f) => f.name === name)!.bytes).equals(readFileSync(join(FIXTURES, 'own-es300', name))),
+        name,
+      ).toBe(true);
     const bindings = new TextDecoder().decode(files.at(-1)!.bytes);
     expect(JSON.parse(bindings)).toStrictEqual(state.bindings);
     expect(bindings).toContain('\n  "attributes": {\n    "aPosition": "position",');
     // A config's own names, and a model without sources left out.
-    const renamed = submissionFiles({ ...state, sources: { phong: state.sources.phong! } }, { phong: { vertex: 'p.vs', fragment: 'shaders/p.fs' } });
+    const renamed = submissionFiles(
+      { ...state, sources: { phong: state.sources.phong! } },
+      { phong: { vertex: 'p.vs', fragment: 'shaders/p.fs' } },
+    );
     expect(renamed.map((f) => f.name)).toEqual(['p.vs', 'shaders/p.fs', 'bindings.json']);
   });
 
-  it('is read by the CLI\'s own readSubmission as the same programs and bindings', () => {
+  it("is read by the CLI's own readSubmission as the same programs and bindings", () => {
     const state = fixtureState();
     const folder = writeFolder(submissionFiles(state), 'cli-read');
     const submission = readSubmission(folder, config({ bindings: undefined }));
@@ -86,7 +110,10 @@ describe('submissionFiles', () => {
     const expected = { sources: state.sources, bindings: state.bindings, problems: [] };
     expect(readSubmissionFiles(submissionFiles(state))).toStrictEqual({ ...expected, folder: '' });
     const picked = submissionFiles(state).map((f) => ({ ...f, name: `hw3/${f.name}` }));
-    picked.push({ name: 'hw3/.DS_Store', bytes: new Uint8Array([0, 1, 2]) }, { name: 'hw3/README.md', bytes: text('notes') });
+    picked.push(
+      { name: 'hw3/.DS_Store', bytes: new Uint8Array([0, 1, 2]) },
+      { name: 'hw3/README.md', bytes: text('notes') },
+    );
     expect(readSubmissionFiles(picked)).toStrictEqual({ ...expected, folder: 'hw3/' });
     const zip = await submissionZip(state);
     expect(readSubmissionFiles(await readZip(zip), config().models)).toStrictEqual({ ...expected, folder: '' });
@@ -98,9 +125,18 @@ describe('submissionFiles', () => {
   });
 
   it('reads an empty source and a program without bindings.json (no bindings)', () => {
-    const state: LabState = { ...structuredClone(DEFAULT_LAB_STATE), models: ['phong'], sources: { phong: { vertexShader: '', fragmentShader: 'x' } } };
+    const state: LabState = {
+      ...structuredClone(DEFAULT_LAB_STATE),
+      models: ['phong'],
+      sources: { phong: { vertexShader: '', fragmentShader: 'x' } },
+    };
     const files = submissionFiles(state).filter((f) => f.name !== 'bindings.json');
-    expect(readSubmissionFiles(files)).toStrictEqual({ sources: state.sources, bindings: {}, folder: '', problems: [] });
+    expect(readSubmissionFiles(files)).toStrictEqual({
+      sources: state.sources,
+      bindings: {},
+      folder: '',
+      problems: [],
+    });
   });
 });
 
@@ -112,10 +148,12 @@ describe('readSubmissionFiles: problems, as sentences', () => {
     return problems[0] as string;
   };
 
-  it('a missing file (with the config\'s models), a model with one of its two files (without)', () => {
+  it("a missing file (with the config's models), a model with one of its two files (without)", () => {
     const without = files().filter((f) => f.name !== 'gouraud.frag.glsl');
     const withConfig = readSubmissionFiles(without, config().models);
-    expect(one(withConfig.problems)).toBe('gouraud.frag.glsl is missing, so the gouraud model has no program; add it and pick the files again.');
+    expect(one(withConfig.problems)).toBe(
+      'gouraud.frag.glsl is missing, so the gouraud model has no program; add it and pick the files again.',
+    );
     expect(Object.keys(withConfig.sources)).toEqual(['flat', 'phong']);
     expect(one(readSubmissionFiles(without).problems)).toContain('gouraud.frag.glsl is missing');
     const onlyPhong = files().filter((f) => f.name.startsWith('phong'));
@@ -124,13 +162,19 @@ describe('readSubmissionFiles: problems, as sentences', () => {
       'flat.vert.glsl and flat.frag.glsl are missing, so the flat model has no program; add them and pick the files again.',
       'gouraud.vert.glsl and gouraud.frag.glsl are missing, so the gouraud model has no program; add them and pick the files again.',
     ]);
-    expect(one(readSubmissionFiles([{ name: 'notes.txt', bytes: text('x') }]).problems)).toContain('No shader files were found');
+    expect(one(readSubmissionFiles([{ name: 'notes.txt', bytes: text('x') }]).problems)).toContain(
+      'No shader files were found',
+    );
   });
 
-  it('not UTF-8, and too large at the CLI\'s own limit (256 kB: the CLI and the lab agree on both sides of it)', () => {
-    const bad = files().map((f) => (f.name === 'flat.vert.glsl' ? { ...f, bytes: new Uint8Array([0x2f, 0x2f, 0xe9, 0x0a]) } : f));
+  it("not UTF-8, and too large at the CLI's own limit (256 kB: the CLI and the lab agree on both sides of it)", () => {
+    const bad = files().map((f) =>
+      f.name === 'flat.vert.glsl' ? { ...f, bytes: new Uint8Array([0x2f, 0x2f, 0xe9, 0x0a]) } : f,
+    );
     const read = readSubmissionFiles(bad);
-    expect(one(read.problems)).toBe('flat.vert.glsl holds bytes that are not UTF-8 text; save it as UTF-8 and pick it again.');
+    expect(one(read.problems)).toBe(
+      'flat.vert.glsl holds bytes that are not UTF-8 text; save it as UTF-8 and pick it again.',
+    );
     expect(read.sources.flat).toBeUndefined();
     expect(readSubmission(writeFolder(bad, 'cli-utf8'), config()).errors.flat?.code).toBe('NOT_UTF8');
     for (const size of [256 * 1024, 256 * 1024 + 1]) {
@@ -142,9 +186,12 @@ describe('readSubmissionFiles: problems, as sentences', () => {
     expect(MAX_SUBMISSION_FILE_BYTES).toBe(262144);
   });
 
-  it('invalid bindings.json: not JSON, or refused by the CLI\'s own validation (the same sentence)', () => {
-    const withBindings = (json: string) => files().map((f) => (f.name === 'bindings.json' ? { ...f, bytes: text(json) } : f));
-    expect(one(readSubmissionFiles(withBindings('{ "uniforms": ')).problems)).toBe('bindings.json is not valid JSON; fix it and pick the files again.');
+  it("invalid bindings.json: not JSON, or refused by the CLI's own validation (the same sentence)", () => {
+    const withBindings = (json: string) =>
+      files().map((f) => (f.name === 'bindings.json' ? { ...f, bytes: text(json) } : f));
+    expect(one(readSubmissionFiles(withBindings('{ "uniforms": ')).problems)).toBe(
+      'bindings.json is not valid JSON; fix it and pick the files again.',
+    );
     const wrong = withBindings('{ "uniforms": { "uM": "modelMatrixx" } }');
     const lab = readSubmissionFiles(wrong);
     expect(lab.bindings).toEqual({});
@@ -155,14 +202,19 @@ describe('readSubmissionFiles: problems, as sentences', () => {
   });
 
   it('two hand-ins in one pick: the first is read, and the problem says so', () => {
-    const two = files().flatMap((f) => [{ ...f, name: `bob/${f.name}` }, { ...f, name: `alice/${f.name}` }]);
+    const two = files().flatMap((f) => [
+      { ...f, name: `bob/${f.name}` },
+      { ...f, name: `alice/${f.name}` },
+    ]);
     const read = readSubmissionFiles(two);
     expect(read.folder).toBe('alice/');
-    expect(one(read.problems)).toBe("These files hold more than one hand-in (alice/, bob/); alice/ was read, pick one student's folder to read another.");
+    expect(one(read.problems)).toBe(
+      "These files hold more than one hand-in (alice/, bob/); alice/ was read, pick one student's folder to read another.",
+    );
   });
 });
 
-describe('the lab\'s share and hand-in modules in a browser', () => {
+describe("the lab's share and hand-in modules in a browser", () => {
   /** Every bare import (a package or node: module) of `entry` and the files it imports, transitively. */
   function bareImports(entry: string): Set<string> {
     const bare = new Set<string>();
@@ -183,10 +235,16 @@ describe('the lab\'s share and hand-in modules in a browser', () => {
     return bare;
   }
   const SRC = join(ROOT, 'packages/shading-viewports/src');
-  const nodeOnly = (specifier: string) => specifier.startsWith('node:') || builtinModules.includes(specifier.split('/')[0] as string);
+  const nodeOnly = (specifier: string) =>
+    specifier.startsWith('node:') || builtinModules.includes(specifier.split('/')[0] as string);
 
-  it('import no node: module, however deep (and the check finds the CLI\'s node:fs)', () => {
-    for (const entry of ['lab/share/labLink.ts', 'lab/submission/zip.ts', 'lab/submission/submissionFiles.ts', 'lab/submission/readSubmissionFiles.ts']) {
+  it("import no node: module, however deep (and the check finds the CLI's node:fs)", () => {
+    for (const entry of [
+      'lab/share/labLink.ts',
+      'lab/submission/zip.ts',
+      'lab/submission/submissionFiles.ts',
+      'lab/submission/readSubmissionFiles.ts',
+    ]) {
       expect([...bareImports(join(SRC, entry))].filter(nodeOnly), relative(SRC, entry)).toEqual([]);
     }
     expect([...bareImports(join(SRC, 'cli/submissions.ts'))].filter(nodeOnly)).toContain('node:fs');

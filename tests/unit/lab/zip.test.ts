@@ -20,10 +20,14 @@ const has = (tool: string) => spawnSync('sh', ['-c', `command -v ${tool}`]).stat
 const text = (s: string) => new TextEncoder().encode(s);
 
 /** Runs Python with `script`; `sys.argv[1:]` are `args`; its stdout. */
-const python = (script: string, ...args: string[]) => execFileSync('python3', ['-c', script, ...args], { encoding: 'utf8' });
+const python = (script: string, ...args: string[]) =>
+  execFileSync('python3', ['-c', script, ...args], { encoding: 'utf8' });
 
 /** Python's zipfile reading `file`: testzip()'s verdict, and each entry's name, flags, method and bytes (hex). */
-function pythonReads(file: string): { bad: string | null; entries: { name: string; flags: number; method: number; hex: string }[] } {
+function pythonReads(file: string): {
+  bad: string | null;
+  entries: { name: string; flags: number; method: number; hex: string }[];
+} {
   const out = python(
     `import json, sys, zipfile
 z = zipfile.ZipFile(sys.argv[1])
@@ -60,7 +64,8 @@ async function refusal(bytes: Uint8Array, limits = {}): Promise<string> {
   throw new Error('the zip was not refused');
 }
 
-const asText = (entries: ZipEntry[]) => Object.fromEntries(entries.map((e) => [e.name, new TextDecoder().decode(e.bytes)]));
+const asText = (entries: ZipEntry[]) =>
+  Object.fromEntries(entries.map((e) => [e.name, new TextDecoder().decode(e.bytes)]));
 const SOURCES = {
   'phong.vert.glsl': '#version 300 es\r\n// Schattierung — 陰影\r\nin vec3 aPosition;\r\n'.repeat(20),
   'empty.glsl': '',
@@ -81,7 +86,10 @@ describe('writeZip', () => {
   it('writes a zip Python reads back exactly: testzip() clean, UTF-8 flag, deflated or stored as smaller', async () => {
     const random = seededRandom(3);
     const noise = Uint8Array.from({ length: 3000 }, () => Math.floor(random() * 256));
-    const files = [...Object.entries(SOURCES).map(([name, s]) => ({ name, bytes: text(s) })), { name: 'noise.bin', bytes: noise }];
+    const files = [
+      ...Object.entries(SOURCES).map(([name, s]) => ({ name, bytes: text(s) })),
+      { name: 'noise.bin', bytes: noise },
+    ];
     const zip = await writeZip(files, new Date(2026, 11, 22, 10, 30, 14));
     const file = join(DIR, 'ours.zip');
     writeFileSync(file, zip);
@@ -103,7 +111,9 @@ describe('writeZip', () => {
     writeFileSync(file, await writeZip(Object.entries(SOURCES).map(([name, s]) => ({ name, bytes: text(s) }))));
     const out = execFileSync('unzip', ['-t', file], { encoding: 'utf8' });
     expect(out).toContain('No errors detected');
-    expect(execFileSync('unzip', ['-Z1', file], { encoding: 'utf8' }).split('\n').filter(Boolean)).toEqual(Object.keys(SOURCES));
+    expect(execFileSync('unzip', ['-Z1', file], { encoding: 'utf8' }).split('\n').filter(Boolean)).toEqual(
+      Object.keys(SOURCES),
+    );
   });
 
   it('is read back by readZip, and refuses unsafe or repeated names', async () => {
@@ -112,7 +122,12 @@ describe('writeZip', () => {
     for (const name of ['../up.glsl', '/etc/passwd', 'C:\\x.glsl', 'a/../../b', '']) {
       await expect(writeZip([{ name, bytes: text('x') }]), name).rejects.toThrow(ZipError);
     }
-    await expect(writeZip([{ name: 'a', bytes: text('x') }, { name: 'a', bytes: text('y') }])).rejects.toThrow('two files are named "a"');
+    await expect(
+      writeZip([
+        { name: 'a', bytes: text('x') },
+        { name: 'a', bytes: text('y') },
+      ]),
+    ).rejects.toThrow('two files are named "a"');
   });
 });
 
@@ -125,9 +140,9 @@ describe('readZip', () => {
   });
 
   it('reads a zip with data descriptors (Python writing to a pipe, as Finder and Windows write them)', async () => {
-    const out = execFileSync(
-      'python3',
-      ['-c', `import json, sys, zipfile
+    const out = execFileSync('python3', [
+      '-c',
+      `import json, sys, zipfile
 class Pipe:
     def __init__(self, f): self.f, self.n = f, 0
     def write(self, b): self.n += len(b); return self.f.write(b)
@@ -135,8 +150,9 @@ class Pipe:
     def flush(self): self.f.flush()
 with zipfile.ZipFile(Pipe(sys.stdout.buffer), "w", zipfile.ZIP_DEFLATED) as z:
     for name, data in json.loads(sys.argv[1]).items():
-        z.writestr(name, data.encode("utf-8"))`, JSON.stringify(SOURCES)],
-    );
+        z.writestr(name, data.encode("utf-8"))`,
+      JSON.stringify(SOURCES),
+    ]);
     const bytes = new Uint8Array(out);
     // The first local header's flag bit 3: its sizes and CRC come after the data, zeros here.
     const view = new DataView(bytes.buffer, bytes.byteOffset);
@@ -144,23 +160,32 @@ with zipfile.ZipFile(Pipe(sys.stdout.buffer), "w", zipfile.ZIP_DEFLATED) as z:
     expect(asText(await readZip(bytes))).toEqual(SOURCES);
   });
 
-  it.runIf(has('zip'))('reads zips Info-ZIP `zip` made, from files and streamed to a pipe (data descriptors)', async () => {
-    const folder = mkdtempSync(join(DIR, 'zipsrc-'));
-    writeFileSync(join(folder, 'phong.vert.glsl'), SOURCES['phong.vert.glsl']);
-    writeFileSync(join(folder, 'empty.glsl'), '');
-    execFileSync('zip', ['-q', '-r', join(DIR, 'infozip.zip'), '.'], { cwd: folder });
-    const expected = { 'phong.vert.glsl': SOURCES['phong.vert.glsl'], 'empty.glsl': '' };
-    expect(asText(await readZip(new Uint8Array(readFileSync(join(DIR, 'infozip.zip')))))).toEqual(expected);
-    const piped = new Uint8Array(execFileSync('sh', ['-c', 'zip -q - phong.vert.glsl empty.glsl | cat'], { cwd: folder }));
-    expect(new DataView(piped.buffer, piped.byteOffset).getUint16(6, true) & 0x08).toBe(0x08);
-    expect(asText(await readZip(piped))).toEqual(expected);
-  });
+  it.runIf(has('zip'))(
+    'reads zips Info-ZIP `zip` made, from files and streamed to a pipe (data descriptors)',
+    async () => {
+      const folder = mkdtempSync(join(DIR, 'zipsrc-'));
+      writeFileSync(join(folder, 'phong.vert.glsl'), SOURCES['phong.vert.glsl']);
+      writeFileSync(join(folder, 'empty.glsl'), '');
+      execFileSync('zip', ['-q', '-r', join(DIR, 'infozip.zip'), '.'], { cwd: folder });
+      const expected = { 'phong.vert.glsl': SOURCES['phong.vert.glsl'], 'empty.glsl': '' };
+      expect(asText(await readZip(new Uint8Array(readFileSync(join(DIR, 'infozip.zip')))))).toEqual(expected);
+      const piped = new Uint8Array(
+        execFileSync('sh', ['-c', 'zip -q - phong.vert.glsl empty.glsl | cat'], { cwd: folder }),
+      );
+      expect(new DataView(piped.buffer, piped.byteOffset).getUint16(6, true) & 0x08).toBe(0x08);
+      expect(asText(await readZip(piped))).toEqual(expected);
+    },
+  );
 
   it('refuses what is not a zip, or a zip cut short', async () => {
-    expect(await refusal(text('#version 300 es\nvoid main() {}\n'))).toBe('this file is not a zip; hand in a .zip file, or pick the folder itself');
+    expect(await refusal(text('#version 300 es\nvoid main() {}\n'))).toBe(
+      'this file is not a zip; hand in a .zip file, or pick the folder itself',
+    );
     expect(await refusal(new Uint8Array(0))).toContain('not a zip');
     const zip = await writeZip([{ name: 'a.glsl', bytes: text('void main() {}'.repeat(50)) }]);
-    expect(await refusal(zip.slice(0, zip.length - 10))).toContain('this zip is damaged (its end is missing: it was cut short)');
+    expect(await refusal(zip.slice(0, zip.length - 10))).toContain(
+      'this zip is damaged (its end is missing: it was cut short)',
+    );
     expect(await refusal(zip.slice(0, 40))).toContain('cut short');
   });
 
@@ -168,16 +193,23 @@ with zipfile.ZipFile(Pipe(sys.stdout.buffer), "w", zipfile.ZIP_DEFLATED) as z:
     const folder = mkdtempSync(join(DIR, 'enc-'));
     writeFileSync(join(folder, 'phong.frag.glsl'), 'void main() {}\n');
     execFileSync('zip', ['-q', '-P', 'secret', join(folder, 'enc.zip'), 'phong.frag.glsl'], { cwd: folder });
-    expect(await refusal(new Uint8Array(readFileSync(join(folder, 'enc.zip'))))).toBe('"phong.frag.glsl" in this zip is encrypted; make the zip again without a password');
+    expect(await refusal(new Uint8Array(readFileSync(join(folder, 'enc.zip'))))).toBe(
+      '"phong.frag.glsl" in this zip is encrypted; make the zip again without a password',
+    );
   });
 
   it('refuses a zip64 archive (Python, 65 536 entries) and other methods (bzip2, LZMA)', async () => {
     const file = join(DIR, 'zip64.zip');
-    python(`import sys, zipfile
+    python(
+      `import sys, zipfile
 with zipfile.ZipFile(sys.argv[1], "w") as z:
-    for i in range(65536): z.writestr(str(i), b"")`, file);
+    for i in range(65536): z.writestr(str(i), b"")`,
+      file,
+    );
     expect(await refusal(new Uint8Array(readFileSync(file)))).toContain('this zip is a zip64 archive');
-    expect(await refusal(pythonZip({ 'a.glsl': 'x' }, 'bzip2'))).toContain('"a.glsl" in this zip is packed with bzip2, which the lab does not read');
+    expect(await refusal(pythonZip({ 'a.glsl': 'x' }, 'bzip2'))).toContain(
+      '"a.glsl" in this zip is packed with bzip2, which the lab does not read',
+    );
     expect(await refusal(pythonZip({ 'a.glsl': 'x' }, 'lzma'))).toContain('packed with LZMA');
   });
 
@@ -185,12 +217,16 @@ with zipfile.ZipFile(sys.argv[1], "w") as z:
     const zeros = new Uint8Array((1 << 20) + 1);
     const big = await writeZip([{ name: 'big.bin', bytes: zeros }]);
     expect(big.length).toBeLessThan(5000);
-    expect(await refusal(big)).toBe(`"big.bin" in this zip has ${zeros.length} bytes, more than the 1048576 one file may have; leave it out of the zip`);
+    expect(await refusal(big)).toBe(
+      `"big.bin" in this zip has ${zeros.length} bytes, more than the 1048576 one file may have; leave it out of the zip`,
+    );
     expect(await readZip(big, { maxFileBytes: 2 << 20 })).toHaveLength(1);
     const many = pythonZip(Object.fromEntries(Array.from({ length: 201 }, (_, i) => [`f${i}.glsl`, 'x'])), 'stored');
     expect(await refusal(many)).toContain('this zip holds 201 entries, more than the 200 a hand-in may have');
     expect(await refusal(pythonZip({ a: 'x', b: 'y', c: 'z' }, 'stored'), { maxFiles: 2 })).toContain('3 entries');
-    expect(await refusal(pythonZip({ a: 'x'.repeat(600), b: 'y'.repeat(600) }, 'deflated'), { maxTotalBytes: 1000 })).toContain('come to more than 1000 bytes');
+    expect(
+      await refusal(pythonZip({ a: 'x'.repeat(600), b: 'y'.repeat(600) }, 'deflated'), { maxTotalBytes: 1000 }),
+    ).toContain('come to more than 1000 bytes');
     // The central directory claims 10 bytes; the data unpacks to 1000: refused as soon as the 11th byte comes out.
     const bomb = await writeZip([{ name: 'a.glsl', bytes: text('a'.repeat(1000)) }]);
     const view = new DataView(bomb.buffer);
@@ -201,7 +237,9 @@ with zipfile.ZipFile(sys.argv[1], "w") as z:
   });
 
   it('refuses names that are absolute or climb with "..", and a file whose bytes fail their CRC-32', async () => {
-    expect(await refusal(pythonZip({ '../evil.glsl': 'x' }, 'stored'))).toBe('this zip holds "../evil.glsl", a path that climbs out of its folder with ".."; zip the folder\'s files with names inside it');
+    expect(await refusal(pythonZip({ '../evil.glsl': 'x' }, 'stored'))).toBe(
+      'this zip holds "../evil.glsl", a path that climbs out of its folder with ".."; zip the folder\'s files with names inside it',
+    );
     expect(await refusal(pythonZip({ '/etc/cron.d/x': 'x' }, 'stored'))).toContain('an absolute path');
     expect(await refusal(pythonZip({ 'C:/x.glsl': 'x' }, 'stored'))).toContain('an absolute path');
     const zip = pythonZip({ 'a.glsl': 'void main() {}' }, 'stored');

@@ -3,7 +3,15 @@ import * as THREE from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { parseCourseMesh } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/parseCourseMesh';
-import { corners, expectContract, expectMeshError, fixtureBytes, teapotText, textBytes, triangleCount } from './helpers';
+import {
+  corners,
+  expectContract,
+  expectMeshError,
+  fixtureBytes,
+  teapotText,
+  textBytes,
+  triangleCount,
+} from './helpers';
 
 afterEach(() => {
   vi.unstubAllGlobals();
@@ -12,15 +20,23 @@ afterEach(() => {
 describe('course JSON', () => {
   it('reads the teapot with its own normals and uvs, as given', async () => {
     const text = teapotText();
-    const json = JSON.parse(text) as { vertexPositions: number[]; vertexNormals: number[]; vertexTextureCoords: number[] };
+    const json = JSON.parse(text) as {
+      vertexPositions: number[];
+      vertexNormals: number[];
+      vertexTextureCoords: number[];
+    };
     const geometry = await loadMesh(textBytes(text));
     expectContract(geometry);
     expect(triangleCount(geometry)).toBe(992);
     const position = geometry.getAttribute('position');
     expect(position.count).toBe(792);
     expect(Array.from(position.array)).toEqual(Array.from(Float32Array.from(json.vertexPositions)));
-    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(Array.from(Float32Array.from(json.vertexNormals)));
-    expect(Array.from(geometry.getAttribute('uv').array)).toEqual(Array.from(Float32Array.from(json.vertexTextureCoords)));
+    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(
+      Array.from(Float32Array.from(json.vertexNormals)),
+    );
+    expect(Array.from(geometry.getAttribute('uv').array)).toEqual(
+      Array.from(Float32Array.from(json.vertexTextureCoords)),
+    );
     expect(geometry.getIndex()?.array).toBeInstanceOf(Uint16Array);
   });
 
@@ -35,7 +51,9 @@ describe('course JSON', () => {
       const dot = p.getX(c) * n.getX(c) + p.getY(c) * n.getY(c) + p.getZ(c) * n.getZ(c);
       expect(dot).toBeGreaterThan(0.5);
     }
-    const smooth = parseCourseMesh(JSON.parse(new TextDecoder().decode(fixtureBytes('octahedron.course.json'))), { creaseAngle: 180 });
+    const smooth = parseCourseMesh(JSON.parse(new TextDecoder().decode(fixtureBytes('octahedron.course.json'))), {
+      creaseAngle: 180,
+    });
     expect(smooth.getAttribute('position').count).toBe(6);
     const sp = smooth.getAttribute('position');
     const sn = smooth.getAttribute('normal');
@@ -97,7 +115,11 @@ describe('URL input', () => {
 
   it('rejects HTTP errors with MESH_FETCH naming the URL and the status', async () => {
     vi.stubGlobal('fetch', async () => new Response('nope', { status: 404, statusText: 'Not Found' }));
-    await expectMeshError(loadMesh('https://example.com/missing.obj'), 'MESH_FETCH', /https:\/\/example\.com\/missing\.obj.*404 Not Found/);
+    await expectMeshError(
+      loadMesh('https://example.com/missing.obj'),
+      'MESH_FETCH',
+      /https:\/\/example\.com\/missing\.obj.*404 Not Found/,
+    );
   });
 
   it('rejects network failures with MESH_FETCH', async () => {
@@ -109,10 +131,12 @@ describe('URL input', () => {
 
   it('rejects with MESH_ABORTED when the signal fires during the download', async () => {
     const controller = new AbortController();
-    vi.stubGlobal('fetch', (_url: string, init?: RequestInit) =>
-      new Promise((_resolve, reject) => {
-        init?.signal?.addEventListener('abort', () => reject(new DOMException('aborted', 'AbortError')));
-      }),
+    vi.stubGlobal(
+      'fetch',
+      (_url: string, init?: RequestInit) =>
+        new Promise((_resolve, reject) => {
+          init?.signal?.addEventListener('abort', () => reject(new DOMException('aborted', 'AbortError')));
+        }),
     );
     const promise = loadMesh('./slow.obj', { signal: controller.signal });
     controller.abort();
@@ -123,7 +147,11 @@ describe('URL input', () => {
 describe('BufferGeometry input', () => {
   it('returns a new geometry sharing the attributes, and never mutates the input', async () => {
     const source = new THREE.SphereGeometry(1, 8, 6);
-    const before = { attributes: { ...source.attributes }, index: source.getIndex(), version: (source.getAttribute('position') as THREE.BufferAttribute).version };
+    const before = {
+      attributes: { ...source.attributes },
+      index: source.getIndex(),
+      version: (source.getAttribute('position') as THREE.BufferAttribute).version,
+    };
     const geometry = await loadMesh(source);
     expect(geometry).not.toBe(source);
     expect(geometry.getAttribute('position')).toBe(source.getAttribute('position'));
@@ -139,15 +167,19 @@ describe('BufferGeometry input', () => {
     for (const withNormals of [true, false]) {
       const sphere = new THREE.SphereGeometry(1, 12, 6); // its pole rows hold zero-area triangles, which are dropped
       const source = new THREE.BufferGeometry();
-      for (const name of withNormals ? ['position', 'normal', 'uv'] : ['position', 'uv']) source.setAttribute(name, sphere.getAttribute(name));
+      for (const name of withNormals ? ['position', 'normal', 'uv'] : ['position', 'uv'])
+        source.setAttribute(name, sphere.getAttribute(name));
       const index = sphere.getIndex() as THREE.BufferAttribute;
       index.setX(0, index.getX(1)); // one more degenerate triangle, by its index
       source.setIndex(index);
-      const copies = Object.fromEntries(Object.entries(source.attributes).map(([name, a]) => [name, Array.from(a.array as Float32Array)]));
+      const copies = Object.fromEntries(
+        Object.entries(source.attributes).map(([name, a]) => [name, Array.from(a.array as Float32Array)]),
+      );
       const indexCopy = Array.from(index.array);
       const geometry = await loadMesh(source);
       expect(geometry.getIndex()?.count).toBeLessThan(index.count);
-      for (const [name, values] of Object.entries(copies)) expect(Array.from(source.getAttribute(name).array), `${name}, normals given: ${withNormals}`).toEqual(values);
+      for (const [name, values] of Object.entries(copies))
+        expect(Array.from(source.getAttribute(name).array), `${name}, normals given: ${withNormals}`).toEqual(values);
       expect(Array.from(index.array)).toEqual(indexCopy);
     }
   });
@@ -192,12 +224,24 @@ describe('course JSON key variants of real course files', () => {
 
   it('an index under an unknown name is an error naming that key, never a triangle soup', async () => {
     const { indices, ...rest } = teapot;
-    await expectMeshError(loadMesh({ ...rest, faces: indices } as never), 'MESH_FORMAT', /"faces" holds 2,976 whole numbers, which look like triangle indices.*rename it to "indices" \(also read: "vertexIndices", "triangleIndices"\)/);
-    await expectMeshError(loadMesh(textBytes(JSON.stringify({ ...rest, tris: indices }))), 'MESH_FORMAT', /"tris" holds/);
+    await expectMeshError(
+      loadMesh({ ...rest, faces: indices } as never),
+      'MESH_FORMAT',
+      /"faces" holds 2,976 whole numbers, which look like triangle indices.*rename it to "indices" \(also read: "vertexIndices", "triangleIndices"\)/,
+    );
+    await expectMeshError(
+      loadMesh(textBytes(JSON.stringify({ ...rest, tris: indices }))),
+      'MESH_FORMAT',
+      /"tris" holds/,
+    );
   });
 
   it('a soup with other arrays (colour bytes, float data) still loads as a soup', async () => {
-    const soup = { vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexColors: [255, 0, 0, 0, 255, 0, 0, 0, 255], weights: [0.5, 1, 2] };
+    const soup = {
+      vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0],
+      vertexColors: [255, 0, 0, 0, 255, 0, 0, 0, 255],
+      weights: [0.5, 1, 2],
+    };
     expect(triangleCount(await loadMesh(soup as never))).toBe(1);
   });
 
@@ -210,7 +254,15 @@ describe('course JSON key variants of real course files', () => {
   });
 
   it('messages name the key the file used', async () => {
-    await expectMeshError(loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexIndices: [0, 1, 7] } as never), 'MESH_INDEX_RANGE', /^vertexIndices\[2\] = 7/);
-    await expectMeshError(loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], texture_coords: [0, 1] } as never), 'MESH_LENGTH', /^"texture_coords" has 2 numbers for 3 vertices/);
+    await expectMeshError(
+      loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexIndices: [0, 1, 7] } as never),
+      'MESH_INDEX_RANGE',
+      /^vertexIndices\[2\] = 7/,
+    );
+    await expectMeshError(
+      loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], texture_coords: [0, 1] } as never),
+      'MESH_LENGTH',
+      /^"texture_coords" has 2 numbers for 3 vertices/,
+    );
   });
 });

@@ -41,14 +41,24 @@ describe('mesh format registry', () => {
   it("names every extension in docs/meshes.md's row of several files", () => {
     const row = tableRows(meshesDoc, '## What `mesh` takes').find((line) => line.startsWith('| several files'));
     const named = [...(row ?? '').matchAll(/`\.([a-z0-9]+)`/g)].map((m) => m[1]);
-    expect(new Set(named)).toEqual(new Set([...formats.flatMap(({ extensions }) => extensions), ...JSON_STEP.extensions]));
+    expect(new Set(named)).toEqual(
+      new Set([...formats.flatMap(({ extensions }) => extensions), ...JSON_STEP.extensions]),
+    );
   });
 
   it('tries the content tests in the order they always had: glb, binary STL, PLY, JSON, ASCII STL, OBJ', () => {
-    const tests = [...formats.flatMap((f) => f.sniffs.map((s) => ({ order: s.order, name: f.name }))), { order: JSON_STEP.sniff.order, name: 'json' }];
+    const tests = [
+      ...formats.flatMap((f) => f.sniffs.map((s) => ({ order: s.order, name: f.name }))),
+      { order: JSON_STEP.sniff.order, name: 'json' },
+    ];
     // A new format's tests may go anywhere among these; these keep their order.
     const known = ['glb', 'stl', 'ply', 'json', 'obj'];
-    expect(tests.sort((a, b) => a.order - b.order).map((t) => t.name).filter((name) => known.includes(name))).toEqual(['glb', 'stl', 'ply', 'json', 'stl', 'obj']);
+    expect(
+      tests
+        .sort((a, b) => a.order - b.order)
+        .map((t) => t.name)
+        .filter((name) => known.includes(name)),
+    ).toEqual(['glb', 'stl', 'ply', 'json', 'stl', 'obj']);
     expect(new Set(tests.map((t) => t.order)).size, 'no two tests share a place').toBe(tests.length);
   });
 });

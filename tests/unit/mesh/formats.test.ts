@@ -18,7 +18,10 @@ function cornerFaceDots(geometry: THREE.BufferGeometry): number[] {
   const dots: number[] = [];
   for (let t = 0; t < c.length; t += 3) {
     const [a, b, d] = [c[t]!, c[t + 1]!, c[t + 2]!];
-    const face = vec(p, b).sub(vec(p, a)).cross(vec(p, d).sub(vec(p, a))).normalize();
+    const face = vec(p, b)
+      .sub(vec(p, a))
+      .cross(vec(p, d).sub(vec(p, a)))
+      .normalize();
     for (const k of [a, b, d]) dots.push(face.dot(vec(n, k)));
   }
   return dots;
@@ -27,7 +30,8 @@ function cornerFaceDots(geometry: THREE.BufferGeometry): number[] {
 function positionSet(geometry: THREE.BufferGeometry): Set<string> {
   const p = geometry.getAttribute('position');
   const out = new Set<string>();
-  for (let i = 0; i < p.count; i++) out.add([p.getX(i), p.getY(i), p.getZ(i)].map((v) => Math.round(v * 1e4) / 1e4 + 0).join(','));
+  for (let i = 0; i < p.count; i++)
+    out.add([p.getX(i), p.getY(i), p.getZ(i)].map((v) => Math.round(v * 1e4) / 1e4 + 0).join(','));
   return out;
 }
 
@@ -47,7 +51,9 @@ describe('OBJ', () => {
     expect(geometry.getAttribute('uv')).toBeDefined();
     const n = geometry.getAttribute('normal');
     for (let i = 0; i < n.count; i++) expect([n.getX(i), n.getY(i), n.getZ(i)]).toEqual([0, 0, 1]);
-    expect(positionSet(geometry)).toEqual(new Set(['0,0,0', '1,0,0', '1,1,0', '0,1,0', '0,0,2', '1,0,2', '1.5,1,2', '0.5,2,2', '-0.5,1,2']));
+    expect(positionSet(geometry)).toEqual(
+      new Set(['0,0,0', '1,0,0', '1,1,0', '0,1,0', '0,0,2', '1,0,2', '1.5,1,2', '0.5,2,2', '-0.5,1,2']),
+    );
   });
 });
 
@@ -62,14 +68,19 @@ describe('STL', () => {
     for (let i = 0; i < p.count; i++) expect(vec(p, i).normalize().dot(vec(n, i))).toBeGreaterThan(0.99);
   });
 
-  it.each([['cube-binary.stl'], ['cube-ascii.stl']])('%s: 12 triangles, hard 90° edges with the default crease', async (name) => {
-    const geometry = await loadMesh(fixtureBytes(name));
-    expectContract(geometry);
-    expect(triangleCount(geometry)).toBe(12);
-    expect(positionSet(geometry)).toEqual(new Set(['-1,-1,-1', '-1,-1,1', '-1,1,-1', '-1,1,1', '1,-1,-1', '1,-1,1', '1,1,-1', '1,1,1']));
-    expect(geometry.getAttribute('position').count).toBe(24);
-    for (const dot of cornerFaceDots(geometry)) expect(dot).toBeCloseTo(1, 5);
-  });
+  it.each([['cube-binary.stl'], ['cube-ascii.stl']])(
+    '%s: 12 triangles, hard 90° edges with the default crease',
+    async (name) => {
+      const geometry = await loadMesh(fixtureBytes(name));
+      expectContract(geometry);
+      expect(triangleCount(geometry)).toBe(12);
+      expect(positionSet(geometry)).toEqual(
+        new Set(['-1,-1,-1', '-1,-1,1', '-1,1,-1', '-1,1,1', '1,-1,-1', '1,-1,1', '1,1,-1', '1,1,1']),
+      );
+      expect(geometry.getAttribute('position').count).toBe(24);
+      for (const dot of cornerFaceDots(geometry)) expect(dot).toBeCloseTo(1, 5);
+    },
+  );
 
   it('a binary STL whose header starts with "solid" is still read as binary (by its size)', async () => {
     const bytes = new Uint8Array(fixtureBytes('cube-binary.stl'));
@@ -85,8 +96,12 @@ describe('PLY', () => {
     expectContract(geometry);
     expect(triangleCount(geometry)).toBe(120);
     const reference = new THREE.SphereGeometry(1, 12, 6);
-    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(Array.from(reference.getAttribute('normal').array));
-    expect(Array.from(geometry.getAttribute('position').array)).toEqual(Array.from(reference.getAttribute('position').array));
+    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(
+      Array.from(reference.getAttribute('normal').array),
+    );
+    expect(Array.from(geometry.getAttribute('position').array)).toEqual(
+      Array.from(reference.getAttribute('position').array),
+    );
   });
 
   it('ASCII pyramid: the quad base is triangulated, uvs kept, normals computed outward', async () => {
@@ -108,15 +123,18 @@ describe('PLY', () => {
 });
 
 describe('glTF', () => {
-  it.each([['two-meshes.glb'], ['two-meshes.gltf']])('%s: both meshes merged with their world transforms', async (name) => {
-    const geometry = await loadMesh(fixtureBytes(name));
-    expectContract(geometry);
-    expect(triangleCount(geometry)).toBe(3);
-    // Quad at the origin; triangle scaled by 2, turned 90° about z, moved by (10, 0, 0).
-    expect(positionSet(geometry)).toEqual(new Set(['0,0,0', '1,0,0', '1,1,0', '0,1,0', '10,0,0', '10,2,0', '8,0,0']));
-    const n = geometry.getAttribute('normal');
-    for (let i = 0; i < n.count; i++) expect(n.getZ(i)).toBeCloseTo(1, 6);
-  });
+  it.each([['two-meshes.glb'], ['two-meshes.gltf']])(
+    '%s: both meshes merged with their world transforms',
+    async (name) => {
+      const geometry = await loadMesh(fixtureBytes(name));
+      expectContract(geometry);
+      expect(triangleCount(geometry)).toBe(3);
+      // Quad at the origin; triangle scaled by 2, turned 90° about z, moved by (10, 0, 0).
+      expect(positionSet(geometry)).toEqual(new Set(['0,0,0', '1,0,0', '1,1,0', '0,1,0', '10,0,0', '10,2,0', '8,0,0']));
+      const n = geometry.getAttribute('normal');
+      for (let i = 0; i < n.count; i++) expect(n.getZ(i)).toBeCloseTo(1, 6);
+    },
+  );
 });
 
 describe('three.js JSON', () => {
@@ -125,8 +143,12 @@ describe('three.js JSON', () => {
     expectContract(geometry);
     expect(triangleCount(geometry)).toBe(12);
     const reference = new THREE.BoxGeometry(1, 2, 3);
-    expect(Array.from(geometry.getAttribute('position').array)).toEqual(Array.from(reference.getAttribute('position').array));
-    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(Array.from(reference.getAttribute('normal').array));
+    expect(Array.from(geometry.getAttribute('position').array)).toEqual(
+      Array.from(reference.getAttribute('position').array),
+    );
+    expect(Array.from(geometry.getAttribute('normal').array)).toEqual(
+      Array.from(reference.getAttribute('normal').array),
+    );
     expect(geometry.getAttribute('uv').count).toBe(24);
   });
 });

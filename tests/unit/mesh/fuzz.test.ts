@@ -10,8 +10,16 @@ import { fixtureBytes, teapotText, textBytes } from './helpers';
 import { seededRandom as mulberry32 } from '../../oracles/seededRandom';
 
 const CODES: readonly MeshErrorCode[] = [
-  'MESH_FETCH', 'MESH_PARSE', 'MESH_FORMAT', 'MESH_INDEX_RANGE', 'MESH_LENGTH', 'MESH_EMPTY',
-  'MESH_TOO_LARGE', 'MESH_NAN', 'MESH_UNKNOWN_PRIMITIVE', 'MESH_ABORTED',
+  'MESH_FETCH',
+  'MESH_PARSE',
+  'MESH_FORMAT',
+  'MESH_INDEX_RANGE',
+  'MESH_LENGTH',
+  'MESH_EMPTY',
+  'MESH_TOO_LARGE',
+  'MESH_NAN',
+  'MESH_UNKNOWN_PRIMITIVE',
+  'MESH_ABORTED',
 ];
 const PER_CASE_MS = 5_000;
 
@@ -67,7 +75,11 @@ const gltfJson = (patch: (json: Record<string, unknown>) => void): ArrayBuffer =
   patch(json);
   return text(JSON.stringify(json));
 };
-const threeJson = (patch: (json: { data: { attributes: Record<string, { array: unknown[]; type?: string }>; index?: { array: unknown[] } } }) => void): ArrayBuffer => {
+const threeJson = (
+  patch: (json: {
+    data: { attributes: Record<string, { array: unknown[]; type?: string }>; index?: { array: unknown[] } };
+  }) => void,
+): ArrayBuffer => {
   const json = JSON.parse(new TextDecoder().decode(fixtureBytes('box.three.json'))) as Parameters<typeof patch>[0];
   patch(json);
   return text(JSON.stringify(json));
@@ -78,9 +90,15 @@ const bytesWith = (name: string, edit: (b: Uint8Array, v: DataView) => void): Ar
   return b.buffer;
 };
 let seed = 12345;
-const garbage = (n: number): Uint8Array<ArrayBuffer> => Uint8Array.from({ length: n }, () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 16) & 255);
+const garbage = (n: number): Uint8Array<ArrayBuffer> =>
+  Uint8Array.from({ length: n }, () => ((seed = (seed * 1103515245 + 12345) >>> 0) >>> 16) & 255);
 
-type Case = [name: string, source: () => MeshSource, options: LoadMeshOptions | undefined, expected: MeshErrorCode | 'ok'];
+type Case = [
+  name: string,
+  source: () => MeshSource,
+  options: LoadMeshOptions | undefined,
+  expected: MeshErrorCode | 'ok',
+];
 
 const CASES: Case[] = [
   // course JSON
@@ -104,32 +122,107 @@ const CASES: Case[] = [
   ['string position', () => course({ vertexPositions: [0, 0, 0, 1, '0', 0, 0, 1, 0] }), undefined, 'MESH_NAN'],
   ['NaN position', () => course({ vertexPositions: [0, 0, 0, 1, NaN, 0, 0, 1, 0] }), undefined, 'MESH_NAN'],
   ['-Infinity position', () => course({ vertexPositions: [0, 0, 0, 1, -Infinity, 0, 0, 1, 0] }), undefined, 'MESH_NAN'],
-  ['1e999 in JSON text (Infinity)', () => text('{"vertexPositions": [0,0,0, 1,1e999,0, 0,1,0]}'), undefined, 'MESH_NAN'],
+  [
+    '1e999 in JSON text (Infinity)',
+    () => text('{"vertexPositions": [0,0,0, 1,1e999,0, 0,1,0]}'),
+    undefined,
+    'MESH_NAN',
+  ],
   ['boolean normal', () => course({ vertexNormals: [0, 0, 1, 0, 0, 1, 0, 0, true] }), undefined, 'MESH_NAN'],
   ['empty vertexPositions', () => course({ vertexPositions: [] }), undefined, 'MESH_EMPTY'],
   ['empty indices', () => course({ indices: [] }), undefined, 'MESH_EMPTY'],
   ['all triangles degenerate', () => course({ indices: [0, 0, 1, 1, 2, 2, 0, 1, 1] }), undefined, 'MESH_EMPTY'],
-  ['more triangles than maxTriangles', () => course({ indices: Array.from({ length: 33 }, (_, i) => i % 3) }), { maxTriangles: 10 }, 'MESH_TOO_LARGE'],
-  ['vertexPositions only under "__proto__"', () => text('{"__proto__": {"vertexPositions": [0,0,0, 1,0,0, 0,1,0]}}'), { format: 'course-json' }, 'MESH_FORMAT'],
-  ['"__proto__" beside valid data', () => text('{"__proto__": {"polluted": 1}, "vertexPositions": [0,0,0, 1,0,0, 0,1,0]}'), undefined, 'ok'],
-  ['"constructor.prototype" beside valid data', () => text('{"constructor": {"prototype": {"polluted": 1}}, "vertexPositions": [0,0,0, 1,0,0, 0,1,0]}'), undefined, 'ok'],
-  ['invalid UTF-8 as JSON', () => new Uint8Array([0x7b, 0xff, 0xfe, 0x7d]).buffer, { format: 'course-json' }, 'MESH_PARSE'],
+  [
+    'more triangles than maxTriangles',
+    () => course({ indices: Array.from({ length: 33 }, (_, i) => i % 3) }),
+    { maxTriangles: 10 },
+    'MESH_TOO_LARGE',
+  ],
+  [
+    'vertexPositions only under "__proto__"',
+    () => text('{"__proto__": {"vertexPositions": [0,0,0, 1,0,0, 0,1,0]}}'),
+    { format: 'course-json' },
+    'MESH_FORMAT',
+  ],
+  [
+    '"__proto__" beside valid data',
+    () => text('{"__proto__": {"polluted": 1}, "vertexPositions": [0,0,0, 1,0,0, 0,1,0]}'),
+    undefined,
+    'ok',
+  ],
+  [
+    '"constructor.prototype" beside valid data',
+    () => text('{"constructor": {"prototype": {"polluted": 1}}, "vertexPositions": [0,0,0, 1,0,0, 0,1,0]}'),
+    undefined,
+    'ok',
+  ],
+  [
+    'invalid UTF-8 as JSON',
+    () => new Uint8Array([0x7b, 0xff, 0xfe, 0x7d]).buffer,
+    { format: 'course-json' },
+    'MESH_PARSE',
+  ],
   // STL
-  ['binary STL missing its last 10 bytes', () => fixtureBytes('cube-binary.stl').slice(0, -10), { format: 'stl' }, 'MESH_PARSE'],
+  [
+    'binary STL missing its last 10 bytes',
+    () => fixtureBytes('cube-binary.stl').slice(0, -10),
+    { format: 'stl' },
+    'MESH_PARSE',
+  ],
   ['83-byte STL', () => new Uint8Array(83).buffer, { format: 'stl' }, 'MESH_PARSE'],
-  ['STL header claiming 10^8 triangles in 84 bytes', () => bytesWith('cube-binary.stl', (_b, v) => v.setUint32(80, 1e8, true)).slice(0, 84), { format: 'stl' }, 'MESH_PARSE'],
+  [
+    'STL header claiming 10^8 triangles in 84 bytes',
+    () => bytesWith('cube-binary.stl', (_b, v) => v.setUint32(80, 1e8, true)).slice(0, 84),
+    { format: 'stl' },
+    'MESH_PARSE',
+  ],
   ['binary STL over maxTriangles', () => fixtureBytes('cube-binary.stl'), { maxTriangles: 11 }, 'MESH_TOO_LARGE'],
   ['ASCII STL without facets', () => text('solid empty\nendsolid empty\n'), undefined, 'MESH_EMPTY'],
-  ['ASCII STL cut mid-facet', () => text(new TextDecoder().decode(fixtureBytes('cube-ascii.stl')).slice(0, 700)), undefined, 'MESH_PARSE'],
+  [
+    'ASCII STL cut mid-facet',
+    () => text(new TextDecoder().decode(fixtureBytes('cube-ascii.stl')).slice(0, 700)),
+    undefined,
+    'MESH_PARSE',
+  ],
   ['random bytes named .stl', () => new File([garbage(1000)], 'mesh.stl'), undefined, 'MESH_PARSE'],
-  ['binary STL with a NaN coordinate', () => bytesWith('cube-binary.stl', (_b, v) => v.setFloat32(84 + 12, NaN, true)), undefined, 'MESH_NAN'],
-  ['binary STL of zero-area triangles', () => bytesWith('cube-binary.stl', (b) => b.fill(0, 84)), undefined, 'MESH_EMPTY'],
+  [
+    'binary STL with a NaN coordinate',
+    () => bytesWith('cube-binary.stl', (_b, v) => v.setFloat32(84 + 12, NaN, true)),
+    undefined,
+    'MESH_NAN',
+  ],
+  [
+    'binary STL of zero-area triangles',
+    () => bytesWith('cube-binary.stl', (b) => b.fill(0, 84)),
+    undefined,
+    'MESH_EMPTY',
+  ],
   // OBJ
   ['OBJ face index 0', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n'), undefined, 'MESH_INDEX_RANGE'],
-  ['OBJ face index past the vertices', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n'), undefined, 'MESH_INDEX_RANGE'],
-  ['OBJ negative index past the start', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n'), undefined, 'MESH_INDEX_RANGE'],
-  ['OBJ uv index out of range', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n'), undefined, 'MESH_INDEX_RANGE'],
-  ['OBJ normal index out of range', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n'), undefined, 'MESH_INDEX_RANGE'],
+  [
+    'OBJ face index past the vertices',
+    () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n'),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
+  [
+    'OBJ negative index past the start',
+    () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n'),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
+  [
+    'OBJ uv index out of range',
+    () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n'),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
+  [
+    'OBJ normal index out of range',
+    () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n'),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
   ['OBJ vertex missing z', () => text('v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n'), undefined, 'MESH_NAN'],
   ['OBJ without faces', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\n'), undefined, 'MESH_EMPTY'],
   ['OBJ with words as indices', () => text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf a b c\n'), undefined, 'MESH_PARSE'],
@@ -138,27 +231,123 @@ const CASES: Case[] = [
   // PLY
   ['PLY without end_header', () => text('ply\nformat ascii 1.0\nelement vertex 3\n'), undefined, 'MESH_PARSE'],
   ['PLY binary body cut short', () => fixtureBytes('sphere-binary.ply').slice(0, 700), undefined, 'MESH_PARSE'],
-  ['PLY header with 4e9 faces', () => text(plyHead(['format binary_little_endian 1.0', ...plyVertex, ...plyFace(4e9)])), undefined, 'MESH_TOO_LARGE'],
-  ['PLY header with 10^8 vertices', () => text(plyHead(['format ascii 1.0', 'element vertex 100000000', 'property float x', 'property float y', 'property float z', ...plyFace(1)])), undefined, 'MESH_TOO_LARGE'],
-  ['PLY unknown format', () => text(plyHead(['format binary_middle_endian 1.0', ...plyVertex, ...plyFace(1)])), undefined, 'MESH_PARSE'],
-  ['PLY face index out of range', () => text(`${plyHead(['format ascii 1.0', ...plyVertex, ...plyFace(1)])}0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n`), undefined, 'MESH_INDEX_RANGE'],
-  ['PLY ASCII missing lines', () => text(`${plyHead(['format ascii 1.0', ...plyVertex, ...plyFace(1)])}0 0 0\n1 0 0\n`), undefined, 'MESH_PARSE'],
-  ['PLY without x, y, z', () => text(plyHead(['format ascii 1.0', 'element vertex 1', 'property float u', ...plyFace(0)])), undefined, 'MESH_PARSE'],
-  ['PLY with a negative count', () => text(plyHead(['format ascii 1.0', 'element vertex -3'])), undefined, 'MESH_PARSE'],
+  [
+    'PLY header with 4e9 faces',
+    () => text(plyHead(['format binary_little_endian 1.0', ...plyVertex, ...plyFace(4e9)])),
+    undefined,
+    'MESH_TOO_LARGE',
+  ],
+  [
+    'PLY header with 10^8 vertices',
+    () =>
+      text(
+        plyHead([
+          'format ascii 1.0',
+          'element vertex 100000000',
+          'property float x',
+          'property float y',
+          'property float z',
+          ...plyFace(1),
+        ]),
+      ),
+    undefined,
+    'MESH_TOO_LARGE',
+  ],
+  [
+    'PLY unknown format',
+    () => text(plyHead(['format binary_middle_endian 1.0', ...plyVertex, ...plyFace(1)])),
+    undefined,
+    'MESH_PARSE',
+  ],
+  [
+    'PLY face index out of range',
+    () => text(`${plyHead(['format ascii 1.0', ...plyVertex, ...plyFace(1)])}0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n`),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
+  [
+    'PLY ASCII missing lines',
+    () => text(`${plyHead(['format ascii 1.0', ...plyVertex, ...plyFace(1)])}0 0 0\n1 0 0\n`),
+    undefined,
+    'MESH_PARSE',
+  ],
+  [
+    'PLY without x, y, z',
+    () => text(plyHead(['format ascii 1.0', 'element vertex 1', 'property float u', ...plyFace(0)])),
+    undefined,
+    'MESH_PARSE',
+  ],
+  [
+    'PLY with a negative count',
+    () => text(plyHead(['format ascii 1.0', 'element vertex -3'])),
+    undefined,
+    'MESH_PARSE',
+  ],
   // glTF
   ['GLB cut in half', () => fixtureBytes('two-meshes.glb').slice(0, 600), undefined, 'MESH_PARSE'],
   ['GLB version 1', () => bytesWith('two-meshes.glb', (_b, v) => v.setUint32(4, 1, true)), undefined, 'MESH_PARSE'],
-  ['GLB with random bytes after the magic', () => new Uint8Array([0x67, 0x6c, 0x54, 0x46, ...garbage(200)]).buffer, undefined, 'MESH_PARSE'],
+  [
+    'GLB with random bytes after the magic',
+    () => new Uint8Array([0x67, 0x6c, 0x54, 0x46, ...garbage(200)]).buffer,
+    undefined,
+    'MESH_PARSE',
+  ],
   ['glTF asset version 1.0', () => gltfJson((j) => (j.asset = { version: '1.0' })), undefined, 'MESH_PARSE'],
-  ['glTF without meshes', () => gltfJson((j) => { delete j.meshes; j.nodes = [{}]; j.scenes = [{ nodes: [0] }]; }), undefined, 'MESH_EMPTY'],
-  ['glTF accessor count 10^9', () => gltfJson((j) => ((j.accessors as { count: number }[])[2]!.count = 1e9)), undefined, 'MESH_TOO_LARGE'],
-  ['glTF accessor past its buffer', () => gltfJson((j) => ((j.accessors as { count: number }[])[3]!.count = 1000)), undefined, 'MESH_PARSE'],
-  ['glTF accessor pointing nowhere', () => gltfJson((j) => ((j.meshes as { primitives: { attributes: { POSITION: number } }[] }[])[1]!.primitives[0]!.attributes.POSITION = 99)), undefined, 'MESH_PARSE'],
+  [
+    'glTF without meshes',
+    () =>
+      gltfJson((j) => {
+        delete j.meshes;
+        j.nodes = [{}];
+        j.scenes = [{ nodes: [0] }];
+      }),
+    undefined,
+    'MESH_EMPTY',
+  ],
+  [
+    'glTF accessor count 10^9',
+    () => gltfJson((j) => ((j.accessors as { count: number }[])[2]!.count = 1e9)),
+    undefined,
+    'MESH_TOO_LARGE',
+  ],
+  [
+    'glTF accessor past its buffer',
+    () => gltfJson((j) => ((j.accessors as { count: number }[])[3]!.count = 1000)),
+    undefined,
+    'MESH_PARSE',
+  ],
+  [
+    'glTF accessor pointing nowhere',
+    () =>
+      gltfJson(
+        (j) =>
+          ((
+            j.meshes as { primitives: { attributes: { POSITION: number } }[] }[]
+          )[1]!.primitives[0]!.attributes.POSITION = 99),
+      ),
+    undefined,
+    'MESH_PARSE',
+  ],
   // three.js JSON
   ['three JSON without position', () => threeJson((j) => delete j.data.attributes.position), undefined, 'MESH_FORMAT'],
-  ['three JSON with null in position', () => threeJson((j) => (j.data.attributes.position!.array[5] = null)), undefined, 'MESH_NAN'],
-  ['three JSON index out of range', () => threeJson((j) => (j.data.index!.array[0] = 1000)), undefined, 'MESH_INDEX_RANGE'],
-  ['three JSON unknown array type', () => threeJson((j) => (j.data.attributes.position!.type = 'Float99Array')), undefined, 'MESH_PARSE'],
+  [
+    'three JSON with null in position',
+    () => threeJson((j) => (j.data.attributes.position!.array[5] = null)),
+    undefined,
+    'MESH_NAN',
+  ],
+  [
+    'three JSON index out of range',
+    () => threeJson((j) => (j.data.index!.array[0] = 1000)),
+    undefined,
+    'MESH_INDEX_RANGE',
+  ],
+  [
+    'three JSON unknown array type',
+    () => threeJson((j) => (j.data.attributes.position!.type = 'Float99Array')),
+    undefined,
+    'MESH_PARSE',
+  ],
   // random bytes behind other good extensions
   ['random bytes named .ply', () => new File([garbage(400)], 'mesh.ply'), undefined, 'MESH_PARSE'],
   ['random bytes named .glb', () => new File([garbage(400)], 'mesh.glb'), undefined, 'MESH_PARSE'],
@@ -196,11 +385,25 @@ describe('hand-listed malformed inputs', () => {
   });
 });
 
-
 const SEED = 20261213;
 const RANDOM_CASES = 400;
 const FORMATS: MeshFormat[] = ['course-json', 'obj', 'stl', 'ply', 'gltf', 'glb', 'three-json'];
-const TOKENS = ['NaN', '-1', '1e999', 'null', '"x"', '99999999', '', '-0', '0.5', '[]', '{}', '4294967295', '"__proto__"', ','];
+const TOKENS = [
+  'NaN',
+  '-1',
+  '1e999',
+  'null',
+  '"x"',
+  '99999999',
+  '',
+  '-0',
+  '0.5',
+  '[]',
+  '{}',
+  '4294967295',
+  '"__proto__"',
+  ',',
+];
 
 function corrupt(original: Uint8Array<ArrayBuffer>, isText: boolean, random: () => number): Uint8Array<ArrayBuffer> {
   const int = (n: number): number => Math.floor(random() * n);
@@ -283,9 +486,12 @@ describe('seeded random corruption of valid files', () => {
       } else {
         tally.rejected[outcome.error.code] = (tally.rejected[outcome.error.code] ?? 0) + 1;
       }
-      if (performance.now() - started > PER_CASE_MS) failures.push(`${where}: took ${Math.round(performance.now() - started)} ms`);
+      if (performance.now() - started > PER_CASE_MS)
+        failures.push(`${where}: took ${Math.round(performance.now() - started)} ms`);
     }
-    console.log(`mesh fuzz: ${RANDOM_CASES} seeded random corruptions (seed ${SEED}): ${tally.resolved} resolved, rejected ${JSON.stringify(tally.rejected)}`);
+    console.log(
+      `mesh fuzz: ${RANDOM_CASES} seeded random corruptions (seed ${SEED}): ${tally.resolved} resolved, rejected ${JSON.stringify(tally.rejected)}`,
+    );
     expect(failures).toEqual([]);
     expect(({} as Record<string, unknown>).polluted).toBeUndefined();
   }, 120_000);

@@ -24,7 +24,10 @@ export function realBytes(name: string): ArrayBuffer {
 
 /** The course teapot (the same file the package ships). */
 export function teapotText(): string {
-  return readFileSync(fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url)), 'utf8');
+  return readFileSync(
+    fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url)),
+    'utf8',
+  );
 }
 
 /** Bytes of a string as an ArrayBuffer. */
@@ -62,7 +65,11 @@ export function expectContract(geometry: THREE.BufferGeometry): void {
 }
 
 /** Asserts a promise rejects with a MeshError of this code whose message matches. */
-export async function expectMeshError(promise: Promise<unknown>, code: MeshErrorCode, message?: RegExp): Promise<MeshError> {
+export async function expectMeshError(
+  promise: Promise<unknown>,
+  code: MeshErrorCode,
+  message?: RegExp,
+): Promise<MeshError> {
   let caught: unknown;
   try {
     await promise;

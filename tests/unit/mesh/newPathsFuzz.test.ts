@@ -12,10 +12,43 @@ import { MeshError } from '../../../packages/shading-viewports/src/mesh/MeshErro
 import { corners, expectMeshError, fixtureBytes, realBytes } from './helpers';
 import { seededRandom as prng } from '../../oracles/seededRandom';
 
-
 type Format = 'ascii' | 'binary_little_endian' | 'binary_big_endian';
-const TYPES = ['char', 'uchar', 'short', 'ushort', 'int', 'uint', 'float', 'double', 'int8', 'uint8', 'int16', 'uint16', 'int32', 'uint32', 'float32', 'float64'] as const;
-const SIZE: Record<string, number> = { char: 1, uchar: 1, int8: 1, uint8: 1, short: 2, ushort: 2, int16: 2, uint16: 2, int: 4, uint: 4, int32: 4, uint32: 4, float: 4, float32: 4, double: 8, float64: 8 };
+const TYPES = [
+  'char',
+  'uchar',
+  'short',
+  'ushort',
+  'int',
+  'uint',
+  'float',
+  'double',
+  'int8',
+  'uint8',
+  'int16',
+  'uint16',
+  'int32',
+  'uint32',
+  'float32',
+  'float64',
+] as const;
+const SIZE: Record<string, number> = {
+  char: 1,
+  uchar: 1,
+  int8: 1,
+  uint8: 1,
+  short: 2,
+  ushort: 2,
+  int16: 2,
+  uint16: 2,
+  int: 4,
+  uint: 4,
+  int32: 4,
+  uint32: 4,
+  float: 4,
+  float32: 4,
+  double: 8,
+  float64: 8,
+};
 
 /** One property of a generated element: a scalar or a list, with a function giving each item's values. */
 interface Prop {
@@ -70,14 +103,36 @@ function writePly(format: Format, elements: { name: string; count: number; props
   let at = 0;
   for (const { type, value } of parts) {
     switch (type) {
-      case 'char': case 'int8': body.setInt8(at, value); break;
-      case 'uchar': case 'uint8': body.setUint8(at, value); break;
-      case 'short': case 'int16': body.setInt16(at, value, little); break;
-      case 'ushort': case 'uint16': body.setUint16(at, value, little); break;
-      case 'int': case 'int32': body.setInt32(at, value, little); break;
-      case 'uint': case 'uint32': body.setUint32(at, value, little); break;
-      case 'float': case 'float32': body.setFloat32(at, value, little); break;
-      default: body.setFloat64(at, value, little);
+      case 'char':
+      case 'int8':
+        body.setInt8(at, value);
+        break;
+      case 'uchar':
+      case 'uint8':
+        body.setUint8(at, value);
+        break;
+      case 'short':
+      case 'int16':
+        body.setInt16(at, value, little);
+        break;
+      case 'ushort':
+      case 'uint16':
+        body.setUint16(at, value, little);
+        break;
+      case 'int':
+      case 'int32':
+        body.setInt32(at, value, little);
+        break;
+      case 'uint':
+      case 'uint32':
+        body.setUint32(at, value, little);
+        break;
+      case 'float':
+      case 'float32':
+        body.setFloat32(at, value, little);
+        break;
+      default:
+        body.setFloat64(at, value, little);
     }
     at += SIZE[type]!;
   }
@@ -106,7 +161,10 @@ function extraProps(random: () => number, prefix: string): Prop[] {
     } else {
       const count = (['uchar', 'ushort', 'int', 'uint8', 'uint32'] as const)[int(5)]!;
       const lists = Array.from({ length: 64 }, () => Array.from({ length: int(7) }, () => valueOf(type, random)));
-      props.push({ line: `property list ${count} ${type} ${prefix}list${k}`, values: (i) => ({ type, count, list: lists[i % 64]! }) });
+      props.push({
+        line: `property list ${count} ${type} ${prefix}list${k}`,
+        values: (i) => ({ type, count, list: lists[i % 64]! }),
+      });
     }
   }
   return props;
@@ -125,7 +183,8 @@ describe('PLY: seeded random files', () => {
       const vertexCount = 4 + int(30);
       // Positions on a paraboloid, so no polygon of distinct corners has zero area.
       const positions = Array.from({ length: vertexCount }, (_, v) => {
-        const x = (v % 7) - 3, y = Math.floor(v / 7) - 2;
+        const x = (v % 7) - 3,
+          y = Math.floor(v / 7) - 2;
         return [x, y, (x * x + y * y) / 4];
       });
       const polygons = Array.from({ length: 1 + int(20) }, () => {
@@ -135,23 +194,42 @@ describe('PLY: seeded random files', () => {
         return [...chosen];
       });
       const positionType = (['float', 'double', 'float32'] as const)[int(3)]!;
-      const vertexProps: Prop[] = ['x', 'y', 'z'].map((axis, k) => ({ line: `property ${positionType} ${axis}`, values: (v: number) => ({ type: positionType, value: positions[v]![k]! }) }));
+      const vertexProps: Prop[] = ['x', 'y', 'z'].map((axis, k) => ({
+        line: `property ${positionType} ${axis}`,
+        values: (v: number) => ({ type: positionType, value: positions[v]![k]! }),
+      }));
       vertexProps.splice(int(4), 0, ...extraProps(random, 'v'));
       const countType = (['uchar', 'uint8', 'int', 'ushort'] as const)[int(4)]!;
       const indexType = (['int', 'uint', 'int32', 'uint32', 'ushort', 'uchar'] as const)[int(6)]!;
-      const faceProps: Prop[] = [{ line: `property list ${countType} ${indexType} ${random() < 0.8 ? 'vertex_indices' : 'vertex_index'}`, values: (f) => ({ type: indexType, count: countType, list: polygons[f]! }) }];
+      const faceProps: Prop[] = [
+        {
+          line: `property list ${countType} ${indexType} ${random() < 0.8 ? 'vertex_indices' : 'vertex_index'}`,
+          values: (f) => ({ type: indexType, count: countType, list: polygons[f]! }),
+        },
+      ];
       faceProps.splice(int(2), 0, ...extraProps(random, 'f'));
-      const elements = [{ name: 'vertex', count: vertexCount, props: vertexProps }, { name: 'face', count: polygons.length, props: faceProps }];
+      const elements = [
+        { name: 'vertex', count: vertexCount, props: vertexProps },
+        { name: 'face', count: polygons.length, props: faceProps },
+      ];
       // Other elements before, between and after.
       for (let k = int(3); k > 0; k--) {
-        elements.splice(int(elements.length + 1), 0, { name: `other${k}`, count: int(5), props: extraProps(random, 'o').concat([{ line: 'property uchar tag', values: () => ({ type: 'uchar', value: 7 }) }]) });
+        elements.splice(int(elements.length + 1), 0, {
+          name: `other${k}`,
+          count: int(5),
+          props: extraProps(random, 'o').concat([
+            { line: 'property uchar tag', values: () => ({ type: 'uchar', value: 7 }) },
+          ]),
+        });
       }
       const bytes = writePly(format, elements);
       const where = `round ${round} (${format}, ${elements.map((e) => e.name).join(' ')})`;
       const geometry = await loadMesh(bytes, { format: 'ply' }).catch((error: unknown) => {
         throw new Error(`${where}: ${String(error)}`);
       });
-      const expected = polygons.flatMap((p) => p.slice(2).flatMap((_, k) => [p[0]!, p[k + 1]!, p[k + 2]!])).map((v) => positions[v]!);
+      const expected = polygons
+        .flatMap((p) => p.slice(2).flatMap((_, k) => [p[0]!, p[k + 1]!, p[k + 2]!]))
+        .map((v) => positions[v]!);
       const p = geometry.getAttribute('position');
       const got = corners(geometry).map((v) => [p.getX(v), p.getY(v), p.getZ(v)]);
       expect(got, where).toEqual(expected);
@@ -182,11 +260,32 @@ describe('point clouds: seeded random', () => {
       const count = 1 + Math.floor(random() * 50);
       const withNormals = random() < 0.5;
       const points = Array.from({ length: count }, () => [0, 0, 0].map(() => Math.round((random() - 0.5) * 80) / 8));
-      const normals = points.map(() => (random() < 0.1 ? [0, 0, 0] : [0, 0, 0].map(() => Math.round((random() - 0.5) * 16) / 8)));
-      const props: Prop[] = ['x', 'y', 'z'].map((axis, k) => ({ line: `property float ${axis}`, values: (v: number) => ({ type: 'float', value: points[v]![k]! }) }));
-      if (withNormals) props.push(...['nx', 'ny', 'nz'].map((axis, k) => ({ line: `property float ${axis}`, values: (v: number) => ({ type: 'float', value: normals[v]![k]! }) })));
+      const normals = points.map(() =>
+        random() < 0.1 ? [0, 0, 0] : [0, 0, 0].map(() => Math.round((random() - 0.5) * 16) / 8),
+      );
+      const props: Prop[] = ['x', 'y', 'z'].map((axis, k) => ({
+        line: `property float ${axis}`,
+        values: (v: number) => ({ type: 'float', value: points[v]![k]! }),
+      }));
+      if (withNormals)
+        props.push(
+          ...['nx', 'ny', 'nz'].map((axis, k) => ({
+            line: `property float ${axis}`,
+            values: (v: number) => ({ type: 'float', value: normals[v]![k]! }),
+          })),
+        );
       const elements = [{ name: 'vertex', count, props }];
-      if (random() < 0.5) elements.push({ name: 'face', count: 0, props: [{ line: 'property list uchar int vertex_indices', values: () => ({ type: 'int', count: 'uchar', list: [] }) }] });
+      if (random() < 0.5)
+        elements.push({
+          name: 'face',
+          count: 0,
+          props: [
+            {
+              line: 'property list uchar int vertex_indices',
+              values: () => ({ type: 'int', count: 'uchar', list: [] }),
+            },
+          ],
+        });
       const format = (['ascii', 'binary_little_endian', 'binary_big_endian'] as const)[Math.floor(random() * 3)]!;
       const geometry = await loadMesh(writePly(format, elements), { allowPoints: true });
       const p = geometry.getAttribute('position');
@@ -214,7 +313,8 @@ describe('several files: seeded random orders and company', () => {
     for (let round = 0; round < 50; round++) {
       const folder = ['', 'model/', 'a/b/c/'][Math.floor(random() * 3)];
       const files = [new File([gltf], `${folder}Box.gltf`), new File([bin], `${folder}Box0.bin`)];
-      for (let k = Math.floor(random() * 4); k > 0; k--) files.push(new File([new Uint8Array([k])], `${folder}extra${k}.${['png', 'jpg', 'bin', 'mtl'][k % 4]}`));
+      for (let k = Math.floor(random() * 4); k > 0; k--)
+        files.push(new File([new Uint8Array([k])], `${folder}extra${k}.${['png', 'jpg', 'bin', 'mtl'][k % 4]}`));
       for (let k = files.length - 1; k > 0; k--) {
         const j = Math.floor(random() * (k + 1));
         [files[k], files[j]] = [files[j]!, files[k]!];
@@ -246,17 +346,27 @@ describe('seeded corruption of the new real fixtures', () => {
       const int = (k: number) => Math.floor(random() * k);
       let corrupted: Uint8Array<ArrayBuffer> = bytes;
       switch (int(3)) {
-        case 0: corrupted = bytes.slice(0, int(bytes.length)); break;
-        case 1: for (let k = 1 + int(8); k > 0; k--) bytes[int(bytes.length)] = int(256); break;
+        case 0:
+          corrupted = bytes.slice(0, int(bytes.length));
+          break;
+        case 1:
+          for (let k = 1 + int(8); k > 0; k--) bytes[int(bytes.length)] = int(256);
+          break;
         default: {
           const at = int(bytes.length);
           for (let i = at; i < Math.min(bytes.length, at + 1 + int(64)); i++) bytes[i] = int(256);
         }
       }
-      const source: MeshSource = name === 'Box.gltf' ? [new File([corrupted], name), new File([realBytes('Box/Box0.bin')], 'Box0.bin')] : new File([corrupted], name);
+      const source: MeshSource =
+        name === 'Box.gltf'
+          ? [new File([corrupted], name), new File([realBytes('Box/Box0.bin')], 'Box0.bin')]
+          : new File([corrupted], name);
       let timer: ReturnType<typeof setTimeout> | undefined;
       const outcome = await Promise.race([
-        loadMesh(source, options).then(() => 'ok', (error: unknown) => (error instanceof MeshError ? 'mesh-error' : `other: ${String(error)}`)),
+        loadMesh(source, options).then(
+          () => 'ok',
+          (error: unknown) => (error instanceof MeshError ? 'mesh-error' : `other: ${String(error)}`),
+        ),
         new Promise<string>((resolve) => {
           timer = setTimeout(() => resolve('hang'), 5000);
         }),
@@ -273,7 +383,9 @@ describe('a page that forbids WebAssembly (a Content-Security-Policy without was
   const forbid = () => {
     class RefusedModule {
       constructor() {
-        throw new WebAssembly.CompileError("WebAssembly.Module(): Refused to compile or instantiate WebAssembly module because 'unsafe-eval' is not an allowed source of script");
+        throw new WebAssembly.CompileError(
+          "WebAssembly.Module(): Refused to compile or instantiate WebAssembly module because 'unsafe-eval' is not an allowed source of script",
+        );
       }
     }
     vi.stubGlobal('WebAssembly', { ...WebAssembly, Module: RefusedModule, CompileError: WebAssembly.CompileError });
@@ -281,12 +393,20 @@ describe('a page that forbids WebAssembly (a Content-Security-Policy without was
 
   it('meshopt: MESH_PARSE saying to add wasm-unsafe-eval to script-src', async () => {
     forbid();
-    await expectMeshError(loadMesh(realBytes('pirate.glb')), 'MESH_PARSE', /meshopt-compressed .*needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src/);
+    await expectMeshError(
+      loadMesh(realBytes('pirate.glb')),
+      'MESH_PARSE',
+      /meshopt-compressed .*needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src/,
+    );
   });
 
   it('Draco: the same sentence (checked before any worker or decoder download)', async () => {
     forbid();
     vi.stubGlobal('Worker', class {});
-    await expectMeshError(loadMesh(realBytes('Box_Draco.glb')), 'MESH_PARSE', /Draco-compressed, and its decoder needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src/);
+    await expectMeshError(
+      loadMesh(realBytes('Box_Draco.glb')),
+      'MESH_PARSE',
+      /Draco-compressed, and its decoder needs WebAssembly, which this page's Content-Security-Policy forbids: add 'wasm-unsafe-eval' to script-src/,
+    );
   });
 });

@@ -45,7 +45,10 @@ function creaseAt(geometry: THREE.BufferGeometry): Map<string, number> {
   const faces = new Map<string, THREE.Vector3[]>();
   for (let t = 0; t < c.length; t += 3) {
     const [a, b, d] = [c[t]!, c[t + 1]!, c[t + 2]!];
-    const n = vec(p, b).sub(vec(p, a)).cross(vec(p, d).sub(vec(p, a))).normalize();
+    const n = vec(p, b)
+      .sub(vec(p, a))
+      .cross(vec(p, d).sub(vec(p, a)))
+      .normalize();
     for (const v of [a, b, d]) {
       const k = key(p, v);
       const list = faces.get(k);
@@ -71,7 +74,8 @@ describe('welding split vertices', () => {
     const edges = new Map<string, number>();
     for (let t = 0; t < c.length; t += 3) {
       for (let k = 0; k < 3; k++) {
-        const a = c[t + k]!, b = c[t + ((k + 1) % 3)]!;
+        const a = c[t + k]!,
+          b = c[t + ((k + 1) % 3)]!;
         const e = a < b ? `${a}-${b}` : `${b}-${a}`;
         edges.set(e, (edges.get(e) ?? 0) + 1);
       }
@@ -99,7 +103,10 @@ describe('welding split vertices', () => {
     const c = corners(geometry);
     for (let t = 0; t < c.length; t += 3) {
       const [a, b, d] = [c[t]!, c[t + 1]!, c[t + 2]!];
-      const face = vec(p, b).sub(vec(p, a)).cross(vec(p, d).sub(vec(p, a))).normalize();
+      const face = vec(p, b)
+        .sub(vec(p, a))
+        .cross(vec(p, d).sub(vec(p, a)))
+        .normalize();
       for (const v of [a, b, d]) expect(face.dot(vec(n, v))).toBeCloseTo(1, 5);
     }
   });
@@ -155,7 +162,9 @@ describe('area weighting and degenerate triangles', () => {
     const n = geometry.getAttribute('normal');
     const bigArea = 50;
     const smallArea = (10 * Math.hypot(0.1, 0.1)) / 2;
-    const expected = new THREE.Vector3(0, 0, bigArea).add(new THREE.Vector3(0, Math.SQRT1_2, Math.SQRT1_2).multiplyScalar(smallArea)).normalize();
+    const expected = new THREE.Vector3(0, 0, bigArea)
+      .add(new THREE.Vector3(0, Math.SQRT1_2, Math.SQRT1_2).multiplyScalar(smallArea))
+      .normalize();
     for (let i = 0; i < p.count; i++) {
       if (p.getX(i) === 0 && p.getY(i) === 0) expect(vec(n, i).dot(expected)).toBeCloseTo(1, 5);
     }

@@ -7,7 +7,16 @@ import { corners, expectContract, expectMeshError, triangleCount } from './helpe
 
 describe('primitives', () => {
   it('lists the eight names and recognises exactly them', () => {
-    expect([...PRIMITIVE_NAMES]).toEqual(['sphere-low', 'sphere', 'cube', 'cylinder', 'hollow-cylinder', 'torus', 'teapot', 'color-triangle']);
+    expect([...PRIMITIVE_NAMES]).toEqual([
+      'sphere-low',
+      'sphere',
+      'cube',
+      'cylinder',
+      'hollow-cylinder',
+      'torus',
+      'teapot',
+      'color-triangle',
+    ]);
     for (const name of PRIMITIVE_NAMES) expect(isPrimitiveName(name)).toBe(true);
     expect(isPrimitiveName('Sphere')).toBe(false);
     expect(isPrimitiveName('teapot.json')).toBe(false);
@@ -24,7 +33,10 @@ describe('primitives', () => {
   });
 
   it('spheres have normal = position direction; low has 16×8 segments, normal 64×32', async () => {
-    for (const [name, triangles] of [['sphere-low', 16 * 8 * 2 - 2 * 16], ['sphere', 64 * 32 * 2 - 2 * 64]] as const) {
+    for (const [name, triangles] of [
+      ['sphere-low', 16 * 8 * 2 - 2 * 16],
+      ['sphere', 64 * 32 * 2 - 2 * 64],
+    ] as const) {
       const geometry = await loadMesh(name);
       expect(triangleCount(geometry)).toBe(triangles);
       const p = geometry.getAttribute('position');
@@ -82,6 +94,10 @@ describe('primitives', () => {
   });
 
   it('a bare word that is not a primitive is MESH_UNKNOWN_PRIMITIVE and lists the names', async () => {
-    await expectMeshError(loadMesh('spehre'), 'MESH_UNKNOWN_PRIMITIVE', /"spehre".*"sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot", "color-triangle"/);
+    await expectMeshError(
+      loadMesh('spehre'),
+      'MESH_UNKNOWN_PRIMITIVE',
+      /"spehre".*"sphere-low", "sphere", "cube", "cylinder", "hollow-cylinder", "torus", "teapot", "color-triangle"/,
+    );
   });
 });

@@ -61,10 +61,11 @@ function expectAgree(bytes: Uint8Array, options?: Options): boolean {
   return fast !== undefined;
 }
 
-
 describe('readCourseJsonBytes', () => {
   it('reads the course teapot bit for bit as the general path does', () => {
-    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url));
+    const path = fileURLToPath(
+      new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url),
+    );
     const bytes = new Uint8Array(readFileSync(path));
     const fast = readCourseJsonBytes(bytes);
     expectSame(fast, general(bytes));
@@ -73,7 +74,9 @@ describe('readCourseJsonBytes', () => {
   });
 
   it('reads the teapot under every other name of its arrays bit for bit as the general path does, and as the teapot itself', () => {
-    const path = fileURLToPath(new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url));
+    const path = fileURLToPath(
+      new URL('../../../packages/shading-viewports/src/mesh/primitives/teapot.json', import.meta.url),
+    );
     const text = readFileSync(path, 'utf8');
     const original = readCourseJsonBytes(encode(text));
     for (const uvs of COURSE_KEYS.uvs) {
@@ -97,38 +100,74 @@ describe('readCourseJsonBytes', () => {
 
   it('reads seeded random meshes, numbers printed in many forms, as the general path does (or declines where it throws)', () => {
     const random = prng(20240601);
-    const pick = <T,>(list: readonly T[]): T => list[Math.floor(random() * list.length)] as T;
+    const pick = <T>(list: readonly T[]): T => list[Math.floor(random() * list.length)] as T;
     const space = (): string => pick(['', '', '', ' ', '\n', '\t', '\r\n  ', '  ']);
     const digits = (count: number): string => Array.from({ length: count }, () => Math.floor(random() * 10)).join('');
     const float = (): string => {
       const x = (random() - 0.5) * 10 ** Math.floor(random() * 8 - 3);
       switch (Math.floor(random() * 16)) {
-        case 0: return String(Math.round(x * 100));
-        case 1: return pick(['-0', '-0.0', '0', '0.0', '0e5', '-0E-3', '0.000']);
-        case 2: return pick(['1e-7', '1E+3', '-2.5e-310', '2.5e-310', '1e-45', '1.4e-45', '7e-46', '1e-39', '1e007', '1E-0']);
-        case 3: return `${pick(['', '-'])}${1 + Math.floor(random() * 9)}${digits(19 + Math.floor(random() * 6))}`; // 20+ digits
-        case 4: return `${pick(['', '-'])}${Math.floor(random() * 9)}.${digits(20 + Math.floor(random() * 10))}`;
-        case 5: return `${pick(['', '-'])}${digits(1).replace(/^0/, '1')}.${digits(3)}e${pick(['', '+', '-'])}${Math.floor(random() * 40)}`;
-        case 6: return random() < 0.9 ? String(Math.round(x)) : pick(['3.4028235e38', '-3.4028235e38', '3.4028234663852886e38', '3.40282356779733e38', '340282346638528859811704183484516925440', '3.4028236e38', '-3.4028236e38']);
-        case 7: return x.toPrecision(17);
-        case 8: return x.toExponential(Math.floor(random() * 12)).replace('e', pick(['e', 'E']));
-        case 9: return `0.${'0'.repeat(Math.floor(random() * 30))}${digits(1 + Math.floor(random() * 8))}`;
-        case 10: return `${digits(1).replace(/^0/, '7')}${'0'.repeat(Math.floor(random() * 25))}`;
-        case 11: return String(Math.fround(x));
-        default: return String(Math.round(x * 1e6) / 1e6);
+        case 0:
+          return String(Math.round(x * 100));
+        case 1:
+          return pick(['-0', '-0.0', '0', '0.0', '0e5', '-0E-3', '0.000']);
+        case 2:
+          return pick(['1e-7', '1E+3', '-2.5e-310', '2.5e-310', '1e-45', '1.4e-45', '7e-46', '1e-39', '1e007', '1E-0']);
+        case 3:
+          return `${pick(['', '-'])}${1 + Math.floor(random() * 9)}${digits(19 + Math.floor(random() * 6))}`; // 20+ digits
+        case 4:
+          return `${pick(['', '-'])}${Math.floor(random() * 9)}.${digits(20 + Math.floor(random() * 10))}`;
+        case 5:
+          return `${pick(['', '-'])}${digits(1).replace(/^0/, '1')}.${digits(3)}e${pick(['', '+', '-'])}${Math.floor(random() * 40)}`;
+        case 6:
+          return random() < 0.9
+            ? String(Math.round(x))
+            : pick([
+                '3.4028235e38',
+                '-3.4028235e38',
+                '3.4028234663852886e38',
+                '3.40282356779733e38',
+                '340282346638528859811704183484516925440',
+                '3.4028236e38',
+                '-3.4028236e38',
+              ]);
+        case 7:
+          return x.toPrecision(17);
+        case 8:
+          return x.toExponential(Math.floor(random() * 12)).replace('e', pick(['e', 'E']));
+        case 9:
+          return `0.${'0'.repeat(Math.floor(random() * 30))}${digits(1 + Math.floor(random() * 8))}`;
+        case 10:
+          return `${digits(1).replace(/^0/, '7')}${'0'.repeat(Math.floor(random() * 25))}`;
+        case 11:
+          return String(Math.fround(x));
+        default:
+          return String(Math.round(x * 1e6) / 1e6);
       }
     };
-    const index = (k: number): string => pick([String(k), String(k), String(k), `${k}.0`, `${k}e0`, `${k}E0`, `${k * 10}e-1`, `${k * 10}E-1`, k === 0 ? '-0' : String(k), k === 0 ? '0e-400' : `${k}.000`]);
+    const index = (k: number): string =>
+      pick([
+        String(k),
+        String(k),
+        String(k),
+        `${k}.0`,
+        `${k}e0`,
+        `${k}E0`,
+        `${k * 10}e-1`,
+        `${k * 10}E-1`,
+        k === 0 ? '-0' : String(k),
+        k === 0 ? '0e-400' : `${k}.000`,
+      ]);
     const list = (items: string[]): string => `[${space()}${items.join(`${space()},${space()}`)}${space()}]`;
-    const unknown = (): [string, string] => pick<[string, string]>([
-      ['name', '"a \\"quoted\\" \\\\ back\\/slash \\u00e9\\uD83D\\n\\t\\b\\f\\r"'],
-      ['version', String(Math.floor(random() * 10))],
-      ['scale', '-1.5e+2'],
-      ['flag', pick(['true', 'false', 'null'])],
-      ['', '""'],
-      ['__proto__', '"x"'],
-      ['vertexPositionsX', '"not a known key"'],
-    ]);
+    const unknown = (): [string, string] =>
+      pick<[string, string]>([
+        ['name', '"a \\"quoted\\" \\\\ back\\/slash \\u00e9\\uD83D\\n\\t\\b\\f\\r"'],
+        ['version', String(Math.floor(random() * 10))],
+        ['scale', '-1.5e+2'],
+        ['flag', pick(['true', 'false', 'null'])],
+        ['', '""'],
+        ['__proto__', '"x"'],
+        ['vertexPositionsX', '"not a known key"'],
+      ]);
     let read = 0;
     for (let round = 0; round < 200; round++) {
       const vertexCount = 3 * (1 + Math.floor(random() * 12));
@@ -145,10 +184,22 @@ describe('readCourseJsonBytes', () => {
       optional(pick(COURSE_KEYS.uvs), vertexCount * 2);
       const r = random();
       const indexKey = pick(COURSE_KEYS.indices);
-      if (r < 0.5) entries.push([indexKey, list(Array.from({ length: 3 * (1 + Math.floor(random() * 20)) }, () => index(Math.floor(random() * vertexCount))))]);
+      if (r < 0.5)
+        entries.push([
+          indexKey,
+          list(
+            Array.from({ length: 3 * (1 + Math.floor(random() * 20)) }, () =>
+              index(Math.floor(random() * vertexCount)),
+            ),
+          ),
+        ]);
       else if (r < 0.6) entries.push([indexKey, 'null']);
       const withUnknownArray = random() < 0.1;
-      if (withUnknownArray) entries.push([pick(['faces', 'triangles', 'elements']), list(Array.from({ length: 3 }, () => String(Math.floor(random() * vertexCount))))]);
+      if (withUnknownArray)
+        entries.push([
+          pick(['faces', 'triangles', 'elements']),
+          list(Array.from({ length: 3 }, () => String(Math.floor(random() * vertexCount)))),
+        ]);
       for (let k = Math.floor(random() * 3); k > 0; k--) entries.push(unknown());
       // Shuffle the key order (indices may come before the positions).
       for (let k = entries.length - 1; k > 0; k--) {
@@ -157,7 +208,9 @@ describe('readCourseJsonBytes', () => {
       }
       // One unknown key of each name at most: JSON.parse keeps the last of duplicates, which changes nothing here, but keep it plain.
       const seen = new Set<string>();
-      const body = entries.filter(([key]) => !seen.has(key) && seen.add(key)).map(([key, value]) => `${space()}"${key}"${space()}:${space()}${value}`);
+      const body = entries
+        .filter(([key]) => !seen.has(key) && seen.add(key))
+        .map(([key, value]) => `${space()}"${key}"${space()}:${space()}${value}`);
       const text = `${space()}{${body.join(',')}${space()}}${space()}`;
       // Every form above is plain JSON the fast path knows: where the general path reads it, so must the fast path.
       const bytes = encode(text);
@@ -181,7 +234,17 @@ describe('readCourseJsonBytes', () => {
     const one = (x: string): Uint8Array => encode(`{"vertexPositions":[${x},0,0,0,0,0,0,0,0]}`);
     const largest = 2 ** 128 - 2 ** 103; // rounds to an infinite float32 (tie to even)
     expect(Math.fround(largest)).toBe(Infinity);
-    for (const x of ['3.4028235e38', '-3.4028235e38', '3.4028235677973362e38', '3.40282346638528859811704183484516925440e+38', '1e-45', '-2.5e-310', '0.1', '0.30000000000000004', '123456789012345678901234567890']) {
+    for (const x of [
+      '3.4028235e38',
+      '-3.4028235e38',
+      '3.4028235677973362e38',
+      '3.40282346638528859811704183484516925440e+38',
+      '1e-45',
+      '-2.5e-310',
+      '0.1',
+      '0.30000000000000004',
+      '123456789012345678901234567890',
+    ]) {
       expect(expectAgree(one(x)), x).toBe(true);
     }
     for (const x of ['3.4028236e38', '-3.4028236e38', '3.4028235677973366e38', '1e39', '1e400', '-1e400']) {
@@ -323,7 +386,10 @@ describe('readCourseJsonBytes', () => {
       const bytes = Array.from(base);
       for (let edits = 1 + Math.floor(random() * 3); edits > 0; edits--) {
         const at = Math.floor(random() * bytes.length);
-        const byte = random() < 0.8 ? (interesting[Math.floor(random() * interesting.length)] as number) : Math.floor(random() * 256);
+        const byte =
+          random() < 0.8
+            ? (interesting[Math.floor(random() * interesting.length)] as number)
+            : Math.floor(random() * 256);
         const kind = random();
         if (kind < 0.5) bytes[at] = byte;
         else if (kind < 0.7) bytes.splice(at, 1);

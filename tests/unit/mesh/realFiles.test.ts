@@ -13,7 +13,8 @@ import { corners, expectContract, expectMeshError, fixtureBytes, realBytes, tria
 function triangleKeys(geometry: THREE.BufferGeometry): string[] {
   const p = geometry.getAttribute('position');
   const c = corners(geometry);
-  const key = (v: number) => [p.getX(v), p.getY(v), p.getZ(v)].map((x) => (Math.round(x * 1e4) / 1e4 + 0).toFixed(4)).join(',');
+  const key = (v: number) =>
+    [p.getX(v), p.getY(v), p.getZ(v)].map((x) => (Math.round(x * 1e4) / 1e4 + 0).toFixed(4)).join(',');
   const out: string[] = [];
   for (let t = 0; t + 2 < c.length; t += 3) {
     const k = [key(c[t]!), key(c[t + 1]!), key(c[t + 2]!)];
@@ -82,15 +83,19 @@ describe('PLY faces with per-face properties (VCGLIB / MeshLab files)', () => {
     const at = (v: number) => [knot.getX(v), knot.getY(v), knot.getZ(v)];
     const triangles: number[][] = [];
     const fan = (polygon: number[]) => {
-      for (let k = 2; k < polygon.length; k++) triangles.push([...at(polygon[0]!), ...at(polygon[k - 1]!), ...at(polygon[k]!)]);
+      for (let k = 2; k < polygon.length; k++)
+        triangles.push([...at(polygon[0]!), ...at(polygon[k - 1]!), ...at(polygon[k]!)]);
     };
     for (let j = 0; j < TUBULAR; j++) {
       for (let i = 0; i < RADIAL; i++) {
-        const a = V(j, i), b = V(j + 1, i), c = V(j + 1, i + 1), d = V(j, i + 1);
-        if (i % 6 === 0 && j % 4 === 0) fan([a, b, c, V(j + 1, i + 2), V(j, i + 2), d]), i++;
-        else if (i % 6 === 0 && j % 4 === 2) fan([a, b, c, V(j + 1, i + 2), V(j, i + 2)]), i++;
+        const a = V(j, i),
+          b = V(j + 1, i),
+          c = V(j + 1, i + 1),
+          d = V(j, i + 1);
+        if (i % 6 === 0 && j % 4 === 0) (fan([a, b, c, V(j + 1, i + 2), V(j, i + 2), d]), i++);
+        else if (i % 6 === 0 && j % 4 === 2) (fan([a, b, c, V(j + 1, i + 2), V(j, i + 2)]), i++);
         else if (j % 2 === 1) fan([a, b, c, d]);
-        else fan([a, b, d]), fan([b, c, d]);
+        else (fan([a, b, d]), fan([b, c, d]));
       }
     }
     return triangles;
@@ -110,7 +115,12 @@ describe('PLY faces with per-face properties (VCGLIB / MeshLab files)', () => {
     expected.forEach((triangle, t) => {
       for (let k = 0; k < 3; k++) {
         const v = c[3 * t + k]!;
-        worst = Math.max(worst, Math.abs(p.getX(v) - triangle[3 * k]!), Math.abs(p.getY(v) - triangle[3 * k + 1]!), Math.abs(p.getZ(v) - triangle[3 * k + 2]!));
+        worst = Math.max(
+          worst,
+          Math.abs(p.getX(v) - triangle[3 * k]!),
+          Math.abs(p.getY(v) - triangle[3 * k + 1]!),
+          Math.abs(p.getZ(v) - triangle[3 * k + 2]!),
+        );
       }
     });
     expect(worst).toBeLessThan(tolerance);
@@ -121,7 +131,11 @@ describe('PLY faces with per-face properties (VCGLIB / MeshLab files)', () => {
 
 describe('point clouds', () => {
   it('point_cloud_test_pos_norm.ply (Draco testdata): in triangles mode, MESH_EMPTY says to use points mode', async () => {
-    await expectMeshError(loadMesh(realBytes('point_cloud_test_pos_norm.ply')), 'MESH_EMPTY', /point cloud of 4 points\. Show it with mode="points"/);
+    await expectMeshError(
+      loadMesh(realBytes('point_cloud_test_pos_norm.ply')),
+      'MESH_EMPTY',
+      /point cloud of 4 points\. Show it with mode="points"/,
+    );
   });
 
   it('point_cloud_test_pos_norm.ply with allowPoints: its positions, no triangles; its all-zero normals replaced by the direction from the centre', async () => {
@@ -148,7 +162,11 @@ describe('point clouds', () => {
   it('float_two_att_point_cloud.ply (ASCII, no face element): the numbers of its text', async () => {
     const bytes = realBytes('float_two_att_point_cloud.ply');
     const text = new TextDecoder().decode(bytes);
-    const rows = text.slice(text.indexOf('end_header') + 10).trim().split(/\n/).map((line) => line.trim().split(/\s+/).map(Number));
+    const rows = text
+      .slice(text.indexOf('end_header') + 10)
+      .trim()
+      .split(/\n/)
+      .map((line) => line.trim().split(/\s+/).map(Number));
     const geometry = await loadMesh(bytes, { allowPoints: true });
     const p = geometry.getAttribute('position');
     const n = geometry.getAttribute('normal');
@@ -185,14 +203,20 @@ describe('point clouds', () => {
     for (const geometry of [withNormals, ascii]) expect(geometry.getAttribute('position').count).toBe(kp.count);
     const n = withNormals.getAttribute('normal');
     let worst = 0;
-    for (let v = 0; v < kp.count; v++) worst = Math.max(worst, Math.abs(n.getX(v) - kn.getX(v)) + Math.abs(n.getY(v) - kn.getY(v)) + Math.abs(n.getZ(v) - kn.getZ(v)));
+    for (let v = 0; v < kp.count; v++)
+      worst = Math.max(
+        worst,
+        Math.abs(n.getX(v) - kn.getX(v)) + Math.abs(n.getY(v) - kn.getY(v)) + Math.abs(n.getZ(v) - kn.getZ(v)),
+      );
     expect(worst).toBeLessThan(1e-5);
   });
 });
 
 describe('meshopt glTF (zeux/meshoptimizer demo/pirate.glb: EXT_meshopt_compression with KHR_mesh_quantization)', () => {
   const bytes = realBytes('pirate.glb');
-  const json = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 20, new DataView(bytes).getUint32(12, true)))) as {
+  const json = JSON.parse(
+    new TextDecoder().decode(new Uint8Array(bytes, 20, new DataView(bytes).getUint32(12, true))),
+  ) as {
     accessors: { count: number; min?: number[]; max?: number[] }[];
     nodes: { translation: number[]; scale: number[] }[];
   };
@@ -219,7 +243,11 @@ describe('meshopt glTF (zeux/meshoptimizer demo/pirate.glb: EXT_meshopt_compress
 
 describe('Draco glTF outside a browser', () => {
   it('Box_Draco.glb (Draco testdata) says that decoding needs a Web Worker', async () => {
-    await expectMeshError(loadMesh(realBytes('Box_Draco.glb')), 'MESH_PARSE', /Draco-compressed, and decoding it needs a Web Worker/);
+    await expectMeshError(
+      loadMesh(realBytes('Box_Draco.glb')),
+      'MESH_PARSE',
+      /Draco-compressed, and decoding it needs a Web Worker/,
+    );
   });
 });
 
@@ -230,20 +258,31 @@ describe('meshopt buffers moved when packed, Draco decoder download failures, po
     const jsonLength = view.getUint32(12, true);
     const json = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 20, jsonLength))) as {
       buffers: Record<string, unknown>[];
-      bufferViews: { buffer: number; extensions?: { EXT_meshopt_compression?: { buffer: number; byteOffset?: number } } }[];
+      bufferViews: {
+        buffer: number;
+        extensions?: { EXT_meshopt_compression?: { buffer: number; byteOffset?: number } };
+      }[];
     };
     const binStart = 20 + jsonLength;
     const bin = new Uint8Array(bytes, binStart + 8, view.getUint32(binStart, true));
     const uri = (data: Uint8Array) => `data:application/octet-stream;base64,${Buffer.from(data).toString('base64')}`;
     // Buffer 0 becomes 12 unrelated bytes, the compressed data buffer 1, the fallback buffer 2.
-    json.buffers = [{ byteLength: 12, uri: uri(new Uint8Array(12).fill(7)) }, { ...json.buffers[0], uri: uri(bin) }, json.buffers[1]!];
+    json.buffers = [
+      { byteLength: 12, uri: uri(new Uint8Array(12).fill(7)) },
+      { ...json.buffers[0], uri: uri(bin) },
+      json.buffers[1]!,
+    ];
     for (const v of json.bufferViews) {
       v.buffer += 1;
       if (v.extensions?.EXT_meshopt_compression) v.extensions.EXT_meshopt_compression.buffer += 1;
     }
-    const moved = await loadMesh(new TextEncoder().encode(JSON.stringify(json)).buffer as ArrayBuffer, { format: 'gltf' });
+    const moved = await loadMesh(new TextEncoder().encode(JSON.stringify(json)).buffer as ArrayBuffer, {
+      format: 'gltf',
+    });
     const original = await loadMesh(bytes.slice(0));
-    expect(Array.from(moved.getAttribute('position').array)).toEqual(Array.from(original.getAttribute('position').array));
+    expect(Array.from(moved.getAttribute('position').array)).toEqual(
+      Array.from(original.getAttribute('position').array),
+    );
     expect(Array.from(moved.getIndex()!.array)).toEqual(Array.from(original.getIndex()!.array));
   });
 

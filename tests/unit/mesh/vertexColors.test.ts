@@ -13,17 +13,22 @@ import { readCourseMesh } from '../../../packages/shading-viewports/src/mesh/for
 import { readCourseJsonBytes } from '../../../packages/shading-viewports/src/mesh/formats/courseJson/readCourseJsonBytes';
 import { corners, expectContract, expectMeshError, realBytes, textBytes, triangleCount } from './helpers';
 
-const key = (values: ArrayLike<number>, at: number) => [values[at], values[at + 1], values[at + 2]].map((v) => (Math.round((v as number) * 1e5) / 1e5 + 0).toFixed(5)).join(',');
+const key = (values: ArrayLike<number>, at: number) =>
+  [values[at], values[at + 1], values[at + 2]]
+    .map((v) => (Math.round((v as number) * 1e5) / 1e5 + 0).toFixed(5))
+    .join(',');
 
 /** Each triangle as its three corners' "position = colour", the corners sorted, the triangles sorted: winding-free. */
 function cornerColors(geometry: THREE.BufferGeometry): string[] {
   const p = geometry.getAttribute('position');
   const c = geometry.getAttribute('color');
   expect(c, 'a color attribute').toBeDefined();
-  const at = (v: number) => `${key([p.getX(v), p.getY(v), p.getZ(v)], 0)} = ${key([c.getX(v), c.getY(v), c.getZ(v)], 0)}`;
+  const at = (v: number) =>
+    `${key([p.getX(v), p.getY(v), p.getZ(v)], 0)} = ${key([c.getX(v), c.getY(v), c.getZ(v)], 0)}`;
   const list = corners(geometry);
   const out: string[] = [];
-  for (let t = 0; t + 2 < list.length; t += 3) out.push([at(list[t]!), at(list[t + 1]!), at(list[t + 2]!)].sort().join(' | '));
+  for (let t = 0; t + 2 < list.length; t += 3)
+    out.push([at(list[t]!), at(list[t + 1]!), at(list[t + 2]!)].sort().join(' | '));
   return out.sort();
 }
 
@@ -32,7 +37,13 @@ function expectedCornerColors(positions: number[], colors: number[], index: numb
   const count = index ? index.length : positions.length / 3;
   const v = (i: number) => (index ? index[i]! : i);
   const out: string[] = [];
-  for (let t = 0; t < count; t += 3) out.push([0, 1, 2].map((k) => `${key(positions, 3 * v(t + k))} = ${key(colors, 3 * v(t + k))}`).sort().join(' | '));
+  for (let t = 0; t < count; t += 3)
+    out.push(
+      [0, 1, 2]
+        .map((k) => `${key(positions, 3 * v(t + k))} = ${key(colors, 3 * v(t + k))}`)
+        .sort()
+        .join(' | '),
+    );
   return out.sort();
 }
 
@@ -63,7 +74,10 @@ describe('course JSON vertexColors', () => {
     const rgba = Array.from({ length: 6 }, (_, v) => [...SOUP_COLORS.slice(3 * v, 3 * v + 3), 0.5]).flat();
     const normals = Array.from({ length: 6 }, () => [0, 0, 1]).flat();
     for (const options of [{}, { recomputeNormals: true }]) {
-      const geometry = await loadMesh({ vertexPositions: SOUP_POSITIONS, vertexNormals: normals, vertexColors: rgba }, options);
+      const geometry = await loadMesh(
+        { vertexPositions: SOUP_POSITIONS, vertexNormals: normals, vertexColors: rgba },
+        options,
+      );
       expectFloatRgb(geometry);
       expect(cornerColors(geometry)).toEqual(expectedCornerColors(SOUP_POSITIONS, SOUP_COLORS, null));
     }
@@ -82,28 +96,61 @@ describe('course JSON vertexColors', () => {
   it('whole numbers 0–255 throughout are bytes, divided by 255', async () => {
     const bytes = [255, 0, 0, 0, 128, 0, 0, 0, 64];
     const geometry = await loadMesh({ vertexPositions: [0, 0, 0, 1, 0, 0, 0, 1, 0], vertexColors: bytes });
-    expect(cornerColors(geometry)).toEqual(expectedCornerColors([0, 0, 0, 1, 0, 0, 0, 1, 0], bytes.map((b) => b / 255), null));
+    expect(cornerColors(geometry)).toEqual(
+      expectedCornerColors(
+        [0, 0, 0, 1, 0, 0, 0, 1, 0],
+        bytes.map((b) => b / 255),
+        null,
+      ),
+    );
   });
 
   it('broken colours get their sentence', async () => {
     const positions = [0, 0, 0, 1, 0, 0, 0, 1, 0];
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, 1] }), 'MESH_LENGTH', /^"vertexColors" has 5 numbers for 3 vertices; give 3 per vertex \(red, green, blue: 9\) or 4 \(with alpha: 12\), or leave it out\.$/);
+    await expectMeshError(
+      loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, 1] }),
+      'MESH_LENGTH',
+      /^"vertexColors" has 5 numbers for 3 vertices; give 3 per vertex \(red, green, blue: 9\) or 4 \(with alpha: 12\), or leave it out\.$/,
+    );
     await expectMeshError(
       loadMesh({ vertexPositions: positions, vertexColors: [255, 0, 0, 0, 0.5, 0, 0, 0, 1] }),
       'MESH_PARSE',
       /^The course mesh: vertexColors\[4\] is 0\.5, but other colour numbers are above 1 \(up to 255\): give every colour as numbers from 0 to 1, or every colour as whole numbers from 0 to 255\.$/,
     );
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, 1, 0, 0, 0, 300] }), 'MESH_PARSE', /vertexColors\[8\] is 300, but other colour numbers are above 1/);
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, -0.5, 0, 1, 0, 0, 0, 1] }), 'MESH_PARSE', /vertexColors\[2\] is -0\.5; a colour's red, green and blue are from 0 to 1 .*never negative/);
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, '1', 0, 0, 0, 1] } as never), 'MESH_NAN', /vertexColors\[4\] is the string "1"/);
-    await expectMeshError(loadMesh({ vertexPositions: positions, vertexColors: 'red' } as never), 'MESH_FORMAT', /"vertexColors" must be an array of numbers/);
+    await expectMeshError(
+      loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, 1, 0, 0, 0, 300] }),
+      'MESH_PARSE',
+      /vertexColors\[8\] is 300, but other colour numbers are above 1/,
+    );
+    await expectMeshError(
+      loadMesh({ vertexPositions: positions, vertexColors: [1, 0, -0.5, 0, 1, 0, 0, 0, 1] }),
+      'MESH_PARSE',
+      /vertexColors\[2\] is -0\.5; a colour's red, green and blue are from 0 to 1 .*never negative/,
+    );
+    await expectMeshError(
+      loadMesh({ vertexPositions: positions, vertexColors: [1, 0, 0, 0, '1', 0, 0, 0, 1] } as never),
+      'MESH_NAN',
+      /vertexColors\[4\] is the string "1"/,
+    );
+    await expectMeshError(
+      loadMesh({ vertexPositions: positions, vertexColors: 'red' } as never),
+      'MESH_FORMAT',
+      /"vertexColors" must be an array of numbers/,
+    );
   });
 
   it('the byte reader reads the same colours bit for bit, and declines what the general path refuses', () => {
     const cases = [
       { vertexPositions: SOUP_POSITIONS, vertexColors: SOUP_COLORS },
-      { vertexPositions: SOUP_POSITIONS, vertexColors: SOUP_COLORS.map((c) => Math.round(c * 255)), indices: [0, 1, 2, 3, 4, 5] },
-      { vertexPositions: SOUP_POSITIONS, vertexColors: Array.from({ length: 24 }, (_, i) => (i % 4 === 3 ? 1 : SOUP_COLORS[i - Math.floor(i / 4)]!)) },
+      {
+        vertexPositions: SOUP_POSITIONS,
+        vertexColors: SOUP_COLORS.map((c) => Math.round(c * 255)),
+        indices: [0, 1, 2, 3, 4, 5],
+      },
+      {
+        vertexPositions: SOUP_POSITIONS,
+        vertexColors: Array.from({ length: 24 }, (_, i) => (i % 4 === 3 ? 1 : SOUP_COLORS[i - Math.floor(i / 4)]!)),
+      },
     ];
     for (const data of cases) {
       const fast = readCourseJsonBytes(new TextEncoder().encode(JSON.stringify(data)));
@@ -111,8 +158,16 @@ describe('course JSON vertexColors', () => {
       expect(fast?.colors, JSON.stringify(data)).toEqual(general.colors);
       expect(general.colors).toBeInstanceOf(Float32Array);
     }
-    for (const colors of [[1, 0, 0], [255, 0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], [-1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]]) {
-      expect(readCourseJsonBytes(new TextEncoder().encode(JSON.stringify({ vertexPositions: SOUP_POSITIONS, vertexColors: colors })))).toBeUndefined();
+    for (const colors of [
+      [1, 0, 0],
+      [255, 0.5, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0],
+      [-1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0],
+    ]) {
+      expect(
+        readCourseJsonBytes(
+          new TextEncoder().encode(JSON.stringify({ vertexPositions: SOUP_POSITIONS, vertexColors: colors })),
+        ),
+      ).toBeUndefined();
     }
   });
 
@@ -138,7 +193,10 @@ describe('course JSON vertexColors', () => {
 describe('colours of files', () => {
   it("PLY (google/draco's test_pos_color_ascii.ply): each vertex's uchar red, green, blue / 255, dark shades kept", async () => {
     const text = new TextDecoder().decode(realBytes('test_pos_color_ascii.ply'));
-    const body = text.slice(text.indexOf('end_header\n') + 'end_header\n'.length).trim().split('\n');
+    const body = text
+      .slice(text.indexOf('end_header\n') + 'end_header\n'.length)
+      .trim()
+      .split('\n');
     const vertices = body.slice(0, 114).map((line) => line.split(' ').map(Number));
     const faces = body.slice(114).map((line) => line.split(' ').map(Number).slice(1));
     const positions = vertices.flatMap((v) => v.slice(0, 3).map(Math.fround));
@@ -152,7 +210,8 @@ describe('colours of files', () => {
   });
 
   it('binary PLY with float colours: taken as they are', async () => {
-    const header = 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float red\nproperty float green\nproperty float blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n';
+    const header =
+      'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float red\nproperty float green\nproperty float blue\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n';
     const head = new TextEncoder().encode(header);
     const vertexData = new Float32Array([0, 0, 0, 0.2, 0.4, 0.6, 1, 0, 0, 0.9, 0.1, 0.05, 0, 1, 0, 0.5, 0.5, 0.5]);
     const face = new Uint8Array([3, 0, 0, 0, 0, 1, 0, 0, 0, 2, 0, 0, 0]);
@@ -166,14 +225,32 @@ describe('colours of files', () => {
     expect(cornerColors(geometry)).toEqual(expectedCornerColors(pick(0), pick(3), [0, 1, 2]));
   });
 
-  it("OBJ (assimp's cube_with_vertexcolors.obj): each corner the colour of its \"v\" line", async () => {
+  it('OBJ (assimp\'s cube_with_vertexcolors.obj): each corner the colour of its "v" line', async () => {
     const text = new TextDecoder().decode(realBytes('cube_with_vertexcolors.obj'));
-    const vLines = text.split('\n').filter((line) => line.startsWith('v ')).map((line) => line.trim().split(/\s+/).slice(1).map(Number));
-    const faces = text.split('\n').filter((line) => line.startsWith('f ')).flatMap((line) => line.trim().split(/\s+/).slice(1).map((corner) => Number(corner.split('/')[0]) - 1));
+    const vLines = text
+      .split('\n')
+      .filter((line) => line.startsWith('v '))
+      .map((line) => line.trim().split(/\s+/).slice(1).map(Number));
+    const faces = text
+      .split('\n')
+      .filter((line) => line.startsWith('f '))
+      .flatMap((line) =>
+        line
+          .trim()
+          .split(/\s+/)
+          .slice(1)
+          .map((corner) => Number(corner.split('/')[0]) - 1),
+      );
     const geometry = await loadMesh(realBytes('cube_with_vertexcolors.obj'), { format: 'obj' });
     expectContract(geometry);
     expectFloatRgb(geometry);
-    expect(cornerColors(geometry)).toEqual(expectedCornerColors(vLines.flatMap((v) => v.slice(0, 3)), vLines.flatMap((v) => v.slice(3, 6)), faces));
+    expect(cornerColors(geometry)).toEqual(
+      expectedCornerColors(
+        vLines.flatMap((v) => v.slice(0, 3)),
+        vLines.flatMap((v) => v.slice(3, 6)),
+        faces,
+      ),
+    );
   });
 
   it("OBJ: colours for some vertices only (assimp's only_a_part_of_vertexcolors.obj) get a sentence; 0–255 ones are bytes", async () => {
@@ -182,13 +259,23 @@ describe('colours of files', () => {
       'MESH_PARSE',
       /^The OBJ file gives a colour \("v x y z r g b"\) to 2 of its 5 vertices, starting at line 4, and none to the others \(the first at line 3\); give every "v" line a colour, or none\.$/,
     );
-    const geometry = await loadMesh(textBytes('v 0 0 0 255 0 0\nv 1 0 0 0 255 0\nv 0 1 0 0 0 51\nf 1 2 3\n'), { format: 'obj' });
-    expect(cornerColors(geometry)).toEqual(expectedCornerColors([0, 0, 0, 1, 0, 0, 0, 1, 0], [1, 0, 0, 0, 1, 0, 0, 0, 0.2], null));
-    await expectMeshError(loadMesh(textBytes('v 0 0 0 255 0 0\nv 1 0 0 0 0.5 0\nv 0 1 0 0 0 1\nf 1 2 3\n'), { format: 'obj' }), 'MESH_PARSE', /a colour number of a "v" line is 0\.5, but other colour numbers are above 1/);
+    const geometry = await loadMesh(textBytes('v 0 0 0 255 0 0\nv 1 0 0 0 255 0\nv 0 1 0 0 0 51\nf 1 2 3\n'), {
+      format: 'obj',
+    });
+    expect(cornerColors(geometry)).toEqual(
+      expectedCornerColors([0, 0, 0, 1, 0, 0, 0, 1, 0], [1, 0, 0, 0, 1, 0, 0, 0, 0.2], null),
+    );
+    await expectMeshError(
+      loadMesh(textBytes('v 0 0 0 255 0 0\nv 1 0 0 0 0.5 0\nv 0 1 0 0 0 1\nf 1 2 3\n'), { format: 'obj' }),
+      'MESH_PARSE',
+      /a colour number of a "v" line is 0\.5, but other colour numbers are above 1/,
+    );
   });
 
   it("glTF COLOR_0 (Khronos's BoxVertexColors, float RGB equal to the positions): read, encoded to sRGB", async () => {
-    const json = JSON.parse(readFileSync(fileURLToPath(new URL('../../fixtures/real/BoxVertexColors.gltf', import.meta.url)), 'utf8'));
+    const json = JSON.parse(
+      readFileSync(fileURLToPath(new URL('../../fixtures/real/BoxVertexColors.gltf', import.meta.url)), 'utf8'),
+    );
     const data = Buffer.from((json.buffers[0].uri as string).split(',')[1]!, 'base64');
     const floats = new Float32Array(data.buffer.slice(data.byteOffset + 72, data.byteOffset + 936));
     const index = Array.from(new Uint16Array(data.buffer.slice(data.byteOffset, data.byteOffset + 72)));
@@ -204,14 +291,36 @@ describe('colours of files', () => {
   it('glTF COLOR_0 as normalized bytes and shorts, RGBA: alpha dropped, linear encoded to sRGB by the formula', async () => {
     const srgb = (c: number) => (c <= 0.0031308 ? 12.92 * c : 1.055 * c ** (1 / 2.4) - 0.055);
     const positions = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
-    for (const [componentType, Type, max] of [[5121, Uint8Array, 255], [5123, Uint16Array, 65535]] as const) {
-      const raw = [max, 0, 0, max, Math.round(max / 2), Math.round(max / 5), 0, max, 0, 0, Math.round(max / 100), max, 0];
+    for (const [componentType, Type, max] of [
+      [5121, Uint8Array, 255],
+      [5123, Uint16Array, 65535],
+    ] as const) {
+      const raw = [
+        max,
+        0,
+        0,
+        max,
+        Math.round(max / 2),
+        Math.round(max / 5),
+        0,
+        max,
+        0,
+        0,
+        Math.round(max / 100),
+        max,
+        0,
+      ];
       const colors = new Type(raw.slice(0, 12));
       const buffer = Buffer.concat([Buffer.from(positions.buffer), Buffer.from(colors.buffer)]);
       const gltf = {
         asset: { version: '2.0' },
-        buffers: [{ byteLength: buffer.length, uri: `data:application/octet-stream;base64,${buffer.toString('base64')}` }],
-        bufferViews: [{ buffer: 0, byteOffset: 0, byteLength: 36 }, { buffer: 0, byteOffset: 36, byteLength: colors.byteLength }],
+        buffers: [
+          { byteLength: buffer.length, uri: `data:application/octet-stream;base64,${buffer.toString('base64')}` },
+        ],
+        bufferViews: [
+          { buffer: 0, byteOffset: 0, byteLength: 36 },
+          { buffer: 0, byteOffset: 36, byteLength: colors.byteLength },
+        ],
         accessors: [
           { bufferView: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] },
           { bufferView: 1, componentType, normalized: true, count: 3, type: 'VEC4' },
@@ -231,7 +340,9 @@ describe('colours of files', () => {
       for (let i = 0; i < 3; i++) {
         const v = [0, 1, 2].find((k) => p.getX(i) === positions[3 * k] && p.getY(i) === positions[3 * k + 1])!;
         const expected = [0, 1, 2].map((k) => srgb((colors[4 * v + k] as number) / max));
-        [c.getX(i), c.getY(i), c.getZ(i)].forEach((value, k) => expect(value, `vertex ${v} channel ${k}`).toBeCloseTo(expected[k]!, 4));
+        [c.getX(i), c.getY(i), c.getZ(i)].forEach((value, k) =>
+          expect(value, `vertex ${v} channel ${k}`).toBeCloseTo(expected[k]!, 4),
+        );
       }
     }
   });
@@ -261,13 +372,25 @@ describe("a user's BufferGeometry", () => {
     for (const withNormals of [true, false]) {
       const source = new THREE.BufferGeometry();
       source.setAttribute('position', new THREE.Float32BufferAttribute(SOUP_POSITIONS, 3));
-      if (withNormals) source.setAttribute('normal', new THREE.Float32BufferAttribute(Array.from({ length: 18 }, (_, i) => (i % 3 === 2 ? 1 : 0)), 3));
-      const bytes = Array.from({ length: 6 }, (_, v) => [...SOUP_COLORS.slice(3 * v, 3 * v + 3).map((c) => Math.round(c * 255)), 255]).flat();
+      if (withNormals)
+        source.setAttribute(
+          'normal',
+          new THREE.Float32BufferAttribute(
+            Array.from({ length: 18 }, (_, i) => (i % 3 === 2 ? 1 : 0)),
+            3,
+          ),
+        );
+      const bytes = Array.from({ length: 6 }, (_, v) => [
+        ...SOUP_COLORS.slice(3 * v, 3 * v + 3).map((c) => Math.round(c * 255)),
+        255,
+      ]).flat();
       source.setAttribute('color', new THREE.Uint8BufferAttribute(bytes, 4, true));
       const geometry = fromBufferGeometry(source);
       expectFloatRgb(geometry);
       const expected = SOUP_COLORS.map((c) => Math.round(c * 255) / 255);
-      expect(cornerColors(geometry), `normals ${withNormals}`).toEqual(expectedCornerColors(SOUP_POSITIONS, expected, null));
+      expect(cornerColors(geometry), `normals ${withNormals}`).toEqual(
+        expectedCornerColors(SOUP_POSITIONS, expected, null),
+      );
       expect((source.getAttribute('color') as THREE.BufferAttribute).array).toBeInstanceOf(Uint8Array);
     }
   });
@@ -276,7 +399,9 @@ describe("a user's BufferGeometry", () => {
     const source = new THREE.BufferGeometry();
     source.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 1, 0, 0, 0, 1, 0], 3));
     source.setAttribute('color', new THREE.Float32BufferAttribute([1, 0, 0, 0, 1, 0], 2));
-    expect(() => fromBufferGeometry(source)).toThrow(/"color" attribute has 3 items of size 2; it needs 3 of size 3 \(RGB\) or 4 \(RGBA\)/);
+    expect(() => fromBufferGeometry(source)).toThrow(
+      /"color" attribute has 3 items of size 2; it needs 3 of size 3 \(RGB\) or 4 \(RGBA\)/,
+    );
   });
 });
 
@@ -284,7 +409,9 @@ describe('the color-triangle primitive', () => {
   it('is one triangle facing +z on the unit circle, red at the top, green at the bottom left, blue at the bottom right', async () => {
     const geometry = await loadMesh('color-triangle');
     const s = Math.sqrt(3) / 2;
-    expect(cornerColors(geometry)).toEqual(expectedCornerColors([0, 1, 0, -s, -0.5, 0, s, -0.5, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1], null));
+    expect(cornerColors(geometry)).toEqual(
+      expectedCornerColors([0, 1, 0, -s, -0.5, 0, s, -0.5, 0], [1, 0, 0, 0, 1, 0, 0, 0, 1], null),
+    );
     const normal = geometry.getAttribute('normal');
     for (let i = 0; i < normal.count; i++) expect([normal.getX(i), normal.getY(i), normal.getZ(i)]).toEqual([0, 0, 1]);
   });

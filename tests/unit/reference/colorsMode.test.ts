@@ -12,7 +12,10 @@ import { rgbAt } from './helpers';
 /** A quad from (−1, −1, 1) to (1, 1, −3): its far edge is much further away, so perspective bends its blend. */
 function tiltedQuad(): BufferGeometry {
   const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 1, 1, -1, 1, 1, 1, -3, -1, 1, -3]), 3));
+  geometry.setAttribute(
+    'position',
+    new BufferAttribute(new Float32Array([-1, -1, 1, 1, -1, 1, 1, 1, -3, -1, 1, -3]), 3),
+  );
   geometry.setAttribute('color', new BufferAttribute(new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]), 3));
   geometry.setIndex([0, 1, 2, 0, 2, 3]);
   return geometry;
@@ -29,7 +32,8 @@ describe('renderReferenceFrame, mode "colors"', () => {
     // and the column is the middle one (50). The triangle is 1.5 / 1.145644 / 1.242641 · 50.5 = 53.2 pixels high,
     // so 0.13 pixel moves red by 0.13 / 53.2 · 255 = 0.6 of a level: (85, 85, 85) within one level.
     const frame = renderReferenceFrame({ geometry, model: 'phong', mode: 'colors', width: 101, height: 101 });
-    for (const channel of rgbAt(frame.pixels, 101, 50, 59)) expect(Math.abs(channel - 85), `centroid ${rgbAt(frame.pixels, 101, 50, 59)}`).toBeLessThanOrEqual(1);
+    for (const channel of rgbAt(frame.pixels, 101, 50, 59))
+      expect(Math.abs(channel - 85), `centroid ${rgbAt(frame.pixels, 101, 50, 59)}`).toBeLessThanOrEqual(1);
     // The corners on screen: the top one at row (1 − (1 − 0.25) / 1.145644 / 1.242641) / 2 · 101 = 23.9, the bottom
     // ones at row (1 + 0.75 / 1.145644 / 1.242641) / 2 · 101 = 77.1, columns 50.5 ± 0.866025 / 1.145644 / 1.242641 · 50.5.
     const half = (0.866025 / 1.145644 / 1.242641) * 50.5;
@@ -40,17 +44,28 @@ describe('renderReferenceFrame, mode "colors"', () => {
     ];
     for (const { x, y, colour } of near) {
       const pixel = rgbAt(frame.pixels, 101, x, y);
-      pixel.forEach((channel, k) => expect(Math.abs(channel - colour[k]!), `pixel (${x}, ${y}) ${pixel} near ${colour}`).toBeLessThanOrEqual(30));
+      pixel.forEach((channel, k) =>
+        expect(Math.abs(channel - colour[k]!), `pixel (${x}, ${y}) ${pixel} near ${colour}`).toBeLessThanOrEqual(30),
+      );
     }
     // The same picture whatever the model: colours are unlit.
-    expect(renderReferenceFrame({ geometry, model: 'flat', mode: 'colors', width: 101, height: 101 }).pixels).toEqual(frame.pixels);
+    expect(renderReferenceFrame({ geometry, model: 'flat', mode: 'colors', width: 101, height: 101 }).pixels).toEqual(
+      frame.pixels,
+    );
   });
 
   it('every pixel inside a steeply tilted quad is the ray-cast blend, within a level; the affine blend is not', () => {
     const geometry = tiltedQuad();
     const [width, height] = [201, 161];
     const frame = renderReferenceFrame({ geometry, model: 'phong', mode: 'colors', width, height });
-    const affine = renderReferenceFrame({ geometry, model: 'phong', mode: 'colors', width, height, interpolation: 'affine' });
+    const affine = renderReferenceFrame({
+      geometry,
+      model: 'phong',
+      mode: 'colors',
+      width,
+      height,
+      interpolation: 'affine',
+    });
     let compared = 0;
     let worst = 0;
     let worstAffine = 0;
@@ -78,8 +93,12 @@ describe('renderReferenceFrame, mode "colors"', () => {
   it('refuses a geometry without colours and a mode it does not know; readMesh exposes the colours', () => {
     const bare = tiltedQuad();
     bare.deleteAttribute('color');
-    expect(() => renderReferenceFrame({ geometry: bare, model: 'phong', mode: 'colors', width: 9, height: 9 })).toThrow(/mode "colors" needs a "color" attribute/);
-    expect(() => renderReferenceFrame({ geometry: tiltedQuad(), model: 'phong', mode: 'lines' as 'colors', width: 9, height: 9 })).toThrow(/mode must be 'triangles' or 'colors', got "lines"/);
+    expect(() => renderReferenceFrame({ geometry: bare, model: 'phong', mode: 'colors', width: 9, height: 9 })).toThrow(
+      /mode "colors" needs a "color" attribute/,
+    );
+    expect(() =>
+      renderReferenceFrame({ geometry: tiltedQuad(), model: 'phong', mode: 'lines' as 'colors', width: 9, height: 9 }),
+    ).toThrow(/mode must be 'triangles' or 'colors', got "lines"/);
     expect(Array.from(readMesh(tiltedQuad()).colors ?? [])).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]);
     expect(readMesh(bare).colors).toBeNull();
   });

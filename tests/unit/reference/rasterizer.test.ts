@@ -4,18 +4,31 @@
 // (renderReference.test.ts does).
 import { Group, Matrix3, Mesh, PerspectiveCamera, Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { clipTriangle, rasterizeTriangle, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
+import {
+  clipTriangle,
+  rasterizeTriangle,
+  referenceMatrices,
+  renderReference,
+  renderReferenceFrame,
+  type ClipVertex,
+} from '../../../packages/shading-viewports/src/reference';
 import { CAMERA } from '../../../packages/shading-viewports/src/core/viewConstants';
 import { countDifferent, trianglesGeometry } from './helpers';
 
-const expectMatrixClose = (a: { elements: number[] }, b: { elements: number[] }) => a.elements.forEach((e, i) => expect(e).toBeCloseTo(b.elements[i]!, 12));
+const expectMatrixClose = (a: { elements: number[] }, b: { elements: number[] }) =>
+  a.elements.forEach((e, i) => expect(e).toBeCloseTo(b.elements[i]!, 12));
 
 describe('referenceMatrices', () => {
   const input = {
     center: [0.3, -1.2, 2] as const,
     radius: 2.5,
     scale: [1.6, 0.6, 1] as const,
-    rotation: new Quaternion().setFromAxisAngle(new Vector3(1, 2, 0.5).normalize(), 0.7).toArray() as [number, number, number, number],
+    rotation: new Quaternion().setFromAxisAngle(new Vector3(1, 2, 0.5).normalize(), 0.7).toArray() as [
+      number,
+      number,
+      number,
+      number,
+    ],
     zoom: 1.7,
     aspect: 4 / 3,
     normalMatrix: 'inverse-transpose' as const,
@@ -50,7 +63,10 @@ describe('referenceMatrices', () => {
     expectMatrixClose(m.modelView, modelView);
     expectMatrixClose(m.normalMatrix, new Matrix3().getNormalMatrix(modelView));
     // The naive one is the plain upper 3x3.
-    expectMatrixClose(referenceMatrices({ ...input, normalMatrix: 'model-view' }).normalMatrix, new Matrix3().setFromMatrix4(modelView));
+    expectMatrixClose(
+      referenceMatrices({ ...input, normalMatrix: 'model-view' }).normalMatrix,
+      new Matrix3().setFromMatrix4(modelView),
+    );
   });
 });
 
@@ -65,10 +81,19 @@ describe('rasterizeTriangle', () => {
     // centres, so every tie the fill rule settles actually happens.
     const width = 20;
     const height = 20;
-    const corners = [atPixel(2.5, 3.5, width, height), atPixel(15.5, 3.5, width, height), atPixel(15.5, 16.5, width, height), atPixel(2.5, 16.5, width, height)];
+    const corners = [
+      atPixel(2.5, 3.5, width, height),
+      atPixel(15.5, 3.5, width, height),
+      atPixel(15.5, 16.5, width, height),
+      atPixel(2.5, 16.5, width, height),
+    ];
     const hits = new Uint8Array(width * height);
     const count = (x: number, y: number) => hits[y * width + x]!++;
-    for (const [a, b, c] of [[0, 1, 2], [0, 2, 3]] as const) rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, 'perspective', count);
+    for (const [a, b, c] of [
+      [0, 1, 2],
+      [0, 2, 3],
+    ] as const)
+      rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, 'perspective', count);
     // Of the 14 x 14 centres on or inside the square, the top-left rule keeps those on its top and left sides (13 x 13).
     for (let y = 0; y < height; y++) {
       for (let x = 0; x < width; x++) {
@@ -78,7 +103,11 @@ describe('rasterizeTriangle', () => {
     }
     // The same when the triangles are wound the other way.
     hits.fill(0);
-    for (const [a, b, c] of [[0, 2, 1], [0, 3, 2]] as const) rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, 'perspective', count);
+    for (const [a, b, c] of [
+      [0, 2, 1],
+      [0, 3, 2],
+    ] as const)
+      rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, 'perspective', count);
     expect(hits.reduce((sum, h) => sum + h, 0)).toBe(13 * 13);
     expect(Math.max(...hits)).toBe(1);
   });
@@ -90,10 +119,29 @@ describe('rasterizeTriangle', () => {
     const b = atPixel(28.4, 5.1, width, height, [0, 1, 0]);
     const c = atPixel(9.9, 22.6, width, height, [0, 0, 1]);
     const all = new Map<string, number[]>();
-    rasterizeTriangle(a, b, c, width, height, 'perspective', (x, y, depth, v) => all.set(`${x},${y}`, [depth, ...v]), 4);
+    rasterizeTriangle(
+      a,
+      b,
+      c,
+      width,
+      height,
+      'perspective',
+      (x, y, depth, v) => all.set(`${x},${y}`, [depth, ...v]),
+      4,
+    );
     const scissor = { x: 7, y: 4, width: 9, height: 5 };
     const kept = new Map<string, number[]>();
-    rasterizeTriangle(a, b, c, width, height, 'perspective', (x, y, depth, v) => kept.set(`${x},${y}`, [depth, ...v]), 4, scissor);
+    rasterizeTriangle(
+      a,
+      b,
+      c,
+      width,
+      height,
+      'perspective',
+      (x, y, depth, v) => kept.set(`${x},${y}`, [depth, ...v]),
+      4,
+      scissor,
+    );
     const expected = [...all].filter(([key]) => {
       const [x, y] = key.split(',').map(Number) as [number, number];
       return x >= 7 && x < 16 && y >= 4 && y < 9;
@@ -111,11 +159,21 @@ describe('rasterizeTriangle', () => {
     for (let k = 0; k < spokes; k++) {
       const a = (2 * Math.PI * k) / spokes;
       const b = (2 * Math.PI * (k + 1)) / spokes;
-      rasterizeTriangle(centre, atPixel(20.3 + 15 * Math.cos(a), 19.7 + 15 * Math.sin(a), width, height), atPixel(20.3 + 15 * Math.cos(b), 19.7 + 15 * Math.sin(b), width, height), width, height, 'perspective', (x, y) => hits[y * width + x]!++);
+      rasterizeTriangle(
+        centre,
+        atPixel(20.3 + 15 * Math.cos(a), 19.7 + 15 * Math.sin(a), width, height),
+        atPixel(20.3 + 15 * Math.cos(b), 19.7 + 15 * Math.sin(b), width, height),
+        width,
+        height,
+        'perspective',
+        (x, y) => hits[y * width + x]!++,
+      );
     }
     expect(Math.max(...hits)).toBe(1);
     // Every pixel well inside the polygon is covered.
-    for (let y = 10; y <= 30; y++) for (let x = 10; x <= 30; x++) if (Math.hypot(x + 0.5 - 20.3, y + 0.5 - 19.7) < 13) expect(hits[y * width + x], `(${x}, ${y})`).toBe(1);
+    for (let y = 10; y <= 30; y++)
+      for (let x = 10; x <= 30; x++)
+        if (Math.hypot(x + 0.5 - 20.3, y + 0.5 - 19.7) < 13) expect(hits[y * width + x], `(${x}, ${y})`).toBe(1);
   });
 
   it('interpolates perspective-correctly: a varying equal to eye-space z is exact on a slanted quad; affine is not', () => {
@@ -125,20 +183,36 @@ describe('rasterizeTriangle', () => {
     const height = 64;
     const top = Math.tan(Math.PI / 8) * 0.1;
     const project = (x: number, y: number, z: number): ClipVertex => ({
-      position: [(0.1 / top) * x, (0.1 / top) * y, (-(100 + 0.1) / (100 - 0.1)) * z - (2 * 100 * 0.1) / (100 - 0.1), -z],
+      position: [
+        (0.1 / top) * x,
+        (0.1 / top) * y,
+        (-(100 + 0.1) / (100 - 0.1)) * z - (2 * 100 * 0.1) / (100 - 0.1),
+        -z,
+      ],
       varyings: [z],
     });
     const corners = [project(-1, -0.5, -1.5), project(1, -0.5, -1.5), project(1, -0.5, -6), project(-1, -0.5, -6)];
     const check = (interpolation: 'perspective' | 'affine') => {
       let worst = 0;
-      for (const [a, b, c] of [[0, 1, 2], [0, 2, 3]] as const) {
-        rasterizeTriangle(corners[a]!, corners[b]!, corners[c]!, width, height, interpolation, (x, y, _depth, varyings) => {
-          // The ray through the pixel centre meets the plane y = −0.5 at z = −0.5 / ndcY · (1 / tan(fov / 2)).
-          const ndcY = 1 - ((y + 0.5) / height) * 2;
-          const trueZ = (0.5 / ndcY) * (0.1 / top);
-          worst = Math.max(worst, Math.abs(varyings[0]! - trueZ));
-          void x;
-        });
+      for (const [a, b, c] of [
+        [0, 1, 2],
+        [0, 2, 3],
+      ] as const) {
+        rasterizeTriangle(
+          corners[a]!,
+          corners[b]!,
+          corners[c]!,
+          width,
+          height,
+          interpolation,
+          (x, y, _depth, varyings) => {
+            // The ray through the pixel centre meets the plane y = −0.5 at z = −0.5 / ndcY · (1 / tan(fov / 2)).
+            const ndcY = 1 - ((y + 0.5) / height) * 2;
+            const trueZ = (0.5 / ndcY) * (0.1 / top);
+            worst = Math.max(worst, Math.abs(varyings[0]! - trueZ));
+            void x;
+          },
+        );
       }
       return worst;
     };
@@ -147,14 +221,31 @@ describe('rasterizeTriangle', () => {
   });
 
   it('affine interpolation visibly changes a Phong picture of a slanted quad', () => {
-    const quad = trianglesGeometry([
-      [-1, 0, -1, 1, 0, -1, 1, 0, 1],
-      [-1, 0, -1, 1, 0, 1, -1, 0, 1],
-    ], [0, 1, 0]);
+    const quad = trianglesGeometry(
+      [
+        [-1, 0, -1, 1, 0, -1, 1, 0, 1],
+        [-1, 0, -1, 1, 0, 1, -1, 0, 1],
+      ],
+      [0, 1, 0],
+    );
     // Tilt the floor towards the camera by 60° about x, so its far edge is much farther than its near one.
-    const rotation = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 3).toArray() as [number, number, number, number];
+    const rotation = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 3).toArray() as [
+      number,
+      number,
+      number,
+      number,
+    ];
     const render = (interpolation: 'perspective' | 'affine') =>
-      renderReference({ geometry: quad, model: 'phong', material: 'chrome', light: { position: [0, 2, 1] }, rotation, interpolation, width: 64, height: 64 });
+      renderReference({
+        geometry: quad,
+        model: 'phong',
+        material: 'chrome',
+        light: { position: [0, 2, 1] },
+        rotation,
+        interpolation,
+        width: 64,
+        height: 64,
+      });
     expect(countDifferent(render('perspective'), render('affine'), 2)).toBeGreaterThan(100);
   });
 });
@@ -180,8 +271,20 @@ describe('clipTriangle', () => {
     // A triangle in the x-z plane stretched 10 times along z (to z ≈ ±8, past the eye at z = 3) and tilted by 10°
     // about x, so its plane passes half a unit from the eye instead of through it.
     const floor = trianglesGeometry([[-1, 0, -1, 1, 0, -1, 0, 0, 1]], [0, 1, 0]);
-    const rotation = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 18).toArray() as [number, number, number, number];
-    const frame = renderReferenceFrame({ geometry: floor, model: 'phong', rotation, scale: [1, 1, 10], width: 32, height: 32 });
+    const rotation = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 18).toArray() as [
+      number,
+      number,
+      number,
+      number,
+    ];
+    const frame = renderReferenceFrame({
+      geometry: floor,
+      model: 'phong',
+      rotation,
+      scale: [1, 1, 10],
+      width: 32,
+      height: 32,
+    });
     expect(frame.depth.every((d) => d >= 0 && d <= 1)).toBe(true);
     const covered = frame.triangle.filter((t) => t >= 0).length;
     expect(covered).toBeGreaterThan(32 * 32 * 0.1);

@@ -5,7 +5,14 @@ import { BoxGeometry, IcosahedronGeometry, SphereGeometry, Vector3, Vector4 } fr
 import { describe, expect, it } from 'vitest';
 import { phongLighting } from '../../../packages/shading-viewports/src/core/lightingEquation';
 import { MATERIAL_PRESETS, type PhongMaterial } from '../../../packages/shading-viewports/src/core/materialPresets';
-import { rasterizeTriangle, readMesh, referenceMatrices, renderReference, renderReferenceFrame, type ClipVertex } from '../../../packages/shading-viewports/src/reference';
+import {
+  rasterizeTriangle,
+  readMesh,
+  referenceMatrices,
+  renderReference,
+  renderReferenceFrame,
+  type ClipVertex,
+} from '../../../packages/shading-viewports/src/reference';
 import { expectedPixel } from '../../oracles/expectedPixel';
 import { countDifferent, maxDifference, rgbAt, trianglesGeometry } from './helpers';
 
@@ -15,7 +22,13 @@ const toBytes = (rgb: readonly number[]) => rgb.map((c) => Math.round(c * 255));
 
 describe('renderReference', () => {
   it('returns width*height RGBA bytes, opaque, the background where nothing is drawn', () => {
-    const pixels = renderReference({ geometry: new SphereGeometry(1, 16, 8), model: 'phong', width: 40, height: 30, background: '#102030' });
+    const pixels = renderReference({
+      geometry: new SphereGeometry(1, 16, 8),
+      model: 'phong',
+      width: 40,
+      height: 30,
+      background: '#102030',
+    });
     expect(pixels).toBeInstanceOf(Uint8ClampedArray);
     expect(pixels.length).toBe(40 * 30 * 4);
     for (let i = 3; i < pixels.length; i += 4) expect(pixels[i]).toBe(255);
@@ -35,7 +48,14 @@ describe('renderReference', () => {
     const material = MATERIAL_PRESETS.gold;
     const expected = toBytes(phongLighting([0, 0, 1], [0, 0, -3], [3, 4, 2], material, white));
     for (const model of MODELS) {
-      const pixels = renderReference({ geometry: quad, model, material: 'gold', light: { position: [3, 4, 5], color: [1, 1, 1] }, width: 65, height: 65 });
+      const pixels = renderReference({
+        geometry: quad,
+        model,
+        material: 'gold',
+        light: { position: [3, 4, 5], color: [1, 1, 1] },
+        width: 65,
+        height: 65,
+      });
       // Gouraud blends vertex colours, so only flat and Phong hit the equation exactly at an interior point.
       if (model === 'gouraud') continue;
       expect(rgbAt(pixels, 65, 32, 32), model).toEqual(expected);
@@ -44,11 +64,24 @@ describe('renderReference', () => {
 
   it('the centre pixel of a fine sphere is phongLighting at its front pole, within one level', () => {
     // The front pole of the unit sphere is (0, 0, 1), i.e. (0, 0, −2) in eye space with normal +z.
-    const material: PhongMaterial = { ambient: [0.05, 0.05, 0.1], diffuse: [0.2, 0.4, 0.8], specular: [0.9, 0.9, 0.9], shininess: 20 };
+    const material: PhongMaterial = {
+      ambient: [0.05, 0.05, 0.1],
+      diffuse: [0.2, 0.4, 0.8],
+      specular: [0.9, 0.9, 0.9],
+      shininess: 20,
+    };
     const expected = toBytes(phongLighting([0, 0, 1], [0, 0, -2], [3, 4, 2], material, white));
     for (const model of MODELS) {
-      const pixels = renderReference({ geometry: new SphereGeometry(1, 256, 128), model, material, width: 33, height: 33 });
-      rgbAt(pixels, 33, 16, 16).forEach((c, i) => expect(Math.abs(c - expected[i]!), `${model} channel ${i}`).toBeLessThanOrEqual(1));
+      const pixels = renderReference({
+        geometry: new SphereGeometry(1, 256, 128),
+        model,
+        material,
+        width: 33,
+        height: 33,
+      });
+      rgbAt(pixels, 33, 16, 16).forEach((c, i) =>
+        expect(Math.abs(c - expected[i]!), `${model} channel ${i}`).toBeLessThanOrEqual(1),
+      );
     }
   });
 
@@ -57,11 +90,28 @@ describe('renderReference', () => {
     const width = 64;
     const height = 48;
     for (const model of MODELS) {
-      const frame = renderReferenceFrame({ geometry, model, material: 'bronze', light: { position: [-4, 1, 3], color: [1, 0.5, 0.25] }, width, height });
+      const frame = renderReferenceFrame({
+        geometry,
+        model,
+        material: 'bronze',
+        light: { position: [-4, 1, 3], color: [1, 0.5, 0.25] },
+        width,
+        height,
+      });
       let compared = 0;
       for (let y = 0; y < height; y += 3) {
         for (let x = 0; x < width; x += 3) {
-          const ray = expectedPixel({ geometry, model, light: [-4, 1, 3], lightColor: [1, 0.5, 0.25], material: MATERIAL_PRESETS.bronze, width, height, x, y });
+          const ray = expectedPixel({
+            geometry,
+            model,
+            light: [-4, 1, 3],
+            lightColor: [1, 0.5, 0.25],
+            material: MATERIAL_PRESETS.bronze,
+            width,
+            height,
+            x,
+            y,
+          });
           const triangle = frame.triangle[y * width + x]!;
           // The ray caster and the rasteriser may disagree on a pixel whose centre lies on an edge; skip those.
           if (!ray || triangle < 0 || ray.face !== triangle) {
@@ -81,7 +131,10 @@ describe('renderReference', () => {
     // Two triangles over the centre, one at z = 0.5 (nearer the camera) and one at z = −0.5, told apart by their normals.
     const near = [-1, -1, 0.5, 1, -1, 0.5, 0, 1, 0.5];
     const far = [-1, -1, -0.5, 1, -1, -0.5, 0, 1, -0.5];
-    for (const order of [[near, far], [far, near]]) {
+    for (const order of [
+      [near, far],
+      [far, near],
+    ]) {
       const frame = renderReferenceFrame({ geometry: trianglesGeometry(order), model: 'flat', width: 31, height: 31 });
       const centre = 15 * 31 + 15;
       expect(frame.triangle[centre]).toBe(order.indexOf(near));
@@ -121,7 +174,14 @@ describe('renderReference', () => {
     const width = 80;
     const height = 60;
     for (const model of MODELS) {
-      const pixels = renderReference({ geometry, model, material: 'silver', light: { position: [0, 3, 5] }, width, height });
+      const pixels = renderReference({
+        geometry,
+        model,
+        material: 'silver',
+        light: { position: [0, 3, 5] },
+        width,
+        height,
+      });
       let asymmetric = 0;
       for (let y = 0; y < height; y++) {
         for (let x = 0; x < width / 2; x++) {
@@ -136,14 +196,23 @@ describe('renderReference', () => {
 
   it("normalMatrix 'model-view' differs from 'inverse-transpose' under non-uniform scale, and not under uniform scale", () => {
     const geometry = new SphereGeometry(1, 48, 24);
-    const render = (model: (typeof MODELS)[number], scale: [number, number, number], normalMatrix: 'inverse-transpose' | 'model-view') =>
-      renderReference({ geometry, model, scale, normalMatrix, material: 'jade', width: 64, height: 64 });
+    const render = (
+      model: (typeof MODELS)[number],
+      scale: [number, number, number],
+      normalMatrix: 'inverse-transpose' | 'model-view',
+    ) => renderReference({ geometry, model, scale, normalMatrix, material: 'jade', width: 64, height: 64 });
     for (const model of ['gouraud', 'phong'] as const) {
       const right = render(model, [2, 0.5, 1], 'inverse-transpose');
       const naive = render(model, [2, 0.5, 1], 'model-view');
       expect(countDifferent(right, naive, 2), model).toBeGreaterThan(200);
       // A uniform scale changes only the normals' length, which is normalised away.
-      expect(maxDifference(render(model, [1.4, 1.4, 1.4], 'inverse-transpose'), render(model, [1.4, 1.4, 1.4], 'model-view')), model).toBeLessThanOrEqual(1);
+      expect(
+        maxDifference(
+          render(model, [1.4, 1.4, 1.4], 'inverse-transpose'),
+          render(model, [1.4, 1.4, 1.4], 'model-view'),
+        ),
+        model,
+      ).toBeLessThanOrEqual(1);
     }
     // Flat shading takes the normal from the triangle's plane, not from a normal matrix.
     expect(render('flat', [2, 0.5, 1], 'model-view')).toEqual(render('flat', [2, 0.5, 1], 'inverse-transpose'));
@@ -151,7 +220,9 @@ describe('renderReference', () => {
 
   it('zoom 1 shows the mesh twice as large as zoom 0.5', () => {
     const geometry = new SphereGeometry(1, 32, 16);
-    const covered = (zoom: number) => renderReferenceFrame({ geometry, model: 'flat', zoom, width: 100, height: 100 }).triangle.filter((t) => t >= 0).length;
+    const covered = (zoom: number) =>
+      renderReferenceFrame({ geometry, model: 'flat', zoom, width: 100, height: 100 }).triangle.filter((t) => t >= 0)
+        .length;
     // Four times the area, give or take the pixels along the outline.
     const ratio = covered(1) / covered(0.5);
     expect(ratio).toBeGreaterThan(3.8);
@@ -160,8 +231,24 @@ describe('renderReference', () => {
 
   it('accepts preset names and CSS colours, and refuses a size it cannot draw', () => {
     const geometry = new SphereGeometry(1, 16, 8);
-    expect(renderReference({ geometry, model: 'phong', material: 'ruby', light: { position: [3, 4, 5], color: '#ff8040' }, width: 8, height: 8 })).toEqual(
-      renderReference({ geometry, model: 'phong', material: MATERIAL_PRESETS.ruby, light: { position: [3, 4, 5], color: [1, 128 / 255, 64 / 255] }, width: 8, height: 8 }),
+    expect(
+      renderReference({
+        geometry,
+        model: 'phong',
+        material: 'ruby',
+        light: { position: [3, 4, 5], color: '#ff8040' },
+        width: 8,
+        height: 8,
+      }),
+    ).toEqual(
+      renderReference({
+        geometry,
+        model: 'phong',
+        material: MATERIAL_PRESETS.ruby,
+        light: { position: [3, 4, 5], color: [1, 128 / 255, 64 / 255] },
+        width: 8,
+        height: 8,
+      }),
     );
     expect(() => renderReference({ geometry, model: 'phong', width: 0, height: 8 })).toThrow(/width and height/);
   });
@@ -179,23 +266,47 @@ describe('flat shading normal', () => {
     ]) {
       const geometry = trianglesGeometry([corners]);
       const mesh = readMesh(geometry);
-      const m = referenceMatrices({ center: mesh.center, radius: mesh.radius, scale: [1, 1, 1], rotation: [0, 0, 0, 1], zoom: 1, aspect: 1, normalMatrix: 'inverse-transpose' });
+      const m = referenceMatrices({
+        center: mesh.center,
+        radius: mesh.radius,
+        scale: [1, 1, 1],
+        rotation: [0, 0, 0, 1],
+        zoom: 1,
+        aspect: 1,
+        normalMatrix: 'inverse-transpose',
+      });
       const clip = [0, 1, 2].map((k): ClipVertex => {
         const eye = new Vector3(corners[3 * k]!, corners[3 * k + 1]!, corners[3 * k + 2]!).applyMatrix4(m.modelView);
         const c = new Vector4(eye.x, eye.y, eye.z, 1).applyMatrix4(m.projection);
         return { position: [c.x, c.y, c.z, c.w], varyings: [eye.x, eye.y, eye.z] };
       });
       const eyeAt = new Map<number, Vector3>();
-      rasterizeTriangle(clip[0]!, clip[1]!, clip[2]!, width, height, 'perspective', (x, y, _d, v) => eyeAt.set(y * width + x, new Vector3(v[0], v[1], v[2])));
+      rasterizeTriangle(clip[0]!, clip[1]!, clip[2]!, width, height, 'perspective', (x, y, _d, v) =>
+        eyeAt.set(y * width + x, new Vector3(v[0], v[1], v[2])),
+      );
       const [x, y] = [32, 32];
       const here = eyeAt.get(y * width + x)!;
-      const dFdx = eyeAt.get(y * width + x + 1)!.clone().sub(here);
-      const dFdy = eyeAt.get((y - 1) * width + x)!.clone().sub(here);
+      const dFdx = eyeAt
+        .get(y * width + x + 1)!
+        .clone()
+        .sub(here);
+      const dFdy = eyeAt
+        .get((y - 1) * width + x)!
+        .clone()
+        .sub(here);
       const normal = new Vector3().crossVectors(dFdx, dFdy).normalize();
       // It faces the camera, which sits at the eye-space origin.
       expect(normal.dot(here)).toBeLessThan(0);
       const frame = renderReferenceFrame({ geometry, model: 'flat', material: 'pearl', width, height });
-      const expected = toBytes(phongLighting([normal.x, normal.y, normal.z], [here.x, here.y, here.z], [3, 4, 2], MATERIAL_PRESETS.pearl, white));
+      const expected = toBytes(
+        phongLighting(
+          [normal.x, normal.y, normal.z],
+          [here.x, here.y, here.z],
+          [3, 4, 2],
+          MATERIAL_PRESETS.pearl,
+          white,
+        ),
+      );
       expect(rgbAt(frame.pixels, width, x, y)).toEqual(expected);
     }
   });

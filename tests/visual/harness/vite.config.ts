@@ -14,7 +14,9 @@ export default defineConfig({
     emptyOutDir: true,
     // ssr.html: a server-rendered React page with the element; both.html: the component and the element on one page.
     rollupOptions: {
-      input: Object.fromEntries(['index', 'ssr', 'both'].map((page) => [page, fileURLToPath(new URL(`./${page}.html`, import.meta.url))])),
+      input: Object.fromEntries(
+        ['index', 'ssr', 'both'].map((page) => [page, fileURLToPath(new URL(`./${page}.html`, import.meta.url))]),
+      ),
     },
   },
 });

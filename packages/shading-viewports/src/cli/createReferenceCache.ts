@@ -9,15 +9,29 @@ import type { GradingConfig, GradingScene } from './gradingConfig';
 import type { ReferenceCache } from './ReferenceCache';
 
 /** The class's reference cache, writing its PNGs under `out`/pictures/. */
-export function createReferenceCache(config: GradingConfig, geometries: readonly BufferGeometry[], out: string): ReferenceCache {
+export function createReferenceCache(
+  config: GradingConfig,
+  geometries: readonly BufferGeometry[],
+  out: string,
+): ReferenceCache {
   const frames = new Map<string, ReferenceFrame>();
   const written = new Set<string>();
   const sceneOptions = (i: number): Omit<ReferenceOptions, 'model' | 'width' | 'height'> => {
     const { light, material, rotation, zoom, scale, normalMatrix, background } = config.scenes[i] as GradingScene;
     // Checked by the component's own validation when the config was read.
-    return { geometry: geometries[i] as BufferGeometry, light, material, rotation, zoom, scale, normalMatrix, background } as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+    return {
+      geometry: geometries[i] as BufferGeometry,
+      light,
+      material,
+      rotation,
+      zoom,
+      scale,
+      normalMatrix,
+      background,
+    } as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
   };
-  const key = (i: number, model: string, width: number, height: number, mistake: Mistake | null) => `${i}-${model}-${width}x${height}${mistake ? `-${mistake.id.replace(/[^\w.-]+/g, '_')}` : ''}`;
+  const key = (i: number, model: string, width: number, height: number, mistake: Mistake | null) =>
+    `${i}-${model}-${width}x${height}${mistake ? `-${mistake.id.replace(/[^\w.-]+/g, '_')}` : ''}`;
   const frameOf = (i: number, options: ReferenceOptions, mistake: Mistake | null) => {
     const name = key(i, options.model, options.width, options.height, mistake);
     let frame = frames.get(name);

@@ -22,5 +22,10 @@ export function encodePng(width: number, height: number, rgba: ArrayLike<number>
     rows[at] = 0; // filter: none
     for (let i = 0; i < width * 4; i++) rows[at + 1 + i] = rgba[y * width * 4 + i] as number;
   }
-  return Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', header), chunk('IDAT', deflateSync(rows)), chunk('IEND', new Uint8Array(0))]);
+  return Buffer.concat([
+    Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]),
+    chunk('IHDR', header),
+    chunk('IDAT', deflateSync(rows)),
+    chunk('IEND', new Uint8Array(0)),
+  ]);
 }

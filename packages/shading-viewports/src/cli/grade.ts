@@ -76,10 +76,14 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   const shard = parseShard(options.shard);
   const formats = parseFormats(options.formats ?? []);
   const jobs = options.jobs ?? 1;
-  if (!Number.isInteger(jobs) || jobs < 1 || jobs > 16) throw new UsageError(`--jobs must be a whole number from 1 to 16, got ${jobs}`);
+  if (!Number.isInteger(jobs) || jobs < 1 || jobs > 16)
+    throw new UsageError(`--jobs must be a whole number from 1 to 16, got ${jobs}`);
   const folders = shardOf(findSubmissionFolders(options.folders, config), shard);
   for (const format of formats) {
-    if (format.file && folders.length !== 1) throw new UsageError(`--format ${format.name}=${format.file} writes one submission's file, but ${folders.length} submissions are graded`);
+    if (format.file && folders.length !== 1)
+      throw new UsageError(
+        `--format ${format.name}=${format.file} writes one submission's file, but ${folders.length} submissions are graded`,
+      );
   }
   const out = resolve(options.out);
   mkdirSync(join(out, 'pictures'), { recursive: true });
@@ -91,10 +95,16 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   const count = Object.keys(config.models).length;
   const width = Math.ceil(Math.max(...config.scenes.map((s) => count * s.width + 2 * (count - 1)))) + 16;
   const height = Math.ceil(Math.max(...config.scenes.map((s) => s.height))) + 16;
-  const session = await startChromiumSession({ viewport: { width: Math.max(width, 800), height: Math.max(height, 600) }, deviceScaleFactor: config.devicePixelRatio }, async (page) => {
-    page.on('pageerror', (error) => log(`  page error: ${error.message}`));
-    await openGradingPage(page, server.url);
-  });
+  const session = await startChromiumSession(
+    {
+      viewport: { width: Math.max(width, 800), height: Math.max(height, 600) },
+      deviceScaleFactor: config.devicePixelRatio,
+    },
+    async (page) => {
+      page.on('pageerror', (error) => log(`  page error: ${error.message}`));
+      await openGradingPage(page, server.url);
+    },
+  );
   const context: GradingContext = {
     config,
     references: createReferenceCache(config, geometries, out),
@@ -104,15 +114,24 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   };
   let submissions: SubmissionResult[];
   try {
-    log(`grading ${folders.length} submission${folders.length === 1 ? '' : 's'}${shard ? ` (shard ${shard.index}/${shard.count})` : ''} in ${session.executable}${jobs > 1 ? `, ${jobs} at once` : ''}`);
-    submissions = await gradeClass(folders, jobs, session, context, (result) => log(summaryLines({ passed: result.passed, scenes: [], shard: null, submissions: [result] }, 0)[0] as string));
+    log(
+      `grading ${folders.length} submission${folders.length === 1 ? '' : 's'}${shard ? ` (shard ${shard.index}/${shard.count})` : ''} in ${session.executable}${jobs > 1 ? `, ${jobs} at once` : ''}`,
+    );
+    submissions = await gradeClass(folders, jobs, session, context, (result) =>
+      log(summaryLines({ passed: result.passed, scenes: [], shard: null, submissions: [result] }, 0)[0] as string),
+    );
   } finally {
     await session.close();
     await server.close();
   }
   const results: GradingResults = {
     passed: submissions.every((s) => s.passed),
-    scenes: config.scenes.map((s) => ({ name: s.name, mesh: isPrimitiveName(s.mesh) ? s.mesh : basename(s.mesh), width: s.width, height: s.height })),
+    scenes: config.scenes.map((s) => ({
+      name: s.name,
+      mesh: isPrimitiveName(s.mesh) ? s.mesh : basename(s.mesh),
+      width: s.width,
+      height: s.height,
+    })),
     shard: shard ? `${shard.index}/${shard.count}` : null,
     submissions,
   };
@@ -130,4 +149,3 @@ export function writeOutputs(out: string, results: GradingResults): void {
   writeFileSync(join(out, 'junit.xml'), junitXml(results));
   writeFileSync(join(out, 'report.html'), reportHtml(results, out));
 }
-

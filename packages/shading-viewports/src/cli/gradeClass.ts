@@ -34,7 +34,13 @@ function failed(submission: Submission, context: GradingContext, error: ModelErr
  * restarted, and that submission and every other one in flight then are graded again afterwards, one at a time, where
  * running past the limit is a `TIME_LIMIT` error for that one alone. A page failing otherwise is `GRADING_FAILED`.
  */
-export async function gradeClass(folders: readonly string[], jobs: number, session: ChromiumSession, context: GradingContext, done: (result: SubmissionResult) => void): Promise<SubmissionResult[]> {
+export async function gradeClass(
+  folders: readonly string[],
+  jobs: number,
+  session: ChromiumSession,
+  context: GradingContext,
+  done: (result: SubmissionResult) => void,
+): Promise<SubmissionResult[]> {
   const results: SubmissionResult[] = new Array(folders.length);
   const suspects: number[] = [];
   const limit = context.config.timeLimit * 1000;
@@ -73,6 +79,10 @@ export async function gradeClass(folders: readonly string[], jobs: number, sessi
   const queue = folders.map((_, i) => i);
   const workers = Math.min(jobs, Math.max(1, folders.length));
   await Promise.all(Array.from({ length: workers }, () => run(queue, workers === 1)));
-  if (suspects.length > 0) await run(suspects.sort((a, b) => a - b), true);
+  if (suspects.length > 0)
+    await run(
+      suspects.sort((a, b) => a - b),
+      true,
+    );
   return results;
 }

@@ -23,7 +23,11 @@ const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');
  * Grades one submission on `page`: mounts its programs once, draws every scene, compares each model's picture with the
  * reference, scores it, and for a failing scene names the catalogued mistake it clearly matches. Writes its PNGs.
  */
-export async function gradeSubmission(page: PageOfCli, submission: Submission, context: GradingContext): Promise<SubmissionResult> {
+export async function gradeSubmission(
+  page: PageOfCli,
+  submission: Submission,
+  context: GradingContext,
+): Promise<SubmissionResult> {
   const { config, references, out } = context;
   const started = performance.now();
   const models: Record<string, ModelResult> = {};
@@ -45,7 +49,22 @@ export async function gradeSubmission(page: PageOfCli, submission: Submission, c
         if ('error' in shot) {
           result.error ??= shot.error;
           result.passed = false;
-          result.scenes.push({ name: scene.name, meanError: null, offFraction: null, worstError: null, compared: 0, passed: false, failures: [shot.error.message.split('\n')[0] ?? ''], width: 0, height: 0, pictures: null, points: 0, maxPoints, hidden: scene.hidden, diagnosis: null });
+          result.scenes.push({
+            name: scene.name,
+            meanError: null,
+            offFraction: null,
+            worstError: null,
+            compared: 0,
+            passed: false,
+            failures: [shot.error.message.split('\n')[0] ?? ''],
+            width: 0,
+            height: 0,
+            pictures: null,
+            points: 0,
+            maxPoints,
+            hidden: scene.hidden,
+            diagnosis: null,
+          });
           continue;
         }
         const { pixels } = shot;
@@ -56,13 +75,37 @@ export async function gradeSubmission(page: PageOfCli, submission: Submission, c
         mkdirSync(join(out, 'pictures', safe(submission.name)), { recursive: true });
         writeFileSync(join(out, `${base}.png`), encodePng(pixels.width, pixels.height, pixels.data));
         const mask = referenceMask(frame, { sameTriangle });
-        writeFileSync(join(out, `${base}-difference.png`), encodePng(pixels.width, pixels.height, differencePicture(pixels.width, pixels.height, pixels.data, frame.pixels, mask, config.tolerances.tolerance)));
+        writeFileSync(
+          join(out, `${base}-difference.png`),
+          encodePng(
+            pixels.width,
+            pixels.height,
+            differencePicture(
+              pixels.width,
+              pixels.height,
+              pixels.data,
+              frame.pixels,
+              mask,
+              config.tolerances.tolerance,
+            ),
+          ),
+        );
         let diagnosis: SceneDiagnosis | null = null;
         if (!comparison.passed) {
-          const found = diagnose(pixels, references.sceneOptions(i), model, { catalogue: context.catalogue, sameTriangle, render: references.renderer(i) });
+          const found = diagnose(pixels, references.sceneOptions(i), model, {
+            catalogue: context.catalogue,
+            sameTriangle,
+            render: references.renderer(i),
+          });
           if (found) {
             const { mistake, mistakeMean, correctMean } = found;
-            diagnosis = { mistake: mistake.id, description: mistake.description, mistakeMean, correctMean, picture: references.mistakeFile(i, model, mistake, found.frame) };
+            diagnosis = {
+              mistake: mistake.id,
+              description: mistake.description,
+              mistakeMean,
+              correctMean,
+              picture: references.mistakeFile(i, model, mistake, found.frame),
+            };
           }
         }
         const points = maxPoints * sceneShare(comparison.passed, comparison.meanError, config);

@@ -24,7 +24,12 @@ export async function openGradingPage(page: PageOfCli, url: string): Promise<voi
  * one viewport per graded model, antialiasing and the panel off. Its programs are compiled once and drawn for every
  * scene; the element's `error` events are kept for reading.
  */
-export async function mountSubmission(page: PageOfCli, models: readonly ShadingModel[], programs: Partial<Record<ShadingModel, StudentProgram>>, firstMesh: string): Promise<void> {
+export async function mountSubmission(
+  page: PageOfCli,
+  models: readonly ShadingModel[],
+  programs: Partial<Record<ShadingModel, StudentProgram>>,
+  firstMesh: string,
+): Promise<void> {
   await page.evaluate(
     ({ models, programs, firstMesh }) => {
       document.body.replaceChildren();
@@ -33,8 +38,21 @@ export async function mountSubmission(page: PageOfCli, models: readonly ShadingM
       const errors: unknown[] = [];
       (window as unknown as { gradingErrors: unknown[] }).gradingErrors = errors;
       element.addEventListener('error', (event) => {
-        const error = (event as unknown as CustomEvent<{ code?: string; model?: string; stage?: string; message: string; log?: string }>).detail;
-        errors.push({ code: error.code ?? 'ERROR', model: error.model ?? null, message: error.message, log: error.log ?? '' });
+        const error = (
+          event as unknown as CustomEvent<{
+            code?: string;
+            model?: string;
+            stage?: string;
+            message: string;
+            log?: string;
+          }>
+        ).detail;
+        errors.push({
+          code: error.code ?? 'ERROR',
+          model: error.model ?? null,
+          message: error.message,
+          log: error.log ?? '',
+        });
       });
       element.controls = false;
       element.antialias = false;
@@ -52,7 +70,12 @@ export async function mountSubmission(page: PageOfCli, models: readonly ShadingM
  * `scene.width` × `scene.height` CSS pixels, 2 px apart), its mesh and the scene's props, waits until every canvas has
  * the size of its box and shows the current props, then reads the canvases' own pixels (or the error a viewport shows).
  */
-export async function captureScene(page: PageOfCli, models: readonly ShadingModel[], scene: GradingScene, meshUrl: string): Promise<SceneCapture> {
+export async function captureScene(
+  page: PageOfCli,
+  models: readonly ShadingModel[],
+  scene: GradingScene,
+  meshUrl: string,
+): Promise<SceneCapture> {
   const props: Record<string, unknown> = {};
   for (const key of SCENE_PROPS) props[key] = scene[key];
   // Errors of the whole instance (a mesh that does not load, a bad prop) count from here on; a model's own failure
@@ -76,7 +99,10 @@ export async function captureScene(page: PageOfCli, models: readonly ShadingMode
       return Array.from(root.querySelectorAll('[data-shading] canvas')).every((node) => {
         const canvas = node as HTMLCanvasElement;
         const box = (canvas.parentElement as HTMLElement).getBoundingClientRect();
-        return canvas.width === Math.floor(box.width * devicePixelRatio) && canvas.height === Math.floor(box.height * devicePixelRatio);
+        return (
+          canvas.width === Math.floor(box.width * devicePixelRatio) &&
+          canvas.height === Math.floor(box.height * devicePixelRatio)
+        );
       });
     },
     SELECTOR,
@@ -87,18 +113,32 @@ export async function captureScene(page: PageOfCli, models: readonly ShadingMode
       Object.fromEntries(
         models.map((model) => {
           const box = document.querySelector(`${selector} [data-shading="${model}"] [data-shading-error]`);
-          return [model, box ? { stage: box.getAttribute('data-shading-error'), message: box.textContent ?? '' } : null];
+          return [
+            model,
+            box ? { stage: box.getAttribute('data-shading-error'), message: box.textContent ?? '' } : null,
+          ];
         }),
       ),
     { selector: SELECTOR, models },
   );
-  const reported = await page.evaluate(() => (window as unknown as { gradingErrors: { code: string; model: string | null; message: string; log: string }[] }).gradingErrors, null);
+  const reported = await page.evaluate(
+    () =>
+      (window as unknown as { gradingErrors: { code: string; model: string | null; message: string; log: string }[] })
+        .gradingErrors,
+    null,
+  );
   const capture: SceneCapture = {};
   for (const model of models) {
     const failure = shown[model];
     if (failure) {
       const event = reported.find((e) => e.model === model);
-      capture[model] = { error: { code: event?.code ?? (failure.stage === 'binding' ? 'SHADER_BINDING' : 'SHADER_COMPILE'), message: event?.message ?? failure.message, log: event?.log ?? '' } };
+      capture[model] = {
+        error: {
+          code: event?.code ?? (failure.stage === 'binding' ? 'SHADER_BINDING' : 'SHADER_COMPILE'),
+          message: event?.message ?? failure.message,
+          log: event?.log ?? '',
+        },
+      };
       continue;
     }
     const invalid = reported.slice(since).find((e) => e.model === null);

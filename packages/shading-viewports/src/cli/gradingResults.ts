@@ -57,7 +57,10 @@ export interface GradingResults {
 }
 
 function escapeXml(text: string): string {
-  return text.replace(/[<>&"']/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;', "'": '&apos;' })[c] as string);
+  return text.replace(
+    /[<>&"']/g,
+    (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;', "'": '&apos;' })[c] as string,
+  );
 }
 
 /** junit.xml: one test case per submission and model (class = submission, name = model), failures and errors with their sentences. */
@@ -70,11 +73,20 @@ export function junitXml(results: GradingResults): string {
       const open = `    <testcase classname="${escapeXml(submission.name)}" name="${escapeXml(model)}" time="${(submission.seconds / Math.max(1, Object.keys(submission.models).length)).toFixed(3)}"`;
       if (result.error) {
         errors++;
-        cases.push(`${open}>\n      <error type="${escapeXml(result.error.code)}" message="${escapeXml(result.error.message.split('\n')[0] ?? '')}">${escapeXml([result.error.message, result.error.log].filter(Boolean).join('\n\n'))}</error>\n    </testcase>`);
+        cases.push(
+          `${open}>\n      <error type="${escapeXml(result.error.code)}" message="${escapeXml(result.error.message.split('\n')[0] ?? '')}">${escapeXml([result.error.message, result.error.log].filter(Boolean).join('\n\n'))}</error>\n    </testcase>`,
+        );
       } else if (!result.passed) {
         failures++;
-        const lines = result.scenes.filter((s) => !s.passed).map((s) => `${s.name}: ${s.failures.join('; ')}${s.diagnosis ? `; matches "${s.diagnosis.description}" at a mean of ${s.diagnosis.mistakeMean.toFixed(1)} levels (the correct shading: ${s.diagnosis.correctMean.toFixed(1)})` : ''}`);
-        cases.push(`${open}>\n      <failure type="REFERENCE_MISMATCH" message="${escapeXml(`${lines.length} of ${result.scenes.length} scenes differ from the reference`)}">${escapeXml(lines.join('\n'))}</failure>\n    </testcase>`);
+        const lines = result.scenes
+          .filter((s) => !s.passed)
+          .map(
+            (s) =>
+              `${s.name}: ${s.failures.join('; ')}${s.diagnosis ? `; matches "${s.diagnosis.description}" at a mean of ${s.diagnosis.mistakeMean.toFixed(1)} levels (the correct shading: ${s.diagnosis.correctMean.toFixed(1)})` : ''}`,
+          );
+        cases.push(
+          `${open}>\n      <failure type="REFERENCE_MISMATCH" message="${escapeXml(`${lines.length} of ${result.scenes.length} scenes differ from the reference`)}">${escapeXml(lines.join('\n'))}</failure>\n    </testcase>`,
+        );
       } else {
         cases.push(`${open} />`);
       }
@@ -88,8 +100,12 @@ export function junitXml(results: GradingResults): string {
 export function summaryLines(results: GradingResults, seconds: number): string[] {
   const lines: string[] = [];
   for (const submission of results.submissions) {
-    const parts = Object.entries(submission.models).map(([model, r]) => `${model} ${r.error ? r.error.code : r.passed ? 'pass' : 'FAIL'}`);
-    lines.push(`${submission.passed ? 'PASS' : 'FAIL'} ${submission.name} (${submission.seconds.toFixed(1)} s): ${parts.join(', ')}`);
+    const parts = Object.entries(submission.models).map(
+      ([model, r]) => `${model} ${r.error ? r.error.code : r.passed ? 'pass' : 'FAIL'}`,
+    );
+    lines.push(
+      `${submission.passed ? 'PASS' : 'FAIL'} ${submission.name} (${submission.seconds.toFixed(1)} s): ${parts.join(', ')}`,
+    );
   }
   const passed = results.submissions.filter((s) => s.passed).length;
   const count = results.submissions.length;

@@ -16,9 +16,15 @@ export async function loadCourseMistakes(file: string | null): Promise<Mistake[]
     throw new UsageError(`the mistakes module ${file} cannot be loaded: ${(error as Error).message.split('\n')[0]}`);
   }
   const list = loaded.default;
-  if (!Array.isArray(list)) throw new UsageError(`the mistakes module ${file} must export default an array of mistakes, got ${describe(list)}`);
+  if (!Array.isArray(list))
+    throw new UsageError(`the mistakes module ${file} must export default an array of mistakes, got ${describe(list)}`);
   return list.map((entry: unknown, i) => {
-    if (!isRecord(entry) || typeof entry.id !== 'string' || typeof entry.description !== 'string' || !isRecord(entry.choices)) {
+    if (
+      !isRecord(entry) ||
+      typeof entry.id !== 'string' ||
+      typeof entry.description !== 'string' ||
+      !isRecord(entry.choices)
+    ) {
       throw new UsageError(`mistakes[${i}] in ${file} must be { id, description, choices }, got ${describe(entry)}`);
     }
     return entry as unknown as Mistake;

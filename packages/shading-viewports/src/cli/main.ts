@@ -28,21 +28,38 @@ export async function main(argv: readonly string[]): Promise<number> {
     const { values, positionals } = parseArgs({
       args: [...rest],
       allowPositionals: true,
-      options: { config: { type: 'string' }, out: { type: 'string' }, shard: { type: 'string' }, jobs: { type: 'string' }, format: { type: 'string', multiple: true } },
+      options: {
+        config: { type: 'string' },
+        out: { type: 'string' },
+        shard: { type: 'string' },
+        jobs: { type: 'string' },
+        format: { type: 'string', multiple: true },
+      },
     });
     if (!values.out) throw new UsageError(`${command} needs --out <dir>`);
     if (command === 'grade') {
       if (!values.config) throw new UsageError('grade needs --config <grading.json>');
-      if (positionals.length === 0) throw new UsageError('grade needs at least one submission folder (or a folder of them)');
+      if (positionals.length === 0)
+        throw new UsageError('grade needs at least one submission folder (or a folder of them)');
       const jobs = values.jobs === undefined ? 1 : Number(values.jobs);
-      const results = await grade({ folders: positionals, config: values.config, out: values.out, jobs, formats: values.format ?? [], ...(values.shard ? { shard: values.shard } : {}) });
+      const results = await grade({
+        folders: positionals,
+        config: values.config,
+        out: values.out,
+        jobs,
+        formats: values.format ?? [],
+        ...(values.shard ? { shard: values.shard } : {}),
+      });
       return results.passed ? 0 : 1;
     }
     if (command === 'merge') {
-      if (values.config || values.shard || values.jobs || values.format) throw new UsageError('merge takes only the shards\' folders and --out');
+      if (values.config || values.shard || values.jobs || values.format)
+        throw new UsageError("merge takes only the shards' folders and --out");
       const merged = mergeResults(positionals, values.out);
       const passed = merged.submissions.filter((s) => s.passed).length;
-      console.log(`${passed} of ${merged.submissions.length} submissions passed (merged from ${positionals.length} shards) → ${values.out}`);
+      console.log(
+        `${passed} of ${merged.submissions.length} submissions passed (merged from ${positionals.length} shards) → ${values.out}`,
+      );
       return merged.passed ? 0 : 1;
     }
     throw new UsageError(`unknown command "${command}"; use grade or merge (shading-viewports --help)`);

@@ -21,25 +21,38 @@ function readResults(folder: string): GradingResults {
  * and no submission twice.
  */
 export function mergeResults(folders: readonly string[], out: string): GradingResults {
-  if (folders.length === 0) throw new UsageError('merge needs the --out folders of the shards, e.g. merge shard-1 shard-2 --out all');
+  if (folders.length === 0)
+    throw new UsageError('merge needs the --out folders of the shards, e.g. merge shard-1 shard-2 --out all');
   const target = resolve(out);
   const all = folders.map((folder) => ({ folder: resolve(folder), results: readResults(folder) }));
   const scenes = JSON.stringify(all[0]!.results.scenes);
   const seen = new Map<string, string>();
   for (const { folder, results } of all) {
-    if (JSON.stringify(results.scenes) !== scenes) throw new UsageError(`${folder} graded other scenes than ${all[0]!.folder}; merge shards of one config only`);
+    if (JSON.stringify(results.scenes) !== scenes)
+      throw new UsageError(`${folder} graded other scenes than ${all[0]!.folder}; merge shards of one config only`);
     for (const submission of results.submissions) {
       const other = seen.get(submission.name);
-      if (other) throw new UsageError(`${submission.name} is in ${other} and in ${folder}; each submission must be in one shard only`);
+      if (other)
+        throw new UsageError(
+          `${submission.name} is in ${other} and in ${folder}; each submission must be in one shard only`,
+        );
       seen.set(submission.name, folder);
     }
   }
   mkdirSync(target, { recursive: true });
   for (const { folder } of all) {
-    if (folder !== target && existsSync(join(folder, 'pictures'))) cpSync(join(folder, 'pictures'), join(target, 'pictures'), { recursive: true });
+    if (folder !== target && existsSync(join(folder, 'pictures')))
+      cpSync(join(folder, 'pictures'), join(target, 'pictures'), { recursive: true });
   }
-  const submissions = all.flatMap(({ results }) => results.submissions).sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
-  const merged: GradingResults = { passed: submissions.every((s) => s.passed), scenes: all[0]!.results.scenes, shard: null, submissions };
+  const submissions = all
+    .flatMap(({ results }) => results.submissions)
+    .sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
+  const merged: GradingResults = {
+    passed: submissions.every((s) => s.passed),
+    scenes: all[0]!.results.scenes,
+    shard: null,
+    submissions,
+  };
   writeOutputs(target, merged);
   return merged;
 }

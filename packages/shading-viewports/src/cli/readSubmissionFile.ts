@@ -22,17 +22,26 @@ const inside = (root: string, path: string) => {
 export function readSubmissionFile(directory: string, file: string, depth = 0): string | ModelError {
   const root = realpathSync(directory);
   const path = resolve(root, file);
-  if (!inside(root, path)) return refusal('OUTSIDE_FOLDER', `${file} is outside the submission folder; hand in files of the folder only`);
+  if (!inside(root, path))
+    return refusal('OUTSIDE_FOLDER', `${file} is outside the submission folder; hand in files of the folder only`);
   let real: string;
   try {
     real = realpathSync(path);
   } catch {
     return refusal('MISSING_FILES', `${file} cannot be read`);
   }
-  if (!inside(root, real)) return refusal('OUTSIDE_FOLDER', `${file} is a link to a file outside the submission folder; hand in the file itself`);
+  if (!inside(root, real))
+    return refusal(
+      'OUTSIDE_FOLDER',
+      `${file} is a link to a file outside the submission folder; hand in the file itself`,
+    );
   const stat = lstatSync(real);
   if (!stat.isFile()) return refusal('MISSING_FILES', `${file} is not a file`);
-  if (stat.size > MAX_FILE_BYTES) return refusal('FILE_TOO_LARGE', `${file} has ${stat.size} bytes, more than the ${MAX_FILE_BYTES} a program may have`);
+  if (stat.size > MAX_FILE_BYTES)
+    return refusal(
+      'FILE_TOO_LARGE',
+      `${file} has ${stat.size} bytes, more than the ${MAX_FILE_BYTES} a program may have`,
+    );
   let text: string;
   try {
     text = new TextDecoder('utf-8', { fatal: true }).decode(readFileSync(real));

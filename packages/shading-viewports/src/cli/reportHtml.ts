@@ -27,7 +27,10 @@ function inline(folder: string, file: string): string {
 function sceneHtml(folder: string, scene: SceneResult): string {
   const figures = scene.pictures
     ? (['submission', 'reference', 'difference'] as const)
-        .map((kind) => `<figure><img alt="${kind}" src="${inline(folder, scene.pictures![kind])}" width="${scene.width}" height="${scene.height}"><figcaption>${kind}</figcaption></figure>`)
+        .map(
+          (kind) =>
+            `<figure><img alt="${kind}" src="${inline(folder, scene.pictures![kind])}" width="${scene.width}" height="${scene.height}"><figcaption>${kind}</figcaption></figure>`,
+        )
         .join('')
     : '';
   const numbers =
@@ -36,15 +39,25 @@ function sceneHtml(folder: string, scene: SceneResult): string {
       : `mean error ${scene.meanError.toFixed(3)} levels · ${(100 * (scene.offFraction ?? 0)).toFixed(2)} % of ${scene.compared} pixels off · worst ${scene.worstError}`;
   const verdict = scene.passed ? '<span class="pass">pass</span>' : '<span class="fail">fail</span>';
   const d = scene.diagnosis;
-  const mistake = d ? `<figure><img alt="mistake" src="${inline(folder, d.picture)}" width="${scene.width}" height="${scene.height}"><figcaption>${escapeHtml(d.description)}</figcaption></figure>` : '';
-  const sentence = d ? `<br><b>Diagnosis:</b> matches <i>${escapeHtml(d.description)}</i> at a mean of ${d.mistakeMean.toFixed(1)} levels; the correct shading is ${d.correctMean.toFixed(1)} levels away` : '';
-  const points = `<br>points ${(Math.round(scene.points * 100) / 100)} of ${Math.round(scene.maxPoints * 100) / 100}${scene.hidden ? ' (hidden from students until after the due date)' : ''}`;
+  const mistake = d
+    ? `<figure><img alt="mistake" src="${inline(folder, d.picture)}" width="${scene.width}" height="${scene.height}"><figcaption>${escapeHtml(d.description)}</figcaption></figure>`
+    : '';
+  const sentence = d
+    ? `<br><b>Diagnosis:</b> matches <i>${escapeHtml(d.description)}</i> at a mean of ${d.mistakeMean.toFixed(1)} levels; the correct shading is ${d.correctMean.toFixed(1)} levels away`
+    : '';
+  const points = `<br>points ${Math.round(scene.points * 100) / 100} of ${Math.round(scene.maxPoints * 100) / 100}${scene.hidden ? ' (hidden from students until after the due date)' : ''}`;
   return `<div class="scene">${figures}${mistake}<div class="numbers"><b>${escapeHtml(scene.name)}</b> (${scene.width} × ${scene.height}) ${verdict}<br>${numbers}${scene.failures.length ? `<br>${scene.failures.map(escapeHtml).join('<br>')}` : ''}${sentence}${points}</div></div>`;
 }
 
 function modelHtml(folder: string, model: string, result: ModelResult): string {
-  const verdict = result.error ? `<span class="fail">${escapeHtml(result.error.code)}</span>` : result.passed ? '<span class="pass">pass</span>' : '<span class="fail">fail</span>';
-  const error = result.error ? `<pre class="error">${escapeHtml([result.error.message, result.error.log && !result.error.message.includes(result.error.log) ? result.error.log : ''].filter(Boolean).join('\n\n'))}</pre>` : '';
+  const verdict = result.error
+    ? `<span class="fail">${escapeHtml(result.error.code)}</span>`
+    : result.passed
+      ? '<span class="pass">pass</span>'
+      : '<span class="fail">fail</span>';
+  const error = result.error
+    ? `<pre class="error">${escapeHtml([result.error.message, result.error.log && !result.error.message.includes(result.error.log) ? result.error.log : ''].filter(Boolean).join('\n\n'))}</pre>`
+    : '';
   return `<h3>${escapeHtml(model)}: ${verdict}</h3>${error}${result.scenes.map((scene) => sceneHtml(folder, scene)).join('')}`;
 }
 
@@ -67,7 +80,14 @@ export function reportHtml(results: GradingResults, folder: string): string {
     )
     .join('');
   const sections = results.submissions
-    .map((s) => `<h2 id="${encodeURIComponent(s.name)}">${escapeHtml(s.name)}: <span class="${s.passed ? 'pass' : 'fail'}">${s.passed ? 'pass' : 'fail'}</span>, ${Math.round(s.score * 100) / 100} of ${s.maxScore} points</h2>${Object.entries(s.models).map(([m, r]) => modelHtml(folder, m, r)).join('')}`)
+    .map(
+      (s) =>
+        `<h2 id="${encodeURIComponent(s.name)}">${escapeHtml(s.name)}: <span class="${s.passed ? 'pass' : 'fail'}">${s.passed ? 'pass' : 'fail'}</span>, ${Math.round(s.score * 100) / 100} of ${s.maxScore} points</h2>${Object.entries(
+          s.models,
+        )
+          .map(([m, r]) => modelHtml(folder, m, r))
+          .join('')}`,
+    )
     .join('');
   const passed = results.submissions.filter((s) => s.passed).length;
   return `<!doctype html>

@@ -5,7 +5,11 @@ import type { GradingConfig } from './gradingConfig';
  * The points scene `index` is worth in `model`: its own `points` (a number for every model, or this model's), else an
  * equal share of what the model's `points` leave after the scenes that give their own; 1 when the model has none.
  */
-export function scenePoints(config: Pick<GradingConfig, 'points' | 'scenes'>, index: number, model: ShadingModel): number {
+export function scenePoints(
+  config: Pick<GradingConfig, 'points' | 'scenes'>,
+  index: number,
+  model: ShadingModel,
+): number {
   const own = (i: number) => {
     const points = config.scenes[i]?.points;
     return typeof points === 'number' ? points : points?.[model];

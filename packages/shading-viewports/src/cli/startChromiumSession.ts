@@ -2,7 +2,6 @@ import type { ChromiumSession } from './ChromiumSession';
 import type { PageOfCli } from './launchChromium';
 import { launchChromium } from './launchChromium';
 
-
 /** Within `ms`, or gives up waiting (a browser hung in a draw call may never answer its close). */
 async function within(promise: Promise<unknown>, ms: number): Promise<void> {
   let timer: NodeJS.Timeout | undefined;
@@ -42,12 +41,21 @@ export async function startChromiumSession(
       const old = browser;
       // The hung browser is killed (closing it may take many seconds), then the class goes on in a new one; a page
       // asked for meanwhile waits for the new one.
-      browser = within(old.then((b) => b.kill()), 10_000).then(() => launchChromium());
+      browser = within(
+        old.then((b) => b.kill()),
+        10_000,
+      ).then(() => launchChromium());
       await browser;
     },
     async close() {
-      await within(browser.then((b) => b.browser.close()), 10_000);
-      await within(browser.then((b) => b.kill()), 10_000);
+      await within(
+        browser.then((b) => b.browser.close()),
+        10_000,
+      );
+      await within(
+        browser.then((b) => b.kill()),
+        10_000,
+      );
     },
   };
 }

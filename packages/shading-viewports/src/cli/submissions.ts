@@ -28,7 +28,8 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
   const found: string[] = [];
   for (const path of paths) {
     const folder = resolve(path);
-    if (!existsSync(folder) || !statSync(folder).isDirectory()) throw new UsageError(`${path} is not a folder; give submission folders, or a folder of them`);
+    if (!existsSync(folder) || !statSync(folder).isDirectory())
+      throw new UsageError(`${path} is not a folder; give submission folders, or a folder of them`);
     if (holdsFiles(folder)) {
       found.push(folder);
       continue;
@@ -44,7 +45,8 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
   for (const folder of found) {
     const name = basename(folder);
     const other = byName.get(name);
-    if (other && other !== folder) throw new UsageError(`two submissions are named "${name}" (${other} and ${folder}); their results would mix`);
+    if (other && other !== folder)
+      throw new UsageError(`two submissions are named "${name}" (${other} and ${folder}); their results would mix`);
     byName.set(name, folder);
   }
   return [...byName.values()].sort((a, b) => (basename(a) < basename(b) ? -1 : basename(a) > basename(b) ? 1 : 0));
@@ -62,7 +64,8 @@ export function parseShard(text: string | undefined): { index: number; count: nu
   const match = /^(\d+)\/(\d+)$/.exec(text);
   const index = match ? Number(match[1]) : 0;
   const count = match ? Number(match[2]) : 0;
-  if (!match || count < 1 || index < 1 || index > count) throw new UsageError(`--shard must be i/n with 1 ≤ i ≤ n, such as --shard 2/4, got "${text}"`);
+  if (!match || count < 1 || index < 1 || index > count)
+    throw new UsageError(`--shard must be i/n with 1 ≤ i ≤ n, such as --shard 2/4, got "${text}"`);
   return { index, count };
 }
 
@@ -85,19 +88,30 @@ export function readSubmission(directory: string, config: GradingConfig): Submis
   let bindings = config.bindings;
   if (existsSync(join(directory, 'bindings.json')) || isLink(join(directory, 'bindings.json'))) {
     const text = readSubmissionFile(directory, 'bindings.json');
-    if (typeof text !== 'string') return failAll(text.code === 'MISSING_FILES' ? { ...text, code: 'BINDINGS_INVALID' } : text);
+    if (typeof text !== 'string')
+      return failAll(text.code === 'MISSING_FILES' ? { ...text, code: 'BINDINGS_INVALID' } : text);
     try {
       bindings = mergeBindings(config.bindings, checkBindingsInput(`${name}/bindings.json`, JSON.parse(text)));
     } catch (error) {
       // The sentence names the file, never its text: a student may have linked it to any file of the machine.
-      const message = error instanceof SyntaxError ? `${name}/bindings.json is not valid JSON` : (error as Error).message;
+      const message =
+        error instanceof SyntaxError ? `${name}/bindings.json is not valid JSON` : (error as Error).message;
       return failAll({ code: 'BINDINGS_INVALID', message, log: '' });
     }
   }
-  for (const [model, files] of Object.entries(config.models) as [ShadingModel, { vertex: string; fragment: string }][]) {
-    const missing = [files.vertex, files.fragment].filter((file) => !existsSync(join(directory, file)) && !isLink(join(directory, file)));
+  for (const [model, files] of Object.entries(config.models) as [
+    ShadingModel,
+    { vertex: string; fragment: string },
+  ][]) {
+    const missing = [files.vertex, files.fragment].filter(
+      (file) => !existsSync(join(directory, file)) && !isLink(join(directory, file)),
+    );
     if (missing.length > 0) {
-      submission.errors[model] = { code: 'MISSING_FILES', message: `${name} has no ${missing.join(' and no ')}: the ${model} model is not graded`, log: '' };
+      submission.errors[model] = {
+        code: 'MISSING_FILES',
+        message: `${name} has no ${missing.join(' and no ')}: the ${model} model is not graded`,
+        log: '',
+      };
       continue;
     }
     const vertexShader = readSubmissionFile(directory, files.vertex);

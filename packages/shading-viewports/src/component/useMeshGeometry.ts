@@ -9,7 +9,8 @@ import { MeshError } from '../mesh/MeshError';
 import type { BufferGeometry } from 'three';
 
 /** Where the instance's mesh stands: still coming, shown, or refused with an error. */
-export type MeshStatus = { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
+export type MeshStatus =
+  { state: 'loading'; progress?: MeshProgress } | { state: 'ready' } | { state: 'error'; error: Error };
 
 /** The mesh centred and scaled to the unit sphere; a mesh without extent is refused. */
 function normalize(geometry: BufferGeometry): NormalizedMesh {
@@ -50,7 +51,10 @@ export function useMeshGeometry(
     const controller = new AbortController();
     setStatus((s) => (s.state === 'loading' && !s.progress ? s : { state: 'loading' }));
     if (source === undefined || source === null) {
-      const error = new MeshError('MESH_EMPTY', 'No mesh given: pass a URL, a course-JSON object or a THREE.BufferGeometry as the `mesh` prop');
+      const error = new MeshError(
+        'MESH_EMPTY',
+        'No mesh given: pass a URL, a course-JSON object or a THREE.BufferGeometry as the `mesh` prop',
+      );
       setStatus({ state: 'error', error });
       onErrorRef.current(error);
       return;
@@ -63,7 +67,8 @@ export function useMeshGeometry(
       if (frame) return;
       frame = requestAnimationFrame(() => {
         frame = 0;
-        if (pending && !controller.signal.aborted) setStatus((s) => (s.state === 'loading' ? { state: 'loading', progress: pending ?? undefined } : s));
+        if (pending && !controller.signal.aborted)
+          setStatus((s) => (s.state === 'loading' ? { state: 'loading', progress: pending ?? undefined } : s));
       });
     };
     const load = (signal: AbortSignal, progress: (p: MeshProgress) => void) =>

@@ -15,7 +15,12 @@ export interface Readiness {
  * Written to the DOM directly (a drag flips it every frame, which asks nothing of React); `onReady` is called each time
  * it turns true.
  */
-export function useReadiness(store: ShadingStore, rootRef: RefObject<HTMLElement | null>, slotCount: number, onReady: () => void): Readiness {
+export function useReadiness(
+  store: ShadingStore,
+  rootRef: RefObject<HTMLElement | null>,
+  slotCount: number,
+  onReady: () => void,
+): Readiness {
   const drawn = useRef<number[]>([]);
   const slots = useRef(slotCount);
   slots.current = slotCount;
@@ -40,7 +45,10 @@ export function useReadiness(store: ShadingStore, rootRef: RefObject<HTMLElement
   }, [store, rootRef]);
 
   // Every change of the store makes the current pictures stale until each canvas has drawn it.
-  useLayoutEffect(() => store.subscribe((state, previous) => state.version !== previous.version && update()), [store, update]);
+  useLayoutEffect(
+    () => store.subscribe((state, previous) => state.version !== previous.version && update()),
+    [store, update],
+  );
 
   const onDrawn = useCallback(
     (slot: number, version: number) => {

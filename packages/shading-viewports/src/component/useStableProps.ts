@@ -23,10 +23,16 @@ export function useStableProps(fresh: ResolvedProps): ResolvedProps {
 export function useLoadOptions(resolved: ResolvedProps): Omit<LoadMeshOptions, 'signal'> {
   const kept = useRef<{ values: unknown[]; options: Omit<LoadMeshOptions, 'signal'> } | null>(null);
   const values = LOADER_OPTIONS.map((name) => resolved[name]);
-  if (kept.current && values.every((value, i) => Object.is(value, kept.current?.values[i]))) return kept.current.options;
+  if (kept.current && values.every((value, i) => Object.is(value, kept.current?.values[i])))
+    return kept.current.options;
   // A file without faces loads as a point cloud; whether the current mode can show it is the component's to say
   // (useModeCheck), so a change of mode needs no new load.
-  const options = { ...Object.fromEntries(LOADER_OPTIONS.filter((name) => resolved[name] !== undefined).map((name) => [name, resolved[name]])), allowPoints: true };
+  const options = {
+    ...Object.fromEntries(
+      LOADER_OPTIONS.filter((name) => resolved[name] !== undefined).map((name) => [name, resolved[name]]),
+    ),
+    allowPoints: true,
+  };
   kept.current = { values, options };
   return options;
 }

@@ -63,17 +63,41 @@ function specularTerm(highlight: number, material: PhongMaterial, lightColor: Rg
 
 /** ka + lc⊙kd·max(N·L, 0) + lc⊙ks·highlight, each channel clamped to [0, 1]: the sum both models share. */
 function sum(lambert: number, highlight: number, material: PhongMaterial, lightColor: Rgb): Rgb {
-  const channel = (i: 0 | 1 | 2) => clamp01(material.ambient[i] + diffuseTerm(lambert, material, lightColor, i) + specularTerm(highlight, material, lightColor, i));
+  const channel = (i: 0 | 1 | 2) =>
+    clamp01(
+      material.ambient[i] +
+        diffuseTerm(lambert, material, lightColor, i) +
+        specularTerm(highlight, material, lightColor, i),
+    );
   return [channel(0), channel(1), channel(2)];
 }
 
 /** The same sum with its terms kept: the same additions in the same order, so `color` equals `sum`'s result exactly. */
-function sumTerms(lambert: number, highlight: number, material: PhongMaterial, lightColor: Rgb): Pick<LightingTerms, 'ambient' | 'diffuse' | 'specular' | 'sum' | 'color'> {
-  const diffuse: Rgb = [diffuseTerm(lambert, material, lightColor, 0), diffuseTerm(lambert, material, lightColor, 1), diffuseTerm(lambert, material, lightColor, 2)];
-  const specular: Rgb = [specularTerm(highlight, material, lightColor, 0), specularTerm(highlight, material, lightColor, 1), specularTerm(highlight, material, lightColor, 2)];
+function sumTerms(
+  lambert: number,
+  highlight: number,
+  material: PhongMaterial,
+  lightColor: Rgb,
+): Pick<LightingTerms, 'ambient' | 'diffuse' | 'specular' | 'sum' | 'color'> {
+  const diffuse: Rgb = [
+    diffuseTerm(lambert, material, lightColor, 0),
+    diffuseTerm(lambert, material, lightColor, 1),
+    diffuseTerm(lambert, material, lightColor, 2),
+  ];
+  const specular: Rgb = [
+    specularTerm(highlight, material, lightColor, 0),
+    specularTerm(highlight, material, lightColor, 1),
+    specularTerm(highlight, material, lightColor, 2),
+  ];
   const total = (i: 0 | 1 | 2) => material.ambient[i] + diffuse[i] + specular[i];
   const unclamped: Rgb = [total(0), total(1), total(2)];
-  return { ambient: material.ambient, diffuse, specular, sum: unclamped, color: [clamp01(unclamped[0]), clamp01(unclamped[1]), clamp01(unclamped[2])] };
+  return {
+    ambient: material.ambient,
+    diffuse,
+    specular,
+    sum: unclamped,
+    color: [clamp01(unclamped[0]), clamp01(unclamped[1]), clamp01(unclamped[2])],
+  };
 }
 
 /** The vectors and factors of the Phong model: L, V, R, N·L, R·V and the guarded highlight. */
@@ -104,30 +128,76 @@ function blinnPhongFactors(normal: Vec3, positionEye: Vec3, lightEye: Vec3, shin
  * with L = normalize(lightEye − positionEye), V = normalize(−positionEye), R = reflect(−L, N). All in eye space;
  * `normal` must be of unit length.
  */
-export function phongLighting(normal: Vec3, positionEye: Vec3, lightEye: Vec3, material: PhongMaterial, lightColor: Rgb): Rgb {
+export function phongLighting(
+  normal: Vec3,
+  positionEye: Vec3,
+  lightEye: Vec3,
+  material: PhongMaterial,
+  lightColor: Rgb,
+): Rgb {
   const f = phongFactors(normal, positionEye, lightEye, material.shininess);
   return sum(f.lambert, f.highlight, material, lightColor);
 }
 
 /** `phongLighting` with every value on its way to the colour (its `color` is `phongLighting`'s result, exactly). */
-export function phongLightingTerms(normal: Vec3, positionEye: Vec3, lightEye: Vec3, material: PhongMaterial, lightColor: Rgb): LightingTerms {
+export function phongLightingTerms(
+  normal: Vec3,
+  positionEye: Vec3,
+  lightEye: Vec3,
+  material: PhongMaterial,
+  lightColor: Rgb,
+): LightingTerms {
   const f = phongFactors(normal, positionEye, lightEye, material.shininess);
-  return { N: normal, L: f.L, V: f.V, R: f.R, H: null, NdotL: f.lambert, RdotV: f.RdotV, NdotH: null, highlight: f.highlight, ...sumTerms(f.lambert, f.highlight, material, lightColor) };
+  return {
+    N: normal,
+    L: f.L,
+    V: f.V,
+    R: f.R,
+    H: null,
+    NdotL: f.lambert,
+    RdotV: f.RdotV,
+    NdotH: null,
+    highlight: f.highlight,
+    ...sumTerms(f.lambert, f.highlight, material, lightColor),
+  };
 }
 
 /**
  * The Blinn-Phong variant, term for term the same as `shaders/blinn-phong-lighting.glsl`: the Phong model with the half
  * vector H = normalize(L + V) and max(N·H, 0)^shininess in place of max(R·V, 0)^shininess, under the same N·L > 0 guard.
  */
-export function blinnPhongLighting(normal: Vec3, positionEye: Vec3, lightEye: Vec3, material: PhongMaterial, lightColor: Rgb): Rgb {
+export function blinnPhongLighting(
+  normal: Vec3,
+  positionEye: Vec3,
+  lightEye: Vec3,
+  material: PhongMaterial,
+  lightColor: Rgb,
+): Rgb {
   const f = blinnPhongFactors(normal, positionEye, lightEye, material.shininess);
   return sum(f.lambert, f.highlight, material, lightColor);
 }
 
 /** `blinnPhongLighting` with every value on its way to the colour (its `color` is `blinnPhongLighting`'s result, exactly). */
-export function blinnPhongLightingTerms(normal: Vec3, positionEye: Vec3, lightEye: Vec3, material: PhongMaterial, lightColor: Rgb): LightingTerms {
+export function blinnPhongLightingTerms(
+  normal: Vec3,
+  positionEye: Vec3,
+  lightEye: Vec3,
+  material: PhongMaterial,
+  lightColor: Rgb,
+): LightingTerms {
   const f = blinnPhongFactors(normal, positionEye, lightEye, material.shininess);
-  return { N: normal, L: f.L, V: f.V, R: null, H: f.H, NdotL: f.lambert, RdotV: null, NdotH: f.NdotH, highlight: f.highlight, ...sumTerms(f.lambert, f.highlight, material, lightColor) };
+  return {
+    N: normal,
+    L: f.L,
+    V: f.V,
+    R: null,
+    H: f.H,
+    NdotL: f.lambert,
+    RdotV: null,
+    NdotH: f.NdotH,
+    highlight: f.highlight,
+    ...sumTerms(f.lambert, f.highlight, material, lightColor),
+  };
 }
 
 /** The lighting equations by name, for a shader that says which one it runs (`ReferenceShader.lighting`). */

@@ -35,5 +35,11 @@ export function parseColor(input: unknown): Rgb | null {
 
 /** The `#rrggbb` form of an RGB triple, each channel rounded to the nearest of 256 levels. */
 export function toHex(rgb: Rgb): string {
-  return `#${rgb.map((c) => Math.round(Math.min(1, Math.max(0, c)) * 255).toString(16).padStart(2, '0')).join('')}`;
+  return `#${rgb
+    .map((c) =>
+      Math.round(Math.min(1, Math.max(0, c)) * 255)
+        .toString(16)
+        .padStart(2, '0'),
+    )
+    .join('')}`;
 }

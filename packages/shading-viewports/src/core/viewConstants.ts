@@ -8,4 +8,9 @@ export const DRAG_RADIANS_PER_WIDTH = Math.PI;
 export const KEY_ROTATION_RADIANS = Math.PI / 18;
 
 /** The colours of every error box the package draws (the component's alert, a shader's failure, the element's attributes, the PNG export). */
-export const ERROR_COLORS = { background: '#5c1a1a', shaderBackground: 'rgba(60, 12, 12, 0.94)', text: '#ffe9e9', border: '#e06666' } as const;
+export const ERROR_COLORS = {
+  background: '#5c1a1a',
+  shaderBackground: 'rgba(60, 12, 12, 0.94)',
+  text: '#ffe9e9',
+  border: '#e06666',
+} as const;

@@ -21,11 +21,17 @@ const MATCH = 3;
  * (two mistakes that draw nearly the same picture in this scene name neither). `scene` is the reference renderer's
  * options less model and size. Runs in Node and in a browser.
  */
-export function diagnose(picture: PixelsLike, scene: Omit<ReferenceOptions, 'model' | 'width' | 'height'>, model: ShadingModel, options: DiagnoseOptions = {}): Diagnosis | null {
+export function diagnose(
+  picture: PixelsLike,
+  scene: Omit<ReferenceOptions, 'model' | 'width' | 'height'>,
+  model: ShadingModel,
+  options: DiagnoseOptions = {},
+): Diagnosis | null {
   const render = options.render ?? ((o: ReferenceOptions) => renderReferenceFrame(o));
   const sameTriangle = options.sameTriangle ?? model === 'flat';
   const base: ReferenceOptions = { ...scene, model, width: picture.width, height: picture.height };
-  const distance = (frame: ReturnType<typeof renderReferenceFrame>) => compareWithReference(picture, frame, { sameTriangle }).meanError;
+  const distance = (frame: ReturnType<typeof renderReferenceFrame>) =>
+    compareWithReference(picture, frame, { sameTriangle }).meanError;
   const correctMean = distance(render(base, null));
   const found: Diagnosis[] = [];
   for (const mistake of options.catalogue ?? MISTAKE_CATALOGUE) {
@@ -35,7 +41,13 @@ export function diagnose(picture: PixelsLike, scene: Omit<ReferenceOptions, 'mod
     found.push({ mistake, mistakeMean: distance(frame), correctMean, frame });
   }
   const [best, next] = found.sort((a, b) => a.mistakeMean - b.mistakeMean);
-  if (!best || best.mistakeMean > MATCH || best.mistakeMean > CLEARLY * correctMean || correctMean - best.mistakeMean < MARGIN) return null;
+  if (
+    !best ||
+    best.mistakeMean > MATCH ||
+    best.mistakeMean > CLEARLY * correctMean ||
+    correctMean - best.mistakeMean < MARGIN
+  )
+    return null;
   if (next && next.mistakeMean - best.mistakeMean < MARGIN) return null;
   return best;
 }

@@ -7,10 +7,15 @@ import { variantShader } from './variantShader';
  * The reference renderer's options that draw `mistake` in `model` (a variant shader, and the light or normal
  * transform it gets wrong), to spread over a scene's options; null when the mistake is not one of that model's.
  */
-export function mistakeOptions(mistake: Mistake, model: ShadingModel): Pick<ReferenceOptions, 'shader' | 'lightTransform' | 'normalMatrix'> | null {
+export function mistakeOptions(
+  mistake: Mistake,
+  model: ShadingModel,
+): Pick<ReferenceOptions, 'shader' | 'lightTransform' | 'normalMatrix'> | null {
   if (mistake.models && !mistake.models.includes(model)) return null;
   const { lightSpace, normalMatrix, ...shading } = mistake.choices;
-  const options: Pick<ReferenceOptions, 'shader' | 'lightTransform' | 'normalMatrix'> = { shader: variantShader(model, shading) };
+  const options: Pick<ReferenceOptions, 'shader' | 'lightTransform' | 'normalMatrix'> = {
+    shader: variantShader(model, shading),
+  };
   if (lightSpace === 'world') options.lightTransform = 'none';
   if (normalMatrix) options.normalMatrix = normalMatrix;
   return options;

@@ -3,7 +3,13 @@ import type { PhongMaterial, Rgb } from '../core/materialPresets';
 import type { MistakeChoices } from './MistakeChoices';
 
 /** The lighting equation's signature, as `phongLighting` of core/lightingEquation.ts. */
-type LightingFunction = (normal: Vec3, positionEye: Vec3, lightEye: Vec3, material: PhongMaterial, lightColor: Rgb) => Rgb;
+type LightingFunction = (
+  normal: Vec3,
+  positionEye: Vec3,
+  lightEye: Vec3,
+  material: PhongMaterial,
+  lightColor: Rgb,
+) => Rgb;
 
 const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 function unit(a: Vec3): Vec3 {
@@ -36,7 +42,10 @@ export function variantLighting(choices: MistakeChoices): LightingFunction {
     const highlight = !guard || lambert > 0 ? Math.pow(Math.max(base, 0), material.shininess) : 0;
     const diffuse = clamp ? Math.max(lambert, 0) : lambert;
     const channel = (i: 0 | 1 | 2) => {
-      const c = (ambient ? material.ambient[i] : 0) + lightColor[i] * material.diffuse[i] * diffuse + lightColor[i] * material.specular[i] * highlight;
+      const c =
+        (ambient ? material.ambient[i] : 0) +
+        lightColor[i] * material.diffuse[i] * diffuse +
+        lightColor[i] * material.specular[i] * highlight;
       return clamp ? Math.min(1, Math.max(0, c)) : c;
     };
     return [channel(0), channel(1), channel(2)];

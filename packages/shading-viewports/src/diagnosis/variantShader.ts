@@ -15,18 +15,31 @@ export function variantShader(model: ShadingModel, choices: MistakeChoices): Ref
   const lighting = variantLighting({ halfVector: model === 'blinn-phong', ...choices });
   const renormalize = choices.renormalize ?? true;
   if (model === 'flat') {
-    return { usesNormals: false, vertex: entry.reference.vertex, fragment: (v, faceNormal, u) => lighting(faceNormal, vec3At(v, 0), u.lightEye, u.material, u.lightColor) };
+    return {
+      usesNormals: false,
+      vertex: entry.reference.vertex,
+      fragment: (v, faceNormal, u) => lighting(faceNormal, vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+    };
   }
   if (model === 'gouraud' || choices.perVertex) {
     return {
       usesNormals: true,
-      vertex: (positionEye, normalEye, u) => [...lighting(normalize(normalEye), positionEye, u.lightEye, u.material, u.lightColor)],
+      vertex: (positionEye, normalEye, u) => [
+        ...lighting(normalize(normalEye), positionEye, u.lightEye, u.material, u.lightColor),
+      ],
       fragment: (v) => vec3At(v, 0),
     };
   }
   return {
     usesNormals: true,
     vertex: entry.reference.vertex,
-    fragment: (v, _faceNormal, u) => lighting(renormalize ? normalize(vec3At(v, 3)) : vec3At(v, 3), vec3At(v, 0), u.lightEye, u.material, u.lightColor),
+    fragment: (v, _faceNormal, u) =>
+      lighting(
+        renormalize ? normalize(vec3At(v, 3)) : vec3At(v, 3),
+        vec3At(v, 0),
+        u.lightEye,
+        u.material,
+        u.lightColor,
+      ),
   };
 }

@@ -92,7 +92,9 @@ function createElementClass() {
     /** One PNG of all viewports side by side (see the component's `toPNG`). */
     toPNG(options?: ExportPngOptions): Promise<Blob> {
       const handle = this.#handle.current;
-      return handle ? handle.toPNG(options) : Promise.reject(new Error(`<${this.localName}>: toPNG before the element is on the page`));
+      return handle
+        ? handle.toPNG(options)
+        : Promise.reject(new Error(`<${this.localName}>: toPNG before the element is on the page`));
     }
 
     /** The figure as it is now as `{ html, iframe, jsx, attributes }` (see the component's `embedCode`). */

@@ -12,8 +12,23 @@ export type EmbedMessage =
   | { source: 'shading-viewports'; type: 'error'; code: string; message: string }
   // dist/lab.html (the shader lab) posts these too: a model compiled (or not, with its errors on the student's lines),
   // and a model's verdict in a scene in the grading CLI's numbers.
-  | { source: 'shading-viewports'; type: 'compile'; model: string; ok: boolean; errors: { stage: string; line: number | null; message: string }[] }
-  | { source: 'shading-viewports'; type: 'verdict'; model: string; scene: string; meanError: number; offFraction: number; worstError: number; passed: boolean };
+  | {
+      source: 'shading-viewports';
+      type: 'compile';
+      model: string;
+      ok: boolean;
+      errors: { stage: string; line: number | null; message: string }[];
+    }
+  | {
+      source: 'shading-viewports';
+      type: 'verdict';
+      model: string;
+      scene: string;
+      meanError: number;
+      offFraction: number;
+      worstError: number;
+      passed: boolean;
+    };
 
 const problemStyle = `margin:0 0 6px;padding:8px 10px;border-radius:4px;white-space:pre-wrap;font:13px/1.4 system-ui,sans-serif;background:${ERROR_COLORS.background};color:${ERROR_COLORS.text};border:1px solid ${ERROR_COLORS.border}`;
 
@@ -31,10 +46,15 @@ export function startEmbedPage(): void {
   const problems: string[] = [];
   const unknown = [...new Set(params.keys())].filter((name) => !ATTRIBUTE_NAMES.includes(name));
   if (unknown.length > 0) {
-    problems.push(`Unknown URL parameter ${unknown.map((name) => `"${name}"`).join(', ')}: the parameters are the attributes of <${ELEMENT_NAME}> (${ATTRIBUTE_NAMES.join(', ')}).`);
+    problems.push(
+      `Unknown URL parameter ${unknown.map((name) => `"${name}"`).join(', ')}: the parameters are the attributes of <${ELEMENT_NAME}> (${ATTRIBUTE_NAMES.join(', ')}).`,
+    );
   }
   const mesh = params.get('mesh');
-  if (!mesh) problems.push('No mesh: add mesh=teapot (a built-in mesh) or mesh=meshes/bunny.obj (a URL, relative to this page) to the URL.');
+  if (!mesh)
+    problems.push(
+      'No mesh: add mesh=teapot (a built-in mesh) or mesh=meshes/bunny.obj (a URL, relative to this page) to the URL.',
+    );
   // Read here too only to post them: the element shows these itself.
   const unreadable = attributesToProps((name) => params.get(name)).problems;
 
@@ -47,7 +67,12 @@ export function startEmbedPage(): void {
     document.body.append(box);
   }
   if (problems.length + unreadable.length > 0) {
-    post({ source: 'shading-viewports', type: 'error', code: mesh ? 'PROP_INVALID' : 'MESH_EMPTY', message: [...problems, ...unreadable].join('\n') });
+    post({
+      source: 'shading-viewports',
+      type: 'error',
+      code: mesh ? 'PROP_INVALID' : 'MESH_EMPTY',
+      message: [...problems, ...unreadable].join('\n'),
+    });
   }
   if (!mesh) return;
 

@@ -43,7 +43,13 @@ export function exportLayout(sizes: readonly { width: number; height: number }[]
   for (const size of sizes) {
     // The text's baseline sits about 0.8 of the font size below the top of its line box (half-leading included).
     const baseline = LABEL_TOP * pixelRatio + ((LABEL_LINE - 1) / 2) * fontSize + 0.8 * fontSize;
-    cells.push({ x, y: 0, width: size.width, height: size.height, label: { x: x + LABEL_LEFT * pixelRatio, y: baseline, fontSize } });
+    cells.push({
+      x,
+      y: 0,
+      width: size.width,
+      height: size.height,
+      label: { x: x + LABEL_LEFT * pixelRatio, y: baseline, fontSize },
+    });
     x += size.width + gap;
   }
   return { width: Math.max(0, x - gap), height: Math.max(0, ...sizes.map((s) => s.height)), gap, cells };
@@ -70,7 +76,11 @@ export async function composePng(
   context.fillRect(0, 0, canvas.width, canvas.height);
   images.forEach((image, i) => {
     const cell = layout.cells[i] as ExportCell;
-    context.putImageData(new ImageData(image.data as Uint8ClampedArray<ArrayBuffer>, image.width, image.height), cell.x, cell.y);
+    context.putImageData(
+      new ImageData(image.data as Uint8ClampedArray<ArrayBuffer>, image.width, image.height),
+      cell.x,
+      cell.y,
+    );
   });
   images.forEach((_image, i) => {
     const message = errors[i];
@@ -89,7 +99,10 @@ export async function composePng(
     });
   }
   return new Promise((resolve, reject) => {
-    canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('toPNG: the browser could not encode the PNG'))), 'image/png');
+    canvas.toBlob(
+      (blob) => (blob ? resolve(blob) : reject(new Error('toPNG: the browser could not encode the PNG'))),
+      'image/png',
+    );
   });
 }
 

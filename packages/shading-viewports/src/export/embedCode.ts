@@ -61,7 +61,10 @@ function currentRotation(state: EmbedCodeSource['state']): RotationState {
 function meshStandIn(mesh: MeshSource | undefined): { note: string; text: string } | null {
   if (typeof mesh === 'string') return null;
   if (typeof File !== 'undefined' && mesh instanceof File) {
-    return { note: `the mesh was the local file "${mesh.name}": put it on your site beside this page, or write its URL in mesh`, text: mesh.name };
+    return {
+      note: `the mesh was the local file "${mesh.name}": put it on your site beside this page, or write its URL in mesh`,
+      text: mesh.name,
+    };
   }
   const kind =
     mesh === undefined || mesh === null
@@ -73,19 +76,26 @@ function meshStandIn(mesh: MeshSource | undefined): { note: string; text: string
           : (mesh as { isBufferGeometry?: boolean }).isBufferGeometry
             ? 'a THREE.BufferGeometry'
             : 'a course-JSON object';
-  return { note: `the mesh was ${kind} from JavaScript, which no attribute can hold: save it as a file on your site and write its URL in mesh`, text: 'YOUR-MESH-URL' };
+  return {
+    note: `the mesh was ${kind} from JavaScript, which no attribute can hold: save it as a file on your site and write its URL in mesh`,
+    text: 'YOUR-MESH-URL',
+  };
 }
 
-const escapeHtml = (text: string) => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+const escapeHtml = (text: string) =>
+  text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
 /** A URL parameter's value, encoded, with the commas, colons and slashes of our attribute forms left readable. */
-const encodeParameter = (text: string) => encodeURIComponent(text).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%2F/g, '/');
+const encodeParameter = (text: string) =>
+  encodeURIComponent(text).replace(/%2C/g, ',').replace(/%3A/g, ':').replace(/%2F/g, '/');
 
 /** A JavaScript literal of a prop value read from attributes (numbers, strings, booleans, arrays and plain objects). */
 function literal(value: unknown): string {
   if (Array.isArray(value)) return `[${value.map(literal).join(', ')}]`;
   if (value !== null && typeof value === 'object') {
-    const entries = Object.entries(value).map(([key, v]) => `${/^[A-Za-z_$][\w$]*$/.test(key) ? key : JSON.stringify(key)}: ${literal(v)}`);
+    const entries = Object.entries(value).map(
+      ([key, v]) => `${/^[A-Za-z_$][\w$]*$/.test(key) ? key : JSON.stringify(key)}: ${literal(v)}`,
+    );
     return entries.length === 0 ? '{}' : `{ ${entries.join(', ')} }`;
   }
   return typeof value === 'string' ? `'${value.replace(/\\/g, '\\\\').replace(/'/g, "\\'")}'` : String(value);
@@ -106,7 +116,10 @@ export function embedCode(source: EmbedCodeSource, options: EmbedCodeOptions = {
     attributes.unshift(['mesh', standIn.text]);
   }
   const shaderModels = Object.keys(resolved.shaders);
-  if (shaderModels.length > 0) notes.push(`the student shaders (${shaderModels.join(', ')}) are JavaScript only: set the shaders property as before`);
+  if (shaderModels.length > 0)
+    notes.push(
+      `the student shaders (${shaderModels.join(', ')}) are JavaScript only: set the shaders property as before`,
+    );
 
   // A comment may hold any text but "--" (which could close it).
   const htmlNotes = notes.map((note) => `<!-- shading-viewports: ${note.replace(/-(?=-)/g, '- ')} -->\n`).join('');

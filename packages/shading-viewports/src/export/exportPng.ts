@@ -24,10 +24,15 @@ export interface ShadingViewportsHandle {
 /** Checks the options of `toPNG`; returns the scale and whether to label, or throws a TypeError naming the problem. */
 export function resolveExportOptions(options: unknown): { scale: number; labels: boolean } {
   if (options === undefined) return { scale: 1, labels: true };
-  if (typeof options !== 'object' || options === null) throw new TypeError(`toPNG: options must be { scale?, labels? }, got ${String(options)}`);
+  if (typeof options !== 'object' || options === null)
+    throw new TypeError(`toPNG: options must be { scale?, labels? }, got ${String(options)}`);
   const { scale = 1, labels = true } = options as Record<string, unknown>;
-  if (typeof scale !== 'number' || !Number.isFinite(scale) || scale <= 0) throw new TypeError(`toPNG: scale must be a positive number (1 = the canvas resolution), got ${JSON.stringify(scale)}`);
-  if (typeof labels !== 'boolean') throw new TypeError(`toPNG: labels must be true or false, got ${JSON.stringify(labels)}`);
+  if (typeof scale !== 'number' || !Number.isFinite(scale) || scale <= 0)
+    throw new TypeError(
+      `toPNG: scale must be a positive number (1 = the canvas resolution), got ${JSON.stringify(scale)}`,
+    );
+  if (typeof labels !== 'boolean')
+    throw new TypeError(`toPNG: labels must be true or false, got ${JSON.stringify(labels)}`);
   return { scale, labels };
 }
 
@@ -36,12 +41,17 @@ export function resolveExportOptions(options: unknown): { scale: number; labels:
  * back in this very task, then put side by side, a failed student shader's message over its viewport as on the page. Rejects when a viewport has no canvas at the moment (one released
  * while scrolled off screen, say) or the options are bad.
  */
-export async function exportViewportsPng(store: ShadingStore, models: readonly ShadingModel[], options?: ExportPngOptions): Promise<Blob> {
+export async function exportViewportsPng(
+  store: ShadingStore,
+  models: readonly ShadingModel[],
+  options?: ExportPngOptions,
+): Promise<Blob> {
   const { scale, labels } = resolveExportOptions(options);
   const images: CapturedImage[] = [];
   models.forEach((model, slot) => {
     const capture = store.captureOf(slot);
-    if (!capture) throw new Error(`toPNG: the ${model} viewport has no canvas right now (not mounted, or released off screen)`);
+    if (!capture)
+      throw new Error(`toPNG: the ${model} viewport has no canvas right now (not mounted, or released off screen)`);
     images.push(capture(scale));
   });
   const { shaderErrors } = store.getState();

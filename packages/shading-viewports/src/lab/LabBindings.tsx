@@ -2,7 +2,12 @@ import { useEffect, useMemo, useRef } from 'react';
 import type { StudentProgram } from '../index';
 import type { ShadingModel } from '../models/shadingModels';
 import { programForm } from '../programs/completeProgram';
-import { ATTRIBUTE_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from '../props/bindingVocabulary';
+import {
+  ATTRIBUTE_SOURCES,
+  isBindingConstant,
+  type BindingConstant,
+  type ShaderBindings,
+} from '../props/bindingVocabulary';
 import { UNIFORM_SOURCES } from '../props/uniformTable';
 import { activeNames } from './bindings/activeNames';
 import type { ActiveNames, BindingRow } from './bindings/BindingRow';
@@ -12,13 +17,18 @@ import { mergeActiveNames, proposeBindings } from './bindings/proposeBindings';
 // One small WebGL2 context per page lists the active names of the students' programs (compiled as they are written).
 let probe: WebGL2RenderingContext | null | undefined;
 function probeContext(): WebGL2RenderingContext | null {
-  if (probe === undefined) probe = typeof document === 'undefined' ? null : document.createElement('canvas').getContext('webgl2');
+  if (probe === undefined)
+    probe = typeof document === 'undefined' ? null : document.createElement('canvas').getContext('webgl2');
   return probe;
 }
 
 const sameBindings = (a: ShaderBindings, b: ShaderBindings) => JSON.stringify(a) === JSON.stringify(b);
 
-function withBinding(bindings: ShaderBindings, row: BindingRow, source: string | BindingConstant | null): ShaderBindings {
+function withBinding(
+  bindings: ShaderBindings,
+  row: BindingRow,
+  source: string | BindingConstant | null,
+): ShaderBindings {
   const table = row.kind === 'attribute' ? 'attributes' : 'uniforms';
   const next: Record<string, unknown> = { ...bindings[table] };
   if (source === null) delete next[row.name];
@@ -27,7 +37,10 @@ function withBinding(bindings: ShaderBindings, row: BindingRow, source: string |
 }
 
 function readConstant(text: string): BindingConstant | null {
-  const numbers = text.split(/[\s,]+/).filter(Boolean).map(Number);
+  const numbers = text
+    .split(/[\s,]+/)
+    .filter(Boolean)
+    .map(Number);
   const value = numbers.length === 1 ? numbers[0] : numbers;
   return isBindingConstant(value) ? value : null;
 }
@@ -64,20 +77,39 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
     }
     return complete === 0 ? null : { list: mergeActiveNames(...lists), probed: gl !== null, complete: unknown === 0 };
   }, [models, programs]);
-  const proposal = useMemo(() => (active?.complete ? proposeBindings(active.list, bindings) : null), [active, bindings]);
+  const proposal = useMemo(
+    () => (active?.complete ? proposeBindings(active.list, bindings) : null),
+    [active, bindings],
+  );
 
   // Obvious names are bound as soon as they are seen; the table marks them as guesses.
   useEffect(() => {
-    if (proposal && proposal.rows.some((row) => row.guessed && !row.problem) && !sameBindings(proposal.bindings, bindings)) onChange(proposal.bindings);
+    if (
+      proposal &&
+      proposal.rows.some((row) => row.guessed && !row.problem) &&
+      !sameBindings(proposal.bindings, bindings)
+    )
+      onChange(proposal.bindings);
   }, [proposal, bindings, onChange]);
 
   if (!active) return null;
-  if (!active.probed) return <p className="sv-lab-bindings">Without WebGL here the lab cannot list the programs' names; the bindings are those of the starters or the hand-in.</p>;
-  if (!active.complete) return <p className="sv-lab-bindings">The bindings table fills once every program has compiled.</p>;
+  if (!active.probed)
+    return (
+      <p className="sv-lab-bindings">
+        Without WebGL here the lab cannot list the programs' names; the bindings are those of the starters or the
+        hand-in.
+      </p>
+    );
+  if (!active.complete)
+    return <p className="sv-lab-bindings">The bindings table fills once every program has compiled.</p>;
   const rows = (proposal?.rows ?? []).filter((row) => row.by !== 'three');
   return (
     // A binding of a name the programs do not use (yet: a starter declares uniforms its TODO will read) is no problem.
-    <details className="sv-lab-bindings" open={rows.some((row) => row.problem !== null && row.problem !== 'not-in-program')} data-lab-bindings="">
+    <details
+      className="sv-lab-bindings"
+      open={rows.some((row) => row.problem !== null && row.problem !== 'not-in-program')}
+      data-lab-bindings=""
+    >
       <summary>Bindings: your names → the package's values ({rows.length})</summary>
       <table>
         <thead>
@@ -110,11 +142,25 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
                         value={constant ? '(constant)' : typeof row.source === 'string' ? row.source : ''}
                         onChange={(event) => {
                           const value = event.target.value;
-                          onChange(withBinding(bindings, row, value === '' ? null : value === '(constant)' ? (row.type === 'float' ? 1 : [1, 1, 1]) : value));
+                          onChange(
+                            withBinding(
+                              bindings,
+                              row,
+                              value === ''
+                                ? null
+                                : value === '(constant)'
+                                  ? row.type === 'float'
+                                    ? 1
+                                    : [1, 1, 1]
+                                  : value,
+                            ),
+                          );
                         }}
                       >
                         <option value="">(nothing)</option>
-                        {typeof row.source === 'string' && !sources.includes(row.source) && <option value={row.source}>{row.source}</option>}
+                        {typeof row.source === 'string' && !sources.includes(row.source) && (
+                          <option value={row.source}>{row.source}</option>
+                        )}
                         {sources.map((source) => (
                           <option key={source} value={source}>
                             {source}
@@ -136,7 +182,10 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
                     </>
                   )}
                 </td>
-                <td className={problem ? 'sv-lab-problem' : undefined}>{problem ?? (unused ? 'not used by the programs (yet)' : row.guessed ? 'guessed from the name: check it' : '')}</td>
+                <td className={problem ? 'sv-lab-problem' : undefined}>
+                  {problem ??
+                    (unused ? 'not used by the programs (yet)' : row.guessed ? 'guessed from the name: check it' : '')}
+                </td>
               </tr>
             );
           })}

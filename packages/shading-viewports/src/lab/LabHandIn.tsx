@@ -13,8 +13,14 @@ export async function shareLinkOf(state: LabState, base: string = location.href)
 
 /** The files of a pick: a zip's entries, or the picked files under their folder paths. */
 async function pickedFiles(files: readonly File[]): Promise<ZipEntry[]> {
-  if (files.length === 1 && /\.zip$/i.test(files[0]?.name ?? '')) return readZip(new Uint8Array(await (files[0] as File).arrayBuffer()));
-  return Promise.all(files.map(async (file) => ({ name: file.webkitRelativePath || file.name, bytes: new Uint8Array(await file.arrayBuffer()) })));
+  if (files.length === 1 && /\.zip$/i.test(files[0]?.name ?? ''))
+    return readZip(new Uint8Array(await (files[0] as File).arrayBuffer()));
+  return Promise.all(
+    files.map(async (file) => ({
+      name: file.webkitRelativePath || file.name,
+      bytes: new Uint8Array(await file.arrayBuffer()),
+    })),
+  );
 }
 
 export interface LabHandInProps {
@@ -35,7 +41,10 @@ export function LabHandIn({ state, files, onOpen }: LabHandInProps) {
       const link = await shareLinkOf(state);
       history.replaceState(history.state, '', link);
       await navigator.clipboard?.writeText(link).catch(() => undefined);
-      setMessage({ text: `Link copied (also in the address bar): ${link.length} characters; it reproduces this lab exactly.`, problem: false });
+      setMessage({
+        text: `Link copied (also in the address bar): ${link.length} characters; it reproduces this lab exactly.`,
+        problem: false,
+      });
     } catch (error) {
       setMessage({ text: (error as Error).message, problem: true });
     }
@@ -56,9 +65,16 @@ export function LabHandIn({ state, files, onOpen }: LabHandInProps) {
     try {
       const contents = readSubmissionFiles(await pickedFiles(picked), files);
       const models = Object.keys(contents.sources);
-      if (models.length > 0) onOpen({ sources: { ...state.sources, ...contents.sources }, bindings: contents.bindings });
-      const opened = models.length > 0 ? `Opened ${models.join(', ')} from ${contents.folder || 'the files'}.` : 'Nothing was opened.';
-      setMessage({ text: [opened, ...contents.problems].join(' '), problem: contents.problems.length > 0 || models.length === 0 });
+      if (models.length > 0)
+        onOpen({ sources: { ...state.sources, ...contents.sources }, bindings: contents.bindings });
+      const opened =
+        models.length > 0
+          ? `Opened ${models.join(', ')} from ${contents.folder || 'the files'}.`
+          : 'Nothing was opened.';
+      setMessage({
+        text: [opened, ...contents.problems].join(' '),
+        problem: contents.problems.length > 0 || models.length === 0,
+      });
     } catch (error) {
       setMessage({ text: (error as Error).message, problem: true });
     }
@@ -78,10 +94,30 @@ export function LabHandIn({ state, files, onOpen }: LabHandInProps) {
       <button type="button" onClick={() => folderInput.current?.click()} data-lab-action="open-folder">
         Open folder…
       </button>
-      <input ref={zipInput} type="file" accept=".zip,.glsl,.json,.vert,.frag" multiple hidden onChange={open} data-lab-input="files" />
-      <input ref={folderInput} type="file" hidden onChange={open} data-lab-input="folder" {...{ webkitdirectory: '' }} />
+      <input
+        ref={zipInput}
+        type="file"
+        accept=".zip,.glsl,.json,.vert,.frag"
+        multiple
+        hidden
+        onChange={open}
+        data-lab-input="files"
+      />
+      <input
+        ref={folderInput}
+        type="file"
+        hidden
+        onChange={open}
+        data-lab-input="folder"
+        {...{ webkitdirectory: '' }}
+      />
       {message && (
-        <p role={message.problem ? 'alert' : 'status'} className={message.problem ? 'sv-lab-problem' : undefined} data-lab-message="" style={{ margin: 0, flexBasis: '100%' }}>
+        <p
+          role={message.problem ? 'alert' : 'status'}
+          className={message.problem ? 'sv-lab-problem' : undefined}
+          data-lab-message=""
+          style={{ margin: 0, flexBasis: '100%' }}
+        >
           {message.text}
         </p>
       )}

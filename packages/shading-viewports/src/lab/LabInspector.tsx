@@ -3,7 +3,9 @@ import type { Vec3 } from '../core/lightingEquation';
 import { SHADING_MODEL_LABELS } from '../models/shadingModels';
 import type { LabInspection } from './inspectLabPixel';
 
-const swatch = (rgb: readonly number[]) => <span className="sv-lab-swatch" style={{ background: `rgb(${rgb.join(',')})` }} aria-hidden="true" />;
+const swatch = (rgb: readonly number[]) => (
+  <span className="sv-lab-swatch" style={{ background: `rgb(${rgb.join(',')})` }} aria-hidden="true" />
+);
 const n = (value: number) => value.toFixed(4);
 const vec = (v: Vec3 | readonly number[] | null) => (v ? `(${Array.from(v, (c) => n(c)).join(', ')})` : '—');
 const bytes = (rgb: readonly number[]) => rgb.map((c) => Math.round(c * 255));
@@ -25,7 +27,12 @@ function Row({ name, children }: { name: string; children: ReactNode }) {
 
 /** The inspector's panel: what is behind the pixel pointed at, as the reference computed it, beside the student's colour. */
 export function LabInspector({ inspection }: { inspection: LabInspection | null }) {
-  if (!inspection) return <p className="sv-lab-inspector" data-lab-inspector="">Point at a pixel of any picture (or tap it) to see the values behind it.</p>;
+  if (!inspection)
+    return (
+      <p className="sv-lab-inspector" data-lab-inspector="">
+        Point at a pixel of any picture (or tap it) to see the values behind it.
+      </p>
+    );
   const { model, x, y, student, reference, difference, pixel } = inspection;
   const lighting = pixel?.lighting ?? null;
   const weights = pixel?.weights;
@@ -36,7 +43,16 @@ export function LabInspector({ inspection }: { inspection: LabInspection | null 
         {SHADING_MODEL_LABELS[model]}, pixel ({x}, {y})
       </div>
       <div>
-        yours {student ? <>{swatch(student)}{student.join(', ')}</> : '—'} · reference {swatch(reference)}
+        yours{' '}
+        {student ? (
+          <>
+            {swatch(student)}
+            {student.join(', ')}
+          </>
+        ) : (
+          '—'
+        )}{' '}
+        · reference {swatch(reference)}
         {reference.join(', ')}
         {difference !== null ? ` · off by ${difference}` : ''}
       </div>
@@ -72,8 +88,14 @@ export function LabInspector({ inspection }: { inspection: LabInspection | null 
                     {corner.lighting ? ` · N·L ${n(corner.lighting.NdotL)}` : ''}
                   </Row>
                 ))}
-                <Row name="α β γ">{weights.areaRatios ? `${weights.areaRatios.map(n).join(', ')} (area ratios on the screen)` : '— (clipped)'}</Row>
-                <Row name="α′ β′ γ′">{weights.perspective.map(n).join(', ')} (perspective-correct: what the picture blends with)</Row>
+                <Row name="α β γ">
+                  {weights.areaRatios
+                    ? `${weights.areaRatios.map(n).join(', ')} (area ratios on the screen)`
+                    : '— (clipped)'}
+                </Row>
+                <Row name="α′ β′ γ′">
+                  {weights.perspective.map(n).join(', ')} (perspective-correct: what the picture blends with)
+                </Row>
                 <Row name="c = Σ α′cᵢ">{colour(pixel.blendedVertexColor ?? pixel.varyings.slice(0, 3))}</Row>
               </>
             )}

@@ -1,4 +1,11 @@
-import { useCallback, useEffect, useLayoutEffect, useRef, type KeyboardEvent, type PointerEvent as ReactPointerEvent } from 'react';
+import {
+  useCallback,
+  useEffect,
+  useLayoutEffect,
+  useRef,
+  type KeyboardEvent,
+  type PointerEvent as ReactPointerEvent,
+} from 'react';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
 import { ShadingViewports, type ShaderCompileError, type StudentProgram } from '../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
@@ -31,7 +38,17 @@ export interface ModelRun {
   diagnosis: Diagnosis | null;
 }
 
-export const EMPTY_RUN: ModelRun = { status: 'compiling', error: null, pixels: null, frame: null, verdict: null, stale: false, sceneKey: null, scene: null, diagnosis: null };
+export const EMPTY_RUN: ModelRun = {
+  status: 'compiling',
+  error: null,
+  pixels: null,
+  frame: null,
+  verdict: null,
+  stale: false,
+  sceneKey: null,
+  scene: null,
+  diagnosis: null,
+};
 
 export interface LabModelProps {
   model: ShadingModel;
@@ -45,7 +62,12 @@ export interface LabModelProps {
   moving: boolean;
   run: ModelRun;
   onRun: (model: ShadingModel, update: (run: ModelRun) => ModelRun) => void;
-  onPointer: (model: ShadingModel, kind: PictureKind, event: ReactPointerEvent<HTMLElement>, size: { width: number; height: number }) => void;
+  onPointer: (
+    model: ShadingModel,
+    kind: PictureKind,
+    event: ReactPointerEvent<HTMLElement>,
+    size: { width: number; height: number },
+  ) => void;
   /** A key pressed on a focused picture (the arrows turn the mesh); true when it was used. */
   onKey: (key: string) => boolean;
 }
@@ -70,7 +92,19 @@ const pct = (fraction: number) => `${(100 * fraction).toFixed(2)} %`;
  * over it, marked out of date, while the new text fails), the reference renderer's frame of the same scene and size,
  * the difference heat map, and the verdict in the grading CLI's numbers.
  */
-export function LabModel({ model, program, scene, pixelRatio, references, tolerances, moving, run, onRun, onPointer, onKey }: LabModelProps) {
+export function LabModel({
+  model,
+  program,
+  scene,
+  pixelRatio,
+  references,
+  tolerances,
+  moving,
+  run,
+  onRun,
+  onPointer,
+  onKey,
+}: LabModelProps) {
   const live = useRef<HTMLDivElement>(null);
   const lastGood = useRef<HTMLCanvasElement>(null);
   const reference = useRef<HTMLCanvasElement>(null);
@@ -87,7 +121,9 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
 
   const canvasSize = () => {
     const canvas = live.current?.querySelector(`[data-shading="${model}"] canvas`) as HTMLCanvasElement | null;
-    return canvas && canvas.width > 0 ? { width: canvas.width, height: canvas.height } : { width: Math.floor(scene.width * pixelRatio), height: Math.floor(scene.height * pixelRatio) };
+    return canvas && canvas.width > 0
+      ? { width: canvas.width, height: canvas.height }
+      : { width: Math.floor(scene.width * pixelRatio), height: Math.floor(scene.height * pixelRatio) };
   };
 
   // The reference of the scene shown, as soon as the scene is known (before the student's program has drawn).
@@ -110,7 +146,9 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       if (latest.current.scene !== shown) return;
       const geometry = references.loaded(shown.mesh);
       if (!geometry) return;
-      const found = diagnose(pixels, references.options(shown, geometry), model, { render: references.renderer(shown) });
+      const found = diagnose(pixels, references.options(shown, geometry), model, {
+        render: references.renderer(shown),
+      });
       onRun(model, (old) => (old.verdict === verdict ? { ...old, diagnosis: found } : old));
     },
     [model, references, onRun],
@@ -123,7 +161,11 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       const root = live.current;
       if (!root || latest.current.moving) return;
       // A program that failed draws nothing: onError says what failed (its message may not be on the page yet).
-      if (failed.current === latest.current.program || root.querySelector(`[data-shading="${model}"] [data-shading-error]`)) return;
+      if (
+        failed.current === latest.current.program ||
+        root.querySelector(`[data-shading="${model}"] [data-shading-error]`)
+      )
+        return;
       const canvas = root.querySelector(`[data-shading="${model}"] canvas`) as HTMLCanvasElement | null;
       const figure = root.querySelector('[data-shading-viewports]');
       if (!canvas || figure?.getAttribute('data-ready') !== 'true') return; // onReady comes
@@ -142,18 +184,35 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       canvas.dispatchEvent(new CustomEvent(CAPTURE_EVENT, { detail: request }));
       const result = request.result;
       if (!result || typeof result === 'string') return;
-      const pixels: RgbaImage = { width: result.width, height: result.height, data: new Uint8Array(result.data.buffer.slice(0)) };
+      const pixels: RgbaImage = {
+        width: result.width,
+        height: result.height,
+        data: new Uint8Array(result.data.buffer.slice(0)),
+      };
       const { scene: shown, program: drawn, tolerances: limits } = latest.current;
-      references.frame(shown, model, pixels.width, pixels.height).then((frame) => {
-        // A newer program or scene has been handed in since: its own frame will come.
-        if (latest.current.program !== drawn || latest.current.scene !== shown || failed.current === drawn) return;
-        const verdict = labVerdict(model, shown.name, pixels, frame, limits);
-        paint(reference.current, frame.width, frame.height, frame.pixels);
-        paint(difference.current, frame.width, frame.height, verdict.difference);
-        paint(lastGood.current, pixels.width, pixels.height, pixels.data);
-        onRun(model, () => ({ status: 'ok', error: null, pixels, frame, verdict, stale: false, sceneKey: sceneKey(shown, model, pixels.width, pixels.height), scene: shown, diagnosis: null }));
-        if (!verdict.passed && shown.mode !== 'colors') setTimeout(() => findMistake(pixels, shown, verdict), 0);
-      }, () => undefined);
+      references.frame(shown, model, pixels.width, pixels.height).then(
+        (frame) => {
+          // A newer program or scene has been handed in since: its own frame will come.
+          if (latest.current.program !== drawn || latest.current.scene !== shown || failed.current === drawn) return;
+          const verdict = labVerdict(model, shown.name, pixels, frame, limits);
+          paint(reference.current, frame.width, frame.height, frame.pixels);
+          paint(difference.current, frame.width, frame.height, verdict.difference);
+          paint(lastGood.current, pixels.width, pixels.height, pixels.data);
+          onRun(model, () => ({
+            status: 'ok',
+            error: null,
+            pixels,
+            frame,
+            verdict,
+            stale: false,
+            sceneKey: sceneKey(shown, model, pixels.width, pixels.height),
+            scene: shown,
+            diagnosis: null,
+          }));
+          if (!verdict.passed && shown.mode !== 'colors') setTimeout(() => findMistake(pixels, shown, verdict), 0);
+        },
+        () => undefined,
+      );
     },
     [model, references, onRun],
   );
@@ -191,8 +250,23 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
     <section className="sv-lab-model" data-lab-model={model} aria-label={`${label} shading`}>
       <h3 className="sv-lab-model-title">
         {label}
-        <span className="sv-lab-verdict" data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'} data-lab-status={run.status} data-lab-verdict-scene={verdict?.scene ?? ''}>
-          {run.status === 'unavailable' ? 'no WebGL here: your shaders cannot run' : scene.mode === 'colors' ? 'vertex colours: nothing of yours is drawn, no verdict' : run.status === 'error' ? 'does not compile' : verdict ? (verdict.passed ? 'pass' : 'fail') : 'drawing…'}
+        <span
+          className="sv-lab-verdict"
+          data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'}
+          data-lab-status={run.status}
+          data-lab-verdict-scene={verdict?.scene ?? ''}
+        >
+          {run.status === 'unavailable'
+            ? 'no WebGL here: your shaders cannot run'
+            : scene.mode === 'colors'
+              ? 'vertex colours: nothing of yours is drawn, no verdict'
+              : run.status === 'error'
+                ? 'does not compile'
+                : verdict
+                  ? verdict.passed
+                    ? 'pass'
+                    : 'fail'
+                  : 'drawing…'}
           {run.stale && run.status !== 'error' ? ' (updating)' : ''}
         </span>
       </h3>
@@ -219,21 +293,36 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
                 out of date
               </span>
             )}
-            <div className="sv-lab-pointer" {...pointer('student')} role="img" aria-label={`Your ${label} picture: drag or arrow keys to turn the mesh, point to inspect a pixel`} />
+            <div
+              className="sv-lab-pointer"
+              {...pointer('student')}
+              role="img"
+              aria-label={`Your ${label} picture: drag or arrow keys to turn the mesh, point to inspect a pixel`}
+            />
           </div>
           <figcaption>yours</figcaption>
         </figure>
         <figure className="sv-lab-figure">
           <div className="sv-lab-picture" style={size} data-lab-picture="reference">
             <canvas ref={reference} className="sv-lab-canvas" />
-            <div className="sv-lab-pointer" {...pointer('reference')} role="img" aria-label={`The reference ${label} picture`} />
+            <div
+              className="sv-lab-pointer"
+              {...pointer('reference')}
+              role="img"
+              aria-label={`The reference ${label} picture`}
+            />
           </div>
           <figcaption>reference</figcaption>
         </figure>
         <figure className="sv-lab-figure">
           <div className="sv-lab-picture" style={size} data-lab-picture="difference">
             <canvas ref={difference} className="sv-lab-canvas" hidden={!verdict} />
-            <div className="sv-lab-pointer" {...pointer('difference')} role="img" aria-label={`Difference of your ${label} picture from the reference: black where equal, brighter with the error, red more than ${tolerances.tolerance} levels off, blue not compared`} />
+            <div
+              className="sv-lab-pointer"
+              {...pointer('difference')}
+              role="img"
+              aria-label={`Difference of your ${label} picture from the reference: black where equal, brighter with the error, red more than ${tolerances.tolerance} levels off, blue not compared`}
+            />
           </div>
           <figcaption>difference</figcaption>
         </figure>
@@ -247,7 +336,8 @@ export function LabModel({ model, program, scene, pixelRatio, references, tolera
       </p>
       {run.diagnosis && !run.stale && (
         <p className="sv-lab-diagnosis" data-lab-diagnosis={run.diagnosis.mistake.id}>
-          Looks like: {run.diagnosis.mistake.description} (your picture is {run.diagnosis.mistakeMean.toFixed(1)} levels from that mistake, {run.diagnosis.correctMean.toFixed(1)} from the correct shading)
+          Looks like: {run.diagnosis.mistake.description} (your picture is {run.diagnosis.mistakeMean.toFixed(1)} levels
+          from that mistake, {run.diagnosis.correctMean.toFixed(1)} from the correct shading)
         </p>
       )}
     </section>

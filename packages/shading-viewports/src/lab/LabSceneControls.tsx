@@ -12,7 +12,8 @@ export interface LabSceneControlsProps {
 
 /** The scene's controls, for every picture at once: a config's scenes, the light, the material, the zoom, the turn. */
 export function LabSceneControls({ state, config, onChange: setState }: LabSceneControlsProps) {
-  const setScene = (change: Partial<LabState['scene']>) => setState((old) => ({ ...old, scene: { ...old.scene, ...change } }));
+  const setScene = (change: Partial<LabState['scene']>) =>
+    setState((old) => ({ ...old, scene: { ...old.scene, ...change } }));
   const light = state.scene.light;
   const material = typeof state.scene.material === 'string' ? state.scene.material : 'custom';
   return (
@@ -41,8 +42,14 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
       )}
       <label>
         mesh
-        <select data-lab-control="mesh" value={state.scene.mesh} onChange={(event) => setScene({ mesh: event.target.value })}>
-          {!PRIMITIVE_NAMES.includes(state.scene.mesh) && <option value={state.scene.mesh}>{state.scene.mesh.replace(/^.*\//, '')}</option>}
+        <select
+          data-lab-control="mesh"
+          value={state.scene.mesh}
+          onChange={(event) => setScene({ mesh: event.target.value })}
+        >
+          {!PRIMITIVE_NAMES.includes(state.scene.mesh) && (
+            <option value={state.scene.mesh}>{state.scene.mesh.replace(/^.*\//, '')}</option>
+          )}
           {PRIMITIVE_NAMES.map((name) => (
             <option key={name} value={name}>
               {name}
@@ -52,7 +59,11 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
       </label>
       <label>
         draw
-        <select value={state.scene.mode ?? 'triangles'} onChange={(event) => setScene({ mode: event.target.value === 'colors' ? 'colors' : undefined })} data-lab-mode="">
+        <select
+          value={state.scene.mode ?? 'triangles'}
+          onChange={(event) => setScene({ mode: event.target.value === 'colors' ? 'colors' : undefined })}
+          data-lab-mode=""
+        >
           <option value="triangles">your shaders</option>
           <option value="colors">vertex colours, interpolated (the slides' demo)</option>
         </select>
@@ -77,11 +88,19 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
       ))}
       <label>
         light colour
-        <input type="color" value={/^#[0-9a-f]{6}$/i.test(light.color) ? light.color : '#ffffff'} onChange={(event) => setScene({ light: { ...light, color: event.target.value } })} />
+        <input
+          type="color"
+          value={/^#[0-9a-f]{6}$/i.test(light.color) ? light.color : '#ffffff'}
+          onChange={(event) => setScene({ light: { ...light, color: event.target.value } })}
+        />
       </label>
       <label>
         material
-        <select data-lab-control="material" value={material} onChange={(event) => setScene({ material: event.target.value })}>
+        <select
+          data-lab-control="material"
+          value={material}
+          onChange={(event) => setScene({ material: event.target.value })}
+        >
           {material === 'custom' && <option value="custom">custom (from the config)</option>}
           {MATERIAL_PRESET_NAMES.map((name) => (
             <option key={name} value={name}>
@@ -92,7 +111,14 @@ export function LabSceneControls({ state, config, onChange: setState }: LabScene
       </label>
       <label>
         zoom
-        <input type="range" min={0.25} max={4} step={0.01} value={state.scene.zoom} onChange={(event) => setScene({ zoom: Number(event.target.value) })} />
+        <input
+          type="range"
+          min={0.25}
+          max={4}
+          step={0.01}
+          value={state.scene.zoom}
+          onChange={(event) => setScene({ zoom: Number(event.target.value) })}
+        />
         <output>{state.scene.zoom.toFixed(2)}</output>
       </label>
       <button type="button" onClick={() => setScene({ rotation: [0, 0, 0, 1] })}>

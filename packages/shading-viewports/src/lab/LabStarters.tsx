@@ -15,7 +15,11 @@ export function LabStarters({ convention, onChoose }: LabStartersProps) {
     <div className="sv-lab-toolbar" role="group" aria-label="Starters">
       <label>
         starters in
-        <select value={asked ?? convention} onChange={(event) => setAsked(event.target.value as LabConvention)} data-lab-starters="">
+        <select
+          value={asked ?? convention}
+          onChange={(event) => setAsked(event.target.value as LabConvention)}
+          data-lab-starters=""
+        >
           {(Object.keys(LAB_CONVENTIONS) as LabConvention[]).map((name) => (
             <option key={name} value={name} title={LAB_CONVENTIONS[name]}>
               {name === 'course' ? "the course's names (#version 300 es)" : "three's names (shader bodies)"}

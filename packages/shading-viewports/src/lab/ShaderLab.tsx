@@ -1,4 +1,16 @@
-import { lazy, Suspense, useCallback, useEffect, useImperativeHandle, useMemo, useRef, useState, type CSSProperties, type PointerEvent as ReactPointerEvent, type Ref } from 'react';
+import {
+  lazy,
+  Suspense,
+  useCallback,
+  useEffect,
+  useImperativeHandle,
+  useMemo,
+  useRef,
+  useState,
+  type CSSProperties,
+  type PointerEvent as ReactPointerEvent,
+  type Ref,
+} from 'react';
 import { Quaternion, Vector3 } from 'three';
 import { MATERIAL_PRESET_NAMES, type StudentProgram } from '../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
@@ -26,7 +38,9 @@ import { LabBindings } from './LabBindings';
 import { turnByKey, useLabPointer } from './useLabPointer';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
-const LabEditorView = lazy(() => import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })));
+const LabEditorView = lazy(() =>
+  import('./editor/LabEditorView').then((module) => ({ default: module.LabEditorView })),
+);
 
 /** The time after the last keystroke at which the lab compiles again. */
 export const COMPILE_DELAY_MS = 300;
@@ -39,7 +53,10 @@ export interface LabCompileEvent {
 }
 
 /** `verdict`: a model's picture in a scene against the reference, in the grading CLI's numbers. */
-export type LabVerdictEvent = Pick<LabVerdict, 'model' | 'scene' | 'meanError' | 'offFraction' | 'worstError' | 'passed' | 'compared'>;
+export type LabVerdictEvent = Pick<
+  LabVerdict,
+  'model' | 'scene' | 'meanError' | 'offFraction' | 'worstError' | 'passed' | 'compared'
+>;
 
 /** What a `ref` of `<ShaderLab>` can do. */
 export interface ShaderLabHandle {
@@ -80,7 +97,17 @@ const key = (stage: 'vertex' | 'fragment') => (stage === 'vertex' ? 'vertexShade
  * beside the reference renderer's picture of the same scene with the difference heat map and the grading CLI's verdict;
  * a pixel inspector; drag to turn, sliders for the light, material and zoom, a grading config's scenes.
  */
-export function ShaderLab({ initialState, config: configUrl = null, onCompile, onVerdict, onStateChange, onError, ref, className, style }: ShaderLabProps) {
+export function ShaderLab({
+  initialState,
+  config: configUrl = null,
+  onCompile,
+  onVerdict,
+  onStateChange,
+  onError,
+  ref,
+  className,
+  style,
+}: ShaderLabProps) {
   const [state, setState] = useState<LabState>(() => completeLabState(initialState));
   const [lastInitial, setLastInitial] = useState(initialState);
   if (initialState !== lastInitial) {
@@ -112,12 +139,26 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
         setConfigError(null);
         setState((old) => {
           // The scene shown: the state's, unless it is hidden (graded, shown to students after the due date).
-          const index = loaded.scenes[old.sceneIndex]?.hidden === false ? old.sceneIndex : Math.max(0, loaded.scenes.findIndex((s) => !s.hidden));
+          const index =
+            loaded.scenes[old.sceneIndex]?.hidden === false
+              ? old.sceneIndex
+              : Math.max(
+                  0,
+                  loaded.scenes.findIndex((s) => !s.hidden),
+                );
           const models = Object.keys(loaded.models) as ShadingModel[];
           // A model the config grades and the state has no text for starts from its starter.
           const sources = { ...old.sources };
-          for (const model of models) sources[model] ??= starterSources(old.convention, model) ?? { vertexShader: '', fragmentShader: '' };
-          return { ...old, configUrl: wantedConfig, sceneIndex: index, scene: sceneFromConfig(loaded, index, old.scene), models, sources };
+          for (const model of models)
+            sources[model] ??= starterSources(old.convention, model) ?? { vertexShader: '', fragmentShader: '' };
+          return {
+            ...old,
+            configUrl: wantedConfig,
+            sceneIndex: index,
+            scene: sceneFromConfig(loaded, index, old.scene),
+            models,
+            sources,
+          };
         });
       },
       (error: Error) => {
@@ -138,7 +179,10 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   // The programs handed to the viewports: COMPILE_DELAY_MS after the last change of the text or the bindings.
   const [programs, setPrograms] = useState<Programs>(() => programsOf(state, null, {}));
   useEffect(() => {
-    const timer = setTimeout(() => setPrograms((old) => programsOf(state, config?.bindings ?? null, old)), COMPILE_DELAY_MS);
+    const timer = setTimeout(
+      () => setPrograms((old) => programsOf(state, config?.bindings ?? null, old)),
+      COMPILE_DELAY_MS,
+    );
     return () => clearTimeout(timer);
   }, [state.sources, state.bindings, state.models, config]); // eslint-disable-line react-hooks/exhaustive-deps
 
@@ -156,14 +200,23 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
       if (after.status !== before.status || after.verdict !== before.verdict) {
         queueMicrotask(() => {
           if (after.status === 'unavailable' && before.status !== 'unavailable') {
-            callbacks.current.onCompile?.({ model, ok: false, errors: [{ stage: 'link', line: null, message: NO_WEBGL }] });
+            callbacks.current.onCompile?.({
+              model,
+              ok: false,
+              errors: [{ stage: 'link', line: null, message: NO_WEBGL }],
+            });
           }
           if (after.status === 'error' && before.status !== 'error') {
             const error = after.error;
             callbacks.current.onCompile?.({ model, ok: false, errors: error ? describeFailure(error) : [] });
           }
           // Vertex colours are the package's own picture against its own reference: no verdict on the student.
-          if (after.status === 'ok' && after.verdict && after.verdict !== before.verdict && after.scene?.mode !== 'colors') {
+          if (
+            after.status === 'ok' &&
+            after.verdict &&
+            after.verdict !== before.verdict &&
+            after.scene?.mode !== 'colors'
+          ) {
             if (before.status !== 'ok') callbacks.current.onCompile?.({ model, ok: true, errors: [] });
             const { scene: name, meanError, offFraction, worstError, passed, compared } = after.verdict;
             callbacks.current.onVerdict?.({ model, scene: name, meanError, offFraction, worstError, passed, compared });
@@ -174,7 +227,9 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     });
   }, []);
 
-  const inspection = inspected ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], references) : null;
+  const inspection = inspected
+    ? inspectLabPixel(inspected.model, inspected.x, inspected.y, runs[inspected.model], references)
+    : null;
 
   const stateRef = useRef(state);
   stateRef.current = state;
@@ -195,8 +250,18 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
           Object.entries(runsRef.current)
             .filter(([, run]) => run?.verdict)
             .map(([model, run]) => {
-              const { scene: name, meanError, offFraction, worstError, passed, compared } = (run as ModelRun).verdict as LabVerdict;
-              return [model, { model: model as ShadingModel, scene: name, meanError, offFraction, worstError, passed, compared }];
+              const {
+                scene: name,
+                meanError,
+                offFraction,
+                worstError,
+                passed,
+                compared,
+              } = (run as ModelRun).verdict as LabVerdict;
+              return [
+                model,
+                { model: model as ShadingModel, scene: name, meanError, offFraction, worstError, passed, compared },
+              ];
             }),
         ),
     }),
@@ -209,7 +274,8 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
     for (const model of state.models) {
       const run = runs[model];
       if (run?.status !== 'error' || !run.error) continue;
-      for (const mark of compileMarks(run.error, state.sources[model])) (all[`${model}.${mark.stage}`] ??= []).push({ line: mark.line, message: mark.message });
+      for (const mark of compileMarks(run.error, state.sources[model]))
+        (all[`${model}.${mark.stage}`] ??= []).push({ line: mark.line, message: mark.message });
     }
     return all;
   }, [runs, state.models, state.sources]);
@@ -220,7 +286,10 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
           id: `${model}.${stage}`,
           label: `${SHADING_MODEL_LABELS[model]} · ${stage}`,
           text: state.sources[model]?.[key(stage)] ?? '',
-          failed: runs[model]?.status === 'error' && ((marks[`${model}.${stage}`]?.length ?? 0) > 0 || !(marks[`${model}.vertex`] || marks[`${model}.fragment`])),
+          failed:
+            runs[model]?.status === 'error' &&
+            ((marks[`${model}.${stage}`]?.length ?? 0) > 0 ||
+              !(marks[`${model}.vertex`] || marks[`${model}.fragment`])),
         })),
       ),
     [state.models, state.sources, runs, marks],
@@ -237,12 +306,31 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
   const failures = state.models.filter((model) => runs[model]?.status === 'error');
   const verdictWords = state.models.map((model) => {
     const run = runs[model];
-    return run?.status === 'ok' && run.verdict && run.scene?.mode !== 'colors' ? `${SHADING_MODEL_LABELS[model]} ${run.verdict.passed ? 'passes' : 'fails'}${run.diagnosis ? `: looks like ${run.diagnosis.mistake.description}` : ''}.` : '';
+    return run?.status === 'ok' && run.verdict && run.scene?.mode !== 'colors'
+      ? `${SHADING_MODEL_LABELS[model]} ${run.verdict.passed ? 'passes' : 'fails'}${run.diagnosis ? `: looks like ${run.diagnosis.mistake.description}` : ''}.`
+      : '';
   });
-  const announcement = [...verdictWords.filter(Boolean), ...failures.map((model) => `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`)].join('\n');
+  const announcement = [
+    ...verdictWords.filter(Boolean),
+    ...failures.map(
+      (model) =>
+        `${SHADING_MODEL_LABELS[model]}: ${(runs[model]?.error?.message ?? '').split('\n').slice(0, 3).join(' ')}`,
+    ),
+  ].join('\n');
 
   return (
-    <div className={['sv-lab', className].filter(Boolean).join(' ')} style={style} data-shading-lab="" data-lab-ready={state.models.every((m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error' || runs[m]?.status === 'unavailable') ? 'true' : 'false'}>
+    <div
+      className={['sv-lab', className].filter(Boolean).join(' ')}
+      style={style}
+      data-shading-lab=""
+      data-lab-ready={
+        state.models.every(
+          (m) => runs[m]?.status === 'ok' || runs[m]?.status === 'error' || runs[m]?.status === 'unavailable',
+        )
+          ? 'true'
+          : 'false'
+      }
+    >
       <style>{LAB_CSS}</style>
       <div className="sv-lab-main">
         <LabSceneControls state={state} config={config} onChange={setState} />
@@ -278,10 +366,31 @@ export function ShaderLab({ initialState, config: configUrl = null, onCompile, o
         <LabInspector inspection={inspection} />
       </div>
       <div className="sv-lab-side">
-        <LabHandIn state={state} files={config?.models ?? {}} onOpen={(change) => setState((old) => ({ ...old, ...change }))} />
-        <LabStarters convention={state.convention} onChoose={(convention) => setState((old) => ({ ...defaultLabState(convention, old.models), scene: old.scene, configUrl: old.configUrl, sceneIndex: old.sceneIndex, tab: old.tab }))} />
+        <LabHandIn
+          state={state}
+          files={config?.models ?? {}}
+          onOpen={(change) => setState((old) => ({ ...old, ...change }))}
+        />
+        <LabStarters
+          convention={state.convention}
+          onChoose={(convention) =>
+            setState((old) => ({
+              ...defaultLabState(convention, old.models),
+              scene: old.scene,
+              configUrl: old.configUrl,
+              sceneIndex: old.sceneIndex,
+              tab: old.tab,
+            }))
+          }
+        />
         <Suspense fallback={<p role="status">Loading the editor…</p>}>
-          <LabEditorView tabs={tabs} active={state.tab} onTab={(tab) => setState((old) => ({ ...old, tab }))} onChange={onChange} marks={marks} />
+          <LabEditorView
+            tabs={tabs}
+            active={state.tab}
+            onTab={(tab) => setState((old) => ({ ...old, tab }))}
+            onChange={onChange}
+            marks={marks}
+          />
         </Suspense>
         <LabBindings models={state.models} programs={programs} bindings={state.bindings} onChange={onBindings} />
         {failures.length > 0 && (

@@ -39,7 +39,10 @@ export function compileMarks(error: ShaderCompileError, sources: LabSources | un
 }
 
 /** The errors of a `compile` event: each mark with its line, or the error as a whole (a link error) without one. */
-export function describeFailure(error: ShaderCompileError): { stage: ShaderCompileError['stage']; line: number | null; message: string }[] {
-  if (error.marks.length > 0) return error.marks.map((mark) => ({ stage: mark.stage, line: mark.line, message: mark.message }));
+export function describeFailure(
+  error: ShaderCompileError,
+): { stage: ShaderCompileError['stage']; line: number | null; message: string }[] {
+  if (error.marks.length > 0)
+    return error.marks.map((mark) => ({ stage: mark.stage, line: mark.line, message: mark.message }));
   return [{ stage: error.stage, line: null, message: error.message }];
 }

@@ -4,7 +4,10 @@ import type { LabConvention, LabState } from './LabState';
 import { starterBindings, starterSources } from './starters';
 
 /** A new lab's state: the starters of `convention` for `models`, their bindings, the default scene. */
-export function defaultLabState(convention: LabConvention = 'course', models: readonly ShadingModel[] = DEFAULT_MODELS): LabState {
+export function defaultLabState(
+  convention: LabConvention = 'course',
+  models: readonly ShadingModel[] = DEFAULT_MODELS,
+): LabState {
   const sources: LabState['sources'] = {};
   for (const model of models) {
     const starter = starterSources(convention, model);
@@ -17,7 +20,11 @@ export function defaultLabState(convention: LabConvention = 'course', models: re
     sources,
     bindings: starterBindings(convention),
     convention,
-    scene: { ...DEFAULT_LAB_SCENE, light: { ...DEFAULT_LAB_SCENE.light, position: [...DEFAULT_LAB_SCENE.light.position] }, rotation: [...DEFAULT_LAB_SCENE.rotation] },
+    scene: {
+      ...DEFAULT_LAB_SCENE,
+      light: { ...DEFAULT_LAB_SCENE.light, position: [...DEFAULT_LAB_SCENE.light.position] },
+      rotation: [...DEFAULT_LAB_SCENE.rotation],
+    },
     tab: `${first}.fragment`,
     configUrl: null,
     sceneIndex: 0,

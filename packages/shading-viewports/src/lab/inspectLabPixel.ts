@@ -34,10 +34,26 @@ const rgbAt = (data: ArrayLike<number>, width: number, x: number, y: number): [n
 };
 
 /** The values behind pixel (x, y) of `model`'s pictures (canvas pixels, row 0 at the top), from its last verdict's frames; null before any or outside. */
-export function inspectLabPixel(model: ShadingModel, x: number, y: number, run: ModelRun | undefined, references: LabReferences): LabInspection | null {
+export function inspectLabPixel(
+  model: ShadingModel,
+  x: number,
+  y: number,
+  run: ModelRun | undefined,
+  references: LabReferences,
+): LabInspection | null {
   const frame = run?.frame;
   const scene = run?.scene;
-  if (!frame || !scene || !Number.isInteger(x) || !Number.isInteger(y) || x < 0 || y < 0 || x >= frame.width || y >= frame.height) return null;
+  if (
+    !frame ||
+    !scene ||
+    !Number.isInteger(x) ||
+    !Number.isInteger(y) ||
+    x < 0 ||
+    y < 0 ||
+    x >= frame.width ||
+    y >= frame.height
+  )
+    return null;
   const reference = rgbAt(frame.pixels, frame.width, x, y);
   const student = run.pixels && run.pixels.width === frame.width ? rgbAt(run.pixels.data, frame.width, x, y) : null;
   const difference = student ? Math.max(...student.map((v, c) => Math.abs(v - (reference[c] as number)))) : null;

@@ -8,15 +8,23 @@ export type LabConfig = Omit<GradingConfig, 'directory' | 'mistakes'> & { url: s
  * file names as `npx shading-viewports grade --config`); a relative mesh is a URL next to the config. Rejects with the
  * CLI's sentence for a config it would refuse, or with what went wrong fetching it.
  */
-export async function loadLabConfig(url: string, base: string = typeof location === 'undefined' ? 'http://localhost/' : location.href): Promise<LabConfig> {
+export async function loadLabConfig(
+  url: string,
+  base: string = typeof location === 'undefined' ? 'http://localhost/' : location.href,
+): Promise<LabConfig> {
   const absolute = new URL(url, base).href;
   let response: Response;
   try {
     response = await fetch(absolute);
   } catch (error) {
-    throw new Error(`The grading config ${absolute} could not be fetched (${(error as Error).message}); check the address, and that its server allows this page to read it (CORS).`);
+    throw new Error(
+      `The grading config ${absolute} could not be fetched (${(error as Error).message}); check the address, and that its server allows this page to read it (CORS).`,
+    );
   }
-  if (!response.ok) throw new Error(`The grading config ${absolute} answered ${response.status} ${response.statusText}; check the address.`);
+  if (!response.ok)
+    throw new Error(
+      `The grading config ${absolute} answered ${response.status} ${response.statusText}; check the address.`,
+    );
   let json: unknown;
   try {
     json = JSON.parse(await response.text());

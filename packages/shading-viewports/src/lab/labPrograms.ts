@@ -11,14 +11,21 @@ export type Programs = Partial<Record<ShadingModel, StudentProgram>>;
 /** The programs of `state`; a model whose text and bindings did not change keeps its object (it is not compiled again). */
 export function programsOf(state: LabState, configBindings: ShaderBindings | null, previous: Programs): Programs {
   const bindings: ShaderBindings = configBindings
-    ? { attributes: { ...configBindings.attributes, ...state.bindings.attributes }, uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms } }
+    ? {
+        attributes: { ...configBindings.attributes, ...state.bindings.attributes },
+        uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms },
+      }
     : state.bindings;
   const next: Programs = {};
   for (const model of state.models) {
     const sources = state.sources[model];
     if (!sources) continue;
     const old = previous[model];
-    const same = old && old.vertexShader === sources.vertexShader && old.fragmentShader === sources.fragmentShader && JSON.stringify(old.bindings) === JSON.stringify(bindings);
+    const same =
+      old &&
+      old.vertexShader === sources.vertexShader &&
+      old.fragmentShader === sources.fragmentShader &&
+      JSON.stringify(old.bindings) === JSON.stringify(bindings);
     next[model] = same ? old : { vertexShader: sources.vertexShader, fragmentShader: sources.fragmentShader, bindings };
   }
   return next;
@@ -28,7 +35,16 @@ export function programsOf(state: LabState, configBindings: ShaderBindings | nul
 export function activeScene(state: LabState, config: LabConfig | null): ActiveScene {
   const configured = config?.scenes[state.sceneIndex];
   const { mesh, light, material, zoom, rotation, width, height } = state.scene;
-  const scene: ActiveScene = { name: configured?.name ?? 'lab scene', mesh, light, material, zoom, rotation, width, height };
+  const scene: ActiveScene = {
+    name: configured?.name ?? 'lab scene',
+    mesh,
+    light,
+    material,
+    zoom,
+    rotation,
+    width,
+    height,
+  };
   if (state.scene.mode === 'colors') scene.mode = 'colors';
   if (configured) {
     if (configured.scale !== undefined) scene.scale = configured.scale;
@@ -53,4 +69,3 @@ export function sceneFromConfig(config: LabConfig, index: number, old: LabState[
     rotation: (scene.rotation as [number, number, number, number] | undefined) ?? [0, 0, 0, 1],
   };
 }
-

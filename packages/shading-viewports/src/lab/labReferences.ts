@@ -53,20 +53,39 @@ export function createLabReferences(): LabReferences {
     return loading;
   };
   const options = (scene: ActiveScene, mesh: BufferGeometry) =>
-    ({ geometry: mesh, light: scene.light, material: scene.material, rotation: scene.rotation, zoom: scene.zoom, scale: scene.scale, normalMatrix: scene.normalMatrix, background: scene.background, mode: scene.mode }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+    ({
+      geometry: mesh,
+      light: scene.light,
+      material: scene.material,
+      rotation: scene.rotation,
+      zoom: scene.zoom,
+      scale: scene.scale,
+      normalMatrix: scene.normalMatrix,
+      background: scene.background,
+      mode: scene.mode,
+    }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
   return {
     geometry,
     loaded: (mesh) => done.get(mesh) ?? null,
     options,
     async frame(scene, model, width, height) {
       const mesh = await geometry(scene.mesh);
-      return keep(sceneKey(scene, model, width, height), () => renderReferenceFrame({ ...options(scene, mesh), model, width, height }));
+      return keep(sceneKey(scene, model, width, height), () =>
+        renderReferenceFrame({ ...options(scene, mesh), model, width, height }),
+      );
     },
     renderer(scene) {
-      return (reference, mistake) => keep(`${sceneKey(scene, reference.model, reference.width, reference.height)}:${mistake?.id ?? ''}`, () => renderReferenceFrame(reference));
+      return (reference, mistake) =>
+        keep(`${sceneKey(scene, reference.model, reference.width, reference.height)}:${mistake?.id ?? ''}`, () =>
+          renderReferenceFrame(reference),
+        );
     },
     dispose() {
-      for (const loading of geometries.values()) loading.then((mesh) => mesh.dispose(), () => undefined);
+      for (const loading of geometries.values())
+        loading.then(
+          (mesh) => mesh.dispose(),
+          () => undefined,
+        );
       geometries.clear();
       done.clear();
       frames.clear();

@@ -24,13 +24,32 @@ export interface ActiveScene {
 
 /** The props of `<ShadingViewports>` that draw `scene`. */
 export function sceneProps(scene: ActiveScene) {
-  const props: Record<string, unknown> = { light: scene.light, material: scene.material, zoom: scene.zoom, rotation: scene.rotation };
-  for (const key of ['scale', 'normalMatrix', 'background', 'mode'] as const) if (scene[key] !== undefined) props[key] = scene[key];
+  const props: Record<string, unknown> = {
+    light: scene.light,
+    material: scene.material,
+    zoom: scene.zoom,
+    rotation: scene.rotation,
+  };
+  for (const key of ['scale', 'normalMatrix', 'background', 'mode'] as const)
+    if (scene[key] !== undefined) props[key] = scene[key];
   return props;
 }
 
 /** A string that is equal exactly when two scenes draw the same picture of `model` at `width` × `height`. */
 export function sceneKey(scene: ActiveScene, model: ShadingModel, width: number, height: number): string {
   const { mesh, light, material, zoom, rotation, scale, normalMatrix, background, mode } = scene;
-  return JSON.stringify([model, width, height, mesh, light, material, zoom, rotation, scale ?? null, normalMatrix ?? null, background ?? null, mode ?? null]);
+  return JSON.stringify([
+    model,
+    width,
+    height,
+    mesh,
+    light,
+    material,
+    zoom,
+    rotation,
+    scale ?? null,
+    normalMatrix ?? null,
+    background ?? null,
+    mode ?? null,
+  ]);
 }

@@ -13,7 +13,12 @@ export interface LabTolerances {
 }
 
 /** The CLI's default limits (a config without `tolerances`). */
-export const DEFAULT_TOLERANCES: LabTolerances = { tolerance: 2, maxMeanError: 1, maxOffFraction: 0.005, minComparedFraction: 0.04 };
+export const DEFAULT_TOLERANCES: LabTolerances = {
+  tolerance: 2,
+  maxMeanError: 1,
+  maxOffFraction: 0.005,
+  minComparedFraction: 0.04,
+};
 
 /** One model's verdict in one scene, in the grader's numbers. */
 export interface LabVerdict {
@@ -37,11 +42,36 @@ export interface LabVerdict {
  * The student's picture against the reference frame of the same scene and size, exactly as `npx shading-viewports
  * grade` compares them (the same mask, limits and statistics; flat shading leaves out pixels next to another triangle).
  */
-export function labVerdict(model: ShadingModel, scene: string, pixels: PixelsLike, frame: ReferenceFrame, tolerances: LabTolerances): LabVerdict {
+export function labVerdict(
+  model: ShadingModel,
+  scene: string,
+  pixels: PixelsLike,
+  frame: ReferenceFrame,
+  tolerances: LabTolerances,
+): LabVerdict {
   const sameTriangle = model === 'flat';
   const comparison = compareWithReference(pixels, frame, { sameTriangle, ...tolerances });
   const mask = referenceMask(frame, { sameTriangle });
-  const difference = differencePicture(frame.width, frame.height, pixels.data, frame.pixels, mask, tolerances.tolerance);
+  const difference = differencePicture(
+    frame.width,
+    frame.height,
+    pixels.data,
+    frame.pixels,
+    mask,
+    tolerances.tolerance,
+  );
   const { meanError, offFraction, worstError, compared, passed, failures } = comparison;
-  return { model, scene, meanError, offFraction, worstError, compared, passed, failures, width: frame.width, height: frame.height, difference };
+  return {
+    model,
+    scene,
+    meanError,
+    offFraction,
+    worstError,
+    compared,
+    passed,
+    failures,
+    width: frame.width,
+    height: frame.height,
+    difference,
+  };
 }

@@ -6,6 +6,7 @@ import { defineShadingLabElement } from './element/defineShadingLabElement';
 import { startLabPage } from './page/startLabPage';
 
 defineShadingLabElement(() => Promise.resolve({ attachLab }));
-if (typeof document !== 'undefined' && document.documentElement.hasAttribute('data-shading-lab-page')) void startLabPage();
+if (typeof document !== 'undefined' && document.documentElement.hasAttribute('data-shading-lab-page'))
+  void startLabPage();
 
 export { attachLab, defineShadingLabElement, startLabPage };

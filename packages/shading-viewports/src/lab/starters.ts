@@ -3,7 +3,11 @@ import type { ShaderBindings } from '../props/bindingVocabulary';
 import type { LabConvention, LabSources } from './LabState';
 
 // shaders/starters/<convention>/<model>.<vert|frag>.glsl, read once (the lab's own chunk; the package's shaders are not these).
-const FILES = import.meta.glob<string>('../../../../shaders/starters/*/*.glsl', { query: '?raw', import: 'default', eager: true });
+const FILES = import.meta.glob<string>('../../../../shaders/starters/*/*.glsl', {
+  query: '?raw',
+  import: 'default',
+  eager: true,
+});
 
 function file(convention: LabConvention, name: string): string | undefined {
   const entry = Object.entries(FILES).find(([path]) => path.endsWith(`/starters/${convention}/${name}`));
@@ -28,7 +32,11 @@ export function starterSources(convention: LabConvention, model: ShadingModel): 
 }
 
 // shaders/starters/course/bindings.json: the names of the course's grading config (CS360A's), as a hand-in carries them.
-const BINDINGS = import.meta.glob<string>('../../../../shaders/starters/*/bindings.json', { query: '?raw', import: 'default', eager: true });
+const BINDINGS = import.meta.glob<string>('../../../../shaders/starters/*/bindings.json', {
+  query: '?raw',
+  import: 'default',
+  eager: true,
+});
 
 /** The bindings the starters of `convention` need: the course's names bound; none for three's, which three and the package bind themselves. */
 export function starterBindings(convention: LabConvention): ShaderBindings {

@@ -23,7 +23,8 @@ export const BESIDE: Arrangement = { kind: 'beside' };
  */
 export function arrangeViewports(width: number, count: number, withPanel: boolean): Arrangement {
   const n = Math.max(1, count);
-  const fits = (columns: number, reserved: number) => (width - reserved - (columns - 1) * VIEWPORT_GAP) / columns >= MIN_VIEWPORT_WIDTH;
+  const fits = (columns: number, reserved: number) =>
+    (width - reserved - (columns - 1) * VIEWPORT_GAP) / columns >= MIN_VIEWPORT_WIDTH;
   if (fits(n, withPanel ? PANEL_WIDTH : 0)) return BESIDE;
   let columns = n;
   while (columns > 1 && !fits(columns, 0)) columns--;

@@ -8,6 +8,7 @@ function megabytes(bytes: number): string {
 export function describeProgress(progress: MeshProgress | undefined): string {
   if (!progress) return 'Loading mesh…';
   if (progress.phase === 'parse') return 'Reading the mesh…';
-  if (progress.total) return `Downloading mesh: ${megabytes(progress.loaded)} of ${megabytes(progress.total)} (${Math.round((100 * progress.loaded) / progress.total)} %)`;
+  if (progress.total)
+    return `Downloading mesh: ${megabytes(progress.loaded)} of ${megabytes(progress.total)} (${Math.round((100 * progress.loaded) / progress.total)} %)`;
   return `Downloading mesh: ${megabytes(progress.loaded)}`;
 }

@@ -29,7 +29,12 @@ export const viewportsStyle: CSSProperties = {
 
 /** The panel's column, laid out from the start so nothing moves when the panel appears. */
 export const panelStyle: CSSProperties = { flex: `0 0 ${PANEL_WIDTH}px`, position: 'relative', minHeight: 0 };
-export const panelScrollStyle: CSSProperties = { position: 'absolute', inset: 0, overflowY: 'auto', overflowAnchor: 'none' };
+export const panelScrollStyle: CSSProperties = {
+  position: 'absolute',
+  inset: 0,
+  overflowY: 'auto',
+  overflowAnchor: 'none',
+};
 
 /** The styles of the root, the viewports' box, each cell, the panel and its scroll box in one arrangement. */
 export interface ArrangementStyles {
@@ -40,7 +45,12 @@ export interface ArrangementStyles {
   panelScroll: CSSProperties;
 }
 
-const BESIDE_STYLES: ArrangementStyles = { root: rootStyle, viewports: viewportsStyle, panel: panelStyle, panelScroll: panelScrollStyle };
+const BESIDE_STYLES: ArrangementStyles = {
+  root: rootStyle,
+  viewports: viewportsStyle,
+  panel: panelStyle,
+  panelScroll: panelScrollStyle,
+};
 
 /**
  * In rows: squares `columns` to a row, the last row centred, the panel below at its own height. The figure is as tall
@@ -50,7 +60,14 @@ function rowsStyles(columns: number): ArrangementStyles {
   const width = `calc((100% - ${(columns - 1) * VIEWPORT_GAP}px) / ${columns})`;
   return {
     root: { ...rootStyle, flexDirection: 'column', overflowY: 'auto' },
-    viewports: { position: 'relative', display: 'flex', flexWrap: 'wrap', justifyContent: 'center', gap: VIEWPORT_GAP, flex: '0 0 auto' },
+    viewports: {
+      position: 'relative',
+      display: 'flex',
+      flexWrap: 'wrap',
+      justifyContent: 'center',
+      gap: VIEWPORT_GAP,
+      flex: '0 0 auto',
+    },
     cell: { flex: `0 0 ${width}`, width, height: 'auto' },
     panel: { position: 'relative', flex: '0 0 auto', marginTop: VIEWPORT_GAP },
     panelScroll: { overflowAnchor: 'none' },
@@ -68,7 +85,11 @@ export function arrangementStyles(arrangement: Arrangement): ArrangementStyles {
 }
 
 /** The colours of an error box. */
-export const errorBox: CSSProperties = { background: ERROR_COLORS.background, color: ERROR_COLORS.text, border: `1px solid ${ERROR_COLORS.border}` };
+export const errorBox: CSSProperties = {
+  background: ERROR_COLORS.background,
+  color: ERROR_COLORS.text,
+  border: `1px solid ${ERROR_COLORS.border}`,
+};
 
 const overlayStyle: CSSProperties = {
   position: 'absolute',
@@ -105,7 +126,12 @@ export const shaderErrorStyle: CSSProperties = {
 };
 
 /** The loading line. */
-export const statusStyle: CSSProperties = { ...overlayStyle, background: 'rgba(0, 0, 0, 0.6)', color: '#eee', pointerEvents: 'none' };
+export const statusStyle: CSSProperties = {
+  ...overlayStyle,
+  background: 'rgba(0, 0, 0, 0.6)',
+  color: '#eee',
+  pointerEvents: 'none',
+};
 
 /**
  * leva scrolls its content into view when it opens on mount (`scrollIntoView` in its toggle), which in our scroll box
@@ -115,7 +141,8 @@ export function keepPanelAtTopUntilUsed(box: HTMLDivElement | null) {
   if (!box) return;
   let used = false;
   const markUsed = () => (used = true);
-  for (const type of ['wheel', 'pointerdown', 'keydown', 'touchstart']) box.addEventListener(type, markUsed, { passive: true, once: true });
+  for (const type of ['wheel', 'pointerdown', 'keydown', 'touchstart'])
+    box.addEventListener(type, markUsed, { passive: true, once: true });
   box.addEventListener('scroll', () => {
     if (!used && box.scrollTop !== 0) box.scrollTop = 0;
   });

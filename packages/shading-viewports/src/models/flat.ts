@@ -4,7 +4,11 @@ import { defineModel } from './ShadingModelEntry';
 import { vec3At } from './vectors';
 
 /** Per fragment, on the triangle's own normal and the interpolated eye-space position. */
-const lighting = { stage: 'fragment', equation: 'phong', inputs: (v, faceNormal) => ({ normal: faceNormal, positionEye: vec3At(v, 0) }) } satisfies LightingSite;
+const lighting = {
+  stage: 'fragment',
+  equation: 'phong',
+  inputs: (v, faceNormal) => ({ normal: faceNormal, positionEye: vec3At(v, 0) }),
+} satisfies LightingSite;
 
 /**
  * Flat shading: one normal per triangle. On the GPU the fragment stage takes

@@ -4,7 +4,11 @@ import { defineModel } from './ShadingModelEntry';
 import { normalize, vec3At } from './vectors';
 
 /** Per vertex, on the vertex's normal made unit length and its eye-space position. */
-const lighting = { stage: 'vertex', equation: 'phong', inputs: (positionEye, normalEye) => ({ normal: normalize(normalEye), positionEye }) } satisfies LightingSite;
+const lighting = {
+  stage: 'vertex',
+  equation: 'phong',
+  inputs: (positionEye, normalEye) => ({ normal: normalize(normalEye), positionEye }),
+} satisfies LightingSite;
 
 /** Gouraud shading: the lighting equation at each corner; the rasteriser blends the three colours. */
 export const gouraudModel = defineModel({

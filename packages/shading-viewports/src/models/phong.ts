@@ -18,7 +18,14 @@ export const phongModel = defineModel({
   fragment: 'phong.frag.glsl',
   reference: {
     usesNormals: true,
-    vertex: (positionEye, normalEye) => [positionEye[0], positionEye[1], positionEye[2], normalEye[0], normalEye[1], normalEye[2]],
+    vertex: (positionEye, normalEye) => [
+      positionEye[0],
+      positionEye[1],
+      positionEye[2],
+      normalEye[0],
+      normalEye[1],
+      normalEye[2],
+    ],
     fragment: (v, faceNormal, u) => {
       const at = lighting.inputs(v, faceNormal);
       return phongLighting(at.normal, at.positionEye, u.lightEye, u.material, u.lightColor);

@@ -14,10 +14,14 @@ export type ShadingModel = (typeof MODEL_REGISTRY)[number]['name'];
 export const SHADING_MODELS: readonly ShadingModel[] = MODEL_REGISTRY.map((entry) => entry.name);
 
 /** The viewports shown when `models` is not given: the course's three, left to right flat, Gouraud, Phong. */
-export const DEFAULT_MODELS: readonly ShadingModel[] = MODEL_REGISTRY.filter((entry) => entry.default).map((entry) => entry.name);
+export const DEFAULT_MODELS: readonly ShadingModel[] = MODEL_REGISTRY.filter((entry) => entry.default).map(
+  (entry) => entry.name,
+);
 
 /** Human names of the models, used for labels and `aria-label`s. */
-export const SHADING_MODEL_LABELS = Object.fromEntries(MODEL_REGISTRY.map((entry) => [entry.name, entry.label])) as Readonly<Record<ShadingModel, string>>;
+export const SHADING_MODEL_LABELS = Object.fromEntries(
+  MODEL_REGISTRY.map((entry) => [entry.name, entry.label]),
+) as Readonly<Record<ShadingModel, string>>;
 
 /** True when `value` is one of the shading model names. */
 export function isShadingModel(value: unknown): value is ShadingModel {

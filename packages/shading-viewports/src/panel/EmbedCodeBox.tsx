@@ -18,8 +18,20 @@ const FORMS = [
   { key: 'jsx', label: 'React' },
 ] as const;
 
-const boxStyle: CSSProperties = { background: '#181c20', color: '#d7dbe0', padding: '8px 10px', font: '12px/1.4 system-ui, sans-serif', borderBottom: '1px solid #373c4b' };
-const headStyle: CSSProperties = { display: 'flex', justifyContent: 'space-between', alignItems: 'center', fontWeight: 600, marginBottom: 4 };
+const boxStyle: CSSProperties = {
+  background: '#181c20',
+  color: '#d7dbe0',
+  padding: '8px 10px',
+  font: '12px/1.4 system-ui, sans-serif',
+  borderBottom: '1px solid #373c4b',
+};
+const headStyle: CSSProperties = {
+  display: 'flex',
+  justifyContent: 'space-between',
+  alignItems: 'center',
+  fontWeight: 600,
+  marginBottom: 4,
+};
 const textStyle: CSSProperties = {
   display: 'block',
   width: '100%',
@@ -56,7 +68,13 @@ export function EmbedCodeBox({ code, copy, onClose }: EmbedCodeBoxProps) {
           ×
         </button>
       </div>
-      <div aria-live="polite">{copied === 'blocked' ? COPY_TEXT.blocked : copied ? `Copied: ${FORMS.find((f) => f.key === copied)?.label}.` : COPY_TEXT[copy]}</div>
+      <div aria-live="polite">
+        {copied === 'blocked'
+          ? COPY_TEXT.blocked
+          : copied
+            ? `Copied: ${FORMS.find((f) => f.key === copied)?.label}.`
+            : COPY_TEXT[copy]}
+      </div>
       {FORMS.map(({ key, label }) => (
         <div key={key} style={{ marginTop: 6 }}>
           <div style={{ display: 'flex', justifyContent: 'space-between' }}>
@@ -65,7 +83,15 @@ export function EmbedCodeBox({ code, copy, onClose }: EmbedCodeBoxProps) {
               copy
             </button>
           </div>
-          <textarea readOnly aria-label={label} style={textStyle} rows={key === 'jsx' ? 6 : 3} value={code[key]} data-embed-form={key} onFocus={(event) => event.currentTarget.select()} />
+          <textarea
+            readOnly
+            aria-label={label}
+            style={textStyle}
+            rows={key === 'jsx' ? 6 : 3}
+            value={code[key]}
+            data-embed-form={key}
+            onFocus={(event) => event.currentTarget.select()}
+          />
         </div>
       ))}
     </div>

@@ -43,14 +43,25 @@ export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, mode
     setShown({ code, copy: 'copying' });
     const answer = (copy: CopyState) => setShown((now) => (now?.code === code ? { code, copy } : now));
     if (!navigator.clipboard) answer('blocked');
-    else navigator.clipboard.writeText(code.html).then(() => answer('copied'), () => answer('blocked'));
+    else
+      navigator.clipboard.writeText(code.html).then(
+        () => answer('copied'),
+        () => answer('blocked'),
+      );
   }, [embedCode]);
   useShadingControls(store, levaStore, onExport, showEmbedCode, models);
   return (
     <>
       {shown && <EmbedCodeBox code={shown.code} copy={shown.copy} onClose={() => setShown(null)} />}
       {/* leva reads `collapsed` once, when the panel mounts; after that the title bar's chevron decides. */}
-      <LevaPanel store={levaStore} fill flat collapsed={collapsed} theme={panelTheme} titleBar={{ title: 'Shading', drag: false, filter: false }} />
+      <LevaPanel
+        store={levaStore}
+        fill
+        flat
+        collapsed={collapsed}
+        theme={panelTheme}
+        titleBar={{ title: 'Shading', drag: false, filter: false }}
+      />
     </>
   );
 }

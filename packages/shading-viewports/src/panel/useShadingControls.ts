@@ -31,7 +31,13 @@ const INPUTS: { prop: keyof StoreProps; input: PanelInput<unknown> }[] = STORE_P
  * holds its debug views, shown only for the instance's own models; the last buttons download the PNG export and
  * copy the embed code.
  */
-export function useShadingControls(store: ShadingStore, levaStore: LevaStore, onExport: () => void, onEmbedCode: () => void, models: readonly ShadingModel[]) {
+export function useShadingControls(
+  store: ShadingStore,
+  levaStore: LevaStore,
+  onExport: () => void,
+  onEmbedCode: () => void,
+  models: readonly ShadingModel[],
+) {
   const exportRef = useRef(onExport);
   exportRef.current = onExport;
   const embedCodeRef = useRef(onEmbedCode);
@@ -42,39 +48,46 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, on
   // inputs when a page holds several instances.
   const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
 
-  const [, set] = useControls((): Schema => {
-    const state = store.getState();
-    const schema: Schema = {};
-    const folders = new Map<string, { model: ShadingModel; inputs: Schema }>();
-    for (const { prop, input } of INPUTS) {
-      const entry = {
-        value: input.read(state[prop]),
-        label: input.label,
-        ...input.settings,
-        ...(input.settings?.options && { options: [...input.settings.options] }),
-        onChange: (value: InputValue, _path: string, context: ChangeContext) => {
-          // Values set from the store are already in it, and so are those leva reports when the panel mounts (leva
-          // marks those as from the panel too, with `initial`).
-          if (!context.fromPanel || context.initial) return;
-          const next = input.write(store.getState()[prop], value);
-          if (next !== undefined) store.change({ [prop]: next });
-        },
-      } as Schema[string];
-      if (!input.folder) {
-        schema[`${input.key}${suffix}`] = entry;
-        continue;
+  const [, set] = useControls(
+    (): Schema => {
+      const state = store.getState();
+      const schema: Schema = {};
+      const folders = new Map<string, { model: ShadingModel; inputs: Schema }>();
+      for (const { prop, input } of INPUTS) {
+        const entry = {
+          value: input.read(state[prop]),
+          label: input.label,
+          ...input.settings,
+          ...(input.settings?.options && { options: [...input.settings.options] }),
+          onChange: (value: InputValue, _path: string, context: ChangeContext) => {
+            // Values set from the store are already in it, and so are those leva reports when the panel mounts (leva
+            // marks those as from the panel too, with `initial`).
+            if (!context.fromPanel || context.initial) return;
+            const next = input.write(store.getState()[prop], value);
+            if (next !== undefined) store.change({ [prop]: next });
+          },
+        } as Schema[string];
+        if (!input.folder) {
+          schema[`${input.key}${suffix}`] = entry;
+          continue;
+        }
+        const group = folders.get(input.folder.title) ?? { model: input.folder.model, inputs: {} };
+        group.inputs[`${input.key}${suffix}`] = entry;
+        folders.set(input.folder.title, group);
       }
-      const group = folders.get(input.folder.title) ?? { model: input.folder.model, inputs: {} };
-      group.inputs[`${input.key}${suffix}`] = entry;
-      folders.set(input.folder.title, group);
-    }
-    // Folder titles are shown as written; leva keys them by title within this instance's own store.
-    for (const [title, group] of folders) schema[title] = folder(group.inputs, { collapsed: true, render: () => modelsRef.current.includes(group.model) });
-    // leva labels a button with its key unless told otherwise.
-    schema[`exportPng${suffix}`] = { ...button(() => exportRef.current()), label: 'export PNG' };
-    schema[`embedCode${suffix}`] = { ...button(() => embedCodeRef.current()), label: 'embed code' };
-    return schema;
-  }, { store: levaStore });
+      // Folder titles are shown as written; leva keys them by title within this instance's own store.
+      for (const [title, group] of folders)
+        schema[title] = folder(group.inputs, {
+          collapsed: true,
+          render: () => modelsRef.current.includes(group.model),
+        });
+      // leva labels a button with its key unless told otherwise.
+      schema[`exportPng${suffix}`] = { ...button(() => exportRef.current()), label: 'export PNG' };
+      schema[`embedCode${suffix}`] = { ...button(() => embedCodeRef.current()), label: 'embed code' };
+      return schema;
+    },
+    { store: levaStore },
+  );
   const setInputs = set as (values: Record<string, unknown>) => void;
 
   // The panel follows the store: after a change of a prop, each of its inputs shows what the new value reads as.
@@ -90,7 +103,10 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, on
       if (Object.keys(values).length > 0) setInputs(values);
     };
     // The store may have moved between the schema's first values and this effect.
-    follow(store.getState(), Object.fromEntries(STORE_PROP_NAMES.map((prop) => [prop, undefined])) as unknown as ShadingState);
+    follow(
+      store.getState(),
+      Object.fromEntries(STORE_PROP_NAMES.map((prop) => [prop, undefined])) as unknown as ShadingState,
+    );
     return store.subscribe(follow);
   }, [store, levaStore, setInputs, suffix]);
 
@@ -103,4 +119,3 @@ export function useShadingControls(store: ShadingStore, levaStore: LevaStore, on
     setInputs({});
   }, [modelsKey, setInputs]);
 }
-

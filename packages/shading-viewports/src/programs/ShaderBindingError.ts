@@ -14,7 +14,12 @@ export class ShaderBindingError extends ShaderCompileError {
 
   constructor(model: ShadingModel, problems: readonly string[]) {
     const list = problems.map((p) => `- ${p}`).join('\n');
-    super(model, 'binding', problems.join('\n'), `${SHADING_MODEL_LABELS[model]} shading: the program's attributes and uniforms do not match its bindings.\n\n${list}`);
+    super(
+      model,
+      'binding',
+      problems.join('\n'),
+      `${SHADING_MODEL_LABELS[model]} shading: the program's attributes and uniforms do not match its bindings.\n\n${list}`,
+    );
     this.problems = problems;
   }
 }

@@ -28,7 +28,13 @@ export class ShaderCompileError extends Error {
   /** The lines of the user's own sources the log points at (numbered as the user wrote them, whatever is put in front). */
   readonly marks: readonly ShaderMark[];
 
-  constructor(model: ShadingModel, stage: ShaderStage, log: string, message: string, marks: readonly ShaderMark[] = []) {
+  constructor(
+    model: ShadingModel,
+    stage: ShaderStage,
+    log: string,
+    message: string,
+    marks: readonly ShaderMark[] = [],
+  ) {
     super(message);
     this.model = model;
     this.stage = stage;

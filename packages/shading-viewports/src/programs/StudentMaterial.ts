@@ -1,4 +1,15 @@
-import { BufferGeometry, GLSL1, GLSL3, RawShaderMaterial, ShaderMaterial, type Camera, type IUniform, type Object3D, type Scene, type WebGLRenderer } from 'three';
+import {
+  BufferGeometry,
+  GLSL1,
+  GLSL3,
+  RawShaderMaterial,
+  ShaderMaterial,
+  type Camera,
+  type IUniform,
+  type Object3D,
+  type Scene,
+  type WebGLRenderer,
+} from 'three';
 import type { ShadingModel } from '../models/shadingModels';
 import type { NormalMatrixMode } from '../props/resolveProps';
 import type { ShadingUniforms } from '../store/shadingUniforms';
@@ -23,8 +34,12 @@ function readProgramInterface(context: WebGL2RenderingContext, program: WebGLPro
     return list;
   };
   return {
-    attributes: read(context.getProgramParameter(program, context.ACTIVE_ATTRIBUTES) as number, (i) => context.getActiveAttrib(program, i)),
-    uniforms: read(context.getProgramParameter(program, context.ACTIVE_UNIFORMS) as number, (i) => context.getActiveUniform(program, i)),
+    attributes: read(context.getProgramParameter(program, context.ACTIVE_ATTRIBUTES) as number, (i) =>
+      context.getActiveAttrib(program, i),
+    ),
+    uniforms: read(context.getProgramParameter(program, context.ACTIVE_UNIFORMS) as number, (i) =>
+      context.getActiveUniform(program, i),
+    ),
   };
 }
 
@@ -57,14 +72,26 @@ export class StudentMaterial {
     const uniforms: Record<string, IUniform> = { ...shared };
     const complete = prepared.complete;
     const material = complete
-      ? new RawShaderMaterial({ vertexShader: prepared.vertexShader, fragmentShader: prepared.fragmentShader, uniforms, glslVersion: complete.version === '300 es' ? GLSL3 : complete.version === '100' ? GLSL1 : null })
-      : new ShaderMaterial({ vertexShader: prepared.vertexShader, fragmentShader: prepared.fragmentShader, uniforms, glslVersion: GLSL3 });
+      ? new RawShaderMaterial({
+          vertexShader: prepared.vertexShader,
+          fragmentShader: prepared.fragmentShader,
+          uniforms,
+          glslVersion: complete.version === '300 es' ? GLSL3 : complete.version === '100' ? GLSL1 : null,
+        })
+      : new ShaderMaterial({
+          vertexShader: prepared.vertexShader,
+          fragmentShader: prepared.fragmentShader,
+          uniforms,
+          glslVersion: GLSL3,
+        });
     material.name = `shading-viewports/${model}`;
     material.toneMapped = false;
     material.polygonOffsetFactor = 1;
     material.polygonOffsetUnits = 1;
     // WebGL prefers attribute 0 enabled: give it the attribute that reads the positions.
-    const positionAlias = Object.entries(prepared.bindings?.attributes ?? {}).find(([, source]) => source === 'position')?.[0];
+    const positionAlias = Object.entries(prepared.bindings?.attributes ?? {}).find(
+      ([, source]) => source === 'position',
+    )?.[0];
     if (positionAlias) material.index0AttributeName = positionAlias;
     this.material = material;
   }
@@ -78,7 +105,13 @@ export class StudentMaterial {
    * Compiles `drawable` without drawing, lets three report a failed link through `renderer.debug.onShaderError`, and
    * checks a linked program against the bindings for the mesh `geometry` the drawable shows.
    */
-  check(renderer: WebGLRenderer, drawable: Object3D, geometry: BufferGeometry, camera: Camera, scene: Scene): BindingCheck {
+  check(
+    renderer: WebGLRenderer,
+    drawable: Object3D,
+    geometry: BufferGeometry,
+    camera: Camera,
+    scene: Scene,
+  ): BindingCheck {
     renderer.compile(drawable, camera, scene);
     const program = (renderer.properties.get(this.material) as MaterialProperties).currentProgram;
     if (!program) return { state: 'unlinked' };
@@ -86,7 +119,11 @@ export class StudentMaterial {
     program.getAttributes();
     const context = renderer.getContext() as WebGL2RenderingContext;
     if (!context.getProgramParameter(program.program, context.LINK_STATUS)) return { state: 'unlinked' };
-    const { problems, plan } = checkBindings(readProgramInterface(context, program.program), this.prepared.bindings, new Set(Object.keys(geometry.attributes)));
+    const { problems, plan } = checkBindings(
+      readProgramInterface(context, program.program),
+      this.prepared.bindings,
+      new Set(Object.keys(geometry.attributes)),
+    );
     this.checkedFor = geometry;
     if (problems.length > 0) return { state: 'failed', error: new ShaderBindingError(this.model, problems) };
     this.install(plan);

@@ -44,10 +44,15 @@ function normalMatrixOf(context: DrawContext): Matrix3 {
  */
 export function createBoundUniform(planned: PlannedUniform): BoundUniform {
   const { name, type, source } = planned;
-  if (typeof source === 'number') return { name, uniform: { value: type === 'bool' ? source !== 0 : source }, write: () => {} };
+  if (typeof source === 'number')
+    return { name, uniform: { value: type === 'bool' ? source !== 0 : source }, write: () => {} };
   if (typeof source !== 'string') {
     // Integer and boolean vectors go to uniform{2,3,4}iv, unsigned ones to uniform{2,3,4}uiv, the rest as floats.
-    const value = /^[ib]vec/.test(type) ? Int32Array.from(source) : type.startsWith('uvec') ? Uint32Array.from(source) : Float32Array.from(source);
+    const value = /^[ib]vec/.test(type)
+      ? Int32Array.from(source)
+      : type.startsWith('uvec')
+        ? Uint32Array.from(source)
+        : Float32Array.from(source);
     return { name, uniform: { value }, write: () => {} };
   }
   const vector = type === 'vec4' ? new Vector4() : type === 'vec3' ? new Vector3() : null;
@@ -72,7 +77,11 @@ export function createBoundUniform(planned: PlannedUniform): BoundUniform {
  * The writer of a source of the prop table: its shared uniform's value, copied in the bound uniform's type, or moved
  * to eye space by the camera for a row's `eyeBinding`.
  */
-function tableWriter(source: string, uniform: IUniform, vector: Vector3 | Vector4 | null): (context: DrawContext) => void {
+function tableWriter(
+  source: string,
+  uniform: IUniform,
+  vector: Vector3 | Vector4 | null,
+): (context: DrawContext) => void {
   const row = UNIFORM_TABLE.find((entry) => entry.binding === source || entry.eyeBinding === source);
   if (!row) throw new Error(`shading-viewports: no uniform provides the binding '${source}'`);
   const eye = row.eyeBinding === source;

@@ -1,4 +1,12 @@
-import { ATTRIBUTE_SOURCES, ATTRIBUTE_TYPES, isBindingConstant, type AttributeSource, type BindingConstant, type ShaderBindings, type UniformSource } from '../props/bindingVocabulary';
+import {
+  ATTRIBUTE_SOURCES,
+  ATTRIBUTE_TYPES,
+  isBindingConstant,
+  type AttributeSource,
+  type BindingConstant,
+  type ShaderBindings,
+  type UniformSource,
+} from '../props/bindingVocabulary';
 import { UNIFORM_SOURCES, UNIFORM_TABLE, UNIFORM_TYPES } from '../props/uniformTable';
 
 /** The GLSL types of active attributes and uniforms the bindings deal with, by their WebGL enum. */
@@ -121,21 +129,32 @@ function checkConstant(what: string, type: string, value: BindingConstant, probl
     return false;
   }
   if (given !== size) {
-    problems.push(`${what} is bound to a constant of ${given} number${given === 1 ? '' : 's'}; a ${type} takes ${size === 1 ? 'one number' : `${size} numbers`}`);
+    problems.push(
+      `${what} is bound to a constant of ${given} number${given === 1 ? '' : 's'}; a ${type} takes ${size === 1 ? 'one number' : `${size} numbers`}`,
+    );
     return false;
   }
   return true;
 }
 
-function checkAttributes(attributes: readonly ActiveVariable[], bound: ShaderBindings['attributes'], meshAttributes: ReadonlySet<string>, plan: BindingPlan, problems: string[]) {
+function checkAttributes(
+  attributes: readonly ActiveVariable[],
+  bound: ShaderBindings['attributes'],
+  meshAttributes: ReadonlySet<string>,
+  plan: BindingPlan,
+  problems: string[],
+) {
   for (const attribute of attributes) {
     if (attribute.name.startsWith('gl_')) continue;
     const type = glslTypeName(attribute.type);
     const what = `attribute ${type} ${attribute.name}`;
-    const binding = bound && Object.prototype.hasOwnProperty.call(bound, attribute.name) ? bound[attribute.name] : undefined;
+    const binding =
+      bound && Object.prototype.hasOwnProperty.call(bound, attribute.name) ? bound[attribute.name] : undefined;
     if (binding !== undefined && isBindingConstant(binding)) {
-      if (!FLOAT_ATTRIBUTE_TYPES.includes(type)) problems.push(`${what} cannot be held constant (only float attributes can)`);
-      else if (checkConstant(what, type, binding, problems)) plan.attributeConstants[attribute.name] = constantList(binding);
+      if (!FLOAT_ATTRIBUTE_TYPES.includes(type))
+        problems.push(`${what} cannot be held constant (only float attributes can)`);
+      else if (checkConstant(what, type, binding, problems))
+        plan.attributeConstants[attribute.name] = constantList(binding);
       continue;
     }
     const source = (binding ?? attribute.name) as AttributeSource;
@@ -154,13 +173,20 @@ function checkAttributes(attributes: readonly ActiveVariable[], bound: ShaderBin
   }
 }
 
-function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBindings['uniforms'], plan: BindingPlan, problems: string[]) {
+function checkUniforms(
+  uniforms: readonly ActiveVariable[],
+  bound: ShaderBindings['uniforms'],
+  plan: BindingPlan,
+  problems: string[],
+) {
   for (const uniform of uniforms) {
     const type = glslTypeName(uniform.type);
     const name = uniform.name.replace(/\[0\]$/, '');
     const what = `uniform ${type} ${name}`;
     if (uniform.size > 1 || /[.[]/.test(name)) {
-      problems.push(`${what}${uniform.size > 1 ? `[${uniform.size}]` : ''}: uniform arrays and structs cannot be bound; use plain uniforms`);
+      problems.push(
+        `${what}${uniform.size > 1 ? `[${uniform.size}]` : ''}: uniform arrays and structs cannot be bound; use plain uniforms`,
+      );
       continue;
     }
     if (type.startsWith('sampler')) {
@@ -171,13 +197,20 @@ function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBinding
     const binding = bound && Object.prototype.hasOwnProperty.call(bound, name) ? bound[name] : undefined;
     if (provided?.by === 'three') {
       // three writes these into every program itself, after the material's own uniforms: a binding could not win.
-      if (provided.type !== type) problems.push(`${what}: three writes ${name} into every program as a ${provided.type}; rename your uniform and bind it`);
-      else if (binding !== undefined && binding !== name) problems.push(`${what}: three writes ${name} into every program itself; rename your uniform to bind it to something else`);
+      if (provided.type !== type)
+        problems.push(
+          `${what}: three writes ${name} into every program as a ${provided.type}; rename your uniform and bind it`,
+        );
+      else if (binding !== undefined && binding !== name)
+        problems.push(
+          `${what}: three writes ${name} into every program itself; rename your uniform to bind it to something else`,
+        );
       continue;
     }
     if (binding === undefined) {
       if (!provided) problems.push(`${what} is not bound: add bindings.uniforms.${name} = ${UNIFORM_CHOICES}`);
-      else if (provided.type !== type) problems.push(`${what}: the package writes ${name} as a ${provided.type}; declare it so, or bind it`);
+      else if (provided.type !== type)
+        problems.push(`${what}: the package writes ${name} as a ${provided.type}; declare it so, or bind it`);
       continue;
     }
     if (isBindingConstant(binding)) {
@@ -186,9 +219,13 @@ function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBinding
     }
     const source = binding as UniformSource;
     if (!Object.prototype.hasOwnProperty.call(UNIFORM_TYPES, source)) {
-      problems.push(`${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`);
+      problems.push(
+        `${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`,
+      );
     } else if (!UNIFORM_TYPES[source]?.includes(type)) {
-      problems.push(`${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source]?.join(' or ')}, not as ${type}`);
+      problems.push(
+        `${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source]?.join(' or ')}, not as ${type}`,
+      );
     } else {
       plan.uniforms.push({ name, type, source });
     }
@@ -200,7 +237,11 @@ function checkUniforms(uniforms: readonly ActiveVariable[], bound: ShaderBinding
  * by the package under its own name, or by a binding) in a type it can be written as. Bindings of names the program
  * does not use are ignored. Returns one sentence per problem, and the plan that feeds the program when there is none.
  */
-export function checkBindings(program: ProgramInterface, bindings: ShaderBindings | undefined, meshAttributes: ReadonlySet<string>): { problems: string[]; plan: BindingPlan } {
+export function checkBindings(
+  program: ProgramInterface,
+  bindings: ShaderBindings | undefined,
+  meshAttributes: ReadonlySet<string>,
+): { problems: string[]; plan: BindingPlan } {
   const plan: BindingPlan = { aliases: {}, attributeConstants: {}, uniforms: [] };
   const problems: string[] = [];
   checkAttributes(program.attributes, bindings?.attributes, meshAttributes, plan, problems);

@@ -66,11 +66,17 @@ export function programForm(pair: ShaderPair): ProgramForm {
   if (!vertex && !fragment && !es1) return { complete: false };
   const name = (v: VersionLine | null) => (v ? `#version ${v.version}` : 'no #version line (GLSL ES 1.00)');
   if ((vertex?.version ?? null) !== (fragment?.version ?? null)) {
-    return { complete: true, error: `the vertex shader has ${name(vertex)} but the fragment shader has ${name(fragment)}; both stages must be the same GLSL version` };
+    return {
+      complete: true,
+      error: `the vertex shader has ${name(vertex)} but the fragment shader has ${name(fragment)}; both stages must be the same GLSL version`,
+    };
   }
   const declared = vertex?.version ?? null;
   if (declared !== null && declared !== '300 es' && declared !== '100') {
-    return { complete: true, error: `#version ${declared} is not a WebGL version; write #version 300 es (GLSL ES 3.00) or #version 100 (GLSL ES 1.00)` };
+    return {
+      complete: true,
+      error: `#version ${declared} is not a WebGL version; write #version 300 es (GLSL ES 3.00) or #version 100 (GLSL ES 1.00)`,
+    };
   }
   return {
     complete: true,

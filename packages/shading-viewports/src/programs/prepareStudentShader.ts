@@ -36,7 +36,11 @@ export function resolveIncludesKeepingLines(source: string, file = 0, depth = 0)
     const included = INCLUDES[name];
     if (included === undefined) throw new MissingInclude(name, index + 1);
     const number = INCLUDE_NAMES.indexOf(name) + 1;
-    out.push(`#line 1 ${number}`, resolveIncludesKeepingLines(included, number, depth + 1), `#line ${index + 2} ${file}`);
+    out.push(
+      `#line 1 ${number}`,
+      resolveIncludesKeepingLines(included, number, depth + 1),
+      `#line ${index + 2} ${file}`,
+    );
   });
   return out.join('\n');
 }
@@ -45,13 +49,28 @@ export function resolveIncludesKeepingLines(source: string, file = 0, depth = 0)
  * Turns the user's program into what the material compiles, or the error that an unknown include (in a shader body)
  * or two stages of different GLSL versions give.
  */
-export function prepareStudentShader(model: ShadingModel, program: StudentProgram): PreparedShader | ShaderCompileError {
+export function prepareStudentShader(
+  model: ShadingModel,
+  program: StudentProgram,
+): PreparedShader | ShaderCompileError {
   const pair: ShaderPair = { vertexShader: program.vertexShader, fragmentShader: program.fragmentShader };
   const extra = program.bindings ? { bindings: program.bindings } : {};
   const form = programForm(pair);
   if (form.complete) {
-    if ('error' in form) return new ShaderCompileError(model, 'link', form.error, `${SHADING_MODEL_LABELS[model]} shading: ${form.error}.`);
-    return { vertexShader: form.vertexShader, fragmentShader: form.fragmentShader, original: pair, complete: { version: form.version }, ...extra };
+    if ('error' in form)
+      return new ShaderCompileError(
+        model,
+        'link',
+        form.error,
+        `${SHADING_MODEL_LABELS[model]} shading: ${form.error}.`,
+      );
+    return {
+      vertexShader: form.vertexShader,
+      fragmentShader: form.fragmentShader,
+      original: pair,
+      complete: { version: form.version },
+      ...extra,
+    };
   }
   const prepared: Partial<ShaderPair> = {};
   for (const stage of ['vertex', 'fragment'] as const) {
@@ -60,11 +79,24 @@ export function prepareStudentShader(model: ShadingModel, program: StudentProgra
       // `#line 1 0`: line 1 of source string 0 is the user's first line, whatever three puts in front of it.
       prepared[key] = `#line 1 0\n${resolveIncludesKeepingLines(pair[key])}`;
     } catch (error) {
-      const what = error instanceof MissingInclude ? `line ${error.line}: ${error.message}` : String((error as Error).message);
+      const what =
+        error instanceof MissingInclude ? `line ${error.line}: ${error.message}` : String((error as Error).message);
       const log = `${key} ${what}; the includes are ${INCLUDE_NAMES.map((n) => `"${n}"`).join(', ')}`;
       const marks = error instanceof MissingInclude ? [{ stage, line: error.line, message: error.message }] : [];
-      return new ShaderCompileError(model, 'include', log, `${SHADING_MODEL_LABELS[model]} shading: your ${log}`, marks);
+      return new ShaderCompileError(
+        model,
+        'include',
+        log,
+        `${SHADING_MODEL_LABELS[model]} shading: your ${log}`,
+        marks,
+      );
     }
   }
-  return { vertexShader: prepared.vertexShader as string, fragmentShader: prepared.fragmentShader as string, original: pair, complete: null, ...extra };
+  return {
+    vertexShader: prepared.vertexShader as string,
+    fragmentShader: prepared.fragmentShader as string,
+    original: pair,
+    complete: null,
+    ...extra,
+  };
 }

@@ -4,10 +4,13 @@ import type { ShaderPair } from '../props/shadersProp';
 // Every file of shaders/ but the colours program, as text, by file name (the build inlines them). The colours program
 // (colors.*.glsl) is read by colorsShaders.ts, which only the renderer's chunk loads; the lab reads its starters.
 const FILES: Readonly<Record<string, string>> = Object.fromEntries(
-  Object.entries(import.meta.glob<string>(['../../../../shaders/*.glsl', '!../../../../shaders/colors.*.glsl'], { query: '?raw', import: 'default', eager: true })).map(([path, text]) => [
-    path.slice(path.lastIndexOf('/') + 1),
-    text,
-  ]),
+  Object.entries(
+    import.meta.glob<string>(['../../../../shaders/*.glsl', '!../../../../shaders/colors.*.glsl'], {
+      query: '?raw',
+      import: 'default',
+      eager: true,
+    }),
+  ).map(([path, text]) => [path.slice(path.lastIndexOf('/') + 1), text]),
 );
 
 /** The text of a file of `shaders/`; a name that is not there is a bug of the registry, said at once. */
@@ -42,7 +45,9 @@ export function resolveIncludes(source: string, includes: Readonly<Record<string
 export type { ShaderPair } from '../props/shadersProp';
 
 function eachModel(pair: (vertex: string, fragment: string) => ShaderPair): Record<ShadingModel, ShaderPair> {
-  return Object.fromEntries(MODEL_REGISTRY.map((entry) => [entry.name, pair(glslFile(entry.vertex), glslFile(entry.fragment))])) as Record<ShadingModel, ShaderPair>;
+  return Object.fromEntries(
+    MODEL_REGISTRY.map((entry) => [entry.name, pair(glslFile(entry.vertex), glslFile(entry.fragment))]),
+  ) as Record<ShadingModel, ShaderPair>;
 }
 
 /** The shaders of each shading model, from the files its registry entry names. */
@@ -55,4 +60,7 @@ export const SHADER_SOURCES: Record<ShadingModel, ShaderPair> = eachModel((verte
  * The shaders of each shading model as the files in `shaders/` are written, with their `#include "…"` lines: a starting
  * point for student shaders (the `shaders` prop resolves the same includes).
  */
-export const BUILT_IN_SHADERS: Record<ShadingModel, ShaderPair> = eachModel((vertexShader, fragmentShader) => ({ vertexShader, fragmentShader }));
+export const BUILT_IN_SHADERS: Record<ShadingModel, ShaderPair> = eachModel((vertexShader, fragmentShader) => ({
+  vertexShader,
+  fragmentShader,
+}));

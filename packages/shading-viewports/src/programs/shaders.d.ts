@@ -12,5 +12,8 @@ declare module '*?worker&inline' {
 
 // Vite's import of many files at once; the package uses it only for the `?raw` text of every file of shaders/.
 interface ImportMeta {
-  glob<T>(pattern: string | readonly string[], options: { query: '?raw'; import: 'default'; eager: true }): Record<string, T>;
+  glob<T>(
+    pattern: string | readonly string[],
+    options: { query: '?raw'; import: 'default'; eager: true },
+  ): Record<string, T>;
 }

@@ -37,7 +37,8 @@ export function sourceExcerpt(source: string, line: number, around = 1): string 
   const last = Math.min(lines.length, line + around);
   const width = String(last).length;
   const out: string[] = [];
-  for (let n = first; n <= last; n++) out.push(`${n === line ? '>' : ' '} ${String(n).padStart(width)} | ${lines[n - 1] ?? ''}`);
+  for (let n = first; n <= last; n++)
+    out.push(`${n === line ? '>' : ' '} ${String(n).padStart(width)} | ${lines[n - 1] ?? ''}`);
   return out.join('\n');
 }
 
@@ -54,7 +55,8 @@ export function logMarks(stage: 'vertex' | 'fragment', log: string, offset = 0):
     for (const pattern of MARK_LINE) {
       const match = pattern.exec(entry.trim());
       if (!match) continue;
-      if (Number(match[1]) === 0) marks.push({ stage, line: Math.max(1, Number(match[2]) - offset), message: (match[3] ?? '').trim() });
+      if (Number(match[1]) === 0)
+        marks.push({ stage, line: Math.max(1, Number(match[2]) - offset), message: (match[3] ?? '').trim() });
       break;
     }
   }
@@ -68,7 +70,9 @@ export function logMarks(stage: 'vertex' | 'fragment', log: string, offset = 0):
 export function shiftLogLines(log: string, offset: number): string {
   if (offset === 0) return log;
   const shift = (_all: string, head: string, line: string) => `${head}${Math.max(1, Number(line) - offset)}`;
-  return log.replace(/^(\s*(?:ERROR|WARNING):\s*0:)(\d+)(?=:)/gm, shift).replace(/^(\s*0:)(\d+)(?=\(\d+\):\s*(?:error|warning))/gm, shift);
+  return log
+    .replace(/^(\s*(?:ERROR|WARNING):\s*0:)(\d+)(?=:)/gm, shift)
+    .replace(/^(\s*0:)(\d+)(?=\(\d+\):\s*(?:error|warning))/gm, shift);
 }
 
 /**
@@ -76,9 +80,16 @@ export function shiftLogLines(log: string, offset: number): string {
  * user's, thanks to the `#line` directives of a shader body, or moved back by `lineOffset` for a complete program),
  * and the lines each error points at.
  */
-export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fragment' | 'link', rawLog: string, original: ShaderPair, complete?: { lineOffset: number; version: DeclaredVersion }): string {
+export function describeShaderFailure(
+  model: ShadingModel,
+  stage: 'vertex' | 'fragment' | 'link',
+  rawLog: string,
+  original: ShaderPair,
+  complete?: { lineOffset: number; version: DeclaredVersion },
+): string {
   const log = shiftLogLines(rawLog, complete?.lineOffset ?? 0);
-  const what = stage === 'link' ? 'the vertex and fragment shaders did not link' : `your ${stageName(stage)} did not compile`;
+  const what =
+    stage === 'link' ? 'the vertex and fragment shaders did not link' : `your ${stageName(stage)} did not compile`;
   const parts = [`${SHADING_MODEL_LABELS[model]} shading: ${what}.`, log.trim() || '(the driver gave no log)'];
   if (stage !== 'link') {
     const excerpts: string[] = [];
@@ -98,10 +109,15 @@ export function describeShaderFailure(model: ShadingModel, stage: 'vertex' | 'fr
     }
     if (excerpts.length > 0) parts.push(excerpts.join('\n\n'));
     if (complete && complete.version !== '300 es' && /\b(?:dFdx|dFdy|fwidth|GL_OES_standard_derivatives)\b/.test(log)) {
-      parts.push('This program is GLSL ES 1.00, to which WebGL2 offers no derivatives (dFdx, dFdy, fwidth); write it in GLSL ES 3.00 (#version 300 es) to use them.');
+      parts.push(
+        'This program is GLSL ES 1.00, to which WebGL2 offers no derivatives (dFdx, dFdy, fwidth); write it in GLSL ES 3.00 (#version 300 es) to use them.',
+      );
     }
     if (complete) parts.push(`(In "ERROR: 0:n", n is the line of your ${stageName(stage)}.)`);
-    else parts.push(`(In "ERROR: s:n", n is the line and s the file: 0 = your ${stageName(stage)}, ${INCLUDE_NAMES.map((n, i) => `${i + 1} = ${n}`).join(', ')}.)`);
+    else
+      parts.push(
+        `(In "ERROR: s:n", n is the line and s the file: 0 = your ${stageName(stage)}, ${INCLUDE_NAMES.map((n, i) => `${i + 1} = ${n}`).join(', ')}.)`,
+      );
   }
   return parts.join('\n\n');
 }

@@ -9,7 +9,8 @@ export type AttributeSource = 'position' | 'normal' | 'uv';
 export type UniformSource = DrawUniformSource | (string & {});
 
 /** The values of a draw itself, not of a prop: three's matrices of the object and camera, and the camera position. */
-export type DrawUniformSource = 'modelMatrix' | 'viewMatrix' | 'projectionMatrix' | 'modelViewMatrix' | 'normalMatrix' | 'cameraPosition';
+export type DrawUniformSource =
+  'modelMatrix' | 'viewMatrix' | 'projectionMatrix' | 'modelViewMatrix' | 'normalMatrix' | 'cameraPosition';
 
 /** A fixed value: a number, or the components of a vector (a matrix column by column). */
 export type BindingConstant = number | readonly number[];

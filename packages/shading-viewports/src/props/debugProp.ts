@@ -8,7 +8,9 @@ type DebugView = keyof DebugViews;
 function resolveDebug(input: unknown, problems: string[]): DebugState {
   const debug = noDebugState();
   if (!isRecord(input)) {
-    problems.push(`debug must be an object such as { phong: { normals: true, wireframe: true, light: true } }, got ${describe(input)}`);
+    problems.push(
+      `debug must be an object such as { phong: { normals: true, wireframe: true, light: true } }, got ${describe(input)}`,
+    );
     return debug;
   }
   for (const [model, views] of Object.entries(input)) {
@@ -18,14 +20,18 @@ function resolveDebug(input: unknown, problems: string[]): DebugState {
       continue;
     }
     if (!isRecord(views)) {
-      problems.push(`debug.${model} must be { normals?, wireframe?, light? } with true or false, got ${describe(views)}`);
+      problems.push(
+        `debug.${model} must be { normals?, wireframe?, light? } with true or false, got ${describe(views)}`,
+      );
       continue;
     }
     const resolved: DebugViews = { ...debug[model] };
     for (const [name, on] of Object.entries(views)) {
       if (on === undefined) continue;
-      if (!(DEBUG_VIEW_NAMES as readonly string[]).includes(name)) problems.push(`debug.${model}.${name} is not a debug view; use ${DEBUG_VIEW_NAMES.join(', ')}`);
-      else if (typeof on !== 'boolean') problems.push(`debug.${model}.${name} must be true or false, got ${describe(on)}`);
+      if (!(DEBUG_VIEW_NAMES as readonly string[]).includes(name))
+        problems.push(`debug.${model}.${name} is not a debug view; use ${DEBUG_VIEW_NAMES.join(', ')}`);
+      else if (typeof on !== 'boolean')
+        problems.push(`debug.${model}.${name} must be true or false, got ${describe(on)}`);
       else resolved[name as DebugView] = on;
     }
     debug[model] = resolved;
@@ -40,7 +46,8 @@ function checkbox(model: (typeof SHADING_MODELS)[number], view: DebugView): Pane
     label: view,
     folder: { title: `debug ${model}`, model },
     read: (debug) => debug[model][view],
-    write: (debug, on) => (debug[model][view] === on ? undefined : { ...debug, [model]: { ...debug[model], [view]: Boolean(on) } }),
+    write: (debug, on) =>
+      debug[model][view] === on ? undefined : { ...debug, [model]: { ...debug[model], [view]: Boolean(on) } },
   };
 }
 
@@ -64,13 +71,22 @@ export const debugProp = defineProp<DebugInput, DebugState>({
           problems.push(`debug="${text}": "${group}" must be a model and its views, such as "phong:normals,wireframe"`);
           continue;
         }
-        input[model] = Object.fromEntries(views.split(',').filter(Boolean).map((view) => [view, true]));
+        input[model] = Object.fromEntries(
+          views
+            .split(',')
+            .filter(Boolean)
+            .map((view) => [view, true]),
+        );
       }
       return input as DebugInput;
     },
     write(debug) {
-      const groups = SHADING_MODELS.map((model) => [model, DEBUG_VIEW_NAMES.filter((view) => debug[model][view])] as const).filter(([, views]) => views.length > 0);
-      return groups.length === 0 ? [] : [['debug', groups.map(([model, views]) => `${model}:${views.join(',')}`).join(' ')]];
+      const groups = SHADING_MODELS.map(
+        (model) => [model, DEBUG_VIEW_NAMES.filter((view) => debug[model][view])] as const,
+      ).filter(([, views]) => views.length > 0);
+      return groups.length === 0
+        ? []
+        : [['debug', groups.map(([model, views]) => `${model}:${views.join(',')}`).join(' ')]];
     },
   },
   panel: SHADING_MODELS.flatMap((model) => DEBUG_VIEW_NAMES.map((view) => checkbox(model, view))),

@@ -23,7 +23,6 @@ export function isRecord(value: unknown): value is Record<string, unknown> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
-
 /** Whether two values of plain data (numbers, strings, booleans, arrays and plain objects of them) are the same. */
 export function sameData(a: unknown, b: unknown): boolean {
   if (Object.is(a, b)) return true;

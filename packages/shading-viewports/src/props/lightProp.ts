@@ -52,14 +52,28 @@ export const lightProp = defineProp<LightInput, ResolvedLight>({
     },
     write(light) {
       const out: [string, string][] = [];
-      if (!sameTriple(light.position, DEFAULT_LIGHT.position)) out.push(['light', light.position.map(numberText).join(',')]);
+      if (!sameTriple(light.position, DEFAULT_LIGHT.position))
+        out.push(['light', light.position.map(numberText).join(',')]);
       if (toHex(light.color) !== toHex(DEFAULT_LIGHT.color)) out.push(['light-color', toHex(light.color)]);
       return out;
     },
   },
   uniforms: [
-    { name: 'uLightPosition', type: 'vec3', value: (light) => light.position, meaning: 'point light position, world space', inputs: ['lightX', 'lightY', 'lightZ'], eyeBinding: 'lightPositionEye' },
-    { name: 'uLightColor', type: 'vec3', value: (light) => light.color, meaning: 'light colour `lc`', inputs: ['lightColor'] },
+    {
+      name: 'uLightPosition',
+      type: 'vec3',
+      value: (light) => light.position,
+      meaning: 'point light position, world space',
+      inputs: ['lightX', 'lightY', 'lightZ'],
+      eyeBinding: 'lightPositionEye',
+    },
+    {
+      name: 'uLightColor',
+      type: 'vec3',
+      value: (light) => light.color,
+      meaning: 'light colour `lc`',
+      inputs: ['lightColor'],
+    },
   ],
   panel: [
     ...axisInputs<ResolvedLight>(

@@ -1,4 +1,11 @@
-import { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES, isMaterialPresetName, type MaterialPresetName, type PhongMaterial, type Rgb } from '../core/materialPresets';
+import {
+  MATERIAL_PRESETS,
+  MATERIAL_PRESET_NAMES,
+  isMaterialPresetName,
+  type MaterialPresetName,
+  type PhongMaterial,
+  type Rgb,
+} from '../core/materialPresets';
 import { parseColor, toHex, type ColorInput } from '../core/parseColor';
 import { describe } from './describe';
 import { numberText, readNumber } from './propKinds';
@@ -27,11 +34,15 @@ const GOLD = named('gold');
 function resolveMaterial(input: unknown, problems: string[]): NamedMaterial {
   if (typeof input === 'string') {
     if (isMaterialPresetName(input)) return named(input);
-    problems.push(`material ${describe(input)} is not a preset; use one of ${MATERIAL_PRESET_NAMES.join(', ')}, or { ambient, diffuse, specular, shininess }`);
+    problems.push(
+      `material ${describe(input)} is not a preset; use one of ${MATERIAL_PRESET_NAMES.join(', ')}, or { ambient, diffuse, specular, shininess }`,
+    );
     return GOLD;
   }
   if (typeof input !== 'object' || input === null) {
-    problems.push(`material must be a preset name or { ambient, diffuse, specular, shininess }, got ${describe(input)}`);
+    problems.push(
+      `material must be a preset name or { ambient, diffuse, specular, shininess }, got ${describe(input)}`,
+    );
     return GOLD;
   }
   const record = input as Record<string, unknown>;
@@ -39,7 +50,9 @@ function resolveMaterial(input: unknown, problems: string[]): NamedMaterial {
   for (const key of COLOURS) {
     const colour = parseColor(record[key]);
     if (!colour) {
-      problems.push(`material.${key} must be a CSS colour such as '#805533' or an [r, g, b] triple in [0, 1], got ${describe(record[key])}`);
+      problems.push(
+        `material.${key} must be a CSS colour such as '#805533' or an [r, g, b] triple in [0, 1], got ${describe(record[key])}`,
+      );
       return GOLD;
     }
     colours.push(colour);
@@ -54,7 +67,9 @@ function resolveMaterial(input: unknown, problems: string[]): NamedMaterial {
 }
 
 function sameMaterial(a: NamedMaterial, b: NamedMaterial): boolean {
-  return a.name === b.name && a.shininess === b.shininess && COLOURS.every((key) => a[key].every((c, i) => c === b[key][i]));
+  return (
+    a.name === b.name && a.shininess === b.shininess && COLOURS.every((key) => a[key].every((c, i) => c === b[key][i]))
+  );
 }
 
 /** A colour input: a colour picked in the panel is exact to 1/255, so one that rounds to the same keeps the exact value. */
@@ -86,7 +101,8 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
       const shininess = readNumber(get, 'shininess', problems);
       const overrides = COLOURS.filter((key) => get(key) !== undefined);
       if (overrides.length === 0 && shininess === undefined) return name as MaterialPresetName | undefined;
-      if (name !== undefined && !isMaterialPresetName(name)) problems.push(`material="${name}" is not a preset; using gold under your colours`);
+      if (name !== undefined && !isMaterialPresetName(name))
+        problems.push(`material="${name}" is not a preset; using gold under your colours`);
       const base = name !== undefined && isMaterialPresetName(name) ? MATERIAL_PRESETS[name] : MATERIAL_PRESETS.gold;
       const colour = (key: ColourKey): ColorInput => {
         const text = get(key);
@@ -95,15 +111,24 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
         problems.push(`${key}="${text}" is not a CSS colour such as "#805533"`);
         return base[key];
       };
-      return { ambient: colour('ambient'), diffuse: colour('diffuse'), specular: colour('specular'), shininess: shininess ?? base.shininess };
+      return {
+        ambient: colour('ambient'),
+        diffuse: colour('diffuse'),
+        specular: colour('specular'),
+        shininess: shininess ?? base.shininess,
+      };
     },
     write(material) {
       if (material.name !== 'custom') return material.name === 'gold' ? [] : [['material', material.name]];
       // A preset changed in the panel (its shininess, say) keeps the preset's exact colours: write the preset and only
       // the colours that differ. Hex colours are exact to 1/255, so one picked in the panel (or a hex prop) reads back
       // the same. The shininess is always written: it makes the material custom when read.
-      const shared = (name: MaterialPresetName) => COLOURS.filter((key) => MATERIAL_PRESETS[name][key].every((c, i) => c === material[key][i])).length;
-      const base = MATERIAL_PRESET_NAMES.reduce<MaterialPresetName | null>((best, name) => (shared(name) > (best ? shared(best) : 0) ? name : best), null);
+      const shared = (name: MaterialPresetName) =>
+        COLOURS.filter((key) => MATERIAL_PRESETS[name][key].every((c, i) => c === material[key][i])).length;
+      const base = MATERIAL_PRESET_NAMES.reduce<MaterialPresetName | null>(
+        (best, name) => (shared(name) > (best ? shared(best) : 0) ? name : best),
+        null,
+      );
       const baseColours = base ? MATERIAL_PRESETS[base] : null;
       const out: [string, string][] = base && base !== 'gold' ? [['material', base]] : [];
       for (const key of COLOURS) {
@@ -115,10 +140,34 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
     },
   },
   uniforms: [
-    { name: 'uAmbient', type: 'vec3', value: (material) => material.ambient, meaning: '`ka`', inputs: ['ambient', 'material'] },
-    { name: 'uDiffuse', type: 'vec3', value: (material) => material.diffuse, meaning: '`kd`', inputs: ['diffuse', 'material'] },
-    { name: 'uSpecular', type: 'vec3', value: (material) => material.specular, meaning: '`ks`', inputs: ['specular', 'material'] },
-    { name: 'uShininess', type: 'float', value: (material) => material.shininess, meaning: 'specular exponent', inputs: ['shininess', 'material'] },
+    {
+      name: 'uAmbient',
+      type: 'vec3',
+      value: (material) => material.ambient,
+      meaning: '`ka`',
+      inputs: ['ambient', 'material'],
+    },
+    {
+      name: 'uDiffuse',
+      type: 'vec3',
+      value: (material) => material.diffuse,
+      meaning: '`kd`',
+      inputs: ['diffuse', 'material'],
+    },
+    {
+      name: 'uSpecular',
+      type: 'vec3',
+      value: (material) => material.specular,
+      meaning: '`ks`',
+      inputs: ['specular', 'material'],
+    },
+    {
+      name: 'uShininess',
+      type: 'float',
+      value: (material) => material.shininess,
+      meaning: 'specular exponent',
+      inputs: ['shininess', 'material'],
+    },
   ],
   panel: [
     {
@@ -134,7 +183,8 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
       label: 'shininess',
       settings: { min: 1, max: 256, step: 0.1 },
       read: (material) => material.shininess,
-      write: (material, input) => (input === material.shininess ? undefined : { ...material, shininess: input as number, name: 'custom' }),
+      write: (material, input) =>
+        input === material.shininess ? undefined : { ...material, shininess: input as number, name: 'custom' },
     },
   ],
 });

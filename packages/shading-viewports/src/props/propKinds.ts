@@ -1,7 +1,14 @@
 import { parseColor, toHex } from '../core/parseColor';
 import type { Rgb } from '../core/materialPresets';
 import { describe, isVector3 } from './describe';
-import { defineProp, type AttributeCodec, type AttributeRead, type PanelInput, type PropSpec, type UniformSpec } from './PropSpec';
+import {
+  defineProp,
+  type AttributeCodec,
+  type AttributeRead,
+  type PanelInput,
+  type PropSpec,
+  type UniformSpec,
+} from './PropSpec';
 
 /** Three numbers, as the props take them. */
 export type Triple = readonly [number, number, number];
@@ -19,10 +26,19 @@ export function readNumber(get: AttributeRead, name: string, problems: string[])
 const COUNT_WORDS: Record<number, string> = { 3: 'three', 4: 'four' };
 
 /** Reads `count` numbers separated by commas or spaces (`"3,4,5"`). */
-export function readNumbers(get: AttributeRead, name: string, count: number, example: string, problems: string[]): number[] | undefined {
+export function readNumbers(
+  get: AttributeRead,
+  name: string,
+  count: number,
+  example: string,
+  problems: string[],
+): number[] | undefined {
   const text = get(name);
   if (text === undefined) return undefined;
-  const parts = text.split(/[\s,]+/).filter(Boolean).map(Number);
+  const parts = text
+    .split(/[\s,]+/)
+    .filter(Boolean)
+    .map(Number);
   if (parts.length === count && parts.every(Number.isFinite)) return parts;
   problems.push(`${name}="${text}" must be ${COUNT_WORDS[count] ?? count} numbers such as "${example}"`);
   return undefined;
@@ -35,7 +51,11 @@ export function numberText(value: number): string {
 
 /** A text attribute taken as it is written (trimmed). */
 function textCodec<T extends string>(name: string, isDefault: (value: T) => boolean): AttributeCodec<T, T> {
-  return { names: [name], read: (get) => get(name) as T | undefined, write: (value) => (isDefault(value) ? [] : [[name, value]]) };
+  return {
+    names: [name],
+    read: (get) => get(name) as T | undefined,
+    write: (value) => (isDefault(value) ? [] : [[name, value]]),
+  };
 }
 
 interface NumberPropOptions {
@@ -64,13 +84,30 @@ export function numberProp(options: NumberPropOptions): PropSpec<number, number>
       read: (get, problems) => readNumber(get, options.attribute, problems),
       write: (value) => (value === options.default ? [] : [[options.attribute, numberText(value)]]),
     },
-    ...(options.panel && { panel: [{ ...options.panel, read: (value) => value, write: (_value, input) => (options.valid(input as number) ? (input as number) : undefined) }] }),
-    ...(options.uniform && { uniforms: [{ ...options.uniform, value: (value: number) => value, inputs: options.panel ? [options.panel.key] : [] }] }),
+    ...(options.panel && {
+      panel: [
+        {
+          ...options.panel,
+          read: (value) => value,
+          write: (_value, input) => (options.valid(input as number) ? (input as number) : undefined),
+        },
+      ],
+    }),
+    ...(options.uniform && {
+      uniforms: [
+        { ...options.uniform, value: (value: number) => value, inputs: options.panel ? [options.panel.key] : [] },
+      ],
+    }),
   });
 }
 
 /** true or false. As an attribute: present means true, unless written "false". */
-export function flagProp(options: { default: boolean; attribute: string; propName: string; panelLabel?: string }): PropSpec<boolean, boolean> {
+export function flagProp(options: {
+  default: boolean;
+  attribute: string;
+  propName: string;
+  panelLabel?: string;
+}): PropSpec<boolean, boolean> {
   const { attribute } = options;
   return defineProp<boolean, boolean>({
     default: options.default,
@@ -87,12 +124,27 @@ export function flagProp(options: { default: boolean; attribute: string; propNam
       },
       write: (value) => (value === options.default ? [] : [[attribute, String(value)]]),
     },
-    ...(options.panelLabel && { panel: [{ key: options.propName, label: options.panelLabel, read: (value) => value, write: (_value, input) => Boolean(input) }] }),
+    ...(options.panelLabel && {
+      panel: [
+        {
+          key: options.propName,
+          label: options.panelLabel,
+          read: (value) => value,
+          write: (_value, input) => Boolean(input),
+        },
+      ],
+    }),
   });
 }
 
 /** One of a list of names; optionally a select. */
-export function enumProp<T extends string>(options: { values: readonly T[]; default: T; attribute: string; propName: string; panelLabel?: string }): PropSpec<T, T> {
+export function enumProp<T extends string>(options: {
+  values: readonly T[];
+  default: T;
+  attribute: string;
+  propName: string;
+  panelLabel?: string;
+}): PropSpec<T, T> {
   const { values, propName } = options;
   const isValue = (input: unknown): input is T => (values as readonly unknown[]).includes(input);
   return defineProp<T, T>({
@@ -104,7 +156,15 @@ export function enumProp<T extends string>(options: { values: readonly T[]; defa
     },
     attribute: textCodec<T>(options.attribute, (value) => value === options.default),
     ...(options.panelLabel && {
-      panel: [{ key: propName, label: options.panelLabel, settings: { options: values }, read: (value) => value, write: (_value, input) => (isValue(input) ? input : undefined) }],
+      panel: [
+        {
+          key: propName,
+          label: options.panelLabel,
+          settings: { options: values },
+          read: (value) => value,
+          write: (_value, input) => (isValue(input) ? input : undefined),
+        },
+      ],
     }),
   });
 }
@@ -156,9 +216,16 @@ export function tripleProp(options: {
     attribute: {
       names: [options.attribute],
       read: (get, problems) => readNumbers(get, options.attribute, 3, options.example, problems) as Triple | undefined,
-      write: (value) => (sameTriple(value, options.default) ? [] : [[options.attribute, value.map(numberText).join(',')]]),
+      write: (value) =>
+        sameTriple(value, options.default) ? [] : [[options.attribute, value.map(numberText).join(',')]],
     },
-    ...(panel && { panel: axisInputs(panel, (value) => value, (_value, next) => (options.valid(next) ? next : undefined)) }),
+    ...(panel && {
+      panel: axisInputs(
+        panel,
+        (value) => value,
+        (_value, next) => (options.valid(next) ? next : undefined),
+      ),
+    }),
   });
 }
 

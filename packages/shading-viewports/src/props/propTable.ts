@@ -20,11 +20,19 @@ export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
 export const NORMAL_MATRIX_MODES: readonly NormalMatrixMode[] = ['inverse-transpose', 'model-view'];
 
 /** A loader option passed on as given: the loader checks it and says what is wrong (`MESH_FORMAT`, …). */
-function loaderOption<T>(attribute: string, read: (get: (name: string) => string | undefined, problems: string[]) => T | undefined) {
+function loaderOption<T>(
+  attribute: string,
+  read: (get: (name: string) => string | undefined, problems: string[]) => T | undefined,
+) {
   return defineProp<T, T | undefined>({
     default: undefined,
     resolve: (input) => input as T,
-    attribute: { names: [attribute], read, write: (value) => (value === undefined ? [] : [[attribute, typeof value === 'number' ? numberText(value) : String(value)]]) },
+    attribute: {
+      names: [attribute],
+      read,
+      write: (value) =>
+        value === undefined ? [] : [[attribute, typeof value === 'number' ? numberText(value) : String(value)]],
+    },
   });
 }
 
@@ -61,10 +69,16 @@ const LOAD_PROPS = {
     default: undefined,
     resolve(input, problems) {
       if (typeof input === 'string' && input.trim() !== '') return input;
-      problems.push(`dracoPath must be the URL of a folder holding draco_wasm_wrapper.js and draco_decoder.wasm (a non-empty string), e.g. "/draco/", got ${describe(input)}`);
+      problems.push(
+        `dracoPath must be the URL of a folder holding draco_wasm_wrapper.js and draco_decoder.wasm (a non-empty string), e.g. "/draco/", got ${describe(input)}`,
+      );
       return undefined;
     },
-    attribute: { names: ['draco-path'], read: (get) => get('draco-path') || undefined, write: (path) => (path === undefined ? [] : [['draco-path', path]]) },
+    attribute: {
+      names: ['draco-path'],
+      read: (get) => get('draco-path') || undefined,
+      write: (path) => (path === undefined ? [] : [['draco-path', path]]),
+    },
   }),
 };
 
@@ -88,7 +102,13 @@ const STORE_PROPS = {
   /** When true a drag in one viewport rotates all of them; when false only its own, default: false. */
   linked: flagProp({ default: false, attribute: 'linked', propName: 'linked', panelLabel: 'linked' }),
   /** How the mesh is drawn: `'triangles'`, `'lines'` (each edge once), `'points'` (each vertex once) or `'colors'` (the vertex colours blended, unlit), default: `'triangles'`. */
-  mode: enumProp<RenderMode>({ values: RENDER_MODES, default: 'triangles', attribute: 'mode', propName: 'mode', panelLabel: 'draw as' }),
+  mode: enumProp<RenderMode>({
+    values: RENDER_MODES,
+    default: 'triangles',
+    attribute: 'mode',
+    propName: 'mode',
+    panelLabel: 'draw as',
+  }),
   /** Size of a point in `'points'` mode, in CSS pixels, default: 4. */
   pointSize: numberProp({
     default: 4,
@@ -128,7 +148,10 @@ const STORE_PROPS = {
    */
   rotation: rotationProp,
   /** Clear colour of the canvases, any CSS colour, default: `'#262626'` (a dark grey). */
-  background: colorProp({ default: '#262626', attribute: 'background', propName: 'background' }) as PropSpec<string, Rgb>,
+  background: colorProp({ default: '#262626', attribute: 'background', propName: 'background' }) as PropSpec<
+    string,
+    Rgb
+  >,
 };
 
 /** Props the component itself reads. */
@@ -168,7 +191,9 @@ export const PROP_TABLE = { ...LOAD_PROPS, ...STORE_PROPS, ...COMPONENT_PROPS };
 // The uniform sources student programs may bind: read from the table when the `shaders` prop is first resolved.
 let uniformSources: readonly string[] | undefined;
 function tableUniformSources(): readonly string[] {
-  return (uniformSources ??= Object.keys(uniformTypes(uniformRows(Object.fromEntries(PROP_NAMES.map((name) => [name, specOf(name)]))))));
+  return (uniformSources ??= Object.keys(
+    uniformTypes(uniformRows(Object.fromEntries(PROP_NAMES.map((name) => [name, specOf(name)])))),
+  ));
 }
 
 /** The table's prop names. */

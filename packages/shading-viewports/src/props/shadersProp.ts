@@ -23,7 +23,10 @@ export interface StudentProgram extends ShaderPair {
 export type StudentShaders = Partial<Record<ShadingModel, StudentProgram>>;
 
 const PROGRAM_KEYS = ['vertexShader', 'fragmentShader', 'bindings'];
-const CONSTANT_LENGTHS: Record<'attributes' | 'uniforms', readonly number[]> = { attributes: [1, 2, 3, 4], uniforms: [1, 2, 3, 4, 9, 16] };
+const CONSTANT_LENGTHS: Record<'attributes' | 'uniforms', readonly number[]> = {
+  attributes: [1, 2, 3, 4],
+  uniforms: [1, 2, 3, 4, 9, 16],
+};
 
 /** One table of `bindings` (`attributes` or `uniforms`): each entry a name of what the package provides, or a constant. */
 function resolveTable(
@@ -51,14 +54,20 @@ function resolveTable(
   return table;
 }
 
-function resolveBindings(where: string, input: unknown, errors: string[], uniformSources: readonly string[]): ShaderBindings | undefined {
+function resolveBindings(
+  where: string,
+  input: unknown,
+  errors: string[],
+  uniformSources: readonly string[],
+): ShaderBindings | undefined {
   if (input === undefined) return undefined;
   if (!isRecord(input)) {
     errors.push(`${where} must be { attributes?, uniforms? }, got ${describe(input)}`);
     return undefined;
   }
   const extra = Object.keys(input).filter((key) => key !== 'attributes' && key !== 'uniforms');
-  if (extra.length > 0) errors.push(`${where}: unknown key ${extra.map(describe).join(', ')}; only attributes and uniforms are read`);
+  if (extra.length > 0)
+    errors.push(`${where}: unknown key ${extra.map(describe).join(', ')}; only attributes and uniforms are read`);
   const bindings: { attributes?: ShaderBindings['attributes']; uniforms?: ShaderBindings['uniforms'] } = {};
   const attributes = resolveTable(where, 'attributes', input.attributes, errors, uniformSources);
   const uniforms = resolveTable(where, 'uniforms', input.uniforms, errors, uniformSources);
@@ -75,7 +84,9 @@ export function resolveShaders(input: unknown, errors: string[], uniformSources:
   const shaders: Partial<Record<ShadingModel, StudentProgram>> = {};
   if (input === undefined) return shaders;
   if (!isRecord(input)) {
-    errors.push(`shaders must be an object such as { phong: { vertexShader, fragmentShader } }, got ${describe(input)}`);
+    errors.push(
+      `shaders must be an object such as { phong: { vertexShader, fragmentShader } }, got ${describe(input)}`,
+    );
     return shaders;
   }
   for (const [model, pair] of Object.entries(input)) {
@@ -85,22 +96,32 @@ export function resolveShaders(input: unknown, errors: string[], uniformSources:
       continue;
     }
     if (!isRecord(pair)) {
-      errors.push(`shaders.${model} must be { vertexShader, fragmentShader } (two strings of GLSL), got ${describe(pair)}`);
+      errors.push(
+        `shaders.${model} must be { vertexShader, fragmentShader } (two strings of GLSL), got ${describe(pair)}`,
+      );
       continue;
     }
     let ok = true;
     for (const key of ['vertexShader', 'fragmentShader'] as const) {
       const source = pair[key];
       if (typeof source !== 'string' || source.trim() === '') {
-        errors.push(`shaders.${model}.${key} must be a non-empty string of GLSL, got ${describe(source)}; ${model} keeps the built-in shaders`);
+        errors.push(
+          `shaders.${model}.${key} must be a non-empty string of GLSL, got ${describe(source)}; ${model} keeps the built-in shaders`,
+        );
         ok = false;
       }
     }
     const extra = Object.keys(pair).filter((key) => !PROGRAM_KEYS.includes(key));
-    if (extra.length > 0) errors.push(`shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader, fragmentShader and bindings are read`);
+    if (extra.length > 0)
+      errors.push(
+        `shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader, fragmentShader and bindings are read`,
+      );
     const bindings = resolveBindings(`shaders.${model}.bindings`, pair.bindings, errors, uniformSources);
     if (!ok) continue;
-    const program: StudentProgram = { vertexShader: pair.vertexShader as string, fragmentShader: pair.fragmentShader as string };
+    const program: StudentProgram = {
+      vertexShader: pair.vertexShader as string,
+      fragmentShader: pair.fragmentShader as string,
+    };
     if (bindings) program.bindings = bindings;
     shaders[model] = program;
   }

@@ -6,7 +6,9 @@ import { uniformRows, uniformTypes, type UniformRow } from './uniformRows';
  * test reads the GLSL files and fails when a declared uniform is missing here or a row is declared nowhere, so no
  * uniform can silently do nothing.
  */
-export const UNIFORM_TABLE: readonly UniformRow[] = uniformRows(Object.fromEntries(PROP_NAMES.map((name) => [name, specOf(name)])));
+export const UNIFORM_TABLE: readonly UniformRow[] = uniformRows(
+  Object.fromEntries(PROP_NAMES.map((name) => [name, specOf(name)])),
+);
 
 /** The GLSL types each uniform source of a student program's `bindings` can be written as. */
 export const UNIFORM_TYPES = uniformTypes(UNIFORM_TABLE);
@@ -16,4 +18,3 @@ export const UNIFORM_SOURCES: readonly string[] = Object.keys(UNIFORM_TYPES);
 
 /** One row of the table. */
 export type { UniformRow } from './uniformRows';
-

@@ -23,23 +23,30 @@ export const modelsProp = defineProp<readonly ShadingModel[], readonly ShadingMo
       return DEFAULT_MODELS;
     }
     const unknown = input.filter((m) => !isShadingModel(m));
-    if (unknown.length > 0) problems.push(`models: unknown shading model ${unknown.map(describe).join(', ')}; use ${MODEL_LIST}`);
+    if (unknown.length > 0)
+      problems.push(`models: unknown shading model ${unknown.map(describe).join(', ')}; use ${MODEL_LIST}`);
     const known = input.filter(isShadingModel);
     return known.length > 0 ? known : DEFAULT_MODELS;
   },
   equal: sameData,
   attribute: {
     names: ['models'],
-    read: (get) => get('models')?.split(/[\s,]+/).filter(Boolean) as ShadingModel[] | undefined,
+    read: (get) =>
+      get('models')
+        ?.split(/[\s,]+/)
+        .filter(Boolean) as ShadingModel[] | undefined,
     write: (models) => (sameData(models, DEFAULT_MODELS) ? [] : [['models', models.join(',')]]),
   },
 });
 
 function readQuaternion(value: unknown, where: string, problems: string[]): Quaternion4 | undefined {
-  const ok = Array.isArray(value) && value.length === 4 && value.every((x) => typeof x === 'number' && Number.isFinite(x));
+  const ok =
+    Array.isArray(value) && value.length === 4 && value.every((x) => typeof x === 'number' && Number.isFinite(x));
   const length = ok ? Math.hypot(...(value as number[])) : 0;
   if (!ok || !(length > 0)) {
-    problems.push(`${where} must be a quaternion [x, y, z, w] of four finite numbers, not all zero, got ${describe(value)}`);
+    problems.push(
+      `${where} must be a quaternion [x, y, z, w] of four finite numbers, not all zero, got ${describe(value)}`,
+    );
     return undefined;
   }
   return (value as number[]).map((x) => x / length) as unknown as Quaternion4;
@@ -62,13 +69,16 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
   resolve(input, problems) {
     if (Array.isArray(input)) return everyModel(readQuaternion(input, 'rotation', problems) ?? IDENTITY);
     if (!isRecord(input)) {
-      problems.push(`rotation must be a quaternion [x, y, z, w] or { ${SHADING_MODELS.map((m) => `'${m}'?`).join(', ')} } of them, got ${describe(input)}`);
+      problems.push(
+        `rotation must be a quaternion [x, y, z, w] or { ${SHADING_MODELS.map((m) => `'${m}'?`).join(', ')} } of them, got ${describe(input)}`,
+      );
       return everyModel(IDENTITY);
     }
     const rotation: Record<ShadingModel, Quaternion4> = { ...everyModel(IDENTITY) };
     for (const [model, q] of Object.entries(input)) {
       if (q === undefined) continue;
-      if (!isShadingModel(model)) problems.push(`rotation: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
+      if (!isShadingModel(model))
+        problems.push(`rotation: unknown shading model ${describe(model)}; use ${MODEL_LIST}`);
       else rotation[model] = readQuaternion(q, `rotation.${model}`, problems) ?? IDENTITY;
     }
     return rotation;
@@ -79,7 +89,8 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
     read(get, problems) {
       const text = get('rotation');
       if (text === undefined) return undefined;
-      if (!text.includes(':')) return readNumbers(get, 'rotation', 4, '0,0.38,0,0.92', problems) as unknown as Quaternion4 | undefined;
+      if (!text.includes(':'))
+        return readNumbers(get, 'rotation', 4, '0,0.38,0,0.92', problems) as unknown as Quaternion4 | undefined;
       const input: Record<string, unknown> = {};
       for (const group of text.split(/\s+/).filter(Boolean)) {
         const [model = '', numbers = ''] = group.split(':');
@@ -89,9 +100,12 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
     },
     write(rotation) {
       const [first, ...rest] = SHADING_MODELS.map((model) => rotation[model]);
-      if (rest.every((q) => sameData(q, first))) return sameData(first, IDENTITY) ? [] : [['rotation', quaternionText(first as Quaternion4)]];
+      if (rest.every((q) => sameData(q, first)))
+        return sameData(first, IDENTITY) ? [] : [['rotation', quaternionText(first as Quaternion4)]];
       // The default viewports always, another model only when it is turned: a link stays as short as the figure needs.
-      const written = SHADING_MODELS.filter((model) => DEFAULT_MODELS.includes(model) || !sameData(rotation[model], IDENTITY));
+      const written = SHADING_MODELS.filter(
+        (model) => DEFAULT_MODELS.includes(model) || !sameData(rotation[model], IDENTITY),
+      );
       return [['rotation', written.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
     },
   },

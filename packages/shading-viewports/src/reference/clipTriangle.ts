@@ -16,7 +16,12 @@ const PLANES: ReadonlyArray<(p: ClipVertex['position']) => number> = [
 function lerpVertex(a: ClipVertex, b: ClipVertex, t: number): ClipVertex {
   const mix = (x: number, y: number) => x + (y - x) * t;
   return {
-    position: [mix(a.position[0], b.position[0]), mix(a.position[1], b.position[1]), mix(a.position[2], b.position[2]), mix(a.position[3], b.position[3])],
+    position: [
+      mix(a.position[0], b.position[0]),
+      mix(a.position[1], b.position[1]),
+      mix(a.position[2], b.position[2]),
+      mix(a.position[3], b.position[3]),
+    ],
     varyings: a.varyings.map((v, i) => mix(v, b.varyings[i] as number)),
   };
 }

@@ -8,7 +8,11 @@ import type { Vec3 } from '../core/lightingEquation';
  */
 export function faceNormalEye(eyePositions: ArrayLike<number>, a: number, b: number, c: number): Vec3 {
   const ea = new Vector3().fromArray(eyePositions, 3 * a);
-  const face = new Vector3().fromArray(eyePositions, 3 * b).sub(ea).cross(new Vector3().fromArray(eyePositions, 3 * c).sub(ea)).normalize();
+  const face = new Vector3()
+    .fromArray(eyePositions, 3 * b)
+    .sub(ea)
+    .cross(new Vector3().fromArray(eyePositions, 3 * c).sub(ea))
+    .normalize();
   if (face.dot(ea) > 0) face.negate();
   return [face.x, face.y, face.z];
 }

@@ -2,7 +2,13 @@
 // TypeScript, for reading and stepping through. Importing it runs nothing.
 export { renderReference } from './renderReference';
 export { renderReferenceFrame } from './renderReferenceFrame';
-export type { InterpolationMode, NormalMatrixMode, ReferenceFrame, ReferenceMode, ReferenceOptions } from './referenceTypes';
+export type {
+  InterpolationMode,
+  NormalMatrixMode,
+  ReferenceFrame,
+  ReferenceMode,
+  ReferenceOptions,
+} from './referenceTypes';
 export { rasterizeTriangle } from './rasterizeTriangle';
 export type { FragmentCallback, PixelRectangle } from './rasterizeTriangle';
 export { clipTriangle } from './clipTriangle';

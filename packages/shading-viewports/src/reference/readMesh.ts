@@ -23,7 +23,8 @@ export interface ReferenceMesh {
  */
 export function readMesh(geometry: BufferGeometry): ReferenceMesh {
   const position = geometry.getAttribute('position');
-  if (!position || position.itemSize !== 3) throw new Error('renderReference: the geometry needs a "position" attribute with 3 components');
+  if (!position || position.itemSize !== 3)
+    throw new Error('renderReference: the geometry needs a "position" attribute with 3 components');
   const normal = geometry.getAttribute('normal');
   if (normal && (normal.itemSize !== 3 || normal.count !== position.count)) {
     throw new Error('renderReference: the "normal" attribute must have 3 components and one entry per vertex');
@@ -70,5 +71,12 @@ export function readMesh(geometry: BufferGeometry): ReferenceMesh {
   if (!sphere || !(sphere.radius > 0) || !Number.isFinite(sphere.radius)) {
     throw new Error('renderReference: the mesh has no extent (all its vertices are at one point)');
   }
-  return { positions, normals, colors, indices, center: [sphere.center.x, sphere.center.y, sphere.center.z], radius: sphere.radius };
+  return {
+    positions,
+    normals,
+    colors,
+    indices,
+    center: [sphere.center.x, sphere.center.y, sphere.center.z],
+    radius: sphere.radius,
+  };
 }

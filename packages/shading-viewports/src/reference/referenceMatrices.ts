@@ -32,16 +32,34 @@ export interface ReferenceMatricesInput {
  * vertical opening `fovDegrees` seen from the eye-space origin down −z, becomes the cube [−1, 1]³ after the divide
  * by w. The frustum's half height at the near plane is near · tan(fov / 2) / zoom, its half width that times aspect.
  */
-export function perspectiveMatrix(fovDegrees: number, aspect: number, near: number, far: number, zoom: number): Matrix4 {
+export function perspectiveMatrix(
+  fovDegrees: number,
+  aspect: number,
+  near: number,
+  far: number,
+  zoom: number,
+): Matrix4 {
   const top = (near * Math.tan((fovDegrees * Math.PI) / 360)) / zoom;
   const right = top * aspect;
   // Row by row: x and y are scaled so the frustum's sides map to ±1 once divided by w = −z_eye, and z is mapped so
   // that z_eye = −near gives −1 and z_eye = −far gives +1.
   return new Matrix4().set(
-    near / right, 0, 0, 0,
-    0, near / top, 0, 0,
-    0, 0, -(far + near) / (far - near), (-2 * far * near) / (far - near),
-    0, 0, -1, 0,
+    near / right,
+    0,
+    0,
+    0,
+    0,
+    near / top,
+    0,
+    0,
+    0,
+    0,
+    -(far + near) / (far - near),
+    (-2 * far * near) / (far - near),
+    0,
+    0,
+    -1,
+    0,
   );
 }
 

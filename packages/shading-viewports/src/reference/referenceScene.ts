@@ -42,11 +42,15 @@ export interface ReferenceScene {
 export function referenceScene(options: ReferenceOptions): ReferenceScene {
   const { width, height, model } = options;
   if (!Number.isInteger(width) || !Number.isInteger(height) || width <= 0 || height <= 0) {
-    throw new TypeError(`renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`);
+    throw new TypeError(
+      `renderReference: width and height must be positive whole numbers (the canvas's pixels), got ${describe(width)} x ${describe(height)}`,
+    );
   }
-  if (!isShadingModel(model)) throw new TypeError(`renderReference: model must be one of ${MODEL_LIST}, got ${describe(model)}`);
+  if (!isShadingModel(model))
+    throw new TypeError(`renderReference: model must be one of ${MODEL_LIST}, got ${describe(model)}`);
   const mode = options.mode ?? 'triangles';
-  if (mode !== 'triangles' && mode !== 'colors') throw new TypeError(`renderReference: mode must be 'triangles' or 'colors', got ${describe(mode)}`);
+  if (mode !== 'triangles' && mode !== 'colors')
+    throw new TypeError(`renderReference: mode must be 'triangles' or 'colors', got ${describe(mode)}`);
   const colors = mode === 'colors';
   const shader = options.shader ?? REFERENCE_SHADERS[model];
   const scene = referenceInputs(model, options);
@@ -58,8 +62,10 @@ export function referenceScene(options: ReferenceOptions): ReferenceScene {
   if (options.recomputeNormals) build.recomputeNormals = true;
   const prepared = fromBufferGeometry(options.geometry, build);
   const mesh = readMesh(prepared);
-  if (!colors && shader.usesNormals && !mesh.normals) throw new TypeError(`renderReference: ${model} shading needs a "normal" attribute`);
-  if (colors && !mesh.colors) throw new TypeError('renderReference: mode "colors" needs a "color" attribute (the vertex colours)');
+  if (!colors && shader.usesNormals && !mesh.normals)
+    throw new TypeError(`renderReference: ${model} shading needs a "normal" attribute`);
+  if (colors && !mesh.colors)
+    throw new TypeError('renderReference: mode "colors" needs a "color" attribute (the vertex colours)');
   const matrices = referenceMatrices({
     center: mesh.center,
     radius: mesh.radius,
@@ -78,8 +84,23 @@ export function referenceScene(options: ReferenceOptions): ReferenceScene {
   };
   const interpolation = options.interpolation ?? 'perspective';
   const subpixelBits = options.subpixelBits ?? DEFAULT_SUBPIXEL_BITS;
-  if (!Number.isInteger(subpixelBits) || subpixelBits < 0 || subpixelBits > 16) throw new TypeError(`renderReference: subpixelBits must be a whole number from 0 to 16, got ${describe(subpixelBits)}`);
-  return { width, height, model, shader, mesh, matrices, uniforms, interpolation, subpixelBits, background: scene.background, colors };
+  if (!Number.isInteger(subpixelBits) || subpixelBits < 0 || subpixelBits > 16)
+    throw new TypeError(
+      `renderReference: subpixelBits must be a whole number from 0 to 16, got ${describe(subpixelBits)}`,
+    );
+  return {
+    width,
+    height,
+    model,
+    shader,
+    mesh,
+    matrices,
+    uniforms,
+    interpolation,
+    subpixelBits,
+    background: scene.background,
+    colors,
+  };
 }
 
 /** One vertex after the vertex stage: its eye-space position and normal, and what it hands to the rasteriser. */
@@ -113,6 +134,9 @@ export function vertexStage(scene: ReferenceScene, i: number): ShadedVertex {
   const positionEye: Vec3 = [p.x, p.y, p.z];
   const normalEye: Vec3 = [n.x, n.y, n.z];
   // colors.vert.glsl passes the vertex's colour on as it is; a model's vertex stage computes its varyings.
-  const varyings = scene.colors && mesh.colors ? [mesh.colors[3 * i] as number, mesh.colors[3 * i + 1] as number, mesh.colors[3 * i + 2] as number] : shader.vertex(positionEye, normalEye, uniforms);
+  const varyings =
+    scene.colors && mesh.colors
+      ? [mesh.colors[3 * i] as number, mesh.colors[3 * i + 1] as number, mesh.colors[3 * i + 2] as number]
+      : shader.vertex(positionEye, normalEye, uniforms);
   return { positionEye, normalEye, vertex: { position: [clip.x, clip.y, clip.z, clip.w], varyings } };
 }

@@ -7,4 +7,6 @@ export type { ReferenceShader, ReferenceUniforms } from '../models/ReferenceShad
  * Every model's reference shader, from its registry entry; only *where* the lighting equation runs differs between
  * them (and, for Blinn-Phong, the highlight's vector), the equation is `core/lightingEquation.ts` each time.
  */
-export const REFERENCE_SHADERS = Object.fromEntries(MODEL_REGISTRY.map((entry) => [entry.name, entry.reference])) as Readonly<Record<ShadingModel, ReferenceShader>>;
+export const REFERENCE_SHADERS = Object.fromEntries(
+  MODEL_REGISTRY.map((entry) => [entry.name, entry.reference]),
+) as Readonly<Record<ShadingModel, ReferenceShader>>;

@@ -33,7 +33,8 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
   // The framebuffer: colour cleared to the background, depth to the far plane (1), no triangle anywhere.
   const background = scene.background;
   const pixels = new Uint8ClampedArray(width * height * 4);
-  for (let i = 0; i < width * height; i++) pixels.set([toByte(background[0]), toByte(background[1]), toByte(background[2]), 255], 4 * i);
+  for (let i = 0; i < width * height; i++)
+    pixels.set([toByte(background[0]), toByte(background[1]), toByte(background[2]), 255], 4 * i);
   const depthBuffer = new Float64Array(width * height).fill(1);
   const triangleBuffer = new Int32Array(width * height).fill(-1);
 
@@ -50,19 +51,37 @@ export function renderReferenceFrame(options: ReferenceOptions): ReferenceFrame 
     for (let k = 1; k + 1 < polygon.length; k++) {
       // 3. Rasterisation, 4. depth test (nearest wins; a tie goes to the later triangle, as with three's
       // default LessEqualDepth), 5. fragment stage for the pixels that pass.
-      rasterizeTriangle(polygon[0]!, polygon[k]!, polygon[k + 1]!, width, height, interpolation, (x, y, depth, varyings) => {
-        const i = y * width + x;
-        if (depth > depthBuffer[i]!) return;
-        depthBuffer[i] = depth;
-        triangleBuffer[i] = t;
-        // colors.frag.glsl writes the interpolated colour as it is.
-        const rgb = scene.colors ? [varyings[0] as number, varyings[1] as number, varyings[2] as number] : shader.fragment(varyings, faceNormal, uniforms);
-        pixels[4 * i] = toByte(rgb[0]);
-        pixels[4 * i + 1] = toByte(rgb[1]);
-        pixels[4 * i + 2] = toByte(rgb[2]);
-        pixels[4 * i + 3] = 255;
-      }, subpixelBits);
+      rasterizeTriangle(
+        polygon[0]!,
+        polygon[k]!,
+        polygon[k + 1]!,
+        width,
+        height,
+        interpolation,
+        (x, y, depth, varyings) => {
+          const i = y * width + x;
+          if (depth > depthBuffer[i]!) return;
+          depthBuffer[i] = depth;
+          triangleBuffer[i] = t;
+          // colors.frag.glsl writes the interpolated colour as it is.
+          const rgb = scene.colors
+            ? [varyings[0] as number, varyings[1] as number, varyings[2] as number]
+            : shader.fragment(varyings, faceNormal, uniforms);
+          pixels[4 * i] = toByte(rgb[0]);
+          pixels[4 * i + 1] = toByte(rgb[1]);
+          pixels[4 * i + 2] = toByte(rgb[2]);
+          pixels[4 * i + 3] = 255;
+        },
+        subpixelBits,
+      );
     }
   }
-  return { width, height, pixels, triangle: triangleBuffer, depth: depthBuffer, corners: weldedCorners(mesh.positions, mesh.indices) };
+  return {
+    width,
+    height,
+    pixels,
+    triangle: triangleBuffer,
+    depth: depthBuffer,
+    corners: weldedCorners(mesh.positions, mesh.indices),
+  };
 }

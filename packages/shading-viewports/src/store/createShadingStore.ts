@@ -97,7 +97,9 @@ function startingRotations(rotation: RotationState, models: readonly ShadingMode
 
 /** Creates the store shared by the canvases of one `<ShadingViewports>` instance. */
 export function createShadingStore(): ShadingStore {
-  const defaults = Object.fromEntries(STORE_PROP_NAMES.map((name) => [name, PROP_TABLE[name].default])) as unknown as StoreProps;
+  const defaults = Object.fromEntries(
+    STORE_PROP_NAMES.map((name) => [name, PROP_TABLE[name].default]),
+  ) as unknown as StoreProps;
   const store = createStore<ShadingState>(() => ({
     ...defaults,
     mesh: null,
@@ -127,7 +129,9 @@ export function createShadingStore(): ShadingStore {
     change: (values) => {
       const state = store.getState();
       // A new `rotation` prop puts every viewport at its model's starting rotation.
-      const rotations = values.rotation ? { rotations: startingRotations(values.rotation ?? state.rotation, values.models ?? state.models) } : {};
+      const rotations = values.rotation
+        ? { rotations: startingRotations(values.rotation ?? state.rotation, values.models ?? state.models) }
+        : {};
       store.setState({ ...values, ...rotations, version: state.version + 1 });
     },
     rotate: (slot, delta) => setRotations(slot, (current) => delta.clone().multiply(current).normalize()),

@@ -3,7 +3,11 @@
  * `@playwright/test` at run time (nor its types): pass your test's `page`.
  */
 export interface PageLike {
-  waitForFunction(pageFunction: (selector: string) => boolean, arg: string, options?: { timeout?: number }): Promise<unknown>;
+  waitForFunction(
+    pageFunction: (selector: string) => boolean,
+    arg: string,
+    options?: { timeout?: number },
+  ): Promise<unknown>;
   evaluate<R, Arg>(pageFunction: (arg: Arg) => R | Promise<R>, arg: Arg): Promise<R>;
 }
 

@@ -50,14 +50,25 @@ function isFrame(reference: PixelsLike | ReferenceFrame): reference is Reference
  * is set, with the statistics and limits the package's own suite uses: mean absolute error per channel ≤ 1 level and
  * at most 0.5 % of pixels more than 2 levels off. Red, green and blue are compared; alpha is not.
  */
-export function compareWithReference(pixels: PixelsLike, reference: PixelsLike | ReferenceFrame, options: CompareOptions = {}): ReferenceComparison {
+export function compareWithReference(
+  pixels: PixelsLike,
+  reference: PixelsLike | ReferenceFrame,
+  options: CompareOptions = {},
+): ReferenceComparison {
   const expected = isFrame(reference) ? reference.pixels : reference.data;
   const { width, height } = reference;
   if (pixels.width !== width || pixels.height !== height) {
-    throw new Error(`compareWithReference: the picture is ${pixels.width} x ${pixels.height} but the reference is ${width} x ${height}; render the reference at the canvas size`);
+    throw new Error(
+      `compareWithReference: the picture is ${pixels.width} x ${pixels.height} but the reference is ${width} x ${height}; render the reference at the canvas size`,
+    );
   }
-  const mask = options.mask ?? (isFrame(reference) ? referenceMask(reference, { sameTriangle: options.sameTriangle ?? false }) : null);
-  if (mask && mask.length !== width * height) throw new Error(`compareWithReference: the mask has ${mask.length} entries, not width * height = ${width * height}`);
+  const mask =
+    options.mask ??
+    (isFrame(reference) ? referenceMask(reference, { sameTriangle: options.sameTriangle ?? false }) : null);
+  if (mask && mask.length !== width * height)
+    throw new Error(
+      `compareWithReference: the mask has ${mask.length} entries, not width * height = ${width * height}`,
+    );
   const tolerance = options.tolerance ?? 2;
   const sums = [0, 0, 0];
   let compared = 0;
@@ -81,8 +92,14 @@ export function compareWithReference(pixels: PixelsLike, reference: PixelsLike |
   const maxOffFraction = options.maxOffFraction ?? 0.005;
   const minCompared = (options.minComparedFraction ?? 0.04) * width * height;
   const failures: string[] = [];
-  if (compared < minCompared) failures.push(`only ${compared} pixels were compared (fewer than ${Math.ceil(minCompared)}): the mask leaves out almost everything`);
+  if (compared < minCompared)
+    failures.push(
+      `only ${compared} pixels were compared (fewer than ${Math.ceil(minCompared)}): the mask leaves out almost everything`,
+    );
   if (meanError > maxMeanError) failures.push(`mean error ${meanError.toFixed(3)} levels is above ${maxMeanError}`);
-  if (offFraction > maxOffFraction) failures.push(`${(100 * offFraction).toFixed(2)} % of pixels are more than ${tolerance} levels off (at most ${(100 * maxOffFraction).toFixed(2)} % allowed)`);
+  if (offFraction > maxOffFraction)
+    failures.push(
+      `${(100 * offFraction).toFixed(2)} % of pixels are more than ${tolerance} levels off (at most ${(100 * maxOffFraction).toFixed(2)} % allowed)`,
+    );
   return { compared, meanError, offFraction, worstError, passed: failures.length === 0, failures };
 }

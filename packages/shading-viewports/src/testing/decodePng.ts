@@ -35,7 +35,7 @@ export async function decodePng(png: Uint8Array): Promise<RgbaImage> {
   let height = 0;
   let channels = 0;
   const idat: Uint8Array[] = [];
-  for (let offset = 8; offset + 8 <= png.length; ) {
+  for (let offset = 8; offset + 8 <= png.length;) {
     const length = view.getUint32(offset);
     const type = String.fromCharCode(...png.subarray(offset + 4, offset + 8));
     const body = png.subarray(offset + 8, offset + 8 + length);
@@ -47,7 +47,9 @@ export async function decodePng(png: Uint8Array): Promise<RgbaImage> {
       const interlace = body[12];
       channels = CHANNELS[colourType] ?? 0;
       if (bitDepth !== 8 || channels === 0 || interlace !== 0) {
-        throw new Error(`decodePng: only 8-bit, non-interlaced greyscale/RGB(A) PNGs are read (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`);
+        throw new Error(
+          `decodePng: only 8-bit, non-interlaced greyscale/RGB(A) PNGs are read (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`,
+        );
       }
     } else if (type === 'IDAT') {
       idat.push(body);
@@ -56,7 +58,8 @@ export async function decodePng(png: Uint8Array): Promise<RgbaImage> {
     }
     offset += 12 + length;
   }
-  if (width === 0 || height === 0 || idat.length === 0) throw new Error('decodePng: the PNG has no image header or no image data');
+  if (width === 0 || height === 0 || idat.length === 0)
+    throw new Error('decodePng: the PNG has no image header or no image data');
   const compressed = new Uint8Array(idat.reduce((n, chunk) => n + chunk.length, 0));
   let at = 0;
   for (const chunk of idat) {

@@ -20,7 +20,11 @@ function fromBase64(base64: string): Uint8Array {
  * reads it back: `{ width, height, data }`, RGBA, top row first, one pixel per canvas pixel at any CSS size and
  * device pixel ratio. Nothing drawn over the canvas (the label, an error message) is in it.
  */
-export async function readViewportPixels(page: PageLike, model: ShadingModel, selector: string = DEFAULT_SELECTOR): Promise<RgbaImage> {
+export async function readViewportPixels(
+  page: PageLike,
+  model: ShadingModel,
+  selector: string = DEFAULT_SELECTOR,
+): Promise<RgbaImage> {
   await waitForShadingReady(page, selector);
   const picture = await page.evaluate<Transferred, { query: string; event: string }>(
     ({ query, event }) => {
@@ -29,7 +33,8 @@ export async function readViewportPixels(page: PageLike, model: ShadingModel, se
       const request: CaptureRequest = {};
       canvas.dispatchEvent(new CustomEvent(event, { detail: request }));
       const result = request.result;
-      if (result === undefined) return { error: `the canvas at ${query} did not answer (is it a shading-viewports canvas?)` };
+      if (result === undefined)
+        return { error: `the canvas at ${query} did not answer (is it a shading-viewports canvas?)` };
       if (typeof result === 'string') return { error: result };
       const { width, height, data } = result;
       let binary = '';

@@ -24,7 +24,10 @@ function touching(corners: Uint32Array, a: number, b: number): boolean {
  * different triangles, and a flat-shaded face has its own colour). A frame without `corners` is judged by silhouettes
  * only. 1 = compare, 0 = leave out.
  */
-export function referenceMask(frame: Pick<ReferenceFrame, 'width' | 'height' | 'triangle'> & { corners?: Uint32Array }, options: ReferenceMaskOptions = {}): Uint8Array {
+export function referenceMask(
+  frame: Pick<ReferenceFrame, 'width' | 'height' | 'triangle'> & { corners?: Uint32Array },
+  options: ReferenceMaskOptions = {},
+): Uint8Array {
   const { width, height, triangle, corners } = frame;
   const sameTriangle = options.sameTriangle ?? false;
   const mask = new Uint8Array(width * height);
@@ -36,7 +39,8 @@ export function referenceMask(frame: Pick<ReferenceFrame, 'width' | 'height' | '
       for (let dy = -1; dy <= 1 && keep; dy++) {
         for (let dx = -1; dx <= 1 && keep; dx++) {
           const t = triangle[(y + dy) * width + x + dx] as number;
-          if (t < 0 || (t !== centre && (sameTriangle || (corners !== undefined && !touching(corners, centre, t))))) keep = false;
+          if (t < 0 || (t !== centre && (sameTriangle || (corners !== undefined && !touching(corners, centre, t)))))
+            keep = false;
         }
       }
       mask[y * width + x] = keep ? 1 : 0;

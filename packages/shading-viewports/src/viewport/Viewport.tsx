@@ -75,8 +75,26 @@ const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 const canvasStyle: CSSProperties = { display: 'block', position: 'absolute', left: 0, top: 0 };
 
 // At the bottom of the picture, over as little of it as a sentence needs.
-const noticeStyle: CSSProperties = { position: 'absolute', left: 0, right: 0, bottom: 0, margin: 0, padding: '4px 8px', color: '#fff3c4', background: 'rgba(40, 32, 8, 0.8)', font: '11px/1.35 system-ui, sans-serif', pointerEvents: 'none' };
-const failureStyle: CSSProperties = { position: 'absolute', inset: 0, margin: 0, padding: 12, color: '#ffb4a8', font: '12px/1.4 system-ui, sans-serif' };
+const noticeStyle: CSSProperties = {
+  position: 'absolute',
+  left: 0,
+  right: 0,
+  bottom: 0,
+  margin: 0,
+  padding: '4px 8px',
+  color: '#fff3c4',
+  background: 'rgba(40, 32, 8, 0.8)',
+  font: '11px/1.35 system-ui, sans-serif',
+  pointerEvents: 'none',
+};
+const failureStyle: CSSProperties = {
+  position: 'absolute',
+  inset: 0,
+  margin: 0,
+  padding: 12,
+  color: '#ffb4a8',
+  font: '12px/1.4 system-ui, sans-serif',
+};
 
 const labelStyle: CSSProperties = {
   position: 'absolute',
@@ -95,7 +113,18 @@ const labelStyle: CSSProperties = {
  * resets the view. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
  * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
-export function Viewport({ model, slot, store, onDrawn, antialias, pixelRatio, cpu, background, layoutStyle, overlay }: ViewportProps) {
+export function Viewport({
+  model,
+  slot,
+  store,
+  onDrawn,
+  antialias,
+  pixelRatio,
+  cpu,
+  background,
+  layoutStyle,
+  overlay,
+}: ViewportProps) {
   // `turning` is false while a finger has not yet shown whether it turns the model or scrolls the page.
   const drag = useRef<{ pointerId: number; x: number; y: number; turning: boolean } | null>(null);
   // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
@@ -121,10 +150,17 @@ export function Viewport({ model, slot, store, onDrawn, antialias, pixelRatio, c
       pinch.current = { distance: spread(), zoom: store.getState().zoom };
       return;
     }
-    if (pointers.current.size === 1) drag.current = { pointerId: event.pointerId, x: event.clientX, y: event.clientY, turning: event.pointerType !== 'touch' };
+    if (pointers.current.size === 1)
+      drag.current = {
+        pointerId: event.pointerId,
+        x: event.clientX,
+        y: event.clientY,
+        turning: event.pointerType !== 'touch',
+      };
   };
   const onPointerMove = (event: PointerEvent<HTMLDivElement>) => {
-    if (pointers.current.has(event.pointerId)) pointers.current.set(event.pointerId, { x: event.clientX, y: event.clientY });
+    if (pointers.current.has(event.pointerId))
+      pointers.current.set(event.pointerId, { x: event.clientX, y: event.clientY });
     const start = pinch.current;
     if (start && pointers.current.size >= 2) {
       const now = spread();

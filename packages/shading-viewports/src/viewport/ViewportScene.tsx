@@ -1,7 +1,16 @@
 import { useFrame, useThree } from '@react-three/fiber';
 import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import { buildScene, type Drawable } from './buildScene';
-import { BufferAttribute, BufferGeometry, Color, Object3D, PerspectiveCamera, type Camera, type Scene, type WebGLRenderer } from 'three';
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  Object3D,
+  PerspectiveCamera,
+  type Camera,
+  type Scene,
+  type WebGLRenderer,
+} from 'three';
 import { modeGeometry, type ShadingChange, type ShadingStore } from '../store/createShadingStore';
 import type { ShadingModel } from '../models/shadingModels';
 import { uniformsOf } from '../store/uniformsOf';
@@ -64,7 +73,8 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
       writeBound(this: Object3D, ...args) {
         Object3D.prototype.onBeforeRender.apply(this, args);
         const current = parts.student;
-        if (current && (this as Drawable).material === current.material) current.beforeDraw(this, args[2], store.getState().normalMatrix);
+        if (current && (this as Drawable).material === current.material)
+          current.beforeDraw(this, args[2], store.getState().normalMatrix);
       },
     };
     return parts;
@@ -84,7 +94,10 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
 
   useLayoutEffect(() => {
     let mounted = true;
-    const sync = (state: ReturnType<ShadingStore['getState']>, previous: ReturnType<ShadingStore['getState']> | null) => {
+    const sync = (
+      state: ReturnType<ShadingStore['getState']>,
+      previous: ReturnType<ShadingStore['getState']> | null,
+    ) => {
       applyViewEffects(view, state, previous);
       // Until the code of student materials has loaded, nothing is drawn; then every effect runs again.
       if (view.waiting) {
@@ -202,7 +215,8 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
     const state = store.getState();
     const drawable = view.drawables[state.mode];
     const geometry = state.mesh && modeGeometry(state.mesh, state.mode);
-    if (!own || !geometry || !drawable.visible || drawable.material !== own.material || !own.needsCheck(geometry)) return;
+    if (!own || !geometry || !drawable.visible || drawable.material !== own.material || !own.needsCheck(geometry))
+      return;
     const result = own.check(renderer, drawable, geometry, drawCamera, scene);
     if (result.state === 'failed') {
       // Not drawn in this frame; the store learns of it after the frame, and the viewport shows the error then.

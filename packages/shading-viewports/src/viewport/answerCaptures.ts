@@ -6,7 +6,12 @@ import type { ShadingStore, ViewportCapture } from '../store/createShadingStore'
  * resolution) and the store's export of `slot` (toPNG); returns the function that stops both. Shared by the GPU scene
  * and the CPU view, which draw the picture differently.
  */
-export function answerCaptures(canvas: HTMLCanvasElement, store: ShadingStore, slot: number, capture: ViewportCapture): () => void {
+export function answerCaptures(
+  canvas: HTMLCanvasElement,
+  store: ShadingStore,
+  slot: number,
+  capture: ViewportCapture,
+): () => void {
   const answer = (event: Event) => {
     const request = (event as CustomEvent<CaptureRequest>).detail;
     try {

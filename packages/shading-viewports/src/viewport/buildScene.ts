@@ -49,10 +49,20 @@ export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
     colors: new Mesh(new BufferGeometry(), colorsMaterial),
   };
   // The debug overlays draw plain colours, taken as written (the canvas is linear, colour values are linear).
-  const wireframeMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.wireframe), toneMapped: false });
+  const wireframeMaterial = new LineBasicMaterial({
+    color: new Color().setRGB(...DEBUG_COLORS.wireframe),
+    toneMapped: false,
+  });
   const wireframe = new LineSegments(new BufferGeometry(), wireframeMaterial);
-  const lightMaterial = new SpriteMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), sizeAttenuation: false, toneMapped: false });
-  const lightLineMaterial = new LineBasicMaterial({ color: new Color().setRGB(...DEBUG_COLORS.light), toneMapped: false });
+  const lightMaterial = new SpriteMaterial({
+    color: new Color().setRGB(...DEBUG_COLORS.light),
+    sizeAttenuation: false,
+    toneMapped: false,
+  });
+  const lightLineMaterial = new LineBasicMaterial({
+    color: new Color().setRGB(...DEBUG_COLORS.light),
+    toneMapped: false,
+  });
   // Without size attenuation a sprite's scale is its size at eye distance 1, so its height on screen is
   // scale * (1 / tan(fov / 2)) / 2 of the viewport's: the same fraction of the picture whatever its resolution.
   const marker = new Sprite(lightMaterial);
@@ -76,8 +86,21 @@ export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
     userScale.add(drawable);
   }
   const dispose = () => {
-    for (const material of [shaderMaterial, colorsMaterial, wireframeMaterial, lightMaterial, lightLineMaterial]) material.dispose();
+    for (const material of [shaderMaterial, colorsMaterial, wireframeMaterial, lightMaterial, lightLineMaterial])
+      material.dispose();
     lightLineGeometry.dispose();
   };
-  return { root, group: rotationGroup, scaleGroup: userScale, drawables: byMode, material: shaderMaterial, colorsMaterial, wireframe, light, marker, lightLine, dispose };
+  return {
+    root,
+    group: rotationGroup,
+    scaleGroup: userScale,
+    drawables: byMode,
+    material: shaderMaterial,
+    colorsMaterial,
+    wireframe,
+    light,
+    marker,
+    lightLine,
+    dispose,
+  };
 }

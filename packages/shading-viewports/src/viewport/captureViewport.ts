@@ -1,4 +1,11 @@
-import { PerspectiveCamera, WebGLRenderTarget, type Camera, type IUniform, type Scene, type WebGLRenderer } from 'three';
+import {
+  PerspectiveCamera,
+  WebGLRenderTarget,
+  type Camera,
+  type IUniform,
+  type Scene,
+  type WebGLRenderer,
+} from 'three';
 import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { CapturedImage } from '../store/createShadingStore';
 import type { ShadingUniforms } from '../store/shadingUniforms';
@@ -20,19 +27,31 @@ export function fitCamera(camera: Camera, width: number, height: number): void {
  * Draws the viewport again into a render target of `scale` × its canvas resolution and reads it back at once, with
  * the antialiasing of the renderer's context.
  */
-export function captureViewport(gl: WebGLRenderer, scene: Scene, camera: Camera, uniforms: ShadingUniforms, view: ViewTarget, scale: number): CapturedImage {
+export function captureViewport(
+  gl: WebGLRenderer,
+  scene: Scene,
+  camera: Camera,
+  uniforms: ShadingUniforms,
+  view: ViewTarget,
+  scale: number,
+): CapturedImage {
   if (view.width <= 0 || view.height <= 0) throw new RangeError('The viewport has no size yet: it is not laid out');
   const width = Math.max(1, Math.round(view.width * scale));
   const height = Math.max(1, Math.round(view.height * scale));
   const limit = gl.capabilities.maxTextureSize;
   if (width > limit || height > limit) {
-    throw new RangeError(`toPNG: a ${width} x ${height} picture is larger than this GPU draws (${limit} pixels a side); use a smaller scale`);
+    throw new RangeError(
+      `toPNG: a ${width} x ${height} picture is larger than this GPU draws (${limit} pixels a side); use a smaller scale`,
+    );
   }
   const samples = gl.getContext().getContextAttributes()?.antialias ? 4 : 0;
   const target = new WebGLRenderTarget(width, height, { samples });
   const previousTarget = gl.getRenderTarget();
   // Sizes in pixels (points) scale with the picture.
-  const inPixels = UNIFORM_TABLE.filter((entry) => entry.inPixels).map((entry) => ({ uniform: uniforms[entry.name] as IUniform<number>, drawn: uniforms[entry.name]?.value as number }));
+  const inPixels = UNIFORM_TABLE.filter((entry) => entry.inPixels).map((entry) => ({
+    uniform: uniforms[entry.name] as IUniform<number>,
+    drawn: uniforms[entry.name]?.value as number,
+  }));
   const data = new Uint8Array(width * height * 4);
   try {
     for (const { uniform, drawn } of inPixels) uniform.value = drawn * scale;

@@ -67,7 +67,8 @@ export function drawView(gl: WebGLRenderer, scene: Scene, camera: Camera, target
     else bitmap.close();
     return;
   }
-  if (shared.width < width || shared.height < height) gl.setSize(Math.max(shared.width, width), Math.max(shared.height, height), false);
+  if (shared.width < width || shared.height < height)
+    gl.setSize(Math.max(shared.width, width), Math.max(shared.height, height), false);
   gl.setViewport(0, 0, width, height);
   gl.setScissor(0, 0, width, height);
   gl.render(scene, camera);

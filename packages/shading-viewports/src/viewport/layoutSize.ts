@@ -5,6 +5,9 @@
  */
 export function layoutSize(element: HTMLElement): { width: number; height: number } {
   const rect = element.getBoundingClientRect();
-  const transformed = Math.abs(rect.width - element.offsetWidth) >= 1 || Math.abs(rect.height - element.offsetHeight) >= 1;
-  return transformed ? { width: element.offsetWidth, height: element.offsetHeight } : { width: rect.width, height: rect.height };
+  const transformed =
+    Math.abs(rect.width - element.offsetWidth) >= 1 || Math.abs(rect.height - element.offsetHeight) >= 1;
+  return transformed
+    ? { width: element.offsetWidth, height: element.offsetHeight }
+    : { width: rect.width, height: rect.height };
 }

@@ -16,13 +16,22 @@ export interface ShaderLogs {
 const failed = new WeakMap<WebGLProgram, ShaderLogs>();
 
 /** For `renderer.debug.onShaderError`: keeps the logs of a program that did not compile or link. */
-export function recordShaderFailure(context: WebGLRenderingContext, program: WebGLProgram, vertexShader: WebGLShader, fragmentShader: WebGLShader): void {
+export function recordShaderFailure(
+  context: WebGLRenderingContext,
+  program: WebGLProgram,
+  vertexShader: WebGLShader,
+  fragmentShader: WebGLShader,
+): void {
   const stage = (shader: WebGLShader) => ({
     compiled: !!context.getShaderParameter(shader, context.COMPILE_STATUS),
     log: context.getShaderInfoLog(shader) ?? '',
     source: context.getShaderSource(shader) ?? '',
   });
-  failed.set(program, { vertex: stage(vertexShader), fragment: stage(fragmentShader), program: context.getProgramInfoLog(program) ?? '' });
+  failed.set(program, {
+    vertex: stage(vertexShader),
+    fragment: stage(fragmentShader),
+    program: context.getProgramInfoLog(program) ?? '',
+  });
 }
 
 /** The part of three's per-material record that says which program a material was compiled to. */
@@ -41,18 +50,40 @@ export function failedProgramOf(renderer: WebGLRenderer, material: object): Shad
  * with line numbers counted in the user's own text, and the lines it points at. `prepared` is the student program
  * the viewport compiled, or undefined for our own shaders.
  */
-export function shaderFailure(model: ShadingModel, prepared: PreparedShader | undefined, logs: ShaderLogs): ShaderCompileError {
+export function shaderFailure(
+  model: ShadingModel,
+  prepared: PreparedShader | undefined,
+  logs: ShaderLogs,
+): ShaderCompileError {
   const original = prepared?.original ?? SHADER_SOURCES[model];
   // A complete program is compiled with three's #version and #define lines in front: the driver counts them too.
   const lineOffset = (full: string, own: string | undefined) =>
     own !== undefined && full.endsWith(own) ? full.slice(0, full.length - own.length).split('\n').length - 1 : 0;
   const failures: { stage: 'vertex' | 'fragment' | 'link'; log: string; offset: number }[] = [];
-  if (!logs.vertex.compiled) failures.push({ stage: 'vertex', log: logs.vertex.log, offset: lineOffset(logs.vertex.source, prepared?.vertexShader) });
-  if (!logs.fragment.compiled) failures.push({ stage: 'fragment', log: logs.fragment.log, offset: lineOffset(logs.fragment.source, prepared?.fragmentShader) });
+  if (!logs.vertex.compiled)
+    failures.push({
+      stage: 'vertex',
+      log: logs.vertex.log,
+      offset: lineOffset(logs.vertex.source, prepared?.vertexShader),
+    });
+  if (!logs.fragment.compiled)
+    failures.push({
+      stage: 'fragment',
+      log: logs.fragment.log,
+      offset: lineOffset(logs.fragment.source, prepared?.fragmentShader),
+    });
   if (failures.length === 0) failures.push({ stage: 'link', log: logs.program, offset: 0 });
   const complete = prepared?.complete;
   const message = failures
-    .map((f) => describeShaderFailure(model, f.stage, f.log, original, complete ? { lineOffset: f.offset, version: complete.version } : undefined))
+    .map((f) =>
+      describeShaderFailure(
+        model,
+        f.stage,
+        f.log,
+        original,
+        complete ? { lineOffset: f.offset, version: complete.version } : undefined,
+      ),
+    )
     .join('\n\n');
   const first = failures[0] as (typeof failures)[number];
   const marks = failures.flatMap((f) => (f.stage === 'link' ? [] : logMarks(f.stage, f.log, complete ? f.offset : 0)));

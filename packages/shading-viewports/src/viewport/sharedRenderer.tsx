@@ -82,7 +82,10 @@ let nextId = 1;
  * Adds a view to the page's shared context for `antialias`; the returned functions update its contents and remove
  * it. The context is made with the first view and released a little after its last one goes.
  */
-export function addSharedView(antialias: boolean, view: SharedView): { update(view: SharedView): void; remove(): void } {
+export function addSharedView(
+  antialias: boolean,
+  view: SharedView,
+): { update(view: SharedView): void; remove(): void } {
   const id = nextId++;
   let context = contextFor(antialias, 'no-context', view.target);
   context.views.set(id, view);
@@ -123,14 +126,19 @@ function shrinkToViews(context: SharedContext): void {
     height = Math.max(height, view.target.height);
   }
   const shared = gl.domElement;
-  if (shared.width > width || shared.height > height) gl.setSize(Math.min(shared.width, width), Math.min(shared.height, height), false);
+  if (shared.width > width || shared.height > height)
+    gl.setSize(Math.min(shared.width, width), Math.min(shared.height, height), false);
 }
 
 /**
  * The page's context for `antialias`, made on first use. `first` is the view it is made for: its drawing buffer starts
  * at that view's size, so the first frame does not allocate it twice.
  */
-function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-context', first?: ViewTarget): SharedContext {
+function contextFor(
+  antialias: boolean,
+  failure: WebGLUnavailableReason = 'no-context',
+  first?: ViewTarget,
+): SharedContext {
   const existing = contexts.get(antialias);
   if (existing) {
     window.clearTimeout(existing.closeTimer);
@@ -144,7 +152,12 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
   // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
   const previous = getConsoleFunction();
   setConsoleFunction((kind, message, ...rest) => {
-    if (/^THREE\.(Clock:|WebGLRenderer: (.*Error creating WebGL context|A WebGL context could not be created))/.test(message)) return;
+    if (
+      /^THREE\.(Clock:|WebGLRenderer: (.*Error creating WebGL context|A WebGL context could not be created))/.test(
+        message,
+      )
+    )
+      return;
     if (previous) previous(kind, message, ...rest);
     else console[kind](message, ...rest);
   });
@@ -156,7 +169,16 @@ function contextFor(antialias: boolean, failure: WebGLUnavailableReason = 'no-co
     quiet();
     throw error;
   }
-  const context: SharedContext = { antialias, canvas, root, views: new Map(), list: [], listeners: new Set(), gl: null, closeTimer: 0 };
+  const context: SharedContext = {
+    antialias,
+    canvas,
+    root,
+    views: new Map(),
+    list: [],
+    listeners: new Set(),
+    gl: null,
+    closeTimer: 0,
+  };
   contexts.set(antialias, context);
   // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU;
   // one that an OffscreenCanvas cannot make is tried once more on a canvas element, with the same views.

@@ -36,7 +36,17 @@ export interface SharedViewOptions {
  * screen, loads the renderer's code (once a page) and registers the view's scene with the context of its
  * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
  */
-export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu }: SharedViewOptions): string | null {
+export function useSharedView({
+  cellRef,
+  canvasRef,
+  antialias,
+  pixelRatio,
+  model,
+  slot,
+  store,
+  onDrawn,
+  cpu,
+}: SharedViewOptions): string | null {
   // The canvas this viewport shows, filled by the page's shared renderer (transferred bitmaps, or copies); made with
   // the cell, kept for its life.
   const [target, setTarget] = useState<ViewTarget | null>(null);
@@ -68,7 +78,11 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
       ({ startCpuView }) => {
         if (mounted) stop = startCpuView({ target, store, model, slot, onDrawn });
       },
-      (error: unknown) => mounted && setDrawingFailed(`shading-viewports could not load its CPU renderer: ${error instanceof Error ? error.message : String(error)}`),
+      (error: unknown) =>
+        mounted &&
+        setDrawingFailed(
+          `shading-viewports could not load its CPU renderer: ${error instanceof Error ? error.message : String(error)}`,
+        ),
     );
     return () => {
       mounted = false;
@@ -92,7 +106,10 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     // only when the prop asks for less than 1), as three sizes a canvas: floor(CSS size × ratio).
     const measure = () => {
       const size = layoutSize(cell);
-      const ratio = Math.min(Math.max(Math.min(1, pixelRatioRef.current), window.devicePixelRatio || 1), pixelRatioRef.current);
+      const ratio = Math.min(
+        Math.max(Math.min(1, pixelRatioRef.current), window.devicePixelRatio || 1),
+        pixelRatioRef.current,
+      );
       const width = Math.floor(size.width * ratio);
       const height = Math.floor(size.height * ratio);
       canvas.style.width = `${size.width}px`;
@@ -112,7 +129,8 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     let ratioQuery: MediaQueryList | null = null;
     const watchRatio = () => {
       ratioQuery?.removeEventListener('change', onRatio);
-      ratioQuery = typeof matchMedia === 'undefined' ? null : matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+      ratioQuery =
+        typeof matchMedia === 'undefined' ? null : matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
       ratioQuery?.addEventListener('change', onRatio);
     };
     const onRatio = () => {
@@ -129,7 +147,12 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
     // screen keeps its last picture and draws what changed meanwhile when it comes back.
     const rect = cell.getBoundingClientRect();
     const margin = window.innerHeight / 2;
-    next.setVisible(rect.bottom >= -margin && rect.top <= window.innerHeight + margin && rect.right >= 0 && rect.left <= window.innerWidth);
+    next.setVisible(
+      rect.bottom >= -margin &&
+        rect.top <= window.innerHeight + margin &&
+        rect.right >= 0 &&
+        rect.left <= window.innerWidth,
+    );
     const observer = new IntersectionObserver(
       (entries) => {
         const entry = entries[entries.length - 1];
@@ -151,7 +174,9 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
 
   // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
   const content = useMemo(
-    () => drawing && target && <drawing.ViewportScene model={model} slot={slot} store={store} onDrawn={onDrawn} target={target} />,
+    () =>
+      drawing &&
+      target && <drawing.ViewportScene model={model} slot={slot} store={store} onDrawn={onDrawn} target={target} />,
     [drawing, model, slot, store, onDrawn, target],
   );
   const shared = useRef<{ entry: ReturnType<Renderer['addSharedView']>; content: ReactNode } | null>(null);
@@ -159,7 +184,10 @@ export function useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model
   contentRef.current = content;
   useLayoutEffect(() => {
     if (!target || !drawing || cpu) return;
-    const registered = { entry: drawing.addSharedView(antialias, { ...view, target, content: contentRef.current }), content: contentRef.current };
+    const registered = {
+      entry: drawing.addSharedView(antialias, { ...view, target, content: contentRef.current }),
+      content: contentRef.current,
+    };
     shared.current = registered;
     return () => {
       shared.current = null;

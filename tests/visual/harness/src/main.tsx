@@ -51,7 +51,12 @@ function render(instances: HarnessInstance[]) {
     root.render(
       <StrictMode>
         {instances.map((instance) => (
-          <div key={instance.id} id={instance.id} className="instance" style={{ width: instance.width ?? 1100, height: instance.height }}>
+          <div
+            key={instance.id}
+            id={instance.id}
+            className="instance"
+            style={{ width: instance.width ?? 1100, height: instance.height }}
+          >
             <ShadingViewports
               {...(instance.props as Omit<ShadingViewportsProps, 'mesh'>)}
               mesh={meshFor(instance)}
@@ -60,7 +65,14 @@ function render(instances: HarnessInstance[]) {
                 else handles.delete(instance.id);
               }}
               onReady={() => events.push({ id: instance.id, type: 'ready' })}
-              onError={(error) => events.push({ id: instance.id, type: 'error', message: error.message, code: (error as { code?: string }).code })}
+              onError={(error) =>
+                events.push({
+                  id: instance.id,
+                  type: 'error',
+                  message: error.message,
+                  code: (error as { code?: string }).code,
+                })
+              }
             />
           </div>
         ))}
@@ -73,7 +85,9 @@ async function toPNG(id: string, options?: unknown): Promise<string> {
   const handle = handles.get(id);
   if (!handle) return `error: no instance ${id}`;
   try {
-    const bytes = new Uint8Array(await (await handle.toPNG(options as Parameters<ShadingViewportsHandle['toPNG']>[0])).arrayBuffer());
+    const bytes = new Uint8Array(
+      await (await handle.toPNG(options as Parameters<ShadingViewportsHandle['toPNG']>[0])).arrayBuffer(),
+    );
     let binary = '';
     for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
     return btoa(binary);

@@ -31,5 +31,6 @@ container.innerHTML = renderToString(<Lecture />);
 if (define === 'before-hydration') await import('shading-viewports/element');
 hydrateRoot(container, <Lecture />, {
   // What Docusaurus and Next.js do with a recoverable error: log it.
-  onRecoverableError: (error) => console.error(`recoverable React error: ${error instanceof Error ? error.message : String(error)}`),
+  onRecoverableError: (error) =>
+    console.error(`recoverable React error: ${error instanceof Error ? error.message : String(error)}`),
 });

@@ -6,11 +6,18 @@ import { submissionTests } from './submissionTests';
  * `{ version: 1, status, max_score, tests: [{ name, status, score, message, … }] }`. A hidden scene keeps its score
  * and says only that it is hidden (the reporter shows every message).
  */
-export function githubClassroomResults(submission: SubmissionResult, scenes: readonly { name: string }[]): Record<string, unknown> {
+export function githubClassroomResults(
+  submission: SubmissionResult,
+  scenes: readonly { name: string }[],
+): Record<string, unknown> {
   const tests = submissionTests(submission, scenes);
   return {
     version: 1,
-    status: tests.some((t) => t.status === 'error') ? 'error' : tests.every((t) => t.status === 'pass') ? 'pass' : 'fail',
+    status: tests.some((t) => t.status === 'error')
+      ? 'error'
+      : tests.every((t) => t.status === 'pass')
+        ? 'pass'
+        : 'fail',
     max_score: submission.maxScore,
     tests: tests.map((t) => ({
       name: t.name,

@@ -6,7 +6,10 @@ import { submissionTests } from './submissionTests';
  * `stdout_visibility` and `tests[]` with `name`, `score`, `max_score`, `status`, `output`, `output_format` and
  * `visibility` (a hidden scene: `after_due_date`, still scored).
  */
-export function gradescopeResults(submission: SubmissionResult, scenes: readonly { name: string }[]): Record<string, unknown> {
+export function gradescopeResults(
+  submission: SubmissionResult,
+  scenes: readonly { name: string }[],
+): Record<string, unknown> {
   const tests = submissionTests(submission, scenes);
   return {
     score: Math.round(submission.score * 1000) / 1000,

@@ -12,7 +12,11 @@ const PRAIRIELEARN_LIMIT = 1_000_000;
  * `{ label, url }` (data URIs of the failing scenes' pictures, the student's, the reference, the difference and the
  * mistake's), as many as fit in 1 MB with the rest. A hidden scene keeps its points, not its output.
  */
-export function prairieLearnResults(submission: SubmissionResult, scenes: readonly { name: string }[], folder: string): Record<string, unknown> {
+export function prairieLearnResults(
+  submission: SubmissionResult,
+  scenes: readonly { name: string }[],
+  folder: string,
+): Record<string, unknown> {
   const tests = submissionTests(submission, scenes);
   const images: { label: string; url: string }[] = [];
   const result = {

@@ -8,7 +8,12 @@ import { prairieLearnResults } from './prairieLearnResults';
 
 const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');
 
-function contents(format: FormatRequest['name'], submission: SubmissionResult, results: GradingResults, out: string): string {
+function contents(
+  format: FormatRequest['name'],
+  submission: SubmissionResult,
+  results: GradingResults,
+  out: string,
+): string {
   if (format === 'gradescope') return `${JSON.stringify(gradescopeResults(submission, results.scenes), null, 2)}\n`;
   if (format === 'prairielearn') return JSON.stringify(prairieLearnResults(submission, results.scenes, out));
   return Buffer.from(JSON.stringify(githubClassroomResults(submission, results.scenes))).toString('base64');
@@ -23,10 +28,13 @@ export function writeFormats(out: string, results: GradingResults, formats: read
   for (const format of formats) {
     for (const submission of results.submissions) {
       const text = contents(format.name, submission, results, out);
-      const file = format.file ?? join(out, format.name, `${safe(submission.name)}.${format.name === 'github-classroom' ? 'b64' : 'json'}`);
+      const file =
+        format.file ??
+        join(out, format.name, `${safe(submission.name)}.${format.name === 'github-classroom' ? 'b64' : 'json'}`);
       mkdirSync(dirname(file), { recursive: true });
       writeFileSync(file, text);
-      if (format.name === 'github-classroom' && process.env.GITHUB_OUTPUT && results.submissions.length === 1) appendFileSync(process.env.GITHUB_OUTPUT, `result=${text}\n`);
+      if (format.name === 'github-classroom' && process.env.GITHUB_OUTPUT && results.submissions.length === 1)
+        appendFileSync(process.env.GITHUB_OUTPUT, `result=${text}\n`);
     }
   }
 }

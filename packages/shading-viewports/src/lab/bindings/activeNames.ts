@@ -2,7 +2,8 @@ import { glslTypeName } from '../../programs/checkBindings';
 import type { ActiveName, ActiveNames } from './BindingRow';
 
 /** The outcome of compiling and linking a program: its active names, or the driver's logs of what failed. */
-export type ActiveNamesResult = ({ ok: true } & ActiveNames) | { ok: false; logs: { vertex?: string; fragment?: string; link?: string } };
+export type ActiveNamesResult =
+  ({ ok: true } & ActiveNames) | { ok: false; logs: { vertex?: string; fragment?: string; link?: string } };
 
 /**
  * Compiles and links a student's program exactly as written (no prefix, no `#version` of ours) in `gl` and lists its
@@ -11,7 +12,11 @@ export type ActiveNamesResult = ({ ok: true } & ActiveNames) | { ok: false; logs
  * name the program declares but never uses is not active: the compiler removes it. Browser only (it needs a
  * WebGL2 context); the program and shaders are deleted before it returns.
  */
-export function activeNames(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): ActiveNamesResult {
+export function activeNames(
+  gl: WebGL2RenderingContext,
+  vertexSource: string,
+  fragmentSource: string,
+): ActiveNamesResult {
   const compile = (type: number, source: string) => {
     const shader = gl.createShader(type)!;
     gl.shaderSource(shader, source);
@@ -28,7 +33,13 @@ export function activeNames(gl: WebGL2RenderingContext, vertexSource: string, fr
   };
   if (vertex.log !== null || fragment.log !== null) {
     release();
-    return { ok: false, logs: { ...(vertex.log !== null && { vertex: vertex.log }), ...(fragment.log !== null && { fragment: fragment.log }) } };
+    return {
+      ok: false,
+      logs: {
+        ...(vertex.log !== null && { vertex: vertex.log }),
+        ...(fragment.log !== null && { fragment: fragment.log }),
+      },
+    };
   }
   const program = gl.createProgram()!;
   gl.attachShader(program, vertex.shader);
@@ -45,12 +56,20 @@ export function activeNames(gl: WebGL2RenderingContext, vertexSource: string, fr
       const active = info(i);
       if (!active || active.name.startsWith('gl_')) continue;
       const name = active.name.replace(/\[0\]$/, '');
-      names.push(active.size > 1 ? { name, type: glslTypeName(active.type), size: active.size } : { name, type: glslTypeName(active.type) });
+      names.push(
+        active.size > 1
+          ? { name, type: glslTypeName(active.type), size: active.size }
+          : { name, type: glslTypeName(active.type) },
+      );
     }
     return names;
   };
-  const attributes = read(gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES) as number, (i) => gl.getActiveAttrib(program, i));
-  const uniforms = read(gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number, (i) => gl.getActiveUniform(program, i));
+  const attributes = read(gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES) as number, (i) =>
+    gl.getActiveAttrib(program, i),
+  );
+  const uniforms = read(gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number, (i) =>
+    gl.getActiveUniform(program, i),
+  );
   release(program);
   return { ok: true, attributes, uniforms };
 }

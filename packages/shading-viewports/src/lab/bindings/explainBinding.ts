@@ -5,7 +5,8 @@ import type { BindingRow } from './BindingRow';
 
 const article = (type: string) => (/^[aeiou]/.test(type) ? `an ${type}` : `a ${type}`);
 const quoted = (names: readonly string[]) => names.map((n) => `'${n}'`);
-const list = (items: readonly string[], last = 'or') => (items.length <= 1 ? items.join('') : `${items.slice(0, -1).join(', ')} ${last} ${items[items.length - 1]}`);
+const list = (items: readonly string[], last = 'or') =>
+  items.length <= 1 ? items.join('') : `${items.slice(0, -1).join(', ')} ${last} ${items[items.length - 1]}`;
 const show = (source: BindingRow['source']) => (typeof source === 'string' ? `'${source}'` : JSON.stringify(source));
 
 function sourceTable(kind: BindingRow['kind']): Readonly<Record<string, readonly string[]>> {
@@ -18,7 +19,10 @@ function choices(kind: BindingRow['kind'], type: string): string {
     .filter(([, types]) => types.includes(type))
     .map(([source]) => source);
   const size = CONSTANT_SIZES[type];
-  const constant = size === undefined || (kind === 'attribute' && !/^(float|vec[234])$/.test(type)) ? [] : [`a constant (${size === 1 ? 'one number' : `${size} numbers`})`];
+  const constant =
+    size === undefined || (kind === 'attribute' && !/^(float|vec[234])$/.test(type))
+      ? []
+      : [`a constant (${size === 1 ? 'one number' : `${size} numbers`})`];
   const all = [...quoted(fitting), ...constant];
   return all.length > 0 ? list(all) : `nothing: the package provides no ${kind} of type ${type}`;
 }
@@ -47,7 +51,8 @@ export function explainBinding(row: BindingRow): string | null {
     case 'unknown-source':
       return `${name} is bound to ${show(source)}, which the package does not provide: ${article(t)} ${kind} can be bound to ${choices(kind, t)}`;
     case 'constant': {
-      if (kind === 'attribute' && !/^(float|vec[234])$/.test(t)) return `${name} is ${article(t)} attribute: only float attributes (float, vec2, vec3, vec4) can be held constant`;
+      if (kind === 'attribute' && !/^(float|vec[234])$/.test(t))
+        return `${name} is ${article(t)} attribute: only float attributes (float, vec2, vec3, vec4) can be held constant`;
       const size = CONSTANT_SIZES[t];
       const given = isBindingConstant(source) ? (typeof source === 'number' ? 1 : source.length) : 0;
       if (size === undefined) return `${name} is ${article(t)}, which cannot take a constant`;

@@ -6,22 +6,90 @@ import { UNIFORM_TABLE, UNIFORM_TYPES } from '../../props/uniformTable';
 const ATTRIBUTE_NAMES: Readonly<Record<string, readonly string[]>> = {
   position: ['position', 'positions', 'pos', 'vertex', 'vertexposition', 'vertexpos', 'vert'],
   normal: ['normal', 'normals', 'norm', 'vertexnormal', 'vertexnorm'],
-  uv: ['uv', 'uv0', 'uvs', 'texcoord', 'texcoords', 'texcoord0', 'texturecoord', 'texturecoords', 'texturecoordinate', 'vertextexcoord', 'st'],
+  uv: [
+    'uv',
+    'uv0',
+    'uvs',
+    'texcoord',
+    'texcoords',
+    'texcoord0',
+    'texturecoord',
+    'texturecoords',
+    'texturecoordinate',
+    'vertextexcoord',
+    'st',
+  ],
 };
 
 const UNIFORM_NAMES: Readonly<Record<string, readonly string[]>> = {
-  modelMatrix: ['modelmatrix', 'mmatrix', 'model', 'modelmat', 'mmat', 'world', 'worldmatrix', 'worldmat', 'objectmatrix'],
+  modelMatrix: [
+    'modelmatrix',
+    'mmatrix',
+    'model',
+    'modelmat',
+    'mmat',
+    'world',
+    'worldmatrix',
+    'worldmat',
+    'objectmatrix',
+  ],
   viewMatrix: ['viewmatrix', 'vmatrix', 'view', 'viewmat', 'vmat'],
-  projectionMatrix: ['projectionmatrix', 'pmatrix', 'projection', 'proj', 'projmatrix', 'projmat', 'pmat', 'perspectivematrix'],
+  projectionMatrix: [
+    'projectionmatrix',
+    'pmatrix',
+    'projection',
+    'proj',
+    'projmatrix',
+    'projmat',
+    'pmat',
+    'perspectivematrix',
+  ],
   modelViewMatrix: ['modelviewmatrix', 'mvmatrix', 'modelview', 'mv', 'mvmat'],
   normalMatrix: ['normalmatrix', 'nmatrix', 'normalmat', 'nmat'],
-  cameraPosition: ['cameraposition', 'camerapos', 'campos', 'eyeposition', 'eyepos', 'viewposition', 'viewpos', 'viewerposition'],
-  lightPosition: ['lightposition', 'lightpos', 'light', 'lightpositionworld', 'lightposworld', 'worldlightposition', 'worldlightpos'],
+  cameraPosition: [
+    'cameraposition',
+    'camerapos',
+    'campos',
+    'eyeposition',
+    'eyepos',
+    'viewposition',
+    'viewpos',
+    'viewerposition',
+  ],
+  lightPosition: [
+    'lightposition',
+    'lightpos',
+    'light',
+    'lightpositionworld',
+    'lightposworld',
+    'worldlightposition',
+    'worldlightpos',
+  ],
   lightColor: ['lightcolor', 'lightcolour', 'lightcol'],
   ambient: ['ambient', 'ka', 'ambientcolor', 'ambientcolour', 'materialambient', 'matambient'],
-  diffuse: ['diffuse', 'kd', 'diffusecolor', 'diffusecolour', 'materialdiffuse', 'matdiffuse', 'objcolor', 'objectcolor', 'objcolour', 'objectcolour'],
+  diffuse: [
+    'diffuse',
+    'kd',
+    'diffusecolor',
+    'diffusecolour',
+    'materialdiffuse',
+    'matdiffuse',
+    'objcolor',
+    'objectcolor',
+    'objcolour',
+    'objectcolour',
+  ],
   specular: ['specular', 'ks', 'specularcolor', 'specularcolour', 'materialspecular', 'matspecular'],
-  shininess: ['shininess', 'ns', 'shine', 'specularexponent', 'specexponent', 'specexp', 'phongexponent', 'materialshininess'],
+  shininess: [
+    'shininess',
+    'ns',
+    'shine',
+    'specularexponent',
+    'specexponent',
+    'specexp',
+    'phongexponent',
+    'materialshininess',
+  ],
   pointSize: ['pointsize'],
 };
 
@@ -42,7 +110,9 @@ const UNIFORM_GUESSES = (() => {
   // A uniform row with an eye-space twin (the light's position): its names with an eye word give the twin.
   for (const row of UNIFORM_TABLE) {
     if (!row.eyeBinding) continue;
-    for (const base of [row.binding.toLowerCase(), ...(UNIFORM_NAMES[row.binding] ?? [])].filter((b) => !b.includes('world'))) {
+    for (const base of [row.binding.toLowerCase(), ...(UNIFORM_NAMES[row.binding] ?? [])].filter(
+      (b) => !b.includes('world'),
+    )) {
       for (const eye of EYE_SUFFIXES) {
         map.set(`${base}${eye}`, row.eyeBinding);
         map.set(`${eye}${base}`, row.eyeBinding);
@@ -57,7 +127,13 @@ const UNIFORM_GUESSES = (() => {
  * each lower case and without underscores. `ambient` is read as itself before `mbient`; `ulightpos` as `lightpos`.
  */
 function readings(name: string): string[] {
-  const forms = [name, name.replace(/^[uav]_/, ''), name.replace(/^in(?=[A-Z_])/, ''), name.replace(/^[uav](?=[A-Z])/, ''), name.replace(/^[uav]/, '')];
+  const forms = [
+    name,
+    name.replace(/^[uav]_/, ''),
+    name.replace(/^in(?=[A-Z_])/, ''),
+    name.replace(/^[uav](?=[A-Z])/, ''),
+    name.replace(/^[uav]/, ''),
+  ];
   return [...new Set(forms.map((form) => form.toLowerCase().replace(/_/g, '')))].filter((form) => form.length > 0);
 }
 

@@ -1,11 +1,19 @@
-import { ATTRIBUTE_TYPES, isBindingConstant, type AttributeSource, type BindingConstant, type ShaderBindings, type UniformSource } from '../../props/bindingVocabulary';
+import {
+  ATTRIBUTE_TYPES,
+  isBindingConstant,
+  type AttributeSource,
+  type BindingConstant,
+  type ShaderBindings,
+  type UniformSource,
+} from '../../props/bindingVocabulary';
 import { UNIFORM_TABLE, UNIFORM_TYPES } from '../../props/uniformTable';
 import { CONSTANT_SIZES, PROVIDED_UNIFORMS } from '../../programs/checkBindings';
 import type { ActiveName, ActiveNames, BindingProblem, BindingRow } from './BindingRow';
 import { guessSource } from './guessSource';
 
 const FLOAT_TYPES = ['float', 'vec2', 'vec3', 'vec4'];
-const has = (table: object | undefined, key: string) => table !== undefined && Object.prototype.hasOwnProperty.call(table, key);
+const has = (table: object | undefined, key: string) =>
+  table !== undefined && Object.prototype.hasOwnProperty.call(table, key);
 
 /** The GLSL types each source of a kind can be written as. */
 function typesOf(kind: BindingRow['kind'], source: string): readonly string[] | undefined {
@@ -14,7 +22,11 @@ function typesOf(kind: BindingRow['kind'], source: string): readonly string[] | 
 }
 
 /** What is wrong with reading `binding` (a source or a constant) into a variable of this kind and type, or null. */
-function bindingProblem(kind: BindingRow['kind'], type: string, binding: string | BindingConstant): BindingProblem | null {
+function bindingProblem(
+  kind: BindingRow['kind'],
+  type: string,
+  binding: string | BindingConstant,
+): BindingProblem | null {
   if (isBindingConstant(binding)) {
     const size = CONSTANT_SIZES[type];
     if (kind === 'attribute' && !FLOAT_TYPES.includes(type)) return 'constant';
@@ -25,26 +37,54 @@ function bindingProblem(kind: BindingRow['kind'], type: string, binding: string 
   return types.includes(type) ? null : 'type';
 }
 
-function row(kind: BindingRow['kind'], active: ActiveName, fields: Pick<BindingRow, 'source' | 'by' | 'guessed' | 'problem'> & { suggestion?: string }): BindingRow {
-  return { kind, name: active.name, type: active.type, size: active.size ?? 1, ...fields, suggestion: fields.suggestion ?? null };
+function row(
+  kind: BindingRow['kind'],
+  active: ActiveName,
+  fields: Pick<BindingRow, 'source' | 'by' | 'guessed' | 'problem'> & { suggestion?: string },
+): BindingRow {
+  return {
+    kind,
+    name: active.name,
+    type: active.type,
+    size: active.size ?? 1,
+    ...fields,
+    suggestion: fields.suggestion ?? null,
+  };
 }
 
 /** A row for a name with neither three's nor the package's own meaning: its current binding, a guess, or nothing. */
-function boundOrGuessed(kind: BindingRow['kind'], active: ActiveName, current: Readonly<Record<string, unknown>> | undefined): BindingRow {
+function boundOrGuessed(
+  kind: BindingRow['kind'],
+  active: ActiveName,
+  current: Readonly<Record<string, unknown>> | undefined,
+): BindingRow {
   if (has(current, active.name)) {
     const binding = current![active.name] as string | BindingConstant;
-    return row(kind, active, { source: binding, by: 'binding', guessed: false, problem: bindingProblem(kind, active.type, binding) });
+    return row(kind, active, {
+      source: binding,
+      by: 'binding',
+      guessed: false,
+      problem: bindingProblem(kind, active.type, binding),
+    });
   }
   const guess = guessSource(kind, active.name);
-  if (guess && typesOf(kind, guess)?.includes(active.type)) return row(kind, active, { source: guess, by: 'binding', guessed: true, problem: null });
-  if (guess) return row(kind, active, { source: null, by: null, guessed: false, problem: 'type-guess', suggestion: guess });
+  if (guess && typesOf(kind, guess)?.includes(active.type))
+    return row(kind, active, { source: guess, by: 'binding', guessed: true, problem: null });
+  if (guess)
+    return row(kind, active, { source: null, by: null, guessed: false, problem: 'type-guess', suggestion: guess });
   return row(kind, active, { source: null, by: null, guessed: false, problem: 'unbound' });
 }
 
 function attributeRow(active: ActiveName, current: ShaderBindings['attributes']): BindingRow {
   // three hands the geometry's attributes to the program by their own names.
   const own = typesOf('attribute', active.name);
-  if (own && !has(current, active.name)) return row('attribute', active, { source: active.name, by: 'three', guessed: false, problem: own.includes(active.type) ? null : 'type' });
+  if (own && !has(current, active.name))
+    return row('attribute', active, {
+      source: active.name,
+      by: 'three',
+      guessed: false,
+      problem: own.includes(active.type) ? null : 'type',
+    });
   return boundOrGuessed('attribute', active, current);
 }
 
@@ -56,22 +96,42 @@ function uniformRow(active: ActiveName, current: ShaderBindings['uniforms']): Bi
   if (provided?.by === 'three') {
     // three writes these into every program itself, after the material's own uniforms: a binding could not win.
     const bound = has(current, active.name) ? current![active.name] : undefined;
-    const problem = provided.type !== active.type ? 'three-type' : bound !== undefined && bound !== active.name ? 'three-owns' : null;
+    const problem =
+      provided.type !== active.type ? 'three-type' : bound !== undefined && bound !== active.name ? 'three-owns' : null;
     return row('uniform', active, { source: active.name, by: 'three', guessed: false, problem });
   }
   if (provided && !has(current, active.name)) {
     const source = UNIFORM_TABLE.find((entry) => entry.name === active.name)!.binding;
-    return row('uniform', active, { source, by: 'package', guessed: false, problem: provided.type === active.type ? null : 'package-type' });
+    return row('uniform', active, {
+      source,
+      by: 'package',
+      guessed: false,
+      problem: provided.type === active.type ? null : 'package-type',
+    });
   }
   return boundOrGuessed('uniform', active, current);
 }
 
 /** The rows of bindings that name nothing the program has (kept, and flagged: another model's program may use them). */
-function unusedRows(kind: BindingRow['kind'], active: readonly ActiveName[], current: Readonly<Record<string, unknown>> | undefined): BindingRow[] {
+function unusedRows(
+  kind: BindingRow['kind'],
+  active: readonly ActiveName[],
+  current: Readonly<Record<string, unknown>> | undefined,
+): BindingRow[] {
   const names = new Set(active.map((a) => a.name));
   return Object.entries(current ?? {})
     .filter(([name]) => !names.has(name))
-    .map(([name, source]) => ({ kind, name, type: null, size: 1, source: source as string | BindingConstant, by: 'binding', guessed: false, problem: 'not-in-program', suggestion: null }));
+    .map(([name, source]) => ({
+      kind,
+      name,
+      type: null,
+      size: 1,
+      source: source as string | BindingConstant,
+      by: 'binding',
+      guessed: false,
+      problem: 'not-in-program',
+      suggestion: null,
+    }));
 }
 
 /**
@@ -83,7 +143,10 @@ function unusedRows(kind: BindingRow['kind'], active: readonly ActiveName[], cur
  * name, then one per current binding the program does not use. Give the active names of all the programs that share
  * one table (`mergeActiveNames`) to check them together.
  */
-export function proposeBindings(active: ActiveNames, current?: ShaderBindings): { bindings: ShaderBindings; rows: BindingRow[] } {
+export function proposeBindings(
+  active: ActiveNames,
+  current?: ShaderBindings,
+): { bindings: ShaderBindings; rows: BindingRow[] } {
   const rows = [
     ...active.attributes.filter((a) => !a.name.startsWith('gl_')).map((a) => attributeRow(a, current?.attributes)),
     ...active.uniforms.map((u) => uniformRow(u, current?.uniforms)),
@@ -91,7 +154,8 @@ export function proposeBindings(active: ActiveNames, current?: ShaderBindings): 
     ...unusedRows('uniform', active.uniforms, current?.uniforms),
   ];
   // A guess is always a source's name (a string) of its own kind.
-  const guessed = <Source extends string>(kind: BindingRow['kind']) => Object.fromEntries(rows.filter((r) => r.kind === kind && r.guessed).map((r) => [r.name, r.source as Source]));
+  const guessed = <Source extends string>(kind: BindingRow['kind']) =>
+    Object.fromEntries(rows.filter((r) => r.kind === kind && r.guessed).map((r) => [r.name, r.source as Source]));
   const bindings: ShaderBindings = {
     attributes: { ...current?.attributes, ...guessed<AttributeSource>('attribute') },
     uniforms: { ...current?.uniforms, ...guessed<UniformSource>('uniform') },
@@ -103,7 +167,8 @@ export function proposeBindings(active: ActiveNames, current?: ShaderBindings): 
 export function mergeActiveNames(...programs: readonly ActiveNames[]): ActiveNames {
   const merge = (lists: readonly (readonly ActiveName[])[]) => {
     const seen = new Map<string, ActiveName>();
-    for (const entry of lists.flat()) if (!seen.has(`${entry.name} ${entry.type}`)) seen.set(`${entry.name} ${entry.type}`, entry);
+    for (const entry of lists.flat())
+      if (!seen.has(`${entry.name} ${entry.type}`)) seen.set(`${entry.name} ${entry.type}`, entry);
     return [...seen.values()];
   };
   return { attributes: merge(programs.map((p) => p.attributes)), uniforms: merge(programs.map((p) => p.uniforms)) };

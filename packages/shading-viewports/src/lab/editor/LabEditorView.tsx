@@ -82,7 +82,14 @@ export function LabEditorView({ tabs, active, onTab, onChange, marks }: LabEdito
           </button>
         ))}
       </div>
-      <div id="sv-lab-source" role="tabpanel" aria-labelledby={`sv-lab-tab-${active}`} className="sv-lab-source" ref={host} data-lab-editor="" />
+      <div
+        id="sv-lab-source"
+        role="tabpanel"
+        aria-labelledby={`sv-lab-tab-${active}`}
+        className="sv-lab-source"
+        ref={host}
+        data-lab-editor=""
+      />
     </div>
   );
 }

@@ -1,11 +1,24 @@
 // Loaded on first use (the lab's editor chunk): CodeMirror 6 with GLSL highlighting, line numbers, undo and the
 // driver's errors marked on the student's own lines.
 import { defaultKeymap, history, historyKeymap } from '@codemirror/commands';
-import { HighlightStyle, StreamLanguage, bracketMatching, indentOnInput, syntaxHighlighting } from '@codemirror/language';
+import {
+  HighlightStyle,
+  StreamLanguage,
+  bracketMatching,
+  indentOnInput,
+  syntaxHighlighting,
+} from '@codemirror/language';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { lintGutter, setDiagnostics, type Diagnostic } from '@codemirror/lint';
 import { EditorState, type Extension } from '@codemirror/state';
-import { EditorView, drawSelection, highlightActiveLine, highlightActiveLineGutter, keymap, lineNumbers } from '@codemirror/view';
+import {
+  EditorView,
+  drawSelection,
+  highlightActiveLine,
+  highlightActiveLineGutter,
+  keymap,
+  lineNumbers,
+} from '@codemirror/view';
 import { tags } from '@lezer/highlight';
 
 /** A line of a tab's source the driver's log points at. */
@@ -91,7 +104,8 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
       return { from: line.from, to: line.to, severity: 'error', message: mark.message, source: `line ${mark.line}` };
     });
 
-  const withMarks = (tab: string, state: EditorState): EditorState => state.update(setDiagnostics(state, diagnostics(state, marks.get(tab) ?? []))).state;
+  const withMarks = (tab: string, state: EditorState): EditorState =>
+    state.update(setDiagnostics(state, diagnostics(state, marks.get(tab) ?? []))).state;
 
   return {
     show(tab, text, label) {
@@ -106,11 +120,13 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
     },
     setText(tab, text) {
       if (tab === current) {
-        if (view.state.doc.toString() !== text) view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
+        if (view.state.doc.toString() !== text)
+          view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text } });
         return;
       }
       const state = states.get(tab);
-      if (state && state.doc.toString() !== text) states.set(tab, state.update({ changes: { from: 0, to: state.doc.length, insert: text } }).state);
+      if (state && state.doc.toString() !== text)
+        states.set(tab, state.update({ changes: { from: 0, to: state.doc.length, insert: text } }).state);
     },
     setMarks(tab, list) {
       marks.set(tab, list);

@@ -14,7 +14,8 @@ export const attachLab: AttachLab = (host, initial) => {
   const root = createRoot(container);
   const handle = createRef<ShaderLabHandle>();
   // compile, verdict, statechange and ready bubble (a page may listen on document); error does not, as on <shading-viewports>.
-  const fire = (type: string, detail?: unknown) => host.dispatchEvent(new CustomEvent(type, { detail, bubbles: type !== 'error' }));
+  const fire = (type: string, detail?: unknown) =>
+    host.dispatchEvent(new CustomEvent(type, { detail, bubbles: type !== 'error' }));
   let readyFired = false;
   const seen = new Set<string>();
   const render = (props: LabElementProps) =>

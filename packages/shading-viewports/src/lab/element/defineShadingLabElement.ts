@@ -19,7 +19,10 @@ const ATTRIBUTES = ['config', 'convention', 'models', 'mesh'] as const;
  * `state` (a whole LabState, e.g. from a share link), which win over the attributes; `inspect(model, x, y)` and
  * `getState()`. Events: `compile`, `verdict`, `statechange`, `ready`, `error` (see attachLab).
  */
-export function defineShadingLabElement(load: () => Promise<{ attachLab: AttachLab }>, name: string = LAB_ELEMENT_NAME): void {
+export function defineShadingLabElement(
+  load: () => Promise<{ attachLab: AttachLab }>,
+  name: string = LAB_ELEMENT_NAME,
+): void {
   if (typeof window === 'undefined' || typeof customElements === 'undefined' || customElements.get(name)) return;
 
   class ShadingLabElement extends HTMLElement {
@@ -108,10 +111,14 @@ export function defineShadingLabElement(load: () => Promise<{ attachLab: AttachL
 
     #props(): LabElementProps {
       const convention = this.getAttribute('convention');
-      const models = (this.getAttribute('models') ?? '').split(',').map((m) => m.trim()).filter(isShadingModel);
+      const models = (this.getAttribute('models') ?? '')
+        .split(',')
+        .map((m) => m.trim())
+        .filter(isShadingModel);
       const mesh = this.getAttribute('mesh');
       const state: Partial<LabState> = { ...this.#state };
-      if (!this.#state?.convention && (convention === 'course' || convention === 'three')) state.convention = convention as LabConvention;
+      if (!this.#state?.convention && (convention === 'course' || convention === 'three'))
+        state.convention = convention as LabConvention;
       if (!this.#state?.models && models.length > 0) state.models = models;
       if (mesh && !this.#state?.scene) state.scene = { ...(state.scene as LabState['scene']), mesh };
       if (this.#sources) state.sources = { ...state.sources, ...this.#sources };

@@ -17,7 +17,9 @@ function sceneOf(options: ReferenceOptions, frame: ReferenceFrame): ReferenceSce
   if (cached && cached.options === options) return cached.scene;
   const scene = referenceScene(options);
   if (scene.width !== frame.width || scene.height !== frame.height) {
-    throw new RangeError(`inspectPixel: the frame is ${frame.width} x ${frame.height} but the options draw ${scene.width} x ${scene.height}`);
+    throw new RangeError(
+      `inspectPixel: the frame is ${frame.width} x ${frame.height} but the options draw ${scene.width} x ${scene.height}`,
+    );
   }
   scenes.set(frame, { options, scene });
   return scene;
@@ -34,12 +36,28 @@ const CORNER_MARKS = [
  * The fragment the rasteriser makes at pixel (x, y) from the clipped polygon (a fan of triangles, as the reference
  * draws it), in one interpolation mode: its depth and varyings, or null when the polygon does not cover the pixel.
  */
-function fragmentAt(polygon: readonly ClipVertex[], scene: ReferenceScene, x: number, y: number, interpolation: InterpolationMode) {
+function fragmentAt(
+  polygon: readonly ClipVertex[],
+  scene: ReferenceScene,
+  x: number,
+  y: number,
+  interpolation: InterpolationMode,
+) {
   let fragment: { depth: number; varyings: Float64Array } | null = null;
   for (let k = 1; k + 1 < polygon.length; k++) {
-    rasterizeTriangle(polygon[0]!, polygon[k]!, polygon[k + 1]!, scene.width, scene.height, interpolation, (_x, _y, depth, varyings) => {
-      fragment = { depth, varyings: varyings.slice() };
-    }, scene.subpixelBits, { x, y, width: 1, height: 1 });
+    rasterizeTriangle(
+      polygon[0]!,
+      polygon[k]!,
+      polygon[k + 1]!,
+      scene.width,
+      scene.height,
+      interpolation,
+      (_x, _y, depth, varyings) => {
+        fragment = { depth, varyings: varyings.slice() };
+      },
+      scene.subpixelBits,
+      { x, y, width: 1, height: 1 },
+    );
   }
   return fragment as { depth: number; varyings: Float64Array } | null;
 }
@@ -66,9 +84,19 @@ function areaRatios(corners: readonly [WindowPoint, WindowPoint, WindowPoint], p
   return [area2(p, b, c) / whole, area2(a, p, c) / whole, area2(a, b, p) / whole];
 }
 
-function lightingWith(scene: ReferenceScene, inputs: LightingInputs, equation: keyof typeof LIGHTING_EQUATIONS): LightingTerms {
+function lightingWith(
+  scene: ReferenceScene,
+  inputs: LightingInputs,
+  equation: keyof typeof LIGHTING_EQUATIONS,
+): LightingTerms {
   const { uniforms } = scene;
-  return LIGHTING_EQUATIONS[equation](inputs.normal, inputs.positionEye, uniforms.lightEye, uniforms.material, uniforms.lightColor);
+  return LIGHTING_EQUATIONS[equation](
+    inputs.normal,
+    inputs.positionEye,
+    uniforms.lightEye,
+    uniforms.material,
+    uniforms.lightColor,
+  );
 }
 
 function inspectVertex(scene: ReferenceScene, index: number, shaded: ShadedVertex): InspectedVertex {
@@ -78,13 +106,20 @@ function inspectVertex(scene: ReferenceScene, index: number, shaded: ShadedVerte
   const window = z >= -w ? toWindow(shaded.vertex, scene.width, scene.height, scene.subpixelBits) : null;
   return {
     index,
-    position: [mesh.positions[3 * index] as number, mesh.positions[3 * index + 1] as number, mesh.positions[3 * index + 2] as number],
+    position: [
+      mesh.positions[3 * index] as number,
+      mesh.positions[3 * index + 1] as number,
+      mesh.positions[3 * index + 2] as number,
+    ],
     positionEye: shaded.positionEye,
     normalEye: mesh.normals ? shaded.normalEye : null,
     clip: shaded.vertex.position,
     window: window && { x: window.x, y: window.y, depth: window.depth },
     varyings: shaded.vertex.varyings,
-    lighting: site?.stage === 'vertex' ? lightingWith(scene, site.inputs(shaded.positionEye, shaded.normalEye), site.equation) : null,
+    lighting:
+      site?.stage === 'vertex'
+        ? lightingWith(scene, site.inputs(shaded.positionEye, shaded.normalEye), site.equation)
+        : null,
   };
 }
 
@@ -98,8 +133,14 @@ function inspectVertex(scene: ReferenceScene, index: number, shaded: ShadedVerte
  * for this one triangle and pixel. The frame's scene is prepared on the first call and kept while the frame lives;
  * a call then takes some tens of microseconds (measured on the teapot: 30–60 µs).
  */
-export function inspectPixel(options: ReferenceOptions, frame: ReferenceFrame, x: number, y: number): PixelInspection | null {
-  if (!Number.isInteger(x) || !Number.isInteger(y)) throw new TypeError(`inspectPixel: x and y must be whole pixel numbers, got ${x}, ${y}`);
+export function inspectPixel(
+  options: ReferenceOptions,
+  frame: ReferenceFrame,
+  x: number,
+  y: number,
+): PixelInspection | null {
+  if (!Number.isInteger(x) || !Number.isInteger(y))
+    throw new TypeError(`inspectPixel: x and y must be whole pixel numbers, got ${x}, ${y}`);
   if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return null;
   const pixel = y * frame.width + x;
   const triangle = frame.triangle[pixel] as number;
@@ -116,16 +157,26 @@ export function inspectPixel(options: ReferenceOptions, frame: ReferenceFrame, x
   // The corners with one more varying each, their mark: clipping and interpolation treat it like every other
   // varying, so the fragment's marks are the weights the rasteriser used for this pixel, clipping included.
   const count = shaded[0].vertex.varyings.length;
-  const marked = perCorner((k) => ({ position: shaded[k].vertex.position, varyings: [...shaded[k].vertex.varyings, ...CORNER_MARKS[k]] }));
+  const marked = perCorner((k) => ({
+    position: shaded[k].vertex.position,
+    varyings: [...shaded[k].vertex.varyings, ...CORNER_MARKS[k]],
+  }));
   const polygon = clipTriangle(...marked);
   const clipped = polygon.length !== 3 || polygon.some((corner, k) => corner !== marked[k]);
   const drawn = fragmentAt(polygon, scene, x, y, scene.interpolation);
   const other = fragmentAt(polygon, scene, x, y, scene.interpolation === 'perspective' ? 'affine' : 'perspective');
   if (!drawn || !other || drawn.depth !== frame.depth[pixel]) {
-    throw new Error(`inspectPixel: triangle ${triangle} does not give pixel (${x}, ${y}) its depth: the frame was not drawn from these options`);
+    throw new Error(
+      `inspectPixel: triangle ${triangle} does not give pixel (${x}, ${y}) its depth: the frame was not drawn from these options`,
+    );
   }
-  const marksOf = (fragment: { varyings: Float64Array }): CornerWeights => [fragment.varyings[count]!, fragment.varyings[count + 1]!, fragment.varyings[count + 2]!];
-  const [perspective, affine] = scene.interpolation === 'perspective' ? [marksOf(drawn), marksOf(other)] : [marksOf(other), marksOf(drawn)];
+  const marksOf = (fragment: { varyings: Float64Array }): CornerWeights => [
+    fragment.varyings[count]!,
+    fragment.varyings[count + 1]!,
+    fragment.varyings[count + 2]!,
+  ];
+  const [perspective, affine] =
+    scene.interpolation === 'perspective' ? [marksOf(drawn), marksOf(other)] : [marksOf(other), marksOf(drawn)];
   const usedWeights = scene.interpolation === 'perspective' ? perspective : affine;
 
   const vertices = perCorner((k) => inspectVertex(scene, indices[k], shaded[k]));

@@ -18,9 +18,12 @@ export function followLabHash(delay = 400): (state: LabState) => void {
     clearTimeout(timer);
     const turn = ++written;
     timer = setTimeout(() => {
-      encodeLabState(state).then((text) => {
-        if (turn === written) history.replaceState(history.state, '', `#s=${text}`);
-      }, () => undefined);
+      encodeLabState(state).then(
+        (text) => {
+          if (turn === written) history.replaceState(history.state, '', `#s=${text}`);
+        },
+        () => undefined,
+      );
     }, delay);
   };
 }

@@ -26,7 +26,11 @@ export async function startLabPage(): Promise<void> {
   }
   const badModels = (params.get('models') ?? '').split(',').filter((m) => m.trim() !== '' && !isShadingModel(m.trim()));
   const problems = [
-    ...(unknown.length > 0 ? [`Unknown URL parameter ${unknown.map((n) => `"${n}"`).join(', ')}: the parameters are ${PARAMETERS.join(', ')}.`] : []),
+    ...(unknown.length > 0
+      ? [
+          `Unknown URL parameter ${unknown.map((n) => `"${n}"`).join(', ')}: the parameters are ${PARAMETERS.join(', ')}.`,
+        ]
+      : []),
     ...(badModels.length > 0 ? [`models: ${badModels.map((m) => `"${m}"`).join(', ')} is not a shading model.`] : []),
   ];
   try {

@@ -5,7 +5,8 @@
 export function toBase64url(bytes: Uint8Array): string {
   let binary = '';
   // String.fromCharCode takes its arguments on the stack: chunks keep a long payload within its limits.
-  for (let at = 0; at < bytes.byteLength; at += 0x8000) binary += String.fromCharCode(...bytes.subarray(at, at + 0x8000));
+  for (let at = 0; at < bytes.byteLength; at += 0x8000)
+    binary += String.fromCharCode(...bytes.subarray(at, at + 0x8000));
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 

@@ -58,32 +58,55 @@ function checkBindings(input: unknown): ShaderBindings {
 function checkScene(input: unknown): LabScene {
   const scene = structuredClone(DEFAULT_LAB_STATE.scene) as LabScene;
   if (input === undefined) return scene;
-  if (!isRecord(input)) return fail('scene', 'an object such as { mesh, light, material, zoom, rotation, width, height }', input);
+  if (!isRecord(input))
+    return fail('scene', 'an object such as { mesh, light, material, zoom, rotation, width, height }', input);
   const { mesh, light, material, zoom, rotation, width, height } = input;
-  if (mesh !== undefined) scene.mesh = typeof mesh === 'string' && mesh !== '' ? mesh : fail('scene.mesh', 'a built-in mesh name or a URL', mesh);
+  if (mesh !== undefined)
+    scene.mesh =
+      typeof mesh === 'string' && mesh !== '' ? mesh : fail('scene.mesh', 'a built-in mesh name or a URL', mesh);
   if (light !== undefined) {
-    if (!isRecord(light) || !isVector3(light.position)) return fail('scene.light', '{ position: [x, y, z], color }', light);
-    if (light.color !== undefined && typeof light.color !== 'string') fail('scene.light.color', 'a CSS colour', light.color);
+    if (!isRecord(light) || !isVector3(light.position))
+      return fail('scene.light', '{ position: [x, y, z], color }', light);
+    if (light.color !== undefined && typeof light.color !== 'string')
+      fail('scene.light.color', 'a CSS colour', light.color);
     scene.light = { position: [...light.position], color: (light.color as string | undefined) ?? scene.light.color };
   }
   if (typeof material === 'string') scene.material = material;
   else if (material !== undefined) {
-    const ok = isRecord(material) && ['ambient', 'diffuse', 'specular'].every((key) => typeof material[key] === 'string') && finite(material.shininess);
-    if (!ok) fail('scene.material', 'a preset name or { ambient, diffuse, specular, shininess } with CSS colours', material);
+    const ok =
+      isRecord(material) &&
+      ['ambient', 'diffuse', 'specular'].every((key) => typeof material[key] === 'string') &&
+      finite(material.shininess);
+    if (!ok)
+      fail('scene.material', 'a preset name or { ambient, diffuse, specular, shininess } with CSS colours', material);
     const { ambient, diffuse, specular, shininess } = material as Record<string, unknown>;
-    scene.material = { ambient: ambient as string, diffuse: diffuse as string, specular: specular as string, shininess: shininess as number };
+    scene.material = {
+      ambient: ambient as string,
+      diffuse: diffuse as string,
+      specular: specular as string,
+      shininess: shininess as number,
+    };
   }
   if (zoom !== undefined) scene.zoom = positive(zoom) ? zoom : fail('scene.zoom', 'a positive number', zoom);
   if (rotation !== undefined) {
     const ok = Array.isArray(rotation) && rotation.length === 4 && rotation.every(finite);
-    scene.rotation = ok ? ([...rotation] as LabScene['rotation']) : fail('scene.rotation', 'a quaternion [x, y, z, w]', rotation);
+    scene.rotation = ok
+      ? ([...rotation] as LabScene['rotation'])
+      : fail('scene.rotation', 'a quaternion [x, y, z, w]', rotation);
   }
-  if (width !== undefined) scene.width = positive(width) ? width : fail('scene.width', 'a positive number of CSS pixels', width);
-  if (height !== undefined) scene.height = positive(height) ? height : fail('scene.height', 'a positive number of CSS pixels', height);
+  if (width !== undefined)
+    scene.width = positive(width) ? width : fail('scene.width', 'a positive number of CSS pixels', width);
+  if (height !== undefined)
+    scene.height = positive(height) ? height : fail('scene.height', 'a positive number of CSS pixels', height);
   const { mode } = input;
   if (mode === 'colors') scene.mode = 'colors';
   else if (mode !== undefined && mode !== 'triangles') fail('scene.mode', "'triangles' or 'colors'", mode);
-  const { errors } = resolveProps({ light: scene.light, material: scene.material, zoom: scene.zoom, rotation: scene.rotation });
+  const { errors } = resolveProps({
+    light: scene.light,
+    material: scene.material,
+    zoom: scene.zoom,
+    rotation: scene.rotation,
+  });
   if (errors.length > 0) throw new LabStateProblem(`scene.${errors[0] as string}`);
   return scene;
 }
@@ -93,13 +116,16 @@ function checkScene(input: unknown): LabScene {
  * DEFAULT_LAB_STATE; throws a LabStateProblem naming the first part that is wrong. `version` is the caller's to check.
  */
 export function checkLabState(input: unknown): LabState {
-  if (!isRecord(input)) return fail('content', 'an object of the lab\'s state', input);
+  if (!isRecord(input)) return fail('content', "an object of the lab's state", input);
   const { tab, configUrl, sceneIndex, convention } = input;
   const models = checkModels(input.models);
-  if (convention !== undefined && convention !== 'course' && convention !== 'three') fail('convention', "'course' or 'three'", convention);
+  if (convention !== undefined && convention !== 'course' && convention !== 'three')
+    fail('convention', "'course' or 'three'", convention);
   if (tab !== undefined && typeof tab !== 'string') fail('tab', 'a string such as "phong.fragment"', tab);
-  if (configUrl !== undefined && configUrl !== null && typeof configUrl !== 'string') fail('configUrl', 'a URL or null', configUrl);
-  if (sceneIndex !== undefined && !(Number.isInteger(sceneIndex) && (sceneIndex as number) >= 0)) fail('sceneIndex', 'a whole number of 0 or more', sceneIndex);
+  if (configUrl !== undefined && configUrl !== null && typeof configUrl !== 'string')
+    fail('configUrl', 'a URL or null', configUrl);
+  if (sceneIndex !== undefined && !(Number.isInteger(sceneIndex) && (sceneIndex as number) >= 0))
+    fail('sceneIndex', 'a whole number of 0 or more', sceneIndex);
   return {
     version: 1,
     models,

@@ -37,21 +37,30 @@ export async function decodeLabState(text: string): Promise<LabState> {
   const version = Number(match[1]);
   if (version !== LAB_LINK_VERSION) {
     const which = version > LAB_LINK_VERSION ? 'a newer' : 'an older';
-    throw new LabLinkError(`This share link was made by ${which} version of the shader lab (format ${version}, this lab reads format ${LAB_LINK_VERSION}); open it in the lab it was made with, or ask for a new link.`);
+    throw new LabLinkError(
+      `This share link was made by ${which} version of the shader lab (format ${version}, this lab reads format ${LAB_LINK_VERSION}); open it in the lab it was made with, or ask for a new link.`,
+    );
   }
   const packed = fromBase64url(match[2] as string);
   if (!packed) throw new LabLinkError(BROKEN);
   let json: unknown;
   try {
-    json = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(await inflateBytes(packed, 'deflate', MAX_STATE_BYTES)));
+    json = JSON.parse(
+      new TextDecoder('utf-8', { fatal: true }).decode(await inflateBytes(packed, 'deflate', MAX_STATE_BYTES)),
+    );
   } catch (error) {
-    if (error instanceof InflateLimitError) throw new LabLinkError(`This share link unpacks to more than ${MAX_STATE_BYTES >> 20} MB, far more than a lab's shaders; ask whoever sent it for a new link.`);
+    if (error instanceof InflateLimitError)
+      throw new LabLinkError(
+        `This share link unpacks to more than ${MAX_STATE_BYTES >> 20} MB, far more than a lab's shaders; ask whoever sent it for a new link.`,
+      );
     throw new LabLinkError(BROKEN);
   }
   try {
     return checkLabState(json);
   } catch (error) {
     if (!(error instanceof LabStateProblem)) throw error;
-    throw new LabLinkError(`This share link cannot be opened: its ${error.message}; ask whoever sent it for a new link.`);
+    throw new LabLinkError(
+      `This share link cannot be opened: its ${error.message}; ask whoever sent it for a new link.`,
+    );
   }
 }

@@ -25,7 +25,11 @@ export async function inflateBytes(bytes: Uint8Array, format: DeflateFormat, max
 }
 
 /** Writes `bytes` into the transform and reads all it gives, stopping past `maxBytes`; every promise is awaited or caught. */
-async function drain(bytes: Uint8Array, transform: CompressionStream | DecompressionStream, maxBytes: number): Promise<Uint8Array> {
+async function drain(
+  bytes: Uint8Array,
+  transform: CompressionStream | DecompressionStream,
+  maxBytes: number,
+): Promise<Uint8Array> {
   const writer = transform.writable.getWriter();
   const reader = transform.readable.getReader();
   // The writes settle only as the output is read, and reject when the stream fails: collected here, reported by the read.

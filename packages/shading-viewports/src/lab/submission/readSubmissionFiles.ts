@@ -44,7 +44,9 @@ function foldersHolding(paths: readonly string[], names: readonly string[]): str
 /** The text of one file, or the sentence of why it has none. */
 function readText(name: string, bytes: Uint8Array): string | { problem: string } {
   if (bytes.byteLength > MAX_SUBMISSION_FILE_BYTES) {
-    return { problem: `${name} has ${bytes.byteLength} bytes, more than the ${MAX_SUBMISSION_FILE_BYTES} a file of a hand-in may have; hand in the shader's text only.` };
+    return {
+      problem: `${name} has ${bytes.byteLength} bytes, more than the ${MAX_SUBMISSION_FILE_BYTES} a file of a hand-in may have; hand in the shader's text only.`,
+    };
   }
   try {
     return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
@@ -61,7 +63,9 @@ function readText(name: string, bytes: Uint8Array): string | { problem: string }
  */
 export function readSubmissionFiles(files: readonly ZipEntry[], models?: SubmissionModelFiles): SubmissionContents {
   const expected = models ?? Object.fromEntries(SHADING_MODELS.map((model) => [model, defaultModelFiles(model)]));
-  const entries = (Object.entries(expected) as [ShadingModel, { vertex: string; fragment: string }][]).filter(([, names]) => names);
+  const entries = (Object.entries(expected) as [ShadingModel, { vertex: string; fragment: string }][]).filter(
+    ([, names]) => names,
+  );
   const byPath = new Map<string, Uint8Array>();
   for (const file of files) {
     const path = file.name.replace(/\\/g, '/').replace(/^(\.\/)+/, '');
@@ -71,27 +75,38 @@ export function readSubmissionFiles(files: readonly ZipEntry[], models?: Submiss
   const shaderNames = entries.flatMap(([, names]) => [names.vertex, names.fragment]);
   const folders = foldersHolding([...byPath.keys()], shaderNames.length > 0 ? shaderNames : [BINDINGS_FILE]);
   if (folders.length === 0) {
-    contents.problems.push(`No shader files were found: a hand-in holds ${shaderNames.slice(0, 2).join(' and ')} and the like; pick the folder (or zip) that holds them.`);
+    contents.problems.push(
+      `No shader files were found: a hand-in holds ${shaderNames.slice(0, 2).join(' and ')} and the like; pick the folder (or zip) that holds them.`,
+    );
     return contents;
   }
   const folder = folders[0] as string;
   const depth = folder.split('/').length;
   const others = folders.filter((other) => other !== folder && other.split('/').length === depth);
-  if (others.length > 0) contents.problems.push(`These files hold more than one hand-in (${[folder, ...others].join(', ')}); ${folder} was read, pick one student's folder to read another.`);
+  if (others.length > 0)
+    contents.problems.push(
+      `These files hold more than one hand-in (${[folder, ...others].join(', ')}); ${folder} was read, pick one student's folder to read another.`,
+    );
   contents.folder = folder;
   for (const [model, names] of entries) {
     const present = [names.vertex, names.fragment].filter((name) => byPath.has(folder + name));
     if (present.length < 2) {
       if (models || present.length === 1) {
-        const missing = [names.vertex, names.fragment].filter((name) => !present.includes(name)).map((name) => folder + name);
-        contents.problems.push(`${missing.join(' and ')} ${missing.length > 1 ? 'are' : 'is'} missing, so the ${model} model has no program; add ${missing.length > 1 ? 'them' : 'it'} and pick the files again.`);
+        const missing = [names.vertex, names.fragment]
+          .filter((name) => !present.includes(name))
+          .map((name) => folder + name);
+        contents.problems.push(
+          `${missing.join(' and ')} ${missing.length > 1 ? 'are' : 'is'} missing, so the ${model} model has no program; add ${missing.length > 1 ? 'them' : 'it'} and pick the files again.`,
+        );
       }
       continue;
     }
     const vertexShader = readText(folder + names.vertex, byPath.get(folder + names.vertex) as Uint8Array);
     const fragmentShader = readText(folder + names.fragment, byPath.get(folder + names.fragment) as Uint8Array);
-    for (const text of [vertexShader, fragmentShader]) if (typeof text !== 'string') contents.problems.push(text.problem);
-    if (typeof vertexShader === 'string' && typeof fragmentShader === 'string') contents.sources[model] = { vertexShader, fragmentShader };
+    for (const text of [vertexShader, fragmentShader])
+      if (typeof text !== 'string') contents.problems.push(text.problem);
+    if (typeof vertexShader === 'string' && typeof fragmentShader === 'string')
+      contents.sources[model] = { vertexShader, fragmentShader };
   }
   const bindingsBytes = byPath.get(folder + BINDINGS_FILE);
   if (bindingsBytes) {
@@ -101,7 +116,8 @@ export function readSubmissionFiles(files: readonly ZipEntry[], models?: Submiss
       try {
         contents.bindings = checkBindingsInput(folder + BINDINGS_FILE, JSON.parse(text));
       } catch (error) {
-        const reason = error instanceof SyntaxError ? `${folder + BINDINGS_FILE} is not valid JSON` : (error as Error).message;
+        const reason =
+          error instanceof SyntaxError ? `${folder + BINDINGS_FILE} is not valid JSON` : (error as Error).message;
         contents.problems.push(`${reason}; fix it and pick the files again.`);
       }
     }

@@ -28,9 +28,13 @@ export function submissionFiles(state: LabState, models: SubmissionModelFiles = 
     const sources = state.sources[model];
     if (!sources) continue;
     const names = models[model] ?? defaultModelFiles(model);
-    for (const [name, text] of [[names.vertex, sources.vertexShader], [names.fragment, sources.fragmentShader]] as const) {
+    for (const [name, text] of [
+      [names.vertex, sources.vertexShader],
+      [names.fragment, sources.fragmentShader],
+    ] as const) {
       const other = texts.get(name);
-      if (other !== undefined && other !== text) throw new Error(`two models write ${name} with different sources; give each model its own file names`);
+      if (other !== undefined && other !== text)
+        throw new Error(`two models write ${name} with different sources; give each model its own file names`);
       texts.set(name, text);
     }
   }
@@ -39,6 +43,10 @@ export function submissionFiles(state: LabState, models: SubmissionModelFiles = 
 }
 
 /** `submissionFiles(state, models)` as the bytes of one zip, dated `date` (default: now). */
-export async function submissionZip(state: LabState, models: SubmissionModelFiles = {}, date?: Date): Promise<Uint8Array> {
+export async function submissionZip(
+  state: LabState,
+  models: SubmissionModelFiles = {},
+  date?: Date,
+): Promise<Uint8Array> {
   return writeZip(submissionFiles(state, models), date);
 }

@@ -31,7 +31,15 @@ const ZIP64_LOCATOR = 0x07064b50;
 /** General purpose flags: bit 0 encrypted, bit 6 strong encryption, bit 11 names in UTF-8. */
 const ENCRYPTED = 0x0001 | 0x0040;
 const UTF8_NAMES = 0x0800;
-const METHOD_NAMES: Record<number, string> = { 9: 'deflate64', 12: 'bzip2', 14: 'LZMA', 93: 'Zstandard', 95: 'XZ', 98: 'PPMd', 99: 'AES encryption' };
+const METHOD_NAMES: Record<number, string> = {
+  9: 'deflate64',
+  12: 'bzip2',
+  14: 'LZMA',
+  93: 'Zstandard',
+  95: 'XZ',
+  98: 'PPMd',
+  99: 'AES encryption',
+};
 
 /** Why a path may not be a zip entry's name, or null: empty, absolute, a drive, or a `..` part. */
 export function unsafeZipName(name: string): string | null {
@@ -56,7 +64,8 @@ function dosDateTime(date: Date): { time: number; day: number } {
  * `date` (default: now). Throws a ZipError for a name that is empty, absolute or climbs with `..`, or twice the same.
  */
 export async function writeZip(files: readonly ZipEntry[], date: Date = new Date()): Promise<Uint8Array> {
-  if (files.length > 0xffff) throw new ZipError(`a zip holds at most 65535 files without zip64, not ${files.length}; hand in fewer files`);
+  if (files.length > 0xffff)
+    throw new ZipError(`a zip holds at most 65535 files without zip64, not ${files.length}; hand in fewer files`);
   const { time, day } = dosDateTime(date);
   const encoder = new TextEncoder();
   const seen = new Set<string>();
@@ -65,8 +74,12 @@ export async function writeZip(files: readonly ZipEntry[], date: Date = new Date
   let offset = 0;
   for (const file of files) {
     const problem = unsafeZipName(file.name);
-    if (problem) throw new ZipError(`"${file.name}" cannot go into a zip: it is ${problem}; give each file a name inside its folder`);
-    if (seen.has(file.name)) throw new ZipError(`two files are named "${file.name}"; give each file of a zip its own name`);
+    if (problem)
+      throw new ZipError(
+        `"${file.name}" cannot go into a zip: it is ${problem}; give each file a name inside its folder`,
+      );
+    if (seen.has(file.name))
+      throw new ZipError(`two files are named "${file.name}"; give each file of a zip its own name`);
     seen.add(file.name);
     const name = encoder.encode(file.name);
     const deflated = await deflateBytes(file.bytes, 'deflate-raw');
@@ -98,7 +111,10 @@ export async function writeZip(files: readonly ZipEntry[], date: Date = new Date
     locals.push(local);
     centrals.push(central);
     offset += local.byteLength;
-    if (offset > 0xffffffff) throw new ZipError('the files come to more than 4 GiB, more than a zip without zip64 holds; hand in fewer or smaller files');
+    if (offset > 0xffffffff)
+      throw new ZipError(
+        'the files come to more than 4 GiB, more than a zip without zip64 holds; hand in fewer or smaller files',
+      );
   }
   const centralSize = centrals.reduce((sum, part) => sum + part.byteLength, 0);
   const end = new Uint8Array(22);
@@ -137,22 +153,39 @@ function findEnd(view: DataView): number {
 export async function readZip(bytes: Uint8Array, limits: Partial<ZipLimits> = {}): Promise<ZipEntry[]> {
   const { maxFiles, maxFileBytes, maxTotalBytes } = { ...DEFAULT_ZIP_LIMITS, ...limits };
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const damaged = (what: string) => new ZipError(`this zip is damaged (${what}); make the zip again and hand in the new one`);
+  const damaged = (what: string) =>
+    new ZipError(`this zip is damaged (${what}); make the zip again and hand in the new one`);
   const end = bytes.byteLength >= 22 ? findEnd(view) : -1;
   if (end < 0) {
     const startsLikeZip = bytes.byteLength >= 4 && view.getUint32(0, true) === LOCAL;
-    throw startsLikeZip ? damaged('its end is missing: it was cut short') : new ZipError('this file is not a zip; hand in a .zip file, or pick the folder itself');
+    throw startsLikeZip
+      ? damaged('its end is missing: it was cut short')
+      : new ZipError('this file is not a zip; hand in a .zip file, or pick the folder itself');
   }
   const count = view.getUint16(end + 10, true);
   const centralSize = view.getUint32(end + 12, true);
   const centralStart = view.getUint32(end + 16, true);
-  if ((end >= 20 && view.getUint32(end - 20, true) === ZIP64_LOCATOR) || count === 0xffff || centralStart === 0xffffffff || centralSize === 0xffffffff) {
-    throw new ZipError('this zip is a zip64 archive, which the lab does not read; make an ordinary zip of the few shader files');
+  if (
+    (end >= 20 && view.getUint32(end - 20, true) === ZIP64_LOCATOR) ||
+    count === 0xffff ||
+    centralStart === 0xffffffff ||
+    centralSize === 0xffffffff
+  ) {
+    throw new ZipError(
+      'this zip is a zip64 archive, which the lab does not read; make an ordinary zip of the few shader files',
+    );
   }
-  if (view.getUint16(end + 4, true) !== 0 || view.getUint16(end + 6, true) !== 0 || view.getUint16(end + 8, true) !== count) {
+  if (
+    view.getUint16(end + 4, true) !== 0 ||
+    view.getUint16(end + 6, true) !== 0 ||
+    view.getUint16(end + 8, true) !== count
+  ) {
     throw new ZipError('this zip is split over several files; make one zip of the shader files');
   }
-  if (count > maxFiles) throw new ZipError(`this zip holds ${count} entries, more than the ${maxFiles} a hand-in may have; zip only the shader files`);
+  if (count > maxFiles)
+    throw new ZipError(
+      `this zip holds ${count} entries, more than the ${maxFiles} a hand-in may have; zip only the shader files`,
+    );
   if (centralStart + centralSize > end) throw damaged('its table of contents lies outside it');
   const entries: ZipEntry[] = [];
   const names = new Set<string>();
@@ -173,22 +206,34 @@ export async function readZip(bytes: Uint8Array, limits: Partial<ZipLimits> = {}
     // Names without the UTF-8 flag are CP437 by the standard, but tools write UTF-8 there too; both agree on ASCII.
     const name = decoder.decode(bytes.subarray(at + 46, at + 46 + nameLength)).replace(/\\/g, '/');
     at = next;
-    if (flags & ENCRYPTED || method === 99) throw new ZipError(`"${name}" in this zip is encrypted; make the zip again without a password`);
+    if (flags & ENCRYPTED || method === 99)
+      throw new ZipError(`"${name}" in this zip is encrypted; make the zip again without a password`);
     if (packed === 0xffffffff || size === 0xffffffff || localAt === 0xffffffff) {
-      throw new ZipError('this zip is a zip64 archive, which the lab does not read; make an ordinary zip of the few shader files');
+      throw new ZipError(
+        'this zip is a zip64 archive, which the lab does not read; make an ordinary zip of the few shader files',
+      );
     }
     const problem = unsafeZipName(name);
-    if (problem) throw new ZipError(`this zip holds "${name}", ${problem}; zip the folder's files with names inside it`);
-    if (names.has(name)) throw new ZipError(`this zip holds two files named "${name}"; make the zip again with each file once`);
+    if (problem)
+      throw new ZipError(`this zip holds "${name}", ${problem}; zip the folder's files with names inside it`);
+    if (names.has(name))
+      throw new ZipError(`this zip holds two files named "${name}"; make the zip again with each file once`);
     names.add(name);
     if (name.endsWith('/')) continue;
     if (method !== 0 && method !== 8) {
-      throw new ZipError(`"${name}" in this zip is packed with ${METHOD_NAMES[method] ?? `method ${method}`}, which the lab does not read; make an ordinary (deflate) zip`);
+      throw new ZipError(
+        `"${name}" in this zip is packed with ${METHOD_NAMES[method] ?? `method ${method}`}, which the lab does not read; make an ordinary (deflate) zip`,
+      );
     }
-    if (size > maxFileBytes) throw new ZipError(`"${name}" in this zip has ${size} bytes, more than the ${maxFileBytes} one file may have; leave it out of the zip`);
+    if (size > maxFileBytes)
+      throw new ZipError(
+        `"${name}" in this zip has ${size} bytes, more than the ${maxFileBytes} one file may have; leave it out of the zip`,
+      );
     total += size;
-    if (total > maxTotalBytes) throw new ZipError(`the files of this zip come to more than ${maxTotalBytes} bytes; zip only the shader files`);
-    if (localAt + 30 > centralStart || view.getUint32(localAt, true) !== LOCAL) throw damaged(`"${name}" is not where its table of contents says`);
+    if (total > maxTotalBytes)
+      throw new ZipError(`the files of this zip come to more than ${maxTotalBytes} bytes; zip only the shader files`);
+    if (localAt + 30 > centralStart || view.getUint32(localAt, true) !== LOCAL)
+      throw damaged(`"${name}" is not where its table of contents says`);
     const dataAt = localAt + 30 + view.getUint16(localAt + 26, true) + view.getUint16(localAt + 28, true);
     if (dataAt + packed > centralStart) throw damaged(`"${name}" runs past the end of its data`);
     const data = bytes.subarray(dataAt, dataAt + packed);
@@ -196,7 +241,11 @@ export async function readZip(bytes: Uint8Array, limits: Partial<ZipLimits> = {}
     try {
       content = method === 0 ? data : await inflateBytes(data, 'deflate-raw', size);
     } catch (error) {
-      throw damaged(error instanceof InflateLimitError ? `"${name}" holds more than the ${size} bytes it says` : `"${name}" cannot be unpacked`);
+      throw damaged(
+        error instanceof InflateLimitError
+          ? `"${name}" holds more than the ${size} bytes it says`
+          : `"${name}" cannot be unpacked`,
+      );
     }
     if (content.byteLength !== size || crc32(content) !== crc) throw damaged(`"${name}" does not match its checksum`);
     entries.push({ name, bytes: method === 0 ? content.slice() : content });

@@ -36,7 +36,6 @@ export interface BuildGeometryOptions {
   allowPoints?: boolean;
 }
 
-
 /**
  * Turns validated-or-not flat arrays into the geometry loadMesh promises: position + normal (+ uv, + color), Float32,
  * indexed, triangles only, degenerate triangles dropped, normals computed when missing (vertices of different colours
@@ -55,24 +54,42 @@ export function buildGeometry(
   const index = raw.index ?? null;
 
   if (positions.length % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `${label}: the positions have ${positions.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: the positions have ${positions.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`,
+    );
   }
   const vertexCount = positions.length / 3;
   if (vertexCount === 0) throw new MeshError('MESH_EMPTY', `${label} has no vertices.`);
   if (normals && normals.length !== positions.length) {
-    throw new MeshError('MESH_LENGTH', `${label}: there are ${normals.length / 3} normals for ${vertexCount} vertices; give one normal (3 numbers) per vertex, or none.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: there are ${normals.length / 3} normals for ${vertexCount} vertices; give one normal (3 numbers) per vertex, or none.`,
+    );
   }
   if (uvs && uvs.length !== vertexCount * 2) {
-    throw new MeshError('MESH_LENGTH', `${label}: there are ${uvs.length} texture coordinates for ${vertexCount} vertices; give 2 per vertex, or none.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: there are ${uvs.length} texture coordinates for ${vertexCount} vertices; give 2 per vertex, or none.`,
+    );
   }
   if (colors && colors.length !== positions.length) {
-    throw new MeshError('MESH_LENGTH', `${label}: there are ${colors.length / 3} colours for ${vertexCount} vertices; give one colour (red, green, blue) per vertex, or none.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: there are ${colors.length / 3} colours for ${vertexCount} vertices; give one colour (red, green, blue) per vertex, or none.`,
+    );
   }
   if (index && index.length % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `${label}: the index has ${index.length} entries, which is not a multiple of 3 (three vertices per triangle).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: the index has ${index.length} entries, which is not a multiple of 3 (three vertices per triangle).`,
+    );
   }
   if (!index && vertexCount % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `${label}: without an index the vertices are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: without an index the vertices are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`,
+    );
   }
   const triangleCount = index ? index.length / 3 : vertexCount / 3;
   checkTriangleCount(triangleCount, options.maxTriangles, label);
@@ -84,7 +101,12 @@ export function buildGeometry(
   const geometry = new THREE.BufferGeometry();
   if (normals && !options.recomputeNormals) {
     // An index handed over is filtered in place; the user's own arrays are only read.
-    const into = raw.checked && isIndexArray(index) ? index : vertexCount <= 65535 ? new Uint16Array(triangleCount * 3) : new Uint32Array(triangleCount * 3);
+    const into =
+      raw.checked && isIndexArray(index)
+        ? index
+        : vertexCount <= 65535
+          ? new Uint16Array(triangleCount * 3)
+          : new Uint32Array(triangleCount * 3);
     const kept = keptTriangles(positions, index, triangleCount, into);
     if (kept.length === 0) throw emptyError(label);
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
@@ -141,14 +163,20 @@ function assertChecked(
     for (let i = 0; i < index.length; i++) {
       const k = index[i] as number;
       if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
-        throw new MeshError('MESH_INDEX_RANGE', `${label}: index ${i} is ${k} but the mesh has ${vertexCount} vertices (valid: integers 0 to ${vertexCount - 1}).`);
+        throw new MeshError(
+          'MESH_INDEX_RANGE',
+          `${label}: index ${i} is ${k} but the mesh has ${vertexCount} vertices (valid: integers 0 to ${vertexCount - 1}).`,
+        );
       }
     }
   }
 }
 
 function emptyError(label: string): MeshError {
-  return new MeshError('MESH_EMPTY', `${label} has no triangle with a non-zero area; every triangle has two corners at the same place or all three on a line.`);
+  return new MeshError(
+    'MESH_EMPTY',
+    `${label} has no triangle with a non-zero area; every triangle has two corners at the same place or all three on a line.`,
+  );
 }
 
 function assertFinite(values: Float32Array, itemSize: number, label: string, what: string): void {
@@ -158,7 +186,10 @@ function assertFinite(values: Float32Array, itemSize: number, label: string, wha
   if (probe === 0) return;
   for (let i = 0; i < values.length; i++) {
     if (!Number.isFinite(values[i])) {
-      throw new MeshError('MESH_NAN', `${label}: ${what} ${Math.floor(i / itemSize)} has a component that is ${values[i]}; every number must be finite.`);
+      throw new MeshError(
+        'MESH_NAN',
+        `${label}: ${what} ${Math.floor(i / itemSize)} has a component that is ${values[i]}; every number must be finite.`,
+      );
     }
   }
 }
@@ -178,10 +209,22 @@ function isIndexArray(index: ArrayLike<number> | null): index is Uint16Array | U
  * The corners of the triangles whose area is not (nearly) zero, written into `kept` from its start (which may be
  * `index` itself: a triangle is read before anything is written over it) and returned as a view of it.
  */
-function keptTriangles<T extends Uint16Array | Uint32Array>(positions: Float32Array, index: ArrayLike<number> | null, triangleCount: number, kept: T): T {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+function keptTriangles<T extends Uint16Array | Uint32Array>(
+  positions: Float32Array,
+  index: ArrayLike<number> | null,
+  triangleCount: number,
+  kept: T,
+): T {
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   for (let i = 0; i < positions.length; i += 3) {
-    const x = positions[i] as number, y = positions[i + 1] as number, z = positions[i + 2] as number;
+    const x = positions[i] as number,
+      y = positions[i + 1] as number,
+      z = positions[i + 2] as number;
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
@@ -196,11 +239,21 @@ function keptTriangles<T extends Uint16Array | Uint32Array>(positions: Float32Ar
     const a = index ? (index[3 * t] as number) : 3 * t;
     const b = index ? (index[3 * t + 1] as number) : 3 * t + 1;
     const c = index ? (index[3 * t + 2] as number) : 3 * t + 2;
-    const a3 = 3 * a, b3 = 3 * b, c3 = 3 * c;
-    const ax = positions[a3] as number, ay = positions[a3 + 1] as number, az = positions[a3 + 2] as number;
-    const e1x = (positions[b3] as number) - ax, e1y = (positions[b3 + 1] as number) - ay, e1z = (positions[b3 + 2] as number) - az;
-    const e2x = (positions[c3] as number) - ax, e2y = (positions[c3 + 1] as number) - ay, e2z = (positions[c3 + 2] as number) - az;
-    const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+    const a3 = 3 * a,
+      b3 = 3 * b,
+      c3 = 3 * c;
+    const ax = positions[a3] as number,
+      ay = positions[a3 + 1] as number,
+      az = positions[a3 + 2] as number;
+    const e1x = (positions[b3] as number) - ax,
+      e1y = (positions[b3 + 1] as number) - ay,
+      e1z = (positions[b3 + 2] as number) - az;
+    const e2x = (positions[c3] as number) - ax,
+      e2y = (positions[c3 + 1] as number) - ay,
+      e2z = (positions[c3 + 2] as number) - az;
+    const nx = e1y * e2z - e1z * e2y,
+      ny = e1z * e2x - e1x * e2z,
+      nz = e1x * e2y - e1y * e2x;
     if (!(Math.sqrt(nx * nx + ny * ny + nz * nz) > minCross)) continue;
     kept[out++] = a;
     kept[out++] = b;

@@ -9,7 +9,12 @@ import { MeshError } from '../MeshError';
  * number from 0 to 255, they are bytes and are divided by 255; anything else is MESH_PARSE with a sentence naming the
  * first number that fits neither reading. `name` says in messages which number `values[i]` is.
  */
-export function colorsInUnitRange(values: Float32Array, components: 3 | 4, label: string, name: (i: number) => string): Float32Array {
+export function colorsInUnitRange(
+  values: Float32Array,
+  components: 3 | 4,
+  label: string,
+  name: (i: number) => string,
+): Float32Array {
   let min = Infinity;
   let max = -Infinity;
   for (let i = 0; i < values.length; i++) {
@@ -19,7 +24,10 @@ export function colorsInUnitRange(values: Float32Array, components: 3 | 4, label
   }
   if (min < 0) {
     const i = values.findIndex((v) => v < 0);
-    throw new MeshError('MESH_PARSE', `${label}: ${name(i)} is ${values[i]}; a colour's red, green and blue are from 0 to 1 (or whole numbers from 0 to 255), never negative.`);
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label}: ${name(i)} is ${values[i]}; a colour's red, green and blue are from 0 to 1 (or whole numbers from 0 to 255), never negative.`,
+    );
   }
   const bytes = max > 1;
   if (bytes) {

@@ -46,9 +46,16 @@ export function computeCreasedNormals(
   const cornerVertex = (c: number): number => cornerVertices[c] as number;
 
   // (1) position ids on a grid relative to the bounding box.
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   for (let i = 0; i < vertexCount * 3; i += 3) {
-    const x = positions[i] as number, y = positions[i + 1] as number, z = positions[i + 2] as number;
+    const x = positions[i] as number,
+      y = positions[i + 1] as number,
+      z = positions[i + 2] as number;
     if (x < minX) minX = x;
     if (x > maxX) maxX = x;
     if (y < minY) minY = y;
@@ -87,7 +94,11 @@ export function computeCreasedNormals(
     const colorTable = new TripleTable(vertexCount);
     const colorWeldTable = new TripleTable(vertexCount);
     for (let v = 0; v < vertexCount; v++) {
-      const color = colorTable.idOf(colorBits[3 * v] as number, colorBits[3 * v + 1] as number, colorBits[3 * v + 2] as number);
+      const color = colorTable.idOf(
+        colorBits[3 * v] as number,
+        colorBits[3 * v + 1] as number,
+        colorBits[3 * v + 2] as number,
+      );
       weldIds[v] = colorWeldTable.idOf(weldIds[v] as number, color, 0);
     }
     weldCount = colorWeldTable.size;
@@ -100,14 +111,28 @@ export function computeCreasedNormals(
   const kept = new Uint8Array(triangleCount);
   let keptCount = 0;
   for (let t = 0; t < triangleCount; t++) {
-    const a = cornerVertex(3 * t), b = cornerVertex(3 * t + 1), c = cornerVertex(3 * t + 2);
-    const pa = positionIds[a] as number, pb = positionIds[b] as number, pc = positionIds[c] as number;
+    const a = cornerVertex(3 * t),
+      b = cornerVertex(3 * t + 1),
+      c = cornerVertex(3 * t + 2);
+    const pa = positionIds[a] as number,
+      pb = positionIds[b] as number,
+      pc = positionIds[c] as number;
     if (pa === pb || pb === pc || pa === pc) continue;
-    const a3 = 3 * a, b3 = 3 * b, c3 = 3 * c;
-    const ax = positions[a3] as number, ay = positions[a3 + 1] as number, az = positions[a3 + 2] as number;
-    const e1x = (positions[b3] as number) - ax, e1y = (positions[b3 + 1] as number) - ay, e1z = (positions[b3 + 2] as number) - az;
-    const e2x = (positions[c3] as number) - ax, e2y = (positions[c3 + 1] as number) - ay, e2z = (positions[c3 + 2] as number) - az;
-    const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+    const a3 = 3 * a,
+      b3 = 3 * b,
+      c3 = 3 * c;
+    const ax = positions[a3] as number,
+      ay = positions[a3 + 1] as number,
+      az = positions[a3 + 2] as number;
+    const e1x = (positions[b3] as number) - ax,
+      e1y = (positions[b3 + 1] as number) - ay,
+      e1z = (positions[b3 + 2] as number) - az;
+    const e2x = (positions[c3] as number) - ax,
+      e2y = (positions[c3 + 1] as number) - ay,
+      e2z = (positions[c3 + 2] as number) - az;
+    const nx = e1y * e2z - e1z * e2y,
+      ny = e1z * e2x - e1x * e2z,
+      nz = e1x * e2y - e1y * e2x;
     const length = Math.sqrt(nx * nx + ny * ny + nz * nz);
     if (!(length > minCross)) continue;
     const t3 = 3 * t;
@@ -130,7 +155,8 @@ export function computeCreasedNormals(
       bucketStart[p] = (bucketStart[p] as number) + 1;
     }
   }
-  for (let p = 0; p < positionCount; p++) bucketStart[p + 1] = (bucketStart[p + 1] as number) + (bucketStart[p] as number);
+  for (let p = 0; p < positionCount; p++)
+    bucketStart[p + 1] = (bucketStart[p + 1] as number) + (bucketStart[p] as number);
   const bucketFaces = new Int32Array(keptCount * 3);
   const cursor = bucketStart.slice(0, positionCount);
   for (let t = 0; t < triangleCount; t++) {
@@ -150,15 +176,21 @@ export function computeCreasedNormals(
   const smoothNormals = new Float64Array(positionCount * 3);
   const isSmooth = new Uint8Array(positionCount);
   for (let p = 0; p < positionCount; p++) {
-    const start = bucketStart[p] as number, end = bucketStart[p + 1] as number;
+    const start = bucketStart[p] as number,
+      end = bucketStart[p + 1] as number;
     let smooth = true;
     if (creaseDot > -Infinity) {
       for (let i = start; i < end && smooth; i++) {
         const i3 = 3 * (bucketFaces[i] as number);
-        const ix = faceUnit[i3] as number, iy = faceUnit[i3 + 1] as number, iz = faceUnit[i3 + 2] as number;
+        const ix = faceUnit[i3] as number,
+          iy = faceUnit[i3 + 1] as number,
+          iz = faceUnit[i3 + 2] as number;
         for (let j = i + 1; j < end; j++) {
           const j3 = 3 * (bucketFaces[j] as number);
-          if (ix * (faceUnit[j3] as number) + iy * (faceUnit[j3 + 1] as number) + iz * (faceUnit[j3 + 2] as number) < creaseDot) {
+          if (
+            ix * (faceUnit[j3] as number) + iy * (faceUnit[j3 + 1] as number) + iz * (faceUnit[j3 + 2] as number) <
+            creaseDot
+          ) {
             smooth = false;
             break;
           }
@@ -166,7 +198,9 @@ export function computeCreasedNormals(
       }
     }
     if (!smooth) continue;
-    let sx = 0, sy = 0, sz = 0;
+    let sx = 0,
+      sy = 0,
+      sz = 0;
     for (let b = start; b < end; b++) {
       const f3 = 3 * (bucketFaces[b] as number);
       sx += faceNormals[f3] as number;
@@ -190,23 +224,32 @@ export function computeCreasedNormals(
   for (let t = 0; t < triangleCount; t++) {
     if (kept[t] === 0) continue;
     const t3 = 3 * t;
-    const ux = faceUnit[t3] as number, uy = faceUnit[t3 + 1] as number, uz = faceUnit[t3 + 2] as number;
+    const ux = faceUnit[t3] as number,
+      uy = faceUnit[t3 + 1] as number,
+      uz = faceUnit[t3 + 2] as number;
     for (let k = 0; k < 3; k++) {
       const v = cornerVertex(t3 + k);
       const p = positionIds[v] as number;
-      let sx = 0, sy = 0, sz = 0;
+      let sx = 0,
+        sy = 0,
+        sz = 0;
       if (isSmooth[p] === 1) {
         sx = smoothNormals[3 * p] as number;
         sy = smoothNormals[3 * p + 1] as number;
         sz = smoothNormals[3 * p + 2] as number;
-      } else for (let b = bucketStart[p] as number, end = bucketStart[p + 1] as number; b < end; b++) {
-        const f3 = 3 * (bucketFaces[b] as number);
-        if (f3 === t3 || ux * (faceUnit[f3] as number) + uy * (faceUnit[f3 + 1] as number) + uz * (faceUnit[f3 + 2] as number) >= creaseDot) {
-          sx += faceNormals[f3] as number;
-          sy += faceNormals[f3 + 1] as number;
-          sz += faceNormals[f3 + 2] as number;
+      } else
+        for (let b = bucketStart[p] as number, end = bucketStart[p + 1] as number; b < end; b++) {
+          const f3 = 3 * (bucketFaces[b] as number);
+          if (
+            f3 === t3 ||
+            ux * (faceUnit[f3] as number) + uy * (faceUnit[f3 + 1] as number) + uz * (faceUnit[f3 + 2] as number) >=
+              creaseDot
+          ) {
+            sx += faceNormals[f3] as number;
+            sy += faceNormals[f3 + 1] as number;
+            sz += faceNormals[f3 + 2] as number;
+          }
         }
-      }
       let length = Math.sqrt(sx * sx + sy * sy + sz * sz);
       if (!(length > 0)) {
         // Faces that cancel out (a sheet and its reverse with a 180° crease): fall back to this face's normal.
@@ -215,7 +258,9 @@ export function computeCreasedNormals(
         sz = uz;
         length = 1;
       }
-      const nx = Math.fround(sx / length), ny = Math.fround(sy / length), nz = Math.fround(sz / length);
+      const nx = Math.fround(sx / length),
+        ny = Math.fround(sy / length),
+        nz = Math.fround(sz / length);
       const w = weldIds[v] as number;
       let found = -1;
       for (let n = head[w] as number; n !== -1; n = next[n] as number) {

@@ -12,21 +12,31 @@ import { buildPointCloud, isPointCloud } from '../modes/pointCloud';
  * none. Only when a crease must split a vertex that the user's index shares are position, uv and color copied. A
  * `color` of 3 or 4 components becomes float RGB: shared when it is already plain Float32 RGB, else converted.
  */
-export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildGeometryOptions = {}): THREE.BufferGeometry {
+export function fromBufferGeometry(
+  source: THREE.BufferGeometry,
+  options: BuildGeometryOptions = {},
+): THREE.BufferGeometry {
   const label = 'The BufferGeometry';
   // A point cloud that loadMesh made (with allowPoints) stays one: its caller asked for points.
   if (isPointCloud(source)) {
     const position = source.getAttribute('position') as THREE.BufferAttribute | undefined;
     const normal = source.getAttribute('normal') as THREE.BufferAttribute | undefined;
     if (!position || position.itemSize !== 3 || !normal || normal.count !== position.count) {
-      throw new MeshError('MESH_FORMAT', `${label} is marked as a point cloud but lacks a position and a normal per point.`);
+      throw new MeshError(
+        'MESH_FORMAT',
+        `${label} is marked as a point cloud but lacks a position and a normal per point.`,
+      );
     }
     return buildPointCloud(viewFloats(position).slice(), viewFloats(normal), label);
   }
-  const position = source.getAttribute('position') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
+  const position = source.getAttribute('position') as
+    THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   if (!position) throw new MeshError('MESH_FORMAT', `${label} has no "position" attribute.`);
   if (position.itemSize !== 3) {
-    throw new MeshError('MESH_LENGTH', `${label}'s "position" attribute has itemSize ${position.itemSize}; it must be 3 (x, y, z).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}'s "position" attribute has itemSize ${position.itemSize}; it must be 3 (x, y, z).`,
+    );
   }
   const vertexCount = position.count;
   const sourceIndex = source.getIndex();
@@ -38,19 +48,33 @@ export function fromBufferGeometry(source: THREE.BufferGeometry, options: BuildG
   const normal = source.getAttribute('normal') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   const uv = source.getAttribute('uv') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   if (normal && (normal.itemSize !== 3 || normal.count !== vertexCount)) {
-    throw new MeshError('MESH_LENGTH', `${label}'s "normal" attribute has ${normal.count} items of size ${normal.itemSize}; it needs ${vertexCount} of size 3.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}'s "normal" attribute has ${normal.count} items of size ${normal.itemSize}; it needs ${vertexCount} of size 3.`,
+    );
   }
   if (uv && (uv.itemSize !== 2 || uv.count !== vertexCount)) {
-    throw new MeshError('MESH_LENGTH', `${label}'s "uv" attribute has ${uv.count} items of size ${uv.itemSize}; it needs ${vertexCount} of size 2.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}'s "uv" attribute has ${uv.count} items of size ${uv.itemSize}; it needs ${vertexCount} of size 2.`,
+    );
   }
   const color = source.getAttribute('color') as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
   if (color && !isColorAttribute(color, vertexCount)) {
-    throw new MeshError('MESH_LENGTH', `${label}'s "color" attribute has ${color.count} items of size ${color.itemSize}; it needs ${vertexCount} of size 3 (RGB) or 4 (RGBA).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}'s "color" attribute has ${color.count} items of size ${color.itemSize}; it needs ${vertexCount} of size 3 (RGB) or 4 (RGBA).`,
+    );
   }
   const uvs = uv ? viewFloats(uv) : null;
   const colors = color ? rgbFloats(color) : null;
   // The user's own attribute when it already is float RGB; else the converted copy, once, for every path below.
-  const colorAttribute = color && colors ? (colors === (color as THREE.BufferAttribute).array ? color : new THREE.BufferAttribute(colors, 3)) : undefined;
+  const colorAttribute =
+    color && colors
+      ? colors === (color as THREE.BufferAttribute).array
+        ? color
+        : new THREE.BufferAttribute(colors, 3)
+      : undefined;
   const index = sourceIndex ? indexValues(sourceIndex) : null;
   const useGivenNormals = normal !== undefined && !options.recomputeNormals;
 

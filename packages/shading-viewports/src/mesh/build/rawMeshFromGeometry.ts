@@ -16,7 +16,10 @@ export function rawMeshFromGeometry(geometry: THREE.BufferGeometry, label: strin
   const position = geometry.getAttribute('position') as AnyAttribute | undefined;
   if (!position || position.count === 0) throw new MeshError('MESH_EMPTY', `${label} has no vertices.`);
   if (position.itemSize !== 3) {
-    throw new MeshError('MESH_LENGTH', `${label}: positions have ${position.itemSize} components per vertex; they must have 3 (x, y, z).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `${label}: positions have ${position.itemSize} components per vertex; they must have 3 (x, y, z).`,
+    );
   }
   const normal = geometry.getAttribute('normal') as AnyAttribute | undefined;
   const uv = geometry.getAttribute('uv') as AnyAttribute | undefined;
@@ -24,7 +27,8 @@ export function rawMeshFromGeometry(geometry: THREE.BufferGeometry, label: strin
   const index = geometry.getIndex();
   return {
     positions: viewFloats(position),
-    normals: useNormals && normal && normal.itemSize === 3 && normal.count === position.count ? viewFloats(normal) : null,
+    normals:
+      useNormals && normal && normal.itemSize === 3 && normal.count === position.count ? viewFloats(normal) : null,
     uvs: uv && uv.itemSize === 2 && uv.count === position.count ? viewFloats(uv) : null,
     colors: color && isColorAttribute(color, position.count) ? rgbFloats(color) : null,
     index: index ? readIndex(index) : null,

@@ -14,7 +14,9 @@ export function viewFloats(attribute: THREE.BufferAttribute | THREE.InterleavedB
   return isPlainFloat32(attribute) ? attribute.array : convertFloats(attribute);
 }
 
-function isPlainFloat32(attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute): attribute is THREE.BufferAttribute & { array: Float32Array } {
+function isPlainFloat32(
+  attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute,
+): attribute is THREE.BufferAttribute & { array: Float32Array } {
   return (
     !('isInterleavedBufferAttribute' in attribute) &&
     !attribute.normalized &&
@@ -49,6 +51,11 @@ export function rgbFloats(attribute: THREE.BufferAttribute | THREE.InterleavedBu
 }
 
 /** Whether an attribute can be read as vertex colours: 3 (RGB) or 4 (RGBA) components, one item per vertex. */
-export function isColorAttribute(attribute: { itemSize: number; count: number } | undefined, vertexCount: number): boolean {
-  return attribute !== undefined && (attribute.itemSize === 3 || attribute.itemSize === 4) && attribute.count === vertexCount;
+export function isColorAttribute(
+  attribute: { itemSize: number; count: number } | undefined,
+  vertexCount: number,
+): boolean {
+  return (
+    attribute !== undefined && (attribute.itemSize === 3 || attribute.itemSize === 4) && attribute.count === vertexCount
+  );
 }

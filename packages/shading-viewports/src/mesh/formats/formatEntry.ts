@@ -7,6 +7,10 @@ import { MESH_FORMATS } from './meshFormats';
 export function formatEntry(name: unknown): MeshFormatEntry<MeshFormat> {
   const formats: readonly MeshFormatEntry<MeshFormat>[] = MESH_FORMATS;
   const entry = formats.find((format) => format.name === name);
-  if (!entry) throw new MeshError('MESH_FORMAT', `format "${String(name)}" is not one of ${formats.map((f) => `"${f.name}"`).join(', ')}.`);
+  if (!entry)
+    throw new MeshError(
+      'MESH_FORMAT',
+      `format "${String(name)}" is not one of ${formats.map((f) => `"${f.name}"`).join(', ')}.`,
+    );
   return entry;
 }

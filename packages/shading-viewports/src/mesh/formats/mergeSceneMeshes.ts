@@ -50,11 +50,17 @@ function part(source: THREE.BufferGeometry, matrix: THREE.Matrix4): THREE.Buffer
   }
   geometry.setAttribute('position', new THREE.BufferAttribute(readFloats(position), 3));
   const normal = source.getAttribute('normal') as AnyAttribute | undefined;
-  if (normal && normal.itemSize === 3 && normal.count === position.count) geometry.setAttribute('normal', new THREE.BufferAttribute(readFloats(normal), 3));
+  if (normal && normal.itemSize === 3 && normal.count === position.count)
+    geometry.setAttribute('normal', new THREE.BufferAttribute(readFloats(normal), 3));
   const uv = source.getAttribute('uv') as AnyAttribute | undefined;
-  if (uv && uv.itemSize === 2 && uv.count === position.count) geometry.setAttribute('uv', new THREE.BufferAttribute(readFloats(uv), 2));
+  if (uv && uv.itemSize === 2 && uv.count === position.count)
+    geometry.setAttribute('uv', new THREE.BufferAttribute(readFloats(uv), 2));
   const color = source.getAttribute('color') as AnyAttribute | undefined;
-  if (color && isColorAttribute(color, position.count)) geometry.setAttribute('color', new THREE.BufferAttribute(color.itemSize === 3 ? readFloats(color) : rgbFloats(color), 3));
+  if (color && isColorAttribute(color, position.count))
+    geometry.setAttribute(
+      'color',
+      new THREE.BufferAttribute(color.itemSize === 3 ? readFloats(color) : rgbFloats(color), 3),
+    );
   const sourceIndex = source.getIndex();
   const count = sourceIndex ? sourceIndex.count - (sourceIndex.count % 3) : position.count - (position.count % 3);
   const index = new Uint32Array(count);

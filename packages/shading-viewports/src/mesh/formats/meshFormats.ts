@@ -23,10 +23,12 @@ export const MESH_FORMATS = [
     name: 'course-json',
     extensions: [],
     sniffs: [],
-    parse: async (input, options) => (await import('./courseJson/parseCourseMesh')).parseCourseMesh(input.json(), options),
+    parse: async (input, options) =>
+      (await import('./courseJson/parseCourseMesh')).parseCourseMesh(input.json(), options),
     docs: {
       format: 'course JSON',
-      readBy: 'our validator (`parseCourseMesh.ts`); files of 1 MB or more by a byte reader in a worker (`readCourseJsonBytes.ts`)',
+      readBy:
+        'our validator (`parseCourseMesh.ts`); files of 1 MB or more by a byte reader in a worker (`readCourseJsonBytes.ts`)',
       notes: 'see [Course JSON](#course-json)',
     },
   },
@@ -34,9 +36,20 @@ export const MESH_FORMATS = [
     name: 'obj',
     extensions: ['obj'],
     // "v" lines, in text without control characters.
-    sniffs: [{ order: 60, test: (content) => /^[ \t]*v[ \t]+[-+.\d]/m.test(content.text()) && !/[\u0000-\u0008\u000e-\u001f]/.test(content.text()) }],
-    parse: async (input, options) => (await import('./obj/parseObj')).parseObj(decodeText(new Uint8Array(input.bytes), 'OBJ', input.where), options),
-    docs: { format: 'OBJ', readBy: "three's `OBJLoader`", notes: 'polygons triangulated, negative indices, `vt`/`vn`, vertex colours `v x y z r g b`' },
+    sniffs: [
+      {
+        order: 60,
+        test: (content) =>
+          /^[ \t]*v[ \t]+[-+.\d]/m.test(content.text()) && !/[\u0000-\u0008\u000e-\u001f]/.test(content.text()),
+      },
+    ],
+    parse: async (input, options) =>
+      (await import('./obj/parseObj')).parseObj(decodeText(new Uint8Array(input.bytes), 'OBJ', input.where), options),
+    docs: {
+      format: 'OBJ',
+      readBy: "three's `OBJLoader`",
+      notes: 'polygons triangulated, negative indices, `vt`/`vn`, vertex colours `v x y z r g b`',
+    },
   },
   {
     name: 'stl',
@@ -50,7 +63,8 @@ export const MESH_FORMATS = [
     docs: {
       format: 'STL',
       readBy: "three's `STLLoader`",
-      notes: 'ASCII and binary (a binary file whose header starts with `solid` too); facet normals are ignored (per face, not per vertex), normals are computed',
+      notes:
+        'ASCII and binary (a binary file whose header starts with `solid` too); facet normals are ignored (per face, not per vertex), normals are computed',
     },
   },
   {
@@ -70,7 +84,13 @@ export const MESH_FORMATS = [
     extensions: ['glb'],
     namesOtherFiles: true,
     // The magic "glTF" comes first of all tests.
-    sniffs: [{ order: 10, test: ({ bytes }) => bytes.length >= 12 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46 }],
+    sniffs: [
+      {
+        order: 10,
+        test: ({ bytes }) =>
+          bytes.length >= 12 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46,
+      },
+    ],
     parse: readGltf,
     docs: GLTF_DOCS,
   },
@@ -79,18 +99,28 @@ export const MESH_FORMATS = [
     extensions: [],
     sniffs: [],
     parse: async (input, options) => (await import('./threeJson/parseThreeJson')).parseThreeJson(input.json(), options),
-    docs: { format: 'three.js JSON', readBy: "three's `BufferGeometryLoader`", notes: '`BufferGeometry.toJSON()` output' },
+    docs: {
+      format: 'three.js JSON',
+      readBy: "three's `BufferGeometryLoader`",
+      notes: '`BufferGeometry.toJSON()` output',
+    },
   },
 ] as const satisfies readonly MeshFormatEntry[];
 
 function isBinaryStl({ bytes }: SniffedContent): boolean {
-  return bytes.length >= 84 && 84 + 50 * new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(80, true) === bytes.length;
+  return (
+    bytes.length >= 84 &&
+    84 + 50 * new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(80, true) === bytes.length
+  );
 }
 
 /** .gltf and .glb: one parser, whose external buffers resolve against the URL's folder, as GLTFLoader.load would. */
 async function readGltf(input: FormatInput, options: BuildGeometryOptions): Promise<THREE.BufferGeometry> {
   const name = input.context.name ?? '';
-  const path = /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') && !input.context.resolveFile ? name.slice(0, name.lastIndexOf('/') + 1) : '';
+  const path =
+    /^[a-z][a-z0-9+.-]*:|\//i.test(name) && !name.startsWith('data:') && !input.context.resolveFile
+      ? name.slice(0, name.lastIndexOf('/') + 1)
+      : '';
   const { parseGltf } = await import('./gltf/parseGltf');
   return parseGltf(input.bytes, path, options, input.context);
 }

@@ -26,15 +26,23 @@ export interface ParseMeshBytesContext extends FileContext {
  * `format` option, else the name's extension, else sniffed from the content; JSON is told apart by its keys. Throws
  * (or rejects with) MeshError.
  */
-export async function parseMeshBytes(bytes: ArrayBuffer, context: ParseMeshBytesContext, options: BuildGeometryOptions): Promise<THREE.BufferGeometry> {
+export async function parseMeshBytes(
+  bytes: ArrayBuffer,
+  context: ParseMeshBytesContext,
+  options: BuildGeometryOptions,
+): Promise<THREE.BufferGeometry> {
   const where = context.name ? ` "${context.name}"` : '';
   if (bytes.byteLength === 0) throw new MeshError('MESH_EMPTY', `The mesh file${where} is empty (0 bytes).`);
   const { format: given, ...fileContext } = context;
-  const detected = given ?? (context.name ? formatFromName(context.name) : undefined) ?? sniffFormat(new Uint8Array(bytes));
+  const detected =
+    given ?? (context.name ? formatFromName(context.name) : undefined) ?? sniffFormat(new Uint8Array(bytes));
   if (detected === undefined) {
     const formats: readonly MeshFormatEntry<MeshFormat>[] = MESH_FORMATS;
     const extensions = [...formats.flatMap((format) => format.extensions), ...JSON_STEP.extensions];
-    throw new MeshError('MESH_FORMAT', `The format of the mesh file${where} is not recognised; use a ${extensionList(extensions)} file, or pass the \`format\` option.`);
+    throw new MeshError(
+      'MESH_FORMAT',
+      `The format of the mesh file${where} is not recognised; use a ${extensionList(extensions)} file, or pass the \`format\` option.`,
+    );
   }
   let input = formatInput(bytes, where, fileContext);
   if ((detected === 'json' || detected === 'course-json') && bytes.byteLength >= OFF_THREAD_BYTES) {

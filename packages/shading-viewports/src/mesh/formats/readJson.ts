@@ -7,7 +7,10 @@ export function decodeText(view: Uint8Array, kind: string, where: string): strin
   // Not fatal: comments in old files are often Latin-1. Control characters, though, mean binary data.
   const text = new TextDecoder('utf-8').decode(view);
   if (/[\u0000-\u0008\u000e-\u001a]/.test(text)) {
-    throw new MeshError('MESH_PARSE', `The ${kind} file${where} contains binary data, not text; is it really a .${kind.toLowerCase()} file?`);
+    throw new MeshError(
+      'MESH_PARSE',
+      `The ${kind} file${where} contains binary data, not text; is it really a .${kind.toLowerCase()} file?`,
+    );
   }
   return text;
 }
@@ -23,7 +26,11 @@ export function parseJson(view: Uint8Array, where: string): unknown {
   try {
     return JSON.parse(text) as unknown;
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `The JSON file${where} is not valid JSON: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+    throw new MeshError(
+      'MESH_PARSE',
+      `The JSON file${where} is not valid JSON: ${error instanceof Error ? error.message : String(error)}.`,
+      { cause: error },
+    );
   }
 }
 
@@ -33,7 +40,13 @@ export function jsonKind(json: unknown): 'course-json' | 'three-json' | 'gltf' |
   const has = (key: string): boolean => Object.prototype.hasOwnProperty.call(json, key);
   const record = json as Record<string, unknown>;
   if (has('vertexPositions')) return 'course-json';
-  if ((has('type') && typeof record.type === 'string' && record.type.endsWith('Geometry')) || (has('data') && typeof record.data === 'object' && record.data !== null && Object.prototype.hasOwnProperty.call(record.data, 'attributes'))) {
+  if (
+    (has('type') && typeof record.type === 'string' && record.type.endsWith('Geometry')) ||
+    (has('data') &&
+      typeof record.data === 'object' &&
+      record.data !== null &&
+      Object.prototype.hasOwnProperty.call(record.data, 'attributes'))
+  ) {
     return 'three-json';
   }
   if (has('asset')) return 'gltf';

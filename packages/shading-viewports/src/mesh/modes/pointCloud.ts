@@ -11,12 +11,23 @@ export { isPointCloud, pointCloudError } from './isPointCloud';
  * faces +z). A zero or non-finite normal in the file is replaced the same way. Throws MeshError for no points or a
  * position that is not finite.
  */
-export function buildPointCloud(positions: Float32Array, normals: Float32Array | null, label: string): THREE.BufferGeometry {
+export function buildPointCloud(
+  positions: Float32Array,
+  normals: Float32Array | null,
+  label: string,
+): THREE.BufferGeometry {
   const count = Math.floor(positions.length / 3);
   if (count === 0) throw new MeshError('MESH_EMPTY', `${label} has no vertices.`);
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    minZ = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity,
+    maxZ = -Infinity;
   for (let i = 0; i < count * 3; i += 3) {
-    const x = positions[i] as number, y = positions[i + 1] as number, z = positions[i + 2] as number;
+    const x = positions[i] as number,
+      y = positions[i + 1] as number,
+      z = positions[i + 2] as number;
     if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
       throw new MeshError('MESH_NAN', `${label}: point ${i / 3} has a coordinate that is not a finite number.`);
     }
@@ -27,7 +38,9 @@ export function buildPointCloud(positions: Float32Array, normals: Float32Array |
     if (z < minZ) minZ = z;
     if (z > maxZ) maxZ = z;
   }
-  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2, cz = (minZ + maxZ) / 2;
+  const cx = (minX + maxX) / 2,
+    cy = (minY + maxY) / 2,
+    cz = (minZ + maxZ) / 2;
   const out = new Float32Array(count * 3);
   for (let i = 0; i < count * 3; i += 3) {
     let x = normals ? (normals[i] as number) : 0;
@@ -50,7 +63,10 @@ export function buildPointCloud(positions: Float32Array, normals: Float32Array |
     out[i + 2] = z / length;
   }
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(positions.length === count * 3 ? positions : positions.slice(0, count * 3), 3));
+  geometry.setAttribute(
+    'position',
+    new THREE.BufferAttribute(positions.length === count * 3 ? positions : positions.slice(0, count * 3), 3),
+  );
   geometry.setAttribute('normal', new THREE.BufferAttribute(out, 3));
   geometry.setIndex(new THREE.BufferAttribute(new Uint16Array(0), 1));
   geometry.userData.pointCloud = true;

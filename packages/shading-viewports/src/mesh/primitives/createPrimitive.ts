@@ -22,7 +22,11 @@ export async function createPrimitive(name: string, options: BuildGeometryOption
   const geometry = threePrimitive(name);
   const index = geometry.getIndex();
   try {
-    checkTriangleCount((index ? index.count : geometry.getAttribute('position').count) / 3, options.maxTriangles, `The "${name}" primitive`);
+    checkTriangleCount(
+      (index ? index.count : geometry.getAttribute('position').count) / 3,
+      options.maxTriangles,
+      `The "${name}" primitive`,
+    );
   } catch (error) {
     geometry.dispose();
     throw error;
@@ -58,12 +62,20 @@ function threePrimitive(name: string): THREE.BufferGeometry {
     case 'torus':
       return new THREE.TorusGeometry(1, 0.4, 32, 96);
     default:
-      throw new MeshError('MESH_UNKNOWN_PRIMITIVE', `"${name}" is not a built-in mesh; use one of ${PRIMITIVE_NAMES.map((n) => `"${n}"`).join(', ')}, or a URL.`);
+      throw new MeshError(
+        'MESH_UNKNOWN_PRIMITIVE',
+        `"${name}" is not a built-in mesh; use one of ${PRIMITIVE_NAMES.map((n) => `"${n}"`).join(', ')}, or a URL.`,
+      );
   }
 }
 
 /** An open tube with an inner wall facing inwards and flat annulus caps; every rim is a hard edge. */
-function hollowCylinder(outerRadius: number, innerRadius: number, height: number, segments: number): THREE.BufferGeometry {
+function hollowCylinder(
+  outerRadius: number,
+  innerRadius: number,
+  height: number,
+  segments: number,
+): THREE.BufferGeometry {
   const outer = new THREE.CylinderGeometry(outerRadius, outerRadius, height, segments, 1, true);
   const inner = new THREE.CylinderGeometry(innerRadius, innerRadius, height, segments, 1, true);
   // Turn the inner wall inside out: reverse the winding and the normals.
@@ -79,8 +91,12 @@ function hollowCylinder(outerRadius: number, innerRadius: number, height: number
   const normals = inner.getAttribute('normal').array;
   for (let i = 0; i < normals.length; i++) normals[i] = -(normals[i] as number);
   // RingGeometry lies in the xy plane facing +z; with 64 (any multiple of 4) segments its rims meet the walls' vertices.
-  const top = new THREE.RingGeometry(innerRadius, outerRadius, segments, 1).rotateX(-Math.PI / 2).translate(0, height / 2, 0);
-  const bottom = new THREE.RingGeometry(innerRadius, outerRadius, segments, 1).rotateX(Math.PI / 2).translate(0, -height / 2, 0);
+  const top = new THREE.RingGeometry(innerRadius, outerRadius, segments, 1)
+    .rotateX(-Math.PI / 2)
+    .translate(0, height / 2, 0);
+  const bottom = new THREE.RingGeometry(innerRadius, outerRadius, segments, 1)
+    .rotateX(Math.PI / 2)
+    .translate(0, -height / 2, 0);
   const parts = [outer, inner, top, bottom];
   const merged = mergeGeometries(parts);
   for (const part of parts) part.dispose();

@@ -7,13 +7,21 @@ export type DownloadProgress = (p: { phase: 'download'; loaded: number; total?: 
  * Downloads a URL with `fetch` (relative URLs resolve against the page), reading the body stream so progress can be
  * reported. Rejects with MESH_FETCH naming the URL and the status, or MESH_ABORTED when the signal fires.
  */
-export async function fetchMeshBytes(url: string, signal?: AbortSignal, onProgress?: DownloadProgress): Promise<ArrayBuffer> {
+export async function fetchMeshBytes(
+  url: string,
+  signal?: AbortSignal,
+  onProgress?: DownloadProgress,
+): Promise<ArrayBuffer> {
   let response: Response;
   try {
     response = await fetch(url, signal ? { signal } : undefined);
   } catch (error) {
     if (signal?.aborted) throw abortedError(url, error);
-    throw new MeshError('MESH_FETCH', `Could not download the mesh from "${url}": ${messageOf(error)}. Check the URL and that the server allows this page to read it (CORS).`, { cause: error });
+    throw new MeshError(
+      'MESH_FETCH',
+      `Could not download the mesh from "${url}": ${messageOf(error)}. Check the URL and that the server allows this page to read it (CORS).`,
+      { cause: error },
+    );
   }
   if (!response.ok) {
     const status = `${response.status}${response.statusText ? ` ${response.statusText}` : ''}`;
@@ -22,9 +30,13 @@ export async function fetchMeshBytes(url: string, signal?: AbortSignal, onProgre
   const encoding = response.headers.get('content-encoding');
   const lengthHeader = response.headers.get('content-length');
   // With a compressed transfer the header counts compressed bytes while the stream yields decompressed ones.
-  const total = lengthHeader !== null && (!encoding || encoding === 'identity') && /^\d+$/.test(lengthHeader) ? Number(lengthHeader) : undefined;
+  const total =
+    lengthHeader !== null && (!encoding || encoding === 'identity') && /^\d+$/.test(lengthHeader)
+      ? Number(lengthHeader)
+      : undefined;
   const report = (loaded: number): void => {
-    if (onProgress) onProgress(total === undefined ? { phase: 'download', loaded } : { phase: 'download', loaded, total });
+    if (onProgress)
+      onProgress(total === undefined ? { phase: 'download', loaded } : { phase: 'download', loaded, total });
   };
   try {
     if (!response.body) {

@@ -12,7 +12,11 @@ const formats: readonly MeshFormatEntry<MeshFormat>[] = MESH_FORMATS;
 /** Extensions of the formats whose file names the others (a .gltf its .bin and images): one of them is the mesh file. */
 const NAMING = formats.filter((format) => format.namesOtherFiles).flatMap((format) => format.extensions);
 /** Extensions of the files a mesh can be read from, the naming ones first; the others given with one (.bin, images, .mtl) are its resources. */
-const MESH_EXTENSIONS = [...NAMING, ...formats.filter((format) => !format.namesOtherFiles).flatMap((format) => format.extensions), ...JSON_STEP.extensions];
+const MESH_EXTENSIONS = [
+  ...NAMING,
+  ...formats.filter((format) => !format.namesOtherFiles).flatMap((format) => format.extensions),
+  ...JSON_STEP.extensions,
+];
 const MESH_FILE = endsWithOneOf(MESH_EXTENSIONS);
 const NAMING_FILE = endsWithOneOf(NAMING);
 
@@ -34,15 +38,22 @@ export async function loadMeshFiles(
   for (let i = 0; i < list.length; i++) {
     const file = list[i];
     if (typeof Blob === 'undefined' || !(file instanceof Blob)) {
-      throw new MeshError('MESH_FORMAT', `mesh[${i}] is ${file === null ? 'null' : Array.isArray(file) ? 'an array' : `a ${typeof file}`}; an array given as the mesh must hold files (File objects: a .gltf with its .bin and images, say).`);
+      throw new MeshError(
+        'MESH_FORMAT',
+        `mesh[${i}] is ${file === null ? 'null' : Array.isArray(file) ? 'an array' : `a ${typeof file}`}; an array given as the mesh must hold files (File objects: a .gltf with its .bin and images, say).`,
+      );
     }
     files.push({ file, path: pathOf(file, i) });
   }
-  if (files.length === 0) throw new MeshError('MESH_EMPTY', 'The mesh is an empty list of files; give at least the mesh file.');
+  if (files.length === 0)
+    throw new MeshError('MESH_EMPTY', 'The mesh is an empty list of files; give at least the mesh file.');
   const names = files.map((f) => f.path);
   const candidates = context.format ? files : files.filter((f) => MESH_FILE.test(f.path));
   if (candidates.length === 0) {
-    throw new MeshError('MESH_FORMAT', `None of the files given (${quoted(names)}) is a mesh file; give a ${extensionList(MESH_EXTENSIONS)} among them.`);
+    throw new MeshError(
+      'MESH_FORMAT',
+      `None of the files given (${quoted(names)}) is a mesh file; give a ${extensionList(MESH_EXTENSIONS)} among them.`,
+    );
   }
   const main = pickMain(candidates, names);
   const bytes = await main.file.arrayBuffer();
@@ -52,7 +63,9 @@ export async function loadMeshFiles(
     const found = findFile(files, folder, uri);
     return found ? found.file.arrayBuffer() : undefined;
   };
-  return parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, { ...context, name: main.path, resolveFile, fileNames: names }, build));
+  return parsePhase(bytes.byteLength, () =>
+    parseMeshBytes(bytes, { ...context, name: main.path, resolveFile, fileNames: names }, build),
+  );
 }
 
 /** The one mesh file: a single candidate, or the single .gltf / .glb (a naming format) when JSON files come with it; else MESH_FORMAT. */

@@ -12,14 +12,19 @@ import { isArrayBuffer, type SourceKind } from './sourceKind';
 // Loaded with the code of the first mesh's kind (mesh/loadMesh.ts); the options' checks and the kinds' sentences.
 
 /** What loadMesh does once this code has loaded: checks the options, then reads `source`, of `kind`, with that kind's code. */
-export async function readMeshSource(source: unknown, options: LoadMeshOptions, kind: SourceKind): Promise<THREE.BufferGeometry> {
+export async function readMeshSource(
+  source: unknown,
+  options: LoadMeshOptions,
+  kind: SourceKind,
+): Promise<THREE.BufferGeometry> {
   const { signal, onProgress } = options;
   throwIfAborted(signal);
   // The registry's entry, or MESH_FORMAT with the list of names.
   if (options.format !== undefined) formatEntry(options.format);
   const build: BuildGeometryOptions = {};
   if (typeof options.maxTriangles === 'number' && options.maxTriangles >= 0) build.maxTriangles = options.maxTriangles;
-  if (typeof options.creaseAngle === 'number' && Number.isFinite(options.creaseAngle)) build.creaseAngle = options.creaseAngle;
+  if (typeof options.creaseAngle === 'number' && Number.isFinite(options.creaseAngle))
+    build.creaseAngle = options.creaseAngle;
   if (options.recomputeNormals) build.recomputeNormals = true;
   if (options.allowPoints) build.allowPoints = true;
   const parsePhase = async <T>(total: number, run: () => T | Promise<T>): Promise<T> => {
@@ -46,7 +51,12 @@ export async function readMeshSource(source: unknown, options: LoadMeshOptions, 
       throwIfAborted(signal);
       const bytes = await fetchMeshBytes(url, signal, onProgress);
       throwIfAborted(signal);
-      return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, { ...formatContext(options), name: url }, build)), signal);
+      return afterParse(
+        await parsePhase(bytes.byteLength, () =>
+          parseMeshBytes(bytes, { ...formatContext(options), name: url }, build),
+        ),
+        signal,
+      );
     }
     case 'geometry': {
       const { fromBufferGeometry } = await MESH_CODE.geometry();
@@ -55,11 +65,17 @@ export async function readMeshSource(source: unknown, options: LoadMeshOptions, 
     case 'bytes': {
       const bytes = isArrayBuffer(source) ? source : copyView(source as ArrayBufferView);
       const { parseMeshBytes } = await MESH_CODE.bytes();
-      return afterParse(await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)), signal);
+      return afterParse(
+        await parsePhase(bytes.byteLength, () => parseMeshBytes(bytes, formatContext(options), build)),
+        signal,
+      );
     }
     case 'files': {
       const { loadMeshFiles } = await MESH_CODE.files();
-      return afterParse(await loadMeshFiles(source as ArrayLike<unknown>, formatContext(options), build, parsePhase, onProgress), signal);
+      return afterParse(
+        await loadMeshFiles(source as ArrayLike<unknown>, formatContext(options), build, parsePhase, onProgress),
+        signal,
+      );
     }
     case 'blob': {
       const blob = source as Blob;
@@ -112,7 +128,8 @@ function throwIfAborted(signal: AbortSignal | undefined): void {
 function abortable<T>(promise: Promise<T>, signal: AbortSignal | undefined, what: string): Promise<T> {
   if (!signal) return promise;
   return new Promise<T>((resolve, reject) => {
-    const onAbort = (): void => reject(new MeshError('MESH_ABORTED', `Reading ${what} was aborted.`, { cause: signal.reason }));
+    const onAbort = (): void =>
+      reject(new MeshError('MESH_ABORTED', `Reading ${what} was aborted.`, { cause: signal.reason }));
     if (signal.aborted) return onAbort();
     signal.addEventListener('abort', onAbort, { once: true });
     promise.then(

@@ -24,7 +24,9 @@ export function sourceKind(source: unknown): SourceKind {
 /** True for a THREE.BufferGeometry. */
 export function isBufferGeometry(value: unknown): value is THREE.BufferGeometry {
   // Duck-typed: a second copy of three in the app would fail an instanceof check.
-  return typeof value === 'object' && value !== null && (value as { isBufferGeometry?: unknown }).isBufferGeometry === true;
+  return (
+    typeof value === 'object' && value !== null && (value as { isBufferGeometry?: unknown }).isBufferGeometry === true
+  );
 }
 
 /** True for an ArrayBuffer. */

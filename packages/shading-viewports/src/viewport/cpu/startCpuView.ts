@@ -24,7 +24,13 @@ const STILL_MS = 150;
  * The reference renderer's options for what the store shows in `slot`; null without a mesh, or in colours mode for a
  * mesh without colours (the component's box says why).
  */
-function referenceOptions(state: ShadingState, model: ShadingModel, slot: number, width: number, height: number): ReferenceOptions | null {
+function referenceOptions(
+  state: ShadingState,
+  model: ShadingModel,
+  slot: number,
+  width: number,
+  height: number,
+): ReferenceOptions | null {
   if (!state.mesh) return null;
   const colors = state.mode === 'colors';
   if (colors && !hasVertexColors(state.mesh.geometry)) return null;
@@ -35,7 +41,12 @@ function referenceOptions(state: ShadingState, model: ShadingModel, slot: number
     width,
     height,
     light: { position: state.light.position, color: state.light.color },
-    material: { ambient: state.material.ambient, diffuse: state.material.diffuse, specular: state.material.specular, shininess: state.material.shininess },
+    material: {
+      ambient: state.material.ambient,
+      diffuse: state.material.diffuse,
+      specular: state.material.specular,
+      shininess: state.material.shininess,
+    },
     zoom: state.zoom,
     scale: state.scale,
     normalMatrix: state.normalMatrix,
@@ -65,7 +76,8 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
    */
   const picture = (state: ShadingState, width: number, height: number): Uint8ClampedArray<ArrayBuffer> => {
     const options = referenceOptions(state, model, slot, width, height);
-    if (options && (options.mode === 'colors' || !state.studentShaders[model])) return new Uint8ClampedArray(renderReferenceFrame(options).pixels);
+    if (options && (options.mode === 'colors' || !state.studentShaders[model]))
+      return new Uint8ClampedArray(renderReferenceFrame(options).pixels);
     const data = new Uint8ClampedArray(width * height * 4);
     const colour = [...state.background.map((c) => Math.round(c * 255)), 255];
     for (let i = 0; i < width * height; i++) data.set(colour, 4 * i);
@@ -80,7 +92,8 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     // made on an OffscreenCanvas and transferred too.
     const own = target.canvas.getContext('2d');
     const bitmaps = own ? null : target.canvas.getContext('bitmaprenderer');
-    const offscreen = bitmaps && typeof OffscreenCanvas === 'function' ? (transferred ??= new OffscreenCanvas(width, height)) : null;
+    const offscreen =
+      bitmaps && typeof OffscreenCanvas === 'function' ? (transferred ??= new OffscreenCanvas(width, height)) : null;
     if (offscreen && (offscreen.width !== width || offscreen.height !== height)) {
       offscreen.width = width;
       offscreen.height = height;
@@ -133,7 +146,9 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
   const unsubscribe = store.subscribe((state, previous) => {
     if (state.version === previous.version) return;
     // Only the rotations changed: a turn, drawn coarse while it lasts.
-    const changed = (Object.keys(state) as (keyof ShadingState)[]).filter((key) => key !== 'version' && state[key] !== previous[key]);
+    const changed = (Object.keys(state) as (keyof ShadingState)[]).filter(
+      (key) => key !== 'version' && state[key] !== previous[key],
+    );
     coarse = changed.length > 0 && changed.every((key) => key === 'rotations');
     target.requestDraw();
   });

@@ -15,7 +15,10 @@ export const materialEffect: ViewEffect = {
     const prepared = state.studentShaders[view.model];
     if (view.student?.prepared !== prepared) {
       view.student?.dispose();
-      view.student = prepared && studentMaterials.loaded ? new studentMaterials.loaded.StudentMaterial(view.model, prepared, view.uniforms) : null;
+      view.student =
+        prepared && studentMaterials.loaded
+          ? new studentMaterials.loaded.StudentMaterial(view.model, prepared, view.uniforms)
+          : null;
     }
     view.waiting = !!prepared && !view.student;
   },

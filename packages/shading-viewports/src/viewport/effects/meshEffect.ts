@@ -23,7 +23,11 @@ export const meshEffect: ViewEffect = {
       if (student) drawable.onBeforeRender = view.writeBound;
       else delete (drawable as Partial<Pick<Object3D, 'onBeforeRender'>>).onBeforeRender;
       // Lines and points are built for the mode shown only; the others are the mesh's own geometry.
-      const geometry = state.mesh && ((mode === 'lines' || mode === 'points') && mode !== state.mode ? state.mesh[mode] : modeGeometry(state.mesh, mode));
+      const geometry =
+        state.mesh &&
+        ((mode === 'lines' || mode === 'points') && mode !== state.mode
+          ? state.mesh[mode]
+          : modeGeometry(state.mesh, mode));
       const drawn = mode === 'colors' ? !!geometry && hasVertexColors(geometry) : !!geometry && !failed;
       drawable.visible = mode === state.mode && drawn && !view.waiting;
       drawable.material = mode === 'colors' ? view.colorsMaterial : material;

@@ -7,7 +7,16 @@ import type { ViewEffect, ViewParts } from './ViewEffect';
 import { backgroundEffect, rotationEffect, scaleEffect, zoomEffect } from './viewTransformEffects';
 
 /** Every effect of the store on a viewport, in the order they run: the material first, as the others draw with it. */
-export const VIEW_EFFECTS: readonly ViewEffect[] = [materialEffect, meshEffect, debugEffect, definesEffect, scaleEffect, rotationEffect, zoomEffect, backgroundEffect];
+export const VIEW_EFFECTS: readonly ViewEffect[] = [
+  materialEffect,
+  meshEffect,
+  debugEffect,
+  definesEffect,
+  scaleEffect,
+  rotationEffect,
+  zoomEffect,
+  backgroundEffect,
+];
 
 /** Runs the effects whose fields changed from `previous` to `state` (all of them without `previous`). */
 export function applyViewEffects(view: ViewParts, state: ShadingState, previous: ShadingState | null): void {

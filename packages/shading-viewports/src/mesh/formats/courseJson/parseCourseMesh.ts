@@ -54,12 +54,18 @@ export function parseCourseMesh(data: unknown, options: BuildGeometryOptions = {
  */
 export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions, 'maxTriangles'> = {}): RawMesh {
   if (typeof data !== 'object' || data === null || Array.isArray(data)) {
-    throw new MeshError('MESH_FORMAT', `A course mesh must be a JSON object with a "vertexPositions" array, but got ${describe(data)}.`);
+    throw new MeshError(
+      'MESH_FORMAT',
+      `A course mesh must be a JSON object with a "vertexPositions" array, but got ${describe(data)}.`,
+    );
   }
   // Own properties only: a "__proto__" key or a polluted Object.prototype must not supply mesh data.
   const positions = ownField(data, 'vertexPositions');
   if (positions === undefined) {
-    throw new MeshError('MESH_FORMAT', 'A course mesh needs a "vertexPositions" array (x, y, z per vertex); this object has none.');
+    throw new MeshError(
+      'MESH_FORMAT',
+      'A course mesh needs a "vertexPositions" array (x, y, z per vertex); this object has none.',
+    );
   }
   const [normalsKey, normals] = aliased(data, COURSE_KEYS.normals);
   const [uvsKey, uvs] = aliased(data, COURSE_KEYS.uvs);
@@ -68,18 +74,28 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   if (indices === undefined || indices === null) rejectUnknownIndex(data);
 
   const positionList = numberList(positions, 'vertexPositions');
-  if (positionList.length === 0) throw new MeshError('MESH_EMPTY', '"vertexPositions" is empty; the mesh has no vertices.');
+  if (positionList.length === 0)
+    throw new MeshError('MESH_EMPTY', '"vertexPositions" is empty; the mesh has no vertices.');
   if (positionList.length % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `"vertexPositions" has ${positionList.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `"vertexPositions" has ${positionList.length} numbers, which is not a multiple of 3 (x, y, z per vertex).`,
+    );
   }
   const vertexCount = positionList.length / 3;
   const normalList = normals === undefined || normals === null ? null : numberList(normals, normalsKey);
   if (normalList && normalList.length !== positionList.length) {
-    throw new MeshError('MESH_LENGTH', `"${normalsKey}" has ${normalList.length} numbers but "vertexPositions" has ${positionList.length}; give one normal (3 numbers) per vertex, or leave "${normalsKey}" out.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `"${normalsKey}" has ${normalList.length} numbers but "vertexPositions" has ${positionList.length}; give one normal (3 numbers) per vertex, or leave "${normalsKey}" out.`,
+    );
   }
   const uvList = uvs === undefined || uvs === null ? null : numberList(uvs, uvsKey);
   if (uvList && uvList.length !== vertexCount * 2) {
-    throw new MeshError('MESH_LENGTH', `"${uvsKey}" has ${uvList.length} numbers for ${vertexCount} vertices; give 2 per vertex (${vertexCount * 2}), or leave it out.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `"${uvsKey}" has ${uvList.length} numbers for ${vertexCount} vertices; give 2 per vertex (${vertexCount * 2}), or leave it out.`,
+    );
   }
   const colorList = colors === undefined || colors === null ? null : numberList(colors, colorsKey);
   if (colorList && colorList.length !== vertexCount * 3 && colorList.length !== vertexCount * 4) {
@@ -90,19 +106,33 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
   }
   const indexList = indices === undefined || indices === null ? null : numberList(indices, indicesKey);
   if (indexList && indexList.length % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `"${indicesKey}" has ${indexList.length} entries, which is not a multiple of 3 (three vertex numbers per triangle).`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `"${indicesKey}" has ${indexList.length} entries, which is not a multiple of 3 (three vertex numbers per triangle).`,
+    );
   }
   if (!indexList && vertexCount % 3 !== 0) {
-    throw new MeshError('MESH_LENGTH', `Without "indices" the positions are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`);
+    throw new MeshError(
+      'MESH_LENGTH',
+      `Without "indices" the positions are a triangle list, but ${vertexCount} vertices is not a multiple of 3.`,
+    );
   }
-  if (indexList && indexList.length === 0) throw new MeshError('MESH_EMPTY', `"${indicesKey}" is empty; the mesh has no triangles.`);
+  if (indexList && indexList.length === 0)
+    throw new MeshError('MESH_EMPTY', `"${indicesKey}" is empty; the mesh has no triangles.`);
   // Before any allocation proportional to the mesh.
   checkTriangleCount(indexList ? indexList.length / 3 : vertexCount / 3, options.maxTriangles, 'The course mesh');
 
   const positionArray = toFloat32(positionList, 'vertexPositions');
   const normalArray = normalList ? toFloat32(normalList, normalsKey) : null;
   const uvArray = uvList ? toFloat32(uvList, uvsKey) : null;
-  const colorArray = colorList ? colorsInUnitRange(toFloat32(colorList, colorsKey), colorList.length === vertexCount * 3 ? 3 : 4, 'The course mesh', (i) => `${colorsKey}[${i}]`) : null;
+  const colorArray = colorList
+    ? colorsInUnitRange(
+        toFloat32(colorList, colorsKey),
+        colorList.length === vertexCount * 3 ? 3 : 4,
+        'The course mesh',
+        (i) => `${colorsKey}[${i}]`,
+      )
+    : null;
   let indexArray: Uint16Array | Uint32Array | null = null;
   if (indexList) {
     // The type the geometry keeps (Uint16 below 65535 vertices), so buildGeometry filters it in place without a copy.
@@ -110,22 +140,39 @@ export function readCourseMesh(data: unknown, options: Pick<BuildGeometryOptions
     for (let i = 0; i < indexList.length; i++) {
       const k = indexList[i];
       if (typeof k !== 'number' || !Number.isFinite(k)) {
-        throw new MeshError('MESH_NAN', `${indicesKey}[${i}] is ${describe(k)}; every index must be a whole number from 0 to ${vertexCount - 1}.`);
+        throw new MeshError(
+          'MESH_NAN',
+          `${indicesKey}[${i}] is ${describe(k)}; every index must be a whole number from 0 to ${vertexCount - 1}.`,
+        );
       }
       if (!Number.isInteger(k) || k < 0 || k >= vertexCount) {
-        throw new MeshError('MESH_INDEX_RANGE', `${indicesKey}[${i}] = ${k} but the mesh has ${vertexCount} vertices; every index must be a whole number from 0 to ${vertexCount - 1}.`);
+        throw new MeshError(
+          'MESH_INDEX_RANGE',
+          `${indicesKey}[${i}] = ${k} but the mesh has ${vertexCount} vertices; every index must be a whole number from 0 to ${vertexCount - 1}.`,
+        );
       }
       indexArray[i] = k;
     }
   }
-  return { positions: positionArray, normals: normalArray, uvs: uvArray, colors: colorArray, index: indexArray, label: 'The course mesh', checked: true };
+  return {
+    positions: positionArray,
+    normals: normalArray,
+    uvs: uvArray,
+    colors: colorArray,
+    index: indexArray,
+    label: 'The course mesh',
+    checked: true,
+  };
 }
 
 /** The one key of `keys` the object has (the first name when it has none) and its value; MESH_FORMAT for two. */
 function aliased(object: object, keys: readonly string[]): [string, unknown] {
   const present = keys.filter((key) => ownField(object, key) !== undefined);
   if (present.length > 1) {
-    throw new MeshError('MESH_FORMAT', `${present.map((k) => `"${k}"`).join(' and ')} name the same array; a course mesh gives each array once, so keep one.`);
+    throw new MeshError(
+      'MESH_FORMAT',
+      `${present.map((k) => `"${k}"`).join(' and ')} name the same array; a course mesh gives each array once, so keep one.`,
+    );
   }
   const key = present[0] ?? (keys[0] as string);
   return [key, ownField(object, key)];
@@ -151,7 +198,10 @@ function rejectUnknownIndex(object: object): void {
     if (!whole) continue;
     throw new MeshError(
       'MESH_FORMAT',
-      `"${key}" holds ${list.length.toLocaleString('en-US')} whole numbers, which look like triangle indices, but it is not a key this loader reads, and without indices the positions would be drawn as a triangle list; rename it to "indices" (also read: ${COURSE_KEYS.indices.slice(1).map((k) => `"${k}"`).join(', ')}).`,
+      `"${key}" holds ${list.length.toLocaleString('en-US')} whole numbers, which look like triangle indices, but it is not a key this loader reads, and without indices the positions would be drawn as a triangle list; rename it to "indices" (also read: ${COURSE_KEYS.indices
+        .slice(1)
+        .map((k) => `"${k}"`)
+        .join(', ')}).`,
     );
   }
 }
@@ -177,7 +227,10 @@ function toFloat32(list: ArrayLike<unknown>, field: string): Float32Array {
     }
     out[i] = v;
     if (!Number.isFinite(out[i])) {
-      throw new MeshError('MESH_NAN', `${field}[${i}] is ${v}; every entry must be a finite number that fits a 32-bit float.`);
+      throw new MeshError(
+        'MESH_NAN',
+        `${field}[${i}] is ${v}; every entry must be a finite number that fits a 32-bit float.`,
+      );
     }
   }
   return out;
@@ -186,7 +239,8 @@ function toFloat32(list: ArrayLike<unknown>, field: string): Float32Array {
 function describe(value: unknown): string {
   if (value === null) return 'null';
   if (value === undefined) return 'missing (undefined or a hole in the array)';
-  if (typeof value === 'string') return `the string ${JSON.stringify(value.length > 20 ? `${value.slice(0, 20)}…` : value)}`;
+  if (typeof value === 'string')
+    return `the string ${JSON.stringify(value.length > 20 ? `${value.slice(0, 20)}…` : value)}`;
   if (typeof value === 'number') return String(value);
   if (Array.isArray(value)) return 'an array';
   return `a ${typeof value}`;

@@ -10,7 +10,8 @@ import { latin1 } from '../latin1';
 
 /** Exact doubles 1e0…1e22: a significand below 2^53 times or over one of them is one correctly rounded operation. */
 const POWERS_OF_TEN = new Float64Array([
-  1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+  1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
+  1e21, 1e22,
 ]);
 const TWO_TO_53 = 2 ** 53;
 /** 2^128 − 2^103, half-way between the largest float32 and 2^128: from here on a double rounds to an infinite float32. */
@@ -35,9 +36,13 @@ const POSITIONS = 0;
 const INDICES = 3;
 const COLORS = 4;
 /** Every key readCourseMesh reads, with the field it fills (0 positions, 1 normals, 2 uvs, 3 indices, 4 colours). */
-const KEY_BYTES = [COURSE_KEYS.positions, COURSE_KEYS.normals, COURSE_KEYS.uvs, COURSE_KEYS.indices, COURSE_KEYS.colors].flatMap((keys, field) =>
-  keys.map((key) => ({ field, bytes: Uint8Array.from(key, (c) => c.charCodeAt(0)) })),
-);
+const KEY_BYTES = [
+  COURSE_KEYS.positions,
+  COURSE_KEYS.normals,
+  COURSE_KEYS.uvs,
+  COURSE_KEYS.indices,
+  COURSE_KEYS.colors,
+].flatMap((keys, field) => keys.map((key) => ({ field, bytes: Uint8Array.from(key, (c) => c.charCodeAt(0)) })));
 /** A known key's value was null: the same as no key for the optional fields. */
 const NULL = 'null';
 
@@ -63,7 +68,13 @@ interface Growing<T extends Float32Array | Uint32Array> {
  */
 export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?: number } = {}): RawMesh | undefined {
   const n = bytes.length;
-  const found: (Growing<Float32Array> | Growing<Uint32Array> | typeof NULL | undefined)[] = [undefined, undefined, undefined, undefined, undefined];
+  const found: (Growing<Float32Array> | Growing<Uint32Array> | typeof NULL | undefined)[] = [
+    undefined,
+    undefined,
+    undefined,
+    undefined,
+    undefined,
+  ];
   let i = skipSpace(bytes, 0);
   if (bytes[i] !== OPEN_BRACE) return undefined;
   i = skipSpace(bytes, i + 1);
@@ -140,7 +151,12 @@ export function readCourseJsonBytes(bytes: Uint8Array, options: { maxTriangles?:
   let rgb: Float32Array | null = null;
   if (colors) {
     try {
-      rgb = colorsInUnitRange(colors.data.slice(0, colors.length), colors.length === vertexCount * 3 ? 3 : 4, 'The course mesh', String);
+      rgb = colorsInUnitRange(
+        colors.data.slice(0, colors.length),
+        colors.length === vertexCount * 3 ? 3 : 4,
+        'The course mesh',
+        String,
+      );
     } catch {
       return undefined;
     }
@@ -306,13 +322,15 @@ function readNumber(bytes: Uint8Array, i: number): number {
   numberEnd = i;
   let value: number;
   if (significand < TWO_TO_53 && exponent >= -22 && exponent <= 22) {
-    value = exponent >= 0 ? significand * (POWERS_OF_TEN[exponent] as number) : significand / (POWERS_OF_TEN[-exponent] as number);
+    value =
+      exponent >= 0
+        ? significand * (POWERS_OF_TEN[exponent] as number)
+        : significand / (POWERS_OF_TEN[-exponent] as number);
   } else {
     value = Number(latin1(bytes, start, i));
   }
   return negative ? -value : value;
 }
-
 
 /** The byte after an unknown key's value (string, number, true, false or null), or -1: objects and arrays decline. */
 function skipValue(bytes: Uint8Array, i: number): number {
@@ -340,9 +358,19 @@ function skipString(bytes: Uint8Array, i: number): number {
       if (e === 0x75) {
         for (let k = 0; k < 4; k++) {
           const h = bytes[++i];
-          if (h === undefined || !((h >= ZERO && h <= NINE) || (h >= 0x41 && h <= 0x46) || (h >= 0x61 && h <= 0x66))) return -1;
+          if (h === undefined || !((h >= ZERO && h <= NINE) || (h >= 0x41 && h <= 0x46) || (h >= 0x61 && h <= 0x66)))
+            return -1;
         }
-      } else if (!(e === QUOTE || e === BACKSLASH || e === 0x2f || e === 0x62 || e === 0x66 || e === 0x6e || e === 0x72 || e === 0x74)) {
+      } else if (!(
+        e === QUOTE ||
+        e === BACKSLASH ||
+        e === 0x2f ||
+        e === 0x62 ||
+        e === 0x66 ||
+        e === 0x6e ||
+        e === 0x72 ||
+        e === 0x74
+      )) {
         return -1;
       }
     }

@@ -44,7 +44,11 @@ export async function readCourseJsonOffThread(
       event.preventDefault();
       worker.terminate();
       if (shared === worker) shared = null;
-      finish(() => reject(new MeshError('MESH_PARSE', `The mesh could not be read: ${event.message || 'the parsing worker failed'}.`)));
+      finish(() =>
+        reject(
+          new MeshError('MESH_PARSE', `The mesh could not be read: ${event.message || 'the parsing worker failed'}.`),
+        ),
+      );
     };
     // The worker has answered a ping, so it runs: the bytes can be moved to it, not copied (56 MB at 1M triangles).
     worker.postMessage(request, [request.bytes]);

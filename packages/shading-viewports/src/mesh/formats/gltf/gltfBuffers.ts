@@ -13,12 +13,16 @@ export const CHUNK_BIN = 0x004e4942;
 /** The names of the meshopt compression extension. */
 export const MESHOPT = ['EXT_meshopt_compression', 'KHR_meshopt_compression'];
 
-
 /**
  * The bytes of each buffer the loader cannot reach by itself: by index, from the files given together with this
  * one. Empty when the buffers are embedded or resolve against a URL. Rejects with MESH_FETCH naming a missing file.
  */
-export async function externalBuffers(json: Record<string, unknown>, path: string, label: string, context: FileContext): Promise<Map<number, Uint8Array>> {
+export async function externalBuffers(
+  json: Record<string, unknown>,
+  path: string,
+  label: string,
+  context: FileContext,
+): Promise<Map<number, Uint8Array>> {
   const found = new Map<number, Uint8Array>();
   const buffers = list(field(json, 'buffers'));
   for (let i = 0; i < buffers.length; i++) {
@@ -28,7 +32,10 @@ export async function externalBuffers(json: Record<string, unknown>, path: strin
       const bytes = await context.resolveFile(uri);
       if (!bytes) {
         const given = context.fileNames?.length ? ` (${context.fileNames.map((n) => `"${n}"`).join(', ')})` : '';
-        throw new MeshError('MESH_FETCH', `${label} needs "${uri}" for buffer ${i}, which is not among the files given${given}; give it too (pick or drop all the model's files, or its folder).`);
+        throw new MeshError(
+          'MESH_FETCH',
+          `${label} needs "${uri}" for buffer ${i}, which is not among the files given${given}; give it too (pick or drop all the model's files, or its folder).`,
+        );
       }
       found.set(i, new Uint8Array(bytes));
     } else if (path === '') {
@@ -123,7 +130,9 @@ function decodeDataUri(uri: string, label: string, index: number): Uint8Array {
     for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i) & 0xff;
     return bytes;
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `${label}: buffer ${index} has a data: URI that cannot be decoded.`, { cause: error });
+    throw new MeshError('MESH_PARSE', `${label}: buffer ${index} has a data: URI that cannot be decoded.`, {
+      cause: error,
+    });
   }
 }
 

@@ -33,10 +33,17 @@ const dracoLoaders = new Map<string, Promise<CachedDraco>>();
  */
 export async function dracoLoader(label: string, dracoPath: string | undefined): Promise<CachedDraco> {
   if (typeof Worker === 'undefined') {
-    throw new MeshError('MESH_PARSE', `${label} is Draco-compressed, and decoding it needs a Web Worker, which this environment does not have (it is not a browser).`);
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label} is Draco-compressed, and decoding it needs a Web Worker, which this environment does not have (it is not a browser).`,
+    );
   }
   const wasm = wasmState();
-  if (wasm !== 'ok') throw new MeshError('MESH_PARSE', `${label} is Draco-compressed, ${wasmSentence(wasm)} Allow it, or use a copy of the file without Draco compression.`);
+  if (wasm !== 'ok')
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label} is Draco-compressed, ${wasmSentence(wasm)} Allow it, or use a copy of the file without Draco compression.`,
+    );
   if (!(await blobWorkersAllowed())) {
     throw new MeshError(
       'MESH_PARSE',
@@ -58,7 +65,9 @@ export async function dracoLoader(label: string, dracoPath: string | undefined):
         // DRACOLoader asks for its files by these names under its decoder path (three's own folder by default);
         // the names are mapped onto the shipped copy, which also works with three versions whose loader takes no
         // per-file paths.
-        manager.setURLModifier((url) => (url.endsWith('draco_wasm_wrapper.js') ? files.js : url.endsWith('draco_decoder.wasm') ? files.wasm : url));
+        manager.setURLModifier((url) =>
+          url.endsWith('draco_wasm_wrapper.js') ? files.js : url.endsWith('draco_decoder.wasm') ? files.wasm : url,
+        );
       }
       const loader = new DRACOLoader(manager);
       loader.setDecoderPath(dracoPath ? (dracoPath.endsWith('/') ? dracoPath : `${dracoPath}/`) : './');
@@ -72,21 +81,35 @@ export async function dracoLoader(label: string, dracoPath: string | undefined):
 }
 
 /** The MESH_PARSE error for a Draco decoder file that could not be downloaded; forgets the loader so a retry starts afresh. */
-export function dracoDownloadError(label: string, dracoPath: string | undefined, failed: { url: string }, reason: string): MeshError {
+export function dracoDownloadError(
+  label: string,
+  dracoPath: string | undefined,
+  failed: { url: string },
+  reason: string,
+): MeshError {
   dracoLoaders.delete(dracoPath ?? '');
   const where = dracoPath
     ? `Check that the folder dracoPath = "${dracoPath}" holds draco_wasm_wrapper.js and draco_decoder.wasm (copies are in the package's dist/draco/, and in three's examples/jsm/libs/draco/gltf/)`
     : `Serve the package's dist/draco/ folder beside its code, or set dracoPath to a folder that holds draco_wasm_wrapper.js and draco_decoder.wasm`;
-  return new MeshError('MESH_PARSE', `${label} is Draco-compressed, and the Draco decoder could not be downloaded from "${failed.url}" (${reason}). ${where}; a Content-Security-Policy must allow that URL in connect-src.`);
+  return new MeshError(
+    'MESH_PARSE',
+    `${label} is Draco-compressed, and the Draco decoder could not be downloaded from "${failed.url}" (${reason}). ${where}; a Content-Security-Policy must allow that URL in connect-src.`,
+  );
 }
 
 /**
  * three's meshopt decoder, ready to use. Rejects with MESH_PARSE where WebAssembly cannot run (none, or forbidden by
  * a Content-Security-Policy), before the decoder module is even loaded: it compiles its WebAssembly on import.
  */
-export async function meshoptDecoder(label: string): Promise<typeof import('three/examples/jsm/libs/meshopt_decoder.module.js').MeshoptDecoder> {
+export async function meshoptDecoder(
+  label: string,
+): Promise<typeof import('three/examples/jsm/libs/meshopt_decoder.module.js').MeshoptDecoder> {
   const wasm = wasmState();
-  if (wasm !== 'ok') throw new MeshError('MESH_PARSE', `${label} is meshopt-compressed (EXT_meshopt_compression), ${wasmSentence(wasm)} Allow it, or use a copy of the file without meshopt compression.`);
+  if (wasm !== 'ok')
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label} is meshopt-compressed (EXT_meshopt_compression), ${wasmSentence(wasm)} Allow it, or use a copy of the file without meshopt compression.`,
+    );
   const { MeshoptDecoder } = await import('three/examples/jsm/libs/meshopt_decoder.module.js');
   await MeshoptDecoder.ready;
   return MeshoptDecoder;

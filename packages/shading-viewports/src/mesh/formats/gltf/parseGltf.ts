@@ -9,7 +9,6 @@ import { CHUNK_BIN, CHUNK_JSON, GLB_MAGIC, MESHOPT, externalBuffers, makeGlb, pa
 import type { FileContext } from '../FileContext';
 import { field, list } from '../jsonFields';
 
-
 const DRACO = 'KHR_draco_mesh_compression';
 
 /**
@@ -22,18 +21,32 @@ const DRACO = 'KHR_draco_mesh_compression';
  * RGB or RGBA) becomes the `color` attribute, alpha dropped, encoded from glTF's linear values to sRGB (see
  * srgbColors).
  */
-export async function parseGltf(bytes: ArrayBuffer, path: string, options: BuildGeometryOptions = {}, context: FileContext = {}): Promise<THREE.BufferGeometry> {
+export async function parseGltf(
+  bytes: ArrayBuffer,
+  path: string,
+  options: BuildGeometryOptions = {},
+  context: FileContext = {},
+): Promise<THREE.BufferGeometry> {
   const view = new DataView(bytes);
   const isGlb = bytes.byteLength >= 4 && view.getUint32(0, true) === GLB_MAGIC;
   const label = isGlb ? 'The GLB file' : 'The glTF file';
   let json: Record<string, unknown>;
   let bin: Uint8Array | null = null;
   if (isGlb) {
-    if (bytes.byteLength < 20) throw new MeshError('MESH_PARSE', `${label} is truncated: ${bytes.byteLength} bytes is shorter than a GLB header.`);
+    if (bytes.byteLength < 20)
+      throw new MeshError(
+        'MESH_PARSE',
+        `${label} is truncated: ${bytes.byteLength} bytes is shorter than a GLB header.`,
+      );
     const version = view.getUint32(4, true);
     const length = view.getUint32(8, true);
-    if (version !== 2) throw new MeshError('MESH_PARSE', `${label} is GLB version ${version}; only glTF 2.0 is supported.`);
-    if (length > bytes.byteLength) throw new MeshError('MESH_PARSE', `${label} is truncated: its header says ${length} bytes but it has ${bytes.byteLength}.`);
+    if (version !== 2)
+      throw new MeshError('MESH_PARSE', `${label} is GLB version ${version}; only glTF 2.0 is supported.`);
+    if (length > bytes.byteLength)
+      throw new MeshError(
+        'MESH_PARSE',
+        `${label} is truncated: its header says ${length} bytes but it has ${bytes.byteLength}.`,
+      );
     const jsonLength = view.getUint32(12, true);
     if (view.getUint32(16, true) !== CHUNK_JSON || 20 + jsonLength > length) {
       throw new MeshError('MESH_PARSE', `${label} is damaged: its first chunk is not a complete JSON chunk.`);
@@ -43,7 +56,8 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
     if (binStart + 8 <= length) {
       const binLength = view.getUint32(binStart, true);
       if (view.getUint32(binStart + 4, true) === CHUNK_BIN) {
-        if (binStart + 8 + binLength > length) throw new MeshError('MESH_PARSE', `${label} is truncated: its binary chunk is cut short.`);
+        if (binStart + 8 + binLength > length)
+          throw new MeshError('MESH_PARSE', `${label} is truncated: its binary chunk is cut short.`);
         bin = new Uint8Array(bytes, binStart + 8, binLength);
       }
     }
@@ -53,9 +67,16 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   const asset = field(json, 'asset');
   const version = field(asset, 'version');
   if (typeof version !== 'string' || !version.startsWith('2')) {
-    throw new MeshError('MESH_PARSE', `${label} has asset.version ${JSON.stringify(version)}; only glTF 2.0 is supported.`);
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label} has asset.version ${JSON.stringify(version)}; only glTF 2.0 is supported.`,
+    );
   }
-  if (list(field(json, 'meshes')).length === 0) throw new MeshError('MESH_EMPTY', `${label} has no meshes (it may hold only a scene graph, cameras or animations).`);
+  if (list(field(json, 'meshes')).length === 0)
+    throw new MeshError(
+      'MESH_EMPTY',
+      `${label} has no meshes (it may hold only a scene graph, cameras or animations).`,
+    );
   checkTriangleCount(countTriangles(json), options.maxTriangles, label);
 
   const cleaned = withoutMaterials(json);
@@ -64,7 +85,11 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
   // loader never fetches anything for them.
   const external = await externalBuffers(cleaned, path, named, context);
   const packed = packBuffers(cleaned, isGlb ? bin : null, label, external);
-  const input: string | ArrayBuffer = packed ? makeGlb(JSON.stringify(packed.json), packed.bin) : isGlb ? makeGlb(JSON.stringify(cleaned), bin) : JSON.stringify(cleaned);
+  const input: string | ArrayBuffer = packed
+    ? makeGlb(JSON.stringify(packed.json), packed.bin)
+    : isGlb
+      ? makeGlb(JSON.stringify(cleaned), bin)
+      : JSON.stringify(cleaned);
   const loader = new GLTFLoader();
   const used = list(field(json, 'extensionsUsed'));
   let draco: { failed: { url: string } | null } | null = null;
@@ -75,7 +100,8 @@ export async function parseGltf(bytes: ArrayBuffer, path: string, options: Build
       loader.setDRACOLoader(cached.loader);
       draco = cached;
     }
-    if (used.some((name) => MESHOPT.includes(name as string))) loader.setMeshoptDecoder(await decoders.meshoptDecoder(label));
+    if (used.some((name) => MESHOPT.includes(name as string)))
+      loader.setMeshoptDecoder(await decoders.meshoptDecoder(label));
   }
   const gltf = await new Promise<GLTF>((resolve, reject) => {
     try {
@@ -136,9 +162,14 @@ function parseJsonObject(bytes: Uint8Array, label: string): Record<string, unkno
   try {
     value = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(bytes));
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `${label} does not contain valid JSON: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+    throw new MeshError(
+      'MESH_PARSE',
+      `${label} does not contain valid JSON: ${error instanceof Error ? error.message : String(error)}.`,
+      { cause: error },
+    );
   }
-  if (typeof value !== 'object' || value === null || Array.isArray(value)) throw new MeshError('MESH_PARSE', `${label}'s JSON is not an object.`);
+  if (typeof value !== 'object' || value === null || Array.isArray(value))
+    throw new MeshError('MESH_PARSE', `${label}'s JSON is not an object.`);
   return value as Record<string, unknown>;
 }
 

@@ -28,13 +28,20 @@ export function parseObj(text: string, options: BuildGeometryOptions = {}): THRE
     );
   }
   if (scan.triangles === 0) {
-    throw new MeshError('MESH_EMPTY', `${LABEL} has no faces ("f" lines with three or more corners)${scan.vertices === 0 ? ' and no vertices ("v" lines)' : ''}.`);
+    throw new MeshError(
+      'MESH_EMPTY',
+      `${LABEL} has no faces ("f" lines with three or more corners)${scan.vertices === 0 ? ' and no vertices ("v" lines)' : ''}.`,
+    );
   }
   let group: THREE.Group;
   try {
     group = withFileColors(() => new OBJLoader().parse(normalized));
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+    throw new MeshError(
+      'MESH_PARSE',
+      `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`,
+      { cause: error },
+    );
   }
   const merged = mergeSceneMeshes(group, LABEL);
   disposeAll(group);
@@ -60,10 +67,16 @@ interface ObjScan {
 }
 
 function scanObj(text: string, maxTriangles: number | undefined): ObjScan {
-  let vertices = 0, uvs = 0, normals = 0, triangles = 0, coloredVertices = 0, firstColorLine = 0, firstUncoloredLine = 0;
+  let vertices = 0,
+    uvs = 0,
+    normals = 0,
+    triangles = 0,
+    coloredVertices = 0,
+    firstColorLine = 0,
+    firstUncoloredLine = 0;
   let allCornersHaveNormals = true;
   let lineNumber = 0;
-  for (let start = 0; start < text.length; ) {
+  for (let start = 0; start < text.length;) {
     let end = text.indexOf('\n', start);
     if (end === -1) end = text.length;
     lineNumber++;
@@ -79,8 +92,7 @@ function scanObj(text: string, maxTriangles: number | undefined): ObjScan {
       } else {
         firstUncoloredLine ||= lineNumber;
       }
-    }
-    else if (keyword === 'vt') uvs++;
+    } else if (keyword === 'vt') uvs++;
     else if (keyword === 'vn') normals++;
     else if (keyword === 'f ' || keyword === 'f\t') {
       const cornerTexts = line.slice(1).trim().split(/\s+/);
@@ -100,7 +112,14 @@ function scanObj(text: string, maxTriangles: number | undefined): ObjScan {
   return { vertices, coloredVertices, firstColorLine, firstUncoloredLine, triangles, allCornersHaveNormals };
 }
 
-function checkReference(text: string | undefined, defined: number, what: string, keyword: string, line: number, corner: string): void {
+function checkReference(
+  text: string | undefined,
+  defined: number,
+  what: string,
+  keyword: string,
+  line: number,
+  corner: string,
+): void {
   const value = text === undefined ? NaN : Number(text);
   if (!Number.isInteger(value)) {
     throw new MeshError('MESH_PARSE', `${LABEL}, line ${line}: face corner "${corner}" is not a ${what} number.`);

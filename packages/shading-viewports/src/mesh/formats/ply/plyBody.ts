@@ -7,10 +7,22 @@ import { DEFAULT_MAX_TRIANGLES, checkTriangleCount } from '../../build/checkTria
 export const LABEL = 'The PLY file';
 
 export const SIZES: Record<string, number> = {
-  char: 1, int8: 1, uchar: 1, uint8: 1,
-  short: 2, int16: 2, ushort: 2, uint16: 2,
-  int: 4, int32: 4, uint: 4, uint32: 4, float: 4, float32: 4,
-  double: 8, float64: 8,
+  char: 1,
+  int8: 1,
+  uchar: 1,
+  uint8: 1,
+  short: 2,
+  int16: 2,
+  ushort: 2,
+  uint16: 2,
+  int: 4,
+  int32: 4,
+  uint: 4,
+  uint32: 4,
+  float: 4,
+  float32: 4,
+  double: 8,
+  float64: 8,
 };
 
 export interface PlyProperty {
@@ -30,7 +42,6 @@ export interface PlyElement {
   /** The header lines of the element, from its "element" line on, for the vertex-only file handed to PLYLoader. */
   lines: string[];
 }
-
 
 /** Where an element's data lies in the file (bytes from the file's start). */
 export interface Span {
@@ -116,7 +127,10 @@ export abstract class PlyBody {
   protected abstract fileOffset(at: number): number;
 
   protected truncated(element: PlyElement): MeshError {
-    return new MeshError('MESH_PARSE', `${LABEL} is truncated: its "${element.name}" data ends before the counts of its header are reached.`);
+    return new MeshError(
+      'MESH_PARSE',
+      `${LABEL} is truncated: its "${element.name}" data ends before the counts of its header are reached.`,
+    );
   }
 }
 
@@ -124,7 +138,12 @@ export abstract class PlyBody {
 export class BinaryBody extends PlyBody {
   private readonly view: DataView;
 
-  constructor(bytes: ArrayBuffer, headerLength: number, elements: PlyElement[], private readonly little: boolean) {
+  constructor(
+    bytes: ArrayBuffer,
+    headerLength: number,
+    elements: PlyElement[],
+    private readonly little: boolean,
+  ) {
     super(elements, headerLength);
     this.view = new DataView(bytes);
   }
@@ -132,7 +151,11 @@ export class BinaryBody extends PlyBody {
   protected override skipItems(element: PlyElement): void {
     // Elements of fixed-size properties only (the vertices, usually) are stepped over in one move.
     if (element.properties.some((p) => p.countType !== undefined)) return super.skipItems(element);
-    this.skipValues('uchar', element.count * element.properties.reduce((sum, p) => sum + (SIZES[p.type] as number), 0), element);
+    this.skipValues(
+      'uchar',
+      element.count * element.properties.reduce((sum, p) => sum + (SIZES[p.type] as number), 0),
+      element,
+    );
   }
 
   protected count(p: PlyProperty, element: PlyElement): number {
@@ -144,14 +167,29 @@ export class BinaryBody extends PlyBody {
     this.skipValues(type, 1, element);
     const { view, little } = this;
     switch (type) {
-      case 'char': case 'int8': return view.getInt8(at);
-      case 'uchar': case 'uint8': return view.getUint8(at);
-      case 'short': case 'int16': return view.getInt16(at, little);
-      case 'ushort': case 'uint16': return view.getUint16(at, little);
-      case 'int': case 'int32': return view.getInt32(at, little);
-      case 'uint': case 'uint32': return view.getUint32(at, little);
-      case 'float': case 'float32': return view.getFloat32(at, little);
-      default: return view.getFloat64(at, little);
+      case 'char':
+      case 'int8':
+        return view.getInt8(at);
+      case 'uchar':
+      case 'uint8':
+        return view.getUint8(at);
+      case 'short':
+      case 'int16':
+        return view.getInt16(at, little);
+      case 'ushort':
+      case 'uint16':
+        return view.getUint16(at, little);
+      case 'int':
+      case 'int32':
+        return view.getInt32(at, little);
+      case 'uint':
+      case 'uint32':
+        return view.getUint32(at, little);
+      case 'float':
+      case 'float32':
+        return view.getFloat32(at, little);
+      default:
+        return view.getFloat64(at, little);
     }
   }
 
@@ -173,7 +211,11 @@ export class AsciiBody extends PlyBody {
   private readonly text: string;
   private readonly tokens = /\S+/g;
 
-  constructor(bytes: ArrayBuffer, private readonly headerLength: number, elements: PlyElement[]) {
+  constructor(
+    bytes: ArrayBuffer,
+    private readonly headerLength: number,
+    elements: PlyElement[],
+  ) {
     super(elements, 0);
     this.text = new TextDecoder('latin1').decode(new Uint8Array(bytes, headerLength));
   }
@@ -181,7 +223,11 @@ export class AsciiBody extends PlyBody {
   protected count(p: PlyProperty, element: PlyElement): number {
     const word = this.token(element);
     const n = Number(word);
-    if (!Number.isInteger(n) || n < 0) throw new MeshError('MESH_PARSE', `${LABEL}: a "${p.name}" list of "${element.name}" has the length "${word}"; it must be a whole number.`);
+    if (!Number.isInteger(n) || n < 0)
+      throw new MeshError(
+        'MESH_PARSE',
+        `${LABEL}: a "${p.name}" list of "${element.name}" has the length "${word}"; it must be a whole number.`,
+      );
     return n;
   }
 

@@ -22,24 +22,35 @@ export function parseStl(bytes: ArrayBuffer, options: BuildGeometryOptions = {})
   } else {
     const text = new TextDecoder().decode(bytes);
     if (!/^\s*solid/.test(text)) {
-      const sizes = headerCount >= 0
-        ? `its header announces ${headerCount.toLocaleString('en-US')} triangles, which needs ${(84 + 50 * headerCount).toLocaleString('en-US')} bytes, but the file has ${bytes.byteLength.toLocaleString('en-US')}`
-        : `it has only ${bytes.byteLength} bytes, less than a binary STL header (84)`;
-      throw new MeshError('MESH_PARSE', `${LABEL} is neither binary STL (${sizes}; truncated?) nor ASCII STL (which starts with "solid").`);
+      const sizes =
+        headerCount >= 0
+          ? `its header announces ${headerCount.toLocaleString('en-US')} triangles, which needs ${(84 + 50 * headerCount).toLocaleString('en-US')} bytes, but the file has ${bytes.byteLength.toLocaleString('en-US')}`
+          : `it has only ${bytes.byteLength} bytes, less than a binary STL header (84)`;
+      throw new MeshError(
+        'MESH_PARSE',
+        `${LABEL} is neither binary STL (${sizes}; truncated?) nor ASCII STL (which starts with "solid").`,
+      );
     }
     const facets = count(text, /\bfacet\b/g);
     checkTriangleCount(facets, options.maxTriangles, LABEL);
     const vertices = count(text, /\bvertex\b/g);
     if (facets === 0) throw new MeshError('MESH_EMPTY', `${LABEL} is an ASCII STL without any "facet".`);
     if (vertices !== facets * 3 || count(text, /\bendfacet\b/g) !== facets) {
-      throw new MeshError('MESH_PARSE', `${LABEL} (ASCII) has ${facets} "facet" blocks and ${vertices} "vertex" lines; each facet needs exactly 3 vertices and an "endfacet" (truncated file?).`);
+      throw new MeshError(
+        'MESH_PARSE',
+        `${LABEL} (ASCII) has ${facets} "facet" blocks and ${vertices} "vertex" lines; each facet needs exactly 3 vertices and an "endfacet" (truncated file?).`,
+      );
     }
   }
   let geometry: THREE.BufferGeometry;
   try {
     geometry = new STLLoader().parse(bytes);
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+    throw new MeshError(
+      'MESH_PARSE',
+      `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`,
+      { cause: error },
+    );
   }
   try {
     return buildGeometry(rawMeshFromGeometry(geometry, LABEL, false), options);

@@ -5,7 +5,7 @@ import { checkTriangleCount } from '../../build/checkTriangleCount';
 import { rawMeshFromGeometry } from '../../build/rawMeshFromGeometry';
 import { field } from '../jsonFields';
 
-const LABEL = "The three.js JSON geometry";
+const LABEL = 'The three.js JSON geometry';
 
 /**
  * Reads three's own geometry JSON (`BufferGeometry.toJSON()`, `{"type":"BufferGeometry","data":{"attributes":…}}`)
@@ -38,14 +38,17 @@ export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}
     const attribute = field(attributes, name);
     if (attribute !== undefined) picked[name] = attribute;
   }
-  for (const [name, attribute] of Object.entries(picked)) checkNumbers(field(attribute, 'array'), `data.attributes.${name}.array`);
+  for (const [name, attribute] of Object.entries(picked))
+    checkNumbers(field(attribute, 'array'), `data.attributes.${name}.array`);
   if (index !== undefined) checkNumbers(indexArray, 'data.index.array');
 
   const sanitized: Record<string, unknown> = {
     data: {
       attributes: picked,
       ...(index !== undefined ? { index } : {}),
-      ...(field(data, 'interleavedBuffers') !== undefined ? { interleavedBuffers: field(data, 'interleavedBuffers') } : {}),
+      ...(field(data, 'interleavedBuffers') !== undefined
+        ? { interleavedBuffers: field(data, 'interleavedBuffers') }
+        : {}),
       ...(field(data, 'arrayBuffers') !== undefined ? { arrayBuffers: field(data, 'arrayBuffers') } : {}),
     },
   };
@@ -53,7 +56,11 @@ export function parseThreeJson(json: unknown, options: BuildGeometryOptions = {}
   try {
     geometry = new THREE.BufferGeometryLoader().parse(sanitized);
   } catch (error) {
-    throw new MeshError('MESH_PARSE', `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`, { cause: error });
+    throw new MeshError(
+      'MESH_PARSE',
+      `${LABEL} could not be read: ${error instanceof Error ? error.message : String(error)}.`,
+      { cause: error },
+    );
   }
   try {
     return buildGeometry(rawMeshFromGeometry(geometry, LABEL), options);
@@ -73,7 +80,10 @@ function checkNumbers(array: unknown, name: string): void {
   for (let i = 0; i < array.length; i++) {
     const v: unknown = array[i];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new MeshError('MESH_NAN', `${LABEL}: ${name}[${i}] is ${v === undefined ? 'missing' : JSON.stringify(v)}; every entry must be a finite number.`);
+      throw new MeshError(
+        'MESH_NAN',
+        `${LABEL}: ${name}[${i}] is ${v === undefined ? 'missing' : JSON.stringify(v)}; every entry must be a finite number.`,
+      );
     }
   }
 }
