@@ -138,7 +138,7 @@ describe('npx shading-viewports grade, in a course folder', () => {
     }
     // The compile error with its log and the line it points at.
     expect(html).toContain('flat: <span class="fail">SHADER_COMPILE</span>');
-    expect(html).toMatch(/&gt; 23 \|     vec3 dx = dFdx\(mvVertex\);/);
+    expect(html).toMatch(/&gt; 23 \| {5}vec3 dx = dFdx\(mvVertex\);/);
     const junit = readFileSync(join(course, 'out', 'junit.xml'), 'utf8');
     expect(junit.match(/<testcase /g)).toHaveLength(15);
     expect(junit).toContain('<testcase classname="own-es300" name="phong"');

@@ -41,7 +41,6 @@ describe('decodePng', () => {
 describe('compareWithReference', () => {
   const geometry = new SphereGeometry(1, 24, 13);
   const frame = renderReferenceFrame({ geometry, model: 'phong', width: 96, height: 96 });
-  const flat = renderReferenceFrame({ geometry, model: 'flat', width: 96, height: 96 });
 
   /** The reference, with some pixels made brighter: a stand-in for a GPU picture. */
   function disturbed(pixels: Uint8ClampedArray, every: number, by: number) {

@@ -57,15 +57,13 @@ test.describe('on a 390 px touch phone', () => {
   }) => {
     await openPhonePage(page);
     expect(await page.evaluate(() => devicePixelRatio)).toBe(3);
-    const sizes = await page
-      .locator('#figure canvas')
-      .evaluateAll((canvases) =>
-        canvases.map((c) => ({
-          css: c.getBoundingClientRect().width,
-          width: (c as HTMLCanvasElement).width,
-          right: c.getBoundingClientRect().right,
-        })),
-      );
+    const sizes = await page.locator('#figure canvas').evaluateAll((canvases) =>
+      canvases.map((c) => ({
+        css: c.getBoundingClientRect().width,
+        width: (c as HTMLCanvasElement).width,
+        right: c.getBoundingClientRect().right,
+      })),
+    );
     expect(sizes).toHaveLength(3);
     for (const size of sizes) {
       expect(size.css).toBeGreaterThanOrEqual(160);

@@ -4,17 +4,7 @@
 // at seeded random pixels of random scenes of the sphere and the course teapot; the colour against the frame's pixel;
 // null over the background; a clipped triangle against the ray's 3D barycentrics; the time per call. It does not prove
 // the reference equals the GPU (tests/visual does).
-import {
-  BufferAttribute,
-  BufferGeometry,
-  Object3D,
-  PerspectiveCamera,
-  Plane,
-  SphereGeometry,
-  Triangle,
-  Vector3,
-  Vector4,
-} from 'three';
+import { BufferAttribute, BufferGeometry, Plane, SphereGeometry, Triangle, Vector3, Vector4 } from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Rgb } from '../../../packages/shading-viewports/src/core/materialPresets';
 import { blendCorners } from '../../../packages/shading-viewports/src/lab/inspect/blendCorners';
@@ -22,7 +12,7 @@ import { inspectPixel } from '../../../packages/shading-viewports/src/lab/inspec
 import { loadMesh } from '../../../packages/shading-viewports/src/mesh/loadMesh';
 import { renderReferenceFrame, type ReferenceOptions } from '../../../packages/shading-viewports/src/reference';
 import { seededRandom } from '../../oracles/seededRandom';
-import { oracleCamera, pixelOracle, v3, type Scene, type V3 } from '../../oracles/pixelOracle';
+import { oracleCamera, pixelOracle, v3, type Scene } from '../../oracles/pixelOracle';
 
 const MODELS = ['flat', 'gouraud', 'phong', 'blinn-phong'] as const;
 

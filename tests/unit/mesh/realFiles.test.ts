@@ -92,10 +92,17 @@ describe('PLY faces with per-face properties (VCGLIB / MeshLab files)', () => {
           b = V(j + 1, i),
           c = V(j + 1, i + 1),
           d = V(j, i + 1);
-        if (i % 6 === 0 && j % 4 === 0) (fan([a, b, c, V(j + 1, i + 2), V(j, i + 2), d]), i++);
-        else if (i % 6 === 0 && j % 4 === 2) (fan([a, b, c, V(j + 1, i + 2), V(j, i + 2)]), i++);
-        else if (j % 2 === 1) fan([a, b, c, d]);
-        else (fan([a, b, d]), fan([b, c, d]));
+        if (i % 6 === 0 && j % 4 === 0) {
+          fan([a, b, c, V(j + 1, i + 2), V(j, i + 2), d]);
+          i++;
+        } else if (i % 6 === 0 && j % 4 === 2) {
+          fan([a, b, c, V(j + 1, i + 2), V(j, i + 2)]);
+          i++;
+        } else if (j % 2 === 1) fan([a, b, c, d]);
+        else {
+          fan([a, b, d]);
+          fan([b, c, d]);
+        }
       }
     }
     return triangles;

@@ -66,8 +66,6 @@ async function sceneGeometry(scene: GradingScene): Promise<BufferGeometry> {
   }
 }
 
-const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');
-
 /** Grades the submissions against the reference; writes results.json, report.html, junit.xml, the pictures and each `--format`'s files; returns the results. */
 export async function grade(options: GradeOptions): Promise<GradingResults> {
   const log = options.log ?? ((line: string) => console.log(line));

@@ -214,7 +214,7 @@ export function LabModel({
         () => undefined,
       );
     },
-    [model, references, onRun],
+    [model, references, onRun, findMistake],
   );
   const onReady = useCallback(() => judge(), [judge]);
   useEffect(() => {

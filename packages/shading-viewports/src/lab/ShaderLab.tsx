@@ -8,13 +8,9 @@ import {
   useRef,
   useState,
   type CSSProperties,
-  type PointerEvent as ReactPointerEvent,
   type Ref,
 } from 'react';
-import { Quaternion, Vector3 } from 'three';
-import { MATERIAL_PRESET_NAMES, type StudentProgram } from '../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
-import type { ShaderBindings } from '../props/bindingVocabulary';
 import { completeLabState, defaultLabState } from './defaultLabState';
 import { LabStarters } from './LabStarters';
 import { NO_WEBGL } from './labMessages';
@@ -23,10 +19,9 @@ import type { EditorMark } from './editor/glslEditor';
 import type { EditorTab } from './editor/LabEditorView';
 import { loadLabConfig, type LabConfig } from './labConfig';
 import { createLabReferences } from './labReferences';
-import type { ActiveScene } from './labScene';
 import { LAB_CSS } from './labStyles';
 import { DEFAULT_TOLERANCES, type LabVerdict } from './labVerdict';
-import { EMPTY_RUN, LabModel, type ModelRun, type PictureKind } from './LabModel';
+import { EMPTY_RUN, LabModel, type ModelRun } from './LabModel';
 import type { LabState } from './LabState';
 import { compileMarks, describeFailure } from './compileMarks';
 import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
@@ -178,13 +173,14 @@ export function ShaderLab({
 
   // The programs handed to the viewports: COMPILE_DELAY_MS after the last change of the text or the bindings.
   const [programs, setPrograms] = useState<Programs>(() => programsOf(state, null, {}));
+  const { sources, bindings, models } = state;
   useEffect(() => {
     const timer = setTimeout(
-      () => setPrograms((old) => programsOf(state, config?.bindings ?? null, old)),
+      () => setPrograms((old) => programsOf({ sources, bindings, models }, config?.bindings ?? null, old)),
       COMPILE_DELAY_MS,
     );
     return () => clearTimeout(timer);
-  }, [state.sources, state.bindings, state.models, config]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [sources, bindings, models, config]);
 
   const scene = useMemo(() => activeScene(state, config), [state, config]);
   const stableScene = useRef(scene);

@@ -9,7 +9,11 @@ import type { LabState } from './LabState';
 export type Programs = Partial<Record<ShadingModel, StudentProgram>>;
 
 /** The programs of `state`; a model whose text and bindings did not change keeps its object (it is not compiled again). */
-export function programsOf(state: LabState, configBindings: ShaderBindings | null, previous: Programs): Programs {
+export function programsOf(
+  state: Pick<LabState, 'sources' | 'bindings' | 'models'>,
+  configBindings: ShaderBindings | null,
+  previous: Programs,
+): Programs {
   const bindings: ShaderBindings = configBindings
     ? {
         attributes: { ...configBindings.attributes, ...state.bindings.attributes },

@@ -1,7 +1,7 @@
 import { INCLUDES } from './shaderSources';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { ShaderBindings } from '../props/bindingVocabulary';
-import type { ShaderPair, StudentProgram } from '../props/shadersProp';
+import type { ShaderPair } from '../props/shadersProp';
 import type { DeclaredVersion } from './completeProgram';
 import type { ShaderMark } from './ShaderCompileError';
 

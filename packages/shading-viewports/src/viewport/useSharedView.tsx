@@ -166,7 +166,7 @@ export function useSharedView({
       observer.disconnect();
       stopWatching();
     };
-  }, []);
+  }, [cellRef, canvasRef]);
   const pixelRatioRef = useRef(pixelRatio);
   pixelRatioRef.current = pixelRatio;
   const measureRef = useRef<(() => void) | null>(null);

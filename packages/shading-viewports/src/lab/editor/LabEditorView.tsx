@@ -35,10 +35,15 @@ export function LabEditorView({ tabs, active, onTab, onChange, marks }: LabEdito
     };
   }, []);
 
+  // The view switches documents when the active tab changes, not when its text does (the effect below sets text).
   const activeTab = tabs.find((tab) => tab.id === active) ?? tabs[0];
+  const shownTab = useRef(activeTab);
+  shownTab.current = activeTab;
+  const activeId = activeTab?.id;
   useEffect(() => {
-    if (activeTab) editor.current?.show(activeTab.id, activeTab.text, activeTab.label);
-  }, [activeTab?.id]); // eslint-disable-line react-hooks/exhaustive-deps
+    const tab = shownTab.current;
+    if (tab) editor.current?.show(tab.id, tab.text, tab.label);
+  }, [activeId]);
 
   // Text given from outside (a share link, an opened submission, a new starter) replaces the document; the editor's own
   // edits come back equal and change nothing.

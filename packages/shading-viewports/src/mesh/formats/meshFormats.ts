@@ -40,6 +40,7 @@ export const MESH_FORMATS = [
       {
         order: 60,
         test: (content) =>
+          // eslint-disable-next-line no-control-regex -- control characters are what tells a binary file from text
           /^[ \t]*v[ \t]+[-+.\d]/m.test(content.text()) && !/[\u0000-\u0008\u000e-\u001f]/.test(content.text()),
       },
     ],

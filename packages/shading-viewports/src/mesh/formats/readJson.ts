@@ -6,6 +6,7 @@ import { MeshError } from '../MeshError';
 export function decodeText(view: Uint8Array, kind: string, where: string): string {
   // Not fatal: comments in old files are often Latin-1. Control characters, though, mean binary data.
   const text = new TextDecoder('utf-8').decode(view);
+  // eslint-disable-next-line no-control-regex -- control characters are what tells a binary file from text
   if (/[\u0000-\u0008\u000e-\u001a]/.test(text)) {
     throw new MeshError(
       'MESH_PARSE',
