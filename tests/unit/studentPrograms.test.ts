@@ -195,7 +195,17 @@ describe('checkBindings', () => {
       uniforms: { uKs: 'shininess', uShine: 'shininess', k: [1, 2] },
     } as const;
     const { problems } = checkBindings(program, bindings, mesh);
-    expect(problems).toEqual([
+    // Each problem names the attribute or uniform it is about (the editor marks its declaration from that name).
+    expect(problems.map((p) => [p.kind, p.name])).toEqual([
+      ['binding', 'aPosition'],
+      ['binding', 'aTex'],
+      ['binding', 'aNormal'],
+      ...['ulightpos', 'uKs', 'uShine', 'uLightPosition', 'lights', 'uTex', 'normalMatrix', 'k'].map((name) => [
+        'binding',
+        name,
+      ]),
+    ]);
+    expect(problems.map((p) => p.message)).toEqual([
       `attribute vec3 aPosition is not bound: add bindings.attributes.aPosition = 'position', 'normal', 'uv' or a constant`,
       "attribute vec2 aTex is bound to 'uv', but the mesh has no texture coordinates (uv)",
       "attribute vec2 aNormal is bound to 'normal', which it can read as vec3 or vec4, not as vec2",

@@ -7,7 +7,7 @@ import { INCLUDES } from '../../packages/shading-viewports/src/programs/shaderSo
 import {
   describeShaderFailure,
   INCLUDE_NAMES,
-  logMarks,
+  logProblems,
   sourceExcerpt,
 } from '../../packages/shading-viewports/src/programs/studentShaders';
 import {
@@ -117,16 +117,38 @@ describe('student shaders', () => {
   });
 });
 
-describe('logMarks: the lines of the user’s source a driver log points at', () => {
+describe('logProblems: the problems a driver log gives on the user’s source', () => {
+  const at = (line: number, message: string, severity = 'error') => ({
+    kind: 'compile',
+    stage: 'fragment',
+    line,
+    name: null,
+    message,
+    severity,
+  });
   it('reads ANGLE’s and Mesa’s forms, moves lines back by the prefix, and leaves include files out', () => {
     const angle =
       "ERROR: 0:7: 'fragColr' : undeclared identifier\nERROR: 2:3: 'x' : syntax error\nERROR: 0:9: '' : compilation terminated";
-    expect(logMarks('fragment', angle, 2)).toEqual([
-      { stage: 'fragment', line: 5, message: "'fragColr' : undeclared identifier" },
-      { stage: 'fragment', line: 7, message: "'' : compilation terminated" },
+    expect(logProblems('fragment', angle, 2)).toEqual([
+      at(5, "'fragColr' : undeclared identifier"),
+      at(7, "'' : compilation terminated"),
     ]);
     const mesa = "0:12(5): error: `foo' undeclared\n0:12(5): error: type mismatch";
-    expect(logMarks('vertex', mesa, 0).map((m) => m.line)).toEqual([12, 12]);
-    expect(logMarks('vertex', 'no line here', 3)).toEqual([]);
+    expect(logProblems('vertex', mesa, 0).map((m) => [m.stage, m.line])).toEqual([
+      ['vertex', 12],
+      ['vertex', 12],
+    ]);
+    expect(logProblems('vertex', 'no line here', 3)).toEqual([]);
+  });
+  it('keeps a warning a warning, in ANGLE’s form and in Mesa’s', () => {
+    const angle =
+      "WARNING: 0:4: 'normalize' : operation result is undefined for the values passed in\nERROR: 0:6: 'x' : undeclared identifier";
+    expect(logProblems('fragment', angle)).toEqual([
+      at(4, "'normalize' : operation result is undefined for the values passed in", 'warning'),
+      at(6, "'x' : undeclared identifier"),
+    ]);
+    expect(logProblems('fragment', "0:3(10): warning: `v' used uninitialized").map((p) => p.severity)).toEqual([
+      'warning',
+    ]);
   });
 });

@@ -303,7 +303,7 @@ describe('proposeBindings with current bindings', () => {
                 : {},
         };
         const { problems } = checkBindings(program, bindings, new Set(['position', 'normal', 'uv']));
-        expect(problems.length > 0, `${r.name}: ${problems.join('; ')}`).toBe(r.problem !== null);
+        expect(problems.length > 0, `${r.name}: ${problems.map((p) => p.message).join('; ')}`).toBe(r.problem !== null);
         compared++;
       }
     }

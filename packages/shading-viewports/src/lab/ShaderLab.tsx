@@ -23,7 +23,7 @@ import { LAB_CSS } from './labStyles';
 import { DEFAULT_TOLERANCES, type LabVerdict } from './labVerdict';
 import { EMPTY_RUN, LabModel, type ModelRun } from './LabModel';
 import type { LabState } from './LabState';
-import { compileMarks, describeFailure } from './compileMarks';
+import { compileMarks, describeFailure, type CompileFailure } from './compileMarks';
 import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
 import { LabInspector } from './LabInspector';
 import { LabHandIn, shareLinkOf } from './LabHandIn';
@@ -44,7 +44,8 @@ export const COMPILE_DELAY_MS = 300;
 export interface LabCompileEvent {
   model: ShadingModel;
   ok: boolean;
-  errors: { stage: 'vertex' | 'fragment' | 'link' | 'include' | 'binding'; line: number | null; message: string }[];
+  /** Each problem: `stage`, `line` (or null) and `message`, with its `kind`, `name` and `severity` beside them. */
+  errors: CompileFailure[];
 }
 
 /** `verdict`: a model's picture in a scene against the reference, in the grading CLI's numbers. */
@@ -199,7 +200,7 @@ export function ShaderLab({
             callbacks.current.onCompile?.({
               model,
               ok: false,
-              errors: [{ stage: 'link', line: null, message: NO_WEBGL }],
+              errors: [{ stage: 'link', line: null, message: NO_WEBGL, kind: 'link', name: null, severity: 'error' }],
             });
           }
           if (after.status === 'error' && before.status !== 'error') {
@@ -270,11 +271,10 @@ export function ShaderLab({
     for (const model of state.models) {
       const run = runs[model];
       if (run?.status !== 'error' || !run.error) continue;
-      for (const mark of compileMarks(run.error, state.sources[model]))
-        (all[`${model}.${mark.stage}`] ??= []).push({ line: mark.line, message: mark.message });
+      for (const mark of compileMarks(run.error)) (all[`${model}.${mark.stage}`] ??= []).push(mark);
     }
     return all;
-  }, [runs, state.models, state.sources]);
+  }, [runs, state.models]);
   const tabs: EditorTab[] = useMemo(
     () =>
       state.models.flatMap((model) =>

@@ -1,48 +1,48 @@
+import type { Problem } from '../core/Problem';
 import type { ShaderCompileError } from '../programs/ShaderCompileError';
-import type { LabSources } from './LabState';
 
-/** A line of a model's source an error points at. */
+/** A line of a model's source an error (or a driver's warning) points at. */
 export interface CompileMark {
   stage: 'vertex' | 'fragment';
   line: number;
   message: string;
-}
-
-const NAMED = /\b(?:uniform|attribute)\s+\w+\s+(\w+)/;
-
-/** The line (1-based) of `source` that declares `name` as an attribute, `in` or uniform; 0 when none does. */
-function declarationLine(source: string, name: string): number {
-  const declares = new RegExp(`^\\s*(?:(?:layout\\s*\\([^)]*\\)\\s*)?(?:in|attribute|uniform)\\b[^;]*\\b${name}\\b)`);
-  const index = source.split('\n').findIndex((line) => declares.test(line));
-  return index + 1;
+  severity: 'error' | 'warning';
 }
 
 /**
- * Where an error of the student's program goes in the editor: the driver's lines (already counted in the student's
- * own text), and for a binding problem the line that declares the name it is about.
+ * Where an error of the student's program goes in the editor: each of its problems that has a stage and a line (the
+ * driver's lines, already counted in the student's own text; a binding problem on the line that declares its name).
+ * Read from the problems' data, never from their sentences.
  */
-export function compileMarks(error: ShaderCompileError, sources: LabSources | undefined): CompileMark[] {
-  if (error.stage !== 'binding' || !sources) return [...error.marks];
-  const marks: CompileMark[] = [];
-  for (const problem of error.log.split('\n')) {
-    const name = NAMED.exec(problem)?.[1];
-    if (!name) continue;
-    for (const stage of ['vertex', 'fragment'] as const) {
-      const line = declarationLine(stage === 'vertex' ? sources.vertexShader : sources.fragmentShader, name);
-      if (line > 0) {
-        marks.push({ stage, line, message: problem });
-        break;
-      }
-    }
-  }
-  return marks;
+export function compileMarks(error: ShaderCompileError): CompileMark[] {
+  return error.problems.flatMap((p) =>
+    p.stage !== null && p.line !== null
+      ? [{ stage: p.stage, line: p.line, message: p.message, severity: p.severity }]
+      : [],
+  );
 }
 
-/** The errors of a `compile` event: each mark with its line, or the error as a whole (a link error) without one. */
-export function describeFailure(
-  error: ShaderCompileError,
-): { stage: ShaderCompileError['stage']; line: number | null; message: string }[] {
-  if (error.marks.length > 0)
-    return error.marks.map((mark) => ({ stage: mark.stage, line: mark.line, message: mark.message }));
-  return [{ stage: error.stage, line: null, message: error.message }];
+/** One error of a `compile` event: where it is (`stage`, `line` or null) and, beside its sentence, the problem's data. */
+export interface CompileFailure {
+  stage: ShaderCompileError['stage'];
+  line: number | null;
+  message: string;
+  kind: Problem['kind'];
+  name: string | null;
+  severity: Problem['severity'];
+}
+
+/** The errors of a `compile` event: each problem with its line, or the error as a whole (a link error) without one. */
+export function describeFailure(error: ShaderCompileError): CompileFailure[] {
+  if (error.problems.length > 0)
+    return error.problems.map((p) => ({
+      stage: p.stage ?? error.stage,
+      line: p.line,
+      message: p.message,
+      kind: p.kind,
+      name: p.name,
+      severity: p.severity,
+    }));
+  const kind = error.stage === 'vertex' || error.stage === 'fragment' ? 'compile' : error.stage;
+  return [{ stage: error.stage, line: null, message: error.message, kind, name: null, severity: 'error' }];
 }

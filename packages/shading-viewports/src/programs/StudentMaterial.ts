@@ -17,6 +17,7 @@ import { createBoundUniform, type BoundUniform } from './boundUniforms';
 import { checkBindings, type ActiveVariable, type BindingPlan, type ProgramInterface } from './checkBindings';
 import type { PreparedShader } from './studentShaders';
 import { ShaderBindingError } from './ShaderBindingError';
+import { placeByName } from './placeProblems';
 
 /** The part of three's per-material record that says which program a material was compiled to. */
 interface MaterialProperties {
@@ -125,7 +126,11 @@ export class StudentMaterial {
       new Set(Object.keys(geometry.attributes)),
     );
     this.checkedFor = geometry;
-    if (problems.length > 0) return { state: 'failed', error: new ShaderBindingError(this.model, problems) };
+    if (problems.length > 0) {
+      // Each problem on the line of the student's own text that declares its attribute or uniform.
+      const placed = placeByName(problems, this.prepared.original);
+      return { state: 'failed', error: new ShaderBindingError(this.model, placed) };
+    }
     this.install(plan);
     return { state: 'ready' };
   }

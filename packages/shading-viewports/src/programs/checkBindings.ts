@@ -8,6 +8,7 @@ import {
   type UniformSource,
 } from '../props/bindingVocabulary';
 import { UNIFORM_SOURCES, UNIFORM_TABLE, UNIFORM_TYPES } from '../props/uniformTable';
+import { problem, type Problem } from '../core/Problem';
 
 /** The GLSL types of active attributes and uniforms the bindings deal with, by their WebGL enum. */
 export const GLSL_TYPES: Readonly<Record<number, string>> = {
@@ -121,16 +122,22 @@ function constantList(value: BindingConstant): number[] {
   return typeof value === 'number' ? [value] : [...value];
 }
 
-function checkConstant(what: string, type: string, value: BindingConstant, problems: string[]): boolean {
+/** A binding problem about the attribute or uniform `name` (placed on its declaration later, from the sources). */
+const about = (name: string, message: string): Problem => problem('binding', message, { name });
+
+function checkConstant(name: string, what: string, type: string, value: BindingConstant, problems: Problem[]): boolean {
   const size = CONSTANT_SIZES[type];
   const given = constantList(value).length;
   if (size === undefined) {
-    problems.push(`${what} cannot take a constant`);
+    problems.push(about(name, `${what} cannot take a constant`));
     return false;
   }
   if (given !== size) {
     problems.push(
-      `${what} is bound to a constant of ${given} number${given === 1 ? '' : 's'}; a ${type} takes ${size === 1 ? 'one number' : `${size} numbers`}`,
+      about(
+        name,
+        `${what} is bound to a constant of ${given} number${given === 1 ? '' : 's'}; a ${type} takes ${size === 1 ? 'one number' : `${size} numbers`}`,
+      ),
     );
     return false;
   }
@@ -142,7 +149,7 @@ function checkAttributes(
   bound: ShaderBindings['attributes'],
   meshAttributes: ReadonlySet<string>,
   plan: BindingPlan,
-  problems: string[],
+  problems: Problem[],
 ) {
   for (const attribute of attributes) {
     if (attribute.name.startsWith('gl_')) continue;
@@ -152,21 +159,33 @@ function checkAttributes(
       bound && Object.prototype.hasOwnProperty.call(bound, attribute.name) ? bound[attribute.name] : undefined;
     if (binding !== undefined && isBindingConstant(binding)) {
       if (!FLOAT_ATTRIBUTE_TYPES.includes(type))
-        problems.push(`${what} cannot be held constant (only float attributes can)`);
-      else if (checkConstant(what, type, binding, problems))
+        problems.push(about(attribute.name, `${what} cannot be held constant (only float attributes can)`));
+      else if (checkConstant(attribute.name, what, type, binding, problems))
         plan.attributeConstants[attribute.name] = constantList(binding);
       continue;
     }
     const source = (binding ?? attribute.name) as AttributeSource;
     if (!Object.prototype.hasOwnProperty.call(ATTRIBUTE_TYPES, source)) {
-      problems.push(`${what} is not bound: add bindings.attributes.${attribute.name} = ${ATTRIBUTE_CHOICES}`);
+      problems.push(
+        about(attribute.name, `${what} is not bound: add bindings.attributes.${attribute.name} = ${ATTRIBUTE_CHOICES}`),
+      );
       continue;
     }
     const reads = binding === undefined ? `reads the mesh's ${source}` : `is bound to '${source}'`;
     if (!ATTRIBUTE_TYPES[source].includes(type)) {
-      problems.push(`${what} ${reads}, which it can read as ${ATTRIBUTE_TYPES[source].join(' or ')}, not as ${type}`);
+      problems.push(
+        about(
+          attribute.name,
+          `${what} ${reads}, which it can read as ${ATTRIBUTE_TYPES[source].join(' or ')}, not as ${type}`,
+        ),
+      );
     } else if (!meshAttributes.has(source)) {
-      problems.push(`${what} ${reads}, but the mesh has no ${source === 'uv' ? 'texture coordinates (uv)' : source}`);
+      problems.push(
+        about(
+          attribute.name,
+          `${what} ${reads}, but the mesh has no ${source === 'uv' ? 'texture coordinates (uv)' : source}`,
+        ),
+      );
     } else if (source !== attribute.name) {
       plan.aliases[attribute.name] = source;
     }
@@ -177,7 +196,7 @@ function checkUniforms(
   uniforms: readonly ActiveVariable[],
   bound: ShaderBindings['uniforms'],
   plan: BindingPlan,
-  problems: string[],
+  problems: Problem[],
 ) {
   for (const uniform of uniforms) {
     const type = glslTypeName(uniform.type);
@@ -185,12 +204,15 @@ function checkUniforms(
     const what = `uniform ${type} ${name}`;
     if (uniform.size > 1 || /[.[]/.test(name)) {
       problems.push(
-        `${what}${uniform.size > 1 ? `[${uniform.size}]` : ''}: uniform arrays and structs cannot be bound; use plain uniforms`,
+        about(
+          name.split(/[.[]/)[0] as string, // the declared name of the array or struct
+          `${what}${uniform.size > 1 ? `[${uniform.size}]` : ''}: uniform arrays and structs cannot be bound; use plain uniforms`,
+        ),
       );
       continue;
     }
     if (type.startsWith('sampler')) {
-      problems.push(`${what}: the package provides no textures`);
+      problems.push(about(name, `${what}: the package provides no textures`));
       continue;
     }
     const provided = PROVIDED_UNIFORMS[name];
@@ -199,32 +221,47 @@ function checkUniforms(
       // three writes these into every program itself, after the material's own uniforms: a binding could not win.
       if (provided.type !== type)
         problems.push(
-          `${what}: three writes ${name} into every program as a ${provided.type}; rename your uniform and bind it`,
+          about(
+            name,
+            `${what}: three writes ${name} into every program as a ${provided.type}; rename your uniform and bind it`,
+          ),
         );
       else if (binding !== undefined && binding !== name)
         problems.push(
-          `${what}: three writes ${name} into every program itself; rename your uniform to bind it to something else`,
+          about(
+            name,
+            `${what}: three writes ${name} into every program itself; rename your uniform to bind it to something else`,
+          ),
         );
       continue;
     }
     if (binding === undefined) {
-      if (!provided) problems.push(`${what} is not bound: add bindings.uniforms.${name} = ${UNIFORM_CHOICES}`);
+      if (!provided)
+        problems.push(about(name, `${what} is not bound: add bindings.uniforms.${name} = ${UNIFORM_CHOICES}`));
       else if (provided.type !== type)
-        problems.push(`${what}: the package writes ${name} as a ${provided.type}; declare it so, or bind it`);
+        problems.push(
+          about(name, `${what}: the package writes ${name} as a ${provided.type}; declare it so, or bind it`),
+        );
       continue;
     }
     if (isBindingConstant(binding)) {
-      if (checkConstant(what, type, binding, problems)) plan.uniforms.push({ name, type, source: binding });
+      if (checkConstant(name, what, type, binding, problems)) plan.uniforms.push({ name, type, source: binding });
       continue;
     }
     const source = binding as UniformSource;
     if (!Object.prototype.hasOwnProperty.call(UNIFORM_TYPES, source)) {
       problems.push(
-        `${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`,
+        about(
+          name,
+          `${what} is bound to ${JSON.stringify(binding)}, which is not something the package provides: use ${UNIFORM_CHOICES}`,
+        ),
       );
     } else if (!UNIFORM_TYPES[source]?.includes(type)) {
       problems.push(
-        `${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source]?.join(' or ')}, not as ${type}`,
+        about(
+          name,
+          `${what} is bound to '${source}', which is written as ${UNIFORM_TYPES[source]?.join(' or ')}, not as ${type}`,
+        ),
       );
     } else {
       plan.uniforms.push({ name, type, source });
@@ -235,15 +272,15 @@ function checkUniforms(
 /**
  * Matches a linked program's active attributes and uniforms with its bindings: every one must be provided (by three,
  * by the package under its own name, or by a binding) in a type it can be written as. Bindings of names the program
- * does not use are ignored. Returns one sentence per problem, and the plan that feeds the program when there is none.
+ * does not use are ignored. Returns one problem per attribute or uniform (kind `binding`, its `name`; no line yet), and the plan that feeds the program when there is none.
  */
 export function checkBindings(
   program: ProgramInterface,
   bindings: ShaderBindings | undefined,
   meshAttributes: ReadonlySet<string>,
-): { problems: string[]; plan: BindingPlan } {
+): { problems: Problem[]; plan: BindingPlan } {
   const plan: BindingPlan = { aliases: {}, attributeConstants: {}, uniforms: [] };
-  const problems: string[] = [];
+  const problems: Problem[] = [];
   checkAttributes(program.attributes, bindings?.attributes, meshAttributes, plan, problems);
   checkUniforms(program.uniforms, bindings?.uniforms, plan, problems);
   return { problems, plan };

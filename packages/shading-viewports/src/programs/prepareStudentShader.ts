@@ -2,6 +2,7 @@
 import { INCLUDES, type ShaderPair } from './shaderSources';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from './ShaderCompileError';
+import { problem } from '../core/Problem';
 import { programForm } from './completeProgram';
 import { INCLUDE_NAMES, stageName, type PreparedShader, type StudentProgram } from './studentShaders';
 
@@ -82,13 +83,19 @@ export function prepareStudentShader(
       const what =
         error instanceof MissingInclude ? `line ${error.line}: ${error.message}` : String((error as Error).message);
       const log = `${key} ${what}; the includes are ${INCLUDE_NAMES.map((n) => `"${n}"`).join(', ')}`;
-      const marks = error instanceof MissingInclude ? [{ stage, line: error.line, message: error.message }] : [];
+      const problems = [
+        problem('include', error instanceof MissingInclude ? error.message : what, {
+          stage,
+          line: error instanceof MissingInclude ? error.line : null,
+          name: error instanceof MissingInclude ? error.include : null,
+        }),
+      ];
       return new ShaderCompileError(
         model,
         'include',
         log,
         `${SHADING_MODEL_LABELS[model]} shading: your ${log}`,
-        marks,
+        problems,
       );
     }
   }

@@ -3,7 +3,7 @@ import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels
 import type { ShaderBindings } from '../props/bindingVocabulary';
 import type { ShaderPair } from '../props/shadersProp';
 import type { DeclaredVersion } from './completeProgram';
-import type { ShaderMark } from './ShaderCompileError';
+import { problem, type Problem } from '../core/Problem';
 
 export type { StudentProgram, StudentShaders } from '../props/shadersProp';
 
@@ -43,24 +43,30 @@ export function sourceExcerpt(source: string, line: number, around = 1): string 
 }
 
 // ANGLE and most drivers write "ERROR: 0:12: message"; Mesa (Firefox and WebKit on Linux) writes "0:12(5): error: message".
-const MARK_LINE = [/^(?:ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$/, /^(\d+):(\d+)\(\d+\):\s*(?:error|warning):\s*(.*)$/];
+const MARK_LINE = [
+  /^(?<severity>ERROR|WARNING):\s*(?<file>\d+):(?<line>\d+):\s*(?<text>.*)$/,
+  /^(?<file>\d+):(?<line>\d+)\(\d+\):\s*(?<severity>error|warning):\s*(?<text>.*)$/,
+];
 
 /**
- * The places in the user's own source (source string 0) that a driver log of `stage` points at, its line numbers moved
- * back by `offset` (the lines put in front of a complete program); lines of our include files are left out.
+ * The problems a driver log of `stage` gives on the user's own source (source string 0), one per entry, their line
+ * numbers moved back by `offset` (the lines put in front of a complete program); entries in our include files and
+ * lines of no entry are left out. A `WARNING` entry is a problem of severity `warning`.
  */
-export function logMarks(stage: 'vertex' | 'fragment', log: string, offset = 0): ShaderMark[] {
-  const marks: ShaderMark[] = [];
+export function logProblems(stage: 'vertex' | 'fragment', log: string, offset = 0): Problem[] {
+  const problems: Problem[] = [];
   for (const entry of log.split('\n')) {
-    for (const pattern of MARK_LINE) {
-      const match = pattern.exec(entry.trim());
-      if (!match) continue;
-      if (Number(match[1]) === 0)
-        marks.push({ stage, line: Math.max(1, Number(match[2]) - offset), message: (match[3] ?? '').trim() });
-      break;
-    }
+    const found = MARK_LINE.map((pattern) => pattern.exec(entry.trim())?.groups).find((groups) => groups);
+    if (!found || Number(found.file) !== 0) continue;
+    problems.push(
+      problem('compile', (found.text ?? '').trim(), {
+        stage,
+        line: Math.max(1, Number(found.line) - offset),
+        severity: found.severity?.toLowerCase() === 'warning' ? 'warning' : 'error',
+      }),
+    );
   }
-  return marks;
+  return problems;
 }
 
 /**

@@ -2,7 +2,7 @@ import type { WebGLRenderer } from 'three';
 import type { ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import { SHADER_SOURCES } from '../programs/shaderSources';
-import { describeShaderFailure, logMarks, type PreparedShader } from '../programs/studentShaders';
+import { describeShaderFailure, logProblems, type PreparedShader } from '../programs/studentShaders';
 
 /** What the driver said of a program that did not compile or link, read when three reported it. */
 export interface ShaderLogs {
@@ -86,6 +86,8 @@ export function shaderFailure(
     )
     .join('\n\n');
   const first = failures[0] as (typeof failures)[number];
-  const marks = failures.flatMap((f) => (f.stage === 'link' ? [] : logMarks(f.stage, f.log, complete ? f.offset : 0)));
-  return new ShaderCompileError(model, first.stage, failures.map((f) => f.log.trim()).join('\n'), message, marks);
+  const problems = failures.flatMap((f) =>
+    f.stage === 'link' ? [] : logProblems(f.stage, f.log, complete ? f.offset : 0),
+  );
+  return new ShaderCompileError(model, first.stage, failures.map((f) => f.log.trim()).join('\n'), message, problems);
 }

@@ -25,6 +25,8 @@ import { tags } from '@lezer/highlight';
 export interface EditorMark {
   line: number;
   message: string;
+  /** A driver's warning is marked in another colour than an error. */
+  severity: 'error' | 'warning';
 }
 
 /** What the lab needs of its editor: one view, one document per tab, each with its own undo history. */
@@ -63,6 +65,8 @@ const theme = EditorView.theme(
     '&.cm-focused .cm-selectionBackground, .cm-selectionBackground': { backgroundColor: '#3d5a8a !important' },
     '.cm-lintRange-error': { backgroundImage: 'none', textDecoration: 'underline wavy #ff6b6b' },
     '.cm-diagnostic-error': { borderLeftColor: '#ff6b6b' },
+    '.cm-lintRange-warning': { backgroundImage: 'none', textDecoration: 'underline wavy #e5c07b' },
+    '.cm-diagnostic-warning': { borderLeftColor: '#e5c07b' },
     '.cm-tooltip': { backgroundColor: '#2a2a2a', color: '#f0f0f0', border: '1px solid #555' },
   },
   { dark: true },
@@ -101,7 +105,13 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
   const diagnostics = (state: EditorState, list: readonly EditorMark[]): Diagnostic[] =>
     list.map((mark) => {
       const line = state.doc.line(Math.min(Math.max(1, mark.line), state.doc.lines));
-      return { from: line.from, to: line.to, severity: 'error', message: mark.message, source: `line ${mark.line}` };
+      return {
+        from: line.from,
+        to: line.to,
+        severity: mark.severity,
+        message: mark.message,
+        source: `line ${mark.line}`,
+      };
     });
 
   const withMarks = (tab: string, state: EditorState): EditorState =>
