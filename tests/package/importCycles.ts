@@ -87,3 +87,38 @@ function pathThrough(
   }
   return [start, start];
 }
+
+/** The folder of `file` (a path relative to the tree's root) that the folder graph counts: its top folder, or the file itself at the top. */
+export function topFolder(file: string): string {
+  const slash = file.indexOf('/');
+  return slash < 0 ? file : file.slice(0, slash);
+}
+
+/** The graph of the tree's top folders: folder → the other top folders its files import, each with one file import that makes the edge. */
+export function folderGraph(graph: ReadonlyMap<string, readonly string[]>): Map<string, Map<string, string>> {
+  const folders = new Map<string, Map<string, string>>();
+  for (const [file, targets] of graph) {
+    const from = topFolder(file);
+    const edges = folders.get(from) ?? new Map<string, string>();
+    folders.set(from, edges);
+    for (const target of targets) {
+      const to = topFolder(target);
+      if (to !== from && !edges.has(to)) edges.set(to, `${file} → ${target}`);
+    }
+  }
+  return folders;
+}
+
+/** Every cycle between top folders, each written with the file imports that make it: `a (a/x.ts → b/y.ts) → b (…) → a`. */
+export function folderCycles(graph: ReadonlyMap<string, readonly string[]>): string[] {
+  const folders = folderGraph(graph);
+  const plain = new Map([...folders].map(([folder, edges]) => [folder, [...edges.keys()]]));
+  return importCycles(plain).map((cycle) =>
+    cycle
+      .map((folder, i) => {
+        const next = cycle[i + 1];
+        return next === undefined ? folder : `${folder} (${folders.get(folder)!.get(next)})`;
+      })
+      .join(' → '),
+  );
+}

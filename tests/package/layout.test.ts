@@ -1,11 +1,12 @@
 // Proves the layout rules docs/architecture.md states, by reading the imports of every source file: no import cycle
-// anywhere in src/ (transitive, type-only and dynamic imports counted), the React-free folders import no React (nor
-// r3f, leva or react-dom), the reference renderer imports only the models, the props and the mesh loaders, component/
-// holds hooks only, and src/ itself holds at most 8 files. It does not check what the code does.
+// anywhere in src/, between files or between its top folders (transitive, type-only and dynamic imports counted), the
+// React-free folders import no React (nor r3f, leva or react-dom), the reference renderer imports only the models, the
+// props and the mesh loaders, component/ holds hooks only, and src/ itself holds at most 8 files. It does not check
+// what the code does.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { importCycles, importGraph } from './importCycles';
+import { folderCycles, importCycles, importGraph } from './importCycles';
 
 const SRC = resolve(import.meta.dirname, '../../packages/shading-viewports/src');
 
@@ -34,6 +35,22 @@ describe('source layout', () => {
   it('has no import cycle in src/, however long', () => {
     const cycles = importCycles(importGraph(SRC, sourceFiles(SRC)));
     expect(cycles.map((cycle) => cycle.join(' → '))).toEqual([]);
+  });
+  it('has no import cycle between the folders of src/ (a file at its top counts as a folder of its own)', () => {
+    expect(folderCycles(importGraph(SRC, sourceFiles(SRC)))).toEqual([]);
+  });
+  it('finds a cycle between two folders made by files that form no cycle, and none in a chain (the check itself)', () => {
+    const graph = new Map([
+      ['core/a.ts', ['models/b.ts']],
+      ['models/c.ts', ['core/d.ts']],
+      ['models/b.ts', []],
+      ['core/d.ts', []],
+      ['index.ts', ['core/a.ts']],
+    ]);
+    expect(importCycles(graph)).toEqual([]);
+    expect(folderCycles(graph)).toEqual(['core (core/a.ts → models/b.ts) → models (models/c.ts → core/d.ts) → core']);
+    graph.set('models/c.ts', []);
+    expect(folderCycles(graph)).toEqual([]);
   });
   it('finds a cycle of three files, and none in a chain (the check itself)', () => {
     expect(

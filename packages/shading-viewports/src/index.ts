@@ -5,8 +5,8 @@ export type { EmbedCode, EmbedCodeOptions } from './export/embedCode';
 /** Reads props from attributes or URL parameters (`light=3,4,5`), as the element and embed.html do. */
 export { attributesToProps } from './props/attributes';
 export type { AttributeProps } from './props/attributes';
-export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './core/debugViews';
-export type { DebugInput, DebugViews } from './core/debugViews';
+export { DEBUG_COLORS, DEBUG_VIEW_NAMES } from './props/debugViews';
+export type { DebugInput, DebugViews } from './props/debugViews';
 export { ShaderCompileError } from './programs/ShaderCompileError';
 export type { ShaderMark, ShaderStage } from './programs/ShaderCompileError';
 export type { ShaderBindingError } from './programs/ShaderBindingError';

@@ -12,7 +12,7 @@ import {
 } from 'three';
 import type { ShadingModel } from '../models/shadingModels';
 import type { NormalMatrixMode } from '../props/resolveProps';
-import type { ShadingUniforms } from '../store/shadingUniforms';
+import type { ShadingUniforms } from '../props/uniformTable';
 import { createBoundUniform, type BoundUniform } from './boundUniforms';
 import { checkBindings, type ActiveVariable, type BindingPlan, type ProgramInterface } from './checkBindings';
 import type { PreparedShader } from './studentShaders';

@@ -1,6 +1,6 @@
 import { Matrix3, Matrix4, Vector3, Vector4, type Camera, type IUniform, type Object3D } from 'three';
 import type { NormalMatrixMode } from '../props/resolveProps';
-import type { ShadingUniforms } from '../store/shadingUniforms';
+import type { ShadingUniforms } from '../props/uniformTable';
 import type { DrawUniformSource } from '../props/bindingVocabulary';
 import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { PlannedUniform } from './checkBindings';

@@ -1,4 +1,4 @@
-import { DEBUG_VIEW_NAMES, noDebugState, type DebugInput, type DebugState, type DebugViews } from '../core/debugViews';
+import { DEBUG_VIEW_NAMES, noDebugState, type DebugInput, type DebugState, type DebugViews } from './debugViews';
 import { SHADING_MODELS, isShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import { defineProp, type PanelInput } from './PropSpec';

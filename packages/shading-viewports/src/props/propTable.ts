@@ -1,7 +1,7 @@
 import { RENDER_MODES, type RenderMode } from '../mesh/modes/modeGeometry';
 import type { MeshFormat } from '../mesh/formats/MeshFormat';
 import type { MeshSource } from '../mesh/MeshSource';
-import type { DebugInput, DebugState } from '../core/debugViews';
+import type { DebugInput, DebugState } from './debugViews';
 import type { Rgb } from '../core/materialPresets';
 import { debugProp } from './debugProp';
 import { describe } from './describe';

@@ -1,3 +1,4 @@
+import type { IUniform, Vector3 } from 'three';
 import { PROP_NAMES, specOf } from './propTable';
 import { uniformRows, uniformTypes, type UniformRow } from './uniformRows';
 
@@ -18,3 +19,6 @@ export const UNIFORM_SOURCES: readonly string[] = Object.keys(UNIFORM_TYPES);
 
 /** One row of the table. */
 export type { UniformRow } from './uniformRows';
+
+/** The uniforms of the table, by GLSL name, as objects shared by the materials of all viewports of one instance (made by store/shadingUniforms). */
+export type ShadingUniforms = Record<string, IUniform<Vector3 | number>>;

@@ -1,9 +1,6 @@
 import { Vector3, type IUniform } from 'three';
-import { UNIFORM_TABLE } from '../props/uniformTable';
+import { UNIFORM_TABLE, type ShadingUniforms } from '../props/uniformTable';
 import type { ShadingState } from './createShadingStore';
-
-/** The uniforms of the prop table, by GLSL name, as objects shared by the materials of all viewports of one instance. */
-export type ShadingUniforms = Record<string, IUniform<Vector3 | number>>;
 
 /** Creates one instance's uniform objects (a `vec3` as a Vector3, a `float` as a number); every material holds these very objects. */
 export function createShadingUniforms(): ShadingUniforms {

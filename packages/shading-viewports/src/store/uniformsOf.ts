@@ -1,5 +1,6 @@
 import type { ShadingStore } from './createShadingStore';
-import { createShadingUniforms, writeShadingUniforms, type ShadingUniforms } from './shadingUniforms';
+import type { ShadingUniforms } from '../props/uniformTable';
+import { createShadingUniforms, writeShadingUniforms } from './shadingUniforms';
 
 // Loaded with the renderer (only what draws on the GPU needs uniforms): one set per instance, made by its first viewport.
 const byStore = new WeakMap<ShadingStore, ShadingUniforms>();

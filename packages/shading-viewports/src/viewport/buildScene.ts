@@ -13,13 +13,13 @@ import {
   Sprite,
   SpriteMaterial,
 } from 'three';
-import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../core/debugViews';
+import { DEBUG_COLORS, LIGHT_MARKER_SIZE } from '../props/debugViews';
 import type { ShadingModel } from '../models/shadingModels';
 import { CAMERA } from '../core/viewConstants';
 import type { RenderMode } from '../mesh/modes/modeGeometry';
 import { COLORS_SHADERS } from '../programs/colorsShaders';
 import { SHADER_SOURCES } from '../programs/shaderSources';
-import type { ShadingUniforms } from '../store/shadingUniforms';
+import type { ShadingUniforms } from '../props/uniformTable';
 
 /** What a viewport draws its mesh as: triangles, lines or points, all with its material. */
 export type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;

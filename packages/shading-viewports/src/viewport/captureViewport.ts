@@ -8,7 +8,7 @@ import {
 } from 'three';
 import { UNIFORM_TABLE } from '../props/uniformTable';
 import type { CapturedImage } from '../store/createShadingStore';
-import type { ShadingUniforms } from '../store/shadingUniforms';
+import type { ShadingUniforms } from '../props/uniformTable';
 import type { ViewTarget } from './ViewTarget';
 
 /**

@@ -2,7 +2,7 @@ import type { Color, Object3D, PerspectiveCamera } from 'three';
 import type { ShadingModel } from '../../models/shadingModels';
 import type { StudentMaterial } from '../../programs/StudentMaterial';
 import type { ShadingState } from '../../store/createShadingStore';
-import type { ShadingUniforms } from '../../store/shadingUniforms';
+import type { ShadingUniforms } from '../../props/uniformTable';
 import type { buildScene } from '../buildScene';
 
 /** What the effects of one viewport write to: its scene's objects and the few values its frames read. */

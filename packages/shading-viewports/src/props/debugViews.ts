@@ -1,4 +1,4 @@
-import type { Rgb } from './materialPresets';
+import type { Rgb } from '../core/materialPresets';
 import { SHADING_MODELS, type ShadingModel } from '../models/shadingModels';
 
 /** The debug views of one viewport; each is off unless asked for. */
