@@ -159,8 +159,8 @@ describe('submissions and shards', () => {
   const students = ['carol', 'alice', 'bob', 'dave', 'erin'];
   for (const name of students) {
     mkdirSync(join(course, 'class', name), { recursive: true });
-    writeFileSync(join(course, 'class', name, 'phong.vert.glsl'), `// ${name}`);
-    writeFileSync(join(course, 'class', name, 'phong.frag.glsl'), `// ${name}`);
+    writeFileSync(join(course, 'class', name, 'phong.vert.glsl'), `// ${name}\nvoid main() {}`);
+    writeFileSync(join(course, 'class', name, 'phong.frag.glsl'), `// ${name}\nvoid main() {}`);
   }
   writeFileSync(
     join(course, 'class', 'bob', 'bindings.json'),
@@ -180,13 +180,14 @@ describe('submissions and shards', () => {
   it("reads each model's files and bindings; missing files and a bad bindings.json are that model's error", () => {
     const bob = readSubmission(join(course, 'class', 'bob'), config);
     expect(bob.programs.phong).toEqual({
-      vertexShader: '// bob',
-      fragmentShader: '// bob',
+      vertexShader: '// bob\nvoid main() {}',
+      fragmentShader: '// bob\nvoid main() {}',
       bindings: { attributes: {}, uniforms: { uK: 'diffuse', uN: 'normalMatrix' } },
     });
     expect(bob.errors.gouraud).toEqual({
       code: 'MISSING_FILES',
-      message: 'bob has no g.vert and no g.frag: the gouraud model is not graded',
+      message:
+        'bob has no g.vert and no g.frag: the gouraud model is not graded; it holds bindings.json, phong.frag.glsl, phong.vert.glsl',
       log: '',
     });
     const dave = readSubmission(join(course, 'class', 'dave'), config);
@@ -242,6 +243,7 @@ describe('junit.xml and the summary', () => {
     submissions: [
       {
         name: 'alice',
+        outputName: 'alice',
         passed: true,
         seconds: 2,
         score: 1,
@@ -250,6 +252,7 @@ describe('junit.xml and the summary', () => {
       },
       {
         name: 'bob & co',
+        outputName: 'bob_co-0',
         passed: false,
         seconds: 4,
         score: 0,

@@ -53,6 +53,7 @@ const scene = (name: string, passed: boolean, extra: Partial<SceneResult> = {}):
 });
 const submission: SubmissionResult = {
   name: 'alice',
+  outputName: 'alice',
   passed: false,
   seconds: 3,
   score: 4,

@@ -10,4 +10,6 @@ export interface GradingContext {
   /** The URL (or built-in name) the page loads scene `i`'s mesh from. */
   meshOf: (i: number, scene: GradingScene) => string;
   out: string;
+  /** The class's output names (`outputNames`), by submission name. */
+  outputNames?: ReadonlyMap<string, string>;
 }

@@ -16,6 +16,7 @@ import { loadCourseMistakes } from './loadCourseMistakes';
 import { createReferenceCache } from './createReferenceCache';
 import { reportHtml } from './reportHtml';
 import { findSubmissionFolders, parseShard, shardOf } from './submissions';
+import { outputNames } from './outputNames';
 import { parseFormats } from './formats/parseFormats';
 import { writeFormats } from './formats/writeFormats';
 
@@ -76,7 +77,10 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   const jobs = options.jobs ?? 1;
   if (!Number.isInteger(jobs) || jobs < 1 || jobs > 16)
     throw new UsageError(`--jobs must be a whole number from 1 to 16, got ${jobs}`);
-  const folders = shardOf(findSubmissionFolders(options.folders, config), shard);
+  const everyone = findSubmissionFolders(options.folders, config);
+  // Over the whole class, before the shard is taken: each shard's files are named as in a run of the whole class.
+  const names = outputNames(everyone.map((folder) => basename(folder)));
+  const folders = shardOf(everyone, shard);
   for (const format of formats) {
     if (format.file && folders.length !== 1)
       throw new UsageError(
@@ -109,6 +113,7 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
     catalogue,
     meshOf: (_i, scene) => (isPrimitiveName(scene.mesh) ? scene.mesh : server.meshUrl(scene.mesh)),
     out,
+    outputNames: names,
   };
   let submissions: SubmissionResult[];
   try {

@@ -25,7 +25,7 @@ function failed(submission: Submission, context: GradingContext, error: ModelErr
     const maxPoints = config.scenes.reduce((sum, _, i) => sum + scenePoints(config, i, model), 0);
     models[model] = { passed: false, error: submission.errors[model] ?? error, scenes: [], points: 0, maxPoints };
   }
-  return finishSubmission(submission.name, models, seconds);
+  return finishSubmission(submission, models, seconds);
 }
 
 /**
@@ -47,7 +47,7 @@ export async function gradeClass(
   const run = async (queue: number[], alone: boolean) => {
     let current = await session.newPage();
     for (let index = queue.shift(); index !== undefined; index = queue.shift()) {
-      const submission = readSubmission(folders[index] as string, context.config);
+      const submission = readSubmission(folders[index] as string, context.config, context.outputNames);
       if (current.generation !== session.generation) current = await session.newPage();
       const started = performance.now();
       const seconds = () => (performance.now() - started) / 1000;

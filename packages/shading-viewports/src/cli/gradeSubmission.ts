@@ -17,8 +17,6 @@ import { sceneShare } from './sceneShare';
 import { scenePoints } from './scenePoints';
 import type { Submission } from './submissions';
 
-const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');
-
 /**
  * Grades one submission on `page`: mounts its programs once, draws every scene, compares each model's picture with the
  * reference, scores it, and for a failing scene names the catalogued mistake it clearly matches. Writes its PNGs.
@@ -71,8 +69,8 @@ export async function gradeSubmission(
         const { frame, file } = references.correct(i, model, pixels.width, pixels.height);
         const sameTriangle = model === 'flat';
         const comparison = compareWithReference(pixels, frame, { sameTriangle, ...config.tolerances });
-        const base = posix.join('pictures', safe(submission.name), `${model}-${i + 1}`);
-        mkdirSync(join(out, 'pictures', safe(submission.name)), { recursive: true });
+        const base = posix.join('pictures', submission.outputName, `${model}-${i + 1}`);
+        mkdirSync(join(out, 'pictures', submission.outputName), { recursive: true });
         writeFileSync(join(out, `${base}.png`), encodePng(pixels.width, pixels.height, pixels.data));
         const mask = referenceMask(frame, { sameTriangle });
         writeFileSync(
@@ -131,5 +129,5 @@ export async function gradeSubmission(
       }
     }
   }
-  return finishSubmission(submission.name, models, (performance.now() - started) / 1000);
+  return finishSubmission(submission, models, (performance.now() - started) / 1000);
 }

@@ -36,7 +36,10 @@ export interface ModelResult {
 
 /** One submission. */
 export interface SubmissionResult {
+  /** The submission's folder name, as handed in (any script). */
   name: string;
+  /** The name its pictures and per-format files go under: unique in the class, the same on every run. */
+  outputName: string;
   passed: boolean;
   /** Seconds this submission took to grade (all its models and scenes). */
   seconds: number;

@@ -1,8 +1,11 @@
-import { existsSync, lstatSync, readdirSync, statSync } from 'node:fs';
+import { existsSync, lstatSync, statSync } from 'node:fs';
 import { basename, join, resolve } from 'node:path';
 import type { ShadingModel } from '../models/shadingModels';
+import { EMPTY_SOURCE_WORDS, emptySource } from '../programs/emptySource';
 import type { StudentProgram } from '../programs/studentShaders';
 import { UsageError, checkBindingsInput, mergeBindings, type GradingConfig } from './gradingConfig';
+import { handedIn, submissionRoot, whatWasFound } from './handInLayout';
+import { outputNames } from './outputNames';
 import { readSubmissionFile } from './readSubmissionFile';
 
 import type { ModelError } from './ModelError';
@@ -11,7 +14,10 @@ export type { ModelError };
 
 /** One student's folder, read: each model's program, or why it has none. */
 export interface Submission {
+  /** The folder's name, as the student's name in every report. */
   name: string;
+  /** The name its pictures and per-format files go under, unique in the class (`outputNames`). */
+  outputName: string;
   directory: string;
   programs: Partial<Record<ShadingModel, StudentProgram>>;
   errors: Partial<Record<ShadingModel, ModelError>>;
@@ -19,8 +25,8 @@ export interface Submission {
 
 /**
  * The submission folders among the arguments: each argument is a submission (it holds a model's files) or a folder of
- * submissions (each of its sub-folders is one; one with neither is a submission itself), in name order. Two
- * submissions of one name are refused.
+ * submissions (each of its sub-folders is one, `__MACOSX/` and dot folders left out; one with neither is a submission
+ * itself), in name order. Two submissions of one name, or of names that would write to one output name, are refused.
  */
 export function findSubmissionFolders(paths: readonly string[], config: GradingConfig): string[] {
   const files = Object.values(config.models).flatMap((m) => [m.vertex, m.fragment]);
@@ -34,8 +40,8 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
       found.push(folder);
       continue;
     }
-    const children = readdirSync(folder, { withFileTypes: true })
-      .filter((entry) => entry.isDirectory() && !entry.name.startsWith('.') && entry.name !== 'node_modules')
+    const children = handedIn(folder)
+      .filter((entry) => entry.isDirectory() && entry.name !== 'node_modules')
       .map((entry) => join(folder, entry.name));
     // A folder with neither a model's files nor sub-folders is one submission (empty, or with the wrong files): graded
     // as such, with a coded error, rather than taken for an empty class.
@@ -49,6 +55,7 @@ export function findSubmissionFolders(paths: readonly string[], config: GradingC
       throw new UsageError(`two submissions are named "${name}" (${other} and ${folder}); their results would mix`);
     byName.set(name, folder);
   }
+  outputNames([...byName.keys()]);
   return [...byName.values()].sort((a, b) => (basename(a) < basename(b) ? -1 : basename(a) > basename(b) ? 1 : 0));
 }
 
@@ -71,19 +78,28 @@ export function parseShard(text: string | undefined): { index: number; count: nu
 
 /**
  * Reads one submission folder: each configured model's two files and the bindings (the config's, its own bindings.json
- * over them). What cannot be read safely is a coded error for the models it concerns (`EMPTY_FOLDER`,
- * `OUTSIDE_FOLDER`, `FILE_TOO_LARGE`, `NOT_UTF8`, `BINDINGS_INVALID`, `MISSING_FILES`), never a crash or a file's text.
+ * over them), from the folder or, when it holds one folder and nothing else handed in (`submissionRoot`), from that
+ * one. What cannot be read safely is a coded error for the models it concerns (`EMPTY_FOLDER`, `OUTSIDE_FOLDER`,
+ * `FILE_TOO_LARGE`, `NOT_UTF8`, `BINDINGS_INVALID`, `MISSING_FILES` with what was found instead, `EMPTY_SOURCE` for a
+ * source of no code), never a crash or a file's text. `names`: the class's output names (`outputNames`).
  */
-export function readSubmission(directory: string, config: GradingConfig): Submission {
-  const name = basename(directory);
-  const submission: Submission = { name, directory, programs: {}, errors: {} };
+export function readSubmission(folder: string, config: GradingConfig, names?: ReadonlyMap<string, string>): Submission {
+  const name = basename(folder);
+  const outputName = names?.get(name) ?? (outputNames([name]).get(name) as string);
+  const named = Object.values(config.models).flatMap((m) => [m.vertex, m.fragment, 'bindings.json']);
+  const { root: directory, prefix } = submissionRoot(folder, named);
+  const submission: Submission = { name, outputName, directory, programs: {}, errors: {} };
   const models = Object.keys(config.models) as ShadingModel[];
   const failAll = (error: ModelError) => {
     for (const model of models) submission.errors[model] = error;
     return submission;
   };
-  if (readdirSync(directory).filter((entry) => !entry.startsWith('.')).length === 0) {
-    return failAll({ code: 'EMPTY_FOLDER', message: `${name} is an empty folder: nothing was handed in`, log: '' });
+  if (handedIn(directory).length === 0) {
+    return failAll({
+      code: 'EMPTY_FOLDER',
+      message: `${name}${prefix ? `/${prefix.slice(0, -1)}` : ''} is an empty folder: nothing was handed in`,
+      log: '',
+    });
   }
   let bindings = config.bindings;
   if (existsSync(join(directory, 'bindings.json')) || isLink(join(directory, 'bindings.json'))) {
@@ -107,17 +123,30 @@ export function readSubmission(directory: string, config: GradingConfig): Submis
       (file) => !existsSync(join(directory, file)) && !isLink(join(directory, file)),
     );
     if (missing.length > 0) {
-      submission.errors[model] = {
-        code: 'MISSING_FILES',
-        message: `${name} has no ${missing.join(' and no ')}: the ${model} model is not graded`,
-        log: '',
-      };
+      const paths = missing.map((file) => `${prefix}${file}`);
+      const found = whatWasFound(folder, paths);
+      const message = `${name} has no ${paths.join(' and no ')}: the ${model} model is not graded; ${found}`;
+      submission.errors[model] = { code: 'MISSING_FILES', message, log: '' };
       continue;
     }
     const vertexShader = readSubmissionFile(directory, files.vertex);
     const fragmentShader = readSubmissionFile(directory, files.fragment);
     if (typeof vertexShader !== 'string' || typeof fragmentShader !== 'string') {
       submission.errors[model] = typeof vertexShader !== 'string' ? vertexShader : (fragmentShader as ModelError);
+      continue;
+    }
+    // A source of no code would leave the viewport to draw something else (the package's own shaders): no marks.
+    const empty = [
+      [files.vertex, emptySource(vertexShader)],
+      [files.fragment, emptySource(fragmentShader)],
+    ].filter((pair): pair is [string, 'empty' | 'whitespace' | 'comments'] => pair[1] !== null);
+    if (empty.length > 0) {
+      const what = empty.map(([file, kind]) => `${name}/${prefix}${file} ${EMPTY_SOURCE_WORDS[kind]}`).join(', and ');
+      submission.errors[model] = {
+        code: 'EMPTY_SOURCE',
+        message: `${what}: the ${model} model earns no points`,
+        log: '',
+      };
       continue;
     }
     submission.programs[model] = { vertexShader, fragmentShader, bindings };

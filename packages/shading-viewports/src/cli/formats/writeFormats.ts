@@ -6,8 +6,6 @@ import { gradescopeResults } from './gradescopeResults';
 import type { FormatRequest } from './FormatRequest';
 import { prairieLearnResults } from './prairieLearnResults';
 
-const safe = (name: string) => name.replace(/[^A-Za-z0-9._-]+/g, '_');
-
 function contents(
   format: FormatRequest['name'],
   submission: SubmissionResult,
@@ -30,7 +28,7 @@ export function writeFormats(out: string, results: GradingResults, formats: read
       const text = contents(format.name, submission, results, out);
       const file =
         format.file ??
-        join(out, format.name, `${safe(submission.name)}.${format.name === 'github-classroom' ? 'b64' : 'json'}`);
+        join(out, format.name, `${submission.outputName}.${format.name === 'github-classroom' ? 'b64' : 'json'}`);
       mkdirSync(dirname(file), { recursive: true });
       writeFileSync(file, text);
       if (format.name === 'github-classroom' && process.env.GITHUB_OUTPUT && results.submissions.length === 1)
