@@ -1,12 +1,14 @@
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
 
+const LAB_ENTRY = fileURLToPath(new URL('./src/lab/index.ts', import.meta.url));
 const { version } = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')) as { version: string };
 
-// Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies left as imports so the
-// user's single copy of three, React, r3f and leva is the one used.
+// Library build: one ES module per entry, GLSL inlined as strings, peers and dependencies (CodeMirror, which the lab
+// loads with its editor, too) left as imports so the user's single copy of three, React, r3f and leva is the one used.
 const external = [
   /^three($|\/)/,
   /^react($|\/)/,
@@ -14,6 +16,8 @@ const external = [
   /^@react-three\/fiber($|\/)/,
   /^leva($|\/)/,
   /^zustand($|\/)/,
+  /^@codemirror\//,
+  /^@lezer\//,
 ];
 
 /**
@@ -60,8 +64,23 @@ function quotedRelativeUrls(): Plugin {
   };
 }
 
+/**
+ * `shading-viewports/lab` (dist/lab.js) is an entry of this build, so that it imports the component, the prop table, the
+ * models and the reference from the main entry's own chunks instead of carrying copies of them
+ * (tests/package/labChunks.test.ts). Its signature is strict: the modules it shares with the main entry's lazy chunks
+ * go to chunks of their own rather than into dist/lab.js, which the main entry then never loads.
+ */
+function labEntry(): Plugin {
+  return {
+    name: 'shading-viewports:lab-entry',
+    buildStart() {
+      this.emitFile({ type: 'chunk', id: LAB_ENTRY, name: 'lab', fileName: 'lab.js', preserveSignature: 'strict' });
+    },
+  };
+}
+
 export default defineConfig({
-  plugins: [dracoDecoderFiles(), quotedRelativeUrls()],
+  plugins: [dracoDecoderFiles(), quotedRelativeUrls(), labEntry()],
   // The version names the CDN copy of embed.html that embed codes point at.
   define: { __SHADING_VIEWPORTS_VERSION__: JSON.stringify(version) },
   // static/ holds embed.html, which belongs beside the standalone bundle: its build copies it.
@@ -80,8 +99,8 @@ export default defineConfig({
     },
     rollupOptions: {
       external,
-      // The modules the element and the main entry share stay in dist/index.js (which may then export a few more,
-      // minified names) instead of a common chunk behind a re-exporting index.js: 0.3 kB less up front (measured).
+      // The modules the element (or the lab) and the main entry share stay in dist/index.js (which may then export a few
+      // more, minified names) instead of a common chunk behind a re-exporting index.js: 0.3 kB less up front (measured).
       preserveEntrySignatures: 'allow-extension',
       output: {
         // The entry is a client component for React Server Components frameworks (Next.js App Router).

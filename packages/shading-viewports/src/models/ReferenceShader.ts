@@ -1,4 +1,5 @@
-import type { LightingEquation, Vec3 } from '../core/lightingEquation';
+import type { Vec3 } from '../core/lightingEquation';
+import type { LightingEquation } from '../core/lightingTerms';
 import type { PhongMaterial, Rgb } from '../core/materialPresets';
 
 /** The values every stage of a reference shader may read, like the uniforms of the GLSL programs. */

@@ -1,4 +1,5 @@
-import type { LightingTerms, Vec3 } from '../../core/lightingEquation';
+import type { Vec3 } from '../../core/lightingEquation';
+import type { LightingTerms } from '../../core/lightingTerms';
 import type { Rgb } from '../../core/materialPresets';
 import type { LightingInputs } from '../../models/ReferenceShader';
 import type { ShadingModel } from '../../models/shadingModels';

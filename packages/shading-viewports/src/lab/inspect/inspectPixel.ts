@@ -1,4 +1,5 @@
-import { LIGHTING_EQUATIONS, type LightingTerms, type Vec3 } from '../../core/lightingEquation';
+import type { Vec3 } from '../../core/lightingEquation';
+import { LIGHTING_EQUATIONS, type LightingTerms } from '../../core/lightingTerms';
 import type { LightingInputs } from '../../models/ReferenceShader';
 import { clipTriangle, type ClipVertex } from '../../reference/clipTriangle';
 import { faceNormalEye } from '../../reference/faceNormalEye';
