@@ -117,6 +117,31 @@ describe('what students hand in', () => {
     expect(ours.programs.phong?.fragmentShader).toBe('#include "lighting.glsl"\nvoid main() {}\n');
   });
 
+  it('refuses includes that loop or nest too deep with the package’s one resolution, naming the chain', () => {
+    const loop = readSubmission(
+      hand('include-loop', {
+        'phong.vert.glsl': VERTEX,
+        'phong.frag.glsl': '#include "lib/a.glsl"\nvoid main() {}\n',
+        'lib/a.glsl': '#include "../phong.frag.glsl"\n',
+      }),
+      config,
+    );
+    expect(loop.errors.phong).toMatchObject({
+      code: 'SHADER_COMPILE',
+      message:
+        'phong.frag.glsl: includes loop back to "phong.frag.glsl" (phong.frag.glsl → lib/a.glsl → phong.frag.glsl)',
+    });
+    const chain = Object.fromEntries(
+      Array.from({ length: 9 }, (_, i) => [`f${i + 1}.glsl`, i < 8 ? `#include "f${i + 2}.glsl"\n` : 'x\n']),
+    );
+    const deep = readSubmission(
+      hand('include-deep', { 'phong.vert.glsl': VERTEX, 'phong.frag.glsl': '#include "f1.glsl"\n', ...chain }),
+      config,
+    );
+    expect(deep.errors.phong?.code).toBe('SHADER_COMPILE');
+    expect(deep.errors.phong?.message).toMatch(/^phong\.frag\.glsl: includes nested more than 8 deep \(phong\.frag/);
+  });
+
   it('refuses a huge file and bytes that are not UTF-8, with a sentence each', () => {
     const huge = readSubmission(
       hand('huge', { 'phong.vert.glsl': VERTEX, 'phong.frag.glsl': `// ${'x'.repeat(300_000)}\n` }),

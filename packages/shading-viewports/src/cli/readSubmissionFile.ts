@@ -1,11 +1,11 @@
 import { lstatSync, readFileSync, realpathSync } from 'node:fs';
 import { dirname, isAbsolute, join, relative, resolve } from 'node:path';
+import { problem } from '../core/Problem';
+import { expandIncludes } from '../programs/expandIncludes';
 import type { ModelError } from './ModelError';
 
 /** The largest file a submission may hand in (a shader is a few kB; a larger one is a mistake or an attack). */
 const MAX_FILE_BYTES = 256 * 1024;
-const INCLUDE_LINE = /^[ \t]*#include[ \t]+"([^"]*)"[ \t]*$/gm;
-const MAX_INCLUDE_DEPTH = 8;
 
 const refusal = (code: string, message: string): ModelError => ({ code, message, log: '' });
 const inside = (root: string, path: string) => {
@@ -19,8 +19,35 @@ const inside = (root: string, path: string) => {
  * `FILE_TOO_LARGE` over 256 kB, `NOT_UTF8` for bytes that are not UTF-8. An `#include "x.glsl"` of a file in the
  * folder is put in its place; one reaching outside is `OUTSIDE_FOLDER`; others are left for the package's own includes.
  */
-export function readSubmissionFile(directory: string, file: string, depth = 0): string | ModelError {
+export function readSubmissionFile(directory: string, file: string): string | ModelError {
   const root = realpathSync(directory);
+  const text = readOneFile(root, file);
+  if (typeof text !== 'string') return text;
+  // The includes go through the package's one resolution (its name rule and depth limit); a file's own refusal is kept.
+  let refused: ModelError | null = null;
+  const expanded = expandIncludes(text, {
+    unknown: 'keep',
+    self: join(file),
+    read: (name, from) => {
+      const includer = from ?? file;
+      const target = join(dirname(includer), name);
+      if (!inside(root, resolve(root, target)))
+        refused = refusal('OUTSIDE_FOLDER', `${includer} includes "${name}", which is outside the submission folder`);
+      else if (!lstatExists(resolve(root, target))) return undefined;
+      else {
+        const included = readOneFile(root, target);
+        if (typeof included === 'string') return { id: target, text: included };
+        refused = included;
+      }
+      return problem('include', refused.message, { name });
+    },
+  });
+  if (!('problem' in expanded)) return expanded.text;
+  return refused ?? refusal('SHADER_COMPILE', `${file}: ${expanded.problem.message}`);
+}
+
+/** One file of the folder as text, its includes as written, or the coded error that refuses it. */
+function readOneFile(root: string, file: string): string | ModelError {
   const path = resolve(root, file);
   if (!inside(root, path))
     return refusal('OUTSIDE_FOLDER', `${file} is outside the submission folder; hand in files of the folder only`);
@@ -48,23 +75,7 @@ export function readSubmissionFile(directory: string, file: string, depth = 0): 
   } catch {
     return refusal('NOT_UTF8', `${file} holds bytes that are not UTF-8 text; save it as UTF-8`);
   }
-  const failures: ModelError[] = [];
-  const expanded = text.replace(INCLUDE_LINE, (line, name: string) => {
-    const target = join(dirname(file), name);
-    if (!inside(root, resolve(root, target))) {
-      failures.push(refusal('OUTSIDE_FOLDER', `${file} includes "${name}", which is outside the submission folder`));
-      return line;
-    }
-    if (!lstatExists(resolve(root, target))) return line;
-    if (depth >= MAX_INCLUDE_DEPTH) {
-      failures.push(refusal('SHADER_COMPILE', `${file}: includes nested more than ${MAX_INCLUDE_DEPTH} deep`));
-      return line;
-    }
-    const included = readSubmissionFile(root, target, depth + 1);
-    if (typeof included !== 'string') failures.push(included);
-    return typeof included === 'string' ? included : line;
-  });
-  return failures[0] ?? expanded;
+  return text;
 }
 
 function lstatExists(path: string): boolean {

@@ -1,5 +1,6 @@
 import { MODEL_REGISTRY, type ShadingModel } from '../models/shadingModels';
 import type { ShaderPair } from '../props/shadersProp';
+import { expandIncludes } from './expandIncludes';
 
 // Every file of shaders/ but the colours program, as text, by file name (the build inlines them). The colours program
 // (colors.*.glsl) is read by colorsShaders.ts, which only the renderer's chunk loads; the lab reads its starters.
@@ -31,15 +32,19 @@ export const INCLUDES: Readonly<Record<string, string>> = Object.fromEntries(
     .map((name) => [name, glslFile(name)]),
 );
 
-const OWN_INCLUDE = /^[ \t]*#include[ \t]+"([\w.-]+)"[ \t]*$/gm;
-
-/** Replaces each `#include "file.glsl"` line by that file; three's `#include <chunk>` lines are left to three. */
+/**
+ * Replaces each `#include "file.glsl"` line by that file (`expandIncludes`); three's `#include <chunk>` lines are left
+ * to three. A problem (an include we do not have, a loop) is a bug of shaders/, thrown at once.
+ */
 export function resolveIncludes(source: string, includes: Readonly<Record<string, string>> = INCLUDES): string {
-  return source.replace(OWN_INCLUDE, (_line, name: string) => {
-    const included = includes[name];
-    if (included === undefined) throw new Error(`Unknown GLSL include "${name}"`);
-    return resolveIncludes(included, includes);
+  const expanded = expandIncludes(source, {
+    read: (name) => {
+      const text = includes[name];
+      return text === undefined ? undefined : { id: name, text };
+    },
   });
+  if ('problem' in expanded) throw new Error(`shading-viewports: GLSL ${expanded.problem.message}`);
+  return expanded.text;
 }
 
 export type { ShaderPair } from '../props/shadersProp';
