@@ -9,12 +9,12 @@ import { join, resolve } from 'node:path';
 import { chromium } from 'playwright';
 import { rolldown } from 'rolldown';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/labDefaults';
-import type { LabState } from '../../packages/shading-viewports/src/lab/LabState';
-import { decodeLabState, encodeLabState } from '../../packages/shading-viewports/src/lab/share/labLink';
-import { readSubmissionFiles } from '../../packages/shading-viewports/src/lab/submission/readSubmissionFiles';
-import { submissionZip } from '../../packages/shading-viewports/src/lab/submission/submissionFiles';
-import { readZip } from '../../packages/shading-viewports/src/lab/submission/zip';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/labDefaults';
+import type { LabState } from '../../packages/shading-viewports/src/lab/state/LabState';
+import { decodeLabState, encodeLabState } from '../../packages/shading-viewports/src/lab/handIn/share/labLink';
+import { readSubmissionFiles } from '../../packages/shading-viewports/src/lab/handIn/submission/readSubmissionFiles';
+import { submissionZip } from '../../packages/shading-viewports/src/lab/handIn/submission/submissionFiles';
+import { readZip } from '../../packages/shading-viewports/src/lab/handIn/submission/zip';
 import { availability } from './browserSuite';
 import { openFirefox, openWebKit, type BrowserSession, type Json } from './sessions';
 

@@ -4,7 +4,7 @@
 // leaves every mark where it was). It compiles no GLSL (tests/visual/lab.spec.ts marks real driver errors).
 import { describe, expect, it } from 'vitest';
 import { problem, type Problem } from '../../packages/shading-viewports/src/core/Problem';
-import { compileMarks, describeFailure } from '../../packages/shading-viewports/src/lab/compileMarks';
+import { compileMarks, describeFailure } from '../../packages/shading-viewports/src/lab/editor/compileMarks';
 import { checkBindings, type ActiveVariable } from '../../packages/shading-viewports/src/programs/checkBindings';
 import { declarationLine, placeByName } from '../../packages/shading-viewports/src/programs/placeProblems';
 import { ShaderBindingError } from '../../packages/shading-viewports/src/programs/ShaderBindingError';

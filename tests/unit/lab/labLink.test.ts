@@ -6,10 +6,10 @@ import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { deflateSync, inflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_LAB_SCENE, DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/labDefaults';
-import type { LabState } from '../../../packages/shading-viewports/src/lab/LabState';
-import { LabLinkError } from '../../../packages/shading-viewports/src/lab/share/LabLinkError';
-import { decodeLabState, encodeLabState } from '../../../packages/shading-viewports/src/lab/share/labLink';
+import { DEFAULT_LAB_SCENE, DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/state/labDefaults';
+import type { LabState } from '../../../packages/shading-viewports/src/lab/state/LabState';
+import { LabLinkError } from '../../../packages/shading-viewports/src/lab/handIn/share/LabLinkError';
+import { decodeLabState, encodeLabState } from '../../../packages/shading-viewports/src/lab/handIn/share/labLink';
 import { resolveProps } from '../../../packages/shading-viewports/src/props/resolveProps';
 import { seededRandom } from '../../oracles/seededRandom';
 

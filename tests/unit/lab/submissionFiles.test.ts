@@ -11,14 +11,17 @@ import ts from 'typescript';
 import { afterAll, describe, expect, it } from 'vitest';
 import { checkGradingConfig } from '../../../packages/shading-viewports/src/cli/gradingConfig';
 import { readSubmission } from '../../../packages/shading-viewports/src/cli/submissions';
-import { DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/labDefaults';
-import type { LabState } from '../../../packages/shading-viewports/src/lab/LabState';
+import { DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/state/labDefaults';
+import type { LabState } from '../../../packages/shading-viewports/src/lab/state/LabState';
 import {
   MAX_SUBMISSION_FILE_BYTES,
   readSubmissionFiles,
-} from '../../../packages/shading-viewports/src/lab/submission/readSubmissionFiles';
-import { submissionFiles, submissionZip } from '../../../packages/shading-viewports/src/lab/submission/submissionFiles';
-import { readZip, type ZipEntry } from '../../../packages/shading-viewports/src/lab/submission/zip';
+} from '../../../packages/shading-viewports/src/lab/handIn/submission/readSubmissionFiles';
+import {
+  submissionFiles,
+  submissionZip,
+} from '../../../packages/shading-viewports/src/lab/handIn/submission/submissionFiles';
+import { readZip, type ZipEntry } from '../../../packages/shading-viewports/src/lab/handIn/submission/zip';
 
 const ROOT = resolve(import.meta.dirname, '../../..');
 const FIXTURES = join(ROOT, 'tests/fixtures/submissions');
@@ -240,10 +243,10 @@ describe("the lab's share and hand-in modules in a browser", () => {
 
   it("import no node: module, however deep (and the check finds the CLI's node:fs)", () => {
     for (const entry of [
-      'lab/share/labLink.ts',
-      'lab/submission/zip.ts',
-      'lab/submission/submissionFiles.ts',
-      'lab/submission/readSubmissionFiles.ts',
+      'lab/handIn/share/labLink.ts',
+      'lab/handIn/submission/zip.ts',
+      'lab/handIn/submission/submissionFiles.ts',
+      'lab/handIn/submission/readSubmissionFiles.ts',
     ]) {
       expect([...bareImports(join(SRC, entry))].filter(nodeOnly), relative(SRC, entry)).toEqual([]);
     }

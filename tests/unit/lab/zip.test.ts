@@ -9,9 +9,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { crc32 as zlibCrc32 } from 'node:zlib';
 import { afterAll, describe, expect, it } from 'vitest';
-import { crc32 } from '../../../packages/shading-viewports/src/lab/submission/crc32';
-import { readZip, writeZip, type ZipEntry } from '../../../packages/shading-viewports/src/lab/submission/zip';
-import { ZipError } from '../../../packages/shading-viewports/src/lab/submission/ZipError';
+import { crc32 } from '../../../packages/shading-viewports/src/lab/handIn/submission/crc32';
+import { readZip, writeZip, type ZipEntry } from '../../../packages/shading-viewports/src/lab/handIn/submission/zip';
+import { ZipError } from '../../../packages/shading-viewports/src/lab/handIn/submission/ZipError';
 import { seededRandom } from '../../oracles/seededRandom';
 
 const DIR = mkdtempSync(join(tmpdir(), 'lab-zip-'));

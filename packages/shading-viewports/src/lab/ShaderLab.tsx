@@ -11,26 +11,26 @@ import {
   type Ref,
 } from 'react';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
-import { completeLabState, defaultLabState } from './defaultLabState';
-import { LabStarters } from './LabStarters';
-import { NO_WEBGL } from './labMessages';
-import { starterSources } from './starters';
+import { completeLabState, defaultLabState } from './state/defaultLabState';
+import { LabStarters } from './state/LabStarters';
+import { NO_WEBGL } from './run/labMessages';
+import { starterSources } from './state/starters';
 import type { EditorMark } from './editor/glslEditor';
 import type { EditorTab } from './editor/LabEditorView';
-import { loadLabConfig, type LabConfig } from './labConfig';
-import { createLabReferences } from './labReferences';
+import { loadLabConfig, type LabConfig } from './scene/labConfig';
+import { createLabReferences } from './run/labReferences';
 import { LAB_CSS } from './labStyles';
-import { DEFAULT_TOLERANCES, type LabVerdict } from './labVerdict';
-import { EMPTY_RUN, LabModel, type ModelRun } from './LabModel';
-import type { LabState } from './LabState';
-import { compileMarks, describeFailure, type CompileFailure } from './compileMarks';
-import { inspectLabPixel, type LabInspection } from './inspectLabPixel';
-import { LabInspector } from './LabInspector';
-import { LabHandIn, shareLinkOf } from './LabHandIn';
-import { activeScene, programsOf, sceneFromConfig, type Programs } from './labPrograms';
-import { LabSceneControls } from './LabSceneControls';
-import { LabBindings } from './LabBindings';
-import { turnByKey, useLabPointer } from './useLabPointer';
+import { DEFAULT_TOLERANCES, type LabVerdict } from './run/labVerdict';
+import { EMPTY_RUN, LabModel, type ModelRun } from './run/LabModel';
+import type { LabState } from './state/LabState';
+import { compileMarks, describeFailure, type CompileFailure } from './editor/compileMarks';
+import { inspectLabPixel, type LabInspection } from './inspect/inspectLabPixel';
+import { LabInspector } from './inspect/LabInspector';
+import { LabHandIn, shareLinkOf } from './handIn/LabHandIn';
+import { activeScene, programsOf, sceneFromConfig, type Programs } from './run/labPrograms';
+import { LabSceneControls } from './scene/LabSceneControls';
+import { LabBindings } from './bindings/LabBindings';
+import { turnByKey, useLabPointer } from './scene/useLabPointer';
 
 // CodeMirror comes with the first lab on the page, not with the package's entry.
 const LabEditorView = lazy(() =>

@@ -1,6 +1,6 @@
 import type { ShadingModel } from '../../models/shadingModels';
-import type { LabInspection } from '../inspectLabPixel';
-import type { LabState } from '../LabState';
+import type { LabInspection } from '../inspect/inspectLabPixel';
+import type { LabState } from '../state/LabState';
 import type { LabVerdictEvent } from '../ShaderLab';
 
 /** What `<shading-lab>` passes to the lab it shows: its attributes and properties, read. */

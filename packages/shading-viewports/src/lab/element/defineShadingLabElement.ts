@@ -1,7 +1,7 @@
 import { isShadingModel, type ShadingModel } from '../../models/shadingModels';
 import type { ShaderBindings } from '../../props/bindingVocabulary';
-import type { LabInspection } from '../inspectLabPixel';
-import type { LabConvention, LabSources, LabState } from '../LabState';
+import type { LabInspection } from '../inspect/inspectLabPixel';
+import type { LabConvention, LabSources, LabState } from '../state/LabState';
 import type { LabVerdictEvent } from '../ShaderLab';
 import type { AttachLab, LabController, LabElementProps } from './LabController';
 

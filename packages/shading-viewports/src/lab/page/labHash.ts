@@ -1,5 +1,5 @@
-import type { LabState } from '../LabState';
-import { decodeLabState, encodeLabState } from '../share/labLink';
+import type { LabState } from '../state/LabState';
+import { decodeLabState, encodeLabState } from '../handIn/share/labLink';
 
 /** The state a share link carries (`#s=…` in the page's address), null when there is none; rejects with the link's problem in a sentence. */
 export async function readLabHash(hash: string = location.hash): Promise<LabState | null> {

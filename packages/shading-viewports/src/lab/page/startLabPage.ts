@@ -1,7 +1,7 @@
 import type { EmbedMessage } from '../../embed/startEmbedPage';
 import { isShadingModel } from '../../models/shadingModels';
 import type { LabCompileEvent, LabVerdictEvent } from '../ShaderLab';
-import type { LabState } from '../LabState';
+import type { LabState } from '../state/LabState';
 import { LAB_ELEMENT_NAME } from '../element/defineShadingLabElement';
 import { followLabHash, readLabHash } from './labHash';
 

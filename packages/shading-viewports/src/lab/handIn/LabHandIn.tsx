@@ -1,6 +1,6 @@
 import { useRef, useState, type ChangeEvent } from 'react';
-import { downloadBlob } from '../panel/downloadBlob';
-import type { LabState } from './LabState';
+import { downloadBlob } from '../../panel/downloadBlob';
+import type { LabState } from '../state/LabState';
 import { encodeLabState } from './share/labLink';
 import { readSubmissionFiles } from './submission/readSubmissionFiles';
 import { submissionZip, type SubmissionModelFiles } from './submission/submissionFiles';

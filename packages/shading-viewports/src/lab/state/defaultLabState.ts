@@ -1,4 +1,4 @@
-import { DEFAULT_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
+import { DEFAULT_MODELS, isShadingModel, type ShadingModel } from '../../models/shadingModels';
 import { DEFAULT_LAB_SCENE } from './labDefaults';
 import type { LabConvention, LabState } from './LabState';
 import { starterBindings, starterSources } from './starters';

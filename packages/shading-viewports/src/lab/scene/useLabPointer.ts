@@ -1,8 +1,8 @@
 import { useCallback, useRef, type Dispatch, type PointerEvent as ReactPointerEvent, type SetStateAction } from 'react';
 import { Quaternion, Vector3 } from 'three';
-import type { ShadingModel } from '../models/shadingModels';
-import type { PictureKind } from './LabModel';
-import type { LabState } from './LabState';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { PictureKind } from '../run/LabModel';
+import type { LabState } from '../state/LabState';
 
 /** A pixel of a model's pictures, in canvas pixels. */
 export type InspectedPixel = { model: ShadingModel; x: number; y: number };

@@ -1,9 +1,9 @@
-import type { ShadingModel } from '../models/shadingModels';
-import type { ShaderBindings } from '../props/bindingVocabulary';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ShaderBindings } from '../../props/bindingVocabulary';
 import type { LabConvention, LabSources } from './LabState';
 
 // shaders/starters/<convention>/<model>.<vert|frag>.glsl, read once (the lab's own chunk; the package's shaders are not these).
-const FILES = import.meta.glob<string>('../../../../shaders/starters/*/*.glsl', {
+const FILES = import.meta.glob<string>('../../../../../shaders/starters/*/*.glsl', {
   query: '?raw',
   import: 'default',
   eager: true,
@@ -32,7 +32,7 @@ export function starterSources(convention: LabConvention, model: ShadingModel): 
 }
 
 // shaders/starters/course/bindings.json: the names of the course's grading config (CS360A's), as a hand-in carries them.
-const BINDINGS = import.meta.glob<string>('../../../../shaders/starters/*/bindings.json', {
+const BINDINGS = import.meta.glob<string>('../../../../../shaders/starters/*/bindings.json', {
   query: '?raw',
   import: 'default',
   eager: true,

@@ -1,10 +1,10 @@
 import type { BufferGeometry } from 'three';
-import type { Mistake } from '../diagnosis/Mistake';
-import { loadMesh } from '../index';
-import type { ShadingModel } from '../models/shadingModels';
-import { renderReferenceFrame } from '../reference/renderReferenceFrame';
-import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
-import { sceneKey, type ActiveScene } from './labScene';
+import type { Mistake } from '../../diagnosis/Mistake';
+import { loadMesh } from '../../index';
+import type { ShadingModel } from '../../models/shadingModels';
+import { renderReferenceFrame } from '../../reference/renderReferenceFrame';
+import type { ReferenceFrame, ReferenceOptions } from '../../reference/referenceTypes';
+import { sceneKey, type ActiveScene } from '../scene/labScene';
 
 /** The most frames kept (the correct ones and the mistakes' of the last few scenes). */
 const KEPT_FRAMES = 64;

@@ -1,9 +1,9 @@
-import type { StudentProgram } from '../index';
-import type { ShadingModel } from '../models/shadingModels';
-import type { ShaderBindings } from '../props/bindingVocabulary';
-import type { LabConfig } from './labConfig';
-import type { ActiveScene } from './labScene';
-import type { LabState } from './LabState';
+import type { StudentProgram } from '../../index';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ShaderBindings } from '../../props/bindingVocabulary';
+import type { LabConfig } from '../scene/labConfig';
+import type { ActiveScene } from '../scene/labScene';
+import type { LabState } from '../state/LabState';
 
 /** Each model's program as the viewports get it: the student's text, the config's bindings with the student's over them. */
 export type Programs = Partial<Record<ShadingModel, StudentProgram>>;

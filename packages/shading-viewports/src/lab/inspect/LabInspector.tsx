@@ -1,6 +1,6 @@
 import type { ReactNode } from 'react';
-import type { Vec3 } from '../core/lightingEquation';
-import { SHADING_MODEL_LABELS } from '../models/shadingModels';
+import type { Vec3 } from '../../core/lightingEquation';
+import { SHADING_MODEL_LABELS } from '../../models/shadingModels';
 import type { LabInspection } from './inspectLabPixel';
 
 const swatch = (rgb: readonly number[]) => (

@@ -1,5 +1,5 @@
-import type { Problem } from '../core/Problem';
-import type { ShaderCompileError } from '../programs/ShaderCompileError';
+import type { Problem } from '../../core/Problem';
+import type { ShaderCompileError } from '../../programs/ShaderCompileError';
 
 /** A line of a model's source an error (or a driver's warning) points at. */
 export interface CompileMark {

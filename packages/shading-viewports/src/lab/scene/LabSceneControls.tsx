@@ -1,8 +1,8 @@
 import type { Dispatch, SetStateAction } from 'react';
-import { MATERIAL_PRESET_NAMES, PRIMITIVE_NAMES } from '../index';
+import { MATERIAL_PRESET_NAMES, PRIMITIVE_NAMES } from '../../index';
 import type { LabConfig } from './labConfig';
-import { sceneFromConfig } from './labPrograms';
-import type { LabState } from './LabState';
+import { sceneFromConfig } from '../run/labPrograms';
+import type { LabState } from '../state/LabState';
 
 export interface LabSceneControlsProps {
   state: LabState;

@@ -6,16 +6,16 @@ import {
   type KeyboardEvent,
   type PointerEvent as ReactPointerEvent,
 } from 'react';
-import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
-import { ShadingViewports, type ShaderCompileError, type StudentProgram } from '../index';
-import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
-import type { ReferenceFrame } from '../reference/referenceTypes';
-import type { RgbaImage } from '../testing/decodePng';
-import { sceneKey, sceneProps, type ActiveScene } from './labScene';
+import { CAPTURE_EVENT, type CaptureRequest } from '../../core/captureEvent';
+import { ShadingViewports, type ShaderCompileError, type StudentProgram } from '../../index';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../../models/shadingModels';
+import type { ReferenceFrame } from '../../reference/referenceTypes';
+import type { RgbaImage } from '../../testing/decodePng';
+import { sceneKey, sceneProps, type ActiveScene } from '../scene/labScene';
 import type { LabReferences } from './labReferences';
 import { labVerdict, type LabTolerances, type LabVerdict } from './labVerdict';
-import { diagnose } from '../diagnosis/diagnose';
-import type { Diagnosis } from '../diagnosis/Diagnosis';
+import { diagnose } from '../../diagnosis/diagnose';
+import type { Diagnosis } from '../../diagnosis/Diagnosis';
 
 /** Which of a model's pictures a pointer is on. */
 export type PictureKind = 'student' | 'reference' | 'difference';

@@ -1,5 +1,5 @@
-import type { ShadingModel } from '../models/shadingModels';
-import type { LabScene } from './LabState';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { LabScene } from '../state/LabState';
 
 /**
  * The scene the lab's pictures show now, as the component's props and the reference renderer's options: the lab's own

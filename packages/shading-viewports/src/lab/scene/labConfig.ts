@@ -1,4 +1,4 @@
-import { checkGradingConfig, type GradingConfig } from '../cli/gradingConfig';
+import { checkGradingConfig, type GradingConfig } from '../../cli/gradingConfig';
 
 /** A grading config as the lab uses it: the CLI's own reading of the file, mesh paths as URLs next to it. */
 export type LabConfig = Omit<GradingConfig, 'directory' | 'mistakes'> & { url: string };

@@ -1,13 +1,13 @@
 // A LabState read back from untrusted JSON (a share link), field by field: each part is checked and copied, a missing
 // optional part is taken from DEFAULT_LAB_STATE, and unknown keys are dropped. The scene's light, material, zoom and
 // rotation go through the component's own validation (resolveProps), the bindings through the CLI's.
-import { checkBindingsInput } from '../../cli/gradingConfig';
-import { isShadingModel, type ShadingModel } from '../../models/shadingModels';
-import { MODEL_LIST, describe, isRecord, isVector3 } from '../../props/describe';
-import { resolveProps } from '../../props/resolveProps';
-import type { ShaderBindings } from '../../props/bindingVocabulary';
-import { DEFAULT_LAB_STATE } from '../labDefaults';
-import type { LabConvention, LabScene, LabSources, LabState } from '../LabState';
+import { checkBindingsInput } from '../../../cli/gradingConfig';
+import { isShadingModel, type ShadingModel } from '../../../models/shadingModels';
+import { MODEL_LIST, describe, isRecord, isVector3 } from '../../../props/describe';
+import { resolveProps } from '../../../props/resolveProps';
+import type { ShaderBindings } from '../../../props/bindingVocabulary';
+import { DEFAULT_LAB_STATE } from '../../state/labDefaults';
+import type { LabConvention, LabScene, LabSources, LabState } from '../../state/LabState';
 
 /** A part of a LabState that is not what the lab writes: `problem` is a clause such as `zoom must be …, got -1`. */
 export class LabStateProblem extends Error {

@@ -1,18 +1,18 @@
 import { useEffect, useMemo, useRef } from 'react';
-import type { StudentProgram } from '../index';
-import type { ShadingModel } from '../models/shadingModels';
-import { programForm } from '../programs/completeProgram';
+import type { StudentProgram } from '../../index';
+import type { ShadingModel } from '../../models/shadingModels';
+import { programForm } from '../../programs/completeProgram';
 import {
   ATTRIBUTE_SOURCES,
   isBindingConstant,
   type BindingConstant,
   type ShaderBindings,
-} from '../props/bindingVocabulary';
-import { UNIFORM_SOURCES } from '../props/uniformTable';
-import { activeNames } from './bindings/activeNames';
-import type { ActiveNames, BindingRow } from './bindings/BindingRow';
-import { explainBinding } from './bindings/explainBinding';
-import { mergeActiveNames, proposeBindings } from './bindings/proposeBindings';
+} from '../../props/bindingVocabulary';
+import { UNIFORM_SOURCES } from '../../props/uniformTable';
+import { activeNames } from './activeNames';
+import type { ActiveNames, BindingRow } from './BindingRow';
+import { explainBinding } from './explainBinding';
+import { mergeActiveNames, proposeBindings } from './proposeBindings';
 
 // One small WebGL2 context per page lists the active names of the students' programs (compiled as they are written).
 let probe: WebGL2RenderingContext | null | undefined;

@@ -2,10 +2,10 @@
 // `webkitRelativePath` gives them) or of a zip (readZip), the shader sources and bindings found in them, and every
 // problem as a sentence. The checks are the CLI's (cli/submissions.ts readSubmission): its size limit, UTF-8, and its
 // validation of bindings.json; `#include` lines are left as written.
-import { checkBindingsInput } from '../../cli/gradingConfig';
-import { SHADING_MODELS, type ShadingModel } from '../../models/shadingModels';
-import type { ShaderBindings } from '../../props/bindingVocabulary';
-import type { LabSources } from '../LabState';
+import { checkBindingsInput } from '../../../cli/gradingConfig';
+import { SHADING_MODELS, type ShadingModel } from '../../../models/shadingModels';
+import type { ShaderBindings } from '../../../props/bindingVocabulary';
+import type { LabSources } from '../../state/LabState';
 import { BINDINGS_FILE, defaultModelFiles, type SubmissionModelFiles } from './submissionFiles';
 import type { ZipEntry } from './zip';
 

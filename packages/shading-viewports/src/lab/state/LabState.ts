@@ -1,5 +1,5 @@
-import type { ShadingModel } from '../models/shadingModels';
-import type { ShaderBindings } from '../props/bindingVocabulary';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ShaderBindings } from '../../props/bindingVocabulary';
 
 /** The two conventions a lab's starters are written in: the course's own names (GLSL ES 3.00) or three's. */
 export type LabConvention = 'course' | 'three';

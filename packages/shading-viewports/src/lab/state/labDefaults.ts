@@ -1,4 +1,4 @@
-import { DEFAULT_MODELS } from '../models/shadingModels';
+import { DEFAULT_MODELS } from '../../models/shadingModels';
 import type { LabScene, LabState } from './LabState';
 
 /**

@@ -3,7 +3,7 @@
 // typical programs make a link of about 1 550 characters (tests/unit/lab/labLink.test.ts measures it), far below the
 // ~32 000 a browser keeps in an address.
 import { InflateLimitError, deflateBytes, inflateBytes } from '../submission/deflateBytes';
-import type { LabState } from '../LabState';
+import type { LabState } from '../../state/LabState';
 import { fromBase64url, toBase64url } from './base64url';
 import { LabStateProblem, checkLabState } from './checkLabState';
 import { LabLinkError } from './LabLinkError';

@@ -1,9 +1,9 @@
-import type { ShadingModel } from '../models/shadingModels';
-import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
-import { inspectPixel } from './inspect/inspectPixel';
-import type { PixelInspection } from './inspect/PixelInspection';
-import type { LabReferences } from './labReferences';
-import type { ModelRun } from './LabModel';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ReferenceFrame, ReferenceOptions } from '../../reference/referenceTypes';
+import { inspectPixel } from './inspectPixel';
+import type { PixelInspection } from './PixelInspection';
+import type { LabReferences } from '../run/labReferences';
+import type { ModelRun } from '../run/LabModel';
 
 /** What the inspector shows for one pixel of a model's pictures. */
 export interface LabInspection {

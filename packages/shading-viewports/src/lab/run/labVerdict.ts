@@ -1,8 +1,8 @@
-import { differencePicture } from '../diagnosis/differencePicture';
-import type { ShadingModel } from '../models/shadingModels';
-import type { ReferenceFrame } from '../reference/referenceTypes';
-import { compareWithReference, type PixelsLike } from '../testing/compareWithReference';
-import { referenceMask } from '../testing/referenceMask';
+import { differencePicture } from '../../diagnosis/differencePicture';
+import type { ShadingModel } from '../../models/shadingModels';
+import type { ReferenceFrame } from '../../reference/referenceTypes';
+import { compareWithReference, type PixelsLike } from '../../testing/compareWithReference';
+import { referenceMask } from '../../testing/referenceMask';
 
 /** The limits of a verdict: the grading CLI's (`tolerances` of a grading config). */
 export interface LabTolerances {
