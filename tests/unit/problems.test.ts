@@ -1,7 +1,9 @@
 // Proves that problems are data made where they are found: a binding problem names its attribute or uniform and is
 // placed on the line of the student's text that declares it, a compile error carries the driver's lines, and the
 // editor's marks and the lab's `compile` event are read from those fields, not from the sentences (a reworded message
-// leaves every mark where it was). It compiles no GLSL (tests/visual/lab.spec.ts marks real driver errors).
+// leaves every mark where it was); a missing ';' is marked where the statement ends, a link error on the declarations
+// in both stages, a warning as a warning. The driver logs here are Chromium's (ANGLE on SwiftShader), copied; it
+// compiles no GLSL (tests/visual/lab.spec.ts marks real driver errors in the editor).
 import { describe, expect, it } from 'vitest';
 import { problem, type Problem } from '../../packages/shading-viewports/src/core/Problem';
 import { compileMarks, describeFailure } from '../../packages/shading-viewports/src/lab/editor/compileMarks';
@@ -10,6 +12,11 @@ import { declarationLine, placeByName } from '../../packages/shading-viewports/s
 import { ShaderBindingError } from '../../packages/shading-viewports/src/programs/ShaderBindingError';
 import { ShaderCompileError } from '../../packages/shading-viewports/src/programs/ShaderCompileError';
 import { logProblems } from '../../packages/shading-viewports/src/programs/studentShaders';
+import {
+  linkProblems,
+  placeSyntaxErrors,
+  withoutRepeats,
+} from '../../packages/shading-viewports/src/programs/placeCompileProblems';
 
 const VERTEX = [
   '#version 300 es', // 1
@@ -121,5 +128,65 @@ describe('compile problems as data', () => {
       },
     ]);
     expect(problem('config', 'x').severity).toBe('error');
+  });
+});
+
+describe('driver problems placed where the student reads them', () => {
+  const FRAGMENT_BODY = [
+    'out vec4 fragColor;', // 1
+    'void main() {', // 2
+    '  float a = 1.0 // the ; is missing', // 3
+    '', // 4
+    '  vec3 b = vec3(a);', // 5
+    '  fragColor = vec4(b, 1.0);', // 6
+    '}', // 7
+  ].join('\n');
+
+  it('marks a syntax error reported at the next token on the unfinished statement, the driver’s line kept', () => {
+    const sources = { vertexShader: '', fragmentShader: FRAGMENT_BODY };
+    const [placed] = placeSyntaxErrors(logProblems('fragment', "ERROR: 0:5: 'vec3' : syntax error\n"), sources);
+    expect(placed).toMatchObject({ kind: 'compile', stage: 'fragment', line: 3, reportedLine: 5 });
+    expect(placed!.message).toMatch(/^'vec3' : syntax error: the driver stopped at 'vec3' on line 5; /);
+    // A syntax error inside a line, or after a finished statement, stays on the driver's line.
+    const inside = "ERROR: 0:6: ';' : syntax error\n";
+    expect(placeSyntaxErrors(logProblems('fragment', inside), sources)[0]!.line).toBe(6);
+    const finished = { vertexShader: '', fragmentShader: FRAGMENT_BODY.replace('1.0 // the', '1.0; // the') };
+    const after = placeSyntaxErrors(logProblems('fragment', "ERROR: 0:5: 'vec3' : syntax error\n"), finished);
+    expect(after[0]).toMatchObject({ line: 5 });
+    expect(after[0]!.reportedLine).toBeUndefined();
+  });
+
+  it('marks a varying named differently in the two stages on its declarations in both stages', () => {
+    const sources = {
+      vertexShader: 'in vec3 position;\nout vec3 vNormalEye;\nvoid main() { vNormalEye = position; }',
+      fragmentShader: 'precision highp float;\nuniform vec3 uKd;\nin vec3 vNormal;\nout vec4 c;\nvoid main() {}',
+    };
+    const found = linkProblems('FRAGMENT varying vNormal does not match any VERTEX varying\n', sources);
+    expect(found.map((p) => [p.kind, p.stage, p.line, p.name])).toEqual([
+      ['link', 'fragment', 3, 'vNormal'],
+      ['link', 'vertex', 2, 'vNormalEye'],
+    ]);
+    expect(found[0]!.message).toBe('FRAGMENT varying vNormal does not match any VERTEX varying');
+    expect(found[1]!.message).toMatch(/^vNormalEye: the vertex shader writes it, and no fragment input has its name/);
+    // A uniform of different precisions is marked in both stages; a log that names nothing declared has no line.
+    const both = { vertexShader: 'uniform mediump mat4 uV;\n', fragmentShader: 'x\nuniform highp mat4 uV;\n' };
+    const precision = "Precisions of uniform 'uV' differ between VERTEX and FRAGMENT shaders.";
+    expect(linkProblems(precision, both).map((p) => [p.stage, p.line])).toEqual([
+      ['vertex', 1],
+      ['fragment', 2],
+    ]);
+    expect(linkProblems('Something else went wrong', sources)).toEqual([
+      { kind: 'link', stage: null, line: null, name: null, message: 'Something else went wrong', severity: 'error' },
+    ]);
+  });
+
+  it('keeps a warning said three times once, as a warning', () => {
+    const log =
+      "WARNING: 0:5: 'normalize' : operation result is undefined for the values passed in\n".repeat(3) +
+      "ERROR: 0:6: 'nope' : undeclared identifier\n";
+    expect(withoutRepeats(logProblems('fragment', log)).map((p) => [p.line, p.severity])).toEqual([
+      [5, 'warning'],
+      [6, 'error'],
+    ]);
   });
 });

@@ -2,6 +2,7 @@ import type { WebGLRenderer } from 'three';
 import type { ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
 import { SHADER_SOURCES } from '../programs/shaderSources';
+import { linkProblems, placeSyntaxErrors, withoutRepeats } from '../programs/placeCompileProblems';
 import { describeShaderFailure, logProblems, type PreparedShader } from '../programs/studentShaders';
 
 /** What the driver said of a program that did not compile or link, read when three reported it. */
@@ -86,8 +87,14 @@ export function shaderFailure(
     )
     .join('\n\n');
   const first = failures[0] as (typeof failures)[number];
-  const problems = failures.flatMap((f) =>
-    f.stage === 'link' ? [] : logProblems(f.stage, f.log, complete ? f.offset : 0),
+  // Each problem where the student reads it: a syntax error at the end of the unfinished statement, a link error on
+  // the declarations it names in both stages, a warning repeated by the driver once.
+  const problems = withoutRepeats(
+    failures.flatMap((f) =>
+      f.stage === 'link'
+        ? linkProblems(f.log, original)
+        : placeSyntaxErrors(logProblems(f.stage, f.log, complete ? f.offset : 0), original),
+    ),
   );
   return new ShaderCompileError(model, first.stage, failures.map((f) => f.log.trim()).join('\n'), message, problems);
 }
