@@ -12,11 +12,11 @@ import { loadCourseMistakes } from '../../packages/shading-viewports/src/cli/loa
 import type { BufferGeometry } from 'three';
 import {
   MISTAKE_CATALOGUE,
-  diagnose,
   mistakeOptions,
   variantShader,
   type Mistake,
 } from '../../packages/shading-viewports/src/diagnosis';
+import { diagnose } from '../../packages/shading-viewports/src/grading/diagnose';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { SHADING_MODELS, type ShadingModel } from '../../packages/shading-viewports/src/models/shadingModels';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference/renderReferenceFrame';

@@ -2,11 +2,14 @@
 // scene props by the component's own validation), submission folders are found and read (missing files and a bad
 // bindings.json become that model's error), shards split a class into disjoint stable shares that cover it, and
 // junit.xml / the summary say what results.json holds. It renders nothing (courseFolder.test.ts does).
-import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { UsageError, checkGradingConfig, mergeBindings } from '../../packages/shading-viewports/src/cli/gradingConfig';
+import { UsageError, checkGradingConfig } from '../../packages/shading-viewports/src/cli/gradingConfig';
+import { checkGradingConfig as checkProblems } from '../../packages/shading-viewports/src/grading/checkGradingConfig';
+import { gradingJsonSchema } from '../../packages/shading-viewports/src/grading/checkGradingConfig';
+import { mergeBindings } from '../../packages/shading-viewports/src/grading/mergeBindings';
 import { junitXml, summaryLines, type GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
 import {
   findSubmissionFolders,
@@ -46,6 +49,7 @@ describe('grading config', () => {
       minComparedFraction: 0.04,
     });
     expect(config.devicePixelRatio).toBe(1);
+    expect(check({ $schema: './grading.schema.json', models: MODELS, scenes: [SCENE] }).scenes).toHaveLength(1);
     expect(config.bindings).toEqual({ uniforms: { uMMatrix: 'modelMatrix' } });
   });
   const mistakes: [string, unknown, RegExp | string][] = [
@@ -64,7 +68,7 @@ describe('grading config', () => {
     [
       'a scene without a size',
       { models: MODELS, scenes: [{ mesh: 'teapot' }] },
-      'scenes[0]: width and height must be positive numbers of CSS pixels, got undefined x undefined',
+      'scenes[0].width must be a positive number of CSS pixels, got undefined',
     ],
     [
       'a scene key nobody reads',
@@ -135,6 +139,58 @@ describe('grading config', () => {
       const sentence = resolveProps(props).errors[0]!;
       expect(() => check({ models: MODELS, scenes: [{ ...SCENE, ...props }] })).toThrow(`scenes[0]: ${sentence}`);
     }
+  });
+  it('gives every problem as data, and throws nothing (the lab reads the same check)', () => {
+    const { config, problems } = checkProblems(
+      { models: MODELS, scenes: [{ mesh: 'teapot', width: -1, height: 2, hidden: 1 }], timeLimit: 0, dpr: 2 },
+      '/course',
+      (file) => file,
+    );
+    expect(config).toBeNull();
+    expect(problems.map((p) => p.name)).toEqual(['the config', 'timeLimit', 'scenes[0].width', 'scenes[0].hidden']);
+    expect(problems.every((p) => p.kind === 'config' && p.message.startsWith(p.name))).toBe(true);
+  });
+  it('writes the same keys, required keys and limits into its JSON Schema (dist/grading.schema.json)', () => {
+    const schema = gradingJsonSchema() as {
+      properties: Record<string, { description: string; items?: Record<string, unknown> }>;
+      required: string[];
+      additionalProperties: boolean;
+    };
+    expect(Object.keys(schema.properties)).toEqual([
+      '$schema',
+      'models',
+      'bindings',
+      'scenes',
+      'tolerances',
+      'devicePixelRatio',
+      'points',
+      'scoring',
+      'timeLimit',
+      'mistakes',
+    ]);
+    expect([schema.required, schema.additionalProperties]).toEqual([['models', 'scenes'], false]);
+    const scene = schema.properties.scenes!.items as { properties: Record<string, unknown>; required: string[] };
+    expect(Object.keys(scene.properties)).toEqual([
+      'name',
+      'mesh',
+      'width',
+      'height',
+      'light',
+      'material',
+      'rotation',
+      'zoom',
+      'scale',
+      'normalMatrix',
+      'background',
+      'points',
+      'hidden',
+    ]);
+    expect(scene.required).toEqual(['mesh', 'width', 'height']);
+    expect(scene.properties.width).toMatchObject({ type: 'number', exclusiveMinimum: 0 });
+    expect(schema.properties.scoring).toMatchObject({ enum: ['pass', 'graded'] });
+    for (const [key, property] of Object.entries(schema.properties)) expect(property.description, key).toMatch(/\w/);
+    const built = new URL('../../packages/shading-viewports/dist/grading.schema.json', import.meta.url);
+    if (existsSync(built)) expect(JSON.parse(readFileSync(built, 'utf8'))).toEqual(gradingJsonSchema());
   });
   it("merges a submission's own bindings over the course's, name by name", () => {
     expect(

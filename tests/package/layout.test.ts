@@ -1,8 +1,8 @@
 // Proves the layout rules docs/architecture.md states, by reading the imports of every source file: no import cycle
 // anywhere in src/, between files or between its top folders (transitive, type-only and dynamic imports counted), the
 // React-free folders import no React (nor r3f, leva or react-dom), the reference renderer imports only the models, the
-// props and the mesh loaders, component/ holds hooks only, and src/ itself holds at most 8 files. It does not check
-// what the code does.
+// props and the mesh loaders, component/ holds hooks only, lab/ reaches nothing of cli/ and grading/ nothing of React
+// or Node (however deep), and src/ itself holds at most 8 files. It does not check what the code does.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -94,6 +94,29 @@ describe('source layout', () => {
       );
       expect(outside, relative(SRC, file)).toEqual([]);
     }
+  });
+  /** Every file of src/ that `entries` reach through imports, themselves included (relative to src/). */
+  const reached = (entries: readonly string[]): Set<string> => {
+    const graph = importGraph(SRC, sourceFiles(SRC));
+    const seen = new Set<string>();
+    const visit = (file: string) => {
+      if (seen.has(file)) return;
+      seen.add(file);
+      for (const next of graph.get(file) ?? []) visit(next);
+    };
+    entries.forEach(visit);
+    return seen;
+  };
+  const filesOf = (folder: string) => sourceFiles(join(SRC, folder)).map((file) => relative(SRC, file));
+  it('lets lab/ reach nothing of cli/, however deep (and the check finds cli/ from the CLI entry)', () => {
+    expect([...reached(filesOf('lab'))].filter((file) => file.startsWith('cli/'))).toEqual([]);
+    expect([...reached(['cli/bin.ts'])]).toContain('cli/gradingConfig.ts');
+  });
+  it("keeps grading/ free of React and of node: modules, however deep (and the check finds the CLI's node:fs)", () => {
+    const bareOf = (files: Iterable<string>) => [...files].flatMap((file) => importsOf(join(SRC, file)).bare);
+    const banned = (s: string) => REACT.test(s) || s.startsWith('node:');
+    expect(bareOf(reached(filesOf('grading'))).filter(banned)).toEqual([]);
+    expect(bareOf(reached(['cli/gradeSubmission.ts']))).toContain('node:fs');
   });
   it('has at most 8 source files directly in src/, and none over 300 lines but the two measured hot loops (400)', () => {
     const top = readdirSync(SRC).filter((name) => statSync(join(SRC, name)).isFile());

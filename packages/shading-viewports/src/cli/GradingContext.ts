@@ -1,5 +1,6 @@
 import type { Mistake } from '../diagnosis/Mistake';
-import type { GradingConfig, GradingScene } from './gradingConfig';
+import type { GradingConfig } from '../grading/checkGradingConfig';
+import type { GradingScene } from '../grading/configFields';
 import type { ReferenceCache } from './ReferenceCache';
 
 /** What grading one submission needs besides the submission: the class's config, references, mistakes and folder. */

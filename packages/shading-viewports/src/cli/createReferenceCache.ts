@@ -5,7 +5,8 @@ import type { Mistake } from '../diagnosis/Mistake';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
 import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
 import { encodePng } from './encodePng';
-import type { GradingConfig, GradingScene } from './gradingConfig';
+import type { GradingConfig } from '../grading/checkGradingConfig';
+import type { GradingScene } from '../grading/configFields';
 import type { ReferenceCache } from './ReferenceCache';
 
 /** The class's reference cache, writing its PNGs under `out`/pictures/. */

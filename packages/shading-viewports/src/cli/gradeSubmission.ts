@@ -1,12 +1,10 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, posix } from 'node:path';
-import { diagnose } from '../diagnosis/diagnose';
+import { diagnose } from '../grading/diagnose';
 import type { ShadingModel } from '../models/shadingModels';
-import { compareWithReference } from '../testing/compareWithReference';
-import { referenceMask } from '../testing/referenceMask';
-import { differencePicture } from '../diagnosis/differencePicture';
+import { sceneVerdict } from '../grading/sceneVerdict';
 import { encodePng } from './encodePng';
-import type { GradingScene } from './gradingConfig';
+import type { GradingScene } from '../grading/configFields';
 import { captureScene, mountSubmission } from './gradingPage';
 import { finishSubmission } from './finishSubmission';
 import type { GradingContext } from './GradingContext';
@@ -67,32 +65,18 @@ export async function gradeSubmission(
         }
         const { pixels } = shot;
         const { frame, file } = references.correct(i, model, pixels.width, pixels.height);
-        const sameTriangle = model === 'flat';
-        const comparison = compareWithReference(pixels, frame, { sameTriangle, ...config.tolerances });
+        const comparison = sceneVerdict(model, scene.name, pixels, frame, config.tolerances);
         const base = posix.join('pictures', submission.outputName, `${model}-${i + 1}`);
         mkdirSync(join(out, 'pictures', submission.outputName), { recursive: true });
         writeFileSync(join(out, `${base}.png`), encodePng(pixels.width, pixels.height, pixels.data));
-        const mask = referenceMask(frame, { sameTriangle });
         writeFileSync(
           join(out, `${base}-difference.png`),
-          encodePng(
-            pixels.width,
-            pixels.height,
-            differencePicture(
-              pixels.width,
-              pixels.height,
-              pixels.data,
-              frame.pixels,
-              mask,
-              config.tolerances.tolerance,
-            ),
-          ),
+          encodePng(pixels.width, pixels.height, comparison.difference),
         );
         let diagnosis: SceneDiagnosis | null = null;
         if (!comparison.passed) {
           const found = diagnose(pixels, references.sceneOptions(i), model, {
             catalogue: context.catalogue,
-            sameTriangle,
             render: references.renderer(i),
           });
           if (found) {

@@ -1,8 +1,8 @@
 import type { ShadingModel } from '../models/shadingModels';
 import type { StudentProgram } from '../programs/studentShaders';
 import { readViewportPixels } from '../testing/readViewportPixels';
-import type { RgbaImage } from '../testing/decodePng';
-import type { GradingScene } from './gradingConfig';
+import type { GradingScene } from '../grading/configFields';
+import type { RgbaImage } from '../grading/RgbaImage';
 import type { PageOfCli } from './launchChromium';
 import type { ModelError } from './submissions';
 

@@ -1,5 +1,5 @@
 import type { ShadingModel } from '../models/shadingModels';
-import type { GradingConfig } from './gradingConfig';
+import type { GradingConfig } from '../grading/checkGradingConfig';
 
 /**
  * The points scene `index` is worth in `model`: its own `points` (a number for every model, or this model's), else an

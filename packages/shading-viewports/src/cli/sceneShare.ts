@@ -1,4 +1,4 @@
-import type { GradingConfig } from './gradingConfig';
+import type { GradingConfig } from '../grading/checkGradingConfig';
 
 /**
  * The share of its points a compared scene earns: 1 when it passed, else 0, or with `"scoring": "graded"` a share that

@@ -20,7 +20,7 @@ import type { EditorTab } from './editor/LabEditorView';
 import { loadLabConfig, type LabConfig } from './scene/labConfig';
 import { createLabReferences } from './run/labReferences';
 import { LAB_CSS } from './labStyles';
-import { DEFAULT_TOLERANCES, type LabVerdict } from './run/labVerdict';
+import { DEFAULT_TOLERANCES, type SceneVerdict as LabVerdict } from '../grading';
 import { EMPTY_RUN, LabModel, type ModelRun } from './run/LabModel';
 import type { LabState } from './state/LabState';
 import { compileMarks, describeFailure, type CompileFailure } from './editor/compileMarks';

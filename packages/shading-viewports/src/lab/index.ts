@@ -4,8 +4,9 @@ export { ShaderLab, COMPILE_DELAY_MS } from './ShaderLab';
 export type { ShaderLabProps, ShaderLabHandle, LabCompileEvent, LabVerdictEvent } from './ShaderLab';
 export type { LabState, LabScene, LabSources, LabConvention } from './state/LabState';
 export type { LabInspection } from './inspect/inspectLabPixel';
-export type { LabVerdict, LabTolerances } from './run/labVerdict';
-export { DEFAULT_TOLERANCES } from './run/labVerdict';
+// The grading core's verdict and limits, under the names the lab has always exported.
+export type { SceneVerdict as LabVerdict, Tolerances as LabTolerances } from '../grading';
+export { DEFAULT_TOLERANCES } from '../grading';
 export { defaultLabState, completeLabState } from './state/defaultLabState';
 export { DEFAULT_LAB_SCENE } from './state/labDefaults';
 export { encodeLabState, decodeLabState } from './handIn/share/labLink';

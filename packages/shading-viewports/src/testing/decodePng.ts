@@ -1,10 +1,4 @@
-/** An RGBA image, 8 bits a channel, the top row first. */
-export interface RgbaImage {
-  width: number;
-  height: number;
-  /** `width * height * 4` bytes: red, green, blue, alpha of each pixel, row by row. */
-  data: Uint8Array;
-}
+import type { RgbaImage } from '../grading/RgbaImage';
 
 const SIGNATURE = [137, 80, 78, 71, 13, 10, 26, 10];
 // Samples per pixel of each PNG colour type that we read: greyscale, RGB, greyscale + alpha, RGBA.

@@ -1,6 +1,6 @@
 import type { ShadingModel } from '../models/shadingModels';
 import { CAPTURE_EVENT, type CaptureRequest } from '../core/captureEvent';
-import type { RgbaImage } from './decodePng';
+import type { RgbaImage } from '../grading/RgbaImage';
 import { DEFAULT_SELECTOR, type PageLike } from './PageLike';
 import { waitForShadingReady } from './waitForShadingReady';
 

@@ -10,11 +10,9 @@ import { CAPTURE_EVENT, type CaptureRequest } from '../../core/captureEvent';
 import { ShadingViewports, type ShaderCompileError, type StudentProgram } from '../../index';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../../models/shadingModels';
 import type { ReferenceFrame } from '../../reference/referenceTypes';
-import type { RgbaImage } from '../../testing/decodePng';
 import { sceneKey, sceneProps, type ActiveScene } from '../scene/labScene';
 import type { LabReferences } from './labReferences';
-import { labVerdict, type LabTolerances, type LabVerdict } from './labVerdict';
-import { diagnose } from '../../diagnosis/diagnose';
+import { diagnose, sceneVerdict, type RgbaImage, type SceneVerdict, type Tolerances } from '../../grading';
 import type { Diagnosis } from '../../diagnosis/Diagnosis';
 
 /** Which of a model's pictures a pointer is on. */
@@ -28,7 +26,7 @@ export interface ModelRun {
   /** The last good picture of the student's program and the verdict on it (kept, marked out of date, after an error). */
   pixels: RgbaImage | null;
   frame: ReferenceFrame | null;
-  verdict: LabVerdict | null;
+  verdict: SceneVerdict | null;
   /** The picture is of an older program or scene than the one shown now. */
   stale: boolean;
   /** The scene the verdict is for (its key), and the scene itself. */
@@ -57,7 +55,7 @@ export interface LabModelProps {
   /** Device pixels per CSS pixel of the student's canvas (the grading config's `devicePixelRatio`, 1 by default). */
   pixelRatio: number;
   references: LabReferences;
-  tolerances: LabTolerances;
+  tolerances: Tolerances;
   /** True while the scene is being turned: no verdict until it stops. */
   moving: boolean;
   run: ModelRun;
@@ -142,7 +140,7 @@ export function LabModel({
 
   // Which catalogued mistake a failing picture matches, as the grading CLI names it (its frames drawn once per scene).
   const findMistake = useCallback(
-    (pixels: RgbaImage, shown: ActiveScene, verdict: LabVerdict) => {
+    (pixels: RgbaImage, shown: ActiveScene, verdict: SceneVerdict) => {
       if (latest.current.scene !== shown) return;
       const geometry = references.loaded(shown.mesh);
       if (!geometry) return;
@@ -194,7 +192,7 @@ export function LabModel({
         (frame) => {
           // A newer program or scene has been handed in since: its own frame will come.
           if (latest.current.program !== drawn || latest.current.scene !== shown || failed.current === drawn) return;
-          const verdict = labVerdict(model, shown.name, pixels, frame, limits);
+          const verdict = sceneVerdict(model, shown.name, pixels, frame, limits);
           paint(reference.current, frame.width, frame.height, frame.pixels);
           paint(difference.current, frame.width, frame.height, verdict.difference);
           paint(lastGood.current, pixels.width, pixels.height, pixels.data);

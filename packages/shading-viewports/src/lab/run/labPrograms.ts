@@ -1,5 +1,6 @@
 import type { StudentProgram } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
+import { mergeBindings } from '../../grading/mergeBindings';
 import type { ShaderBindings } from '../../props/bindingVocabulary';
 import type { LabConfig } from '../scene/labConfig';
 import type { ActiveScene } from '../scene/labScene';
@@ -14,12 +15,7 @@ export function programsOf(
   configBindings: ShaderBindings | null,
   previous: Programs,
 ): Programs {
-  const bindings: ShaderBindings = configBindings
-    ? {
-        attributes: { ...configBindings.attributes, ...state.bindings.attributes },
-        uniforms: { ...configBindings.uniforms, ...state.bindings.uniforms },
-      }
-    : state.bindings;
+  const bindings = configBindings ? mergeBindings(configBindings, state.bindings) : state.bindings;
   const next: Programs = {};
   for (const model of state.models) {
     const sources = state.sources[model];

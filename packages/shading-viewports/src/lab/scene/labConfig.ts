@@ -1,4 +1,4 @@
-import { checkGradingConfig, type GradingConfig } from '../../cli/gradingConfig';
+import { checkGradingConfig, type GradingConfig } from '../../grading/checkGradingConfig';
 
 /** A grading config as the lab uses it: the CLI's own reading of the file, mesh paths as URLs next to it. */
 export type LabConfig = Omit<GradingConfig, 'directory' | 'mistakes'> & { url: string };
@@ -31,7 +31,8 @@ export async function loadLabConfig(
   } catch (error) {
     throw new Error(`The grading config ${absolute} is not JSON: ${(error as Error).message}.`);
   }
-  const config = checkGradingConfig(json, absolute, (file) => new URL(file, absolute).href);
+  const { config, problems } = checkGradingConfig(json, absolute, (file) => new URL(file, absolute).href);
+  if (!config) throw new Error(problems.map((p) => p.message).join('\n'));
   const { directory: _directory, mistakes: _mistakes, ...rest } = config;
   return { ...rest, url: absolute };
 }

@@ -1,7 +1,7 @@
 // A LabState read back from untrusted JSON (a share link), field by field: each part is checked and copied, a missing
 // optional part is taken from DEFAULT_LAB_STATE, and unknown keys are dropped. The scene's light, material, zoom and
 // rotation go through the component's own validation (resolveProps), the bindings through the CLI's.
-import { checkBindingsInput } from '../../../cli/gradingConfig';
+import { checkBindings as checkBindingsInput } from '../../../grading/checkBindings';
 import { isShadingModel, type ShadingModel } from '../../../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, isVector3 } from '../../../props/describe';
 import { resolveProps } from '../../../props/resolveProps';
@@ -47,12 +47,10 @@ function checkSources(input: unknown): Partial<Record<ShadingModel, LabSources>>
 }
 
 function checkBindings(input: unknown): ShaderBindings {
-  try {
-    return structuredClone(checkBindingsInput('bindings', input)) as ShaderBindings;
-  } catch (error) {
-    // The CLI's sentence, "bindings: bindings.uniforms.x is …; use …", without its leading "bindings: ".
-    throw new LabStateProblem((error as Error).message.replace(/^bindings: /, ''));
-  }
+  const { bindings, problems } = checkBindingsInput('bindings', input);
+  // The sentence, "bindings: bindings.uniforms.x is …; use …", without its leading "bindings: ".
+  if (!bindings) throw new LabStateProblem((problems[0]?.message ?? '').replace(/^bindings: /, ''));
+  return structuredClone(bindings) as ShaderBindings;
 }
 
 function checkScene(input: unknown): LabScene {

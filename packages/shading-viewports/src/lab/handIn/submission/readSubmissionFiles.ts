@@ -2,7 +2,7 @@
 // `webkitRelativePath` gives them) or of a zip (readZip), the shader sources and bindings found in them, and every
 // problem as a sentence. The checks are the CLI's (cli/submissions.ts readSubmission): its size limit, UTF-8, and its
 // validation of bindings.json; `#include` lines are left as written.
-import { checkBindingsInput } from '../../../cli/gradingConfig';
+import { checkBindings } from '../../../grading/checkBindings';
 import { SHADING_MODELS, type ShadingModel } from '../../../models/shadingModels';
 import type { ShaderBindings } from '../../../props/bindingVocabulary';
 import type { LabSources } from '../../state/LabState';
@@ -113,12 +113,16 @@ export function readSubmissionFiles(files: readonly ZipEntry[], models?: Submiss
     const text = readText(folder + BINDINGS_FILE, bindingsBytes);
     if (typeof text !== 'string') contents.problems.push(text.problem);
     else {
+      let json: unknown = undefined;
       try {
-        contents.bindings = checkBindingsInput(folder + BINDINGS_FILE, JSON.parse(text));
-      } catch (error) {
-        const reason =
-          error instanceof SyntaxError ? `${folder + BINDINGS_FILE} is not valid JSON` : (error as Error).message;
-        contents.problems.push(`${reason}; fix it and pick the files again.`);
+        json = JSON.parse(text);
+      } catch {
+        contents.problems.push(`${folder + BINDINGS_FILE} is not valid JSON; fix it and pick the files again.`);
+      }
+      if (json !== undefined) {
+        const { bindings, problems } = checkBindings(folder + BINDINGS_FILE, json);
+        if (bindings) contents.bindings = bindings;
+        for (const p of problems) contents.problems.push(`${p.message}; fix it and pick the files again.`);
       }
     }
   }

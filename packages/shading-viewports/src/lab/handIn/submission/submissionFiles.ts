@@ -1,6 +1,6 @@
 // The files of a hand-in, as the grading CLI reads a submission folder (cli/submissions.ts readSubmission): each
 // model's vertex and fragment source under the config's file names, and bindings.json with the program's bindings.
-import type { ModelFiles } from '../../../cli/gradingConfig';
+import type { ModelFiles } from '../../../grading/configFields';
 import type { ShadingModel } from '../../../models/shadingModels';
 import type { LabState } from '../../state/LabState';
 import { writeZip, type ZipEntry } from './zip';

@@ -1,11 +1,12 @@
 import type { ShadingModel } from '../models/shadingModels';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
 import type { ReferenceOptions } from '../reference/referenceTypes';
-import { compareWithReference, type PixelsLike } from '../testing/compareWithReference';
-import type { DiagnoseOptions } from './DiagnoseOptions';
-import type { Diagnosis } from './Diagnosis';
-import { MISTAKE_CATALOGUE } from './mistakeCatalogue';
-import { mistakeOptions } from './mistakeOptions';
+import type { DiagnoseOptions } from '../diagnosis/DiagnoseOptions';
+import type { Diagnosis } from '../diagnosis/Diagnosis';
+import { MISTAKE_CATALOGUE } from '../diagnosis/mistakeCatalogue';
+import { mistakeOptions } from '../diagnosis/mistakeOptions';
+import { compareWithReference, type PixelsLike } from './compareWithReference';
+import { sameTriangleFor } from './tolerances';
 
 /** A mistake is named only when its picture is at most this share of the correct shading's distance… */
 const CLEARLY = 0.5;
@@ -28,7 +29,7 @@ export function diagnose(
   options: DiagnoseOptions = {},
 ): Diagnosis | null {
   const render = options.render ?? ((o: ReferenceOptions) => renderReferenceFrame(o));
-  const sameTriangle = options.sameTriangle ?? model === 'flat';
+  const sameTriangle = options.sameTriangle ?? sameTriangleFor(model);
   const base: ReferenceOptions = { ...scene, model, width: picture.width, height: picture.height };
   const distance = (frame: ReturnType<typeof renderReferenceFrame>) =>
     compareWithReference(picture, frame, { sameTriangle }).meanError;

@@ -1,5 +1,6 @@
 import type { ReferenceFrame } from '../reference/referenceTypes';
 import { referenceMask } from './referenceMask';
+import { DEFAULT_TOLERANCES, type Tolerances } from './tolerances';
 
 /** An RGBA picture, 8 bits a channel, the top row first (a `readViewportPixels` result, a reference frame's pixels…). */
 export interface PixelsLike {
@@ -8,20 +9,12 @@ export interface PixelsLike {
   data: ArrayLike<number>;
 }
 
-/** Options of `compareWithReference`; the limits are those of the package's own GPU-against-reference suite. */
-export interface CompareOptions {
+/** Options of `compareWithReference`: the mask, and the limits (each default: `DEFAULT_TOLERANCES`, those of the package's own GPU-against-reference suite: 2 levels, a mean of 1, 0.5 % off, 4 % compared). */
+export interface CompareOptions extends Partial<Tolerances> {
   /** 1 where a pixel is compared, `width * height` entries, default: `referenceMask(reference, { sameTriangle })` for a reference frame, every pixel otherwise. */
   mask?: ArrayLike<number>;
   /** With the default mask, also leave out pixels next to another triangle (use it for flat shading), default: false. */
   sameTriangle?: boolean;
-  /** A pixel is "off" when some channel differs by more than this many 8-bit levels, default: 2. */
-  tolerance?: number;
-  /** `passed` needs `meanError` at most this, default: 1 level. */
-  maxMeanError?: number;
-  /** `passed` needs `offFraction` at most this, default: 0.005 (0.5 %). */
-  maxOffFraction?: number;
-  /** `passed` needs at least this fraction of all pixels compared (a mask that keeps nothing proves nothing), default: 0.04. */
-  minComparedFraction?: number;
 }
 
 /** How far a picture is from the reference, over the compared pixels. */
@@ -69,7 +62,7 @@ export function compareWithReference(
     throw new Error(
       `compareWithReference: the mask has ${mask.length} entries, not width * height = ${width * height}`,
     );
-  const tolerance = options.tolerance ?? 2;
+  const tolerance = options.tolerance ?? DEFAULT_TOLERANCES.tolerance;
   const sums = [0, 0, 0];
   let compared = 0;
   let off = 0;
@@ -88,9 +81,9 @@ export function compareWithReference(
   }
   const meanError = Math.max(...sums) / Math.max(1, compared);
   const offFraction = off / Math.max(1, compared);
-  const maxMeanError = options.maxMeanError ?? 1;
-  const maxOffFraction = options.maxOffFraction ?? 0.005;
-  const minCompared = (options.minComparedFraction ?? 0.04) * width * height;
+  const maxMeanError = options.maxMeanError ?? DEFAULT_TOLERANCES.maxMeanError;
+  const maxOffFraction = options.maxOffFraction ?? DEFAULT_TOLERANCES.maxOffFraction;
+  const minCompared = (options.minComparedFraction ?? DEFAULT_TOLERANCES.minComparedFraction) * width * height;
   const failures: string[] = [];
   if (compared < minCompared)
     failures.push(
