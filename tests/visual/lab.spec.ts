@@ -1,6 +1,7 @@
 // Proves the shader lab (dist/lab.html, <shading-lab>, the demo's lab page) does what a student needs of it: a wrong
 // sign in the Phong fragment shader fails and the heat map is red where the highlight is, the fix passes; an error on
-// line N is marked on line N with and without #version; a share link restores the exact state; a downloaded hand-in,
+// line N is marked on line N with and without #version; a missing ';', a link error and a warning are marked where the
+// student reads them; a share link restores the exact state; a downloaded hand-in,
 // graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
 // and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
 // values against an oracle are in labInspector.spec.ts.
@@ -246,6 +247,84 @@ test('an error on line N is marked on line N, in a #version 300 es program and i
   expect(bodyCompile.ok).toBe(false);
   expect(bodyCompile.errors[0]).toMatchObject({ stage: 'vertex', line: bodyLine });
   await expectMarkedLine(page, bodyLine, '');
+});
+
+test('a missing semicolon, a link error and a warning are each marked where the student reads them', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  const course = stateOf('own-es300');
+  await openLab(page, course);
+  const fragment = course.sources.phong!.fragmentShader;
+  const lines = fragment.split('\n');
+  const compileAfter = async (tab: string, text: string) => {
+    const before = (await eventsOf(page)).length;
+    await typeSource(page, tab, text);
+    return (await nextResult(page, 'phong', before)).find((e) => e.type === 'compile') as {
+      ok: boolean;
+      errors: Array<{ stage: string; line: number | null; message: string; severity: string; reportedLine?: number }>;
+    };
+  };
+
+  // Line 21 loses its ';': the driver reports line 22 ('vec3' : syntax error); the mark is on 21, the driver's line said.
+  expect(lines[20]).toBe('  vec3 V = normalize(-vPosEye);');
+  const noSemicolon = [...lines];
+  noSemicolon[20] = '  vec3 V = normalize(-vPosEye)';
+  const syntax = await compileAfter('phong.fragment', noSemicolon.join('\n'));
+  expect(syntax.ok).toBe(false);
+  expect(syntax.errors[0]).toMatchObject({ stage: 'fragment', line: 21, reportedLine: 22 });
+  expect(syntax.errors[0]!.message).toContain("'vec3' : syntax error");
+  expect(syntax.errors[0]!.message).toContain('line 22');
+  await expectMarkedLine(page, 21, 'ERROR: 0:22');
+
+  // The fragment's varying renamed (vNormalEye → vNormal): the link fails; its declarations are marked in both tabs.
+  const renamed = fragment.replace(/\bvNormalEye\b/g, 'vNormal');
+  const link = await compileAfter('phong.fragment', renamed);
+  expect(link.ok).toBe(false);
+  expect(link.errors.map((e) => [e.stage, e.line])).toEqual([
+    ['fragment', 5],
+    ['vertex', 12],
+  ]);
+  expect(link.errors[0]!.message).toContain('vNormal');
+  await expectMarkedLine(page, 5, 'did not link');
+  await page.locator('[data-lab-tab="phong.vertex"]').click();
+  await expectMarkedLine(page, 12, 'did not link');
+  await expect(page.locator('[data-lab-tab="phong.vertex"]')).toHaveClass(/sv-lab-tab-failed/);
+  await expect(page.locator('[data-lab-tab="phong.fragment"]')).toHaveClass(/sv-lab-tab-failed/);
+
+  // A warning alone compiles ("operation result is undefined"): no "does not compile", no mark.
+  const warned = [...lines];
+  warned.splice(18, 0, '  vec3 W = normalize(vec3(0.0));');
+  warned[26] = '  fragColor = vec4(clamp(color + W, 0.0, 1.0), 1.0);';
+  const before = (await eventsOf(page)).length;
+  await typeSource(page, 'phong.fragment', warned.join('\n'));
+  await nextResult(page, 'phong', before);
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).not.toHaveAttribute(
+    'data-lab-status',
+    'error',
+  );
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).not.toContainText('does not compile');
+  // With an error beside it, the warning is marked as a warning (another colour) and the error as an error.
+  warned.splice(19, 0, '  vec3 E = notDeclaredAnywhere;');
+  const both = await compileAfter('phong.fragment', warned.join('\n'));
+  expect([...new Set(both.errors.map((e) => `${e.line}: ${e.severity}`))]).toEqual(['19: warning', '20: error']);
+  const marked = (kind: string) =>
+    page.evaluate((kind) => {
+      const content = document.querySelector('[data-lab-editor] .cm-content') as HTMLElement;
+      const rows = [...content.querySelectorAll(':scope > .cm-line')];
+      const ranges = [...content.querySelectorAll(`.cm-lintRange-${kind}`)];
+      return [...new Set(ranges.map((range) => rows.indexOf(range.closest('.cm-line') as Element) + 1))];
+    }, kind);
+  await expect.poll(() => marked('warning')).toEqual([19]);
+  expect(await marked('error')).toEqual([20]);
+  const colour = (kind: string) =>
+    page.evaluate(
+      (kind) =>
+        getComputedStyle(document.querySelector(`[data-lab-editor] .cm-lintRange-${kind}`) as Element)
+          .textDecorationColor,
+      kind,
+    );
+  expect(await colour('warning')).not.toBe(await colour('error'));
 });
 
 /** The editor shows a lint mark on exactly line `line` (1-based) of the open tab, with a message holding `text`. */

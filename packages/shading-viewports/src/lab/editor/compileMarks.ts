@@ -30,6 +30,8 @@ export interface CompileFailure {
   kind: Problem['kind'];
   name: string | null;
   severity: Problem['severity'];
+  /** The driver's line, where `line` is another (a syntax error reported at the next statement). */
+  reportedLine?: number;
 }
 
 /** The errors of a `compile` event: each problem with its line, or the error as a whole (a link error) without one. */
@@ -42,6 +44,7 @@ export function describeFailure(error: ShaderCompileError): CompileFailure[] {
       kind: p.kind,
       name: p.name,
       severity: p.severity,
+      ...(p.reportedLine !== undefined && { reportedLine: p.reportedLine }),
     }));
   const kind = error.stage === 'vertex' || error.stage === 'fragment' ? 'compile' : error.stage;
   return [{ stage: error.stage, line: null, message: error.message, kind, name: null, severity: 'error' }];
