@@ -7,7 +7,14 @@ import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, symlinkSync, 
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { githubClassroomProblems, gradescopeProblems, prairieLearnProblems } from './systemSchemas';
+import {
+  githubClassroomProblems,
+  gradescopeProblems,
+  prairieLearnProblems,
+  reporterNotice,
+  reporterTable,
+  type ReporterRunner,
+} from './systemSchemas';
 
 const docs = readFileSync(fileURLToPath(new URL('../../docs/grading.md', import.meta.url)), 'utf8');
 
@@ -89,30 +96,45 @@ export function describeRecipes(course: () => string): void {
       );
     }, 600_000);
 
-    it("GitHub Classroom: the workflow's grading step writes the reporter's base64 result as the step output", () => {
+    it("GitHub Classroom: the workflow's grading step gives the reporter runners whose notice and table agree", () => {
       const workspace = join(course(), 'github-workspace');
       mkdirSync(join(workspace, '.github', 'grading'), { recursive: true });
       writeFileSync(join(workspace, '.github', 'grading', 'grading.json'), recipeConfig(course()));
       cpSync(join(course(), 'submissions', 'own-es300'), join(workspace, 'shaders'), { recursive: true });
       // The workflow's install step (npm ci) stands here for the course's installed folder.
       symlinkSync(join(course(), 'node_modules'), join(workspace, 'node_modules'));
-      const step = /- name: Shading\n\s+id: shading\n\s+run: (.+)\n/.exec(
-        recipe('github-classroom/classroom.yml'),
-      )?.[1];
+      const workflow = recipe('github-classroom/classroom.yml');
+      const step = /- name: Shading\n\s+id: shading\n\s+run: (.+)\n/.exec(workflow)?.[1];
       expect(step).toBeDefined();
+      // The reporter's runners are the step's output; each runner's result reaches it as <NAME>_RESULTS.
+      expect(workflow).toContain('runners: "${{ steps.shading.outputs.runners }}"');
       const output = join(workspace, 'github-output');
+      const env = join(workspace, 'github-env');
       writeFileSync(output, '');
-      const run = bash(step!, workspace, { GITHUB_WORKSPACE: workspace, GITHUB_OUTPUT: output });
+      writeFileSync(env, '');
+      const run = bash(step!, workspace, { GITHUB_WORKSPACE: workspace, GITHUB_OUTPUT: output, GITHUB_ENV: env });
       expect(run.status, run.stderr).toBe(0);
-      const result = /^result=(.+)$/m.exec(readFileSync(output, 'utf8'))?.[1] ?? '';
-      expect(githubClassroomProblems(result)).toEqual([]);
-      const parsed = JSON.parse(Buffer.from(result, 'base64').toString()) as {
-        max_score: number;
-        tests: { score: number; status: string }[];
-      };
-      expect(parsed.max_score).toBe(10);
-      expect(parsed.tests.every((t) => t.status === 'pass')).toBe(true);
-      expect(parsed.tests.reduce((sum, t) => sum + t.score, 0)).toBeCloseTo(10, 6);
+      const names = (/^runners=(.+)$/m.exec(readFileSync(output, 'utf8'))?.[1] ?? '').split(',');
+      const variables = Object.fromEntries(
+        readFileSync(env, 'utf8')
+          .split('\n')
+          .filter(Boolean)
+          .map((line) => [line.slice(0, line.indexOf('=')), line.slice(line.indexOf('=') + 1)]),
+      );
+      // As the reporter reads them: process.env[`${runner.toUpperCase()}_RESULTS`], base64 of JSON.
+      const runners = names.map((name) => {
+        const base64 = variables[`${name.toUpperCase()}_RESULTS`] ?? '';
+        expect(githubClassroomProblems(base64), name).toEqual([]);
+        return JSON.parse(Buffer.from(base64, 'base64').toString()) as ReporterRunner;
+      });
+      expect(names).toContain('phong1');
+      expect(names).toContain('hidden');
+      const notice = reporterNotice(runners);
+      expect(notice.max).toBeCloseTo(10, 9);
+      expect(notice.points).toBeCloseTo(10, 9);
+      expect(reporterTable(runners).points).toBeCloseTo(notice.points, 9);
+      // The hidden scene gives points only: no runner, test or message names it.
+      expect(JSON.stringify(runners)).not.toContain('teapot, 301 x 257');
     }, 600_000);
   });
 }

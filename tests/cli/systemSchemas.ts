@@ -116,3 +116,39 @@ export function githubClassroomProblems(base64: string): string[] {
     ),
   ];
 }
+
+/** A runner's result as the reporter reads it: what its arithmetic uses. */
+export interface ReporterRunner {
+  max_score: number;
+  tests: { status: string; score: number }[];
+}
+
+/**
+ * GitHub Classroom's autograding reporter's notice, the total Classroom records (classroom-resources/
+ * autograding-grading-reporter, src/notify-classroom.js): every test's `score` of the runners that have a `max_score`,
+ * against the sum of those `max_score`s.
+ */
+export function reporterNotice(runners: readonly ReporterRunner[]): { points: number; max: number } {
+  let points = 0;
+  let max = 0;
+  for (const results of runners) {
+    if (!results.max_score) continue;
+    max += results.max_score;
+    for (const test of results.tests) points += test.score;
+  }
+  return { points, max };
+}
+/**
+ * The same reporter's table and its `Points` output (src/aggregate-results.js, src/helpers/test-helpers.js): for each
+ * runner, (passed tests / tests) × `max_score` (0 when that is not a number), against the sum of the `max_score`s.
+ */
+export function reporterTable(runners: readonly ReporterRunner[]): { points: number; max: number } {
+  let points = 0;
+  let max = 0;
+  for (const results of runners) {
+    const passed = results.tests.filter((t) => t.status === 'pass').length;
+    points += (passed / results.tests.length) * (results.max_score || 0) || 0;
+    max += results.max_score || 0;
+  }
+  return { points, max };
+}

@@ -19,6 +19,8 @@ import { createReferenceCache } from './createReferenceCache';
 import { reportHtml } from './reportHtml';
 import { findSubmissionFolders, parseShard, shardOf } from './submissions';
 import { outputNames } from './outputNames';
+import { scenePoints } from './scenePoints';
+import type { ShadingModel } from '../models/shadingModels';
 import { parseFormats } from './formats/parseFormats';
 import { writeFormats } from './formats/writeFormats';
 
@@ -131,11 +133,15 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   }
   const results: GradingResults = {
     passed: submissions.every((s) => s.passed),
-    scenes: config.scenes.map((s) => ({
+    scenes: config.scenes.map((s, i) => ({
       name: s.name,
       mesh: isPrimitiveName(s.mesh) ? s.mesh : basename(s.mesh),
       width: s.width,
       height: s.height,
+      hidden: s.hidden,
+      points: Object.fromEntries(
+        (Object.keys(config.models) as ShadingModel[]).map((model) => [model, scenePoints(config, i, model)]),
+      ),
     })),
     shard: shard ? `${shard.index}/${shard.count}` : null,
     submissions,

@@ -25,6 +25,18 @@ export interface SceneResult {
   diagnosis: SceneDiagnosis | null;
 }
 
+/** One scene of the config, as results.json lists it. */
+export interface ResultScene {
+  name: string;
+  mesh: string;
+  width: number;
+  height: number;
+  /** Shown to students only after the due date (absent in results.json of older versions: not hidden). */
+  hidden?: boolean;
+  /** The points it is worth in each model (absent in older results.json: each model's points shared equally). */
+  points?: Record<string, number>;
+}
+
 /** One model of one submission. */
 export interface ModelResult {
   passed: boolean;
@@ -53,7 +65,7 @@ export interface SubmissionResult {
 export interface GradingResults {
   passed: boolean;
   /** The scenes, in config order. */
-  scenes: { name: string; mesh: string; width: number; height: number }[];
+  scenes: ResultScene[];
   /** `i/n` when this is one shard of a class, else null. */
   shard: string | null;
   submissions: SubmissionResult[];

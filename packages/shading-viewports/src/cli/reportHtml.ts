@@ -1,6 +1,8 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { GradingResults, ModelResult, SceneResult } from './gradingResults';
+import type { SubmissionTest } from './formats/SubmissionTest';
+import { submissionTests, testTotals } from './formats/submissionTests';
 
 function escapeHtml(text: string): string {
   return text.replace(/[<>&"]/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;' })[c] as string);
@@ -24,7 +26,7 @@ function inline(folder: string, file: string): string {
   return existsSync(path) ? `data:image/png;base64,${readFileSync(path).toString('base64')}` : '';
 }
 
-function sceneHtml(folder: string, scene: SceneResult): string {
+function sceneHtml(folder: string, scene: SceneResult, test: SubmissionTest | undefined): string {
   const figures = scene.pictures
     ? (['submission', 'reference', 'difference'] as const)
         .map(
@@ -45,11 +47,11 @@ function sceneHtml(folder: string, scene: SceneResult): string {
   const sentence = d
     ? `<br><b>Diagnosis:</b> matches <i>${escapeHtml(d.description)}</i> at a mean of ${d.mistakeMean.toFixed(1)} levels; the correct shading is ${d.correctMean.toFixed(1)} levels away`
     : '';
-  const points = `<br>points ${Math.round(scene.points * 100) / 100} of ${Math.round(scene.maxPoints * 100) / 100}${scene.hidden ? ' (hidden from students until after the due date)' : ''}`;
+  const points = `<br>points ${test?.points ?? Math.round(scene.points * 100) / 100} of ${test?.maxPoints ?? Math.round(scene.maxPoints * 100) / 100}${scene.hidden ? ' (hidden from students until after the due date)' : ''}`;
   return `<div class="scene">${figures}${mistake}<div class="numbers"><b>${escapeHtml(scene.name)}</b> (${scene.width} × ${scene.height}) ${verdict}<br>${numbers}${scene.failures.length ? `<br>${scene.failures.map(escapeHtml).join('<br>')}` : ''}${sentence}${points}</div></div>`;
 }
 
-function modelHtml(folder: string, model: string, result: ModelResult): string {
+function modelHtml(folder: string, model: string, result: ModelResult, tests: readonly SubmissionTest[]): string {
   const verdict = result.error
     ? `<span class="fail">${escapeHtml(result.error.code)}</span>`
     : result.passed
@@ -58,7 +60,15 @@ function modelHtml(folder: string, model: string, result: ModelResult): string {
   const error = result.error
     ? `<pre class="error">${escapeHtml([result.error.message, result.error.log && !result.error.message.includes(result.error.log) ? result.error.log : ''].filter(Boolean).join('\n\n'))}</pre>`
     : '';
-  return `<h3>${escapeHtml(model)}: ${verdict}</h3>${error}${result.scenes.map((scene) => sceneHtml(folder, scene)).join('')}`;
+  return `<h3>${escapeHtml(model)}: ${verdict}</h3>${error}${result.scenes
+    .map((scene, i) =>
+      sceneHtml(
+        folder,
+        scene,
+        tests.find((t) => t.model === model && t.scene === i),
+      ),
+    )
+    .join('')}`;
 }
 
 /**
@@ -80,14 +90,16 @@ export function reportHtml(results: GradingResults, folder: string): string {
     )
     .join('');
   const sections = results.submissions
-    .map(
-      (s) =>
-        `<h2 id="${encodeURIComponent(s.name)}">${escapeHtml(s.name)}: <span class="${s.passed ? 'pass' : 'fail'}">${s.passed ? 'pass' : 'fail'}</span>, ${Math.round(s.score * 100) / 100} of ${s.maxScore} points</h2>${Object.entries(
-          s.models,
-        )
-          .map(([m, r]) => modelHtml(folder, m, r))
-          .join('')}`,
-    )
+    .map((s) => {
+      // The points every format gives: the tests' rounded points, which sum to the config's total.
+      const tests = submissionTests(s, results.scenes);
+      const { score, maxScore } = testTotals(tests);
+      return `<h2 id="${encodeURIComponent(s.name)}">${escapeHtml(s.name)}: <span class="${s.passed ? 'pass' : 'fail'}">${s.passed ? 'pass' : 'fail'}</span>, ${score} of ${maxScore} points</h2>${Object.entries(
+        s.models,
+      )
+        .map(([m, r]) => modelHtml(folder, m, r, tests))
+        .join('')}`;
+    })
     .join('');
   const passed = results.submissions.filter((s) => s.passed).length;
   return `<!doctype html>

@@ -1,7 +1,8 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { SubmissionResult } from '../gradingResults';
-import { submissionTests } from './submissionTests';
+import { hundredths } from './largestRemainder';
+import { submissionTests, testTotals, type TestScene } from './submissionTests';
 
 /** PrairieLearn refuses a results file over 1 MB; the pictures stop short of it. */
 const PRAIRIELEARN_LIMIT = 1_000_000;
@@ -9,33 +10,45 @@ const PRAIRIELEARN_LIMIT = 1_000_000;
 /**
  * One submission as PrairieLearn's external grader reads `/grade/results/results.json`: `gradable`, `score` from 0 to
  * 1, `message`, `tests[]` with `name`, `points`, `max_points`, `message` and `output`, and `images[]` of
- * `{ label, url }` (data URIs of the failing scenes' pictures, the student's, the reference, the difference and the
- * mistake's), as many as fit in 1 MB with the rest. A hidden scene keeps its points, not its output.
+ * `{ label, url }` (data URIs of the failing visible scenes' pictures, the student's, the reference, the difference and
+ * the mistake's), as many as fit in 1 MB with the rest. The hidden scenes are one test of their points only, named by
+ * no scene; the tests' `max_points` sum to the config's total, and `score` is their points over it.
  */
 export function prairieLearnResults(
   submission: SubmissionResult,
-  scenes: readonly { name: string }[],
+  scenes: readonly TestScene[],
   folder: string,
 ): Record<string, unknown> {
-  const tests = submissionTests(submission, scenes);
+  const all = submissionTests(submission, scenes);
+  const { score, maxScore } = testTotals(all);
+  const visible = all.filter((t) => !t.hidden);
+  const hidden = all.filter((t) => t.hidden);
   const images: { label: string; url: string }[] = [];
+  const tests = visible.map((t) => ({
+    name: t.name,
+    points: t.points,
+    max_points: t.maxPoints,
+    message: t.output.split('\n')[0] ?? '',
+    output: t.output,
+  }));
+  if (hidden.length > 0)
+    tests.push({
+      name: 'hidden scenes',
+      points: hundredths(hidden.reduce((sum, t) => sum + t.points, 0)),
+      max_points: hundredths(hidden.reduce((sum, t) => sum + t.maxPoints, 0)),
+      message: `${hidden.length} tests are hidden until after the due date; their points count in the score`,
+      output: '',
+    });
   const result = {
     gradable: true,
-    score: submission.maxScore > 0 ? Math.min(1, submission.score / submission.maxScore) : 0,
+    score: maxScore > 0 ? Math.min(1, score / maxScore) : 0,
     message: '',
-    tests: tests.map((t) => ({
-      name: t.name,
-      points: t.points,
-      max_points: t.maxPoints,
-      message: t.hidden ? 'hidden until after the due date (graded)' : (t.output.split('\n')[0] ?? ''),
-      output: t.hidden ? '' : t.output,
-    })),
+    tests,
     images,
   };
   let size = Buffer.byteLength(JSON.stringify(result));
-  const pictures = tests.filter((t) => !t.hidden).flatMap((t) => t.pictures);
   let left = 0;
-  for (const picture of pictures) {
+  for (const picture of visible.flatMap((t) => t.pictures)) {
     const path = join(folder, picture.file);
     if (!existsSync(path)) continue;
     const image = { label: picture.label, url: `data:image/png;base64,${readFileSync(path).toString('base64')}` };
@@ -48,6 +61,6 @@ export function prairieLearnResults(
     images.push(image);
     size += more;
   }
-  result.message = `${tests.filter((t) => t.status === 'pass').length} of ${tests.length} tests passed.${left > 0 ? ` ${left} pictures left out to keep the results within PrairieLearn's 1 MB; report.html has them all.` : ''}`;
+  result.message = `${visible.filter((t) => t.status === 'pass').length} of ${visible.length} visible tests passed; points ${score} of ${maxScore}.${left > 0 ? ` ${left} pictures left out to keep the results within PrairieLearn's 1 MB; report.html has them all.` : ''}`;
   return result;
 }
