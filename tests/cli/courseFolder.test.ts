@@ -1,16 +1,18 @@
 // Proves the grading CLI does what a course needs, in a course folder with the packed package installed from its
-// tarball (next to three and playwright from the registry): one command grades real student programs as written with
-// their own names bound, a correct GLSL ES 3.00 and a correct ES 1.00 submission pass every scene (odd, non-square and
-// fractional sizes), the same program with the specular sign flipped fails, report.html holds every picture,
-// junit.xml one case per submission and model, shards split the class and merge back to the same results, and the
-// exit code says 0 / 1 / 2; in the same packed folder, the recipes of docs/grading.md in each system's layout
-// (gradingRecipes.ts), a class of one-mistake programs diagnosed with --jobs 1 and 2 (mistakesClass.ts), and a class
-// with an endless loop and escaping links (robustClass.ts). It does not test the reference's agreement itself
+// tarball (the run's one `npm pack`, packedTarball.globalSetup.ts; next to three and playwright from the registry): one
+// command grades real student programs as written with their own names bound, a correct GLSL ES 3.00 and a correct
+// ES 1.00 submission pass every scene (odd, non-square and fractional sizes), the same program with the specular sign
+// flipped fails, report.html holds every picture, junit.xml one case per submission and model, a shard graded with
+// --jobs 2 holds its share of the class with the same results as the whole class graded with --jobs 1 and merges with
+// the other share's saved results back to the same results, and the exit code says 0 / 1 / 2; in the same packed
+// folder, the recipes of docs/grading.md in each system's layout (gradingRecipes.ts), a class of one-mistake programs
+// diagnosed (mistakesClass.ts), and a class with an endless loop and escaping links (robustClass.ts). Which submissions
+// a shard takes, and merging's refusals, are shards.test.ts's. It does not test the reference's agreement itself
 // (tests/visual/referenceRandom.spec.ts).
 import { execFileSync, spawnSync } from 'node:child_process';
-import { cpSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePng } from '../../packages/shading-viewports/src/testing';
@@ -18,8 +20,8 @@ import type { GradingResults } from '../../packages/shading-viewports/src/cli/gr
 import { describeRecipes } from './gradingRecipes';
 import { describeMistakesClass } from './mistakesClass';
 import { describeRobustClass } from './robustClass';
+import { packedTarball } from '../package/packedTarball';
 
-const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
 const fixtures = fileURLToPath(new URL('../fixtures/submissions/', import.meta.url));
 const playwrightVersion = (
   JSON.parse(
@@ -43,12 +45,20 @@ beforeAll(() => {
   course = mkdtempSync(join(tmpdir(), 'shading-viewports-course-'));
   const run = (command: string, args: string[], cwd: string) =>
     execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  run('npm', ['pack', '--pack-destination', course], packageDir);
-  const tarball = readdirSync(course).find((name) => name.endsWith('.tgz'))!;
+  const tarball = basename(packedTarball());
+  copyFileSync(packedTarball(), join(course, tarball));
   writeFileSync(join(course, 'package.json'), JSON.stringify({ name: 'course', private: true, type: 'module' }));
   run(
     'npm',
-    ['install', '--no-audit', '--no-fund', `./${tarball}`, 'three@~0.187.0', `playwright@${playwrightVersion}`],
+    [
+      'install',
+      '--no-audit',
+      '--no-fund',
+      '--prefer-offline',
+      `./${tarball}`,
+      'three@~0.187.0',
+      `playwright@${playwrightVersion}`,
+    ],
     course,
   );
   // The class: every fixture submission folder; the config beside it.
@@ -145,17 +155,48 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(junit).toContain('<error type="SHADER_COMPILE"');
   }, 600_000);
 
-  it('splits the class into shards that merge back to the same results', () => {
-    expect(cli('grade', 'submissions', '--config', 'grading.json', '--out', 'shard-1', '--shard', '1/2').code).toBe(1);
-    expect(cli('grade', 'submissions', '--config', 'grading.json', '--out', 'shard-2', '--shard', '2/2').code).toBe(1);
-    const one = results('shard-1').submissions.map((s) => s.name);
-    const two = results('shard-2').submissions.map((s) => s.name);
-    expect(one.filter((n) => two.includes(n))).toEqual([]);
-    expect([...one, ...two].sort()).toEqual(results('out').submissions.map((s) => s.name));
-    expect(cli('merge', 'shard-1', 'shard-2', '--out', 'merged').code).toBe(1);
+  it('grades a shard with --jobs 2: its share of the class, as the whole class graded; merged with the saved other share, the whole class again', () => {
+    // The class in name order is cs360-m0nil, ntu-icg-s3131212, own-es100, own-es300, own-es300-flipped-specular; shard
+    // 2/2 takes every second one from the second.
+    const shard = cli(...'grade submissions --config grading.json --out shard-2 --shard 2/2 --jobs 2'.split(' '));
+    expect(shard.code, shard.stderr).toBe(1);
+    expect(shard.stdout).toContain('grading 2 submissions (shard 2/2)');
+    expect(shard.stdout).toContain('2 at once');
     const strip = (r: GradingResults) => r.submissions.map((s) => ({ ...s, seconds: 0 }));
-    expect(strip(results('merged'))).toEqual(strip(results('out')));
-    expect(existsSync(join(course, 'merged', 'report.html'))).toBe(true);
+    const whole = results('out');
+    const two = results('shard-2');
+    expect(two.shard).toBe('2/2');
+    expect(two.submissions.map((s) => s.name)).toEqual(['ntu-icg-s3131212', 'own-es300']);
+    expect(strip(two)).toEqual(strip(whole).filter((s) => two.submissions.some((t) => t.name === s.name)));
+    // The other share as its shard would have saved it: its results.json and the pictures they name.
+    const saved = {
+      ...whole,
+      shard: '1/2',
+      submissions: whole.submissions.filter((s) => !two.submissions.some((t) => t.name === s.name)),
+    };
+    expect(saved.submissions.map((s) => s.name)).toEqual(['cs360-m0nil', 'own-es100', 'own-es300-flipped-specular']);
+    saved.passed = saved.submissions.every((s) => s.passed);
+    mkdirSync(join(course, 'shard-1'));
+    writeFileSync(join(course, 'shard-1', 'results.json'), JSON.stringify(saved));
+    const pictures = saved.submissions.flatMap((s) =>
+      Object.values(s.models).flatMap((m) =>
+        m.scenes.flatMap((scene) => [
+          ...Object.values(scene.pictures ?? {}),
+          ...(scene.diagnosis ? [scene.diagnosis.picture] : []),
+        ]),
+      ),
+    );
+    expect(pictures.length).toBeGreaterThan(0);
+    for (const picture of pictures) cpSync(join(course, 'out', picture), join(course, 'shard-1', picture));
+    expect(cli('merge', 'shard-1', 'shard-2', '--out', 'merged').code).toBe(1);
+    const merged = results('merged');
+    expect(strip(merged)).toEqual(strip(whole));
+    expect(merged.shard).toBeNull();
+    const images = (dir: string) =>
+      [...readFileSync(join(course, dir, 'report.html'), 'utf8').matchAll(/<img alt="\w+" src="([^"]*)"/g)].map(
+        (m) => m[1],
+      );
+    expect(images('merged')).toEqual(images('out'));
     expect(readFileSync(join(course, 'merged', 'junit.xml'), 'utf8').match(/<testcase /g)).toHaveLength(15);
   }, 600_000);
 

@@ -1,11 +1,12 @@
 // A class made from the correct own-es300 programs by one change each, one submission per catalogued mistake, graded
-// by the packed CLI in Chromium: each is diagnosed as its mistake (in some failing scene, and never as another), the
-// correct program passes with no diagnosis, and --jobs 2 writes the same results as --jobs 1. Registered by
-// courseFolder.test.ts. The scenes are chosen so that every mistake shows (a non-uniform scale for the normal matrix,
-// ambient light for the clamp, a light behind the sphere for the guard, a coarse sphere for per-vertex lighting).
+// once by the packed CLI in Chromium (the tests read that one run): each is diagnosed as its mistake (in some failing
+// scene, and never as another) and the correct program passes with no diagnosis. Registered by courseFolder.test.ts,
+// whose shard test shows that --jobs 2 writes the same results as --jobs 1. The scenes are chosen so that every
+// mistake shows (a non-uniform scale for the normal matrix, ambient light for the clamp, a light behind the sphere for
+// the guard, a coarse sphere for per-vertex lighting).
 import { cpSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
 
 type Edit = [file: string, from: string, to: string];
@@ -88,7 +89,9 @@ export function describeMistakesClass(
   cli: (...args: string[]) => { code: number | null; stdout: string; stderr: string },
 ): void {
   describe('feedback that names the mistake', () => {
-    it('diagnoses each one-change submission as its mistake, and the correct one as nothing; --jobs 2 gives the same results', () => {
+    let graded: { code: number | null; stdout: string; stderr: string };
+    let results: GradingResults;
+    beforeAll(() => {
       const own = join(course(), 'submissions', 'own-es300');
       const klass = join(course(), 'mistakes-class');
       cpSync(own, join(klass, 'correct'), { recursive: true });
@@ -97,7 +100,7 @@ export function describeMistakesClass(
         for (const [file, from, to] of edits) {
           const path = join(klass, mistake, file);
           const text = readFileSync(path, 'utf8');
-          expect(text.includes(from), `${mistake}: ${file} has ${from}`).toBe(true);
+          if (!text.includes(from)) throw new Error(`${mistake}: ${file} has no ${from}`);
           writeFileSync(path, text.replace(from, to));
         }
       }
@@ -106,25 +109,26 @@ export function describeMistakesClass(
       cpSync(join(own, 'gouraud.frag.glsl'), join(klass, 'per-vertex', 'phong.frag.glsl'));
       const config = JSON.parse(readFileSync(join(course(), 'grading.json'), 'utf8')) as Record<string, unknown>;
       writeFileSync(join(course(), 'mistakes.json'), JSON.stringify({ ...config, scenes: SCENES }));
+      graded = cli('grade', 'mistakes-class', '--config', 'mistakes.json', '--out', 'mistakes');
+      console.log(graded.stdout);
+      results = JSON.parse(readFileSync(join(course(), 'mistakes', 'results.json'), 'utf8')) as GradingResults;
+    }, 900_000);
 
-      const one = cli('grade', 'mistakes-class', '--config', 'mistakes.json', '--out', 'mistakes-1', '--jobs', '1');
-      console.log(one.stdout);
-      expect(one.code, one.stderr).toBe(1);
-      const results = JSON.parse(readFileSync(join(course(), 'mistakes-1', 'results.json'), 'utf8')) as GradingResults;
-      const byName = Object.fromEntries(results.submissions.map((s) => [s.name, s]));
-      expect(byName.correct!.passed).toBe(true);
-      for (const [name, submission] of Object.entries(byName)) {
+    it('grades the class of 11: only the correct one passes', () => {
+      expect(graded.code, graded.stderr).toBe(1);
+      expect(graded.stdout).toMatch(/^grading 11 submissions in /m);
+      expect(results.submissions.map((s) => s.name)).toEqual(['correct', ...Object.keys(EDITS)].sort());
+      expect(results.submissions.filter((s) => s.passed).map((s) => s.name)).toEqual(['correct']);
+    });
+
+    it('diagnoses each one-change submission as its mistake, and the correct one as nothing', () => {
+      for (const submission of results.submissions) {
+        const name = submission.name;
         const scenes = Object.values(submission.models).flatMap((m) => m.scenes);
         for (const model of Object.values(submission.models)) expect(model.error, name).toBeNull();
         const named = [...new Set(scenes.flatMap((s) => (s.diagnosis ? [s.diagnosis.mistake] : [])))];
         expect(named, name).toEqual(name === 'correct' ? [] : [name]);
       }
-      const two = cli('grade', 'mistakes-class', '--config', 'mistakes.json', '--out', 'mistakes-2', '--jobs', '2');
-      console.log(two.stdout);
-      const again = JSON.parse(readFileSync(join(course(), 'mistakes-2', 'results.json'), 'utf8')) as GradingResults;
-      const strip = (r: GradingResults) => r.submissions.map((s) => ({ ...s, seconds: 0 }));
-      expect(strip(again)).toEqual(strip(results));
-      expect(two.stdout).toMatch(/grading 11 submissions in .*, 2 at once/);
-    }, 900_000);
+    });
   });
 }

@@ -8,7 +8,9 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
 
-const LIMIT = 15;
+// Shorter than a course's (the loop is met twice, and waited out each time), and still well above the good
+// submission's time here: about 3 s beside the loop, 6 s on a machine with a load of 17 on its 2 cores.
+const LIMIT = 10;
 
 /** Registers the test; `course()` is the packed course folder, `cli` runs `npx shading-viewports` there. */
 export function describeRobustClass(

@@ -3,14 +3,13 @@
 // serves HTML that already holds the figure's root (server rendering), and in the browser the figure hydrates and
 // draws shaded pictures without console errors. It does not test `next dev` nor the Pages Router.
 import { execFileSync, spawn, type ChildProcess } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { basename, join } from 'node:path';
+import { packedPackage } from '../package/packPackage';
 import { expect, expectShaded, pixelsOf, test } from '../visual/support';
 
-const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
 let app = '';
 let server: ChildProcess | undefined;
 let url = '';
@@ -54,8 +53,9 @@ test.beforeAll(async () => {
   const env = { ...process.env, NEXT_TELEMETRY_DISABLED: '1' };
   const run = (command: string, args: string[], cwd: string) =>
     execFileSync(command, args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  run('npm', ['pack', '--pack-destination', app], packageDir);
-  const tarball = readdirSync(app).find((name) => name.endsWith('.tgz'))!;
+  // The suite's one packed tarball (packPackage.ts), copied in as a user's download would be.
+  const tarball = basename(packedPackage());
+  copyFileSync(packedPackage(), join(app, tarball));
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'nextjs-recipe', private: true }));
   mkdirSync(join(app, 'app'));
   writeFileSync(join(app, 'app/page.jsx'), PAGE);

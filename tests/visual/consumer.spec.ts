@@ -1,7 +1,9 @@
-// Proves the packed package works for a user exactly as they would use it: `npm pack`, installed into a fresh
-// Vite + React app outside the workspace next to the peers from the registry, built, and rendered in the browser.
+// Proves the packed package works for a user exactly as they would use it: `npm pack` (the suite's one tarball,
+// tests/package/packPackage.ts), installed into a fresh Vite + React app outside the workspace next to the peers from
+// the registry, built, and rendered in the browser.
 import { execFileSync } from 'node:child_process';
 import {
+  copyFileSync,
   createReadStream,
   existsSync,
   mkdtempSync,
@@ -14,11 +16,10 @@ import {
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
-import { extname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { basename, extname, join } from 'node:path';
+import { packedPackage } from '../package/packPackage';
 import { expect, expectShaded, pixelsOf, test } from './support';
 
-const packageDir = fileURLToPath(new URL('../../packages/shading-viewports/', import.meta.url));
 let app = '';
 let server: Server | undefined;
 let url = '';
@@ -28,8 +29,9 @@ test.beforeAll(async () => {
   app = mkdtempSync(join(tmpdir(), 'shading-viewports-consumer-'));
   const run = (command: string, args: string[], cwd: string) =>
     execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  run('npm', ['pack', '--pack-destination', app], packageDir);
-  const tarball = readdirSync(app).find((name) => name.endsWith('.tgz'))!;
+  // The suite's one packed tarball (packPackage.ts), copied in as a user's download would be.
+  const tarball = basename(packedPackage());
+  copyFileSync(packedPackage(), join(app, tarball));
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
   writeFileSync(
     join(app, 'vite.config.js'),
