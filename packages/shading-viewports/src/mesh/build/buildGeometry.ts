@@ -2,6 +2,7 @@ import * as THREE from 'three';
 import { MeshError } from '../MeshError';
 import { computeCreasedNormals, type CreasedNormals } from './computeCreasedNormals';
 import { checkTriangleCount } from './checkTriangleCount';
+import { boundsDiagonal, positionBounds } from './positionBounds';
 
 /** Flat arrays of one triangle mesh, as a parser produced them; buildGeometry validates and owns them. */
 export interface RawMesh {
@@ -215,24 +216,7 @@ function keptTriangles<T extends Uint16Array | Uint32Array>(
   triangleCount: number,
   kept: T,
 ): T {
-  let minX = Infinity,
-    minY = Infinity,
-    minZ = Infinity,
-    maxX = -Infinity,
-    maxY = -Infinity,
-    maxZ = -Infinity;
-  for (let i = 0; i < positions.length; i += 3) {
-    const x = positions[i] as number,
-      y = positions[i + 1] as number,
-      z = positions[i + 2] as number;
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
-  }
-  const diagonal = Math.hypot(maxX - minX, maxY - minY, maxZ - minZ);
+  const diagonal = boundsDiagonal(positionBounds(positions));
   const minCross = diagonal * diagonal * 1e-12;
   let out = 0;
   for (let t = 0; t < triangleCount; t++) {

@@ -15,6 +15,8 @@
  * angle of its own face, so all corners at one position on a smooth surface get bit-identical normals, seam or
  * not; (5) a welded vertex whose corners got different normals (a hard edge) is split into one vertex per normal.
  */
+import { boundsDiagonal, positionBounds } from './positionBounds';
+import { TripleTable } from './TripleTable';
 
 /** Result of computeCreasedNormals: an index over new vertices, each new vertex's source vertex and its normal. */
 export interface CreasedNormals {
@@ -46,24 +48,11 @@ export function computeCreasedNormals(
   const cornerVertex = (c: number): number => cornerVertices[c] as number;
 
   // (1) position ids on a grid relative to the bounding box.
-  let minX = Infinity,
-    minY = Infinity,
-    minZ = Infinity,
-    maxX = -Infinity,
-    maxY = -Infinity,
-    maxZ = -Infinity;
-  for (let i = 0; i < vertexCount * 3; i += 3) {
-    const x = positions[i] as number,
-      y = positions[i + 1] as number,
-      z = positions[i + 2] as number;
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
-  }
-  const diagonal = vertexCount > 0 ? Math.hypot(maxX - minX, maxY - minY, maxZ - minZ) : 0;
+  const bounds = positionBounds(positions);
+  const diagonal = boundsDiagonal(bounds);
+  const minX = bounds[0] as number,
+    minY = bounds[1] as number,
+    minZ = bounds[2] as number;
   const cell = diagonal > 0 ? diagonal / (1 << 20) : 1;
   const inverseCell = 1 / cell;
   const positionIds = new Int32Array(vertexCount);
@@ -301,43 +290,4 @@ export function computeCreasedNormals(
     normals: normals.slice(0, newCount * 3),
     sourceIsInjective,
   };
-}
-
-/** Open-addressed hash table from three int32 keys to dense ids 0, 1, 2, … in order of first appearance. */
-class TripleTable {
-  private readonly slots: Int32Array; // id + 1, 0 = empty
-  private readonly keys: Int32Array;
-  private readonly mask: number;
-  size = 0;
-
-  constructor(capacity: number) {
-    let tableSize = 16;
-    while (tableSize < capacity * 2) tableSize *= 2;
-    this.slots = new Int32Array(tableSize);
-    this.mask = tableSize - 1;
-    this.keys = new Int32Array(Math.max(1, capacity) * 3);
-  }
-
-  idOf(a: number, b: number, c: number): number {
-    // Multiply-xor mixing: the plain xor of three products clusters badly on grid-like data under linear probing.
-    let h = Math.imul(a, 0x9e3779b1) ^ Math.imul(b ^ (b >>> 16), 0x85ebca77) ^ Math.imul(c ^ (c >>> 13), 0xc2b2ae3d);
-    h ^= h >>> 15;
-    h = Math.imul(h, 0x2c1b3c6d);
-    h ^= h >>> 12;
-    let slot = h & this.mask;
-    for (;;) {
-      const entry = this.slots[slot] as number;
-      if (entry === 0) {
-        const id = this.size++;
-        this.keys[3 * id] = a;
-        this.keys[3 * id + 1] = b;
-        this.keys[3 * id + 2] = c;
-        this.slots[slot] = id + 1;
-        return id;
-      }
-      const k = 3 * (entry - 1);
-      if (this.keys[k] === a && this.keys[k + 1] === b && this.keys[k + 2] === c) return entry - 1;
-      slot = (slot + 1) & this.mask;
-    }
-  }
 }

@@ -1,4 +1,5 @@
 import * as THREE from 'three';
+import { positionBounds } from '../build/positionBounds';
 import { MeshError } from '../MeshError';
 
 export { isPointCloud, pointCloudError } from './isPointCloud';
@@ -18,29 +19,18 @@ export function buildPointCloud(
 ): THREE.BufferGeometry {
   const count = Math.floor(positions.length / 3);
   if (count === 0) throw new MeshError('MESH_EMPTY', `${label} has no vertices.`);
-  let minX = Infinity,
-    minY = Infinity,
-    minZ = Infinity,
-    maxX = -Infinity,
-    maxY = -Infinity,
-    maxZ = -Infinity;
-  for (let i = 0; i < count * 3; i += 3) {
-    const x = positions[i] as number,
-      y = positions[i + 1] as number,
-      z = positions[i + 2] as number;
-    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
-      throw new MeshError('MESH_NAN', `${label}: point ${i / 3} has a coordinate that is not a finite number.`);
+  for (let i = 0; i < count * 3; i++) {
+    if (!Number.isFinite(positions[i])) {
+      throw new MeshError(
+        'MESH_NAN',
+        `${label}: point ${Math.floor(i / 3)} has a coordinate that is not a finite number.`,
+      );
     }
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
   }
-  const cx = (minX + maxX) / 2,
-    cy = (minY + maxY) / 2,
-    cz = (minZ + maxZ) / 2;
+  const [minX, minY, minZ, maxX, maxY, maxZ] = positionBounds(positions.subarray(0, count * 3));
+  const cx = ((minX as number) + (maxX as number)) / 2,
+    cy = ((minY as number) + (maxY as number)) / 2,
+    cz = ((minZ as number) + (maxZ as number)) / 2;
   const out = new Float32Array(count * 3);
   for (let i = 0; i < count * 3; i += 3) {
     let x = normals ? (normals[i] as number) : 0;
