@@ -2,8 +2,11 @@
 // anywhere in src/, between files or between its top folders (transitive, type-only and dynamic imports counted), the
 // React-free folders import no React (nor r3f, leva or react-dom), the reference renderer imports only the models, the
 // props and the mesh loaders, component/ holds hooks only, lab/ reaches nothing of cli/ and grading/ nothing of React
-// or Node (however deep), and src/ itself holds at most 8 files. It does not check what the code does.
+// or Node (however deep), src/ itself holds at most 8 files, and every file is as Prettier writes it and at most 300
+// lines long (one measured exception). It does not check what the code does.
+import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { createRequire } from 'node:module';
 import { dirname, join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { folderCycles, importCycles, importGraph } from './importCycles';
@@ -27,6 +30,30 @@ function importsOf(file: string): { bare: string[]; folders: string[] } {
     .filter((s) => s.startsWith('.') && !s.includes('.glsl'))
     .map((s) => relative(SRC, resolve(dirname(file), s)).split('/')[0] as string);
   return { bare, folders };
+}
+
+const PRETTIER = createRequire(import.meta.url).resolve('prettier/bin/prettier.cjs');
+
+/** The files under `dir` that Prettier would write otherwise (its --check, with its content cache). */
+function unformatted(dir: string): string[] {
+  try {
+    // Run from the root with a relative path, as `npm run lint` runs it, so that the two share the cache's entries.
+    const root = resolve(SRC, '../../..');
+    execFileSync(
+      process.execPath,
+      [PRETTIER, '--check', '--cache', '--cache-strategy', 'content', relative(root, dir)],
+      {
+        cwd: root,
+        encoding: 'utf8',
+        stdio: ['ignore', 'pipe', 'pipe'],
+      },
+    );
+    return [];
+  } catch (error) {
+    const { stderr, stdout } = error as { stderr?: string; stdout?: string };
+    const files = `${stdout ?? ''}${stderr ?? ''}`.match(/^\[warn\] (?!Code style).+$/gm) ?? [];
+    return files.length > 0 ? files : [String(error)];
+  }
 }
 
 const REACT = /^(react|react-dom|@react-three\/fiber|leva)($|\/)/;
@@ -118,14 +145,18 @@ describe('source layout', () => {
     expect(bareOf(reached(filesOf('grading'))).filter(banned)).toEqual([]);
     expect(bareOf(reached(['cli/gradeSubmission.ts']))).toContain('node:fs');
   });
-  it('has at most 8 source files directly in src/, and none over 300 lines but the two measured hot loops (400)', () => {
+  it('has at most 8 source files directly in src/, Prettier-formatted, none over 300 lines but the measured hot loop', () => {
     const top = readdirSync(SRC).filter((name) => statSync(join(SRC, name)).isFile());
     expect(top.length, top.join(', ')).toBeLessThanOrEqual(8);
-    const hotLoops = ['mesh/formats/courseJson/readCourseJsonBytes.ts', 'mesh/build/computeCreasedNormals.ts'];
-    for (const file of sourceFiles(SRC)) {
-      const name = relative(SRC, file);
-      const lines = readFileSync(file, 'utf8').split('\n').length;
-      expect(lines, name).toBeLessThanOrEqual(hotLoops.includes(name) ? 400 : 300);
-    }
+    // Lines are counted as Prettier writes them: a file it would write otherwise fails here. Its cache (the one
+    // `npm run lint` fills, first in npm test) makes this check quick for files it has seen formatted.
+    expect(unformatted(SRC)).toEqual([]);
+    // The course-JSON reader's one pass over the bytes: 403 lines at 120 columns.
+    const limits: Record<string, number> = { 'mesh/formats/courseJson/readCourseJsonBytes.ts': 410 };
+    const over = sourceFiles(SRC)
+      .map((file) => ({ name: relative(SRC, file), lines: readFileSync(file, 'utf8').split('\n').length - 1 }))
+      .filter(({ name, lines }) => lines > (limits[name] ?? 300))
+      .map(({ name, lines }) => `${name}: ${lines} lines`);
+    expect(over).toEqual([]);
   });
 });
