@@ -6,6 +6,8 @@
 // compiles no GLSL (tests/visual/lab.spec.ts marks real driver errors in the editor).
 import { describe, expect, it } from 'vitest';
 import { problem, type Problem } from '../../packages/shading-viewports/src/core/Problem';
+import { checkBindings as checkConfigBindings } from '../../packages/shading-viewports/src/grading/checkBindings';
+import { PROP_TABLE } from '../../packages/shading-viewports/src/props/propTable';
 import { compileMarks, describeFailure } from '../../packages/shading-viewports/src/lab/editor/compileMarks';
 import { checkBindings, type ActiveVariable } from '../../packages/shading-viewports/src/programs/checkBindings';
 import { declarationLine, placeByName } from '../../packages/shading-viewports/src/programs/placeProblems';
@@ -188,5 +190,32 @@ describe('driver problems placed where the student reads them', () => {
       [5, 'warning'],
       [6, 'error'],
     ]);
+  });
+});
+
+describe('config binding problems as data', () => {
+  it('names each mistake by its key path, with the shaders prop’s own sentence and no renamed prefix', () => {
+    const input = { uniforms: { uKa: 'ambiant', uKd: 'diffuse' }, attributes: { aPos: [1, 2, 3, 4, 5] }, extra: 1 };
+    const { bindings, problems } = checkConfigBindings('alice/bindings.json', input);
+    expect(bindings).toBeNull();
+    expect(problems.map((p) => [p.kind, p.name])).toEqual([
+      ['config', 'bindings'],
+      ['config', 'bindings.attributes.aPos'],
+      ['config', 'bindings.uniforms.uKa'],
+    ]);
+    // The same sentences the `shaders` prop gives for a program's bindings, each under the file it is in.
+    const errors: string[] = [];
+    PROP_TABLE.shaders.resolve({ phong: { vertexShader: 'x', fragmentShader: 'x', bindings: input } }, errors);
+    expect(problems.map((p) => p.message)).toEqual(
+      errors.map((e) => `alice/bindings.json: ${e.slice('shaders.phong.'.length)}`),
+    );
+    // Without a file to name (the lab's share link), the sentence starts with the key path.
+    expect(checkConfigBindings(null, input).problems[2]!.message).toMatch(
+      /^bindings\.uniforms\.uKa is "ambiant"; use /,
+    );
+    expect(checkConfigBindings(null, { uniforms: { uKd: 'diffuse' } })).toEqual({
+      bindings: { uniforms: { uKd: 'diffuse' } },
+      problems: [],
+    });
   });
 });

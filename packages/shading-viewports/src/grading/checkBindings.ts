@@ -1,5 +1,6 @@
 import type { ShaderBindings } from '../props/bindingVocabulary';
-import { PROP_TABLE } from '../props/propTable';
+import { checkBindingsValue } from '../props/shadersProp';
+import { UNIFORM_SOURCES } from '../props/uniformTable';
 import type { ConfigProblem } from './schema';
 
 /** Checked bindings: the bindings, or null with the problems found. */
@@ -10,19 +11,19 @@ export interface CheckedBindings {
 
 /**
  * The `bindings` of a config, of a submission's bindings.json or of the lab, checked by the `shaders` prop's own
- * validation; `where` starts each sentence (`the config`, `alice/bindings.json`). Absent bindings are `{}`.
+ * check of bindings: one problem per mistake, `name` its key path (`bindings.uniforms.uKa`). `where` (`the config`,
+ * `alice/bindings.json`) starts each sentence; null leaves the sentence as the check says it (the lab's share link).
+ * Absent bindings are `{}`.
  */
-export function checkBindings(where: string, input: unknown): CheckedBindings {
-  if (input === undefined) return { bindings: {}, problems: [] };
-  const errors: string[] = [];
-  const resolved = PROP_TABLE.shaders.resolve(
-    { phong: { vertexShader: 'x', fragmentShader: 'x', bindings: input } },
-    errors,
-  );
-  if (errors.length === 0) return { bindings: resolved.phong?.bindings ?? {}, problems: [] };
-  const sentences = errors.map((e) => e.replace(/^shaders\.phong\.bindings/, 'bindings'));
+export function checkBindings(where: string | null, input: unknown): CheckedBindings {
+  const { bindings, problems } = checkBindingsValue('bindings', input, UNIFORM_SOURCES);
+  if (problems.length === 0) return { bindings, problems: [] };
   return {
     bindings: null,
-    problems: [{ kind: 'config', name: 'bindings', message: `${where}: ${sentences.join('; ')}` }],
+    problems: problems.map((p) => ({
+      kind: 'config',
+      name: p.name ?? 'bindings',
+      message: where === null ? p.message : `${where}: ${p.message}`,
+    })),
   };
 }

@@ -1,14 +1,14 @@
 // A small schema kit for the grading config: each key of an object is a field that knows its JSON Schema (for
 // editors: dist/grading.schema.json) and its check (for the CLI and the lab), so the keys, the checks, the TypeScript
 // type and the JSON Schema come from one description.
+import type { Problem, ProblemKind } from '../core/Problem';
 import { describe, isRecord } from '../props/describe';
 
-/** A mistake in a grading config, found where it is: `name` is where in the file (`scenes[0].hidden`), `message` the sentence. */
-export interface ConfigProblem {
-  kind: 'config';
-  name: string;
-  message: string;
-}
+/**
+ * A mistake in a grading config, found where it is: a `Problem` (core/Problem.ts) of kind `config`, whose `name` is
+ * where in the file (`scenes[0].hidden`) and `message` the sentence; a config has no stage or line.
+ */
+export type ConfigProblem = Pick<Problem, 'message'> & { kind: Extract<ProblemKind, 'config'>; name: string };
 
 /** A JSON Schema (draft 2020-12) object. */
 export type JsonSchema = { [key: string]: unknown };

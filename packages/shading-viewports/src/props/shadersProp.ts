@@ -2,6 +2,10 @@ import { isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { ATTRIBUTE_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from './bindingVocabulary';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import { defineProp, type PropSpec } from './PropSpec';
+import { problem, type Problem } from '../core/Problem';
+
+/** Says a problem of a bindings value: its key path (`….uniforms.uKa`) and its sentence, which starts with that path. */
+type Report = (name: string, message: string) => void;
 
 /** A vertex and fragment shader pair, as handed to `THREE.ShaderMaterial`. */
 export interface ShaderPair {
@@ -33,14 +37,14 @@ function resolveTable(
   where: string,
   kind: 'attributes' | 'uniforms',
   input: unknown,
-  errors: string[],
+  report: Report,
   uniformSources: readonly string[],
 ): Record<string, string | BindingConstant> | undefined {
   if (input === undefined) return undefined;
   const sources: readonly string[] = kind === 'attributes' ? ATTRIBUTE_SOURCES : uniformSources;
   const choices = `${sources.map((s) => `'${s}'`).join(', ')}, or a constant (a number or an array of ${CONSTANT_LENGTHS[kind].join(', ')} numbers)`;
   if (!isRecord(input)) {
-    errors.push(`${where}.${kind} must be an object of name → ${choices}; got ${describe(input)}`);
+    report(`${where}.${kind}`, `${where}.${kind} must be an object of name → ${choices}; got ${describe(input)}`);
     return undefined;
   }
   const table: Record<string, string | BindingConstant> = {};
@@ -49,7 +53,7 @@ function resolveTable(
     const length = typeof value === 'number' ? 1 : Array.isArray(value) ? value.length : 0;
     if (typeof value === 'string' && sources.includes(value)) table[name] = value;
     else if (isBindingConstant(value) && CONSTANT_LENGTHS[kind].includes(length)) table[name] = value;
-    else errors.push(`${where}.${kind}.${name} is ${describe(value)}; use ${choices}`);
+    else report(`${where}.${kind}.${name}`, `${where}.${kind}.${name} is ${describe(value)}; use ${choices}`);
   }
   return table;
 }
@@ -57,23 +61,38 @@ function resolveTable(
 function resolveBindings(
   where: string,
   input: unknown,
-  errors: string[],
+  report: Report,
   uniformSources: readonly string[],
 ): ShaderBindings | undefined {
   if (input === undefined) return undefined;
   if (!isRecord(input)) {
-    errors.push(`${where} must be { attributes?, uniforms? }, got ${describe(input)}`);
+    report(where, `${where} must be { attributes?, uniforms? }, got ${describe(input)}`);
     return undefined;
   }
   const extra = Object.keys(input).filter((key) => key !== 'attributes' && key !== 'uniforms');
   if (extra.length > 0)
-    errors.push(`${where}: unknown key ${extra.map(describe).join(', ')}; only attributes and uniforms are read`);
+    report(where, `${where}: unknown key ${extra.map(describe).join(', ')}; only attributes and uniforms are read`);
   const bindings: { attributes?: ShaderBindings['attributes']; uniforms?: ShaderBindings['uniforms'] } = {};
-  const attributes = resolveTable(where, 'attributes', input.attributes, errors, uniformSources);
-  const uniforms = resolveTable(where, 'uniforms', input.uniforms, errors, uniformSources);
+  const attributes = resolveTable(where, 'attributes', input.attributes, report, uniformSources);
+  const uniforms = resolveTable(where, 'uniforms', input.uniforms, report, uniformSources);
   if (attributes) bindings.attributes = attributes as ShaderBindings['attributes'];
   if (uniforms) bindings.uniforms = uniforms as ShaderBindings['uniforms'];
   return bindings;
+}
+
+/**
+ * A `bindings` value on its own (a config's, a submission's bindings.json, the lab's), checked as the `shaders` prop
+ * checks a program's: its problems as data (kind `config`, `name` the key path under `where`, e.g.
+ * `bindings.uniforms.uKa`, the sentence starting with it), and the bindings with every bad entry left out.
+ */
+export function checkBindingsValue(
+  where: string,
+  input: unknown,
+  uniformSources: readonly string[],
+): { bindings: ShaderBindings; problems: Problem[] } {
+  const problems: Problem[] = [];
+  const report: Report = (name, message) => problems.push(problem('config', message, { name }));
+  return { bindings: resolveBindings(where, input, report, uniformSources) ?? {}, problems };
 }
 
 /**
@@ -116,7 +135,12 @@ export function resolveShaders(input: unknown, errors: string[], uniformSources:
       errors.push(
         `shaders.${model}: unknown key ${extra.map(describe).join(', ')}; only vertexShader, fragmentShader and bindings are read`,
       );
-    const bindings = resolveBindings(`shaders.${model}.bindings`, pair.bindings, errors, uniformSources);
+    const bindings = resolveBindings(
+      `shaders.${model}.bindings`,
+      pair.bindings,
+      (_name, message) => errors.push(message),
+      uniformSources,
+    );
     if (!ok) continue;
     const program: StudentProgram = {
       vertexShader: pair.vertexShader as string,

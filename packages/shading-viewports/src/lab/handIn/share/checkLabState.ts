@@ -47,9 +47,9 @@ function checkSources(input: unknown): Partial<Record<ShadingModel, LabSources>>
 }
 
 function checkBindings(input: unknown): ShaderBindings {
-  const { bindings, problems } = checkBindingsInput('bindings', input);
-  // The sentence, "bindings: bindings.uniforms.x is …; use …", without its leading "bindings: ".
-  if (!bindings) throw new LabStateProblem((problems[0]?.message ?? '').replace(/^bindings: /, ''));
+  // The check's own sentence ("bindings.uniforms.x is …; use …"): a share link is no file to name in front of it.
+  const { bindings, problems } = checkBindingsInput(null, input);
+  if (!bindings) throw new LabStateProblem(problems.map((p) => p.message).join('; '));
   return structuredClone(bindings) as ShaderBindings;
 }
 
