@@ -1,19 +1,13 @@
 import { existsSync } from 'node:fs';
 import { defineConfig } from '@playwright/test';
+import { CHROMIUM_ARGS } from './packages/shading-viewports/src/cli/chromiumFlags';
 
 // Debian's Chromium unless CHROMIUM_PATH names another; without either, Playwright's own browser if it has one.
 const executablePath = process.env.CHROMIUM_PATH ?? (existsSync('/usr/bin/chromium') ? '/usr/bin/chromium' : undefined);
 
-// Real WebGL2 on the CPU (ANGLE on SwiftShader). Baselines are made with exactly these flags.
-export const CHROMIUM_ARGS = [
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
+// Real WebGL2 on the CPU (ANGLE on SwiftShader): the one list of flags (CHROMIUM_ARGS), which the CLI and the benches
+// use too. Baselines are made with exactly these flags. Exported for the specs that launch a browser of their own.
+export { CHROMIUM_ARGS };
 
 // Ports can be moved (SV_DEMO_PORT, SV_HARNESS_PORT, SV_EMBED_PORT, SV_EMBED_PARENT_PORT) so that two runs on one machine do not collide.
 const demoPort = Number(process.env.SV_DEMO_PORT ?? 5173);

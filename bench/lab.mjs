@@ -10,6 +10,7 @@ import { createServer } from 'node:http';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
+import { runnerImport } from 'vite';
 import { encodeLabState, defaultLabState } from 'shading-viewports/lab';
 import { summary } from './lib/stats.mjs';
 
@@ -41,16 +42,9 @@ for (const model of MODELS) {
 }
 const url = `http://127.0.0.1:${server.address().port}/dist/lab.html#s=${await encodeLabState(state)}`;
 
-// The test suite's browser flags (CHROMIUM_ARGS in playwright.config.ts).
-const CHROMIUM_ARGS = [
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
+// The test suite's browser flags: the one list, in the package's source (read through Vite, as run.mjs reads playwright.config.ts).
+const { CHROMIUM_ARGS } = (await runnerImport(join(root, 'packages/shading-viewports/src/cli/chromiumFlags.ts')))
+  .module;
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
   args: CHROMIUM_ARGS,

@@ -7,6 +7,7 @@ import { createServer } from 'node:http';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
+import { runnerImport } from 'vite';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const million = join(root, 'node_modules/.cache/shading-viewports-bench-data/sphere-1m-v1.json');
@@ -32,16 +33,9 @@ const server = createServer((request, response) => {
 await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
 const url = `http://127.0.0.1:${server.address().port}/`;
 
-// The test suite's browser flags (CHROMIUM_ARGS in playwright.config.ts).
-const CHROMIUM_ARGS = [
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
+// The test suite's browser flags: the one list, in the package's source (read through Vite, as run.mjs reads playwright.config.ts).
+const { CHROMIUM_ARGS } = (await runnerImport(join(root, 'packages/shading-viewports/src/cli/chromiumFlags.ts')))
+  .module;
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
   args: CHROMIUM_ARGS,

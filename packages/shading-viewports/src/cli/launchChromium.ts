@@ -2,18 +2,8 @@ import { existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
+import { CHROMIUM_ARGS } from './chromiumFlags';
 import { UsageError } from './gradingConfig';
-
-/** The flags of the package's own GPU-against-reference suite: WebGL2 on the CPU (ANGLE on SwiftShader), the same pixels on every machine. */
-export const CHROMIUM_ARGS = [
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
 
 /** The part of Playwright's API the CLI uses. */
 export interface BrowserLike {
