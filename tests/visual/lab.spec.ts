@@ -1,7 +1,8 @@
 // Proves the shader lab (dist/lab.html, <shading-lab>, the demo's lab page) does what a student needs of it: a wrong
 // sign in the Phong fragment shader fails and the heat map is red where the highlight is, the fix passes; an error on
 // line N is marked on line N with and without #version; a missing ';', a link error and a warning are marked where the
-// student reads them; a share link restores the exact state; a downloaded hand-in,
+// student reads them; a source of no code is an error, not the built-in shaders; a share link restores the exact
+// state; a downloaded hand-in,
 // graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
 // and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
 // values against an oracle are in labInspector.spec.ts.
@@ -247,6 +248,38 @@ test('an error on line N is marked on line N, in a #version 300 es program and i
   expect(bodyCompile.ok).toBe(false);
   expect(bodyCompile.errors[0]).toMatchObject({ stage: 'vertex', line: bodyLine });
   await expectMarkedLine(page, bodyLine, '');
+});
+
+test('a source of no code (comments only, or emptied) is a compile error that says so, never the built-in shaders passing', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await openLab(page, stateOf('own-es300'));
+  for (const [text, words] of [
+    ['// TODO: the Phong model\n/* nothing yet */\n', 'holds only comments'],
+    ['', 'is empty'],
+  ] as const) {
+    const before = (await eventsOf(page)).length;
+    if (text) await typeSource(page, 'phong.fragment', text);
+    else {
+      await page.locator('[data-lab-editor] .cm-content').click();
+      await page.keyboard.press('ControlOrMeta+A');
+      await page.keyboard.press('Backspace');
+    }
+    const compile = (await nextResult(page, 'phong', before)).find((e) => e.type === 'compile') as {
+      ok: boolean;
+      errors: Array<{ stage: string; message: string }>;
+    };
+    expect(compile.ok, words).toBe(false);
+    expect(compile.errors[0]!.message, words).toContain(`the fragment shader ${words}`);
+    await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute(
+      'data-lab-status',
+      'error',
+    );
+    // No verdict of this text: the phong verdict, if any, is the last good program's, marked out of date.
+    const events = (await eventsOf(page)).slice(before);
+    expect(events.filter((e) => e.type === 'verdict' && e.model === 'phong')).toEqual([]);
+  }
 });
 
 test('a missing semicolon, a link error and a warning are each marked where the student reads them', async ({

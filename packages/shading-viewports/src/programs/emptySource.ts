@@ -18,3 +18,16 @@ export const EMPTY_SOURCE_WORDS: Record<'empty' | 'whitespace' | 'comments', str
   whitespace: 'holds only whitespace',
   comments: 'holds only comments',
 };
+
+/**
+ * `source` as a viewport may be given it: itself, or for a source of no code (`emptySource`) a line that does not
+ * compile and says why (`#error the fragment shader holds only comments`), after the `#version` line of the program's
+ * other stage `partner` if it has one (both stages must declare the same version), so the viewport shows that error
+ * rather than drawing the package's own shaders in its place (the `shaders` prop keeps them for an empty string).
+ */
+export function ownSource(source: string, stage: 'vertex' | 'fragment', partner = ''): string {
+  const kind = emptySource(source);
+  if (kind === null) return source;
+  const version = /^\s*(#version[^\n]*)\n/.exec(partner)?.[1];
+  return `${version ? `${version}\n` : ''}#error the ${stage} shader ${EMPTY_SOURCE_WORDS[kind]}: no program of yours to draw\n`;
+}

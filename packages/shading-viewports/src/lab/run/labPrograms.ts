@@ -1,12 +1,13 @@
 import type { StudentProgram } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
+import { ownSource } from '../../programs/emptySource';
 import { mergeBindings } from '../../grading/mergeBindings';
 import type { ShaderBindings } from '../../props/bindingVocabulary';
 import type { LabConfig } from '../scene/labConfig';
 import type { ActiveScene } from '../scene/labScene';
 import type { LabState } from '../state/LabState';
 
-/** Each model's program as the viewports get it: the student's text, the config's bindings with the student's over them. */
+/** Each model's program as the viewports get it: the student's text (`ownSource`), the config's bindings with the student's over them. */
 export type Programs = Partial<Record<ShadingModel, StudentProgram>>;
 
 /** The programs of `state`; a model whose text and bindings did not change keeps its object (it is not compiled again). */
@@ -21,12 +22,15 @@ export function programsOf(
     const sources = state.sources[model];
     if (!sources) continue;
     const old = previous[model];
+    // A source of no code is an error of its own, never a verdict on the package's shaders drawn in its place.
+    const vertexShader = ownSource(sources.vertexShader, 'vertex', sources.fragmentShader);
+    const fragmentShader = ownSource(sources.fragmentShader, 'fragment', sources.vertexShader);
     const same =
       old &&
-      old.vertexShader === sources.vertexShader &&
-      old.fragmentShader === sources.fragmentShader &&
+      old.vertexShader === vertexShader &&
+      old.fragmentShader === fragmentShader &&
       JSON.stringify(old.bindings) === JSON.stringify(bindings);
-    next[model] = same ? old : { vertexShader: sources.vertexShader, fragmentShader: sources.fragmentShader, bindings };
+    next[model] = same ? old : { vertexShader, fragmentShader, bindings };
   }
   return next;
 }
