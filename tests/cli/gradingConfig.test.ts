@@ -372,11 +372,11 @@ describe('junit.xml and the summary', () => {
       'teapot &lt;1&gt;: mean error 3.000 levels is above 1; matches &quot;no ambient term&quot; at a mean of 0.0 levels (the correct shading: 26.0)</failure>',
     );
   });
-  it('sums up each submission and the time per submission', () => {
+  it("sums up each submission, and gives one time per submission: the run's over the submissions", () => {
     expect(summaryLines(results, 6.5)).toEqual([
-      'PASS alice (2.0 s): phong pass',
-      'FAIL bob & co (4.0 s): phong FAIL, flat SHADER_COMPILE',
-      '1 of 2 submissions passed (shard 1/2); 6.5 s in all, 3.0 s per submission (2 models × 1 scenes)',
+      'PASS alice: phong pass',
+      'FAIL bob & co: phong FAIL, flat SHADER_COMPILE',
+      '1 of 2 submissions passed (shard 1/2); 6.5 s in all, 3.3 s per submission (2 models × 1 scenes)',
     ]);
   });
 });

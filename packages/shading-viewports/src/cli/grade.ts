@@ -23,6 +23,8 @@ import { scenePoints } from './scenePoints';
 import type { ShadingModel } from '../models/shadingModels';
 import { parseFormats } from './formats/parseFormats';
 import { writeFormats } from './formats/writeFormats';
+import { writeFaultOutputs } from './formats/writeFaultOutputs';
+import { GraderFault } from './GraderFault';
 
 /** What `shading-viewports grade` was asked to do. */
 export interface GradeOptions {
@@ -97,39 +99,52 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   const catalogue = [...MISTAKE_CATALOGUE, ...(await loadCourseMistakes(config.mistakes))];
   const meshFiles = config.scenes.map((s) => s.mesh).filter((m) => !isPrimitiveName(m));
   const standalone = fileURLToPath(new URL('./shading-viewports.standalone.js', import.meta.url));
-  const server = await startGradingServer(standalone, meshFiles);
   const count = Object.keys(config.models).length;
   const width = Math.ceil(Math.max(...config.scenes.map((s) => count * s.width + 2 * (count - 1)))) + 16;
   const height = Math.ceil(Math.max(...config.scenes.map((s) => s.height))) + 16;
-  const session = await startChromiumSession(
-    {
-      viewport: { width: Math.max(width, 800), height: Math.max(height, 600) },
-      deviceScaleFactor: config.devicePixelRatio,
-    },
-    async (page) => {
-      page.on('pageerror', (error) => log(`  page error: ${error.message}`));
-      await openGradingPage(page, server.url);
-    },
-  );
-  const context: GradingContext = {
-    config,
-    references: createReferenceCache(config, geometries, out),
-    catalogue,
-    meshOf: (_i, scene) => (isPrimitiveName(scene.mesh) ? scene.mesh : server.meshUrl(scene.mesh)),
-    out,
-    outputNames: names,
-  };
+  // Everything started from here on is closed on every path, the last started first.
+  const started_: (() => Promise<void>)[] = [];
   let submissions: SubmissionResult[];
   try {
+    const server = await startGradingServer(standalone, meshFiles);
+    started_.push(() => server.close());
+    const session = await startChromiumSession(
+      {
+        viewport: { width: Math.max(width, 800), height: Math.max(height, 600) },
+        deviceScaleFactor: config.devicePixelRatio,
+      },
+      async (page) => {
+        page.on('pageerror', (error) => log(`  page error: ${error.message}`));
+        await openGradingPage(page, server.url);
+      },
+    );
+    started_.push(() => session.close());
+    const context: GradingContext = {
+      config,
+      references: createReferenceCache(config, geometries, out),
+      catalogue,
+      meshOf: (_i, scene) => (isPrimitiveName(scene.mesh) ? scene.mesh : server.meshUrl(scene.mesh)),
+      out,
+      outputNames: names,
+    };
     log(
       `grading ${folders.length} submission${folders.length === 1 ? '' : 's'}${shard ? ` (shard ${shard.index}/${shard.count})` : ''} in ${session.executable}${jobs > 1 ? `, ${jobs} at once` : ''}`,
     );
     submissions = await gradeClass(folders, jobs, session, context, (result) =>
       log(summaryLines({ passed: result.passed, scenes: [], shard: null, submissions: [result] }, 0)[0] as string),
     );
+  } catch (error) {
+    if (error instanceof GraderFault)
+      writeFaultOutputs(
+        out,
+        error,
+        config,
+        folders.map((f) => names.get(basename(f)) ?? basename(f)),
+        formats,
+      );
+    throw error;
   } finally {
-    await session.close();
-    await server.close();
+    for (const close of started_.reverse()) await close().catch(() => undefined);
   }
   const results: GradingResults = {
     passed: submissions.every((s) => s.passed),
@@ -149,8 +164,7 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   writeOutputs(out, results);
   writeFormats(out, results, formats);
   const seconds = (performance.now() - started) / 1000;
-  for (const line of summaryLines(results, seconds).slice(-1)) log(line);
-  log(`${(seconds / Math.max(1, submissions.length)).toFixed(2)} s of wall time per submission with --jobs ${jobs}`);
+  for (const line of summaryLines(results, seconds).slice(-1)) log(`${line}${jobs > 1 ? `, ${jobs} at once` : ''}`);
   return results;
 }
 

@@ -111,23 +111,21 @@ export function junitXml(results: GradingResults): string {
   return `<?xml version="1.0" encoding="UTF-8"?>\n<testsuites name="shading-viewports grade" tests="${total}" failures="${failures}" errors="${errors}">\n  <testsuite name="shading-viewports grade${results.shard ? ` (shard ${results.shard})` : ''}" tests="${total}" failures="${failures}" errors="${errors}">\n${cases.join('\n')}\n  </testsuite>\n</testsuites>\n`;
 }
 
-/** The summary lines the CLI prints: each submission and model, then the totals and the time per submission. */
+/** The summary lines the CLI prints: each submission and model, then the totals and the time per submission (the run's `seconds` over the submissions: what a class costs each one). */
 export function summaryLines(results: GradingResults, seconds: number): string[] {
   const lines: string[] = [];
   for (const submission of results.submissions) {
     const parts = Object.entries(submission.models).map(
       ([model, r]) => `${model} ${r.error ? r.error.code : r.passed ? 'pass' : 'FAIL'}`,
     );
-    lines.push(
-      `${submission.passed ? 'PASS' : 'FAIL'} ${submission.name} (${submission.seconds.toFixed(1)} s): ${parts.join(', ')}`,
-    );
+    lines.push(`${submission.passed ? 'PASS' : 'FAIL'} ${submission.name}: ${parts.join(', ')}`);
   }
   const passed = results.submissions.filter((s) => s.passed).length;
   const count = results.submissions.length;
   const models = Math.max(0, ...results.submissions.map((s) => Object.keys(s.models).length));
   lines.push(
     `${passed} of ${count} submissions passed${results.shard ? ` (shard ${results.shard})` : ''}; ${seconds.toFixed(1)} s in all, ` +
-      `${(count > 0 ? results.submissions.reduce((sum, s) => sum + s.seconds, 0) / count : 0).toFixed(1)} s per submission (${models} models × ${results.scenes.length} scenes)`,
+      `${(count > 0 ? seconds / count : 0).toFixed(1)} s per submission (${models} models × ${results.scenes.length} scenes)`,
   );
   return lines;
 }

@@ -51,6 +51,11 @@ export async function startGradingServer(standalonePath: string, meshFiles: read
   return {
     url,
     meshUrl: (file) => `${url}${byFile.get(file) ?? ''}`,
-    close: () => new Promise((done) => server.close(() => done())),
+    // Kept-alive connections of a browser would hold close() open: they are ended with it.
+    close: () =>
+      new Promise((done) => {
+        server.close(() => done());
+        server.closeAllConnections();
+      }),
   };
 }

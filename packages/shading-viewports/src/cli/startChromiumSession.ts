@@ -1,6 +1,43 @@
 import type { ChromiumSession } from './ChromiumSession';
 import type { PageOfCli } from './launchChromium';
 import { launchChromium } from './launchChromium';
+import { GraderFault } from './GraderFault';
+
+/** How long a new grading page may take to open and load the element before it is PAGE_UNRESPONSIVE. */
+export const PAGE_OPEN_TIMEOUT_MS = 15_000;
+
+/** `promise`, or a PAGE_UNRESPONSIVE fault after `ms` (its own failures become PAGE_CRASHED or stay as they are). */
+async function opened<T>(promise: Promise<T>, ms: number): Promise<T> {
+  let timer: NodeJS.Timeout | undefined;
+  const late = new Promise<never>((_, fail) => {
+    timer = setTimeout(
+      () =>
+        fail(
+          new GraderFault(
+            'PAGE_UNRESPONSIVE',
+            `the grading page did not open within ${ms / 1000} s`,
+            'run npx shading-viewports doctor: Chromium starts but its pages do not answer (too little memory, or a broken install)',
+          ),
+        ),
+      ms,
+    );
+  });
+  try {
+    return await Promise.race([promise, late]);
+  } catch (error) {
+    if (error instanceof GraderFault) throw error;
+    const message = (error as Error).message?.split('\n')[0] ?? String(error);
+    if (/crash/i.test(message))
+      throw new GraderFault(
+        'PAGE_CRASHED',
+        `the grading page crashed as it opened (${message})`,
+        'run npx shading-viewports doctor: Chromium starts but its pages crash (too little memory, or missing system libraries: npx playwright install --with-deps chromium)',
+      );
+    throw error;
+  } finally {
+    clearTimeout(timer);
+  }
+}
 
 /** Within `ms`, or gives up waiting (a browser hung in a draw call may never answer its close). */
 async function within(promise: Promise<unknown>, ms: number): Promise<void> {
@@ -25,12 +62,20 @@ export async function startChromiumSession(
     async newPage() {
       for (;;) {
         const born = generation;
+        let context_: { close(): Promise<void> } | undefined;
         try {
-          const context_ = await (await browser).browser.newContext(context);
-          const page = await context_.newPage();
-          await prepare(page);
-          return { page, generation: born, close: () => within(context_.close(), 5000) };
+          return await opened(
+            (async () => {
+              const made = await (await browser).browser.newContext(context);
+              context_ = made;
+              const page = await made.newPage();
+              await prepare(page);
+              return { page, generation: born, close: () => within(made.close(), 5000) };
+            })(),
+            PAGE_OPEN_TIMEOUT_MS,
+          );
         } catch (error) {
+          if (context_) await within(context_.close(), 5000);
           if (born === generation) throw error; // not a restart meanwhile: a real failure
         }
       }
