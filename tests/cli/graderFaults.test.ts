@@ -152,15 +152,18 @@ describe('the grader that cannot run answers within 30 s, with a code, its fix a
     expectNotGraded('silent', 'BROWSER_UNAVAILABLE');
   }, 90_000);
 
-  it('a page that crashes is PAGE_CRASHED', () => {
+  it('a page that crashes as it opens is PAGE_CRASHED, or PAGE_UNRESPONSIVE when Playwright never hears of the crash', () => {
+    // A renderer that dies at once: Playwright reports "Target crashed" at times, and at others its new page never
+    // resolves; both are a grader fault within the page's 15 s.
     const wrapper = script('renderer-crashes', 'exit 3');
     const stub = script('chromium-crashing', `exec /usr/bin/chromium --renderer-cmd-prefix=${wrapper} "$@"`);
     const run = gradeOne('crashed', { CHROMIUM_PATH: stub });
     expect(run.code, run.stderr).toBe(3);
     expect(run.seconds).toBeLessThan(30);
-    expect(run.stderr).toContain('PAGE_CRASHED: the grading page crashed');
+    const code = /(PAGE_CRASHED|PAGE_UNRESPONSIVE): the grading page (crashed|did not open)/.exec(run.stderr)?.[1];
+    expect(code, run.stderr).toBeDefined();
     expect(leftRunning()).toEqual([]);
-    expectNotGraded('crashed', 'PAGE_CRASHED');
+    expectNotGraded('crashed', code!);
   }, 90_000);
 
   it('a page that never answers is PAGE_UNRESPONSIVE', () => {

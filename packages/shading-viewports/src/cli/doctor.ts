@@ -4,7 +4,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadMesh } from '../mesh/loadMesh';
 import type { ShadingModel } from '../models/shadingModels';
-import { compareWithReference } from '../testing/compareWithReference';
+import { sceneVerdict } from '../grading/sceneVerdict';
 import { createReferenceCache } from './createReferenceCache';
 import { GraderFault } from './GraderFault';
 import { checkGradingConfig } from './gradingConfig';
@@ -131,10 +131,7 @@ export async function doctor(log: (line: string) => void = console.log): Promise
       const shot = capture[model];
       if (!shot || 'error' in shot) return { model, passed: false, text: shot?.error.message ?? 'nothing drawn' };
       const { frame } = references.correct(0, model, shot.pixels.width, shot.pixels.height);
-      const comparison = compareWithReference(shot.pixels, frame, {
-        sameTriangle: model === 'flat',
-        ...config.tolerances,
-      });
+      const comparison = sceneVerdict(model, scene.name, shot.pixels, frame, config.tolerances);
       return {
         model,
         passed: comparison.passed,

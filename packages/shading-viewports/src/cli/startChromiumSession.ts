@@ -15,7 +15,7 @@ async function opened<T>(promise: Promise<T>, ms: number): Promise<T> {
         fail(
           new GraderFault(
             'PAGE_UNRESPONSIVE',
-            `the grading page did not open within ${ms / 1000} s`,
+            `the grading page did not open within ${ms / 1000} s (it stopped answering, or crashed unseen)`,
             'run npx shading-viewports doctor: Chromium starts but its pages do not answer (too little memory, or a broken install)',
           ),
         ),

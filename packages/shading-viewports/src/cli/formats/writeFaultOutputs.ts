@@ -1,7 +1,7 @@
 import { appendFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import type { ShadingModel } from '../../models/shadingModels';
-import type { GradingConfig } from '../gradingConfig';
+import type { GradingConfig } from '../../grading/checkGradingConfig';
 import type { GraderFault } from '../GraderFault';
 import { scenePoints } from '../scenePoints';
 import type { FormatRequest } from './FormatRequest';
