@@ -17,7 +17,16 @@ export type EmbedMessage =
       type: 'compile';
       model: string;
       ok: boolean;
-      errors: { stage: string; line: number | null; message: string }[];
+      // Each problem's data beside its sentence (lab/editor/compileMarks.ts `CompileFailure`).
+      errors: {
+        stage: string;
+        line: number | null;
+        message: string;
+        kind: string;
+        name: string | null;
+        severity: 'error' | 'warning';
+        reportedLine?: number;
+      }[];
     }
   | {
       source: 'shading-viewports';
