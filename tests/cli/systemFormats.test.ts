@@ -20,7 +20,11 @@ import { gradescopeResults } from '../../packages/shading-viewports/src/cli/form
 import { parseFormats } from '../../packages/shading-viewports/src/cli/formats/parseFormats';
 import { prairieLearnResults } from '../../packages/shading-viewports/src/cli/formats/prairieLearnResults';
 import { checkGradingConfig } from '../../packages/shading-viewports/src/cli/gradingConfig';
-import type { SceneResult, SubmissionResult } from '../../packages/shading-viewports/src/cli/gradingResults';
+import {
+  summaryLines,
+  type SceneResult,
+  type SubmissionResult,
+} from '../../packages/shading-viewports/src/cli/gradingResults';
 import { sceneShare } from '../../packages/shading-viewports/src/cli/sceneShare';
 import { scenePoints } from '../../packages/shading-viewports/src/cli/scenePoints';
 import {
@@ -428,5 +432,17 @@ describe('points that add up, and hidden scenes on every path', () => {
       expect(JSON.stringify(runners)).not.toContain('jade');
       expect(reporterNotice(runners.map((r) => r.result)).max).toBeCloseTo(10, 9);
     }
+  });
+
+  it("prints no hidden scene's pass or fail (a workflow's log shows the student what the CLI prints)", () => {
+    const failedHidden = drawn([
+      [0.1, 0.1, 5],
+      [0.1, 0.1, 0.1],
+      [0.1, 0.1, 0.1],
+    ]);
+    expect(summaryLines({ passed: false, scenes: resultScenes, shard: null, submissions: [failedHidden] }, 2)).toEqual([
+      'PASS ana: flat pass, gouraud pass, phong pass (visible scenes; the hidden ones are in results.json)',
+      '1 of 1 submissions passed the visible scenes; 2.0 s in all, 2.0 s per submission (3 models × 3 scenes)',
+    ]);
   });
 });

@@ -111,20 +111,32 @@ export function junitXml(results: GradingResults): string {
   return `<?xml version="1.0" encoding="UTF-8"?>\n<testsuites name="shading-viewports grade" tests="${total}" failures="${failures}" errors="${errors}">\n  <testsuite name="shading-viewports grade${results.shard ? ` (shard ${results.shard})` : ''}" tests="${total}" failures="${failures}" errors="${errors}">\n${cases.join('\n')}\n  </testsuite>\n</testsuites>\n`;
 }
 
-/** The summary lines the CLI prints: each submission and model, then the totals and the time per submission (the run's `seconds` over the submissions: what a class costs each one). */
+/** Whether a model passed its visible scenes: the verdict a printed line may show before the due date. */
+const visiblyPassed = (r: ModelResult) => !r.error && r.scenes.every((scene) => scene.hidden || scene.passed);
+const hasHidden = (s: SubmissionResult) => Object.values(s.models).some((r) => r.scenes.some((scene) => scene.hidden));
+
+/**
+ * The summary lines the CLI prints: each submission and model, then the totals and the time per submission (the run's
+ * `seconds` over the submissions: what a class costs each one). The verdicts are over the visible scenes only (the
+ * output a workflow's log shows a student); results.json, report.html and junit.xml have the hidden ones.
+ */
 export function summaryLines(results: GradingResults, seconds: number): string[] {
   const lines: string[] = [];
   for (const submission of results.submissions) {
     const parts = Object.entries(submission.models).map(
-      ([model, r]) => `${model} ${r.error ? r.error.code : r.passed ? 'pass' : 'FAIL'}`,
+      ([model, r]) => `${model} ${r.error ? r.error.code : visiblyPassed(r) ? 'pass' : 'FAIL'}`,
     );
-    lines.push(`${submission.passed ? 'PASS' : 'FAIL'} ${submission.name}: ${parts.join(', ')}`);
+    const passed = Object.values(submission.models).every(visiblyPassed);
+    lines.push(
+      `${passed ? 'PASS' : 'FAIL'} ${submission.name}: ${parts.join(', ')}${hasHidden(submission) ? ' (visible scenes; the hidden ones are in results.json)' : ''}`,
+    );
   }
-  const passed = results.submissions.filter((s) => s.passed).length;
+  const hidden = results.submissions.some(hasHidden);
+  const passed = results.submissions.filter((s) => Object.values(s.models).every(visiblyPassed)).length;
   const count = results.submissions.length;
   const models = Math.max(0, ...results.submissions.map((s) => Object.keys(s.models).length));
   lines.push(
-    `${passed} of ${count} submissions passed${results.shard ? ` (shard ${results.shard})` : ''}; ${seconds.toFixed(1)} s in all, ` +
+    `${passed} of ${count} submissions passed${hidden ? ' the visible scenes' : ''}${results.shard ? ` (shard ${results.shard})` : ''}; ${seconds.toFixed(1)} s in all, ` +
       `${(count > 0 ? seconds / count : 0).toFixed(1)} s per submission (${models} models × ${results.scenes.length} scenes)`,
   );
   return lines;
