@@ -84,7 +84,12 @@ function expectNotGraded(out: string, code: string) {
   const pl = JSON.parse(prairielearn) as { gradable: boolean; message: string };
   expect(pl.gradable).toBe(false);
   expect(pl.message).toContain(code);
-  const classroom = at('github-classroom/own-es300.b64');
+  const runners = JSON.parse(at('github-classroom/own-es300.json')) as {
+    runners: string;
+    results: Record<string, string>;
+  };
+  expect(runners.runners).toBe('grader');
+  const classroom = runners.results.grader!;
   expect(githubClassroomProblems(classroom)).toEqual([]);
   const gh = JSON.parse(Buffer.from(classroom, 'base64').toString()) as {
     status: string;

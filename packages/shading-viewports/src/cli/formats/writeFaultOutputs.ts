@@ -1,10 +1,11 @@
-import { appendFileSync, mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import type { ShadingModel } from '../../models/shadingModels';
 import type { GradingConfig } from '../../grading/checkGradingConfig';
 import type { GraderFault } from '../GraderFault';
 import { scenePoints } from '../scenePoints';
 import type { FormatRequest } from './FormatRequest';
+import { writeClassroomStep } from './writeFormats';
 
 const escapeXml = (text: string) => text.replace(/[<>&"']/g, (c) => `&#${c.charCodeAt(0)};`);
 
@@ -19,9 +20,10 @@ function contents(format: FormatRequest['name'], fault: GraderFault, maxScore: n
   if (format === 'prairielearn')
     // PrairieLearn's own "could not grade": the attempt is not counted and no score is recorded.
     return JSON.stringify({ gradable: false, score: 0, message: text, tests: [], images: [] });
-  if (format === 'github-classroom')
-    // The reporter's "error" status, the one a runner that could not run reports.
-    return Buffer.from(
+  if (format === 'github-classroom') {
+    // The reporter's "error" status, the one a runner that could not run reports: one runner, `grader`, in the file
+    // of githubClassroomRunners' shape.
+    const grader = Buffer.from(
       JSON.stringify({
         version: 1,
         status: 'error',
@@ -40,6 +42,8 @@ function contents(format: FormatRequest['name'], fault: GraderFault, maxScore: n
         ],
       }),
     ).toString('base64');
+    return `${JSON.stringify({ runners: 'grader', results: { grader } }, null, 2)}\n`;
+  }
   // Gradescope has no "not graded" field: its score is required, so the output says first that it is not a grade, no
   // test is shown as failed, and extra_data carries the code for the staff's regrade.
   return `${JSON.stringify(
@@ -91,14 +95,12 @@ export function writeFaultOutputs(
   );
   for (const format of formats) {
     const text = contents(format.name, fault, maxScore);
-    const files = format.file
-      ? [format.file]
-      : names.map((name) => join(out, format.name, `${name}.${format.name === 'github-classroom' ? 'b64' : 'json'}`));
+    const files = format.file ? [format.file] : names.map((name) => join(out, format.name, `${name}.json`));
     for (const file of files) {
       mkdirSync(dirname(file), { recursive: true });
       writeFileSync(file, text);
     }
-    if (format.name === 'github-classroom' && process.env.GITHUB_OUTPUT && names.length <= 1)
-      appendFileSync(process.env.GITHUB_OUTPUT, `result=${text}\n`);
+    if (format.name === 'github-classroom' && names.length <= 1)
+      writeClassroomStep((JSON.parse(text) as { results: Record<string, string> }).results);
   }
 }
