@@ -1,5 +1,5 @@
 // A class with the hand-ins that used to end or leak the whole run, graded by the packed CLI in Chromium with
-// --jobs 2: a fragment shader that loops forever is a TIME_LIMIT error within the limit while the rest of the class is
+// --jobs 2: a fragment shader that loops forever is a TIME_LIMIT error of its model (the others graded) while the rest of the class is
 // graded (the good submission drawn beside it passes), a bindings.json linked to /etc/passwd is OUTSIDE_FOLDER with
 // none of its text in results.json, report.html or junit.xml, and an empty folder is EMPTY_FOLDER. Registered by
 // courseFolder.test.ts; handIns.test.ts checks each refusal's sentence without a browser.
@@ -53,18 +53,19 @@ export function describeRobustClass(
       const byName = Object.fromEntries(results.submissions.map((s) => [s.name, s]));
       expect(Object.keys(byName)).toEqual(['a-loop', 'b-good', 'c-linked-bindings', 'd-empty']);
       const loop = byName['a-loop']!;
-      expect(Object.values(loop.models).map((m) => m.error?.code)).toEqual(['TIME_LIMIT', 'TIME_LIMIT', 'TIME_LIMIT']);
+      // The loop is in phong.frag.glsl alone: graded again model by model, only phong is TIME_LIMIT.
+      expect(Object.values(loop.models).map((m) => m.error?.code ?? null)).toEqual([null, null, 'TIME_LIMIT']);
       expect(loop.models.phong!.error!.message).toBe(
-        `a-loop ran past the time limit of ${LIMIT} s (a shader that loops forever or runs too long); it is not graded`,
+        `phong (phong.vert.glsl, phong.frag.glsl) ran past the time limit of ${LIMIT} s alone (a shader that loops forever or runs too long); it is not graded, the other models are`,
       );
-      expect(loop.seconds).toBeLessThan(LIMIT + 1);
+      expect(loop.models.flat!.passed && loop.models.gouraud!.passed).toBe(true);
       expect(byName['b-good']!.passed).toBe(true);
       expect(byName['c-linked-bindings']!.models.phong!.error!.code).toBe('OUTSIDE_FOLDER');
       expect(byName['d-empty']!.models.phong!.error!.code).toBe('EMPTY_FOLDER');
       for (const file of ['results.json', 'report.html', 'junit.xml'])
         expect(readFileSync(join(course(), 'robust-out', file), 'utf8'), file).not.toContain('root:x');
-      // The loop is met twice (drawn beside another, then alone), each time stopped at the limit.
-      expect(seconds).toBeLessThan(4 * LIMIT + 60);
+      // The loop is met three times (drawn beside another, then alone, then phong alone), each stopped at the limit.
+      expect(seconds).toBeLessThan(6 * LIMIT + 90);
     }, 600_000);
   });
 }

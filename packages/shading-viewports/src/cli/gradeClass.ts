@@ -29,10 +29,67 @@ function failed(submission: Submission, context: GradingContext, error: ModelErr
 }
 
 /**
+ * `submission` graded again one model at a time, each on a fresh page and in its own time budget, after the whole of
+ * it hung or crashed the browser: a model that runs past the limit alone is `TIME_LIMIT` (one that crashes its page,
+ * `PAGE_CRASHED`), naming its files; the other models are graded as usual.
+ */
+async function gradeModelByModel(
+  submission: Submission,
+  session: ChromiumSession,
+  context: GradingContext,
+  limit: number,
+  spent: number,
+): Promise<SubmissionResult> {
+  const { config } = context;
+  const started = performance.now();
+  const models: Record<string, ModelResult> = {};
+  for (const [model, files] of Object.entries(config.models) as [
+    ShadingModel,
+    { vertex: string; fragment: string },
+  ][]) {
+    const maxPoints = config.scenes.reduce((sum, _, i) => sum + scenePoints(config, i, model), 0);
+    const program = submission.programs[model];
+    const own = submission.errors[model];
+    if (own || !program) {
+      models[model] = { passed: !own, error: own ?? null, scenes: [], points: 0, maxPoints };
+      continue;
+    }
+    const page = await session.newPage();
+    try {
+      const alone: Submission = { ...submission, programs: { [model]: program }, errors: {} };
+      const result = await limited(gradeSubmission(page.page, alone, context), limit);
+      models[model] = result.models[model] as ModelResult;
+      await page.close();
+    } catch (error) {
+      const hung = error instanceof TimeLimit;
+      if (hung) await session.restart(page.generation);
+      else await page.close();
+      const where = `${model} (${files.vertex}, ${files.fragment})`;
+      const message = hung
+        ? `${where} ran past the time limit of ${config.timeLimit} s alone (a shader that loops forever or runs too long); it is not graded, the other models are`
+        : `${where} crashed the page it was drawn in (${(error as Error).message.split('\n')[0]}); it is not graded, the other models are`;
+      models[model] = {
+        passed: false,
+        error: { code: hung ? 'TIME_LIMIT' : 'PAGE_CRASHED', message, log: '' },
+        scenes: [],
+        points: 0,
+        maxPoints,
+      };
+    }
+  }
+  return finishSubmission(submission, models, spent + (performance.now() - started) / 1000);
+}
+
+/** A page that crashed, or whose browser went, while a submission was drawn. */
+const crashed = (error: unknown) => /crash|closed/i.test((error as Error).message ?? '');
+
+/**
  * Grades the class, `jobs` submissions at once (each on its own page of one browser), results in the folders' order.
  * A submission that runs past the time limit hangs the whole browser (its GPU process is shared): the browser is
  * restarted, and that submission and every other one in flight then are graded again afterwards, one at a time, where
- * running past the limit is a `TIME_LIMIT` error for that one alone. A page failing otherwise is `GRADING_FAILED`.
+ * a submission that runs past the limit (or crashes its page) alone is graded again model by model, each in its own time
+ * budget (`gradeModelByModel`), so that one looping shader costs only its own model. A page failing otherwise is
+ * `GRADING_FAILED`.
  */
 export async function gradeClass(
   folders: readonly string[],
@@ -62,11 +119,13 @@ export async function gradeClass(
           suspects.push(index); // graded again alone: it hung the browser, or the browser went while it was drawn
           continue;
         }
-        const message = hung
-          ? `${submission.name} ran past the time limit of ${context.config.timeLimit} s (a shader that loops forever or runs too long); it is not graded`
-          : `${submission.name} could not be graded: ${(error as Error).message.split('\n')[0]}`;
-        result = failed(submission, context, { code: hung ? 'TIME_LIMIT' : 'GRADING_FAILED', message, log: '' }, spent);
-        if (!hung) {
+        if (hung || crashed(error)) {
+          if (!hung) await current.close();
+          result = await gradeModelByModel(submission, session, context, limit, spent);
+          current = await session.newPage();
+        } else {
+          const message = `${submission.name} could not be graded: ${(error as Error).message.split('\n')[0]}`;
+          result = failed(submission, context, { code: 'GRADING_FAILED', message, log: '' }, spent);
           await current.close();
           current = await session.newPage();
         }
