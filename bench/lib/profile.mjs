@@ -1,3 +1,4 @@
+// @ts-check
 // Summarises a CDP CPU profile: self time per function and per module, with positions mapped back through the
 // bench bundle's source map and, for the package, through dist/index.js.map to packages/shading-viewports/src.
 import { relative } from 'node:path';

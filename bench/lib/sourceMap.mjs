@@ -1,3 +1,4 @@
+// @ts-check
 // Just enough of source maps to name the functions of a CPU profile: decodes the VLQ mappings of a version-3 map
 // and finds the original source, line and name of a generated position. Used by profile.mjs.
 import { existsSync, readFileSync } from 'node:fs';
@@ -11,7 +12,7 @@ function decodeVlq(segment) {
   let value = 0;
   let shift = 0;
   for (const char of segment) {
-    const digit = DIGIT.get(char);
+    const digit = /** @type {number} */ (DIGIT.get(char));
     value += (digit & 31) << shift;
     if (digit & 32) {
       shift += 5;

@@ -1,3 +1,4 @@
+// @ts-check
 // Small statistics for noisy timings: every figure is reported as min / median / p95 / max of its samples.
 
 /** @param {number[]} values @param {number} q in [0, 1] */
