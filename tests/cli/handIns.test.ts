@@ -311,6 +311,11 @@ describe('distinct outputs for every name', () => {
     expect(findSubmissionFolders([klassA, klassB], config).map((f) => f.split('/').pop())).toEqual(['李明', '王芳']);
     // A name that cleans, with its hash, to another's name as it stands.
     const clash = `x_y-${nameHash('x y')}`;
+    hand(`collide-a/x y`, good());
+    hand(`collide-b/${clash}`, good());
+    expect(() => findSubmissionFolders([klassA, klassB], config)).toThrow(
+      /would write their pictures and files under one name/,
+    );
     expect(() => outputNames(['x y', clash])).toThrow(
       `the submissions "x y" and "${clash}" would write their pictures and files under one name (${clash}); rename one of the folders`,
     );
