@@ -39,7 +39,7 @@ describe('the catalogue of mistakes', () => {
       'normals-by-model-view',
       'not-renormalised',
       'no-guard',
-      'reflect-sign',
+      'mirrored-highlight',
       'half-vector',
       'per-vertex',
       'view-towards-light',

@@ -11,7 +11,7 @@ export interface MistakeChoices {
   renormalize?: boolean;
   /** `false`: the specular term is added even where N·L ≤ 0. */
   guard?: boolean;
-  /** `1`: R = reflect(L, N) in place of reflect(−L, N), default: −1. */
+  /** `1`: R = reflect(L, N) in place of reflect(−L, N), which draws exactly what V = normalize(P) draws (R·V flipped), default: −1. */
   reflectSign?: 1 | -1;
   /** `true`: the highlight from (N·H)^shininess with H = normalize(L + V), in place of (R·V)^shininess. */
   halfVector?: boolean;

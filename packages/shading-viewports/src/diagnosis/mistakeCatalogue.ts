@@ -1,8 +1,9 @@
 import type { Mistake } from './Mistake';
 
 /**
- * The assignment's usual mistakes, each one change to a correct flat, Gouraud, Phong or Blinn-Phong program, in the
- * order the diagnosis prefers them when two draw the same picture.
+ * The assignment's usual mistakes, each one change to a correct flat, Gouraud, Phong or Blinn-Phong program. Changes
+ * that draw the same picture in every scene are one entry named by their shared effect (the lines it lists are the
+ * places to check); the diagnosis names an entry only where the picture tells it from every other.
  */
 export const MISTAKE_CATALOGUE: readonly Mistake[] = [
   {
@@ -24,8 +25,9 @@ export const MISTAKE_CATALOGUE: readonly Mistake[] = [
   },
   { id: 'no-guard', description: 'specular without the N·L > 0 guard', choices: { guard: false } },
   {
-    id: 'reflect-sign',
-    description: 'reflect(L, N) in place of reflect(-L, N)',
+    // reflect(L, N) = −reflect(−L, N) and V = normalize(P) = −V flip R·V alike: one picture, so one entry by its effect.
+    id: 'mirrored-highlight',
+    description: 'the highlight is mirrored: the sign of R·V is flipped (check R = reflect(-L, N) and V = -P)',
     models: ['flat', 'gouraud', 'phong'],
     choices: { reflectSign: 1 },
   },

@@ -1,26 +1,26 @@
 import type { ShadingModel } from '../models/shadingModels';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
-import type { ReferenceOptions } from '../reference/referenceTypes';
+import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
+import { clearMatch } from '../diagnosis/clearMatch';
 import type { DiagnoseOptions } from '../diagnosis/DiagnoseOptions';
 import type { Diagnosis } from '../diagnosis/Diagnosis';
+import type { Mistake } from '../diagnosis/Mistake';
 import { MISTAKE_CATALOGUE } from '../diagnosis/mistakeCatalogue';
 import { mistakeOptions } from '../diagnosis/mistakeOptions';
-import { compareWithReference, type PixelsLike } from './compareWithReference';
+import { partFrames } from '../diagnosis/partFrames';
+import type { PixelsLike } from './compareWithReference';
+import { referenceMask } from './referenceMask';
 import { sameTriangleFor } from './tolerances';
 
-/** A mistake is named only when its picture is at most this share of the correct shading's distance… */
-const CLEARLY = 0.5;
-/** …and at least this many levels closer than the correct shading and than every other mistake… */
-const MARGIN = 1;
-/** …and within this many levels of the picture (a far picture that happens to be nearer one mistake matches none). */
-const MATCH = 3;
-
 /**
- * Which catalogued mistake `picture` (a viewport's pixels, `width × height`) matches, when it matches it clearly
- * better than the correct shading of the same scene and than every other mistake: its mean error at most half the
- * correct one's, at least 1 level below it and below the next closest mistake's, and at most 3 levels. Null when none is clearly closer
- * (two mistakes that draw nearly the same picture in this scene name neither). `scene` is the reference renderer's
- * options less model and size. Runs in Node and in a browser.
+ * Which catalogued mistake `picture` (a viewport's pixels, `width × height`) matches, when its picture proves it: the
+ * picture is within 2 levels of that mistake's picture (mean, and at most 3 % of its pixels more than 4 off), and
+ * clearly closer to it than to the correct shading and to every other entry's picture over the channels where the two
+ * differ and the mistake's picture is not clipped (see `clearMatch`), and than the pictures of effects that many lines
+ * draw (the correct shading less its highlight, the ambient term alone). Null when none is proved: two entries that
+ * draw nearly the same picture in this scene, an entry that draws only such an effect here, a picture far from all of
+ * them, or one whose difference lies only where pictures clip (`describeDifference` then says what differs). `scene`
+ * is the reference renderer's options less model and size. Runs in Node and in a browser.
  */
 export function diagnose(
   picture: PixelsLike,
@@ -29,26 +29,19 @@ export function diagnose(
   options: DiagnoseOptions = {},
 ): Diagnosis | null {
   const render = options.render ?? ((o: ReferenceOptions) => renderReferenceFrame(o));
-  const sameTriangle = options.sameTriangle ?? sameTriangleFor(model);
   const base: ReferenceOptions = { ...scene, model, width: picture.width, height: picture.height };
-  const distance = (frame: ReturnType<typeof renderReferenceFrame>) =>
-    compareWithReference(picture, frame, { sameTriangle }).meanError;
-  const correctMean = distance(render(base, null));
-  const found: Diagnosis[] = [];
+  const correct = render(base, null);
+  const tried: { mistake: Mistake; frame: ReferenceFrame }[] = [];
   for (const mistake of options.catalogue ?? MISTAKE_CATALOGUE) {
     const variant = mistakeOptions(mistake, model);
-    if (!variant) continue;
-    const frame = render({ ...base, ...variant }, mistake);
-    found.push({ mistake, mistakeMean: distance(frame), correctMean, frame });
+    if (variant) tried.push({ mistake, frame: render({ ...base, ...variant }, mistake) });
   }
-  const [best, next] = found.sort((a, b) => a.mistakeMean - b.mistakeMean);
-  if (
-    !best ||
-    best.mistakeMean > MATCH ||
-    best.mistakeMean > CLEARLY * correctMean ||
-    correctMean - best.mistakeMean < MARGIN
-  )
-    return null;
-  if (next && next.mistakeMean - best.mistakeMean < MARGIN) return null;
-  return best;
+  const mask = referenceMask(correct, { sameTriangle: options.sameTriangle ?? sameTriangleFor(model) });
+  // The effects many lines draw are candidates too, never named: a mistake that only loses the highlight is not proved.
+  const { noHighlight, ambientOnly } = partFrames(base, model, render);
+  const candidates = [correct, ...tried.map((t) => t.frame), noHighlight, ambientOnly].map((frame) => frame.pixels);
+  const { index, means } = clearMatch(picture, candidates, mask);
+  const found = tried[index - 1];
+  if (index < 1 || !found) return null;
+  return { ...found, mistakeMean: means[index] as number, correctMean: means[0] as number };
 }

@@ -18,4 +18,5 @@ export { sceneVerdict } from './sceneVerdict';
 export type { SceneVerdict } from './sceneVerdict';
 export { mergeBindings } from './mergeBindings';
 export { diagnose } from './diagnose';
+export { describeDifference } from './describeDifference';
 export type { RgbaImage } from './RgbaImage';
