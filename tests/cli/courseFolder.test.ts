@@ -132,16 +132,15 @@ describe('npx shading-viewports grade, in a course folder', () => {
     const scenes = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes));
     const pictured = scenes.filter((scene) => scene.pictures);
     expect(images.filter((m) => m[1] !== 'mistake')).toHaveLength(pictured.length * 3);
-    // A diagnosed scene shows the mistake's picture too: the flipped specular sign is diagnosed somewhere.
+    // A diagnosed scene shows the mistake's picture too. The flipped specular sign only loses the highlight on the
+    // teapot (a mirrored highlight falls on faces turned away), which many lines do: no line is named, the effect is.
     expect(images.filter((m) => m[1] === 'mistake')).toHaveLength(scenes.filter((scene) => scene.diagnosis).length);
-    expect(
-      all.submissions
-        .find((s) => s.name === 'own-es300-flipped-specular')!
-        .models.phong!.scenes.map((s) => s.diagnosis?.mistake ?? null),
-    ).toContain('reflect-sign');
-    expect(html).toContain(
-      '<b>Diagnosis:</b> matches <i>reflect(L, N) in place of reflect(-L, N)</i> at a mean of 0.0 levels',
+    const flippedScenes = all.submissions.find((s) => s.name === 'own-es300-flipped-specular')!.models.phong!.scenes;
+    expect(flippedScenes.map((s) => s.diagnosis)).toEqual([null, null, null]);
+    expect(flippedScenes.flatMap((s) => s.failures)).toContain(
+      'What differs from the correct shading: the highlight is missing.',
     );
+    expect(html).toContain('What differs from the correct shading: the highlight is missing.');
     for (const [, , base64, width, height] of images.slice(0, 9)) {
       const png = await decodePng(new Uint8Array(Buffer.from(base64!, 'base64')));
       expect([png.width, png.height]).toEqual([Number(width), Number(height)]);

@@ -16,7 +16,7 @@ import {
   variantShader,
   type Mistake,
 } from '../../packages/shading-viewports/src/diagnosis';
-import { diagnose } from '../../packages/shading-viewports/src/grading/diagnose';
+import { describeDifference, diagnose } from '../../packages/shading-viewports/src/grading';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { SHADING_MODELS, type ShadingModel } from '../../packages/shading-viewports/src/models/shadingModels';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference/renderReferenceFrame';
@@ -144,6 +144,40 @@ describe('diagnose', () => {
     });
     expect(diagnose(picture(frame), scene(), 'gouraud')?.mistake.id).toBe('no-ambient');
     expect(diagnose(picture(frame), scene(), 'gouraud', { catalogue: [...MISTAKE_CATALOGUE, twin] })).toBeNull();
+  });
+});
+
+describe('describeDifference', () => {
+  const scene = () => ({ geometry: teapot, light: { position: [3, 4, 5] as const }, material: 'gold' as const });
+  const drawn = (model: ShadingModel, id: string | null) => {
+    const mistake = MISTAKE_CATALOGUE.find((m) => m.id === id);
+    const variant = mistake ? mistakeOptions(mistake, model)! : {};
+    return picture(renderReferenceFrame({ ...scene(), model, width: 120, height: 100, ...variant }));
+  };
+
+  it('says what differs without naming a line: the flipped R·V loses the highlight, no ambient darkens the picture', () => {
+    for (const model of ['flat', 'gouraud', 'phong'] as const) {
+      expect(describeDifference(drawn(model, null), scene(), model), model).toBeNull();
+      // On a closed mesh the mirrored highlight falls on faces turned away: what shows is a highlight gone.
+      expect(describeDifference(drawn(model, 'mirrored-highlight'), scene(), model), model).toBe(
+        'What differs from the correct shading: the highlight is missing.',
+      );
+      expect(diagnose(drawn(model, 'mirrored-highlight'), scene(), model), model).toBeNull();
+      const darker = describeDifference(drawn(model, 'no-ambient'), scene(), model);
+      expect(darker, model).toMatch(/^What differs from the correct shading: .*(side|level) is darker/);
+      expect(darker, model).not.toMatch(/brighter|missing/);
+    }
+  });
+
+  it('names nothing for an all-white picture, which any mistake that saturates would match, and says it is brighter', () => {
+    const white = { width: 120, height: 100, data: new Uint8ClampedArray(120 * 100 * 4).fill(255) };
+    const saturating: Mistake = {
+      id: 'too-bright',
+      description: 'everything clipped',
+      choices: { renormalize: false },
+    };
+    expect(diagnose(white, scene(), 'phong', { catalogue: [...MISTAKE_CATALOGUE, saturating] })).toBeNull();
+    expect(describeDifference(white, scene(), 'phong')).toMatch(/the overall level is brighter, clipped at white/);
   });
 });
 

@@ -75,7 +75,7 @@ export function describeRecipes(course: () => string): void {
         'phong: teapot, 301 x 257',
       ]);
       expect(results.tests.find((t) => t.name.startsWith('phong: teapot, orange'))!.output).toContain(
-        'Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)"',
+        'What differs from the correct shading: the highlight is missing.',
       );
     }, 600_000);
 

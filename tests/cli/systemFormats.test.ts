@@ -85,8 +85,8 @@ const submission: SubmissionResult = {
         scene('teapot', true),
         scene('turned', false, {
           diagnosis: {
-            mistake: 'reflect-sign',
-            description: 'reflect(L, N) in place of reflect(-L, N)',
+            mistake: 'mirrored-highlight',
+            description: 'the highlight is mirrored: the sign of R·V is flipped (check R = reflect(-L, N) and V = -P)',
             mistakeMean: 0.04,
             correctMean: 7.5,
             picture: noisePng('pictures/d.png'),
@@ -138,7 +138,7 @@ describe("each system's file", () => {
     // The top output counts the visible tests only: the hidden ones' pass or fail is not in it.
     expect(file.output).toBe('1 of 4 visible tests passed (2 more are shown after the due date); points 4 of 10.');
     expect(tests[1]!.output).toContain(
-      'Diagnosis: matches "reflect(L, N) in place of reflect(-L, N)" at a mean of 0.0 levels; the correct shading is 7.5 levels away.',
+      'Diagnosis: matches "the highlight is mirrored: the sign of R·V is flipped (check R = reflect(-L, N) and V = -P)" at a mean of 0.0 levels; the correct shading is 7.5 levels away.',
     );
     expect(tests[3]!.output).toContain(
       "SHADER_COMPILE\nFlat shading: your fragmentShader did not compile.\nERROR: 0:5: 'dFdx'",

@@ -123,13 +123,13 @@ async function canvasPixels(page: Page, selector: string) {
   return picture;
 }
 
-test('a wrong sign in the Phong fragment shader fails, the heat map is red where the highlight is, and fixing it passes', async ({
+test('V pointing towards the light in the Phong fragment shader fails and is named, the heat map is red where the highlight is, and fixing it passes', async ({
   page,
 }) => {
   test.setTimeout(120_000);
   const state = stateOf('own-es300');
   state.tab = 'phong.fragment';
-  // A light on the upper left: a scene in which the flipped R draws a picture no other catalogued mistake draws.
+  // A light on the upper left: a scene in which V = L draws a picture no other catalogued mistake draws.
   state.scene.light.position = [-3, 2, 4];
   await openLab(page, state);
   for (const model of MODELS)
@@ -139,9 +139,9 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
     );
 
   const correct = state.sources.phong!.fragmentShader;
-  expect(correct).toContain('normalize(-reflect(L, N))');
+  expect(correct).toContain('vec3 V = normalize(-vPosEye);');
   const before = (await eventsOf(page)).length;
-  await typeSource(page, 'phong.fragment', correct.replace('normalize(-reflect(L, N))', 'normalize(reflect(L, N))'));
+  await typeSource(page, 'phong.fragment', correct.replace('vec3 V = normalize(-vPosEye);', 'vec3 V = L;'));
   const failed = await nextResult(page, 'phong', before);
   expect(failed.find((e) => e.type === 'verdict')).toMatchObject({ model: 'phong', passed: false });
   await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).toHaveAttribute('data-lab-verdict', 'fail');
@@ -154,10 +154,10 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   // The mistake is named, as the grader's diagnosis names it, and said to a screen reader.
   await expect(page.locator('[data-lab-model="phong"] [data-lab-diagnosis]')).toHaveAttribute(
     'data-lab-diagnosis',
-    'reflect-sign',
+    'view-towards-light',
   );
   await expect(page.locator('[data-lab-announce]')).toContainText(
-    'Phong fails: looks like reflect(L, N) in place of reflect(-L, N)',
+    'Phong fails: looks like V pointing towards the light',
   );
 
   // The highlight: where the specular term adds more than 24 levels to the reference (the reference drawn here with and
@@ -194,7 +194,7 @@ test('a wrong sign in the Phong fragment shader fails, the heat map is red where
   }
   expect(highlight).toBeGreaterThan(100);
   expect(redThere / highlight, 'share of the highlight that is red').toBeGreaterThan(0.8);
-  // Where the right picture has no highlight at all, the flipped R is red only where it draws its own wrong one.
+  // Where the right picture has no highlight at all, V = L is red only where it draws its own wrong one.
   expect(redElsewhere / elsewhere, 'share of the unhighlighted mesh that is red').toBeLessThan(0.5);
 
   const count = (await eventsOf(page)).length;

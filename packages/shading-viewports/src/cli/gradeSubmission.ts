@@ -1,5 +1,6 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, posix } from 'node:path';
+import { describeDifference } from '../grading/describeDifference';
 import { diagnose } from '../grading/diagnose';
 import type { ShadingModel } from '../models/shadingModels';
 import { sceneVerdict } from '../grading/sceneVerdict';
@@ -88,6 +89,12 @@ export async function gradeSubmission(
               correctMean,
               picture: references.mistakeFile(i, model, mistake, found.frame),
             };
+          } else {
+            // No line proved: what differs, in words that name none.
+            const effect = describeDifference(pixels, references.sceneOptions(i), model, {
+              render: references.renderer(i),
+            });
+            if (effect) comparison.failures.push(effect);
           }
         }
         const points = maxPoints * sceneShare(comparison.passed, comparison.meanError, config);
