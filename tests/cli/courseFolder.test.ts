@@ -1,77 +1,21 @@
-// Proves the grading CLI does what a course needs, in a course folder with the packed package installed from its
-// tarball (the run's one `npm pack`, packedTarball.globalSetup.ts; next to three and playwright from the registry): one
-// command grades real student programs as written with their own names bound, a correct GLSL ES 3.00 and a correct
-// ES 1.00 submission pass every scene (odd, non-square and fractional sizes), the same program with the specular sign
-// flipped fails, report.html holds every picture, junit.xml one case per submission and model, a shard graded with
-// --jobs 2 holds its share of the class with the same results as the whole class graded with --jobs 1 and merges with
-// the other share's saved results back to the same results, and the exit code says 0 / 1 / 2; in the same packed
-// folder, the recipes of docs/grading.md in each system's layout (gradingRecipes.ts), a class of one-mistake programs
-// diagnosed (mistakesClass.ts), and a class with an endless loop and escaping links (robustClass.ts). Which submissions
-// a shard takes, and merging's refusals, are shards.test.ts's. It does not test the reference's agreement itself
-// (tests/visual/referenceRandom.spec.ts).
-import { execFileSync, spawnSync } from 'node:child_process';
-import { copyFileSync, cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { basename, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+// Proves the grading CLI does what a course needs, in the course folder with the packed package installed from its
+// tarball (courseFolder.globalSetup.ts): one command grades real student programs as written with their own names
+// bound, a correct GLSL ES 3.00 and a correct ES 1.00 submission pass every scene (odd, non-square and fractional
+// sizes), the same program with the specular sign flipped fails, report.html holds every picture, junit.xml one case
+// per submission and model, a shard graded with --jobs 2 holds its share of the class with the same results as the
+// whole class graded with --jobs 1 and merges with the other share's saved results back to the same results, and the
+// exit code says 0 / 1 / 2. The same folder's recipes, mistakes class and endless loop are courseRecipes.test.ts's,
+// courseMistakes.test.ts's and courseRobust.test.ts's; which submissions a shard takes, and merging's refusals, are
+// shards.test.ts's. It does not test the reference's agreement itself (tests/visual/referenceRandom.spec.ts).
+import { cpSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
 import { decodePng } from '../../packages/shading-viewports/src/testing';
 import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
-import { describeRecipes } from './gradingRecipes';
-import { describeMistakesClass } from './mistakesClass';
-import { describeRobustClass } from './robustClass';
-import { packedTarball } from '../package/packedTarball';
+import { cli, courseFolder } from './courseFolder';
 
-const fixtures = fileURLToPath(new URL('../fixtures/submissions/', import.meta.url));
-const playwrightVersion = (
-  JSON.parse(
-    readFileSync(fileURLToPath(new URL('../../node_modules/playwright/package.json', import.meta.url)), 'utf8'),
-  ) as { version: string }
-).version;
-let course = '';
-
-/** `npx shading-viewports …` in the course folder: exit code and output. */
-function cli(...args: string[]) {
-  const run = spawnSync('npx', ['--no-install', 'shading-viewports', ...args], {
-    cwd: course,
-    encoding: 'utf8',
-    timeout: 600_000,
-  });
-  return { code: run.status, stdout: run.stdout, stderr: run.stderr };
-}
+const course = courseFolder();
 const results = (dir: string) => JSON.parse(readFileSync(join(course, dir, 'results.json'), 'utf8')) as GradingResults;
-
-beforeAll(() => {
-  course = mkdtempSync(join(tmpdir(), 'shading-viewports-course-'));
-  const run = (command: string, args: string[], cwd: string) =>
-    execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  const tarball = basename(packedTarball());
-  copyFileSync(packedTarball(), join(course, tarball));
-  writeFileSync(join(course, 'package.json'), JSON.stringify({ name: 'course', private: true, type: 'module' }));
-  run(
-    'npm',
-    [
-      'install',
-      '--no-audit',
-      '--no-fund',
-      '--prefer-offline',
-      `./${tarball}`,
-      'three@~0.187.0',
-      `playwright@${playwrightVersion}`,
-    ],
-    course,
-  );
-  // The class: every fixture submission folder; the config beside it.
-  cpSync(fixtures, join(course, 'submissions'), {
-    recursive: true,
-    filter: (source) => !source.endsWith('grading.config.json'),
-  });
-  cpSync(join(fixtures, 'grading.config.json'), join(course, 'grading.json'));
-}, 600_000);
-
-afterAll(() => {
-  if (course) rmSync(course, { recursive: true, force: true });
-});
 
 describe('npx shading-viewports grade, in a course folder', () => {
   it('grades the class with one command: the correct programs pass every scene, the flipped sign and the other course fail', () => {
@@ -251,7 +195,3 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(byName['phong-as-blinn']!.passed).toBe(false);
   }, 600_000);
 });
-
-describeRecipes(() => course);
-describeMistakesClass(() => course, cli);
-describeRobustClass(() => course, cli);

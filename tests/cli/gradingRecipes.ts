@@ -1,7 +1,7 @@
 // The recipes of docs/grading.md, run as each system runs them, in temp folders that mimic each system's layout (the
 // root in an environment variable), the files they write checked against each system's schema. Registered by
-// courseFolder.test.ts, whose packed course folder they use; the install steps that download (GitHub's
-// `npx playwright install`) are not run.
+// courseRecipes.test.ts, in the packed course folder (courseFolder.globalSetup.ts); the install steps that download
+// (GitHub's `npx playwright install`) are not run.
 import { spawnSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, symlinkSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -45,7 +45,7 @@ function bash(script: string, cwd: string, env: Record<string, string>) {
   return spawnSync('bash', [file], { cwd, encoding: 'utf8', env: { ...process.env, ...env }, timeout: 300_000 });
 }
 
-/** Registers the recipes' tests; `course()` is the packed course folder (installed in courseFolder.test.ts's beforeAll). */
+/** Registers the recipes' tests; `course()` is the packed course folder (installed by courseFolder.globalSetup.ts). */
 export function describeRecipes(course: () => string): void {
   describe("the recipes of docs/grading.md, run in each system's layout", () => {
     it("Gradescope: setup.sh installs the course, run_autograder writes results.json that fits Gradescope's schema", () => {

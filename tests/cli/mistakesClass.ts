@@ -1,7 +1,7 @@
 // A class made from the correct own-es300 programs by one change each, one submission per catalogued mistake, graded
 // once by the packed CLI in Chromium (the tests read that one run): each is diagnosed as its mistake (in some failing
-// scene, and never as another) and the correct program passes with no diagnosis. Registered by courseFolder.test.ts,
-// whose shard test shows that --jobs 2 writes the same results as --jobs 1. The scenes are chosen so that every
+// scene, and never as another) and the correct program passes with no diagnosis. Registered by courseMistakes.test.ts;
+// courseFolder.test.ts's shard test shows that --jobs 2 writes the same results as --jobs 1. The scenes are chosen so that every
 // mistake shows (a non-uniform scale for the normal matrix, ambient light for the clamp, a light behind the sphere for
 // the guard, a coarse sphere for per-vertex lighting).
 import { cpSync, readFileSync, writeFileSync } from 'node:fs';

@@ -2,7 +2,7 @@
 // --jobs 2: a fragment shader that loops forever is a TIME_LIMIT error of its model (the others graded) while the rest of the class is
 // graded (the good submission drawn beside it passes), a bindings.json linked to /etc/passwd is OUTSIDE_FOLDER with
 // none of its text in results.json, report.html or junit.xml, and an empty folder is EMPTY_FOLDER. Registered by
-// courseFolder.test.ts; handIns.test.ts checks each refusal's sentence without a browser.
+// courseRobust.test.ts; handIns.test.ts checks each refusal's sentence without a browser.
 import { cpSync, mkdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';

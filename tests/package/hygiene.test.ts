@@ -17,14 +17,15 @@ describe('package hygiene', () => {
   it('publint --strict reports nothing', () => {
     const output = run('npx', ['publint', '--strict', packedTarball()]);
     expect(output).toContain('All good!');
-  });
+  }, 180_000);
 
   it('arethetypeswrong finds no problem', () => {
     // attw exits non-zero (execFileSync throws) on any problem that the profile does not ignore.
     const output = run('npx', ['attw', packedTarball(), '--profile', 'esm-only']);
     const problems = output.split('\n').filter((line) => /🥴|💀|❌|⚠️/.test(line) && !line.includes('(ignored'));
     expect(problems).toEqual([]);
-  });
+    // About 30 s on 2 cores, over a minute beside the course's grading on a loaded machine.
+  }, 300_000);
 
   it('ships only dist, the README and package.json', () => {
     // npm writes every file of a package under package/ in its tarball.
