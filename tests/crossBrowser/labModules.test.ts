@@ -9,7 +9,7 @@ import { join, resolve } from 'node:path';
 import { chromium } from 'playwright';
 import { rolldown } from 'rolldown';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/labDefaults';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { LabState } from '../../packages/shading-viewports/src/lab/state/LabState';
 import { decodeLabState, encodeLabState } from '../../packages/shading-viewports/src/lab/handIn/share/labLink';
 import { readSubmissionFiles } from '../../packages/shading-viewports/src/lab/handIn/submission/readSubmissionFiles';

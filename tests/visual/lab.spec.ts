@@ -12,7 +12,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium, type Page } from '@playwright/test';
 import { CHROMIUM_ARGS } from '../../playwright.config';
-import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/labDefaults';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { LabState } from '../../packages/shading-viewports/src/lab/state/LabState';
 import { encodeLabState } from '../../packages/shading-viewports/src/lab/handIn/share/labLink';
 import { MATERIAL_PRESETS } from '../../packages/shading-viewports/src/core/materialPresets';

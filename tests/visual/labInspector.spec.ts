@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { Vector4 } from 'three';
 import { parseColor } from '../../packages/shading-viewports/src/core/parseColor';
-import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/labDefaults';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { PixelInspection } from '../../packages/shading-viewports/src/lab/inspect/PixelInspection';
 import type { LabState } from '../../packages/shading-viewports/src/lab/state/LabState';
 import { encodeLabState } from '../../packages/shading-viewports/src/lab/handIn/share/labLink';

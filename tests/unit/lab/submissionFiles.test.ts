@@ -11,7 +11,7 @@ import ts from 'typescript';
 import { afterAll, describe, expect, it } from 'vitest';
 import { checkGradingConfig } from '../../../packages/shading-viewports/src/cli/gradingConfig';
 import { readSubmission } from '../../../packages/shading-viewports/src/cli/submissions';
-import { DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/state/labDefaults';
+import { DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { LabState } from '../../../packages/shading-viewports/src/lab/state/LabState';
 import {
   MAX_SUBMISSION_FILE_BYTES,

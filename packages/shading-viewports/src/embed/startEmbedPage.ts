@@ -1,43 +1,7 @@
 import { ERROR_COLORS } from '../core/viewConstants';
 import { ELEMENT_NAME } from '../element/defineShadingViewportsElement';
 import { ATTRIBUTE_NAMES, attributesToProps } from '../props/attributes';
-
-/**
- * What embed.html (and lab.html) posts to the page that frames it (`window.parent.postMessage(message, '*')`): `ready` each time the
- * figure shows its parameters (again after a change made in its panel), `error` with the `code` and `message` of what
- * went wrong (also shown in the frame). `source` tells these from other messages.
- */
-export type EmbedMessage =
-  | { source: 'shading-viewports'; type: 'ready' }
-  | { source: 'shading-viewports'; type: 'error'; code: string; message: string }
-  // dist/lab.html (the shader lab) posts these too: a model compiled (or not, with its errors on the student's lines),
-  // and a model's verdict in a scene in the grading CLI's numbers.
-  | {
-      source: 'shading-viewports';
-      type: 'compile';
-      model: string;
-      ok: boolean;
-      // Each problem's data beside its sentence (lab/editor/compileMarks.ts `CompileFailure`).
-      errors: {
-        stage: string;
-        line: number | null;
-        message: string;
-        kind: string;
-        name: string | null;
-        severity: 'error' | 'warning';
-        reportedLine?: number;
-      }[];
-    }
-  | {
-      source: 'shading-viewports';
-      type: 'verdict';
-      model: string;
-      scene: string;
-      meanError: number;
-      offFraction: number;
-      worstError: number;
-      passed: boolean;
-    };
+import { errorMessage, postToParent, readyMessage } from './pageMessages';
 
 const problemStyle = `margin:0 0 6px;padding:8px 10px;border-radius:4px;white-space:pre-wrap;font:13px/1.4 system-ui,sans-serif;background:${ERROR_COLORS.background};color:${ERROR_COLORS.text};border:1px solid ${ERROR_COLORS.border}`;
 
@@ -49,9 +13,6 @@ const problemStyle = `margin:0 0 6px;padding:8px 10px;border-radius:4px;white-sp
  */
 export function startEmbedPage(): void {
   const params = new URLSearchParams(window.location.search);
-  const post = (message: EmbedMessage) => {
-    if (window.parent !== window) window.parent.postMessage(message, '*');
-  };
   const problems: string[] = [];
   const unknown = [...new Set(params.keys())].filter((name) => !ATTRIBUTE_NAMES.includes(name));
   if (unknown.length > 0) {
@@ -76,12 +37,7 @@ export function startEmbedPage(): void {
     document.body.append(box);
   }
   if (problems.length + unreadable.length > 0) {
-    post({
-      source: 'shading-viewports',
-      type: 'error',
-      code: mesh ? 'PROP_INVALID' : 'MESH_EMPTY',
-      message: [...problems, ...unreadable].join('\n'),
-    });
+    postToParent(errorMessage(mesh ? 'PROP_INVALID' : 'MESH_EMPTY', [...problems, ...unreadable].join('\n')));
   }
   if (!mesh) return;
 
@@ -90,10 +46,10 @@ export function startEmbedPage(): void {
     const value = params.get(name);
     if (value !== null) figure.setAttribute(name, value);
   }
-  figure.addEventListener('ready', () => post({ source: 'shading-viewports', type: 'ready' }));
+  figure.addEventListener('ready', () => postToParent(readyMessage()));
   figure.addEventListener('error', (event: Event) => {
     const error = (event as CustomEvent<Error & { code?: string }>).detail;
-    post({ source: 'shading-viewports', type: 'error', code: error.code ?? 'ERROR', message: error.message });
+    postToParent(errorMessage(error.code ?? 'ERROR', error.message));
   });
   document.body.append(figure);
 }

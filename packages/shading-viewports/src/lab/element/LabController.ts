@@ -1,7 +1,7 @@
 import type { ShadingModel } from '../../models/shadingModels';
 import type { LabInspection } from '../inspect/inspectLabPixel';
 import type { LabState } from '../state/LabState';
-import type { LabVerdictEvent } from '../ShaderLab';
+import type { LabVerdictEvent } from '../run/verdictEvent';
 
 /** What `<shading-lab>` passes to the lab it shows: its attributes and properties, read. */
 export interface LabElementProps {

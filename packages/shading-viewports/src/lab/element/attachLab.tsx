@@ -1,6 +1,7 @@
 import { createRef } from 'react';
 import { createRoot } from 'react-dom/client';
-import { ShaderLab, type ShaderLabHandle } from '../ShaderLab';
+import { ShaderLab } from '../ShaderLab';
+import type { ShaderLabHandle } from '../useLabHandle';
 import type { AttachLab, LabElementProps } from './LabController';
 
 /**

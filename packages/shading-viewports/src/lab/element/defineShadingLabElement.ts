@@ -2,7 +2,7 @@ import { isShadingModel, type ShadingModel } from '../../models/shadingModels';
 import type { ShaderBindings } from '../../props/bindingVocabulary';
 import type { LabInspection } from '../inspect/inspectLabPixel';
 import type { LabConvention, LabSources, LabState } from '../state/LabState';
-import type { LabVerdictEvent } from '../ShaderLab';
+import type { LabVerdictEvent } from '../run/verdictEvent';
 import type { AttachLab, LabController, LabElementProps } from './LabController';
 
 /** The tag name of the lab element. */

@@ -3,7 +3,7 @@ import type { ReferenceFrame, ReferenceOptions } from '../../reference/reference
 import { inspectPixel } from './inspectPixel';
 import type { PixelInspection } from './PixelInspection';
 import type { LabReferences } from '../run/labReferences';
-import type { ModelRun } from '../run/LabModel';
+import type { ModelRun } from '../run/ModelRun';
 
 /** What the inspector shows for one pixel of a model's pictures. */
 export interface LabInspection {

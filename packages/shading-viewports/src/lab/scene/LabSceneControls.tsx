@@ -1,7 +1,7 @@
 import type { Dispatch, SetStateAction } from 'react';
 import { MATERIAL_PRESET_NAMES, PRIMITIVE_NAMES } from '../../index';
-import type { LabConfig } from './labConfig';
-import { sceneFromConfig } from '../run/labPrograms';
+import type { LabConfig } from '../state/labConfig';
+import { sceneFromConfig } from '../state/sceneFromConfig';
 import type { LabState } from '../state/LabState';
 
 export interface LabSceneControlsProps {

@@ -1,8 +1,10 @@
 import { useCallback, useRef, type Dispatch, type PointerEvent as ReactPointerEvent, type SetStateAction } from 'react';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingModel } from '../../models/shadingModels';
-import type { PictureKind } from '../run/LabModel';
 import type { LabState } from '../state/LabState';
+
+/** Which of a model's pictures a pointer is on. */
+export type PictureKind = 'student' | 'reference' | 'difference';
 
 /** A pixel of a model's pictures, in canvas pixels. */
 export type InspectedPixel = { model: ShadingModel; x: number; y: number };

@@ -6,7 +6,7 @@ import { isShadingModel, type ShadingModel } from '../../../models/shadingModels
 import { MODEL_LIST, describe, isRecord, isVector3 } from '../../../props/describe';
 import { resolveProps } from '../../../props/resolveProps';
 import type { ShaderBindings } from '../../../props/bindingVocabulary';
-import { DEFAULT_LAB_STATE } from '../../state/labDefaults';
+import { DEFAULT_LAB_STATE, firstTab } from '../../state/defaultLabState';
 import type { LabConvention, LabScene, LabSources, LabState } from '../../state/LabState';
 
 /** A part of a LabState that is not what the lab writes: `problem` is a clause such as `zoom must be …, got -1`. */
@@ -131,7 +131,7 @@ export function checkLabState(input: unknown): LabState {
     bindings: checkBindings(input.bindings),
     convention: (convention as LabConvention | undefined) ?? DEFAULT_LAB_STATE.convention,
     scene: checkScene(input.scene),
-    tab: (tab as string | undefined) ?? `${models[0] as ShadingModel}.vertex`,
+    tab: (tab as string | undefined) ?? firstTab(models),
     configUrl: (configUrl as string | null | undefined) ?? null,
     sceneIndex: (sceneIndex as number | undefined) ?? 0,
   };

@@ -1,0 +1,46 @@
+import { sameData } from '../../props/describe';
+import type { LabState } from '../state/LabState';
+import type { LabConfig } from '../state/labConfig';
+import type { ActiveScene } from './labScene';
+import { sceneFromConfig } from '../state/sceneFromConfig';
+
+/** The name of a verdict on the lab's own scene (no config, or one that could not be read). */
+export const LAB_SCENE_NAME = 'lab scene';
+
+/**
+ * The scene the pictures show. Without a config: the state's scene, named "lab scene". With one: config scene
+ * `sceneIndex` at the config's size (whatever size the state says), with its scale, normal matrix and background; the
+ * mesh, light, material, zoom and turn are the state's (the controls change them). It carries the config scene's name
+ * while those equal the config's, and "<name> (changed in the lab)" once they differ, so that a verdict's name always
+ * describes the scene it was computed on.
+ */
+export function activeScene(state: LabState, config: LabConfig | null): ActiveScene {
+  const configured = config?.scenes[state.sceneIndex];
+  const { mesh, light, material, zoom, rotation } = state.scene;
+  const scene: ActiveScene = {
+    name: LAB_SCENE_NAME,
+    mesh,
+    light,
+    material,
+    zoom,
+    rotation,
+    width: state.scene.width,
+    height: state.scene.height,
+  };
+  if (state.scene.mode === 'colors') scene.mode = 'colors';
+  if (!config || !configured) return scene;
+  const given = sceneFromConfig(config, state.sceneIndex, state.scene);
+  const same =
+    state.scene.mode !== 'colors' &&
+    sameData(
+      [mesh, light, material, zoom, rotation],
+      [given.mesh, given.light, given.material, given.zoom, given.rotation],
+    );
+  scene.name = same ? configured.name : `${configured.name} (changed in the lab)`;
+  scene.width = configured.width;
+  scene.height = configured.height;
+  if (configured.scale !== undefined) scene.scale = configured.scale;
+  if (configured.normalMatrix !== undefined) scene.normalMatrix = configured.normalMatrix;
+  if (configured.background !== undefined) scene.background = configured.background;
+  return scene;
+}

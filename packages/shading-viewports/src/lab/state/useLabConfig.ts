@@ -1,0 +1,36 @@
+import { useEffect, useState } from 'react';
+import { loadLabConfig, type LabConfig } from './labConfig';
+
+/** The grading config at a URL, as the lab has it now. */
+export interface LabConfigStatus {
+  /** The config, once read and checked; null without a URL, while it loads, or when it could not be read. */
+  config: LabConfig | null;
+  /** Why it could not be read, in a sentence; null otherwise. */
+  error: string | null;
+  /** A URL is given and neither its config nor its error has come yet: its scenes are not known. */
+  pending: boolean;
+}
+
+/** Loads the grading config at `url` (again for each new URL); `onError` is told when it cannot be read. */
+export function useLabConfig(url: string | null, onError: (error: Error) => void): LabConfigStatus {
+  const [loaded, setLoaded] = useState<{ url: string; config: LabConfig | null; error: string | null } | null>(null);
+  useEffect(() => {
+    if (!url) return undefined;
+    let current = true;
+    loadLabConfig(url).then(
+      (config) => {
+        if (current) setLoaded({ url, config, error: null });
+      },
+      (error: Error) => {
+        if (!current) return;
+        setLoaded({ url, config: null, error: error.message });
+        onError(error);
+      },
+    );
+    return () => {
+      current = false;
+    };
+  }, [url, onError]);
+  const mine = url && loaded?.url === url ? loaded : null;
+  return { config: mine?.config ?? null, error: mine?.error ?? null, pending: url !== null && mine === null };
+}
