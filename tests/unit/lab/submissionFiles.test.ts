@@ -181,7 +181,10 @@ describe('readSubmissionFiles: problems, as sentences', () => {
     expect(read.sources.flat).toBeUndefined();
     expect(readSubmission(writeFolder(bad, 'cli-utf8'), config()).errors.flat?.code).toBe('NOT_UTF8');
     for (const size of [256 * 1024, 256 * 1024 + 1]) {
-      const sized = files().map((f) => (f.name === 'phong.frag.glsl' ? { ...f, bytes: text('/'.repeat(size)) } : f));
+      // Code, then a comment to the size: a file of comment alone is EMPTY_SOURCE, a rule of its own.
+      const code = 'void main() {}\n';
+      const body = code + '/'.repeat(size - code.length);
+      const sized = files().map((f) => (f.name === 'phong.frag.glsl' ? { ...f, bytes: text(body) } : f));
       const lab = readSubmissionFiles(sized).problems;
       const cli = readSubmission(writeFolder(sized, `cli-size-${size}`), config()).errors.phong?.code;
       expect([lab.length, cli], String(size)).toEqual(size > 256 * 1024 ? [1, 'FILE_TOO_LARGE'] : [0, undefined]);
