@@ -1,3 +1,4 @@
+// @ts-check
 // The shader lab's speed (issue 19): from the last keystroke to the verdict of all three models, for the teapot at
 // 300 × 300 CSS pixels, in dist/lab.html (the standalone lab, served as static files) with the suite's browser flags.
 // Each round opens the lab on the course's correct programs, waits for their verdicts, then types a comment at the end
@@ -32,7 +33,7 @@ const server = createServer((request, response) => {
   });
   createReadStream(file).pipe(response);
 });
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+await new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(undefined)));
 
 const state = defaultLabState('course');
 for (const model of MODELS) {
@@ -40,7 +41,7 @@ for (const model of MODELS) {
     readFileSync(join(root, 'tests/fixtures/submissions/own-es300', `${model}.${stage}.glsl`), 'utf8');
   state.sources[model] = { vertexShader: read('vert'), fragmentShader: read('frag') };
 }
-const url = `http://127.0.0.1:${server.address().port}/dist/lab.html#s=${await encodeLabState(state)}`;
+const url = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}/dist/lab.html#s=${await encodeLabState(state)}`;
 
 // The test suite's browser flags: the one list, in the package's source (read through Vite, as run.mjs reads playwright.config.ts).
 const { CHROMIUM_ARGS } = (await runnerImport(join(root, 'packages/shading-viewports/src/cli/chromiumFlags.ts')))
@@ -57,7 +58,11 @@ for (let round = 0; round < rounds; round++) {
     window.benchVerdicts = [];
     window.benchStart = performance.now();
     document.addEventListener('verdict', (event) =>
-      window.benchVerdicts.push({ model: event.detail.model, passed: event.detail.passed, at: performance.now() }),
+      window.benchVerdicts.push({
+        model: /** @type {CustomEvent} */ (event).detail.model,
+        passed: /** @type {CustomEvent} */ (event).detail.passed,
+        at: performance.now(),
+      }),
     );
     document.addEventListener('keydown', () => (window.benchLastKey = performance.now()), true);
   });
@@ -82,7 +87,8 @@ for (let round = 0; round < rounds; round++) {
   const { latency, passed } = await page.evaluate(
     ({ models, before }) => {
       const after = window.benchVerdicts.slice(before).filter((v) => v.at > window.benchLastKey);
-      const last = models.map((m) => after.find((v) => v.model === m));
+      // Every model has a verdict after the last key: the waitForFunction above saw one.
+      const last = models.map((m) => /** @type {(typeof after)[number]} */ (after.find((v) => v.model === m)));
       return { latency: Math.max(...last.map((v) => v.at)) - window.benchLastKey, passed: last.every((v) => v.passed) };
     },
     { models: MODELS, before },

@@ -1,3 +1,4 @@
+// @ts-check
 // Time to load and show a 1-million-triangle course-JSON file: from setting `mesh` on a <shading-viewports> element
 // (the standalone build, served as static files) to `data-ready="true"` (all three canvases drew it). Download over
 // loopback, parse in the worker, geometry, upload and first frame of three 400 px canvases are all included.
@@ -30,8 +31,8 @@ const server = createServer((request, response) => {
   });
   createReadStream(file).pipe(response);
 });
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const url = `http://127.0.0.1:${server.address().port}/`;
+await new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(undefined)));
+const url = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}/`;
 
 // The test suite's browser flags: the one list, in the package's source (read through Vite, as run.mjs reads playwright.config.ts).
 const { CHROMIUM_ARGS } = (await runnerImport(join(root, 'packages/shading-viewports/src/cli/chromiumFlags.ts')))
@@ -48,7 +49,7 @@ for (let round = 0; round < rounds; round++) {
   const ms = await tab.evaluate(
     () =>
       new Promise((resolve) => {
-        const element = document.getElementById('figure');
+        const element = /** @type {HTMLElement} */ (document.getElementById('figure'));
         const start = performance.now();
         element.addEventListener('ready', () => resolve(performance.now() - start), { once: true });
         element.setAttribute('mesh', '/million.json');

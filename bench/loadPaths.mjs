@@ -1,3 +1,4 @@
+// @ts-check
 // Prints the loading times of the paths added for real files (issue 14): in Node (bench/loadPathsBench.ts) and in
 // Chromium (bench/pages/loadPaths.html, with the launch options of playwright.config.ts), where Draco is timed: the
 // first load of a page (decoder fetched, compiled, worker started) and the loads after it.
@@ -25,6 +26,7 @@ const { values: options } = parseArgs({
 const log = (...parts) => console.error('[loadPaths]', ...parts);
 
 /** The browser cases: a name and the fixture files of one mesh (several files are given as File[]). */
+/** @type {[string, string[]][]} */
 const BROWSER_CASES = [
   ['Draco GLB, Box_Draco.glb (real)', ['real/Box_Draco.glb']],
   [
@@ -51,6 +53,7 @@ const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.l
 const ms = (v) => `${v.toFixed(v < 10 ? 2 : 1)} ms`;
 
 async function main() {
+  /** @type {{ node: { [key: string]: any }[]; browser: { [key: string]: any }[] }} */
   const results = { node: [], browser: [] };
   // A dev server rather than runnerImport: loadMesh imports its parsers on first use.
   const server = await createServer({
@@ -84,7 +87,7 @@ async function main() {
     logLevel: 'warn',
     preview: { host: '127.0.0.1', port: 5190, strictPort: false, open: false },
   });
-  const base = pages.resolvedUrls.local[0].replace(/\/$/, '');
+  const base = /** @type {NonNullable<typeof pages.resolvedUrls>} */ (pages.resolvedUrls).local[0].replace(/\/$/, '');
   const browser = await chromium.launch(await launchOptions());
   try {
     log('Chromium');
@@ -98,7 +101,7 @@ async function main() {
       await page.waitForFunction(() => window.loadPathsBench !== undefined);
       const s = await page.evaluate(
         ([urls, rounds]) => window.loadPathsBench.run(urls, rounds),
-        [files.map((f) => `/data/${f}`), options.quick ? 3 : 15],
+        /** @type {[string[], number]} */ ([files.map((f) => `/data/${f}`), options.quick ? 3 : 15]),
       );
       await context.close();
       if (errors.length) throw new Error(`${name}: ${errors.join('; ')}`);
