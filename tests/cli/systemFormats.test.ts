@@ -169,6 +169,18 @@ describe("each system's file", () => {
     expect(text).not.toContain('secret');
   });
 
+  it('PrairieLearn: a program that does not compile is gradable: false (the attempt does not count), else gradable', () => {
+    const notCompiled = prairieLearnResults(submission, scenes, folder) as { gradable: boolean; message: string };
+    expect(notCompiled.gradable).toBe(false);
+    expect(notCompiled.message).toMatch(
+      /^Not graded: flat did not compile \(the tests say where\); fix it and submit again/,
+    );
+    const compiled = { ...submission, models: { phong: submission.models.phong! } };
+    const graded = prairieLearnResults(compiled, scenes, folder) as { gradable: boolean; message: string };
+    expect(graded.gradable).toBe(true);
+    expect(graded.message).not.toContain('Not graded');
+  });
+
   it("GitHub Classroom: runners of its schema, one test each, that the reporter's notice and table count alike", () => {
     const runners = githubClassroomRunners(submission, scenes);
     const base64 = classroomBase64(runners);

@@ -39,8 +39,11 @@ export function prairieLearnResults(
       message: `${hidden.length} tests are hidden until after the due date; their points count in the score`,
       output: '',
     });
+  // A program that does not compile is not graded (PrairieLearn's documented answer to a syntax error): the student
+  // reads the compiler's message and the attempt is not counted.
+  const notCompiled = Object.entries(submission.models).filter(([, m]) => m.error?.code === 'SHADER_COMPILE');
   const result = {
-    gradable: true,
+    gradable: notCompiled.length === 0,
     score: maxScore > 0 ? Math.min(1, score / maxScore) : 0,
     message: '',
     tests,
@@ -61,6 +64,6 @@ export function prairieLearnResults(
     images.push(image);
     size += more;
   }
-  result.message = `${visible.filter((t) => t.status === 'pass').length} of ${visible.length} visible tests passed; points ${score} of ${maxScore}.${left > 0 ? ` ${left} pictures left out to keep the results within PrairieLearn's 1 MB; report.html has them all.` : ''}`;
+  result.message = `${notCompiled.length > 0 ? `Not graded: ${notCompiled.map(([model]) => model).join(', ')} did not compile (the tests say where); fix it and submit again, this attempt does not count. ` : ''}${visible.filter((t) => t.status === 'pass').length} of ${visible.length} visible tests passed; points ${score} of ${maxScore}.${left > 0 ? ` ${left} pictures left out to keep the results within PrairieLearn's 1 MB; report.html has them all.` : ''}`;
   return result;
 }
