@@ -21,7 +21,7 @@ import {
   type RandomScene,
 } from './unlistedMistakes';
 
-const SCENES = 32;
+const SCENES = 48;
 let meshes: Record<string, BufferGeometry>;
 beforeAll(async () => {
   meshes = await loadMeshes();

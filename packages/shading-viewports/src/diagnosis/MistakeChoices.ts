@@ -21,6 +21,8 @@ export interface MistakeChoices {
   viewTowardsLight?: boolean;
   /** `false`: the diffuse term N·L without max(N·L, 0), and the vertex colour not clamped to [0, 1]. */
   clamp?: boolean;
+  /** `-1`: the normal negated (N = −normalize(…)): the lit and the dark side swap, default: 1. */
+  normalSign?: 1 | -1;
   /** `false`: no ambient term. */
   ambient?: boolean;
 }

@@ -26,7 +26,9 @@ export function variantLighting(choices: MistakeChoices): LightingFunction {
   const clamp = choices.clamp ?? true;
   const ambient = choices.ambient ?? true;
   const sign = choices.reflectSign ?? -1;
-  return (N, P, lightEye, material, lightColor) => {
+  const flip = choices.normalSign ?? 1;
+  return (normal, P, lightEye, material, lightColor) => {
+    const N: Vec3 = flip === 1 ? normal : [-normal[0], -normal[1], -normal[2]];
     const L = unit([lightEye[0] - P[0], lightEye[1] - P[1], lightEye[2] - P[2]]);
     const V = choices.viewTowardsLight ? L : unit([-P[0], -P[1], -P[2]]);
     const lambert = dot(N, L);

@@ -7,7 +7,7 @@ import type { Diagnosis } from '../diagnosis/Diagnosis';
 import type { Mistake } from '../diagnosis/Mistake';
 import { MISTAKE_CATALOGUE } from '../diagnosis/mistakeCatalogue';
 import { mistakeOptions } from '../diagnosis/mistakeOptions';
-import { partFrames } from '../diagnosis/partFrames';
+import { effectFrames } from '../diagnosis/partFrames';
 import type { PixelsLike } from './compareWithReference';
 import { referenceMask } from './referenceMask';
 import { sameTriangleFor } from './tolerances';
@@ -17,7 +17,7 @@ import { sameTriangleFor } from './tolerances';
  * picture is within 2 levels of that mistake's picture (mean, and at most 3 % of its pixels more than 4 off), and
  * clearly closer to it than to the correct shading and to every other entry's picture over the channels where the two
  * differ and the mistake's picture is not clipped (see `clearMatch`), and than the pictures of effects that many lines
- * draw (the correct shading less its highlight, the ambient term alone). Null when none is proved: two entries that
+ * draw (the correct shading less its highlight, the ambient term alone, the exponent halved or doubled). Null when none is proved: two entries that
  * draw nearly the same picture in this scene, an entry that draws only such an effect here, a picture far from all of
  * them, or one whose difference lies only where pictures clip (`describeDifference` then says what differs). `scene`
  * is the reference renderer's options less model and size. Runs in Node and in a browser.
@@ -37,9 +37,10 @@ export function diagnose(
     if (variant) tried.push({ mistake, frame: render({ ...base, ...variant }, mistake) });
   }
   const mask = referenceMask(correct, { sameTriangle: options.sameTriangle ?? sameTriangleFor(model) });
-  // The effects many lines draw are candidates too, never named: a mistake that only loses the highlight is not proved.
-  const { noHighlight, ambientOnly } = partFrames(base, model, render);
-  const candidates = [correct, ...tried.map((t) => t.frame), noHighlight, ambientOnly].map((frame) => frame.pixels);
+  // The effects many lines draw are candidates too, never named: a mistake that only loses the highlight, or only
+  // changes its size, is not proved.
+  const effects = effectFrames(base, model, render);
+  const candidates = [correct, ...tried.map((t) => t.frame), ...effects].map((frame) => frame.pixels);
   const { index, means } = clearMatch(picture, candidates, mask);
   const found = tried[index - 1];
   if (index < 1 || !found) return null;
