@@ -4,6 +4,7 @@ import type { BufferGeometry } from 'three';
 import type { Mistake } from '../diagnosis/Mistake';
 import { renderReferenceFrame } from '../reference/renderReferenceFrame';
 import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
+import { sceneInputsOf } from '../props/sceneProps';
 import { encodePng } from './encodePng';
 import type { GradingConfig } from '../grading/checkGradingConfig';
 import type { GradingScene } from '../grading/configFields';
@@ -17,20 +18,12 @@ export function createReferenceCache(
 ): ReferenceCache {
   const frames = new Map<string, ReferenceFrame>();
   const written = new Set<string>();
-  const sceneOptions = (i: number): Omit<ReferenceOptions, 'model' | 'width' | 'height'> => {
-    const { light, material, rotation, zoom, scale, normalMatrix, background } = config.scenes[i] as GradingScene;
-    // Checked by the component's own validation when the config was read.
-    return {
-      geometry: geometries[i] as BufferGeometry,
-      light,
-      material,
-      rotation,
-      zoom,
-      scale,
-      normalMatrix,
-      background,
-    } as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
-  };
+  // The scene's props were checked by the component's own validation when the config was read.
+  const sceneOptions = (i: number) =>
+    ({ geometry: geometries[i] as BufferGeometry, ...sceneInputsOf(config.scenes[i] as GradingScene) }) as Omit<
+      ReferenceOptions,
+      'model' | 'width' | 'height'
+    >;
   const key = (i: number, model: string, width: number, height: number, mistake: Mistake | null) =>
     `${i}-${model}-${width}x${height}${mistake ? `-${mistake.id.replace(/[^\w.-]+/g, '_')}` : ''}`;
   const frameOf = (i: number, options: ReferenceOptions, mistake: Mistake | null) => {

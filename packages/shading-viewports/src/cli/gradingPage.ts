@@ -2,13 +2,12 @@ import type { ShadingModel } from '../models/shadingModels';
 import type { StudentProgram } from '../programs/studentShaders';
 import { readViewportPixels } from '../testing/readViewportPixels';
 import type { GradingScene } from '../grading/configFields';
+import { SCENE_PROP_NAMES } from '../props/sceneProps';
 import type { RgbaImage } from '../grading/RgbaImage';
 import type { PageOfCli } from './launchChromium';
 import type { ModelError } from './submissions';
 
 const SELECTOR = '#graded';
-// The props a scene sets; any it leaves out go back to the component's default.
-const SCENE_PROPS = ['light', 'material', 'rotation', 'zoom', 'scale', 'normalMatrix', 'background'] as const;
 
 /** What one scene gave for each model: the viewport's pixels, or the error it shows instead. */
 export type SceneCapture = Partial<Record<ShadingModel, { pixels: RgbaImage } | { error: ModelError }>>;
@@ -76,8 +75,9 @@ export async function captureScene(
   scene: GradingScene,
   meshUrl: string,
 ): Promise<SceneCapture> {
+  // Every prop that changes the picture is set, the scene's or undefined: one it leaves out goes back to its default.
   const props: Record<string, unknown> = {};
-  for (const key of SCENE_PROPS) props[key] = scene[key];
+  for (const key of SCENE_PROP_NAMES) props[key] = scene[key];
   // Errors of the whole instance (a mesh that does not load, a bad prop) count from here on; a model's own failure
   // (compile, link, bindings) is reported once, whenever it came.
   const since = await page.evaluate(

@@ -4,18 +4,8 @@ import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/sha
 import { PRIMITIVE_NAMES, isPrimitiveName } from '../mesh/primitives/primitives';
 import { describe, isRecord } from '../props/describe';
 import { specOf, type PropName } from '../props/propTable';
+import { SCENE_PROP_NAMES, type ScenePropName } from '../props/sceneProps';
 import { numberCheck, problem, type ConfigProblem, type Field, type JsonSchema } from './schema';
-
-/** The props of `<ShadingViewports>` a scene may set: each changes the picture. */
-export const SCENE_PROP_NAMES = [
-  'light',
-  'material',
-  'rotation',
-  'zoom',
-  'scale',
-  'normalMatrix',
-  'background',
-] as const satisfies readonly PropName[];
 
 /** The JSON Schema of points per model: `{ "phong": 10 }`. */
 export const POINTS_SCHEMA: JsonSchema = {
@@ -109,7 +99,7 @@ export const SCENE_FIELDS = {
         : positiveSize(input, where, problems),
   } satisfies Field<number>,
   ...(Object.fromEntries(SCENE_PROP_NAMES.map((name) => [name, sceneProp(name)])) as Record<
-    (typeof SCENE_PROP_NAMES)[number],
+    ScenePropName,
     Field<unknown>
   >),
   points: {

@@ -1,3 +1,4 @@
+import type { ReferenceUniforms } from '../models/ReferenceShader';
 import type { ShadingModel } from '../models/shadingModels';
 
 /** A value an attribute or URL parameter is written as: text, or absent. */
@@ -80,8 +81,31 @@ export interface PropSpec<Input, Value> {
   panel?: readonly PanelInput<Value>[];
   /** The uniforms of the shaders its value reaches; a store prop's change rewrites them before the next frame. */
   uniforms?: readonly UniformSpec<Value>[];
+  /** The prop changes the picture: it is part of every scene (props/sceneProps.ts). Set by `scenePart`. */
+  scene?: SceneEffect<Value>;
   /** Type only: what a user may pass. */
   readonly input?: Input;
+}
+
+/**
+ * How a prop that changes the picture reaches the reference renderer. Empty for the props the renderer reads by name
+ * (light, material, rotation, zoom, scale, normalMatrix, background); a new prop that changes the shading says here
+ * what it does to the reference shaders' uniforms, as its `uniforms` entry says what it does to the GLSL.
+ */
+export interface SceneEffect<Value> {
+  /** The reference shaders' uniforms with the prop's resolved value applied. */
+  reference?(value: Value, uniforms: ReferenceUniforms): ReferenceUniforms;
+}
+
+/**
+ * Marks a prop as one that changes the picture: the grading config's scenes accept it, the reference renderer and the
+ * grading page draw it, and the lab's scene carries it and its cache key counts it (props/sceneProps.ts).
+ */
+export function scenePart<Input, Value>(
+  spec: PropSpec<Input, Value>,
+  effect: SceneEffect<Value> = {},
+): PropSpec<Input, Value> & { scene: SceneEffect<Value> } {
+  return { ...spec, scene: effect };
 }
 
 /** Writes a spec with its types inferred: `defineProp<Input, Value>({...})`. */

@@ -1,7 +1,9 @@
 import type { PhongMaterial, Rgb } from '../core/materialPresets';
+import type { ReferenceUniforms } from '../models/ReferenceShader';
 import type { ShadingModel } from '../models/shadingModels';
-import { resolveProps, type NormalMatrixMode } from '../props/resolveProps';
-import type { ReferenceOptions } from './referenceTypes';
+import { resolveProps, type NormalMatrixMode, type ResolvedProps } from '../props/resolveProps';
+import { SCENE_PROP_NAMES, sceneInputsOf, type SceneInputs } from '../props/sceneProps';
+import { specOf } from '../props/propTable';
 
 /** The scene values of a reference picture, each one valid. */
 export interface ReferenceInputs {
@@ -14,30 +16,39 @@ export interface ReferenceInputs {
   normalMatrix: NormalMatrixMode;
   /** The model's rotation, a unit quaternion [x, y, z, w]. */
   rotation: readonly [number, number, number, number];
+  /**
+   * What the scene's other props do to the reference shaders' uniforms (their table entries' `scene.reference`), each
+   * bound to its value, in table order.
+   */
+  effects: ((uniforms: ReferenceUniforms) => ReferenceUniforms)[];
 }
 
 /**
- * Reads `material`, `light`, `background`, `zoom`, `scale`, `normalMatrix` and `rotation` exactly as
- * `<ShadingViewports>` reads its props of those names (its own validation: presets, CSS colours and [r, g, b] triples,
- * one quaternion or one per model), and throws a TypeError with the component's sentence for anything it would
- * refuse: a reference is never drawn from a value the component would have replaced by its default. The one place
- * that knows the shape of `resolveProps`' result.
+ * Reads the props of the scene (every prop the table marks as changing the picture: `material`, `light`, `background`,
+ * `zoom`, `scale`, `normalMatrix`, `rotation`, …) exactly as `<ShadingViewports>` reads its props of those names (its
+ * own validation: presets, CSS colours and [r, g, b] triples, one quaternion or one per model), and throws a TypeError
+ * with the component's sentence for anything it would refuse: a reference is never drawn from a value the component
+ * would have replaced by its default. The one place that knows the shape of `resolveProps`' result.
  */
-export function referenceInputs(
-  model: ShadingModel,
-  options: Pick<ReferenceOptions, 'material' | 'light' | 'background' | 'zoom' | 'scale' | 'normalMatrix' | 'rotation'>,
-): ReferenceInputs {
-  const { material, light, background, zoom, scale, normalMatrix, rotation } = options;
-  const { resolved, errors } = resolveProps({ material, light, background, zoom, scale, normalMatrix, rotation });
+export function referenceInputs(model: ShadingModel, options: SceneInputs): ReferenceInputs {
+  const { resolved, errors } = resolveProps(sceneInputsOf(options));
   if (errors.length > 0) throw new TypeError(`renderReference: ${errors.join('; ')}`);
+  const effects: ReferenceInputs['effects'] = [];
+  for (const name of SCENE_PROP_NAMES) {
+    const effect = specOf(name).scene?.reference;
+    const value = (resolved as Record<string, unknown>)[name];
+    if (effect) effects.push((uniforms) => effect(value, uniforms));
+  }
+  const scene: Pick<ResolvedProps, (typeof SCENE_PROP_NAMES)[number]> = resolved;
   return {
-    material: resolved.material,
-    lightWorld: resolved.light.position,
-    lightColor: resolved.light.color,
-    background: resolved.background,
-    zoom: resolved.zoom,
-    scale: resolved.scale,
-    normalMatrix: resolved.normalMatrix,
-    rotation: resolved.rotation[model],
+    material: scene.material,
+    lightWorld: scene.light.position,
+    lightColor: scene.light.color,
+    background: scene.background,
+    zoom: scene.zoom,
+    scale: scene.scale,
+    normalMatrix: scene.normalMatrix,
+    rotation: scene.rotation[model],
+    effects,
   };
 }

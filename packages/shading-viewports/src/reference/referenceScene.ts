@@ -77,11 +77,13 @@ export function referenceScene(options: ReferenceOptions): ReferenceScene {
   });
   const lightEye = new Vector3(...scene.lightWorld);
   if (options.lightTransform !== 'none') lightEye.applyMatrix4(matrices.view);
-  const uniforms: ReferenceUniforms = {
+  // The uniforms the registry's shaders read, then what any other prop of the scene does to them (its table entry).
+  const base: ReferenceUniforms = {
     material: scene.material,
     lightColor: scene.lightColor,
     lightEye: [lightEye.x, lightEye.y, lightEye.z],
   };
+  const uniforms = scene.effects.reduce((current, effect) => effect(current), base);
   const interpolation = options.interpolation ?? 'perspective';
   const subpixelBits = options.subpixelBits ?? DEFAULT_SUBPIXEL_BITS;
   if (!Number.isInteger(subpixelBits) || subpixelBits < 0 || subpixelBits > 16)

@@ -2,6 +2,7 @@ import type { BufferGeometry } from 'three';
 import type { MaterialPresetName, PhongMaterial } from '../core/materialPresets';
 import type { ColorInput } from '../core/parseColor';
 import type { MaterialInput, NormalMatrixMode } from '../props/resolveProps';
+import type { SceneInputs } from '../props/sceneProps';
 import type { RotationInput } from '../props/viewportProps';
 import type { ShadingModel } from '../models/shadingModels';
 import type { ReferenceShader } from '../models/ReferenceShader';
@@ -14,8 +15,11 @@ export type InterpolationMode = 'perspective' | 'affine';
 /** What the reference draws: the shaded triangles (the component's modes `'triangles'`), or the vertex colours (`'colors'`). */
 export type ReferenceMode = 'triangles' | 'colors';
 
-/** What `renderReference` draws: the same inputs as one viewport of `<ShadingViewports>`. */
-export interface ReferenceOptions {
+/**
+ * What `renderReference` draws: the same inputs as one viewport of `<ShadingViewports>`, with every prop that changes
+ * the picture (props/sceneProps.ts; those the renderer reads by name are typed here).
+ */
+export interface ReferenceOptions extends SceneInputs {
   /**
    * The mesh (position, and normal when it has them; indexed or not), prepared exactly as the component prepares a
    * geometry it is given: degenerate triangles dropped, and normals computed (welded, creased) when it has none.

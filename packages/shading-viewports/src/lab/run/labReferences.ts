@@ -4,6 +4,7 @@ import { loadMesh } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
 import { renderReferenceFrame } from '../../reference/renderReferenceFrame';
 import type { ReferenceFrame, ReferenceOptions } from '../../reference/referenceTypes';
+import { sceneInputsOf } from '../../props/sceneProps';
 import { sceneKey, type ActiveScene } from '../scene/labScene';
 
 /** The most frames kept (the correct ones and the mistakes' of the last few scenes). */
@@ -53,17 +54,10 @@ export function createLabReferences(): LabReferences {
     return loading;
   };
   const options = (scene: ActiveScene, mesh: BufferGeometry) =>
-    ({
-      geometry: mesh,
-      light: scene.light,
-      material: scene.material,
-      rotation: scene.rotation,
-      zoom: scene.zoom,
-      scale: scene.scale,
-      normalMatrix: scene.normalMatrix,
-      background: scene.background,
-      mode: scene.mode,
-    }) as Omit<ReferenceOptions, 'model' | 'width' | 'height'>;
+    ({ geometry: mesh, ...sceneInputsOf(scene), mode: scene.mode }) as Omit<
+      ReferenceOptions,
+      'model' | 'width' | 'height'
+    >;
   return {
     geometry,
     loaded: (mesh) => done.get(mesh) ?? null,

@@ -1,11 +1,12 @@
 import type { ShadingModel } from '../../models/shadingModels';
+import { SCENE_PROP_NAMES, sceneInputsOf, type SceneInputs } from '../../props/sceneProps';
 import type { LabScene } from '../state/LabState';
 
 /**
  * The scene the lab's pictures show now, as the component's props and the reference renderer's options: the lab's own
- * scene, or a grading config's (which may also set scale, the normal matrix and the background).
+ * scene, or a grading config's, which may set any other prop that changes the picture (props/sceneProps.ts).
  */
-export interface ActiveScene {
+export interface ActiveScene extends SceneInputs {
   /** The name verdicts carry: the config scene's, or "lab scene". */
   name: string;
   mesh: string;
@@ -15,41 +16,19 @@ export interface ActiveScene {
   material: unknown;
   zoom: number;
   rotation: LabScene['rotation'];
-  scale?: unknown;
-  normalMatrix?: unknown;
-  background?: unknown;
   /** `'colors'`: the vertex colours blended (no program of the student's is drawn). */
   mode?: 'colors';
 }
 
-/** The props of `<ShadingViewports>` that draw `scene`. */
-export function sceneProps(scene: ActiveScene) {
-  const props: Record<string, unknown> = {
-    light: scene.light,
-    material: scene.material,
-    zoom: scene.zoom,
-    rotation: scene.rotation,
-  };
-  for (const key of ['scale', 'normalMatrix', 'background', 'mode'] as const)
-    if (scene[key] !== undefined) props[key] = scene[key];
+/** The props of `<ShadingViewports>` that draw `scene`: every prop of the scene it sets, and its mode. */
+export function sceneProps(scene: ActiveScene): Record<string, unknown> {
+  const props: Record<string, unknown> = sceneInputsOf(scene);
+  if (scene.mode !== undefined) props.mode = scene.mode;
   return props;
 }
 
 /** A string that is equal exactly when two scenes draw the same picture of `model` at `width` × `height`. */
 export function sceneKey(scene: ActiveScene, model: ShadingModel, width: number, height: number): string {
-  const { mesh, light, material, zoom, rotation, scale, normalMatrix, background, mode } = scene;
-  return JSON.stringify([
-    model,
-    width,
-    height,
-    mesh,
-    light,
-    material,
-    zoom,
-    rotation,
-    scale ?? null,
-    normalMatrix ?? null,
-    background ?? null,
-    mode ?? null,
-  ]);
+  const props = SCENE_PROP_NAMES.map((name) => scene[name] ?? null);
+  return JSON.stringify([model, width, height, scene.mesh, ...props, scene.mode ?? null]);
 }
