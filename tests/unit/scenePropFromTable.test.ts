@@ -14,7 +14,7 @@ import { createReferenceCache } from '../../packages/shading-viewports/src/cli/c
 import { checkGradingConfig, gradingJsonSchema } from '../../packages/shading-viewports/src/grading/checkGradingConfig';
 import { createLabReferences } from '../../packages/shading-viewports/src/lab/run/labReferences';
 import { activeScene } from '../../packages/shading-viewports/src/lab/scene/activeScene';
-import { sceneKey, sceneProps } from '../../packages/shading-viewports/src/lab/scene/labScene';
+import { sceneKey, sceneProps, type ActiveScene } from '../../packages/shading-viewports/src/lab/scene/labScene';
 import { defaultLabState } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { SCENE_PROP_NAMES } from '../../packages/shading-viewports/src/props/sceneProps';
@@ -51,6 +51,8 @@ const configOf = (scene: Record<string, unknown>) => {
   if (!config) throw new Error(problems.map((p) => p.message).join('\n'));
   return config;
 };
+// The prop exists at run time only (the mock): its types are the test's own.
+type WithExposure = ActiveScene & { exposure?: unknown };
 const pixelsOf = (options: ReferenceOptions) => Array.from(renderReferenceFrame(options).pixels);
 
 describe('a prop the table marks as changing the picture', () => {
@@ -95,11 +97,13 @@ describe('a prop the table marks as changing the picture', () => {
     expect(Array.from(plain.correct(0, 'phong', 48, 40).frame.pixels)).toEqual(fullLight);
 
     const config = { ...configOf({ ...SCENE, exposure: 0.5 }), url: 'http://localhost/config.json' };
-    const scene = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
+    const scene: WithExposure = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
     const lab = createLabReferences();
-    expect(pixelsOf({ ...lab.options({ ...scene, mesh: 'sphere' }, geometry), ...size })).toEqual(
+    const { exposure: _exposure, ...unexposed } = scene;
+    expect(scene.exposure).toBe(0.5);
+    expect(pixelsOf({ ...lab.options(scene, geometry), ...size })).toEqual(
       pixelsOf({
-        ...lab.options({ ...scene, exposure: undefined }, geometry),
+        ...lab.options(unexposed, geometry),
         ...size,
         light: { ...scene.light, color: [0.5, 0.5, 0.5] },
       }),
@@ -109,7 +113,7 @@ describe('a prop the table marks as changing the picture', () => {
 
   it("is set on the CLI's page and the lab's component, and changes the lab's cache key", () => {
     const config = { ...configOf({ ...SCENE, exposure: 0.5 }), url: 'http://localhost/config.json' };
-    const scene = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
+    const scene: WithExposure = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
     expect(scene.exposure).toBe(0.5);
     expect(sceneProps(scene).exposure).toBe(0.5);
     const brighter = { ...scene, exposure: 2 };

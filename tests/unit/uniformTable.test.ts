@@ -107,7 +107,10 @@ describe('uniform table', () => {
         new RegExp(`\\b${row.name}\\b`).test(readFileSync(join(src, name), 'utf8')),
       );
       expect(naming, row.name).toHaveLength(1);
-      expect(['props/propTable.ts', 'props/lightProp.ts', 'props/materialProp.ts'], row.name).toContain(naming[0]);
+      expect(
+        ['props/propTable.ts', 'props/storeProps.ts', 'props/lightProp.ts', 'props/materialProp.ts'],
+        row.name,
+      ).toContain(naming[0]);
     }
   });
 

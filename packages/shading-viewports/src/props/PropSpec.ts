@@ -108,11 +108,6 @@ export function scenePart<Input, Value>(
   return { ...spec, scene: effect };
 }
 
-/** Writes a spec with its types inferred: `defineProp<Input, Value>({...})`. */
-export function defineProp<Input, Value>(spec: PropSpec<Input, Value>): PropSpec<Input, Value> {
-  return spec;
-}
-
 /** What a user may pass for a spec. */
 export type InputOf<S> = S extends PropSpec<infer Input, unknown> ? Input : never;
 

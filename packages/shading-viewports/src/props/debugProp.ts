@@ -1,7 +1,7 @@
 import { DEBUG_VIEW_NAMES, noDebugState, type DebugInput, type DebugState, type DebugViews } from './debugViews';
 import { SHADING_MODELS, isShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
-import { defineProp, type PanelInput } from './PropSpec';
+import type { PanelInput, PropSpec } from './PropSpec';
 
 type DebugView = keyof DebugViews;
 
@@ -55,7 +55,7 @@ function checkbox(model: (typeof SHADING_MODELS)[number], view: DebugView): Pane
  * `debug`: per model, booleans `normals`, `wireframe`, `light`; a bad entry is left off (that view stays off). As an
  * attribute, `model:view,view` groups: `debug="phong:normals,wireframe flat:light"`.
  */
-export const debugProp = defineProp<DebugInput, DebugState>({
+export const debugProp: PropSpec<DebugInput, DebugState> = {
   default: noDebugState(),
   resolve: resolveDebug,
   equal: sameData,
@@ -90,4 +90,4 @@ export const debugProp = defineProp<DebugInput, DebugState>({
     },
   },
   panel: SHADING_MODELS.flatMap((model) => DEBUG_VIEW_NAMES.map((view) => checkbox(model, view))),
-});
+};

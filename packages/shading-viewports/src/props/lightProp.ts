@@ -2,7 +2,7 @@ import type { Rgb } from '../core/materialPresets';
 import { parseColor, toHex } from '../core/parseColor';
 import { describe, isVector3 } from './describe';
 import { axisInputs, numberText, readNumbers, sameTriple, type Triple } from './propKinds';
-import { defineProp } from './PropSpec';
+import type { PropSpec } from './PropSpec';
 
 /** A point light in world space. */
 export interface LightInput {
@@ -21,7 +21,7 @@ export interface ResolvedLight {
 const DEFAULT_LIGHT: ResolvedLight = { position: [3, 4, 5], color: [1, 1, 1] };
 
 /** `light`: `{ position: [x, y, z], color? }` in world space; as attributes `light="3,4,5" light-color="#ffffff"`. */
-export const lightProp = defineProp<LightInput, ResolvedLight>({
+export const lightProp: PropSpec<LightInput, ResolvedLight> = {
   default: DEFAULT_LIGHT,
   resolve(input, problems) {
     if (typeof input !== 'object' || input === null) {
@@ -91,4 +91,4 @@ export const lightProp = defineProp<LightInput, ResolvedLight>({
       },
     },
   ],
-});
+};

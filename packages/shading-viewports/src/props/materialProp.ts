@@ -9,7 +9,7 @@ import {
 import { parseColor, toHex, type ColorInput } from '../core/parseColor';
 import { describe } from './describe';
 import { numberText, readNumber } from './propKinds';
-import { defineProp, type PanelInput } from './PropSpec';
+import type { PanelInput, PropSpec } from './PropSpec';
 
 /** A material as a user may write it: coefficients as CSS colours or RGB triples in [0, 1], and a positive exponent. */
 export interface MaterialInput {
@@ -90,7 +90,7 @@ function colourInput(key: ColourKey): PanelInput<NamedMaterial> {
  * `material`: a preset name or `{ ambient, diffuse, specular, shininess }`. As attributes, a preset with any of its
  * coefficients overridden: `material="bronze" shininess="10"`.
  */
-export const materialProp = defineProp<MaterialPresetName | MaterialInput, NamedMaterial>({
+export const materialProp: PropSpec<MaterialPresetName | MaterialInput, NamedMaterial> = {
   default: GOLD,
   resolve: resolveMaterial,
   equal: sameMaterial,
@@ -187,4 +187,4 @@ export const materialProp = defineProp<MaterialPresetName | MaterialInput, Named
         input === material.shininess ? undefined : { ...material, shininess: input as number, name: 'custom' },
     },
   ],
-});
+};

@@ -1,14 +1,7 @@
 import { parseColor, toHex } from '../core/parseColor';
 import type { Rgb } from '../core/materialPresets';
 import { describe, isVector3 } from './describe';
-import {
-  defineProp,
-  type AttributeCodec,
-  type AttributeRead,
-  type PanelInput,
-  type PropSpec,
-  type UniformSpec,
-} from './PropSpec';
+import { type AttributeCodec, type AttributeRead, type PanelInput, type PropSpec, type UniformSpec } from './PropSpec';
 
 /** Three numbers, as the props take them. */
 export type Triple = readonly [number, number, number];
@@ -72,7 +65,7 @@ interface NumberPropOptions {
 
 /** A finite number with a range check; optionally one slider. */
 export function numberProp(options: NumberPropOptions): PropSpec<number, number> {
-  return defineProp<number, number>({
+  return {
     default: options.default,
     resolve(input, problems) {
       if (typeof input === 'number' && Number.isFinite(input) && options.valid(input)) return input;
@@ -98,7 +91,7 @@ export function numberProp(options: NumberPropOptions): PropSpec<number, number>
         { ...options.uniform, value: (value: number) => value, inputs: options.panel ? [options.panel.key] : [] },
       ],
     }),
-  });
+  };
 }
 
 /** true or false. As an attribute: present means true, unless written "false". */
@@ -109,7 +102,7 @@ export function flagProp(options: {
   panelLabel?: string;
 }): PropSpec<boolean, boolean> {
   const { attribute } = options;
-  return defineProp<boolean, boolean>({
+  return {
     default: options.default,
     resolve(input, problems) {
       if (typeof input === 'boolean') return input;
@@ -134,7 +127,7 @@ export function flagProp(options: {
         },
       ],
     }),
-  });
+  };
 }
 
 /** One of a list of names; optionally a select. */
@@ -147,7 +140,7 @@ export function enumProp<T extends string>(options: {
 }): PropSpec<T, T> {
   const { values, propName } = options;
   const isValue = (input: unknown): input is T => (values as readonly unknown[]).includes(input);
-  return defineProp<T, T>({
+  return {
     default: options.default,
     resolve(input, problems) {
       if (isValue(input)) return input;
@@ -166,13 +159,13 @@ export function enumProp<T extends string>(options: {
         },
       ],
     }),
-  });
+  };
 }
 
 /** A CSS colour (or an RGB triple in [0, 1]), resolved to an RGB triple. */
 export function colorProp(options: { default: string; attribute: string; propName: string }): PropSpec<string, Rgb> {
   const fallback = parseColor(options.default) as Rgb;
-  return defineProp<string, Rgb>({
+  return {
     default: fallback,
     resolve(input, problems) {
       const colour = parseColor(input);
@@ -186,7 +179,7 @@ export function colorProp(options: { default: string; attribute: string; propNam
       read: (get) => get(options.attribute),
       write: (value) => (toHex(value) === toHex(fallback) ? [] : [[options.attribute, toHex(value)]]),
     },
-  });
+  };
 }
 
 /** Whether two triples hold the same numbers. */
@@ -205,7 +198,7 @@ export function tripleProp(options: {
   panel?: { key: string; label: string; min: number; max: number; step: number };
 }): PropSpec<Triple, Triple> {
   const { panel } = options;
-  return defineProp<Triple, Triple>({
+  return {
     default: options.default,
     resolve(input, problems) {
       if (isVector3(input) && options.valid(input)) return [input[0], input[1], input[2]];
@@ -226,7 +219,7 @@ export function tripleProp(options: {
         (_value, next) => (options.valid(next) ? next : undefined),
       ),
     }),
-  });
+  };
 }
 
 /**

@@ -2,7 +2,7 @@ import type { MeshFormat } from '../mesh/formats/MeshFormat';
 import type { MeshSource } from '../mesh/MeshSource';
 import { describe } from './describe';
 import { flagProp, numberProp, numberText, readNumber } from './propKinds';
-import { defineProp, type InputOf, type PropSpec, type ValueOf } from './PropSpec';
+import type { InputOf, PropSpec, ValueOf } from './PropSpec';
 import { shadersProp } from './shadersProp';
 import { STORE_PROPS } from './storeProps';
 import { uniformRows, uniformTypes } from './uniformRows';
@@ -13,8 +13,8 @@ export { NORMAL_MATRIX_MODES, type NormalMatrixMode } from './storeProps';
 function loaderOption<T>(
   attribute: string,
   read: (get: (name: string) => string | undefined, problems: string[]) => T | undefined,
-) {
-  return defineProp<T, T | undefined>({
+): PropSpec<T, T | undefined> {
+  return {
     default: undefined,
     resolve: (input) => input as T,
     attribute: {
@@ -23,8 +23,35 @@ function loaderOption<T>(
       write: (value) =>
         value === undefined ? [] : [[attribute, typeof value === 'number' ? numberText(value) : String(value)]],
     },
-  });
+  };
 }
+
+// The two loader props that check their own value (the entries' doc lines are in LOAD_PROPS).
+const meshProp: PropSpec<MeshSource, MeshSource | undefined> = {
+  default: undefined,
+  resolve: (input) => input as MeshSource,
+  attribute: {
+    names: ['mesh'],
+    read: (get) => get('mesh') || undefined,
+    write: (mesh) => (typeof mesh === 'string' ? [['mesh', mesh]] : []),
+  },
+};
+
+const dracoPathProp: PropSpec<string, string | undefined> = {
+  default: undefined,
+  resolve(input, problems) {
+    if (typeof input === 'string' && input.trim() !== '') return input;
+    problems.push(
+      `dracoPath must be the URL of a folder holding draco_wasm_wrapper.js and draco_decoder.wasm (a non-empty string), e.g. "/draco/", got ${describe(input)}`,
+    );
+    return undefined;
+  },
+  attribute: {
+    names: ['draco-path'],
+    read: (get) => get('draco-path') || undefined,
+    write: (path) => (path === undefined ? [] : [['draco-path', path]]),
+  },
+};
 
 /** Props the mesh loader reads (a change loads the mesh again). */
 const LOAD_PROPS = {
@@ -34,15 +61,7 @@ const LOAD_PROPS = {
    * images), an `ArrayBuffer`, a course-JSON object or a `THREE.BufferGeometry`.
    * Objects are compared by identity: keep the same object to keep the same mesh.
    */
-  mesh: defineProp<MeshSource, MeshSource | undefined>({
-    default: undefined,
-    resolve: (input) => input as MeshSource,
-    attribute: {
-      names: ['mesh'],
-      read: (get) => get('mesh') || undefined,
-      write: (mesh) => (typeof mesh === 'string' ? [['mesh', mesh]] : []),
-    },
-  }),
+  mesh: meshProp,
   /** File format, when neither the URL's extension nor the content tells it, default: detected. */
   format: loaderOption<MeshFormat>('format', (get) => get('format') as MeshFormat | undefined),
   /** Faces meeting at more than this angle (degrees) keep a hard edge when normals are computed, default: 60. */
@@ -55,21 +74,7 @@ const LOAD_PROPS = {
   /** A mesh with more triangles is refused (`MESH_TOO_LARGE`) before it is read into memory, default: 5 000 000. */
   maxTriangles: loaderOption<number>('max-triangles', (get, problems) => readNumber(get, 'max-triangles', problems)),
   /** The URL of a folder holding the Draco decoder (`draco_wasm_wrapper.js`, `draco_decoder.wasm`), default: the package's own `dist/draco/`. */
-  dracoPath: defineProp<string, string | undefined>({
-    default: undefined,
-    resolve(input, problems) {
-      if (typeof input === 'string' && input.trim() !== '') return input;
-      problems.push(
-        `dracoPath must be the URL of a folder holding draco_wasm_wrapper.js and draco_decoder.wasm (a non-empty string), e.g. "/draco/", got ${describe(input)}`,
-      );
-      return undefined;
-    },
-    attribute: {
-      names: ['draco-path'],
-      read: (get) => get('draco-path') || undefined,
-      write: (path) => (path === undefined ? [] : [['draco-path', path]]),
-    },
-  }),
+  dracoPath: dracoPathProp,
 };
 
 /** Props the component itself reads. */

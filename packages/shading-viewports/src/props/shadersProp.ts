@@ -1,7 +1,7 @@
 import { isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { ATTRIBUTE_SOURCES, isBindingConstant, type BindingConstant, type ShaderBindings } from './bindingVocabulary';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
-import { defineProp, type PropSpec } from './PropSpec';
+import type { PropSpec } from './PropSpec';
 import { problem, type Problem } from '../core/Problem';
 
 /** Says a problem of a bindings value: its key path (`….uniforms.uKa`) and its sentence, which starts with that path. */
@@ -157,9 +157,9 @@ export function resolveShaders(input: unknown, errors: string[], uniformSources:
  * asked when a value is read), so this file needs nothing of the table.
  */
 export function shadersProp(sources: () => readonly string[]): PropSpec<StudentShaders, StudentShaders> {
-  return defineProp<StudentShaders, StudentShaders>({
+  return {
     default: {},
     resolve: (input, problems) => resolveShaders(input, problems, sources()),
     equal: sameData,
-  });
+  };
 }

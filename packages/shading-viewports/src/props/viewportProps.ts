@@ -1,7 +1,7 @@
 import { DEFAULT_MODELS, SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import { numberText, readNumbers } from './propKinds';
-import { defineProp } from './PropSpec';
+import type { PropSpec } from './PropSpec';
 
 /** A rotation as a unit quaternion `[x, y, z, w]`. */
 export type Quaternion4 = readonly [number, number, number, number];
@@ -15,7 +15,7 @@ export type RotationState = Readonly<Record<ShadingModel, Quaternion4>>;
 const IDENTITY: Quaternion4 = [0, 0, 0, 1];
 
 /** `models`: one viewport per entry, left to right; unknown names are left out (all unknown: the default). */
-export const modelsProp = defineProp<readonly ShadingModel[], readonly ShadingModel[]>({
+export const modelsProp: PropSpec<readonly ShadingModel[], readonly ShadingModel[]> = {
   default: DEFAULT_MODELS,
   resolve(input, problems) {
     if (!Array.isArray(input) || input.length === 0) {
@@ -37,7 +37,7 @@ export const modelsProp = defineProp<readonly ShadingModel[], readonly ShadingMo
         .filter(Boolean) as ShadingModel[] | undefined,
     write: (models) => (sameData(models, DEFAULT_MODELS) ? [] : [['models', models.join(',')]]),
   },
-});
+};
 
 function readQuaternion(value: unknown, where: string, problems: string[]): Quaternion4 | undefined {
   const ok =
@@ -64,7 +64,7 @@ function quaternionText(q: Quaternion4): string {
  * `rotation`: the viewports' starting rotation (a drag turns them from there), one quaternion for all or one per model.
  * As an attribute: `rotation="x,y,z,w"`, or per model `rotation="flat:x,y,z,w phong:x,y,z,w"`.
  */
-export const rotationProp = defineProp<RotationInput, RotationState>({
+export const rotationProp: PropSpec<RotationInput, RotationState> = {
   default: everyModel(IDENTITY),
   resolve(input, problems) {
     if (Array.isArray(input)) return everyModel(readQuaternion(input, 'rotation', problems) ?? IDENTITY);
@@ -109,4 +109,4 @@ export const rotationProp = defineProp<RotationInput, RotationState>({
       return [['rotation', written.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
     },
   },
-});
+};
