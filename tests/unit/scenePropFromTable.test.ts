@@ -15,7 +15,7 @@ import { checkGradingConfig, gradingJsonSchema } from '../../packages/shading-vi
 import { createLabReferences } from '../../packages/shading-viewports/src/lab/run/labReferences';
 import { activeScene } from '../../packages/shading-viewports/src/lab/scene/activeScene';
 import { sceneKey, sceneProps, type ActiveScene } from '../../packages/shading-viewports/src/lab/scene/labScene';
-import { defaultLabState } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
+import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import { loadMesh } from '../../packages/shading-viewports/src/mesh/loadMesh';
 import { SCENE_PROP_NAMES } from '../../packages/shading-viewports/src/props/sceneProps';
 import { renderReferenceFrame } from '../../packages/shading-viewports/src/reference/renderReferenceFrame';
@@ -97,7 +97,7 @@ describe('a prop the table marks as changing the picture', () => {
     expect(Array.from(plain.correct(0, 'phong', 48, 40).frame.pixels)).toEqual(fullLight);
 
     const config = { ...configOf({ ...SCENE, exposure: 0.5 }), url: 'http://localhost/config.json' };
-    const scene: WithExposure = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
+    const scene: WithExposure = activeScene({ ...DEFAULT_LAB_STATE, sceneIndex: 0 }, config);
     const lab = createLabReferences();
     const { exposure: _exposure, ...unexposed } = scene;
     expect(scene.exposure).toBe(0.5);
@@ -113,7 +113,7 @@ describe('a prop the table marks as changing the picture', () => {
 
   it("is set on the CLI's page and the lab's component, and changes the lab's cache key", () => {
     const config = { ...configOf({ ...SCENE, exposure: 0.5 }), url: 'http://localhost/config.json' };
-    const scene: WithExposure = activeScene({ ...defaultLabState(), sceneIndex: 0 }, config);
+    const scene: WithExposure = activeScene({ ...DEFAULT_LAB_STATE, sceneIndex: 0 }, config);
     expect(scene.exposure).toBe(0.5);
     expect(sceneProps(scene).exposure).toBe(0.5);
     const brighter = { ...scene, exposure: 2 };
