@@ -129,6 +129,14 @@ describe('the grader that cannot run answers within 30 s, with a code, its fix a
     expectNotGraded('missing', 'BROWSER_UNAVAILABLE');
   });
 
+  it('merge refuses a shard the grader could not run, rather than lose its students', () => {
+    const run = cli(['merge', join(dir, 'missing'), '--out', join(dir, 'merged')]);
+    expect(run.code).toBe(2);
+    expect(run.stderr).toContain(
+      `${join(dir, 'missing')} was not graded (BROWSER_UNAVAILABLE: CHROMIUM_PATH is ${join(dir, 'no-such-chromium')}, which does not exist); grade that shard again, then merge`,
+    );
+  });
+
   it('a snap-style stub that prints and exits is BROWSER_UNAVAILABLE, with what it printed and the snap fix', () => {
     const stub = script(
       'chromium-snap',

@@ -8,11 +8,18 @@ import type { GradingResults } from './gradingResults';
 function readResults(folder: string): GradingResults {
   const file = join(folder, 'results.json');
   if (!existsSync(file)) throw new UsageError(`${folder} has no results.json: give the --out folders of the shards`);
+  let results: GradingResults & { fault?: { code: string; message: string } };
   try {
-    return JSON.parse(readFileSync(file, 'utf8')) as GradingResults;
+    results = JSON.parse(readFileSync(file, 'utf8')) as typeof results;
   } catch (error) {
     throw new UsageError(`${file} is not valid JSON: ${(error as Error).message}`);
   }
+  // A shard the grader could not run graded no one: merged, its students would vanish from the class.
+  if (results.fault)
+    throw new UsageError(
+      `${folder} was not graded (${results.fault.code}: ${results.fault.message}); grade that shard again, then merge`,
+    );
+  return results;
 }
 
 /**
