@@ -6,7 +6,10 @@ import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { deflateSync, inflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_LAB_SCENE, DEFAULT_LAB_STATE } from '../../../packages/shading-viewports/src/lab/state/defaultLabState';
+import {
+  DEFAULT_LAB_SCENE,
+  DEFAULT_LAB_STATE,
+} from '../../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { LabState } from '../../../packages/shading-viewports/src/lab/state/LabState';
 import { LabLinkError } from '../../../packages/shading-viewports/src/lab/handIn/share/LabLinkError';
 import { decodeLabState, encodeLabState } from '../../../packages/shading-viewports/src/lab/handIn/share/labLink';
