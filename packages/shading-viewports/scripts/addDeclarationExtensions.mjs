@@ -6,7 +6,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const dist = fileURLToPath(new URL('../dist', import.meta.url));
-const SPECIFIER = /(\bfrom\s+|\bimport\s*\(\s*)(['"])(\.{1,2}\/[^'"]*?)\2/g;
+// A bare `.` or `..` counts too: tsc writes inferred types as `import("..").Rgb` (the folder's index).
+const SPECIFIER = /(\bfrom\s+|\bimport\s*\(\s*)(['"])(\.{1,2}(?:\/[^'"]*?)?)\2/g;
 
 function declarations(folder) {
   return readdirSync(folder).flatMap((name) => {
