@@ -72,7 +72,12 @@ beforeAll(async () => {
   const entry = join(DIR, 'entry.ts');
   writeFileSync(
     entry,
-    ['share/labLink', 'submission/zip', 'submission/submissionFiles', 'submission/readSubmissionFiles']
+    [
+      'handIn/share/labLink',
+      'handIn/submission/zip',
+      'handIn/submission/submissionFiles',
+      'handIn/submission/readSubmissionFiles',
+    ]
       .map((m) => `export * from ${JSON.stringify(join(LAB, m))};`)
       .join('\n'),
   );
