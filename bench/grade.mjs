@@ -16,7 +16,10 @@ const root = fileURLToPath(new URL('..', import.meta.url));
 const cli = join(root, 'packages/shading-viewports/dist/cli.js');
 const fixtures = join(root, 'tests/fixtures/submissions');
 const args = process.argv.slice(2);
-const rounds = Number(args[args.indexOf('--rounds') + 1] || 3);
+const roundsAt = args.indexOf('--rounds');
+const rounds = roundsAt >= 0 ? Number(args[roundsAt + 1]) : 3;
+if (!Number.isInteger(rounds) || rounds < 1)
+  throw new Error(`--rounds takes a whole number ≥ 1, got ${args[roundsAt + 1]}`);
 const TARGETS = { peakMB: 600, seconds: 8, classSecondsEach: 1.0 };
 
 /** Every pid of the tree under `pid` (itself included), from /proc/<pid>/stat's parent field. */
