@@ -1,10 +1,11 @@
-import { useRef, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
+import { useRef, useState, type CSSProperties, type KeyboardEvent, type PointerEvent, type ReactNode } from 'react';
 import { Quaternion, Vector3 } from 'three';
 import type { ShadingStore } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { useSharedView } from './useSharedView';
 import { PROP_TABLE } from '../props/propTable';
+import { canvasStyle, cellStyle, failureStyle, focusRingStyle, labelStyle, noticeStyle } from './viewportStyles';
 
 /** Props of one viewport: a canvas that draws the instance's mesh with one shading model. */
 export interface ViewportProps {
@@ -46,20 +47,8 @@ const ARROW_KEYS: Record<string, readonly [number, number]> = {
   ArrowDown: [0, 1],
 };
 
-const cellStyle: CSSProperties = {
-  position: 'relative',
-  minWidth: 0,
-  minHeight: 0,
-  // Square from the column width, unless the container fixes the height (then both are set and it is ignored).
-  aspectRatio: '1 / 1',
-  width: '100%',
-  height: '100%',
-  overflow: 'hidden',
-  // A vertical swipe scrolls the page, as anywhere else on it; a sideways drag and a pinch come to us (the browser
-  // neither pans sideways nor zooms the page over the figure).
-  touchAction: 'pan-y',
-  cursor: 'grab',
-};
+/** The keys that put the focused view back to its starting rotation, as a double-click does. */
+export const RESET_KEYS: readonly string[] = ['Home', '0'];
 
 /** The zoom range of a pinch: the panel's zoom slider's. */
 const ZOOM_SETTINGS = PROP_TABLE.zoom.panel?.[0]?.settings;
@@ -71,41 +60,6 @@ const TOUCH_SLOP = 8;
 
 type Point = { x: number; y: number };
 const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
-
-const canvasStyle: CSSProperties = { display: 'block', position: 'absolute', left: 0, top: 0 };
-
-// At the bottom of the picture, over as little of it as a sentence needs.
-const noticeStyle: CSSProperties = {
-  position: 'absolute',
-  left: 0,
-  right: 0,
-  bottom: 0,
-  margin: 0,
-  padding: '4px 8px',
-  color: '#fff3c4',
-  background: 'rgba(40, 32, 8, 0.8)',
-  font: '11px/1.35 system-ui, sans-serif',
-  pointerEvents: 'none',
-};
-const failureStyle: CSSProperties = {
-  position: 'absolute',
-  inset: 0,
-  margin: 0,
-  padding: 12,
-  color: '#ffb4a8',
-  font: '12px/1.4 system-ui, sans-serif',
-};
-
-const labelStyle: CSSProperties = {
-  position: 'absolute',
-  left: 8,
-  top: 6,
-  font: '600 12px/1.2 system-ui, sans-serif',
-  color: '#f2f2f2',
-  textShadow: '0 1px 2px #000',
-  pointerEvents: 'none',
-  userSelect: 'none',
-};
 
 /**
  * One viewport: a `[data-shading]` element holding exactly one canvas. Dragging in it (or the arrow keys while
@@ -133,6 +87,8 @@ export function Viewport({
   const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
+  // The focus ring shows while the canvas has focus from the keyboard (`:focus-visible`), or once a key turned it.
+  const [ringShown, setRingShown] = useState(false);
   const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu });
 
   /** The distance between the first two pointers down. */
@@ -197,9 +153,17 @@ export function Viewport({
     if (drag.current?.pointerId === event.pointerId) drag.current = null;
   };
   const onKeyDown = (event: KeyboardEvent<HTMLDivElement>) => {
+    if (event.altKey || event.ctrlKey || event.metaKey) return;
+    if (RESET_KEYS.includes(event.key)) {
+      event.preventDefault();
+      setRingShown(true);
+      store.resetRotation(slot);
+      return;
+    }
     const direction = ARROW_KEYS[event.key];
     if (!direction) return;
     event.preventDefault();
+    setRingShown(true);
     store.rotate(slot, viewRotation(direction[0] * KEY_ROTATION_RADIANS, direction[1] * KEY_ROTATION_RADIANS));
   };
 
@@ -219,7 +183,9 @@ export function Viewport({
         ref={canvasRef}
         style={canvasStyle}
         tabIndex={0}
-        aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click to reset`}
+        onFocus={(event) => setRingShown(event.currentTarget.matches(':focus-visible'))}
+        onBlur={() => setRingShown(false)}
+        aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click or press Home or 0 to reset`}
       />
       {cpu && (
         <p data-shading-notice="webgl-unavailable" style={noticeStyle}>
@@ -231,10 +197,11 @@ export function Viewport({
           {drawingFailed}
         </p>
       )}
-      <span style={labelStyle} aria-hidden="true">
+      <span style={labelStyle} aria-hidden="true" data-shading-label="">
         {SHADING_MODEL_LABELS[model]}
       </span>
       {overlay}
+      {ringShown && <div style={focusRingStyle} data-shading-focus="" />}
     </div>
   );
 }
