@@ -46,7 +46,7 @@ function expectSameProps(
     ).toBe(true);
   }
   const model = state.models[1]!;
-  const q = back.rotation[model];
+  const q = back.rotation[model]!;
   expect(Math.abs(q[0] * turn.x + q[1] * turn.y + q[2] * turn.z + q[3] * turn.w)).toBeCloseTo(1, 12);
   for (const other of state.models.filter((m) => m !== model)) expect(back.rotation[other]).toEqual([0, 0, 0, 1]);
 }

@@ -69,7 +69,7 @@ function randomProps(random: () => number): Record<string, unknown> {
 
 /** Quaternions come back normalised from text with a few digits: equal to 1e-9. */
 function closeRotation(a: ResolvedProps['rotation'], b: ResolvedProps['rotation']): boolean {
-  return SHADING_MODELS.every((model) => a[model].every((x, i) => Math.abs(x - (b[model][i] as number)) < 1e-9));
+  return SHADING_MODELS.every((model) => a[model]!.every((x, i) => Math.abs(x - (b[model]![i] as number)) < 1e-9));
 }
 
 describe('prop table', () => {

@@ -15,7 +15,9 @@ export type { AttributeSource, BindingConstant, ShaderBindings, UniformSource } 
 export { BUILT_IN_SHADERS } from './programs/shaderSources';
 export type { ShaderPair } from './programs/shaderSources';
 export { DEFAULT_MODELS, SHADING_MODELS } from './models/shadingModels';
-export type { ShadingModel } from './models/shadingModels';
+export type { BuiltInShadingModel, ShadingModel } from './models/shadingModels';
+export { defineShadingModel, registerShadingModel } from './models/defineShadingModel';
+export type * from './models/ModelDefinition';
 export { MATERIAL_PRESETS, MATERIAL_PRESET_NAMES } from './core/materialPresets';
 export type { MaterialPresetName, PhongMaterial, Rgb } from './core/materialPresets';
 export type { LightInput, MaterialInput } from './props/resolveProps';

@@ -31,7 +31,7 @@ export interface Submission {
  * itself), in name order. Two submissions of one name, or of names that would write to one output name, are refused.
  */
 export function findSubmissionFolders(paths: readonly string[], config: GradingConfig): string[] {
-  const files = Object.values(config.models).flatMap((m) => [m.vertex, m.fragment]);
+  const files = Object.values(config.models).flatMap((m) => (m ? [m.vertex, m.fragment] : []));
   const holdsFiles = (folder: string) => files.some((file) => existsSync(join(folder, file)));
   const found: string[] = [];
   for (const path of paths) {
@@ -88,7 +88,7 @@ export function parseShard(text: string | undefined): { index: number; count: nu
 export function readSubmission(folder: string, config: GradingConfig, names?: ReadonlyMap<string, string>): Submission {
   const name = basename(folder);
   const outputName = names?.get(name) ?? (outputNames([name]).get(name) as string);
-  const named = Object.values(config.models).flatMap((m) => [m.vertex, m.fragment, 'bindings.json']);
+  const named = Object.values(config.models).flatMap((m) => (m ? [m.vertex, m.fragment, 'bindings.json'] : []));
   const { root: directory, prefix } = submissionRoot(folder, named);
   const submission: Submission = { name, outputName, directory, programs: {}, errors: {} };
   const models = Object.keys(config.models) as ShadingModel[];

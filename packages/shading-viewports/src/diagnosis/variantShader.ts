@@ -12,6 +12,7 @@ import { variantLighting } from './variantLighting';
  */
 export function variantShader(model: ShadingModel, choices: MistakeChoices): ReferenceShader {
   const entry = modelEntry(model);
+  if (!entry) throw new TypeError(`variantShader: ${model} is not a built-in shading model`);
   const lighting = variantLighting({ halfVector: model === 'blinn-phong', ...choices });
   const renormalize = choices.renormalize ?? true;
   if (model === 'flat') {

@@ -95,7 +95,7 @@ export async function composePng(
     images.forEach((_image, i) => {
       const { label } = layout.cells[i] as ExportCell;
       context.font = `600 ${label.fontSize}px system-ui, sans-serif`;
-      context.fillText(SHADING_MODEL_LABELS[models[i] as ShadingModel], label.x, label.y);
+      context.fillText(SHADING_MODEL_LABELS[models[i] as ShadingModel] ?? String(models[i]), label.x, label.y);
     });
   }
   return new Promise((resolve, reject) => {

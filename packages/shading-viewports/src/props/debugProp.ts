@@ -1,4 +1,11 @@
-import { DEBUG_VIEW_NAMES, noDebugState, type DebugInput, type DebugState, type DebugViews } from './debugViews';
+import {
+  DEBUG_VIEW_NAMES,
+  NO_DEBUG_VIEWS,
+  noDebugState,
+  type DebugInput,
+  type DebugState,
+  type DebugViews,
+} from './debugViews';
 import { SHADING_MODELS, isShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
 import type { PanelInput, PropSpec } from './PropSpec';
@@ -25,7 +32,7 @@ function resolveDebug(input: unknown, problems: string[]): DebugState {
       );
       continue;
     }
-    const resolved: DebugViews = { ...debug[model] };
+    const resolved: DebugViews = { ...NO_DEBUG_VIEWS, ...debug[model] };
     for (const [name, on] of Object.entries(views)) {
       if (on === undefined) continue;
       if (!(DEBUG_VIEW_NAMES as readonly string[]).includes(name))
@@ -45,9 +52,11 @@ function checkbox(model: (typeof SHADING_MODELS)[number], view: DebugView): Pane
     key: `${model}${view[0]!.toUpperCase()}${view.slice(1)}`,
     label: view,
     folder: { title: `debug ${model}`, model },
-    read: (debug) => debug[model][view],
+    read: (debug) => debug[model]?.[view] ?? false,
     write: (debug, on) =>
-      debug[model][view] === on ? undefined : { ...debug, [model]: { ...debug[model], [view]: Boolean(on) } },
+      (debug[model]?.[view] ?? false) === on
+        ? undefined
+        : { ...debug, [model]: { ...NO_DEBUG_VIEWS, ...debug[model], [view]: Boolean(on) } },
   };
 }
 
@@ -82,7 +91,7 @@ export const debugProp: PropSpec<DebugInput, DebugState> = {
     },
     write(debug) {
       const groups = SHADING_MODELS.map(
-        (model) => [model, DEBUG_VIEW_NAMES.filter((view) => debug[model][view])] as const,
+        (model) => [model, DEBUG_VIEW_NAMES.filter((view) => debug[model]?.[view])] as const,
       ).filter(([, views]) => views.length > 0);
       return groups.length === 0
         ? []

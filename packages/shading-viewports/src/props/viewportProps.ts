@@ -106,7 +106,9 @@ export const rotationProp: PropSpec<RotationInput, RotationState> = {
       const written = SHADING_MODELS.filter(
         (model) => DEFAULT_MODELS.includes(model) || !sameData(rotation[model], IDENTITY),
       );
-      return [['rotation', written.map((model) => `${model}:${quaternionText(rotation[model])}`).join(' ')]];
+      return [
+        ['rotation', written.map((model) => `${model}:${quaternionText(rotation[model] ?? IDENTITY)}`).join(' ')],
+      ];
     },
   },
 };

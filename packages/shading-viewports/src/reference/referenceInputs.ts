@@ -48,7 +48,7 @@ export function referenceInputs(model: ShadingModel, options: SceneInputs): Refe
     zoom: scene.zoom,
     scale: scene.scale,
     normalMatrix: scene.normalMatrix,
-    rotation: scene.rotation[model],
+    rotation: scene.rotation[model] ?? [0, 0, 0, 1],
     effects,
   };
 }

@@ -1,7 +1,9 @@
 import { Vector3, Vector4 } from 'three';
 import type { Vec3 } from '../core/lightingEquation';
 import type { Rgb } from '../core/materialPresets';
-import { isShadingModel, type ShadingModel } from '../models/shadingModels';
+import { customModel, isShadingModel, type ShadingModel } from '../models/shadingModels';
+import { customReferenceShader } from '../models/customReference';
+import { noReferenceSentence } from '../models/ModelDefinition';
 import { fromBufferGeometry } from '../mesh/build/fromBufferGeometry';
 import { MODEL_LIST, describe } from '../props/describe';
 import type { ClipVertex } from './clipTriangle';
@@ -52,7 +54,10 @@ export function referenceScene(options: ReferenceOptions): ReferenceScene {
   if (mode !== 'triangles' && mode !== 'colors')
     throw new TypeError(`renderReference: mode must be 'triangles' or 'colors', got ${describe(mode)}`);
   const colors = mode === 'colors';
-  const shader = options.shader ?? REFERENCE_SHADERS[model];
+  const custom = customModel(model);
+  const shader =
+    options.shader ?? REFERENCE_SHADERS[model] ?? (custom && customReferenceShader(custom, options.uniforms?.[model]));
+  if (!shader) throw new TypeError(`renderReference: ${noReferenceSentence(custom?.label ?? model)}`);
   const scene = referenceInputs(model, options);
 
   // The geometry the component would draw: the same loader step, so a mesh without normals gets the very normals the

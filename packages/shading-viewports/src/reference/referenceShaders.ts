@@ -1,4 +1,4 @@
-import { MODEL_REGISTRY, type ShadingModel } from '../models/shadingModels';
+import { MODEL_REGISTRY, type BuiltInShadingModel, type ShadingModel } from '../models/shadingModels';
 import type { ReferenceShader } from '../models/ReferenceShader';
 
 export type { ReferenceShader, ReferenceUniforms } from '../models/ReferenceShader';
@@ -9,4 +9,5 @@ export type { ReferenceShader, ReferenceUniforms } from '../models/ReferenceShad
  */
 export const REFERENCE_SHADERS = Object.fromEntries(
   MODEL_REGISTRY.map((entry) => [entry.name, entry.reference]),
-) as Readonly<Record<ShadingModel, ReferenceShader>>;
+) as Readonly<Record<BuiltInShadingModel, ReferenceShader>> &
+  Readonly<Record<ShadingModel, ReferenceShader | undefined>>;

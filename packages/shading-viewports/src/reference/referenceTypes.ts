@@ -6,6 +6,7 @@ import type { SceneInputs } from '../props/sceneProps';
 import type { RotationInput } from '../props/viewportProps';
 import type { ShadingModel } from '../models/shadingModels';
 import type { ReferenceShader } from '../models/ReferenceShader';
+import type { OwnUniformValue } from '../models/ModelDefinition';
 
 export type { NormalMatrixMode };
 
@@ -59,6 +60,8 @@ export interface ReferenceOptions extends SceneInputs {
   subpixelBits?: number;
   /** Draws with this shader in place of the model's own (a variant, e.g. a catalogued mistake of the grading diagnosis), default: the registry entry's. */
   shader?: ReferenceShader;
+  /** The own uniforms of models made by `defineShadingModel`, by model and GLSL name (`{ toon: { uBands: 3 } }`), default: their declared values. */
+  uniforms?: Readonly<Record<string, Readonly<Record<string, OwnUniformValue>>>>;
   /** `'view'`: `light.position`, in world space, is brought to eye space by the view matrix; `'none'`: it is used as eye-space coordinates as it is (the mistake of a program that lights with the world-space position), default: `'view'`. */
   lightTransform?: 'view' | 'none';
   /** Image width in pixels. Required. */

@@ -91,7 +91,8 @@ const MAX_SLOTS = 16;
 function startingRotations(rotation: RotationState, models: readonly ShadingModel[]): Quaternion[] {
   return Array.from({ length: MAX_SLOTS }, (_, slot) => {
     const model = models[slot];
-    return model ? new Quaternion(...rotation[model]) : new Quaternion();
+    const q = model ? rotation[model] : undefined;
+    return q ? new Quaternion(...q) : new Quaternion();
   });
 }
 

@@ -56,7 +56,7 @@ export function shaderFailure(
   prepared: PreparedShader | undefined,
   logs: ShaderLogs,
 ): ShaderCompileError {
-  const original = prepared?.original ?? SHADER_SOURCES[model];
+  const original = prepared?.original ?? SHADER_SOURCES[model] ?? { vertexShader: '', fragmentShader: '' };
   // A complete program is compiled with three's #version and #define lines in front: the driver counts them too.
   const lineOffset = (full: string, own: string | undefined) =>
     own !== undefined && full.endsWith(own) ? full.slice(0, full.length - own.length).split('\n').length - 1 : 0;

@@ -1,4 +1,5 @@
 import type { BufferAttribute } from 'three';
+import { NO_DEBUG_VIEWS } from '../../props/debugViews';
 import { modeGeometry } from '../../store/createShadingStore';
 import type { ViewEffect } from './ViewEffect';
 
@@ -10,7 +11,7 @@ import type { ViewEffect } from './ViewEffect';
 export const debugEffect: ViewEffect = {
   reads: ['debug', 'mesh', 'light', 'shaderErrors', 'studentShaders'],
   apply(view, state) {
-    const debug = state.debug[view.model];
+    const debug = state.debug[view.model] ?? NO_DEBUG_VIEWS;
     const failed = state.shaderErrors[view.model] !== undefined;
     const edges = state.mesh && debug.wireframe ? modeGeometry(state.mesh, 'lines') : state.mesh?.lines;
     view.wireframe.visible = debug.wireframe && !!edges && !failed;

@@ -14,7 +14,7 @@ export const definesEffect: ViewEffect = {
     if (!view.student?.prepared.complete) {
       if (state.mode === 'lines' || state.mode === 'points') wanted.NO_FACES = '';
       if (state.normalMatrix === 'model-view') wanted.NAIVE_NORMAL_MATRIX = '';
-      if (state.debug[view.model].normals) wanted.DEBUG_NORMALS = '';
+      if (state.debug[view.model]?.normals) wanted.DEBUG_NORMALS = '';
     }
     if (Object.keys(wanted).join(',') !== Object.keys(material.defines ?? {}).join(',')) {
       material.defines = wanted;
