@@ -71,7 +71,9 @@ describe('npx shading-viewports grade, in a course folder', () => {
     const all = results('out');
     const html = readFileSync(join(course, 'out', 'report.html'), 'utf8');
     const images = [
-      ...html.matchAll(/<img alt="(\w+)" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g),
+      ...html.matchAll(
+        /<img data-picture="(\w+)" alt="[^"]+" src="data:image\/png;base64,([^"]+)" width="(\d+)" height="(\d+)">/g,
+      ),
     ];
     const scenes = all.submissions.flatMap((s) => Object.values(s.models).flatMap((m) => m.scenes));
     const pictured = scenes.filter((scene) => scene.pictures);
@@ -136,9 +138,11 @@ describe('npx shading-viewports grade, in a course folder', () => {
     expect(strip(merged)).toEqual(strip(whole));
     expect(merged.shard).toBeNull();
     const images = (dir: string) =>
-      [...readFileSync(join(course, dir, 'report.html'), 'utf8').matchAll(/<img alt="\w+" src="([^"]*)"/g)].map(
-        (m) => m[1],
-      );
+      [
+        ...readFileSync(join(course, dir, 'report.html'), 'utf8').matchAll(
+          /<img data-picture="\w+" alt="[^"]+" src="([^"]*)"/g,
+        ),
+      ].map((m) => m[1]);
     expect(images('merged')).toEqual(images('out'));
     expect(readFileSync(join(course, 'merged', 'junit.xml'), 'utf8').match(/<testcase /g)).toHaveLength(15);
   }, 600_000);
