@@ -1,4 +1,4 @@
-import { useState, type CSSProperties } from 'react';
+import { useLayoutEffect, useRef, useState, type CSSProperties } from 'react';
 import type { EmbedCode } from '../export/embedCode';
 
 /** Whether the panel's embed-code button got the tag onto the clipboard. */
@@ -9,6 +9,7 @@ export interface EmbedCodeBoxProps {
   code: EmbedCode;
   /** Whether the tag reached the clipboard when the button was pressed. */
   copy: CopyState;
+  /** Closes the box (its close button, or Escape inside it); the panel gives focus back to its button. */
   onClose: () => void;
 }
 
@@ -23,7 +24,7 @@ const boxStyle: CSSProperties = {
   color: '#d7dbe0',
   padding: '8px 10px',
   font: '12px/1.4 system-ui, sans-serif',
-  borderBottom: '1px solid #373c4b',
+  borderTop: '1px solid #8a90a0',
 };
 const headStyle: CSSProperties = {
   display: 'flex',
@@ -40,7 +41,7 @@ const textStyle: CSSProperties = {
   font: '11px/1.35 ui-monospace, SFMono-Regular, Menlo, Consolas, monospace',
   background: '#101316',
   color: '#e8e8e8',
-  border: '1px solid #373c4b',
+  border: '1px solid #8a90a0',
   resize: 'vertical',
 };
 const buttonStyle: CSSProperties = { font: 'inherit', fontSize: 11, padding: '1px 6px', cursor: 'pointer' };
@@ -51,9 +52,14 @@ const COPY_TEXT: Record<CopyState, string> = {
   blocked: 'The browser did not allow copying here: select a box and copy it.',
 };
 
-/** The figure's embed code in its three forms, each selectable and with its own copy button. */
+/**
+ * The figure's embed code in its three forms, each selectable and with its own copy button. It takes focus when it
+ * opens (it comes right after the button that opens it, in the Tab order too) and closes on Escape.
+ */
 export function EmbedCodeBox({ code, copy, onClose }: EmbedCodeBoxProps) {
   const [copied, setCopied] = useState<string | null>(null);
+  const boxRef = useRef<HTMLDivElement>(null);
+  useLayoutEffect(() => boxRef.current?.focus(), []);
   const copyForm = (key: (typeof FORMS)[number]['key']) => {
     void navigator.clipboard?.writeText(code[key]).then(
       () => setCopied(key),
@@ -61,7 +67,19 @@ export function EmbedCodeBox({ code, copy, onClose }: EmbedCodeBoxProps) {
     );
   };
   return (
-    <div style={boxStyle} data-shading-embed-code="" role="region" aria-label="Embed code">
+    <div
+      ref={boxRef}
+      tabIndex={-1}
+      style={boxStyle}
+      data-shading-embed-code=""
+      role="region"
+      aria-label="Embed code"
+      onKeyDown={(event) => {
+        if (event.key !== 'Escape') return;
+        event.stopPropagation();
+        onClose();
+      }}
+    >
       <div style={headStyle}>
         <span>Embed code</span>
         <button type="button" style={buttonStyle} onClick={onClose} aria-label="Close the embed code">

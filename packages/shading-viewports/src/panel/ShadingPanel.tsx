@@ -1,10 +1,14 @@
 import { LevaPanel, useCreateStore } from 'leva';
-import { useCallback, useState } from 'react';
-import type { ShadingModel } from '../models/shadingModels';
+import { useCallback, useId, useRef, useState } from 'react';
+import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { EmbedCode } from '../export/embedCode';
 import type { ShadingStore } from '../store/createShadingStore';
+import { DebugFolder } from './DebugFolder';
+import { Disclosure } from './Disclosure';
 import { downloadBlob } from './downloadBlob';
 import { EmbedCodeBox, type CopyState } from './EmbedCodeBox';
+import { LEVA_PANEL_PROPS, PANEL_CLASS, PANEL_CSS } from './panelStyles';
+import { ACTION_LABELS, usePanelActions } from './usePanelActions';
 import { useShadingControls } from './useShadingControls';
 
 /** Props of an instance's leva panel. */
@@ -21,19 +25,23 @@ export interface ShadingPanelProps {
   collapsed: boolean;
   /** The instance's models, left to right: each has a folder of debug views. */
   models: readonly ShadingModel[];
+  /** The figure's label, which names the panel's group, so that two figures' panels are told apart; default: none. */
+  label?: string;
 }
 
-// Narrower inputs than leva's default leave room for labels such as "light color".
-const panelTheme = { sizes: { controlWidth: '150px' } };
-
 /**
- * The instance's own leva store and panel, and the box its embed-code button opens above it. Mounted only once the
- * first picture is on screen (ShadingViewports, which also loads this module then), so the panel's inputs, like its
- * DOM and its code, cost nothing before the first frame; it starts from the store of that moment. The button copies
- * the `<shading-viewports>` tag in its own click, while the browser still counts it as the user's gesture.
+ * The instance's panel: its own title-bar button over leva's inputs, a folder of debug views per model, the buttons
+ * (reset view, export PNG, embed code) and the box the embed-code button opens after them, all in a group named after
+ * the figure. Mounted only once the first picture is on screen (ShadingViewports, which also loads this module then),
+ * so the panel's inputs, like its DOM and its code, cost nothing before the first frame; it starts from the store of
+ * that moment. The embed-code button copies the `<shading-viewports>` tag in its own click, while the browser still
+ * counts it as the user's gesture.
  */
-export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, models }: ShadingPanelProps) {
-  const levaStore = useCreateStore();
+export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, models, label }: ShadingPanelProps) {
+  const mainStore = useCreateStore();
+  const actionStore = useCreateStore();
+  const suffix = `_${useId().replace(/[^A-Za-z0-9]/g, '')}`;
+  const [open, setOpen] = useState(!collapsed);
   const onExport = useCallback(() => {
     toPNG().then((blob) => downloadBlob(blob, 'shading-viewports.png'), onError);
   }, [toPNG, onError]);
@@ -49,19 +57,32 @@ export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, mode
         () => answer('blocked'),
       );
   }, [embedCode]);
-  useShadingControls(store, levaStore, onExport, showEmbedCode, models);
+  // What a double-click does for one view, for all of them: the `rotation` prop given again puts each view back.
+  const resetView = useCallback(() => store.change({ rotation: store.getState().rotation }), [store]);
+  const actionsRef = useRef<HTMLDivElement>(null);
+  const closeEmbedCode = useCallback(() => {
+    setShown(null);
+    const buttons = actionsRef.current?.querySelectorAll('button') ?? [];
+    Array.from(buttons)
+      .find((button) => button.textContent === ACTION_LABELS.embedCode)
+      ?.focus();
+  }, []);
+  useShadingControls(store, mainStore, suffix);
+  usePanelActions(actionStore, suffix, { resetView, exportPng: onExport, embedCode: showEmbedCode });
+  const names = models.map((model) => SHADING_MODEL_LABELS[model]).join(', ');
   return (
-    <>
-      {shown && <EmbedCodeBox code={shown.code} copy={shown.copy} onClose={() => setShown(null)} />}
-      {/* leva reads `collapsed` once, when the panel mounts; after that the title bar's chevron decides. */}
-      <LevaPanel
-        store={levaStore}
-        fill
-        flat
-        collapsed={collapsed}
-        theme={panelTheme}
-        titleBar={{ title: 'Shading', drag: false, filter: false }}
-      />
-    </>
+    <div role="group" aria-label={`Shading controls: ${label ?? names}`} className={PANEL_CLASS}>
+      <style>{PANEL_CSS}</style>
+      <Disclosure kind="title" title="Shading" open={open} onToggle={() => setOpen((now) => !now)}>
+        <LevaPanel store={mainStore} {...LEVA_PANEL_PROPS} />
+        {[...new Set(models)].map((model) => (
+          <DebugFolder key={model} store={store} model={model} suffix={suffix} />
+        ))}
+        <div ref={actionsRef}>
+          <LevaPanel store={actionStore} {...LEVA_PANEL_PROPS} />
+        </div>
+        {shown && <EmbedCodeBox code={shown.code} copy={shown.copy} onClose={closeEmbedCode} />}
+      </Disclosure>
+    </div>
   );
 }
