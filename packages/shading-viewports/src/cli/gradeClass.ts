@@ -1,6 +1,7 @@
 import type { ShadingModel } from '../models/shadingModels';
 import type { ChromiumSession } from './ChromiumSession';
 import { finishSubmission } from './finishSubmission';
+import { GraderFault } from './GraderFault';
 import { gradeSubmission } from './gradeSubmission';
 import type { GradingContext } from './GradingContext';
 import type { ModelResult, SubmissionResult } from './gradingResults';
@@ -9,6 +10,9 @@ import { scenePoints } from './scenePoints';
 import { readSubmission, type Submission } from './submissions';
 
 class TimeLimit extends Error {}
+
+/** A page that crashed, or whose browser went, while a submission was drawn. */
+const crashed = (error: unknown) => /crash|closed/i.test((error as Error).message ?? '');
 
 /** `promise`, or a TimeLimit after `ms`. */
 function limited<T>(promise: Promise<T>, ms: number): Promise<T> {
@@ -30,8 +34,10 @@ function failed(submission: Submission, context: GradingContext, error: ModelErr
 
 /**
  * `submission` graded again one model at a time, each on a fresh page and in its own time budget, after the whole of
- * it hung or crashed the browser: a model that runs past the limit alone is `TIME_LIMIT` (one that crashes its page,
- * `PAGE_CRASHED`), naming its files; the other models are graded as usual.
+ * it hung or crashed the browser: a model that runs past the limit alone, or crashes the page while it alone is drawn,
+ * is `TIME_LIMIT` naming its files (its program is what the page was running); the other models are graded as usual,
+ * in a restarted browser. A page that cannot even be opened is no model's fault: that stays a grader fault
+ * (`PAGE_CRASHED`, `PAGE_UNRESPONSIVE`, from `session.newPage`).
  */
 async function gradeModelByModel(
   submission: Submission,
@@ -61,16 +67,22 @@ async function gradeModelByModel(
       models[model] = result.models[model] as ModelResult;
       await page.close();
     } catch (error) {
+      if (error instanceof GraderFault) throw error;
       const hung = error instanceof TimeLimit;
-      if (hung) await session.restart(page.generation);
+      const down = !hung && crashed(error);
+      // A hung browser is killed; a crashed page may have taken the browser with it: a fresh one either way.
+      if (hung || down) await session.restart(page.generation);
       else await page.close();
       const where = `${model} (${files.vertex}, ${files.fragment})`;
+      const why = (error as Error).message?.split('\n')[0] ?? String(error);
       const message = hung
         ? `${where} ran past the time limit of ${config.timeLimit} s alone (a shader that loops forever or runs too long); it is not graded, the other models are`
-        : `${where} crashed the page it was drawn in (${(error as Error).message.split('\n')[0]}); it is not graded, the other models are`;
+        : down
+          ? `${where} crashed the browser's page while it alone was drawn (${why}); it is not graded, the other models are`
+          : `${where} could not be graded: ${why}`;
       models[model] = {
         passed: false,
-        error: { code: hung ? 'TIME_LIMIT' : 'PAGE_CRASHED', message, log: '' },
+        error: { code: hung || down ? 'TIME_LIMIT' : 'GRADING_FAILED', message, log: '' },
         scenes: [],
         points: 0,
         maxPoints,
@@ -80,13 +92,11 @@ async function gradeModelByModel(
   return finishSubmission(submission, models, spent + (performance.now() - started) / 1000);
 }
 
-/** A page that crashed, or whose browser went, while a submission was drawn. */
-const crashed = (error: unknown) => /crash|closed/i.test((error as Error).message ?? '');
-
 /**
  * Grades the class, `jobs` submissions at once (each on its own page of one browser), results in the folders' order.
  * A submission that runs past the time limit hangs the whole browser (its GPU process is shared): the browser is
- * restarted, and that submission and every other one in flight then are graded again afterwards, one at a time, where
+ * restarted, and that submission and every other one in flight then are graded again afterwards, one at a time (so is
+ * one that crashes its page), where
  * a submission that runs past the limit (or crashes its page) alone is graded again model by model, each in its own time
  * budget (`gradeModelByModel`), so that one looping shader costs only its own model. A page failing otherwise is
  * `GRADING_FAILED`.
@@ -115,8 +125,13 @@ export async function gradeClass(
         const hung = error instanceof TimeLimit;
         const spent = seconds();
         if (hung) await session.restart(current.generation);
-        if (!alone && (hung || current.generation !== session.generation)) {
-          suspects.push(index); // graded again alone: it hung the browser, or the browser went while it was drawn
+        if (!alone && (hung || crashed(error) || current.generation !== session.generation)) {
+          // Graded again alone: it hung the browser, crashed its page, or the browser went while it was drawn.
+          suspects.push(index);
+          if (!hung && current.generation === session.generation) {
+            await current.close();
+            current = await session.newPage();
+          }
           continue;
         }
         if (hung || crashed(error)) {

@@ -11,6 +11,8 @@ export interface BrowserLike {
     viewport: { width: number; height: number };
     deviceScaleFactor: number;
   }): Promise<{ newPage(): Promise<PageOfCli>; close(): Promise<void> }>;
+  /** False once the browser has gone (it crashed, or was killed). */
+  isConnected(): boolean;
   close(): Promise<void>;
 }
 

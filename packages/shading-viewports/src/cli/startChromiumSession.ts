@@ -54,12 +54,25 @@ export async function startChromiumSession(
   const first = await launchChromium();
   let browser: ReturnType<typeof launchChromium> = Promise.resolve(first);
   let generation = 0;
+  const restart = async (from: number) => {
+    if (from !== generation) return;
+    generation++;
+    const old = browser;
+    // The hung browser is killed (closing it may take many seconds), then the class goes on in a new one; a page
+    // asked for meanwhile waits for the new one.
+    browser = within(
+      old.then((b) => b.kill()),
+      10_000,
+    ).then(() => launchChromium());
+    await browser;
+  };
   return {
     executable: first.executable,
     get generation() {
       return generation;
     },
     async newPage() {
+      let restarted = false;
       for (;;) {
         const born = generation;
         let context_: { close(): Promise<void> } | undefined;
@@ -76,22 +89,18 @@ export async function startChromiumSession(
           );
         } catch (error) {
           if (context_) await within(context_.close(), 5000);
-          if (born === generation) throw error; // not a restart meanwhile: a real failure
+          if (born !== generation) continue; // restarted meanwhile: open it in the new browser
+          // A browser that went (a crash that took more than a page) is started again, once.
+          if (!restarted && !(await browser).browser.isConnected()) {
+            restarted = true;
+            await restart(born);
+            continue;
+          }
+          throw error; // a real failure
         }
       }
     },
-    async restart(from) {
-      if (from !== generation) return;
-      generation++;
-      const old = browser;
-      // The hung browser is killed (closing it may take many seconds), then the class goes on in a new one; a page
-      // asked for meanwhile waits for the new one.
-      browser = within(
-        old.then((b) => b.kill()),
-        10_000,
-      ).then(() => launchChromium());
-      await browser;
-    },
+    restart,
     async close() {
       await within(
         browser.then((b) => b.browser.close()),
