@@ -61,7 +61,8 @@ describe('compareWithReference', () => {
     const picture = disturbed(frame.pixels, 3, 40);
     const nothing = compareWithReference(picture, frame, { mask: new Uint8Array(96 * 96) });
     expect(nothing.compared).toBe(0);
-    expect(nothing.failures[0]).toMatch(/only 0 pixels were compared/);
+    expect(nothing).toMatchObject({ judged: false, passed: false, failures: [] });
+    expect(nothing.notJudged).toMatch(/only 0 of the 9216 pixels could be compared/);
     const lenient = compareWithReference(picture, frame, { maxMeanError: 100, maxOffFraction: 1 });
     expect(lenient.passed).toBe(true);
     const plain = compareWithReference(picture, { width: 96, height: 96, data: frame.pixels });

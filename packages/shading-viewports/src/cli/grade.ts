@@ -12,6 +12,7 @@ import type { GradingConfig } from '../grading/checkGradingConfig';
 import type { GradingScene } from '../grading/configFields';
 import { UsageError, checkGradingConfig } from './gradingConfig';
 import { openGradingPage } from './gradingPage';
+import { notJudgedWarnings } from './notJudgedWarnings';
 import { junitXml, summaryLines, type GradingResults, type SubmissionResult } from './gradingResults';
 import { startGradingServer } from './gradingServer';
 import { loadCourseMistakes } from './loadCourseMistakes';
@@ -165,6 +166,7 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   writeFormats(out, results, formats);
   const seconds = (performance.now() - started) / 1000;
   for (const line of summaryLines(results, seconds).slice(-1)) log(`${line}${jobs > 1 ? `, ${jobs} at once` : ''}`);
+  for (const warning of notJudgedWarnings(results)) log(warning);
   return results;
 }
 

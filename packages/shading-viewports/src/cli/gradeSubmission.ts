@@ -75,7 +75,7 @@ export async function gradeSubmission(
           encodePng(pixels.width, pixels.height, comparison.difference),
         );
         let diagnosis: SceneDiagnosis | null = null;
-        if (!comparison.passed) {
+        if (!comparison.passed && comparison.judged) {
           const found = diagnose(pixels, references.sceneOptions(i), model, {
             catalogue: context.catalogue,
             render: references.renderer(i),
@@ -115,6 +115,7 @@ export async function gradeSubmission(
           maxPoints,
           hidden: scene.hidden,
           diagnosis,
+          ...(comparison.notJudged ? { notJudged: comparison.notJudged } : {}),
         };
         result.scenes.push(sceneResult);
       }

@@ -23,6 +23,8 @@ export interface SceneResult {
   hidden: boolean;
   /** For a failing scene, the catalogued mistake the picture clearly matches (with its picture), else null. */
   diagnosis: SceneDiagnosis | null;
+  /** Present when the scene was not judged (too few pixels to compare: `passed` true, all its points): why, in a student's words. */
+  notJudged?: string;
 }
 
 /** One scene of the config, as results.json lists it. */

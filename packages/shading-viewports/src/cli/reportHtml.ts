@@ -3,6 +3,7 @@ import { join } from 'node:path';
 import type { GradingResults, ModelResult, SceneResult } from './gradingResults';
 import type { SubmissionTest } from './formats/SubmissionTest';
 import { submissionTests, testTotals } from './formats/submissionTests';
+import { notJudgedWarnings } from './notJudgedWarnings';
 
 function escapeHtml(text: string): string {
   return text.replace(/[<>&"]/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;' })[c] as string);
@@ -25,6 +26,7 @@ pre.error { background: #3c0c0c; color: #ffe9e9; padding: 10px 12px; border-radi
 .scene img { display: block; image-rendering: pixelated; border: 1px solid #999; max-width: 100%; height: auto; box-sizing: border-box; }
 .numbers { font-size: 13px; min-width: min(260px, 100%); overflow-wrap: anywhere; }
 a:focus-visible, .table:focus-visible { outline: 2px solid #1d1d1d; outline-offset: 2px; }
+.warning { color: #6b4100; background: #fff4db; border-left: 4px solid #b06d00; padding: 6px 10px; }
 `;
 
 /** A PNG of the results folder as a data: URL, so the report is one file. */
@@ -49,7 +51,8 @@ const PICTURES = {
 } as const;
 
 function sceneHtml(folder: string, model: string, scene: SceneResult, test: SubmissionTest | undefined): string {
-  const numbers = [scene.passed ? 'pass' : 'fail', measured(scene)].filter(Boolean).join(', ');
+  const word = scene.notJudged ? 'not judged' : scene.passed ? 'pass' : 'fail';
+  const numbers = [word, measured(scene)].filter(Boolean).join(', ');
   const picture = (kind: string, alt: string, file: string, caption: string) =>
     `<figure><img data-picture="${kind}" alt="${escapeHtml(alt)}" src="${inline(folder, file)}" width="${scene.width}" height="${scene.height}"><figcaption>${caption}</figcaption></figure>`;
   const figures = scene.pictures
@@ -57,7 +60,7 @@ function sceneHtml(folder: string, model: string, scene: SceneResult, test: Subm
         .map((kind) => picture(kind, `${PICTURES[kind](model, scene.name)}: ${numbers}`, scene.pictures![kind], kind))
         .join('')
     : '';
-  const verdict = verdictSpan(scene.passed);
+  const verdict = verdictSpan(scene.passed, word);
   const d = scene.diagnosis;
   const mistake = d
     ? picture(
@@ -71,7 +74,12 @@ function sceneHtml(folder: string, model: string, scene: SceneResult, test: Subm
     ? `<b>Diagnosis:</b> matches <i>${escapeHtml(d.description)}</i> at a mean of ${d.mistakeMean.toFixed(1)} levels; the correct shading is ${d.correctMean.toFixed(1)} levels away`
     : '';
   const points = `points ${test?.points ?? Math.round(scene.points * 100) / 100} of ${test?.maxPoints ?? Math.round(scene.maxPoints * 100) / 100}${scene.hidden ? ' (hidden from students until after the due date)' : ''}`;
-  const lines = [measured(scene), ...scene.failures.map(escapeHtml), sentence, points].filter(Boolean);
+  const lines = [
+    measured(scene),
+    ...[scene.notJudged ?? '', ...scene.failures].map(escapeHtml),
+    sentence,
+    points,
+  ].filter(Boolean);
   return `<div class="scene">${figures}${mistake}<div class="numbers"><h4>${escapeHtml(scene.name)}${scene.width ? ` (${scene.width} × ${scene.height})` : ''}: ${verdict}</h4>${lines.join('<br>')}</div></div>`;
 }
 
@@ -135,7 +143,11 @@ export function reportHtml(results: GradingResults, folder: string): string {
 <html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>${heading}</title><style>${STYLE}</style></head>
 <body>
 <header><h1>${heading}</h1>
-<p>Scenes: ${results.scenes.map((s) => `${escapeHtml(s.name)} (${escapeHtml(s.mesh)}, ${s.width} × ${s.height} CSS px)`).join('; ')}. Difference: black where equal, brighter with the error, red more than the tolerance off, blue not compared.</p></header>
+<p>Scenes: ${results.scenes.map((s) => `${escapeHtml(s.name)} (${escapeHtml(s.mesh)}, ${s.width} × ${s.height} CSS px)`).join('; ')}. Difference: black where equal, brighter with the error, red more than the tolerance off, blue not compared.</p>${notJudgedWarnings(
+    results,
+  )
+    .map((warning) => `\n<p class="warning">${escapeHtml(warning)}</p>`)
+    .join('')}</header>
 <main>
 <div class="table" role="region" aria-label="Summary" tabindex="0"><table class="summary"><caption>Each submission's verdict, in all and by model</caption><thead><tr><th scope="col">submission</th><th scope="col">all</th>${models.map((m) => `<th scope="col">${escapeHtml(m)}</th>`).join('')}</tr></thead><tbody>${rows}</tbody></table></div>
 ${sections}

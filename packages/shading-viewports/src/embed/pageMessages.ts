@@ -70,6 +70,7 @@ export const verdictMessage = (event: {
   worstError: number;
   passed: boolean;
   compared: number;
+  judged: boolean;
 }): PageMessage => ({ source: MESSAGE_SOURCE, type: 'verdict', ...event });
 
 /** Posts `message` to the page that frames this one; nothing when the page is not framed. */

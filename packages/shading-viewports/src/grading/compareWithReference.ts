@@ -1,4 +1,5 @@
 import type { ReferenceFrame } from '../reference/referenceTypes';
+import { notJudgedReason } from './notJudgedReason';
 import { referenceMask } from './referenceMask';
 import { DEFAULT_TOLERANCES, type Tolerances } from './tolerances';
 
@@ -27,10 +28,14 @@ export interface ReferenceComparison {
   offFraction: number;
   /** The largest error of any channel of any compared pixel, in levels. */
   worstError: number;
-  /** True when within every limit of the options. */
+  /** True when judged and within every limit of the options. */
   passed: boolean;
-  /** Why `passed` is false, one sentence per failed limit (empty when it passed). */
+  /** Why `passed` is false, one sentence per failed limit (empty when it passed, and when it was not judged). */
   failures: string[];
+  /** False when the mask keeps fewer than `minComparedFraction` of the pixels: too few to tell a right picture from a wrong one. */
+  judged: boolean;
+  /** Why it was not judged, in a student's words (`notJudgedReason`); null when judged. */
+  notJudged: string | null;
 }
 
 function isFrame(reference: PixelsLike | ReferenceFrame): reference is ReferenceFrame {
@@ -41,7 +46,9 @@ function isFrame(reference: PixelsLike | ReferenceFrame): reference is Reference
  * Compares a picture (e.g. a student shader's viewport, from `readViewportPixels`) with the reference renderer's
  * frame of the same scene (`renderReferenceFrame` from `shading-viewports/reference`), pixel for pixel where the mask
  * is set, with the statistics and limits the package's own suite uses: mean absolute error per channel ≤ 1 level and
- * at most 0.5 % of pixels more than 2 levels off. Red, green and blue are compared; alpha is not.
+ * at most 0.5 % of pixels more than 2 levels off. Red, green and blue are compared; alpha is not. A mask that keeps
+ * fewer than `minComparedFraction` (4 %) of the pixels is not judged: `judged` false, `passed` false, and `notJudged`
+ * says why (the numbers are still given).
  */
 export function compareWithReference(
   pixels: PixelsLike,
@@ -84,15 +91,16 @@ export function compareWithReference(
   const maxMeanError = options.maxMeanError ?? DEFAULT_TOLERANCES.maxMeanError;
   const maxOffFraction = options.maxOffFraction ?? DEFAULT_TOLERANCES.maxOffFraction;
   const minCompared = (options.minComparedFraction ?? DEFAULT_TOLERANCES.minComparedFraction) * width * height;
+  const judged = compared >= minCompared;
+  const notJudged = judged
+    ? null
+    : notJudgedReason({ compared, needed: Math.ceil(minCompared), width, height }, options.sameTriangle ?? false);
   const failures: string[] = [];
-  if (compared < minCompared)
-    failures.push(
-      `only ${compared} pixels were compared (fewer than ${Math.ceil(minCompared)}): the mask leaves out almost everything`,
-    );
   if (meanError > maxMeanError) failures.push(`mean error ${meanError.toFixed(3)} levels is above ${maxMeanError}`);
   if (offFraction > maxOffFraction)
     failures.push(
       `${(100 * offFraction).toFixed(2)} % of pixels are more than ${tolerance} levels off (at most ${(100 * maxOffFraction).toFixed(2)} % allowed)`,
     );
-  return { compared, meanError, offFraction, worstError, passed: failures.length === 0, failures };
+  if (!judged) return { compared, meanError, offFraction, worstError, passed: false, failures: [], judged, notJudged };
+  return { compared, meanError, offFraction, worstError, passed: failures.length === 0, failures, judged, notJudged };
 }

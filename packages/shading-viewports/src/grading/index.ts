@@ -12,6 +12,8 @@ export type { Tolerances } from './tolerances';
 export { referenceMask } from './referenceMask';
 export type { ReferenceMaskOptions } from './referenceMask';
 export { compareWithReference } from './compareWithReference';
+export { notJudgedReason } from './notJudgedReason';
+export type { TooFewPixels } from './notJudgedReason';
 export type { CompareOptions, PixelsLike, ReferenceComparison } from './compareWithReference';
 export { differencePicture } from './differencePicture';
 export { sceneVerdict } from './sceneVerdict';

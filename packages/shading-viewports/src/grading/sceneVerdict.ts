@@ -19,7 +19,8 @@ export interface SceneVerdict extends ReferenceComparison {
 /**
  * The student's picture against the reference frame of the same scene and size, as `npx shading-viewports grade` and
  * the lab both judge it: the same mask, limits and statistics (flat shading leaves out pixels next to another
- * triangle).
+ * triangle). A scene whose mask keeps too few pixels to judge (`judged` false, `notJudged` says why in a student's
+ * words) is never "fail": its `passed` is true, so that it costs no points in the CLI and fails nothing in the lab.
  */
 export function sceneVerdict(
   model: ShadingModel,
@@ -30,11 +31,10 @@ export function sceneVerdict(
 ): SceneVerdict {
   const sameTriangle = sameTriangleFor(model);
   const mask = referenceMask(frame, { sameTriangle });
-  const { meanError, offFraction, worstError, compared, passed, failures } = compareWithReference(pixels, frame, {
-    ...tolerances,
-    mask,
-  });
+  const comparison = compareWithReference(pixels, frame, { ...tolerances, mask, sameTriangle });
   const { width, height } = frame;
   const difference = differencePicture(width, height, pixels.data, frame.pixels, mask, tolerances.tolerance);
-  return { model, scene, meanError, offFraction, worstError, compared, passed, failures, width, height, difference };
+  // A scene not judged is never a failure: it counts as passed (no points lost), `judged` false and `notJudged` why.
+  const passed = comparison.passed || !comparison.judged;
+  return { ...comparison, passed, model, scene, width, height, difference };
 }

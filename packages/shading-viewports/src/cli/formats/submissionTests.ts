@@ -8,6 +8,7 @@ import type { SubmissionTest } from './SubmissionTest';
 function sceneOutput(model: string, scene: SceneResult): string {
   if (scene.meanError === null) return scene.failures.join('\n');
   const numbers = `mean error ${scene.meanError.toFixed(3)} levels, ${(100 * (scene.offFraction ?? 0)).toFixed(2)} % of ${scene.compared} pixels off, worst ${scene.worstError}`;
+  if (scene.notJudged) return `${model}, ${scene.name}: ${scene.notJudged}`;
   if (scene.passed) return `${model}, ${scene.name}: matches the reference (${numbers}).`;
   const lines = [`${model}, ${scene.name}: differs from the reference (${numbers}).`, ...scene.failures];
   const d = scene.diagnosis;

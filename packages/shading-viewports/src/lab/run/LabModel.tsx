@@ -8,6 +8,7 @@ import type { Tolerances } from '../../grading';
 import type { ModelRun } from './ModelRun';
 import { useModelJudge } from './useModelJudge';
 import { useStableScene } from './useStableScene';
+import { verdictText } from './verdictText';
 
 export interface LabModelProps {
   model: ShadingModel;
@@ -30,8 +31,6 @@ export interface LabModelProps {
   /** A key pressed on a focused picture (the arrows turn the mesh); true when it was used. */
   onKey: (key: string) => boolean;
 }
-
-const pct = (fraction: number) => `${(100 * fraction).toFixed(2)} %`;
 
 /**
  * One model's row of the lab: the student's program drawn live by `<ShadingViewports>` (its last good picture kept
@@ -63,6 +62,7 @@ export function LabModel(props: LabModelProps) {
     tabIndex: 0,
   });
   const verdict = run.verdict;
+  const text = verdictText(run, scene, tolerances);
   const showLastGood = run.stale && run.pixels !== null;
 
   return (
@@ -71,21 +71,11 @@ export function LabModel(props: LabModelProps) {
         {label}
         <span
           className="sv-lab-verdict"
-          data-lab-verdict={verdict ? (verdict.passed ? 'pass' : 'fail') : 'none'}
+          data-lab-verdict={text.verdict}
           data-lab-status={run.status}
           data-lab-verdict-scene={verdict?.scene ?? ''}
         >
-          {run.status === 'unavailable'
-            ? 'no WebGL here: your shaders cannot run'
-            : scene.mode === 'colors'
-              ? 'vertex colours: nothing of yours is drawn, no verdict'
-              : run.status === 'error'
-                ? 'does not compile'
-                : verdict
-                  ? verdict.passed
-                    ? 'pass'
-                    : 'fail'
-                  : 'drawing…'}
+          {text.word}
           {run.stale && run.status !== 'error' ? ' (updating)' : ''}
         </span>
       </h3>
@@ -147,11 +137,8 @@ export function LabModel(props: LabModelProps) {
         </figure>
       </div>
       <p className="sv-lab-numbers" data-lab-numbers="">
-        {verdict && scene.mode === 'colors' ? 'the GPU’s blend against the reference’s: ' : ''}
-        {verdict && run.stale ? 'the last good picture: ' : ''}
-        {verdict
-          ? `mean error ${verdict.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(verdict.offFraction)} of ${verdict.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${verdict.worstError}${verdict.passed ? '' : ` — ${verdict.failures.join('; ')}`}`
-          : 'no verdict yet'}
+        {text.numbers}
+        {text.why ? ` — ${text.why}` : ''}
       </p>
       {run.diagnosis && !run.stale && (
         <p className="sv-lab-diagnosis" data-lab-diagnosis={run.diagnosis.mistake.id}>

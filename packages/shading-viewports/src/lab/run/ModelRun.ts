@@ -21,6 +21,8 @@ export interface ModelRun {
   scene: ActiveScene | null;
   /** For a failing verdict, the catalogued mistake the picture clearly matches (the grader's diagnosis), once found; null when none does. */
   diagnosis: Diagnosis | null;
+  /** For a failing verdict with no catalogued mistake, what differs (`describeDifference`, the CLI's sentence), once found; else null. */
+  difference: string | null;
 }
 
 /** A model's run before anything is known. */
@@ -34,6 +36,7 @@ export const EMPTY_RUN: ModelRun = {
   sceneKey: null,
   scene: null,
   diagnosis: null,
+  difference: null,
 };
 
 /** Each model's run. */

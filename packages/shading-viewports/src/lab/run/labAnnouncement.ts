@@ -7,7 +7,12 @@ export function labAnnouncement(models: readonly ShadingModel[], runs: ModelRuns
     const run = runs[model];
     if (run?.status !== 'ok' || !run.verdict || run.scene?.mode === 'colors') return '';
     const looks = run.diagnosis ? `: looks like ${run.diagnosis.mistake.description}` : '';
-    return `${SHADING_MODEL_LABELS[model]} ${run.verdict.passed ? 'passes' : 'fails'}${looks}.`;
+    const word = !run.verdict.judged
+      ? 'is not judged here (too few pixels to compare)'
+      : run.verdict.passed
+        ? 'passes'
+        : 'fails';
+    return `${SHADING_MODEL_LABELS[model]} ${word}${looks}.`;
   });
   const failures = models
     .filter((model) => runs[model]?.status === 'error')

@@ -4,7 +4,14 @@ import type { ShaderCompileError, StudentProgram } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
 import { sceneKey, type ActiveScene } from '../scene/labScene';
 import type { LabReferences } from './labReferences';
-import { diagnose, sceneVerdict, type RgbaImage, type SceneVerdict, type Tolerances } from '../../grading';
+import {
+  describeDifference,
+  diagnose,
+  sceneVerdict,
+  type RgbaImage,
+  type SceneVerdict,
+  type Tolerances,
+} from '../../grading';
 import { EMPTY_RUN, type ModelRun } from './ModelRun';
 import { paintCanvas } from './paintCanvas';
 
@@ -64,16 +71,19 @@ export function useModelJudge({
     };
   }, [scene, model, pixelRatio, references]);
 
-  // Which catalogued mistake a failing picture matches, as the grading CLI names it (its frames drawn once per scene).
+  // Which catalogued mistake a failing picture matches, as the grading CLI names it (its frames drawn once per scene),
+  // or what differs where none is proved.
   const findMistake = useCallback(
     (pixels: RgbaImage, shown: ActiveScene, verdict: SceneVerdict) => {
       if (latest.current.scene !== shown) return;
       const geometry = references.loaded(shown.mesh);
       if (!geometry) return;
-      const found = diagnose(pixels, references.options(shown, geometry), model, {
-        render: references.renderer(shown),
-      });
-      onRun(model, (old) => (old.verdict === verdict ? { ...old, diagnosis: found } : old));
+      const options = references.options(shown, geometry);
+      const render = references.renderer(shown);
+      const found = diagnose(pixels, options, model, { render });
+      // No line proved: what differs, in the words the CLI adds to its failures.
+      const difference = found ? null : describeDifference(pixels, options, model, { render });
+      onRun(model, (old) => (old.verdict === verdict ? { ...old, diagnosis: found, difference } : old));
     },
     [model, references, onRun],
   );
@@ -130,6 +140,7 @@ export function useModelJudge({
             sceneKey: sceneKey(shown, model, pixels.width, pixels.height),
             scene: shown,
             diagnosis: null,
+            difference: null,
           }));
           if (!verdict.passed && shown.mode !== 'colors') setTimeout(() => findMistake(pixels, shown, verdict), 0);
         },
