@@ -10,7 +10,9 @@ import {
   canvasOf,
   countDifferent,
   expect,
+  instanceRoot,
   openHarness,
+  pixelsOf,
   renderInstances,
   test,
   waitReady,
@@ -78,9 +80,9 @@ function ringPixels(focused: Pixels, unfocused: Pixels): number {
   return count;
 }
 
-async function figure(page: Page, width: number, props: Record<string, unknown> = {}) {
+async function figure(page: Page, width: number, geometry: 'sphere' | 'teapot' = 'sphere') {
   await openHarness(page);
-  await renderInstances(page, [{ id: 'a', geometry: 'sphere', width, props: { antialias: false, ...props } }]);
+  await renderInstances(page, [{ id: 'a', geometry, width, props: { antialias: false } }]);
   await waitReady(page, 'a');
   await expect(page.locator('#a').getByRole('button', { name: 'Shading' })).toBeVisible();
 }
@@ -181,4 +183,114 @@ test('axe finds no WCAG 2.1 AA violation in the panel, open with every folder op
   await figure(page, 320);
   await expect(panel(page).getByRole('button', { name: 'Shading' })).toHaveAttribute('aria-expanded', 'false');
   expect(await axeViolations(page)).toEqual([]);
+});
+
+/** The pictures of instance a, by model. */
+async function pictures(page: Page): Promise<Record<string, Pixels>> {
+  await waitReady(page, 'a');
+  return Object.fromEntries(await Promise.all(MODELS.map(async (m) => [m, await pixelsOf(canvasOf(page, 'a', m))])));
+}
+
+for (const width of [640, 320])
+  test(`rows layout at ${width} px: the folded panel opens from the keyboard, and its light input changes the pictures`, async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width, height: 900 });
+    await figure(page, width);
+    await expect(instanceRoot(page, 'a')).toHaveAttribute('data-arrangement', 'rows');
+    const title = panel(page).getByRole('button', { name: 'Shading' });
+    await expect(title).toHaveAttribute('aria-expanded', 'false');
+    const before = await pictures(page);
+    await canvasOf(page, 'a', 'phong').focus();
+    await page.keyboard.press('Tab');
+    await expect(title).toBeFocused();
+    await page.keyboard.press('Enter');
+    await expect(title).toHaveAttribute('aria-expanded', 'true');
+    await page.keyboard.press('Tab');
+    const lightX = panel(page).getByLabel('light x', { exact: true });
+    await expect(lightX).toBeFocused();
+    await expect(lightX).toBeInViewport();
+    await page.keyboard.press('ControlOrMeta+A');
+    await page.keyboard.type('-8');
+    await page.keyboard.press('Enter');
+    await expect(lightX).toHaveValue('-8.0');
+    const after = await pictures(page);
+    for (const m of MODELS)
+      expect(countDifferent(before[m]!, after[m]!, 8), `${m} is lit from the left now`).toBeGreaterThan(500);
+  });
+
+test('debug checkboxes are named with their model, shown only in their open folder, and Space on one changes its own picture', async ({
+  page,
+}) => {
+  await figure(page, 1100);
+  await expect(page.getByRole('checkbox', { name: /wireframe/ })).toHaveCount(0);
+  await panel(page).getByRole('button', { name: 'debug phong' }).press('Enter');
+  await expect(page.getByRole('checkbox', { name: /wireframe/ })).toHaveCount(1);
+  const wireframe = page.getByRole('checkbox', { name: 'Phong: wireframe', exact: true });
+  // leva draws the box beside the real checkbox (0 px, transparent): the real one is there, named.
+  for (const view of ['normals', 'wireframe', 'light'])
+    await expect(page.getByRole('checkbox', { name: `Phong: ${view}`, exact: true })).toHaveCount(1);
+  const before = await pictures(page);
+  await wireframe.focus();
+  await page.keyboard.press('Space');
+  await expect(wireframe).toBeChecked();
+  const after = await pictures(page);
+  expect(MODELS.filter((m) => countDifferent(before[m]!, after[m]!, 8) > 0)).toEqual(['phong']);
+});
+
+test('each panel is a group named after its figure', async ({ page }) => {
+  await openHarness(page);
+  await renderInstances(page, [
+    { id: 'a', geometry: 'sphere', width: 1100, props: { antialias: false } },
+    { id: 'b', geometry: 'sphere', width: 1100, props: { antialias: false, models: ['phong'] } },
+  ]);
+  await waitReady(page, 'a');
+  await waitReady(page, 'b');
+  await expect(page.locator('#a').getByRole('group', { name: 'Shading controls: Flat, Gouraud, Phong' })).toHaveCount(
+    1,
+  );
+  await expect(page.locator('#b').getByRole('group', { name: 'Shading controls: Phong' })).toHaveCount(1);
+});
+
+test('"reset view" puts turned views back, as a double-click does', async ({ page }) => {
+  await figure(page, 1100, 'teapot');
+  const start = await pictures(page);
+  await canvasOf(page, 'a', 'phong').focus();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  await panel(page).getByRole('button', { name: 'reset view' }).focus();
+  const turned = await pictures(page);
+  expect(countDifferent(start.phong!, turned.phong!, 8), 'the view turned').toBeGreaterThan(500);
+  await page.keyboard.press('Enter');
+  const reset = await pictures(page);
+  for (const m of MODELS) expect(countDifferent(start[m]!, reset[m]!, 1), m).toBeLessThanOrEqual(4);
+});
+
+test('the embed-code box opens after its button with focus in it; Escape closes it and focus goes back', async ({
+  page,
+  context,
+}) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await figure(page, 1100);
+  const button = panel(page).getByRole('button', { name: 'embed code', exact: true });
+  await button.focus();
+  await page.keyboard.press('Enter');
+  const box = panel(page).locator('[data-shading-embed-code]');
+  await expect(box).toBeFocused();
+  await expect(box).toBeInViewport();
+  // Next in the Tab order after the button: Tab goes into the box, Shift+Tab from there back to the button.
+  await page.keyboard.press('Tab');
+  const close = box.getByRole('button', { name: 'Close the embed code' });
+  await expect(close).toBeFocused();
+  await page.keyboard.press('Shift+Tab');
+  await expect(button).toBeFocused();
+  await box.locator('[data-embed-form="iframe"]').focus();
+  await page.keyboard.press('Escape');
+  await expect(box).toHaveCount(0);
+  await expect(button).toBeFocused();
+  // The close button gives focus back too.
+  await page.keyboard.press('Enter');
+  await expect(box).toBeFocused();
+  await close.press('Enter');
+  await expect(box).toHaveCount(0);
+  await expect(button).toBeFocused();
 });

@@ -26,7 +26,7 @@ export function DebugFolder({ store, model, suffix }: DebugFolderProps) {
   const [open, setOpen] = useState(false);
   useBoundControls(store, levaStore, inputs, suffix, (input) => (
     <>
-      <span style={VISUALLY_HIDDEN}>{SHADING_MODEL_LABELS[model]}: </span>
+      <span style={VISUALLY_HIDDEN}>{SHADING_MODEL_LABELS[model] ?? model}: </span>
       {input.label}
     </>
   ));
