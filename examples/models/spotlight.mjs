@@ -18,17 +18,17 @@ const fragmentShader = await readGlsl('../../shaders/examples/spotlight.frag.gls
 
 const radians = (degrees) => (degrees * Math.PI) / 180;
 
-/** The fragment stage of spotlight.frag.glsl; `axis(L, D)` is the cosine the cone is measured by. */
-function spotlightFragment(axis) {
+/** The fragment stage of spotlight.frag.glsl; `edge(degrees)` is the cosine of the cone's outer edge. */
+function spotlightFragment(edge) {
   return (v, _faceNormal, u) => {
     const { P, N } = fragmentInputs(v);
     const L = normalize(sub(u.lightEye, P));
     const V = normalize(scale(P, -1));
     // The view matrix turns nothing (the camera only moves back): the direction is the same in eye space.
     const D = normalize(u.uSpotDirection);
-    const outer = Math.cos(radians(u.uSpotAngle));
+    const outer = edge(u.uSpotAngle);
     const inner = Math.cos(radians(Math.max(u.uSpotAngle - Math.max(u.uSpotSoftness, 0.1), 0)));
-    const spot = smoothstep(outer, inner, axis(L, D));
+    const spot = smoothstep(outer, inner, dot(scale(L, -1), D));
     const m = u.material;
     const lambert = dot(N, L);
     const highlight = lambert > 0 ? Math.pow(Math.max(dot(reflect(scale(L, -1), N), V), 0), m.shininess) : 0;
@@ -62,13 +62,17 @@ export default {
   reference: {
     usesNormals: true,
     vertex: eyeSpaceVertex,
-    fragment: spotlightFragment((L, D) => dot(scale(L, -1), D)),
+    fragment: spotlightFragment((degrees) => Math.cos(radians(degrees))),
   },
   mistakes: [
     {
-      id: 'spot-axis-sign',
-      description: 'the cone measured with L in place of −L: the light shines out of the back of the spot',
-      reference: { usesNormals: true, vertex: eyeSpaceVertex, fragment: spotlightFragment((L, D) => dot(L, D)) },
+      id: 'spot-degrees-as-radians',
+      description: 'the cone angle given to cos() in degrees, without radians(): the cone has the wrong size',
+      reference: {
+        usesNormals: true,
+        vertex: eyeSpaceVertex,
+        fragment: spotlightFragment((degrees) => Math.cos(degrees)),
+      },
     },
   ],
 };

@@ -1,5 +1,6 @@
 // A plain static file server for the embed pages: no bundler, as on a course website. Serves the built package
-// under /dist, test fixtures under /fixtures, the course teapot at /teapot.json and the pages of tests/embed/pages.
+// under /dist, test fixtures under /fixtures, the course teapot at /teapot.json, the example models under /examples
+// and /shaders, and the pages of tests/embed/pages.
 // Pages named csp-*.html are sent with a strict Content-Security-Policy (script-src 'self', no unsafe-eval).
 // With --parent-port it serves the same files on a second port too: another origin, for a page that frames
 // dist/embed.html as an LMS page does.
@@ -17,6 +18,9 @@ const mounts = [
   ['/dist/', join(root, 'packages/shading-viewports/dist')],
   ['/fixtures/', join(root, 'tests/fixtures')],
   ['/teapot.json', join(root, 'packages/shading-viewports/src/mesh/primitives/teapot.json')],
+  // The example models (their modules and GLSL), as a course serves its own models next to its config.
+  ['/examples/', join(root, 'examples')],
+  ['/shaders/', join(root, 'shaders')],
   ['/', join(root, 'tests/embed/pages')],
 ];
 const types = {
@@ -25,6 +29,8 @@ const types = {
   '.json': 'application/json',
   '.obj': 'text/plain',
   '.map': 'application/json',
+  '.mjs': 'text/javascript',
+  '.glsl': 'text/plain',
 };
 
 function serve(request, response) {
@@ -35,6 +41,8 @@ function serve(request, response) {
     if (!file.startsWith(folder) || !existsSync(file) || !statSync(file).isFile()) break;
     const headers = { 'Content-Type': types[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-store' };
     if (/\/csp-[^/]*\.html$/.test(path)) headers['Content-Security-Policy'] = "script-src 'self'";
+    // The models' files and configs may be read from the other origin (a page that allows it, docs/models.md).
+    if (/^\/(examples|shaders|fixtures\/models)\//.test(path)) headers['Access-Control-Allow-Origin'] = '*';
     response.writeHead(200, headers);
     createReadStream(file).pipe(response);
     return;

@@ -16,6 +16,7 @@ import { notJudgedWarnings } from './notJudgedWarnings';
 import { junitXml, summaryLines, type GradingResults, type SubmissionResult } from './gradingResults';
 import { startGradingServer } from './gradingServer';
 import { loadCourseMistakes } from './loadCourseMistakes';
+import { loadGradingConfig, modelMistakes, pageModels } from './courseModels';
 import { createReferenceCache } from './createReferenceCache';
 import { reportHtml } from './reportHtml';
 import { findSubmissionFolders, parseShard, shardOf } from './submissions';
@@ -78,7 +79,7 @@ async function sceneGeometry(scene: GradingScene): Promise<BufferGeometry> {
 export async function grade(options: GradeOptions): Promise<GradingResults> {
   const log = options.log ?? ((line: string) => console.log(line));
   const started = performance.now();
-  const config = readGradingConfig(options.config);
+  const { config, models: ownModels } = await loadGradingConfig(options.config);
   const shard = parseShard(options.shard);
   const formats = parseFormats(options.formats ?? []);
   const jobs = options.jobs ?? 1;
@@ -97,7 +98,7 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
   const out = resolve(options.out);
   mkdirSync(join(out, 'pictures'), { recursive: true });
   const geometries = await Promise.all(config.scenes.map(sceneGeometry));
-  const catalogue = [...MISTAKE_CATALOGUE, ...(await loadCourseMistakes(config.mistakes))];
+  const catalogue = [...MISTAKE_CATALOGUE, ...(await loadCourseMistakes(config.mistakes)), ...modelMistakes(ownModels)];
   const meshFiles = config.scenes.map((s) => s.mesh).filter((m) => !isPrimitiveName(m));
   const standalone = fileURLToPath(new URL('./shading-viewports.standalone.js', import.meta.url));
   const count = Object.keys(config.models).length;
@@ -116,7 +117,7 @@ export async function grade(options: GradeOptions): Promise<GradingResults> {
       },
       async (page) => {
         page.on('pageerror', (error) => log(`  page error: ${error.message}`));
-        await openGradingPage(page, server.url);
+        await openGradingPage(page, server.url, pageModels(ownModels));
       },
     );
     started_.push(() => session.close());

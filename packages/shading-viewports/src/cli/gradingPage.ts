@@ -6,16 +6,31 @@ import { SCENE_PROP_NAMES } from '../props/sceneProps';
 import type { RgbaImage } from '../grading/RgbaImage';
 import type { PageOfCli } from './launchChromium';
 import type { ModelError } from './submissions';
+import type { PageModel } from './courseModels';
 
 const SELECTOR = '#graded';
 
 /** What one scene gave for each model: the viewport's pixels, or the error it shows instead. */
 export type SceneCapture = Partial<Record<ShadingModel, { pixels: RgbaImage } | { error: ModelError }>>;
 
-/** Waits for the element to be defined on the grading page (the standalone bundle loaded). */
-export async function openGradingPage(page: PageOfCli, url: string): Promise<void> {
+/**
+ * Waits for the element to be defined on the grading page (the standalone bundle loaded), then defines and registers
+ * the config's own models there (their GLSL and uniforms; their references run in Node).
+ */
+export async function openGradingPage(page: PageOfCli, url: string, models: readonly PageModel[] = []): Promise<void> {
   await page.goto(url);
   await page.waitForFunction(() => customElements.get('shading-viewports') !== undefined, '');
+  if (models.length === 0) return;
+  await page.evaluate(async (definitions) => {
+    // The very module the page's script tag loaded (one URL, one instance): its registry is the element's.
+    const bundle = (await import(
+      /* @vite-ignore */ new URL('/shading-viewports.standalone.js', location.href).href
+    )) as {
+      defineShadingModel(definition: unknown): unknown;
+      registerShadingModel(model: unknown): void;
+    };
+    for (const definition of definitions) bundle.registerShadingModel(bundle.defineShadingModel(definition));
+  }, models);
 }
 
 /**

@@ -1,4 +1,5 @@
 import type { ShadingModel } from '../models/shadingModels';
+import type { ModelReference } from '../models/ModelDefinition';
 import type { MistakeChoices } from './MistakeChoices';
 
 /**
@@ -12,6 +13,11 @@ export interface Mistake {
   description: string;
   /** The models a student can make it in, default: every model. */
   models?: readonly ShadingModel[];
-  /** The change to the correct program. */
+  /** The change to the correct program (of a built-in model). */
   choices: MistakeChoices;
+  /**
+   * A model of a course's own (docs/models.md): the variant reference that draws the mistake, in place of `choices`;
+   * it is tried for the models `models` names only.
+   */
+  reference?: ModelReference<object>;
 }

@@ -1,4 +1,4 @@
-import type { ShadingModel } from '../models/shadingModels';
+import { modelEntry, type ShadingModel } from '../models/shadingModels';
 import { referenceInputs } from '../reference/referenceInputs';
 import type { ReferenceFrame, ReferenceOptions } from '../reference/referenceTypes';
 import type { Mistake } from './Mistake';
@@ -47,6 +47,9 @@ export function effectFrames(
   const { noHighlight, ambientOnly } = partFrames(base, model, render);
   const material = referenceInputs(model, base).material;
   const exponent = (k: number) => ({ ...base, material: { ...material, shininess: material.shininess * k } });
-  const flipped = render({ ...base, shader: variantShader(model, FLIPPED.choices) }, FLIPPED);
-  return [noHighlight, ambientOnly, render(exponent(0.5), BROADER), render(exponent(2), NARROWER), flipped];
+  // The normal negated is a variant of a built-in model's program; a model of a course's own has no such variant.
+  const flipped = modelEntry(model)
+    ? [render({ ...base, shader: variantShader(model, FLIPPED.choices) }, FLIPPED)]
+    : [];
+  return [noHighlight, ambientOnly, render(exponent(0.5), BROADER), render(exponent(2), NARROWER), ...flipped];
 }

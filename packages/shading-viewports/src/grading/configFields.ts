@@ -1,5 +1,5 @@
 // The fields of a grading config, top level: what each key holds, its JSON Schema and its check.
-import { SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
+import { SHADING_MODELS, isBuiltInModel, isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { describe, isRecord } from '../props/describe';
 import type { ShaderBindings } from '../props/bindingVocabulary';
 import { checkBindings } from './checkBindings';
@@ -7,10 +7,14 @@ import { POINTS_SCHEMA, SCENE_FIELDS, checkPoints } from './sceneFields';
 import { nestedObject, numberCheck, objectSchema, problem, type Field, type ValuesOf } from './schema';
 import type { Tolerances } from './tolerances';
 
-/** Where a model's two files are, in each submission folder. */
+/** Where a model's two files are, in each submission folder; for a model of the course's own, its module too. */
 export interface ModelFiles {
   vertex: string;
   fragment: string;
+  /** A model of the course's own: the JS module whose default export is the model, resolved (a path or a URL). */
+  module?: string;
+  /** The lab's starting programs of a model of the course's own, resolved; default: none. */
+  starters?: { vertex: string; fragment: string };
 }
 
 /** One scene as the config's check gives it: its name (given or "scene N") and `hidden` always set. */
@@ -30,14 +34,61 @@ const TOLERANCE_FIELDS = {
   minComparedFraction: limit('A pass needs at least this fraction of all pixels compared; default: 0.04.'),
 } satisfies Record<keyof Tolerances, Field<number>>;
 
+const FILE = { type: 'string', minLength: 1 };
 const MODEL_FILES_SCHEMA = {
   type: 'object',
-  properties: { vertex: { type: 'string', minLength: 1 }, fragment: { type: 'string', minLength: 1 } },
+  properties: { vertex: FILE, fragment: FILE },
   required: ['vertex', 'fragment'],
   additionalProperties: false,
 };
+// A model of the course's own (docs/models.md): its module, the two files, and optionally the lab's starters.
+const OWN_MODEL_SCHEMA = {
+  type: 'object',
+  properties: {
+    module: { ...FILE, description: 'A JS module relative to the config; its default export is the model.' },
+    vertex: FILE,
+    fragment: FILE,
+    starters: {
+      type: 'object',
+      description: "The lab's starting programs, files relative to the config.",
+      properties: { vertex: FILE, fragment: FILE },
+      required: ['vertex', 'fragment'],
+      additionalProperties: false,
+    },
+  },
+  required: ['module', 'vertex', 'fragment'],
+  additionalProperties: false,
+};
 
-function checkModels(input: unknown, where: string, problems: Parameters<Field<unknown>['check']>[2]) {
+/** The starters of an own model's entry, resolved, or a problem. */
+function checkStarters(
+  input: unknown,
+  at: string,
+  problems: Parameters<Field<unknown>['check']>[2],
+  resolve: (file: string) => string,
+) {
+  if (input === undefined) return undefined;
+  if (
+    !isRecord(input) ||
+    typeof input.vertex !== 'string' ||
+    typeof input.fragment !== 'string' ||
+    !input.vertex ||
+    !input.fragment
+  )
+    return problem(
+      problems,
+      `${at}.starters`,
+      ` must be { "vertex": "<file>", "fragment": "<file>" }, got ${describe(input)}`,
+    );
+  return { vertex: resolve(input.vertex), fragment: resolve(input.fragment) };
+}
+
+function checkModels(
+  input: unknown,
+  where: string,
+  problems: Parameters<Field<unknown>['check']>[2],
+  context: Parameters<Field<unknown>['check']>[3],
+) {
   if (!isRecord(input) || Object.keys(input).length === 0)
     return problem(
       problems,
@@ -47,11 +98,20 @@ function checkModels(input: unknown, where: string, problems: Parameters<Field<u
   const models: Partial<Record<ShadingModel, ModelFiles>> = {};
   const before = problems.length;
   for (const [model, files] of Object.entries(input)) {
-    if (!isShadingModel(model)) {
-      problem(problems, where, `: unknown shading model ${describe(model)}; use ${SHADING_MODELS.join(', ')}`);
+    const at = `${where}.${model}`;
+    const own = isRecord(files) && files.module !== undefined;
+    if (own && isBuiltInModel(model)) {
+      problem(problems, at, `: ${model} is a built-in model, which takes no "module"`);
       continue;
     }
-    const at = `${where}.${model}`;
+    if (!isShadingModel(model)) {
+      problem(
+        problems,
+        where,
+        `: unknown shading model ${describe(model)}; use ${SHADING_MODELS.join(', ')}, or give a model of the course's own with its "module"`,
+      );
+      continue;
+    }
     if (
       !isRecord(files) ||
       typeof files.vertex !== 'string' ||
@@ -62,10 +122,17 @@ function checkModels(input: unknown, where: string, problems: Parameters<Field<u
       problem(problems, at, ` must be { "vertex": "<file>", "fragment": "<file>" }, got ${describe(files)}`);
       continue;
     }
-    const extra = Object.keys(files).filter((key) => key !== 'vertex' && key !== 'fragment');
+    const keys = own ? ['module', 'vertex', 'fragment', 'starters'] : ['vertex', 'fragment'];
+    const extra = Object.keys(files).filter((key) => !keys.includes(key));
     if (extra.length > 0)
-      problem(problems, at, `: unknown key ${extra.map(describe).join(', ')}; the keys are vertex, fragment`);
+      problem(problems, at, `: unknown key ${extra.map(describe).join(', ')}; the keys are ${keys.join(', ')}`);
     models[model] = { vertex: files.vertex, fragment: files.fragment };
+    if (own) {
+      // The module was loaded (configModels.ts) before this check, so the model is registered by now.
+      models[model] = { ...models[model], module: context.resolvePath(files.module as string) };
+      const starters = checkStarters(files.starters, at, problems, context.resolvePath);
+      if (starters) models[model] = { ...models[model], starters };
+    }
   }
   return problems.length === before ? models : undefined;
 }
@@ -78,12 +145,13 @@ export const CONFIG_FIELDS = {
     check: () => undefined,
   } satisfies Field<never>,
   models: {
-    description: "The graded models and, for each, its two files' names in every submission folder.",
+    description:
+      "The graded models and, for each, its two files' names in every submission folder; a model of the course's own names its module too (docs/models.md).",
     json: {
       type: 'object',
       minProperties: 1,
       properties: Object.fromEntries(SHADING_MODELS.map((m) => [m, MODEL_FILES_SCHEMA])),
-      additionalProperties: false,
+      additionalProperties: OWN_MODEL_SCHEMA,
     },
     required: true,
     check: checkModels,

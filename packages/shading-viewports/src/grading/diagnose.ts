@@ -33,7 +33,7 @@ export function diagnose(
   const correct = render(base, null);
   const tried: { mistake: Mistake; frame: ReferenceFrame }[] = [];
   for (const mistake of options.catalogue ?? MISTAKE_CATALOGUE) {
-    const variant = mistakeOptions(mistake, model);
+    const variant = mistakeOptions(mistake, model, scene.uniforms?.[model]);
     if (variant) tried.push({ mistake, frame: render({ ...base, ...variant }, mistake) });
   }
   const mask = referenceMask(correct, { sameTriangle: options.sameTriangle ?? sameTriangleFor(model) });

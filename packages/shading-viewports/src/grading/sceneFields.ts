@@ -11,7 +11,8 @@ import { numberCheck, problem, type ConfigProblem, type Field, type JsonSchema }
 export const POINTS_SCHEMA: JsonSchema = {
   type: 'object',
   properties: Object.fromEntries(SHADING_MODELS.map((model) => [model, { type: 'number', minimum: 0 }])),
-  additionalProperties: false,
+  // A model of the course's own, by its name in the config's "models".
+  additionalProperties: { type: 'number', minimum: 0 },
 };
 
 /** Points per model, each a number of 0 or more. */

@@ -34,6 +34,8 @@ export interface ShaderLabProps {
   initialState?: Partial<LabState>;
   /** URL of a grading config (the CLI's): its scenes, tolerances, file names and bindings apply, default: none. */
   config?: string | null;
+  /** Origins besides the page's own that a config's model modules may be loaded from (docs/models.md); set by the page, never from a URL, default: none. */
+  allowModelOrigins?: readonly string[];
   /** Called when a model's program compiled and drew, or failed, default: none. */
   onCompile?: (event: LabCompileEvent) => void;
   /** Called with each new verdict of a model in a scene, default: none. */
@@ -57,6 +59,7 @@ export interface ShaderLabProps {
 export function ShaderLab({
   initialState,
   config: configUrl = null,
+  allowModelOrigins,
   onCompile,
   onVerdict,
   onStateChange,
@@ -70,7 +73,12 @@ export function ShaderLab({
     callbacks.current = { onCompile, onVerdict, onStateChange, onError };
   });
   const reportError = useCallback((error: Error) => callbacks.current.onError?.(error), []);
-  const { state, setState, config, configError, configPending } = useLabState(initialState, configUrl, reportError);
+  const { state, setState, config, configError, configPending } = useLabState(
+    initialState,
+    configUrl,
+    reportError,
+    allowModelOrigins,
+  );
   useEffect(() => {
     callbacks.current.onStateChange?.(state);
   }, [state]);

@@ -7,6 +7,8 @@ import type { LabVerdictEvent } from '../run/verdictEvent';
 export interface LabElementProps {
   config: string | null;
   state: Partial<LabState> | undefined;
+  /** The `allow-model-origins` attribute's origins (written in the page, never taken from its URL). */
+  allowModelOrigins: string[];
 }
 
 /** The lab drawn inside an element: updated with new props, asked for values, taken down. */

@@ -24,6 +24,7 @@ export const attachLab: AttachLab = (host, initial) => {
       <ShaderLab
         ref={handle}
         config={props.config}
+        allowModelOrigins={props.allowModelOrigins}
         initialState={props.state}
         onCompile={(event) => {
           fire('compile', event);

@@ -8,14 +8,15 @@ import type { AttachLab, LabController, LabElementProps } from './LabController'
 /** The tag name of the lab element. */
 export const LAB_ELEMENT_NAME = 'shading-lab';
 
-const ATTRIBUTES = ['config', 'convention', 'models', 'mesh'] as const;
+const ATTRIBUTES = ['config', 'convention', 'models', 'mesh', 'allow-model-origins'] as const;
 
 /**
  * Defines `<shading-lab>` once (a second call, or a second copy of the package, does nothing). The element is light:
  * the lab itself (React, the component, CodeMirror) comes from `load()` when the first one is put on the page.
  *
  * Attributes: `config` (a grading config's URL), `convention` (`course` or `three`: the starters' names), `models`
- * (comma-separated), `mesh`. Properties: `sources` (`{ phong: { vertexShader, fragmentShader }, … }`), `bindings`,
+ * (comma-separated), `mesh`, `allow-model-origins` (origins, space-separated, besides the page's own that a config's model
+ * modules may come from; docs/models.md). Properties: `sources` (`{ phong: { vertexShader, fragmentShader }, … }`), `bindings`,
  * `state` (a whole LabState, e.g. from a share link), which win over the attributes; `inspect(model, x, y)` and
  * `getState()`. Events: `compile`, `verdict`, `statechange`, `ready`, `error` (see attachLab).
  */
@@ -123,7 +124,8 @@ export function defineShadingLabElement(
       if (mesh && !this.#state?.scene) state.scene = { ...(state.scene as LabState['scene']), mesh };
       if (this.#sources) state.sources = { ...state.sources, ...this.#sources };
       if (this.#bindings) state.bindings = this.#bindings;
-      return { config: this.getAttribute('config'), state };
+      const allowModelOrigins = (this.getAttribute('allow-model-origins') ?? '').split(/[\s,]+/).filter(Boolean);
+      return { config: this.getAttribute('config'), state, allowModelOrigins };
     }
   }
   customElements.define(name, ShadingLabElement);

@@ -24,7 +24,8 @@ export function stateWithConfig(old: LabState, config: LabConfig, url: string): 
   const models = Object.keys(config.models) as ShadingModel[];
   const sources = { ...old.sources };
   for (const model of models)
-    sources[model] ??= starterSources(old.convention, model) ?? { vertexShader: '', fragmentShader: '' };
+    sources[model] ??= starterSources(old.convention, model) ??
+      config.starters?.[model] ?? { vertexShader: '', fragmentShader: '' };
   return {
     ...old,
     configUrl: url,

@@ -11,13 +11,22 @@ export interface LabConfigStatus {
   pending: boolean;
 }
 
-/** Loads the grading config at `url` (again for each new URL); `onError` is told when it cannot be read. */
-export function useLabConfig(url: string | null, onError: (error: Error) => void): LabConfigStatus {
+/**
+ * Loads the grading config at `url` (again for each new URL); `onError` is told when it cannot be read. Its model
+ * modules load from the page's origin or `allowModelOrigins` only.
+ */
+export function useLabConfig(
+  url: string | null,
+  onError: (error: Error) => void,
+  allowModelOrigins: readonly string[] = [],
+): LabConfigStatus {
+  // By value: a new array of the same origins loads nothing again.
+  const allow = allowModelOrigins.join(' ');
   const [loaded, setLoaded] = useState<{ url: string; config: LabConfig | null; error: string | null } | null>(null);
   useEffect(() => {
     if (!url) return undefined;
     let current = true;
-    loadLabConfig(url).then(
+    loadLabConfig(url, undefined, allow ? allow.split(' ') : []).then(
       (config) => {
         if (current) setLoaded({ url, config, error: null });
       },
@@ -30,7 +39,7 @@ export function useLabConfig(url: string | null, onError: (error: Error) => void
     return () => {
       current = false;
     };
-  }, [url, onError]);
+  }, [url, onError, allow]);
   const mine = url && loaded?.url === url ? loaded : null;
   return { config: mine?.config ?? null, error: mine?.error ?? null, pending: url !== null && mine === null };
 }

@@ -43,10 +43,11 @@ export function useLabState(
   initialState: Partial<LabState> | undefined,
   configUrl: string | null,
   onError: (error: Error) => void,
+  allowModelOrigins?: readonly string[],
 ): LabStateHook {
   const [state, setState] = useState<LabState>(() => completeLabState(initialState));
   const wanted = configUrl ?? state.configUrl;
-  const { config, error, pending } = useLabConfig(wanted, onError);
+  const { config, error, pending } = useLabConfig(wanted, onError, allowModelOrigins);
   const [seen, setSeen] = useState({ initialState, config });
   if (seen.initialState !== initialState || seen.config !== config) {
     setSeen({ initialState, config });
