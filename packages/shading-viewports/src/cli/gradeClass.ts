@@ -2,6 +2,8 @@ import type { ShadingModel } from '../models/shadingModels';
 import type { ChromiumSession } from './ChromiumSession';
 import { finishSubmission } from './finishSubmission';
 import { GraderFault } from './GraderFault';
+import { drawBudget, TimeLimit } from './drawBudget';
+import type { PageOfCli } from './launchChromium';
 import { gradeSubmission } from './gradeSubmission';
 import type { GradingContext } from './GradingContext';
 import type { ModelResult, SubmissionResult } from './gradingResults';
@@ -9,16 +11,12 @@ import type { ModelError } from './ModelError';
 import { scenePoints } from './scenePoints';
 import { readSubmission, type Submission } from './submissions';
 
-class TimeLimit extends Error {}
-
 /** A page that crashed, or whose browser went, while a submission was drawn. */
 const crashed = (error: unknown) => /crash|closed/i.test((error as Error).message ?? '');
 
-/** `promise`, or a TimeLimit after `ms`. */
-function limited<T>(promise: Promise<T>, ms: number): Promise<T> {
-  let timer: NodeJS.Timeout | undefined;
-  const limit = new Promise<never>((_, fail) => (timer = setTimeout(() => fail(new TimeLimit()), ms)));
-  return Promise.race([promise, limit]).finally(() => clearTimeout(timer));
+/** `submission` graded on `page` within a budget of `ms` of the browser's work (`drawBudget`). */
+function limited(page: PageOfCli, submission: Submission, context: GradingContext, ms: number) {
+  return gradeSubmission(drawBudget(page, ms).page, submission, context);
 }
 
 /** Every model of a submission with `error` (those already failed keep their own), none of its points earned. */
@@ -63,7 +61,7 @@ async function gradeModelByModel(
     const page = await session.newPage();
     try {
       const alone: Submission = { ...submission, programs: { [model]: program }, errors: {} };
-      const result = await limited(gradeSubmission(page.page, alone, context), limit);
+      const result = await limited(page.page, alone, context, limit);
       models[model] = result.models[model] as ModelResult;
       await page.close();
     } catch (error) {
@@ -120,7 +118,7 @@ export async function gradeClass(
       const seconds = () => (performance.now() - started) / 1000;
       let result: SubmissionResult;
       try {
-        result = await limited(gradeSubmission(current.page, submission, context), limit);
+        result = await limited(current.page, submission, context, limit);
       } catch (error) {
         const hung = error instanceof TimeLimit;
         const spent = seconds();

@@ -19,7 +19,7 @@ export interface GradingConfig {
   points: Partial<Record<ShadingModel, number>>;
   /** `'pass'`: a scene earns its points when it passes; `'graded'`: a failing one a share that falls with the mean error. */
   scoring: 'pass' | 'graded';
-  /** Seconds one submission may take, all its models and scenes (an endless loop ends there). */
+  /** Seconds of the browser's work one submission may take, all its models and scenes (an endless loop ends there). */
   timeLimit: number;
   /** A JS module of the course's own catalogued mistakes (its default export, an array), resolved; or null. */
   mistakes: string | null;

@@ -221,7 +221,8 @@ export const CONFIG_FIELDS = {
         : problem(problems, where, ` must be "pass" or "graded", got ${describe(input)}`),
   } satisfies Field<'pass' | 'graded'>,
   timeLimit: {
-    description: 'Seconds one submission may take, all its models and scenes; default: 60.',
+    description:
+      "Seconds of the browser's work (drawing and reading back) one submission may take, all its models and scenes; default: 60.",
     json: { type: 'number', exclusiveMinimum: 0 },
     check: numberCheck('a positive number of seconds', true),
   } satisfies Field<number>,
