@@ -3,6 +3,7 @@ import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import {
   LLVMPIPE_SUBPIXEL_BITS,
   checkDragTurnsOneViewport,
+  checkKeyboardJourney,
   checkMissingMesh,
   checkSandboxedIframe,
   checkTeapotPixels,
@@ -44,7 +45,7 @@ export function useBrowser(
   return { session: () => session!, server: () => server! };
 }
 
-/** The four checks of a browser with WebGL (the teapot's pixels, a drag, a 404 mesh, the sandboxed iframe) in one describe block. */
+/** The five checks of a browser with WebGL (the teapot's pixels, a drag, the keyboard journey, a 404 mesh, the sandboxed iframe) in one describe block. */
 export function describeBrowserWithWebGL(
   name: string,
   browser: 'firefox' | 'webkit',
@@ -62,6 +63,11 @@ export function describeBrowserWithWebGL(
       const changed = await checkDragTurnsOneViewport(session());
       console.log(`${name}: the drag changed ${changed} pixels of the Gouraud canvas and none of the others`);
       expect(changed).toBeGreaterThan(1000);
+    });
+
+    test('keyboard only: Tab to a viewport, turn it, reset it, fold and open the panel, type a light', async () => {
+      const { turned, lit } = await checkKeyboardJourney(session(), server());
+      console.log(`${name}: the arrow keys changed ${turned} pixels of the Phong canvas, the typed light ${lit}`);
     });
 
     test('a mesh URL that answers 404 shows its message inside the instance', async () => {

@@ -361,3 +361,88 @@ export function describeComparisons(browser: string, results: Comparisons): stri
       `${browser} ${m}: mean ${results[m].meanError.toFixed(3)} levels, ${(100 * results[m].offFraction).toFixed(2)} % > 2 levels, worst ${results[m].worstError}, ${results[m].compared} px compared`,
   ).join('\n');
 }
+
+/** What has the keyboard focus: its tag, its viewport's model, its aria-expanded, its id. */
+const FOCUSED = `() => {
+  const element = document.activeElement;
+  if (!element) return null;
+  const cell = element.closest('[data-shading]');
+  return {
+    tag: element.localName,
+    model: cell ? cell.getAttribute('data-shading') : null,
+    expanded: element.getAttribute('aria-expanded'),
+    title: element.getAttribute('data-shading-disclosure'),
+    id: element.id,
+    value: 'value' in element ? element.value : null,
+  };
+}`;
+interface Focused {
+  tag: string;
+  model: string | null;
+  expanded: string | null;
+  title: string | null;
+  id: string;
+  value: string | null;
+}
+
+/** Presses Tab until `accept` takes what has the focus, at most 60 times. */
+async function tabUntil(session: BrowserSession, what: string, accept: (f: Focused) => boolean): Promise<Focused> {
+  const seen: string[] = [];
+  for (let i = 0; i < 60; i++) {
+    await session.press('Tab');
+    const focused = await session.run<Focused | null>(FOCUSED);
+    if (focused && accept(focused)) return focused;
+    seen.push(focused ? `${focused.tag}${focused.id ? `#${focused.id}` : ''}` : 'nothing');
+  }
+  throw new Error(`Tab did not reach ${what}; the focus went to ${seen.join(', ')}`);
+}
+
+/** Reads the canvases until the Phong one differs from `before` in a way `accept` takes (within 20 s). */
+async function phongUntil(
+  session: BrowserSession,
+  before: CanvasPicture,
+  what: string,
+  accept: (changed: number) => boolean,
+): Promise<number> {
+  const end = Date.now() + 20_000;
+  for (;;) {
+    const changed = countDifferent(before, (await readCanvases(session)).get('phong')!);
+    if (accept(changed)) return changed;
+    if (Date.now() > end) throw new Error(`${what}: ${changed} pixels of the Phong canvas differ`);
+    await new Promise((resolve) => setTimeout(resolve, 200));
+  }
+}
+
+/**
+ * The keyboard journey of tests/visual/a11yKeyboard.spec.ts in this browser, on the figure with its panel (open beside
+ * the pictures at 964 px): Tab to the Phong viewport, the arrow keys turn it, Home puts it back pixel for pixel, the
+ * panel's title bar folds and opens from the keyboard, and a light x typed in the panel changes the picture. Returns
+ * the pixels the turn and the light changed.
+ */
+export async function checkKeyboardJourney(
+  session: BrowserSession,
+  server: EmbedServer,
+): Promise<{ turned: number; lit: number }> {
+  await session.goto(`${server.url}/browsers.html?mesh=teapot&light=3,4,5&material=bronze&antialias=false`);
+  await waitFor<FigureState>(session, 'the teapot is ready', FIGURE_STATE, (s) => s.ready === 'true');
+  const before = (await readCanvases(session)).get('phong')!;
+  await tabUntil(session, 'the Phong viewport', (f) => f.tag === 'canvas' && f.model === 'phong');
+  for (let i = 0; i < 4; i++) await session.press('ArrowRight');
+  const turned = await phongUntil(session, before, 'the arrow keys turned it', (n) => n > 1000);
+  await session.press('Home');
+  await phongUntil(session, before, 'Home put it back', (n) => n === 0);
+  await tabUntil(session, "the panel's title bar", (f) => f.title === 'title');
+  await session.press('Enter');
+  expect((await session.run<Focused>(FOCUSED)).expanded, 'Enter folds the panel').toBe('false');
+  await session.press('Enter');
+  expect((await session.run<Focused>(FOCUSED)).expanded, 'Enter opens it again').toBe('true');
+  await tabUntil(session, 'the light x input', (f) => f.id.startsWith('lightX'));
+  await session.press('End');
+  for (let i = 0; i < 6; i++) await session.press('Backspace');
+  await session.type('-4');
+  await session.press('Enter');
+  const lit = await phongUntil(session, before, 'the light moved', (n) => n > 1000);
+  expect((await session.run<Focused>(FOCUSED)).value).toBe('-4.0');
+  expect((await session.run<FigureState>(FIGURE_STATE)).problems, 'errors in the page').toEqual([]);
+  return { turned, lit };
+}

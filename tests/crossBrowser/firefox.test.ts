@@ -1,4 +1,4 @@
-// Proves Firefox ESR (Debian's, over WebDriver BiDi) draws the teapot as the reference renderer does, turns one viewport per drag, shows a 404 mesh's message, posts ready from a sandboxed cross-origin iframe, and, headless without WebGL, shows the CPU picture with its notice; it does not test antialiasing, other meshes or other Firefox versions.
+// Proves Firefox ESR (Debian's, over WebDriver BiDi) draws the teapot as the reference renderer does, turns one viewport per drag, takes the keyboard journey (a turn, Home, the panel, a typed light), shows a 404 mesh's message, posts ready from a sandboxed cross-origin iframe, and, headless without WebGL, shows the CPU picture with its notice; it does not test antialiasing, other meshes or other Firefox versions.
 import { describe, test } from 'vitest';
 import { availability, describeBrowserWithWebGL, useBrowser } from './browserSuite';
 import { checkCpuFallback, describeComparisons } from './checks';

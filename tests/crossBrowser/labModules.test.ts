@@ -98,6 +98,8 @@ async function openChromium(): Promise<BrowserSession> {
     run: async <T>(source: string, ...args: Json[]) =>
       (await page.evaluate(`(${source})(...${JSON.stringify(args)})`)) as T,
     drag: async () => undefined,
+    press: async (key) => page.keyboard.press(key),
+    type: async (text) => page.keyboard.type(text),
     close: () => browser.close(),
   };
 }

@@ -3,7 +3,7 @@
 import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import puppeteer from 'puppeteer-core';
-import { Builder, Capabilities, Origin, type WebDriver } from 'selenium-webdriver';
+import { Builder, Capabilities, Key, Origin, type WebDriver } from 'selenium-webdriver';
 import { freePort, waitForUrl } from './freePort';
 
 export const FIREFOX = '/usr/bin/firefox-esr';
@@ -24,8 +24,22 @@ export interface BrowserSession {
   run<T>(source: string, ...args: Json[]): Promise<T>;
   /** Presses the mouse at (x, y) of the page's viewport (CSS pixels), moves it by (dx, dy) in steps and lets go. */
   drag(x: number, y: number, dx: number, dy: number): Promise<void>;
+  /** Presses and releases one key of the keyboard, or types a text, where the focus is. */
+  press(key: SessionKey): Promise<void>;
+  type(text: string): Promise<void>;
   close(): Promise<void>;
 }
+
+/** The keys a session can press (named as Playwright and puppeteer name them). */
+export type SessionKey = 'Tab' | 'Enter' | 'Home' | 'End' | 'ArrowRight' | 'Backspace';
+const WEBDRIVER_KEYS: Record<SessionKey, string> = {
+  Tab: Key.TAB,
+  Enter: Key.ENTER,
+  Home: Key.HOME,
+  End: Key.END,
+  ArrowRight: Key.ARROW_RIGHT,
+  Backspace: Key.BACK_SPACE,
+};
 
 /** Why a browser cannot run here, or null when it can. */
 export function missing(browser: 'firefox' | 'firefox-headless' | 'webkit'): string | null {
@@ -73,6 +87,12 @@ export async function openFirefox(mode: 'window' | 'headless-without-webgl'): Pr
       await page.mouse.move(x + dx, y + dy, { steps: STEPS });
       await page.mouse.up();
     },
+    async press(key) {
+      await page.keyboard.press(key);
+    },
+    async type(text) {
+      await page.keyboard.type(text);
+    },
     async close() {
       await browser.close();
     },
@@ -117,6 +137,12 @@ export async function openWebKit(): Promise<BrowserSession> {
         });
       }
       await actions.release().perform();
+    },
+    async press(key) {
+      await driver.actions({ async: true }).sendKeys(WEBDRIVER_KEYS[key]).perform();
+    },
+    async type(text) {
+      await driver.actions({ async: true }).sendKeys(text).perform();
     },
     async close() {
       try {

@@ -1,5 +1,6 @@
 // Shared steps of the accessibility specs (a11y*.spec.ts): axe's WCAG 2.1 A and AA rules on a page, each violation
-// as one line that names the rule, the node and the state, and the figure's panel opened as a user opens it.
+// as one line that names the rule, the node and the state, the figure's panel opened as a user opens it, and Tab
+// pressed until the focus reaches an element.
 // Nothing here asserts by itself.
 import AxeBuilder from '@axe-core/playwright';
 import type { Locator, Page } from '@playwright/test';
@@ -17,7 +18,10 @@ export async function violations(page: Page, state: string): Promise<string[]> {
   return found.flatMap((rule) =>
     rule.nodes.map(
       (node) =>
-        `${state}: ${rule.id} at ${node.target.join(' > ')}: ${(node.failureSummary ?? rule.help).split('\n').slice(0, 2).join(' ').trim()}`,
+        `${state}: ${rule.id} at ${node.target.join(' > ')}: ${(node.failureSummary ?? rule.help)
+          .replace(/^Fix (any|all) of the following:\s*/, '')
+          .split('\n')[0]!
+          .trim()}`,
     ),
   );
 }
@@ -53,4 +57,25 @@ export async function openPanel(root: Locator) {
 /** The height of a figure's panel: leva's title bar alone when folded. */
 export async function panelHeight(root: Locator): Promise<number> {
   return (await root.locator('[data-shading-panel]').boundingBox())?.height ?? 0;
+}
+
+/**
+ * Presses Tab until the focused element (inside any shadow root) matches `selector`, at most `max` times; fails
+ * naming what took the focus on the way.
+ */
+export async function tabTo(page: Page, selector: string, max = 60) {
+  const seen: string[] = [];
+  for (let i = 0; i < max; i++) {
+    await page.keyboard.press('Tab');
+    const focused = await page.evaluate((wanted) => {
+      let element = document.activeElement;
+      while (element?.shadowRoot?.activeElement) element = element.shadowRoot.activeElement;
+      if (!element || element === document.body) return { found: false, what: 'body' };
+      const what = `${element.localName}${element.id ? `#${element.id}` : ''}[${element.getAttribute('aria-label') ?? element.textContent?.slice(0, 30) ?? ''}]`;
+      return { found: element.matches(wanted), what };
+    }, selector);
+    if (focused.found) return;
+    seen.push(focused.what);
+  }
+  throw new Error(`${max} presses of Tab did not reach ${selector}; the focus went to ${seen.join(', ')}`);
 }
