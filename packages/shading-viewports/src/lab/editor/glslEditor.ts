@@ -98,6 +98,9 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
     EditorView.updateListener.of((update) => {
       if (update.docChanged) onChange(tab, update.state.doc.toString());
     }),
+    // An explicit Tab stop (it is one already, as contenteditable): what makes the scrolling editor a region that
+    // keyboard users and axe (scrollable-region-focusable, WCAG 2.1.1) see can be reached.
+    EditorView.contentAttributes.of({ tabindex: '0' }),
   ];
 
   const view = new EditorView({ parent });
