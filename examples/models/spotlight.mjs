@@ -18,6 +18,12 @@ const fragmentShader = await readGlsl('../../shaders/examples/spotlight.frag.gls
 
 const radians = (degrees) => (degrees * Math.PI) / 180;
 
+/** cos θ as spotlight.frag.glsl computes it, 1 − 2·sin²(θ/2). */
+function coneCos(angle) {
+  const s = Math.sin(0.5 * angle);
+  return 1 - 2 * s * s;
+}
+
 /** The fragment stage of spotlight.frag.glsl; `edge(degrees)` is the cosine of the cone's outer edge. */
 function spotlightFragment(edge) {
   return (v, _faceNormal, u) => {
@@ -27,7 +33,7 @@ function spotlightFragment(edge) {
     // The view matrix turns nothing (the camera only moves back): the direction is the same in eye space.
     const D = normalize(u.uSpotDirection);
     const outer = edge(u.uSpotAngle);
-    const inner = Math.cos(radians(Math.max(u.uSpotAngle - Math.max(u.uSpotSoftness, 0.1), 0)));
+    const inner = coneCos(radians(Math.max(u.uSpotAngle - Math.max(u.uSpotSoftness, 0.1), 0)));
     const spot = smoothstep(outer, inner, dot(scale(L, -1), D));
     const m = u.material;
     const lambert = dot(N, L);
@@ -62,16 +68,16 @@ export default {
   reference: {
     usesNormals: true,
     vertex: eyeSpaceVertex,
-    fragment: spotlightFragment((degrees) => Math.cos(radians(degrees))),
+    fragment: spotlightFragment((degrees) => coneCos(radians(degrees))),
   },
   mistakes: [
     {
       id: 'spot-degrees-as-radians',
-      description: 'the cone angle given to cos() in degrees, without radians(): the cone has the wrong size',
+      description: 'the cone angle used in degrees, without radians(): the cone has the wrong size',
       reference: {
         usesNormals: true,
         vertex: eyeSpaceVertex,
-        fragment: spotlightFragment((degrees) => Math.cos(degrees)),
+        fragment: spotlightFragment((degrees) => coneCos(degrees)),
       },
     },
   ],

@@ -13,6 +13,13 @@ uniform vec3 uSpotDirection;
 uniform float uSpotAngle;
 uniform float uSpotSoftness;
 
+// cos θ written as 1 − 2·sin²(θ/2), the same number: a GPU computes the cosine of a small angle coarsely (the
+// cone's edge would move by a level or more), the sine of a small angle well.
+float coneCos(float angle) {
+  float s = sin(0.5 * angle);
+  return 1.0 - 2.0 * s * s;
+}
+
 in vec3 vPositionEye;
 in vec3 vNormalEye;
 out vec4 fragColor;
@@ -26,9 +33,9 @@ void main() {
   vec3 D = normalize(mat3(viewMatrix) * uSpotDirection);
   // The cosine of the angle between the spot's axis and the ray from the light to this fragment.
   float cosAngle = dot(-L, D);
-  float outer = cos(radians(uSpotAngle));
+  float outer = coneCos(radians(uSpotAngle));
   // smoothstep needs its first edge below its second: the soft edge is at least a tenth of a degree wide.
-  float inner = cos(radians(max(uSpotAngle - max(uSpotSoftness, 0.1), 0.0)));
+  float inner = coneCos(radians(max(uSpotAngle - max(uSpotSoftness, 0.1), 0.0)));
   float spot = smoothstep(outer, inner, cosAngle);
   float lambert = dot(N, L);
   vec3 lit = uLightColor * uDiffuse * max(lambert, 0.0);
