@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useRef } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef } from 'react';
 import type { StudentProgram } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
 import { programForm } from '../../programs/completeProgram';
@@ -82,15 +82,27 @@ export function LabBindings({ models, programs, bindings, onChange }: LabBinding
     [active, bindings],
   );
 
+  // Bindings replaced from outside (an opened hand-in, a property) come with sources whose programs are not compiled
+  // yet: until they are, the names listed are the old programs' (the starters' uKa…), and none is guessed from them.
+  const sent = useRef(bindings);
+  const stale = useRef<LabBindingsProps['programs'] | null>(null);
+  useLayoutEffect(() => {
+    if (bindings !== sent.current) stale.current = programs;
+    sent.current = bindings;
+  }, [bindings]); // eslint-disable-line react-hooks/exhaustive-deps -- the programs of the moment the bindings change
+
   // Obvious names are bound as soon as they are seen; the table marks them as guesses.
   useEffect(() => {
+    if (programs === stale.current) return;
     if (
       proposal &&
       proposal.rows.some((row) => row.guessed && !row.problem) &&
       !sameBindings(proposal.bindings, bindings)
-    )
+    ) {
+      sent.current = proposal.bindings;
       onChange(proposal.bindings);
-  }, [proposal, bindings, onChange]);
+    }
+  }, [proposal, bindings, onChange, programs]);
 
   if (!active) return null;
   if (!active.probed)

@@ -2,6 +2,9 @@ import { useRef, useState, type ChangeEvent } from 'react';
 import { downloadBlob } from '../../panel/downloadBlob';
 import type { LabState } from '../state/LabState';
 import { encodeLabState } from './share/labLink';
+import { starterBindings } from '../state/starters';
+import { openedBindings } from './submission/openedBindings';
+import { openMessage } from './submission/openMessage';
 import { readSubmissionFiles } from './submission/readSubmissionFiles';
 import { submissionZip, type SubmissionModelFiles } from './submission/submissionFiles';
 import { readZip, type ZipEntry } from './submission/zip';
@@ -63,18 +66,17 @@ export function LabHandIn({ state, files, onOpen }: LabHandInProps) {
     event.target.value = '';
     if (picked.length === 0) return;
     try {
-      const contents = readSubmissionFiles(await pickedFiles(picked), files);
-      const models = Object.keys(contents.sources);
-      if (models.length > 0)
-        onOpen({ sources: { ...state.sources, ...contents.sources }, bindings: contents.bindings });
-      const opened =
-        models.length > 0
-          ? `Opened ${models.join(', ')} from ${contents.folder || 'the files'}.`
-          : 'Nothing was opened.';
-      setMessage({
-        text: [opened, ...contents.problems].join(' '),
-        problem: contents.problems.length > 0 || models.length === 0,
-      });
+      const entries = await pickedFiles(picked);
+      const contents = readSubmissionFiles(entries, files);
+      if (Object.keys(contents.sources).length > 0) {
+        // With a config its bindings lie under the hand-in's; without, the convention's names the hand-in uses.
+        const defaults = Object.keys(files).length > 0 ? null : starterBindings(state.convention);
+        onOpen({
+          sources: { ...state.sources, ...contents.sources },
+          bindings: openedBindings(contents.bindings, contents.sources, defaults),
+        });
+      }
+      setMessage(openMessage(entries, contents, files));
     } catch (error) {
       setMessage({ text: (error as Error).message, problem: true });
     }
@@ -97,7 +99,7 @@ export function LabHandIn({ state, files, onOpen }: LabHandInProps) {
       <input
         ref={zipInput}
         type="file"
-        accept=".zip,.glsl,.json,.vert,.frag"
+        accept=".zip,.glsl,.json,.vert,.frag,.vs,.fs"
         multiple
         hidden
         onChange={open}

@@ -6,7 +6,8 @@ import { checkBindings } from '../../../grading/checkBindings';
 import { SHADING_MODELS, type ShadingModel } from '../../../models/shadingModels';
 import type { ShaderBindings } from '../../../props/bindingVocabulary';
 import type { LabSources } from '../../state/LabState';
-import { BINDINGS_FILE, defaultModelFiles, type SubmissionModelFiles } from './submissionFiles';
+import type { ModelFiles } from '../../../grading/configFields';
+import { BINDINGS_FILE, defaultModelFileChoices, type SubmissionModelFiles } from './submissionFiles';
 import type { ZipEntry } from './zip';
 
 /** The largest file a hand-in may hold, in bytes: the CLI's limit (cli/readSubmissionFile.ts), 256 kB. */
@@ -41,6 +42,33 @@ function foldersHolding(paths: readonly string[], names: readonly string[]): str
   return [...folders].sort((a, b) => a.split('/').length - b.split('/').length || (a < b ? -1 : 1));
 }
 
+/** Each model's choices of file names: the config's one pair, or `defaultModelFileChoices` for every model. */
+function modelFileChoices(models: SubmissionModelFiles | undefined): [ShadingModel, ModelFiles[]][] {
+  if (models)
+    return (Object.entries(models) as [ShadingModel, ModelFiles | undefined][]).flatMap(([model, names]) =>
+      names ? [[model, [names]] as [ShadingModel, ModelFiles[]]] : [],
+    );
+  return SHADING_MODELS.map((model) => [model, defaultModelFileChoices(model)]);
+}
+
+/** The names a hand-in's shader files are looked for under, in words: the config's, or the default choices. */
+export function lookedFor(models?: SubmissionModelFiles): string {
+  const given = models && Object.keys(models).length > 0 ? models : undefined;
+  return modelFileChoices(given)
+    .map(([, options]) => {
+      const [first, ...rest] = options.map((names) => `${names.vertex} and ${names.fragment}`);
+      return rest.length > 0 ? `${first} (or ${rest.join(', or ')})` : first;
+    })
+    .join('; ');
+}
+
+/** The files a pick held, in words: all of them up to 8, else the first 8 and how many more. */
+export function seenFiles(paths: readonly string[]): string {
+  if (paths.length === 0) return 'no files (hidden files and __MACOSX/ are left out)';
+  const shown = paths.slice(0, 8).join(', ');
+  return `the ${paths.length} file${paths.length === 1 ? '' : 's'} picked (${shown}${paths.length > 8 ? `, and ${paths.length - 8} more` : ''})`;
+}
+
 /** The text of one file, or the sentence of why it has none. */
 function readText(name: string, bytes: Uint8Array): string | { problem: string } {
   if (bytes.byteLength > MAX_SUBMISSION_FILE_BYTES) {
@@ -57,26 +85,25 @@ function readText(name: string, bytes: Uint8Array): string | { problem: string }
 
 /**
  * The sources and bindings in a hand-in's `files`. With `models` (a grading config's file names), each of its
- * models is expected and a missing file is a problem; without, every model whose default files (`defaultModelFiles`)
- * are there is read, and one with a single file is a problem. The files may sit in a top folder (or deeper); two
+ * models is expected and a missing file is a problem; without (or with none), every model whose files are there under
+ * one of its default names (`defaultModelFileChoices`: `<model>.vert.glsl`, `<model>.vert`…) is read, and one with a
+ * single file is a problem. Found no shader file, the problem names the files seen and the names looked for. The files may sit in a top folder (or deeper); two
  * hand-ins in one pick are a problem, and the shallowest (then first by name) is read.
  */
 export function readSubmissionFiles(files: readonly ZipEntry[], models?: SubmissionModelFiles): SubmissionContents {
-  const expected = models ?? Object.fromEntries(SHADING_MODELS.map((model) => [model, defaultModelFiles(model)]));
-  const entries = (Object.entries(expected) as [ShadingModel, { vertex: string; fragment: string }][]).filter(
-    ([, names]) => names,
-  );
+  const given = models && Object.keys(models).length > 0 ? models : undefined;
+  const choices = modelFileChoices(given);
   const byPath = new Map<string, Uint8Array>();
   for (const file of files) {
     const path = file.name.replace(/\\/g, '/').replace(/^(\.\/)+/, '');
     if (!ignored(path)) byPath.set(path, file.bytes);
   }
   const contents: SubmissionContents = { sources: {}, bindings: {}, folder: '', problems: [] };
-  const shaderNames = entries.flatMap(([, names]) => [names.vertex, names.fragment]);
-  const folders = foldersHolding([...byPath.keys()], shaderNames.length > 0 ? shaderNames : [BINDINGS_FILE]);
+  const shaderNames = choices.flatMap(([, options]) => options.flatMap((names) => [names.vertex, names.fragment]));
+  const folders = foldersHolding([...byPath.keys()], shaderNames);
   if (folders.length === 0) {
     contents.problems.push(
-      `No shader files were found: a hand-in holds ${shaderNames.slice(0, 2).join(' and ')} and the like; pick the folder (or zip) that holds them.`,
+      `No shader files were found among ${seenFiles([...byPath.keys()])}: the lab looks for ${lookedFor(given)}; pick the folder (or zip) that holds them.`,
     );
     return contents;
   }
@@ -88,10 +115,12 @@ export function readSubmissionFiles(files: readonly ZipEntry[], models?: Submiss
       `These files hold more than one hand-in (${[folder, ...others].join(', ')}); ${folder} was read, pick one student's folder to read another.`,
     );
   contents.folder = folder;
-  for (const [model, names] of entries) {
+  for (const [model, options] of choices) {
+    // The first pair of names that has a file there (without a config, a model may use any of its choices).
+    const names = options.find((o) => byPath.has(folder + o.vertex) || byPath.has(folder + o.fragment)) ?? options[0]!;
     const present = [names.vertex, names.fragment].filter((name) => byPath.has(folder + name));
     if (present.length < 2) {
-      if (models || present.length === 1) {
+      if (given || present.length === 1) {
         const missing = [names.vertex, names.fragment]
           .filter((name) => !present.includes(name))
           .map((name) => folder + name);

@@ -16,6 +16,22 @@ export function defaultModelFiles(model: ShadingModel): ModelFiles {
   return { vertex: `${model}.vert.glsl`, fragment: `${model}.frag.glsl` };
 }
 
+/** The endings a hand-in opened without a config may give a model's two files, in the order they are tried. */
+const DEFAULT_ENDINGS = [
+  ['.vert.glsl', '.frag.glsl'],
+  ['.vert', '.frag'],
+  ['.vs.glsl', '.fs.glsl'],
+  ['.vs', '.fs'],
+] as const;
+
+/**
+ * The names a model's files may have in a hand-in opened without a config: `defaultModelFiles` first (what the lab
+ * downloads), then `<model>.vert` / `.frag`, `<model>.vs.glsl` / `.fs.glsl` and `<model>.vs` / `.fs`.
+ */
+export function defaultModelFileChoices(model: ShadingModel): ModelFiles[] {
+  return DEFAULT_ENDINGS.map(([vertex, fragment]) => ({ vertex: model + vertex, fragment: model + fragment }));
+}
+
 /**
  * The files of `state`'s hand-in: for each model of `state.models` that has sources, its vertex and fragment source
  * (UTF-8, as typed) under `models`' names (default: `defaultModelFiles`), then bindings.json (the state's bindings,
