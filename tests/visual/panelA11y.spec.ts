@@ -294,3 +294,93 @@ test('the embed-code box opens after its button with focus in it; Escape closes 
   await expect(box).toHaveCount(0);
   await expect(button).toBeFocused();
 });
+
+/** The folded panel of a figure in the rows layout (so it is not scrolled inside), opened with its phong folder. */
+async function openPanel(page: Page) {
+  await page.setViewportSize({ width: 640, height: 800 });
+  await figure(page, 640);
+  await panel(page).getByRole('button', { name: 'Shading' }).click();
+  await panel(page).getByRole('button', { name: 'debug phong' }).click();
+  await page.mouse.move(0, 0);
+}
+
+/**
+ * The contrast of each control's edge against the row around it, from a screenshot of the whole page: the drawn box of
+ * an unchecked checkbox, of a select and of a number input (its left edge against 3 px left of it), and a slider's
+ * track (its unfilled end against 4 px above it). The most contrasting of the edge's two outer pixel columns (rows).
+ */
+async function edgeContrasts(page: Page): Promise<Record<string, number>> {
+  const boxes = await panel(page).evaluate((root) => {
+    const rect = (e: Element) => {
+      const r = e.getBoundingClientRect();
+      return { x: r.left + scrollX, y: r.top + scrollY, width: r.width, height: r.height };
+    };
+    const wireframe = root.querySelector('input[id^="phongWireframe"]')!;
+    const zoom = root.querySelector('input[id^="zoom"]')!;
+    return {
+      checkbox: rect(wireframe.nextElementSibling!),
+      select: rect(root.querySelector('select[id^="material"]')!.nextElementSibling!),
+      input: rect(zoom.parentElement!),
+      track: rect(zoom.parentElement!.previousElementSibling!.firstElementChild!),
+    };
+  });
+  const png = PNG.sync.read(await page.screenshot({ fullPage: true, animations: 'disabled', caret: 'hide' }));
+  const image = { width: png.width, height: png.height, data: png.data };
+  const result: Record<string, number> = {};
+  for (const [name, box] of Object.entries(boxes)) {
+    if (name === 'track') {
+      const x = Math.floor(box.x + box.width - 4);
+      const top = Math.floor(box.y);
+      const outside = at(image, x, top - 4);
+      result[name] = Math.max(contrast(at(image, x, top), outside), contrast(at(image, x, top + 1), outside));
+    } else {
+      const y = Math.floor(box.y + box.height / 2);
+      const left = Math.round(box.x);
+      const outside = at(image, left - 3, y);
+      result[name] = Math.max(contrast(at(image, left, y), outside), contrast(at(image, left + 1, y), outside));
+    }
+  }
+  return result;
+}
+
+test('control edges and slider tracks are at least 3:1, in forced-colours mode too', async ({ page }) => {
+  await openPanel(page);
+  const normal = await edgeContrasts(page);
+  for (const [name, ratio] of Object.entries(normal))
+    expect(ratio, `${name} edge ${ratio.toFixed(2)}:1`).toBeGreaterThanOrEqual(3);
+  await page.emulateMedia({ forcedColors: 'active' });
+  const forced = await edgeContrasts(page);
+  for (const [name, ratio] of Object.entries(forced))
+    expect(ratio, `forced colours: ${name} edge ${ratio.toFixed(2)}:1`).toBeGreaterThanOrEqual(3);
+});
+
+// WCAG 1.4.12's overrides, as the bookmarklets that test it apply them.
+const TEXT_SPACING = `* { line-height: 1.5 !important; letter-spacing: 0.12em !important; word-spacing: 0.16em !important; }
+p { margin-bottom: 2em !important; }`;
+
+test('with the text-spacing overrides no value is clipped: number inputs and selects show their whole text', async ({
+  page,
+}) => {
+  await openPanel(page);
+  await page.addStyleTag({ content: TEXT_SPACING });
+  // "inverse-transpose", the longest option, in the normals select.
+  await panel(page).locator('select[id^="normalMatrix"]').selectOption('inverse-transpose');
+  await panel(page).getByLabel('light x', { exact: true }).fill('-15.5');
+  await panel(page).getByLabel('light x', { exact: true }).press('Enter');
+  const clipped = await panel(page).evaluate((root) => {
+    const out: string[] = [];
+    for (const input of root.querySelectorAll<HTMLInputElement>('input[type="text"]'))
+      if (input.scrollWidth > input.clientWidth) out.push(`${input.id} "${input.value}"`);
+    for (const select of root.querySelectorAll('select')) {
+      const shown = select.nextElementSibling!;
+      const chevron = shown.nextElementSibling!.getBoundingClientRect();
+      const range = document.createRange();
+      range.selectNodeContents(shown);
+      const text = range.getBoundingClientRect();
+      if (text.right > chevron.left || text.right > shown.getBoundingClientRect().right)
+        out.push(`${select.id} "${shown.textContent}"`);
+    }
+    return out;
+  });
+  expect(clipped).toEqual([]);
+});

@@ -59,7 +59,8 @@ export const PANEL_CLASS = 'svp';
 const ring = `2px solid ${PANEL_COLOURS.focus}`;
 
 /**
- * What leva's theme cannot say: the panel's own buttons, a focus ring on every control (leva hides the real checkbox
+ * What leva's theme cannot say (leva's class names are hashes, so the rules go by structure: a number input's slider is
+ * the element before its input's box, the track its first child, the thumb its last; a colour's swatch is empty): the panel's own buttons, a focus ring on every control (leva hides the real checkbox
  * and select under a drawn one, so the ring goes on the drawn one), edges that forced-colours mode keeps (it drops
  * leva's box-shadow edges and backgrounds), and labels that may wrap under the WCAG text-spacing overrides.
  */
@@ -79,9 +80,11 @@ export const PANEL_CSS = `
 .svp input[type='checkbox']:focus-visible + label, .svp select:focus-visible + div,
 .svp div:has(> input:not([type='checkbox']):focus-visible) { outline: ${ring}; outline-offset: 1px; }
 .svp div:has(> input:not([type='checkbox'])) > input:focus-visible { outline: none; }
-.svp input[type='checkbox'] + label, .svp select + div { box-shadow: inset 0 0 0 1px ${PANEL_COLOURS.edge}; }
+.svp input[type='checkbox'] + label, .svp select + div, .svp div:has(> input:not([type='checkbox'])) {
+  box-shadow: inset 0 0 0 1px ${PANEL_COLOURS.edge};
+}
 .svp label { white-space: normal; overflow-wrap: anywhere; }
-.svp select + div { overflow: hidden; white-space: nowrap; text-overflow: clip; }
+.svp select + div { height: auto; min-height: 24px; padding-right: 24px; overflow-wrap: anywhere; }
 @media (forced-colors: active) {
   .svp-title, .svp-folder { border: 1px solid ButtonText; }
   .svp input[type='checkbox'] + label, .svp select + div, .svp div:has(> input:not([type='checkbox'])) {
@@ -90,6 +93,11 @@ export const PANEL_CSS = `
   .svp input[type='checkbox']:checked + label { background: Highlight; forced-color-adjust: none; }
   .svp input[type='checkbox']:checked + label > svg { stroke: HighlightText; }
   .svp button { border: 1px solid ButtonText; }
+  .svp div:empty:has(+ div > input) { forced-color-adjust: none; border: 1px solid CanvasText; }
+  .svp div:not(:empty):has(+ div > input) { forced-color-adjust: none; }
+  .svp div:has(+ div > input) > div:first-child { background: CanvasText; }
+  .svp div:has(+ div > input) > div:first-child > div { background: Highlight; }
+  .svp div:has(+ div > input) > div:last-child { background: Highlight; box-shadow: 0 0 0 2px Canvas; }
   .svp :focus-visible, .svp input[type='checkbox']:focus-visible + label, .svp select:focus-visible + div,
   .svp div:has(> input:not([type='checkbox']):focus-visible) { outline-color: Highlight; }
 }
