@@ -143,6 +143,7 @@ describe('prop table', () => {
       'rotation',
       'draco-path',
       'pixel-ratio',
+      'uniforms',
     ];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });

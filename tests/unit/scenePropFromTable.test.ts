@@ -70,6 +70,7 @@ describe('a prop the table marks as changing the picture', () => {
       'normalMatrix',
       'rotation',
       'background',
+      'uniforms',
       'exposure',
     ]);
   });

@@ -86,7 +86,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
     callbacks.current.onReady?.(),
   );
   usePropsInStore(store, resolved);
-  const shaderErrors = useStudentShaders(store, resolved.shaders, reportError);
+  const shaderErrors = useStudentShaders(store, resolved.shaders, models, reportError);
   const modeProblem = useModeCheck(store, reportError);
   const arrangement = useArrangement(rootRef, models.length, controls);
   const layout = arrangementStyles(arrangement);

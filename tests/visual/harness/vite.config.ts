@@ -12,10 +12,14 @@ export default defineConfig({
   build: {
     outDir: fileURLToPath(new URL('../../../node_modules/.cache/harness-dist', import.meta.url)),
     emptyOutDir: true,
-    // ssr.html: a server-rendered React page with the element; both.html: the component and the element on one page.
+    // ssr.html: a server-rendered React page with the element; both.html: the component and the element on one page;
+    // models.html: models made by defineShadingModel in the component and the element.
     rollupOptions: {
       input: Object.fromEntries(
-        ['index', 'ssr', 'both'].map((page) => [page, fileURLToPath(new URL(`./${page}.html`, import.meta.url))]),
+        ['index', 'ssr', 'both', 'models'].map((page) => [
+          page,
+          fileURLToPath(new URL(`./${page}.html`, import.meta.url)),
+        ]),
       ),
     },
   },

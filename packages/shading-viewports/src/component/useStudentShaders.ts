@@ -1,7 +1,8 @@
 import { useCallback, useLayoutEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import type { ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
-import type { ShaderPair } from '../programs/shaderSources';
+import { withModelPrograms } from '../programs/modelPrograms';
+import type { StudentProgram, StudentShaders } from '../props/shadersProp';
 import type { PreparedShader } from '../programs/studentShaders';
 import type { ShadingStore } from '../store/createShadingStore';
 import { onFirstUse } from '../core/onFirstUse';
@@ -19,9 +20,12 @@ const preparation = onFirstUse<Preparation>(() => import('../programs/prepareStu
  */
 export function useStudentShaders(
   store: ShadingStore,
-  shaders: Partial<Record<ShadingModel, ShaderPair>>,
+  given: StudentShaders,
+  models: readonly ShadingModel[],
   onError: (error: Error) => void,
 ): Partial<Record<ShadingModel, ShaderCompileError>> {
+  // A model made by defineShadingModel is drawn from its own GLSL unless `shaders` gives a program for it.
+  const shaders = useMemo(() => withModelPrograms(given, models), [given, models]);
   const [loadedHere, setLoadedHere] = useState(preparation.loaded);
   const errorRef = useRef(onError);
   errorRef.current = onError;
@@ -30,7 +34,7 @@ export function useStudentShaders(
   // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so); null while
   // the code that prepares them loads.
   const prepared = useMemo(() => {
-    const entries = Object.entries(shaders) as [ShadingModel, ShaderPair][];
+    const entries = Object.entries(shaders) as [ShadingModel, StudentProgram][];
     if (entries.length > 0 && !code) return null;
     const result: Partial<Record<ShadingModel, PreparedShader | ShaderCompileError>> = {};
     for (const [model, pair] of entries) result[model] = (code as Preparation).prepareStudentShader(model, pair);

@@ -7,6 +7,7 @@ import type {
   UniformDeclaration,
 } from './ModelDefinition';
 import { addCustomModel } from './customModels';
+import { OWN_TYPE_SIZES, valueProblems } from './ownUniforms';
 import { isBuiltInModel } from './shadingModels';
 
 // models/ is read by props/, so these two small helpers are written here rather than imported from props/describe.ts.
@@ -17,7 +18,6 @@ function isRecord(value: unknown): value is Record<string, unknown> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
-const TYPES: Readonly<Record<OwnUniformType, number>> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
 const TYPE_LIST = 'float, int, bool, vec2, vec3 or vec4';
 // three writes these into every program itself; a model's own uniform of one of these names could never be set.
 const THREE_NAMES = [
@@ -29,19 +29,6 @@ const THREE_NAMES = [
   'cameraPosition',
   'isOrthographic',
 ];
-
-/** The problem of one value of `type` (or null): a number, an integer, a boolean or `n` finite numbers. */
-function scalarProblem(type: OwnUniformType, value: unknown): string | null {
-  if (type === 'bool') return typeof value === 'boolean' ? null : `a bool takes true or false, got ${describe(value)}`;
-  if (type === 'float' || type === 'int') {
-    if (typeof value !== 'number' || !Number.isFinite(value)) return `a ${type} takes a number, got ${describe(value)}`;
-    return type === 'int' && !Number.isInteger(value) ? `an int takes a whole number, got ${value}` : null;
-  }
-  const size = TYPES[type];
-  const ok =
-    Array.isArray(value) && value.length === size && value.every((x) => typeof x === 'number' && Number.isFinite(x));
-  return ok ? null : `a ${type} takes ${size} numbers, got ${describe(value)}`;
-}
 
 function checkUniform(where: string, input: unknown, seen: Set<string>, problems: string[]): void {
   if (!isRecord(input)) {
@@ -55,25 +42,17 @@ function checkUniform(where: string, input: unknown, seen: Set<string>, problems
   else if (THREE_NAMES.includes(name))
     problems.push(`${where}: three writes "${name}" itself; name the uniform otherwise`);
   else seen.add(name);
-  if (typeof type !== 'string' || !Object.prototype.hasOwnProperty.call(TYPES, type)) {
+  if (typeof type !== 'string' || !Object.prototype.hasOwnProperty.call(OWN_TYPE_SIZES, type)) {
     problems.push(`${where}.type is ${describe(type)}; use ${TYPE_LIST}`);
     return;
   }
   const t = type as OwnUniformType;
   if (count !== undefined && !(typeof count === 'number' && Number.isInteger(count) && count >= 1))
     problems.push(`${where}.count must be a whole number of at least 1, got ${describe(count)}`);
-  else if (count !== undefined) {
-    if (!Array.isArray(value) || value.length !== count)
-      problems.push(`${where}.value must be a list of ${count} values (count is ${count}), got ${describe(value)}`);
-    else
-      value.forEach((item, i) => {
-        const problem = scalarProblem(t, item);
-        if (problem) problems.push(`${where}.value[${i}]: ${problem}`);
-      });
-  } else {
-    const problem = scalarProblem(t, value);
-    if (problem) problems.push(`${where}.value: ${problem}`);
-  }
+  else
+    problems.push(
+      ...valueProblems({ name: '', type: t, value: 0, ...(count !== undefined && { count }) }, value, `${where}.value`),
+    );
   for (const key of ['min', 'max', 'step'] as const)
     if (input[key] !== undefined && !(typeof input[key] === 'number' && Number.isFinite(input[key])))
       problems.push(`${where}.${key} must be a number, got ${describe(input[key])}`);

@@ -10,6 +10,7 @@ import { EmbedCodeBox, type CopyState } from './EmbedCodeBox';
 import { LEVA_PANEL_PROPS, PANEL_CLASS, PANEL_CSS } from './panelStyles';
 import { ACTION_LABELS, usePanelActions } from './usePanelActions';
 import { useShadingControls } from './useShadingControls';
+import { ModelUniformsFolder } from './ModelUniformsFolder';
 
 /** Props of an instance's leva panel. */
 export interface ShadingPanelProps {
@@ -77,6 +78,9 @@ export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, mode
         <LevaPanel store={mainStore} {...LEVA_PANEL_PROPS} />
         {[...new Set(models)].map((model) => (
           <DebugFolder key={model} store={store} model={model} suffix={suffix} />
+        ))}
+        {[...new Set(models)].map((model) => (
+          <ModelUniformsFolder key={model} store={store} model={model} suffix={suffix} />
         ))}
         <div ref={actionsRef}>
           <LevaPanel store={actionStore} {...LEVA_PANEL_PROPS} />

@@ -10,7 +10,10 @@ import {
   type Scene,
   type WebGLRenderer,
 } from 'three';
-import type { ShadingModel } from '../models/shadingModels';
+import { SHADING_MODEL_LABELS, customModel, type ShadingModel } from '../models/shadingModels';
+import type { OwnUniformValue, UniformDeclaration } from '../models/ModelDefinition';
+import { checkOwnDeclarations } from './checkOwnUniforms';
+import { createOwnUniforms, writeOwnUniforms } from './ownUniformObjects';
 import type { NormalMatrixMode } from '../props/resolveProps';
 import type { ShadingUniforms } from '../props/uniformTable';
 import { createBoundUniform, type BoundUniform } from './boundUniforms';
@@ -62,6 +65,9 @@ export class StudentMaterial {
   private bound: BoundUniform[] = [];
   private checkedFor: BufferGeometry | null = null;
   private readonly aliased = new Map<BufferGeometry, BufferGeometry>();
+  /** The model's own uniforms (a model made by defineShadingModel), declared and as objects of this material. */
+  private readonly ownDeclarations: readonly UniformDeclaration[];
+  private readonly own: Record<string, IUniform>;
 
   constructor(
     private readonly model: ShadingModel,
@@ -70,7 +76,9 @@ export class StudentMaterial {
   ) {
     this.shared = shared;
     // The material's own uniforms object, so that bound uniforms can be added to it; ours are the shared objects.
-    const uniforms: Record<string, IUniform> = { ...shared };
+    this.ownDeclarations = customModel(model)?.uniforms ?? [];
+    this.own = createOwnUniforms(this.ownDeclarations);
+    const uniforms: Record<string, IUniform> = { ...shared, ...this.own };
     const complete = prepared.complete;
     const material = complete
       ? new RawShaderMaterial({
@@ -97,6 +105,11 @@ export class StudentMaterial {
     this.material = material;
   }
 
+  /** Writes the model's own uniforms: the values given (the `uniforms` prop's for the model), else the declared ones. */
+  writeOwn(values: Readonly<Record<string, OwnUniformValue>> | undefined): void {
+    writeOwnUniforms(this.own, this.ownDeclarations, values);
+  }
+
   /** True while the program has not been checked for the mesh geometry it draws now. */
   needsCheck(geometry: BufferGeometry): boolean {
     return this.checkedFor !== geometry;
@@ -120,11 +133,15 @@ export class StudentMaterial {
     program.getAttributes();
     const context = renderer.getContext() as WebGL2RenderingContext;
     if (!context.getProgramParameter(program.program, context.LINK_STATUS)) return { state: 'unlinked' };
-    const { problems, plan } = checkBindings(
+    const found = checkBindings(
       readProgramInterface(context, program.program),
       this.prepared.bindings,
       new Set(Object.keys(geometry.attributes)),
+      Object.fromEntries(this.ownDeclarations.map((u) => [u.name, u])),
     );
+    const { plan } = found;
+    const label = SHADING_MODEL_LABELS[this.model] ?? this.model;
+    const problems = [...checkOwnDeclarations(label, this.ownDeclarations, this.prepared.original), ...found.problems];
     this.checkedFor = geometry;
     if (problems.length > 0) {
       // Each problem on the line of the student's own text that declares its attribute or uniform.

@@ -1,3 +1,6 @@
+import { glslTypeName } from './glslTypes';
+export { GLSL_TYPES, glslTypeName } from './glslTypes';
+
 import {
   ATTRIBUTE_SOURCES,
   ATTRIBUTE_TYPES,
@@ -9,39 +12,6 @@ import {
 } from '../props/bindingVocabulary';
 import { UNIFORM_SOURCES, UNIFORM_TABLE, UNIFORM_TYPES } from '../props/uniformTable';
 import { problem, type Problem } from '../core/Problem';
-
-/** The GLSL types of active attributes and uniforms the bindings deal with, by their WebGL enum. */
-export const GLSL_TYPES: Readonly<Record<number, string>> = {
-  0x1406: 'float',
-  0x8b50: 'vec2',
-  0x8b51: 'vec3',
-  0x8b52: 'vec4',
-  0x1404: 'int',
-  0x8b53: 'ivec2',
-  0x8b54: 'ivec3',
-  0x8b55: 'ivec4',
-  0x1405: 'uint',
-  0x8dc6: 'uvec2',
-  0x8dc7: 'uvec3',
-  0x8dc8: 'uvec4',
-  0x8b56: 'bool',
-  0x8b57: 'bvec2',
-  0x8b58: 'bvec3',
-  0x8b59: 'bvec4',
-  0x8b5a: 'mat2',
-  0x8b5b: 'mat3',
-  0x8b5c: 'mat4',
-  0x8b5e: 'sampler2D',
-  0x8b60: 'samplerCube',
-  0x8b5f: 'sampler3D',
-  0x8dc1: 'sampler2DArray',
-  0x8b62: 'sampler2DShadow',
-};
-
-/** The GLSL type name of a WebGL type enum, e.g. `vec3`. */
-export function glslTypeName(type: number): string {
-  return GLSL_TYPES[type] ?? `type 0x${type.toString(16)}`;
-}
 
 /**
  * Uniforms a program gets without a binding, by their own names and types: three writes its matrices and camera into
@@ -192,15 +162,31 @@ function checkAttributes(
   }
 }
 
+/** A model's own uniform, by GLSL name: its type, and its count for an array. */
+export type OwnUniformTypes = Readonly<Record<string, { type: string; count?: number }>>;
+
 function checkUniforms(
   uniforms: readonly ActiveVariable[],
   bound: ShaderBindings['uniforms'],
   plan: BindingPlan,
   problems: Problem[],
+  own: OwnUniformTypes,
 ) {
   for (const uniform of uniforms) {
     const type = glslTypeName(uniform.type);
     const name = uniform.name.replace(/\[0\]$/, '');
+    const mine = Object.prototype.hasOwnProperty.call(own, name) ? own[name] : undefined;
+    if (mine) {
+      // The model writes it itself; a driver may report an array shorter than declared (its highest index used).
+      if (mine.type !== type || (mine.count === undefined) !== (uniform.size === 1 && !uniform.name.endsWith(']')))
+        problems.push(
+          about(
+            name,
+            `uniform ${type} ${name}: the model declares it as ${mine.type} ${name}${mine.count ? `[${mine.count}]` : ''}`,
+          ),
+        );
+      continue;
+    }
     const what = `uniform ${type} ${name}`;
     if (uniform.size > 1 || /[.[]/.test(name)) {
       problems.push(
@@ -278,10 +264,11 @@ export function checkBindings(
   program: ProgramInterface,
   bindings: ShaderBindings | undefined,
   meshAttributes: ReadonlySet<string>,
+  own: OwnUniformTypes = {},
 ): { problems: Problem[]; plan: BindingPlan } {
   const plan: BindingPlan = { aliases: {}, attributeConstants: {}, uniforms: [] };
   const problems: Problem[] = [];
   checkAttributes(program.attributes, bindings?.attributes, meshAttributes, plan, problems);
-  checkUniforms(program.uniforms, bindings?.uniforms, plan, problems);
+  checkUniforms(program.uniforms, bindings?.uniforms, plan, problems, own);
   return { problems, plan };
 }

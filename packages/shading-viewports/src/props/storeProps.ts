@@ -9,6 +9,7 @@ import { materialProp } from './materialProp';
 import { colorProp, enumProp, flagProp, numberProp, tripleProp } from './propKinds';
 import { scenePart, type PropSpec } from './PropSpec';
 import { modelsProp, rotationProp } from './viewportProps';
+import { modelUniformsProp } from './modelUniformsProp';
 
 /** Which matrix takes normals to eye space: the right one, or the model-view matrix itself (the classic mistake). */
 export type NormalMatrixMode = 'inverse-transpose' | 'model-view';
@@ -91,4 +92,9 @@ export const STORE_PROPS = {
   background: scenePart(
     colorProp({ default: '#262626', attribute: 'background', propName: 'background' }) as PropSpec<string, Rgb>,
   ),
+  /**
+   * Values of the own uniforms of models made by `defineShadingModel`, by model and GLSL name
+   * (`{ toon: { uBands: 3 } }`; attribute `uniforms="toon.uBands=3"`), default: their declared values.
+   */
+  uniforms: scenePart(modelUniformsProp),
 };

@@ -1,5 +1,7 @@
 import { DEFAULT_MODELS, SHADING_MODELS, isShadingModel, type ShadingModel } from '../models/shadingModels';
 import { MODEL_LIST, describe, isRecord, sameData } from './describe';
+import { addCustomModel } from '../models/customModels';
+import type { AnyCustomShadingModel } from '../models/ModelDefinition';
 import { numberText, readNumbers } from './propKinds';
 import type { PropSpec } from './PropSpec';
 
@@ -14,14 +16,29 @@ export type RotationState = Readonly<Record<ShadingModel, Quaternion4>>;
 
 const IDENTITY: Quaternion4 = [0, 0, 0, 1];
 
-/** `models`: one viewport per entry, left to right; unknown names are left out (all unknown: the default). */
-export const modelsProp: PropSpec<readonly ShadingModel[], readonly ShadingModel[]> = {
+/** A model made by `defineShadingModel` given in `models` is registered, and its name used from then on. */
+function modelName(entry: unknown, problems: string[]): unknown {
+  if (!isRecord(entry) || entry.kind !== 'shading-model') return entry;
+  try {
+    addCustomModel(entry as unknown as AnyCustomShadingModel);
+  } catch (error) {
+    problems.push(`models: ${(error as Error).message.replace(/^shading-viewports: /, '')}`);
+  }
+  return entry.name;
+}
+
+/**
+ * `models`: one viewport per entry, left to right, a built-in model's name or a model made by `defineShadingModel`;
+ * unknown names are left out (all unknown: the default).
+ */
+export const modelsProp: PropSpec<readonly (ShadingModel | AnyCustomShadingModel)[], readonly ShadingModel[]> = {
   default: DEFAULT_MODELS,
-  resolve(input, problems) {
-    if (!Array.isArray(input) || input.length === 0) {
-      problems.push(`models must be a non-empty array of ${SHADING_MODELS.join(', ')}, got ${describe(input)}`);
+  resolve(given, problems) {
+    if (!Array.isArray(given) || given.length === 0) {
+      problems.push(`models must be a non-empty array of ${SHADING_MODELS.join(', ')}, got ${describe(given)}`);
       return DEFAULT_MODELS;
     }
+    const input = given.map((entry) => modelName(entry, problems));
     const unknown = input.filter((m) => !isShadingModel(m));
     if (unknown.length > 0)
       problems.push(`models: unknown shading model ${unknown.map(describe).join(', ')}; use ${MODEL_LIST}`);

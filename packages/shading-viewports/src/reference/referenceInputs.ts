@@ -4,6 +4,7 @@ import type { ShadingModel } from '../models/shadingModels';
 import { resolveProps, type NormalMatrixMode, type ResolvedProps } from '../props/resolveProps';
 import { SCENE_PROP_NAMES, sceneInputsOf, type SceneInputs } from '../props/sceneProps';
 import { specOf } from '../props/propTable';
+import type { ModelUniforms } from '../props/modelUniformsProp';
 
 /** The scene values of a reference picture, each one valid. */
 export interface ReferenceInputs {
@@ -21,6 +22,8 @@ export interface ReferenceInputs {
    * bound to its value, in table order.
    */
   effects: ((uniforms: ReferenceUniforms) => ReferenceUniforms)[];
+  /** The own uniforms of models made by `defineShadingModel` (the `uniforms` prop), by model and GLSL name. */
+  modelUniforms: ModelUniforms;
 }
 
 /**
@@ -49,6 +52,7 @@ export function referenceInputs(model: ShadingModel, options: SceneInputs): Refe
     scale: scene.scale,
     normalMatrix: scene.normalMatrix,
     rotation: scene.rotation[model] ?? [0, 0, 0, 1],
+    modelUniforms: scene.uniforms,
     effects,
   };
 }

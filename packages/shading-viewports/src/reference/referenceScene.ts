@@ -54,11 +54,11 @@ export function referenceScene(options: ReferenceOptions): ReferenceScene {
   if (mode !== 'triangles' && mode !== 'colors')
     throw new TypeError(`renderReference: mode must be 'triangles' or 'colors', got ${describe(mode)}`);
   const colors = mode === 'colors';
+  const scene = referenceInputs(model, options);
   const custom = customModel(model);
   const shader =
-    options.shader ?? REFERENCE_SHADERS[model] ?? (custom && customReferenceShader(custom, options.uniforms?.[model]));
+    options.shader ?? REFERENCE_SHADERS[model] ?? (custom && customReferenceShader(custom, scene.modelUniforms[model]));
   if (!shader) throw new TypeError(`renderReference: ${noReferenceSentence(custom?.label ?? model)}`);
-  const scene = referenceInputs(model, options);
 
   // The geometry the component would draw: the same loader step, so a mesh without normals gets the very normals the
   // component computes (welded, creased at creaseAngle), and degenerate triangles are dropped as there.

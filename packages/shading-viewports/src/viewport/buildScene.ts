@@ -24,9 +24,16 @@ import type { ShadingUniforms } from '../props/uniformTable';
 /** What a viewport draws its mesh as: triangles, lines or points, all with its material. */
 export type Drawable = Mesh<BufferGeometry> | LineSegments<BufferGeometry> | Points<BufferGeometry>;
 
+// A model made by defineShadingModel draws with its own program (a student material); its base material draws nothing.
+const NOTHING = {
+  vertexShader: 'void main() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); }',
+  fragmentShader: 'out vec4 fragColor;\nvoid main() { fragColor = vec4(0.0); }',
+};
+
 /** The objects and materials of one canvas, made once per model. */
 export function buildScene(model: ShadingModel, uniforms: ShadingUniforms) {
-  const shaderMaterial = new ShaderMaterial({ ...SHADER_SOURCES[model], uniforms, glslVersion: GLSL3 });
+  const sources = SHADER_SOURCES[model] ?? NOTHING;
+  const shaderMaterial = new ShaderMaterial({ ...sources, uniforms, glslVersion: GLSL3 });
   shaderMaterial.name = `shading-viewports/${model}`;
   // The shaders write final colours: no tone mapping and no output colour conversion.
   shaderMaterial.toneMapped = false;

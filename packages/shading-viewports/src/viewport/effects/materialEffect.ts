@@ -10,7 +10,7 @@ export const studentMaterials = onFirstUse(() => import('../../programs/StudentM
  * material's code has loaded, the view waits (the scene asks for that code and syncs again once it is there).
  */
 export const materialEffect: ViewEffect = {
-  reads: ['studentShaders'],
+  reads: ['studentShaders', 'uniforms'],
   apply(view, state) {
     const prepared = state.studentShaders[view.model];
     if (view.student?.prepared !== prepared) {
@@ -21,5 +21,7 @@ export const materialEffect: ViewEffect = {
           : null;
     }
     view.waiting = !!prepared && !view.student;
+    // A model's own uniforms (the `uniforms` prop, the panel): written into its material; the frame that follows shows them.
+    view.student?.writeOwn(state.uniforms[view.model]);
   },
 };

@@ -1,0 +1,70 @@
+// The values of a model's own uniforms: how one is checked, and how it is written as numbers and read back from them
+// (the `uniforms` attribute, `uniforms="toon.uBands=3 toon.uTint=1,0.5,0"`). Read by defineShadingModel, by the
+// `uniforms` prop and by the uniform objects of the materials.
+import type { OwnUniformScalar, OwnUniformType, OwnUniformValue, UniformDeclaration } from './ModelDefinition';
+
+/** The number of components of each type. */
+export const OWN_TYPE_SIZES: Readonly<Record<OwnUniformType, number>> = {
+  float: 1,
+  int: 1,
+  bool: 1,
+  vec2: 2,
+  vec3: 3,
+  vec4: 4,
+};
+
+function quote(value: unknown): string {
+  return typeof value === 'string' ? `"${value}"` : (JSON.stringify(value) ?? String(value));
+}
+
+/** The problem of one value of `type` (or null): a number, a whole number, a boolean or `n` finite numbers. */
+export function scalarProblem(type: OwnUniformType, value: unknown): string | null {
+  if (type === 'bool') return typeof value === 'boolean' ? null : `a bool takes true or false, got ${quote(value)}`;
+  if (type === 'float' || type === 'int') {
+    if (typeof value !== 'number' || !Number.isFinite(value)) return `a ${type} takes a number, got ${quote(value)}`;
+    return type === 'int' && !Number.isInteger(value) ? `an int takes a whole number, got ${value}` : null;
+  }
+  const size = OWN_TYPE_SIZES[type];
+  const ok =
+    Array.isArray(value) && value.length === size && value.every((x) => typeof x === 'number' && Number.isFinite(x));
+  return ok ? null : `a ${type} takes ${size} numbers, got ${quote(value)}`;
+}
+
+/** The problems of a value for `declaration` (its type, and its count for an array), each a sentence after `where`. */
+export function valueProblems(declaration: UniformDeclaration, value: unknown, where: string): string[] {
+  const { type, count } = declaration;
+  if (count === undefined) {
+    const problem = scalarProblem(type, value);
+    return problem ? [`${where}: ${problem}`] : [];
+  }
+  if (!Array.isArray(value) || value.length !== count)
+    return [`${where} must be a list of ${count} values (count is ${count}), got ${quote(value)}`];
+  return value.flatMap((item, i) => {
+    const problem = scalarProblem(type, item);
+    return problem ? [`${where}[${i}]: ${problem}`] : [];
+  });
+}
+
+/** A value as its numbers, in order (a bool as 1 or 0, an array's items one after the other). */
+export function valueNumbers(value: OwnUniformValue): number[] {
+  const one = (x: OwnUniformScalar | readonly OwnUniformScalar[]): number[] =>
+    typeof x === 'boolean' ? [x ? 1 : 0] : typeof x === 'number' ? [x] : x.flatMap(one);
+  return one(value);
+}
+
+/** The value of `declaration` that `numbers` give (as `valueNumbers` writes them), or undefined when their count is wrong. */
+export function valueFromNumbers(
+  declaration: UniformDeclaration,
+  numbers: readonly number[],
+): OwnUniformValue | undefined {
+  const size = OWN_TYPE_SIZES[declaration.type];
+  const count = declaration.count ?? 1;
+  if (numbers.length !== size * count) return undefined;
+  const item = (i: number): OwnUniformScalar =>
+    declaration.type === 'bool'
+      ? numbers[i] !== 0
+      : size === 1
+        ? (numbers[i] as number)
+        : numbers.slice(i * size, (i + 1) * size);
+  return declaration.count === undefined ? item(0) : Array.from({ length: count }, (_, i) => item(i));
+}
