@@ -119,7 +119,8 @@ test('the element draws a registered model by name, its uniforms from the attrib
 test("the model's leva control moves its picture", async ({ page }) => {
   await open(page, [{ id: 'a', models: ['toon'], props: { ...BASE, controls: true }, width: 900 }]);
   const before = await readViewportPixels(page, 'toon', '#a');
-  const bands = page.locator('#a').getByLabel('bands', { exact: true });
+  await page.locator('#a').getByRole('button', { name: 'Toon uniforms' }).click();
+  const bands = page.locator('#a').getByLabel('Toon: bands', { exact: true });
   await expect(bands).toHaveValue('4');
   await bands.fill('2');
   await bands.press('Enter');
