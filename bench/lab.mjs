@@ -2,9 +2,11 @@
 // The shader lab's speed (issue 19): from the last keystroke to the verdict of all three models, for the teapot at
 // 300 × 300 CSS pixels, in dist/lab.html (the standalone lab, served as static files) with the suite's browser flags.
 // Each round opens the lab on the course's correct programs, waits for their verdicts, then types a comment at the end
-// of the flat, Gouraud and Phong fragment shaders (a typist's 40 ms between keys), so all three compile again once
-// the typing stops, and times the last keystroke → the third new verdict (compile delay, compile, draw, read-back,
-// comparison; the reference frames are the scene's, drawn before). Also the first verdicts after the page opens.
+// of the flat, Gouraud and Phong fragment shaders in turn (a typist's 40 ms between keys), and times, for each model,
+// its edit's last keystroke → its new verdict (compile delay, compile, draw, read-back, comparison; the reference
+// frames are the scene's, drawn before); a round's figure is the slowest of the three. (Timing all three from the
+// very last keystroke waited forever: moving to the next tab takes longer than the 300 ms compile delay, so the first
+// models' verdicts come before the last key.) Also the page open → all three first verdicts.
 // Usage: npm run build && node bench/lab.mjs [rounds]   (default 5; prints a table and a JSON line)
 import { createReadStream, existsSync, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -64,7 +66,13 @@ for (let round = 0; round < rounds; round++) {
         at: performance.now(),
       }),
     );
-    document.addEventListener('keydown', () => (window.benchLastKey = performance.now()), true);
+    // The last keystroke of each model's edit (benchModel: the tab being typed in).
+    window.benchLastKeys = {};
+    document.addEventListener(
+      'keydown',
+      () => window.benchModel && (window.benchLastKeys[window.benchModel] = performance.now()),
+      true,
+    );
   });
   await page.goto(url);
   await page.waitForFunction((models) => models.every((m) => window.benchVerdicts.some((v) => v.model === m)), MODELS, {
@@ -76,20 +84,39 @@ for (let round = 0; round < rounds; round++) {
     await page.locator(`[data-lab-tab="${model}.fragment"]`).click();
     await page.locator('[data-lab-editor] .cm-content').click();
     await page.keyboard.press('ControlOrMeta+End');
+    await page.evaluate((model) => (window.benchModel = model), model);
     await page.keyboard.type('\n// checked', { delay: 40 });
+    await page.evaluate(() => (window.benchModel = undefined));
   }
-  await page.waitForFunction(
-    ({ models, before }) =>
-      models.every((m) => window.benchVerdicts.slice(before).some((v) => v.model === m && v.at > window.benchLastKey)),
-    { models: MODELS, before },
-    { timeout: 60_000 },
-  );
+  await page
+    .waitForFunction(
+      ({ models, before }) =>
+        models.every((m) =>
+          window.benchVerdicts.slice(before).some((v) => v.model === m && v.at > window.benchLastKeys[m]),
+        ),
+      { models: MODELS, before },
+      { timeout: 60_000 },
+    )
+    .catch(async (error) => {
+      console.error(
+        await page.evaluate(() => ({
+          lastKeys: window.benchLastKeys,
+          verdicts: window.benchVerdicts,
+          statuses: [...document.querySelectorAll('[data-lab-status]')].map((e) => e.getAttribute('data-lab-status')),
+          text: document.querySelector('[data-lab-editor] .cm-content')?.textContent?.slice(-200),
+        })),
+      );
+      throw error;
+    });
   const { latency, passed } = await page.evaluate(
     ({ models, before }) => {
-      const after = window.benchVerdicts.slice(before).filter((v) => v.at > window.benchLastKey);
-      // Every model has a verdict after the last key: the waitForFunction above saw one.
-      const last = models.map((m) => /** @type {(typeof after)[number]} */ (after.find((v) => v.model === m)));
-      return { latency: Math.max(...last.map((v) => v.at)) - window.benchLastKey, passed: last.every((v) => v.passed) };
+      // Each model's first verdict after its own last keystroke (the waitForFunction above saw one for each).
+      const last = models.map((m) => {
+        const at = window.benchLastKeys[m];
+        const verdict = window.benchVerdicts.slice(before).find((v) => v.model === m && v.at > at);
+        return { delay: /** @type {{ at: number }} */ (verdict).at - at, passed: Boolean(verdict?.passed) };
+      });
+      return { latency: Math.max(...last.map((v) => v.delay)), passed: last.every((v) => v.passed) };
     },
     { models: MODELS, before },
   );
@@ -106,6 +133,6 @@ const row = (name, samples) => {
   return `${name.padEnd(44)} median ${s.median.toFixed(0).padStart(5)} ms   min ${s.min.toFixed(0).padStart(5)}   max ${s.max.toFixed(0).padStart(5)}   (n = ${samples.length})`;
 };
 console.log('Shader lab, teapot, 3 models at 300 × 300 CSS px, Chromium + SwiftShader');
-console.log(row('last keystroke → all three verdicts', edit));
+console.log(row("a model's last keystroke → its verdict (slowest)", edit));
 console.log(row('page opened → all three first verdicts', first));
 console.log(JSON.stringify({ lastKeystrokeToVerdicts: summary(edit), openToFirstVerdicts: summary(first) }));
