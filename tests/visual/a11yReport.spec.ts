@@ -1,7 +1,8 @@
 // Proves that the grading report (report.html, as `shading-viewports grade` writes it for a small class of a passing
 // submission, a failing one and one with a compile error) has no WCAG 2.1 A or AA violation by axe at 1280 and 320 px,
 // nothing scrolling sideways at 320 px, headings by submission, model and scene, a table whose headers are scoped,
-// and pictures whose alternative text says what each shows and the scene's verdict with the numbers of results.json.
+// pictures whose alternative text says what each shows and the scene's verdict with the numbers of results.json, and
+// a focus ring of at least 3:1 on every Tab stop.
 // It does not judge whether the words are well chosen.
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -9,7 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { GradingResults } from '../../packages/shading-viewports/src/cli/gradingResults';
-import { violations, WIDTHS } from './a11yAudit';
+import { focusRings, violations, WIDTHS } from './a11yAudit';
 import { expect, test } from './support';
 
 const SUBMISSIONS = 'tests/fixtures/submissions';
@@ -64,6 +65,10 @@ test('report.html: axe finds no WCAG 2.1 AA violation at 1280 and 320 px; headin
     expect(sideways, `${width} px: the page scrolls sideways`).toBeLessThanOrEqual(0);
   }
   expect(found, "report.html: axe's violations").toEqual([]);
+  // Every Tab stop (the summary's scrolling region, its links) shows a ring of at least 3:1, at 320 px.
+  const rings = await focusRings(page, '*', 20);
+  expect(rings.stops).toHaveLength(1 + results.submissions.length);
+  expect(rings.failures).toEqual([]);
 
   await expect(page).toHaveTitle('Grading report: 1 of 3 submissions passed');
   await expect(page.locator('html')).toHaveAttribute('lang', 'en');

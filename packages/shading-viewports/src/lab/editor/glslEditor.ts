@@ -61,7 +61,8 @@ const theme = EditorView.theme(
     '.cm-gutters': { backgroundColor: '#161616', color: '#8a8a8a', border: 'none' },
     '.cm-activeLine': { backgroundColor: '#ffffff0d' },
     '.cm-activeLineGutter': { backgroundColor: '#ffffff14' },
-    '&.cm-focused': { outline: '2px solid #6aa0ff' },
+    // Inset: the editor fills a box that clips what is drawn outside it (an outline outside would not be seen).
+    '&.cm-focused': { outline: '2px solid #6aa0ff', outlineOffset: '-2px' },
     '&.cm-focused .cm-selectionBackground, .cm-selectionBackground': { backgroundColor: '#3d5a8a !important' },
     '.cm-lintRange-error': { backgroundImage: 'none', textDecoration: 'underline wavy #ff6b6b' },
     '.cm-diagnostic-error': { borderLeftColor: '#ff6b6b' },
