@@ -13,3 +13,11 @@ export const CHROMIUM_ARGS: string[] = [
   '--no-first-run',
   '--disable-quic',
 ];
+
+/**
+ * The grading CLI's flags (and doctor's): the suite's, with the page's compositing on the CPU too. The CLI reads each
+ * canvas's own pixels (WebGL, still ANGLE on SwiftShader), never a screenshot, so its pictures are the same byte for
+ * byte, and the GPU process keeps no compositor surfaces: about 40 MB less at the peak of one submission (issue 28's
+ * 600 MB, docs/grading.md). The suite keeps GPU compositing: its baselines are screenshots.
+ */
+export const GRADING_CHROMIUM_ARGS: string[] = [...CHROMIUM_ARGS, '--disable-gpu-compositing'];

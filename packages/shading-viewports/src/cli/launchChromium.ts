@@ -2,7 +2,7 @@ import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { CHROMIUM_ARGS } from './chromiumFlags';
+import { GRADING_CHROMIUM_ARGS } from './chromiumFlags';
 import { GraderFault } from './GraderFault';
 
 /** The part of Playwright's API the CLI uses. */
@@ -155,7 +155,7 @@ export async function launchChromium(): Promise<{ browser: BrowserLike; executab
   try {
     server = await module.chromium.launchServer({
       executablePath: chosen.path,
-      args: CHROMIUM_ARGS,
+      args: GRADING_CHROMIUM_ARGS,
       headless: true,
       timeout: LAUNCH_TIMEOUT_MS,
     });
