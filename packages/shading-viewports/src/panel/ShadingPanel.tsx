@@ -1,5 +1,5 @@
 import { LevaPanel, useCreateStore } from 'leva';
-import { useCallback, useId, useRef, useState } from 'react';
+import { useCallback, useId, useRef, useState, useSyncExternalStore } from 'react';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import type { EmbedCode } from '../export/embedCode';
 import type { ShadingStore } from '../store/createShadingStore';
@@ -11,6 +11,12 @@ import { LEVA_PANEL_PROPS, PANEL_CLASS, PANEL_CSS } from './panelStyles';
 import { ACTION_LABELS, usePanelActions } from './usePanelActions';
 import { useShadingControls } from './useShadingControls';
 import { ModelUniformsFolder } from './ModelUniformsFolder';
+
+/** The figure's `label` prop, read from the store where the prop table puts one there. */
+function labelIn(store: ShadingStore): string | undefined {
+  const label = (store.getState() as unknown as Record<string, unknown>).label;
+  return typeof label === 'string' && label.trim() !== '' ? label : undefined;
+}
 
 /** Props of an instance's leva panel. */
 export interface ShadingPanelProps {
@@ -26,7 +32,10 @@ export interface ShadingPanelProps {
   collapsed: boolean;
   /** The instance's models, left to right: each has a folder of debug views. */
   models: readonly ShadingModel[];
-  /** The figure's label, which names the panel's group, so that two figures' panels are told apart; default: none. */
+  /**
+   * The figure's label, which names the panel's group, so that two figures' panels are told apart; default: the
+   * store's `label` where it has one, else the models' names.
+   */
   label?: string;
 }
 
@@ -70,9 +79,10 @@ export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, mode
   }, []);
   useShadingControls(store, mainStore, suffix);
   usePanelActions(actionStore, suffix, { resetView, exportPng: onExport, embedCode: showEmbedCode });
-  const names = models.map((model) => SHADING_MODEL_LABELS[model]).join(', ');
+  const storeLabel = useSyncExternalStore(store.subscribe, () => labelIn(store));
+  const names = models.map((model) => SHADING_MODEL_LABELS[model] ?? model).join(', ');
   return (
-    <div role="group" aria-label={`Shading controls: ${label ?? names}`} className={PANEL_CLASS}>
+    <div role="group" aria-label={`Shading controls: ${label ?? storeLabel ?? names}`} className={PANEL_CLASS}>
       <style>{PANEL_CSS}</style>
       <Disclosure kind="title" title="Shading" open={open} onToggle={() => setOpen((now) => !now)}>
         <LevaPanel store={mainStore} {...LEVA_PANEL_PROPS} />
