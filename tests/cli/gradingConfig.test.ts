@@ -182,6 +182,7 @@ describe('grading config', () => {
       'normalMatrix',
       'rotation',
       'background',
+      'uniforms',
       'points',
       'hidden',
     ]);

@@ -1,5 +1,5 @@
-// Proves the grading config's own models are read as the CLI and the lab read them: a module's model is registered
-// before the check, so "models" and "points" know it; a module that fails to
+// Proves the grading config's own models (docs/models.md) are read as the CLI and the lab read them: a module's model
+// is registered before the check, so "models", "points" and the scenes' "uniforms" know it; a module that fails to
 // load, exports no model or a model of another name is a sentence; a built-in model takes no module; and the lab's
 // origin rule (lab/state/modelOrigins.ts) refuses a foreign config naming a module and a module of a foreign origin,
 // unless the page allows that origin. It loads no real module (tests/cli/exampleModels.test.ts and
@@ -42,17 +42,20 @@ const config = (models: Record<string, unknown>, scene: Record<string, unknown> 
 });
 
 describe("a config's own models", () => {
-  it("registers the module's model before the check: its entry and points are taken", async () => {
+  it("registers the module's model before the check: its entry, points and scene uniforms are taken", async () => {
     const input = {
-      ...config({
-        phong: { vertex: 'p.vert', fragment: 'p.frag' },
-        'cel-a': {
-          module: 'cel.mjs',
-          vertex: 'c.vert',
-          fragment: 'c.frag',
-          starters: { vertex: 's.vert', fragment: 's.frag' },
+      ...config(
+        {
+          phong: { vertex: 'p.vert', fragment: 'p.frag' },
+          'cel-a': {
+            module: 'cel.mjs',
+            vertex: 'c.vert',
+            fragment: 'c.frag',
+            starters: { vertex: 's.vert', fragment: 's.frag' },
+          },
         },
-      }),
+        { uniforms: { 'cel-a': { uBands: 3 } } },
+      ),
       points: { 'cel-a': 5 },
     };
     const files = loader({ '/course/cel.mjs': definition('cel-a') });
