@@ -90,9 +90,9 @@ describe('the uniforms prop', () => {
   it('names an attribute entry it cannot read', () => {
     const { props, problems } = read({ uniforms: 'lights.uLights=1,2 toon uBands=2 lights.uBands=5' });
     expect(problems).toEqual([
-      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "lights.uLights=1,2" does not give a vec3[2]',
-      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "toon" must be model.uniform=value of a registered model\'s uniform, such as "toon.uBands=3"',
-      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "uBands=2" must be model.uniform=value of a registered model\'s uniform, such as "toon.uBands=3"',
+      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "lights.uLights=1,2" is not model.uniform=value of a registered model\'s uniform, such as "toon.uBands=3"',
+      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "toon" is not model.uniform=value of a registered model\'s uniform, such as "toon.uBands=3"',
+      'uniforms="lights.uLights=1,2 toon uBands=2 lights.uBands=5": "uBands=2" is not model.uniform=value of a registered model\'s uniform, such as "toon.uBands=3"',
     ]);
     expect(props.uniforms).toEqual({ lights: { uBands: 5 } });
   });

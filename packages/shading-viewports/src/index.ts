@@ -12,7 +12,6 @@ export type { ShaderMark, ShaderStage } from './programs/ShaderCompileError';
 export type { ShaderBindingError } from './programs/ShaderBindingError';
 export type { StudentProgram, StudentShaders } from './programs/studentShaders';
 export type { AttributeSource, BindingConstant, ShaderBindings, UniformSource } from './props/bindingVocabulary';
-export { BUILT_IN_SHADERS } from './programs/shaderSources';
 export type { ShaderPair } from './programs/shaderSources';
 export { DEFAULT_MODELS, SHADING_MODELS } from './models/shadingModels';
 export type { BuiltInShadingModel, ShadingModel } from './models/shadingModels';

@@ -18,6 +18,8 @@ export { submissionFiles, submissionZip } from './handIn/submission/submissionFi
 export { readSubmissionFiles } from './handIn/submission/readSubmissionFiles';
 export { readZip, writeZip } from './handIn/submission/zip';
 export { starterSources, starterBindings, LAB_CONVENTIONS } from './state/starters';
+/** The built-in models' GLSL as the files in shaders/ are written: a starting point for student shaders. */
+export { BUILT_IN_SHADERS } from '../programs/shaderSources';
 export { loadLabConfig } from './state/labConfig';
 export type { LabConfig } from './state/labConfig';
 export { readLabHash, followLabHash } from './page/labHash';

@@ -13,8 +13,14 @@ export const OWN_TYPE_SIZES: Readonly<Record<OwnUniformType, number>> = {
   vec4: 4,
 };
 
-function quote(value: unknown): string {
+/** A value as a sentence quotes it (models/ is read by props/, so props/describe.ts's helpers are not used here). */
+export function quote(value: unknown): string {
   return typeof value === 'string' ? `"${value}"` : (JSON.stringify(value) ?? String(value));
+}
+
+/** A plain object (not an array, not null). */
+export function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
 }
 
 /** The problem of one value of `type` (or null): a number, a whole number, a boolean or `n` finite numbers. */
@@ -59,7 +65,7 @@ export function valueFromNumbers(
 ): OwnUniformValue | undefined {
   const size = OWN_TYPE_SIZES[declaration.type];
   const count = declaration.count ?? 1;
-  if (numbers.length !== size * count) return undefined;
+  if (numbers.length !== size * count || !numbers.every(Number.isFinite)) return undefined;
   const item = (i: number): OwnUniformScalar =>
     declaration.type === 'bool'
       ? numbers[i] !== 0

@@ -54,24 +54,19 @@ function resolveModelUniforms(input: unknown, problems: string[]): ModelUniforms
 function readAttribute(text: string, problems: string[]): Record<string, Record<string, OwnUniformValue>> {
   const input: Record<string, Record<string, OwnUniformValue>> = {};
   for (const entry of text.split(/\s+/).filter(Boolean)) {
-    const match = /^([a-z][a-z0-9-]*)\.([A-Za-z_]\w*)=(.+)$/.exec(entry);
-    const model = match && customModel(match[1] as string);
-    const declaration = model?.uniforms.find((u) => u.name === match?.[2]);
-    if (!match || !declaration) {
-      problems.push(
-        `uniforms="${text}": "${entry}" must be model.uniform=value of a registered model's uniform, such as "toon.uBands=3"`,
+    const [, model = '', name, numbers = ''] = /^([^.=]+)\.([^=]+)=(.+)$/.exec(entry) ?? [];
+    const declaration = customModel(model)?.uniforms.find((u) => u.name === name);
+    const value =
+      declaration &&
+      valueFromNumbers(
+        declaration,
+        numbers.split(',').map((x) => (x === 'true' ? 1 : x === 'false' ? 0 : Number(x || NaN))),
       );
-      continue;
-    }
-    const numbers = (match[3] as string).split(',').map((x) => (x === 'true' ? 1 : x === 'false' ? 0 : Number(x)));
-    const value = numbers.every(Number.isFinite) ? valueFromNumbers(declaration, numbers) : undefined;
-    if (value === undefined) {
+    if (declaration && value !== undefined) (input[model] ??= {})[declaration.name] = value;
+    else
       problems.push(
-        `uniforms="${text}": "${entry}" does not give a ${declaration.type}${declaration.count ? `[${declaration.count}]` : ''}`,
+        `uniforms="${text}": "${entry}" is not model.uniform=value of a registered model's uniform, such as "toon.uBands=3"`,
       );
-      continue;
-    }
-    (input[match[1] as string] ??= {})[declaration.name] = value;
   }
   return input;
 }
