@@ -83,7 +83,10 @@ export function ShadingPanel({ store, toPNG, onError, embedCode, collapsed, mode
   const names = models.map((model) => SHADING_MODEL_LABELS[model] ?? model).join(', ');
   return (
     <div role="group" aria-label={`Shading controls: ${label ?? storeLabel ?? names}`} className={PANEL_CLASS}>
-      <style>{PANEL_CSS}</style>
+      {/* React puts it in the document's head, once for every panel of the page. */}
+      <style href="shading-viewports-panel" precedence="default">
+        {PANEL_CSS}
+      </style>
       <Disclosure kind="title" title="Shading" open={open} onToggle={() => setOpen((now) => !now)}>
         <LevaPanel store={mainStore} {...LEVA_PANEL_PROPS} />
         {[...new Set(models)].map((model) => (

@@ -9,15 +9,15 @@ export const PANEL_COLOURS = {
   row: '#181c20',
   /** The inputs' background (elevation3). */
   input: '#373c4b',
-  /** Edges of controls and the slider track (elevation1): 5.4:1 on the rows, 3.5:1 on the inputs. */
+  /** Edges of controls and the slider track (elevation1): 5.37:1 on the rows, 3.44:1 on the inputs. */
   edge: '#8a90a0',
-  /** Labels and values (highlight2): 10:1 on the rows, 6.6:1 on the inputs. */
+  /** Labels and values (highlight2): 10.66:1 on the rows, 6.84:1 on the inputs. */
   text: '#c8ccd6',
   /** The title bar's background. */
   title: '#292d39',
-  /** Buttons, checked boxes, the slider's thumb (accent2): white on it 5.0:1, 3.5:1 on the rows. */
+  /** Buttons, checked boxes, the slider's thumb (accent2): white on it 5.30:1, itself 3.24:1 on the rows. */
   accent: '#2468d0',
-  /** The focus ring: 11:1 on the rows, 6:1 on a button. */
+  /** The focus ring: 12.38:1 on the rows, 9.93:1 on the title bar, 3.83:1 on a button. */
   focus: '#ffd84a',
 };
 
