@@ -1,9 +1,6 @@
 // dist/shading-lab.standalone.js: the shader lab with React, three, r3f, the component and CodeMirror inside, for a
 // plain <script type="module"> and for dist/lab.html (marked by <html data-shading-lab-page>). Loading it defines
 // <shading-lab>; the standalone figure bundle loads this file when its first <shading-lab> is put on a page.
-// The figure bundle first: its module holds React, three and the component, and this file takes them from there
-// (vite.standalone.config.ts), so that a page with figures and a lab has one of each and one shared renderer.
-import '../standalone';
 import { attachLab } from './element/attachLab';
 import { defineShadingLabElement } from './element/defineShadingLabElement';
 import { startLabPage } from './page/startLabPage';
