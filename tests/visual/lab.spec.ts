@@ -1,7 +1,7 @@
 // Proves the shader lab (dist/lab.html, <shading-lab>, the demo's lab page) does what a student needs of it: a wrong
 // sign in the Phong fragment shader fails and the heat map is red where the highlight is, the fix passes; an error on
-// line N is marked on line N with and without #version; a missing ';', a link error and a warning are marked where the
-// student reads them; a source of no code is an error, not the built-in shaders; a share link restores the exact
+// line N is marked on line N with and without #version; a missing ';', a link error and a warning (alone, in a program
+// that compiles, too) are marked where the student reads them; a source of no code is an error, not the built-in shaders; a share link restores the exact
 // state; a downloaded hand-in,
 // graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
 // and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
@@ -325,7 +325,14 @@ test('a missing semicolon, a link error and a warning are each marked where the 
   await expect(page.locator('[data-lab-tab="phong.vertex"]')).toHaveClass(/sv-lab-tab-failed/);
   await expect(page.locator('[data-lab-tab="phong.fragment"]')).toHaveClass(/sv-lab-tab-failed/);
 
-  // A warning alone compiles ("operation result is undefined"): no "does not compile", no mark.
+  // A warning alone compiles ("operation result is undefined"): no "does not compile", marked as a warning.
+  const marked = (kind: string) =>
+    page.evaluate((kind) => {
+      const content = document.querySelector('[data-lab-editor] .cm-content') as HTMLElement;
+      const rows = [...content.querySelectorAll(':scope > .cm-line')];
+      const ranges = [...content.querySelectorAll(`.cm-lintRange-${kind}`)];
+      return [...new Set(ranges.map((range) => rows.indexOf(range.closest('.cm-line') as Element) + 1))];
+    }, kind);
   const warned = [...lines];
   warned.splice(18, 0, '  vec3 W = normalize(vec3(0.0));');
   warned[26] = '  fragColor = vec4(clamp(color + W, 0.0, 1.0), 1.0);';
@@ -337,17 +344,12 @@ test('a missing semicolon, a link error and a warning are each marked where the 
     'error',
   );
   await expect(page.locator('[data-lab-model="phong"] [data-lab-verdict]')).not.toContainText('does not compile');
+  await expect.poll(() => marked('warning')).toEqual([19]);
+  expect(await marked('error')).toEqual([]);
   // With an error beside it, the warning is marked as a warning (another colour) and the error as an error.
   warned.splice(19, 0, '  vec3 E = notDeclaredAnywhere;');
   const both = await compileAfter('phong.fragment', warned.join('\n'));
   expect([...new Set(both.errors.map((e) => `${e.line}: ${e.severity}`))]).toEqual(['19: warning', '20: error']);
-  const marked = (kind: string) =>
-    page.evaluate((kind) => {
-      const content = document.querySelector('[data-lab-editor] .cm-content') as HTMLElement;
-      const rows = [...content.querySelectorAll(':scope > .cm-line')];
-      const ranges = [...content.querySelectorAll(`.cm-lintRange-${kind}`)];
-      return [...new Set(ranges.map((range) => rows.indexOf(range.closest('.cm-line') as Element) + 1))];
-    }, kind);
   await expect.poll(() => marked('warning')).toEqual([19]);
   expect(await marked('error')).toEqual([20]);
   const colour = (kind: string) =>

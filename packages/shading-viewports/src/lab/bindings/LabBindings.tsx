@@ -10,17 +10,10 @@ import {
 } from '../../props/bindingVocabulary';
 import { UNIFORM_SOURCES } from '../../props/uniformTable';
 import { activeNames } from './activeNames';
+import { probeContext } from './probeContext';
 import type { ActiveNames, BindingRow } from './BindingRow';
 import { explainBinding } from './explainBinding';
 import { mergeActiveNames, proposeBindings } from './proposeBindings';
-
-// One small WebGL2 context per page lists the active names of the students' programs (compiled as they are written).
-let probe: WebGL2RenderingContext | null | undefined;
-function probeContext(): WebGL2RenderingContext | null {
-  if (probe === undefined)
-    probe = typeof document === 'undefined' ? null : document.createElement('canvas').getContext('webgl2');
-  return probe;
-}
 
 const sameBindings = (a: ShaderBindings, b: ShaderBindings) => JSON.stringify(a) === JSON.stringify(b);
 

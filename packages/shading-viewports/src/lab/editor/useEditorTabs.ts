@@ -18,6 +18,8 @@ export function useEditorTabs(state: LabState, runs: ModelRuns, setState: Dispat
     const all: Record<string, EditorMark[]> = {};
     for (const model of state.models) {
       const run = runs[model];
+      // A program that compiled: the driver's warnings alone, in the warnings' colour.
+      if (run?.status === 'ok') for (const mark of run.warnings) (all[`${model}.${mark.stage}`] ??= []).push(mark);
       if (run?.status !== 'error' || !run.error) continue;
       for (const mark of compileMarks(run.error)) (all[`${model}.${mark.stage}`] ??= []).push(mark);
     }

@@ -1,4 +1,5 @@
 import type { Diagnosis } from '../../diagnosis/Diagnosis';
+import type { CompileMark } from '../editor/compileMarks';
 import type { ShaderCompileError } from '../../index';
 import type { ShadingModel } from '../../models/shadingModels';
 import type { ReferenceFrame } from '../../reference/referenceTypes';
@@ -23,6 +24,8 @@ export interface ModelRun {
   diagnosis: Diagnosis | null;
   /** For a failing verdict with no catalogued mistake, what differs (`describeDifference`, the CLI's sentence), once found; else null. */
   difference: string | null;
+  /** The driver's warnings on the program that drew the picture (it compiled and linked): marked, never "does not compile". */
+  warnings: CompileMark[];
 }
 
 /** A model's run before anything is known. */
@@ -37,6 +40,7 @@ export const EMPTY_RUN: ModelRun = {
   scene: null,
   diagnosis: null,
   difference: null,
+  warnings: [],
 };
 
 /** Each model's run. */

@@ -13,6 +13,7 @@ import {
   type Tolerances,
 } from '../../grading';
 import { EMPTY_RUN, type ModelRun } from './ModelRun';
+import { compileWarnings } from './compileWarnings';
 import { paintCanvas } from './paintCanvas';
 
 /** What one model's row judges with. */
@@ -141,6 +142,7 @@ export function useModelJudge({
             scene: shown,
             diagnosis: null,
             difference: null,
+            warnings: compileWarnings(drawn),
           }));
           if (!verdict.passed && shown.mode !== 'colors') setTimeout(() => findMistake(pixels, shown, verdict), 0);
         },
