@@ -64,6 +64,8 @@ function randomProps(random: () => number): Record<string, unknown> {
   if (maybe()) props.format = pick(['obj', 'ply', 'course-json']);
   if (maybe()) props.recomputeNormals = true;
   if (maybe()) props.dracoPath = pick(['/draco/', 'https://cdn.example.org/draco/']);
+  if (maybe()) props.label = pick(['Figure 3: the teapot', 'Phong "highlights" & <b>bold</b>']);
+  if (maybe()) props.description = pick(['The highlight moves with the light.', 'é, ü — and 100%']);
   return props;
 }
 
@@ -144,6 +146,8 @@ describe('prop table', () => {
       'draco-path',
       'pixel-ratio',
       'uniforms',
+      'label',
+      'description',
     ];
     expect([...ATTRIBUTE_NAMES].sort()).toEqual([...documented, ...more].sort());
   });

@@ -6,6 +6,7 @@ import {
   canvasOf,
   countDifferent,
   DEMO_URL,
+  EMBED_URL,
   expect,
   openHarness,
   pixelsOf,
@@ -177,4 +178,135 @@ test('the demo reflows at 320 px: nothing scrolls sideways', async ({ page }) =>
   }));
   expect(widths.document, 'the page scrolls sideways').toBeLessThanOrEqual(320);
   expect(widths.body).toBeLessThanOrEqual(320);
+});
+
+/** A value unlike the default for each prop that changes the picture, and what the Phong viewport's name then says. */
+const CHANGES: Record<string, { value: unknown; says: string }> = {
+  mesh: { value: 'cube', says: 'Phong shading of the cube, gold' },
+  light: { value: { position: [-2, 1, 4] }, says: 'light at (-2, 1, 4)' },
+  zoom: { value: 2, says: 'zoomed 2×' },
+  material: { value: 'jade', says: 'of the sphere low, jade,' },
+  scale: { value: [1.5, 0.5, 1], says: 'scaled (1.5, 0.5, 1)' },
+  normalMatrix: { value: 'model-view', says: 'normals by the model-view matrix' },
+  rotation: { value: [0, Math.sin(Math.PI / 12), 0, Math.cos(Math.PI / 12)], says: 'turned 30° about y' },
+  background: { value: '#ffffff', says: 'on #ffffff' },
+  mode: { value: 'points', says: 'drawn as points' },
+  debug: { value: { phong: { normals: true } }, says: 'showing normals as colours' },
+};
+
+const KEYS = 'Drag or use the arrow keys to turn it; double-click, Home or 0 resets it.';
+const escape = (text: string) => text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+
+test('each viewport is an image named after what it shows, and the name follows every prop that changes the picture', async ({
+  page,
+}) => {
+  const base = { mesh: 'sphere-low', controls: false, antialias: false };
+  await openHarness(page);
+  await renderInstances(page, [{ id: 'a', width: 964, props: base }]);
+  await waitReady(page, 'a');
+  const root = page.locator('#a');
+  await expect(root.getByRole('figure', { name: 'Flat, Gouraud and Phong shading of the sphere low' })).toHaveCount(1);
+  for (const model of ['Flat', 'Gouraud', 'Phong'])
+    await expect(
+      root.getByRole('img', { name: `${model} shading of the sphere low, gold, light at (3, 4, 5). ${KEYS}` }),
+    ).toHaveCount(1);
+  const phong = canvasOf(page, 'a', 'phong');
+  // The props that change the picture, read from the prop table, with the mesh, the mode and the debug views.
+  const { SCENE_PROP_NAMES } = await import('../../packages/shading-viewports/src/props/sceneProps');
+  for (const name of ['mesh', ...SCENE_PROP_NAMES, 'mode', 'debug']) {
+    const change = CHANGES[name];
+    expect(change, `no change for the scene prop ${name}: add one to CHANGES`).toBeDefined();
+    await renderInstances(page, [{ id: 'a', width: 964, props: { ...base, [name]: change!.value } }]);
+    await expect(phong, name).toHaveAccessibleName(new RegExp(escape(change!.says)));
+    await renderInstances(page, [{ id: 'a', width: 964, props: base }]);
+    await expect(phong, `${name} back`).not.toHaveAccessibleName(new RegExp(escape(change!.says)));
+  }
+});
+
+test('the name follows the arrow keys and the reset key after a pause, and not during a drag', async ({ page }) => {
+  await openHarness(page);
+  await renderInstances(page, [{ id: 'a', width: 964, props: { mesh: 'sphere-low', controls: false } }]);
+  await waitReady(page, 'a');
+  const gouraud = page.locator('#a').getByRole('img', { name: /^Gouraud shading/ });
+  await expect(gouraud).toHaveAccessibleName(/light at \(3, 4, 5\)\. /);
+  await gouraud.focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await expect(gouraud).toHaveAccessibleName(/, turned 30° about y\. /);
+  await page.keyboard.press('Home');
+  await expect(gouraud).toHaveAccessibleName(/light at \(3, 4, 5\)\. /);
+
+  const box = (await gouraud.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2, { steps: 4 });
+  await waitReady(page, 'a');
+  // Held still for twice the name's delay (400 ms) with the button down: the drag is not over, the name waits.
+  await page.waitForTimeout(800);
+  await expect(gouraud).toHaveAccessibleName(/light at \(3, 4, 5\)\. /);
+  await page.mouse.up();
+  await expect(gouraud).toHaveAccessibleName(/, turned \d+° about y\. /);
+});
+
+test('label and description name and describe the figure', async ({ page }) => {
+  await openHarness(page);
+  await renderInstances(page, [
+    {
+      id: 'a',
+      width: 964,
+      props: {
+        mesh: 'sphere-low',
+        controls: false,
+        label: 'Figure 2: three shadings of a sphere',
+        description: 'Look where the highlight is in each.',
+      },
+    },
+  ]);
+  await waitReady(page, 'a');
+  const figureRole = page.locator('#a').getByRole('figure', { name: 'Figure 2: three shadings of a sphere' });
+  await expect(figureRole).toHaveAccessibleDescription('Look where the highlight is in each.');
+  // Read by screen readers, not drawn: no text of the page holds it.
+  await expect(page.locator('#a')).not.toContainText('highlight');
+});
+
+test('the element: label and description attributes, and the text inside its tag kept as the description', async ({
+  page,
+}) => {
+  await page.goto(`${EMBED_URL}/element.html`);
+  await expect(page.locator('#figure [data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => {
+    document.querySelector('#figure')?.remove();
+    const withText = document.createElement('shading-viewports');
+    withText.id = 'text';
+    withText.setAttribute('mesh', 'sphere-low');
+    withText.setAttribute('controls', 'false');
+    withText.setAttribute('label', 'Figure 1: the sphere');
+    withText.innerHTML = 'The sphere in <em>three</em> shadings.\n   Compare the highlights.';
+    const withAttribute = document.createElement('shading-viewports');
+    withAttribute.id = 'attribute';
+    withAttribute.setAttribute('mesh', 'cube');
+    withAttribute.setAttribute('controls', 'false');
+    withAttribute.setAttribute('description', 'A cube, lit from the right.');
+    withAttribute.textContent = 'Not this text.';
+    document.body.append(withText, withAttribute);
+  });
+  const text = page.locator('#text').getByRole('figure', { name: 'Figure 1: the sphere' });
+  await expect(text).toHaveAccessibleDescription('The sphere in three shadings. Compare the highlights.');
+  const attribute = page
+    .locator('#attribute')
+    .getByRole('figure', { name: 'Flat, Gouraud and Phong shading of the cube' });
+  await expect(attribute).toHaveAccessibleDescription('A cube, lit from the right.');
+  // An attribute set later wins over the tag's text; removed, the text is back.
+  await page.evaluate(() => document.querySelector('#text')?.setAttribute('description', 'Now this.'));
+  await expect(text).toHaveAccessibleDescription('Now this.');
+  await page.evaluate(() => document.querySelector('#text')?.removeAttribute('description'));
+  await expect(text).toHaveAccessibleDescription('The sphere in three shadings. Compare the highlights.');
+  // The element taken off the page gives its text back.
+  const back = await page.evaluate(() => {
+    const element = document.querySelector('#text')!;
+    element.remove();
+    return new Promise<string>((resolve) => queueMicrotask(() => queueMicrotask(() => resolve(element.innerHTML))));
+  });
+  expect(back).toContain('The sphere in <em>three</em> shadings.');
 });

@@ -4,6 +4,7 @@ import {
   useCallback,
   useEffect,
   useImperativeHandle,
+  useMemo,
   useRef,
   useState,
   type CSSProperties,
@@ -27,6 +28,8 @@ import { InvalidPropError } from './props/InvalidPropError';
 import type { TableProps } from './props/propTable';
 import { resolveProps } from './props/resolveProps';
 import { createShadingStore, type ShadingStore } from './store/createShadingStore';
+import { describeFigure } from './viewport/figureName';
+import { meshName } from './viewport/meshName';
 import { Viewport } from './viewport/Viewport';
 
 export { InvalidPropError };
@@ -91,6 +94,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const arrangement = useArrangement(rootRef, models.length, controls);
   const layout = arrangementStyles(arrangement);
   const embedCode = useEmbedCode(store, resolved, rootRef);
+  const mesh = useMemo(() => meshName(props.mesh), [props.mesh]);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
@@ -133,6 +137,9 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       data-ready="false"
       data-arrangement={arrangement.kind}
       data-renderer={webgl ? 'cpu' : 'gpu'}
+      role="figure"
+      aria-label={resolved.label ?? describeFigure(models, mesh)}
+      aria-description={resolved.description}
     >
       <div style={layout.viewports}>
         {models.map((model, slot) => (
@@ -147,6 +154,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
             cpu={webgl !== null}
             layoutStyle={layout.cell}
             background={toHex(resolved.background)}
+            meshName={mesh}
             overlay={
               shaderErrors[model] && (
                 <pre role="alert" style={shaderErrorStyle} data-shading-error={shaderErrors[model].stage}>

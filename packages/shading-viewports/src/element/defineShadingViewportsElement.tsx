@@ -39,14 +39,16 @@ function createElementClass() {
    * Every prop of the table is an attribute (kebab-case, as text) where it can be written as text, and a JavaScript
    * property of the same name as the prop (`element.shaders = {...}`), which wins over the attribute. It renders into
    * its own light DOM (leva's styles live in the document), fires `ready` and `error` events, and takes the size the
-   * page gives it (`display: block`; squares from its width when no height is set).
+   * page gives it (`display: block`; squares from its width when no height is set). The text inside the tag is the
+   * figure's description (read after its `label`) unless a `description` is given.
    */
   class ShadingViewportsElement extends HTMLElement {
     static readonly observedAttributes = [...ATTRIBUTE_NAMES];
     #root: Root | null = null;
     #container: HTMLDivElement | null = null;
-    // What the page wrote inside the tag (the recipes' "If this text stays…" line), shown by the browser until the
-    // element is defined; taken out while the figure is on the page and put back when it goes.
+    // What the page wrote inside the tag, shown by the browser until the element is defined; taken out while the figure
+    // is on the page (its text is then the figure's description, unless a `description` is given) and put back when it
+    // goes.
     #fallback: Node[] = [];
     #warned = '';
     #properties: Partial<Record<PropName, unknown>> = {};
@@ -128,6 +130,8 @@ function createElementClass() {
       if (warning && warning !== this.#warned) console.warn(`<${this.localName}>: ${warning}`);
       this.#warned = warning;
       const merged = { ...props, ...this.#properties } as ShadingViewportsProps;
+      const text = this.#fallback.map((node) => node.textContent ?? '').join(' ');
+      if (merged.description === undefined && text.trim()) merged.description = text;
       const element = (
         <>
           {warning && (

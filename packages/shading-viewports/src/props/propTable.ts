@@ -4,6 +4,7 @@ import { describe } from './describe';
 import { flagProp, numberProp, numberText, readNumber } from './propKinds';
 import type { InputOf, PropSpec, ValueOf } from './PropSpec';
 import { shadersProp } from './shadersProp';
+import { textProp } from './textProp';
 import { STORE_PROPS } from './storeProps';
 import { uniformRows, uniformTypes } from './uniformRows';
 
@@ -100,6 +101,10 @@ const COMPONENT_PROPS = {
    * their names to ours (docs/student-shaders.md), default: the built-in shaders.
    */
   shaders: shadersProp(tableUniformSources),
+  /** The figure's accessible name, in the course's words, default: the models and the mesh ("Flat, Gouraud and Phong shading of the teapot"). */
+  label: textProp({ attribute: 'label', propName: 'label' }),
+  /** What the figure shows or asks, read by screen readers after its name (the element's own text when not given), default: none. */
+  description: textProp({ attribute: 'description', propName: 'description' }),
 };
 
 /**

@@ -4,6 +4,7 @@ import type { ShadingStore } from '../store/createShadingStore';
 import { SHADING_MODEL_LABELS, type ShadingModel } from '../models/shadingModels';
 import { DRAG_RADIANS_PER_WIDTH, KEY_ROTATION_RADIANS } from '../core/viewConstants';
 import { useSharedView } from './useSharedView';
+import { useViewName } from './useViewName';
 import { PROP_TABLE } from '../props/propTable';
 import { canvasStyle, cellStyle, failureStyle, focusRingStyle, labelStyle, noticeStyle } from './viewportStyles';
 
@@ -29,6 +30,8 @@ export interface ViewportProps {
   background: string;
   /** Shown over the picture, inside the cell (a failed student shader's message). */
   overlay?: ReactNode;
+  /** How the viewport's accessible name calls the mesh ("the teapot", "bunny.obj"). */
+  meshName: string;
 }
 
 const X_AXIS = new Vector3(1, 0, 0);
@@ -63,8 +66,9 @@ const distance = (a: Point, b: Point) => Math.hypot(a.x - b.x, a.y - b.y);
 
 /**
  * One viewport: a `[data-shading]` element holding exactly one canvas. Dragging in it (or the arrow keys while
- * its canvas has focus) rotates the model in this viewport only, unless the instance is linked; a double-click
- * resets the view. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
+ * its canvas has focus) rotates the model in this viewport only, unless the instance is linked; a double-click, Home
+ * or 0 resets the view. The canvas is an image named after what it shows (describeView), and wears a ring while it
+ * has keyboard focus. On a touch screen a vertical swipe scrolls the page, a sideways drag turns the model and a pinch
  * zooms all viewports of the instance (the zoom prop's value, as the panel's slider sets it). The wheel is never taken.
  */
 export function Viewport({
@@ -78,17 +82,18 @@ export function Viewport({
   background,
   layoutStyle,
   overlay,
+  meshName,
 }: ViewportProps) {
   // `turning` is false while a finger has not yet shown whether it turns the model or scrolls the page.
   const drag = useRef<{ pointerId: number; x: number; y: number; turning: boolean } | null>(null);
   // The fingers (or pen, or mouse) down on this viewport, and the pinch they make when there are two.
   const pointers = useRef(new Map<number, Point>());
   const pinch = useRef<{ distance: number; zoom: number } | null>(null);
-  const label = `${SHADING_MODEL_LABELS[model]} shading`;
   const cellRef = useRef<HTMLDivElement>(null);
   const canvasRef = useRef<HTMLCanvasElement>(null);
   // The focus ring shows while the canvas has focus from the keyboard (`:focus-visible`), or once a key turned it.
   const [ringShown, setRingShown] = useState(false);
+  const name = useViewName(store, slot, model, meshName, () => pointers.current.size > 0);
   const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu });
 
   /** The distance between the first two pointers down. */
@@ -185,7 +190,8 @@ export function Viewport({
         tabIndex={0}
         onFocus={(event) => setRingShown(event.currentTarget.matches(':focus-visible'))}
         onBlur={() => setRingShown(false)}
-        aria-label={`${label} viewport: drag or use the arrow keys to rotate, double-click or press Home or 0 to reset`}
+        role="img"
+        aria-label={name}
       />
       {cpu && (
         <p data-shading-notice="webgl-unavailable" style={noticeStyle}>

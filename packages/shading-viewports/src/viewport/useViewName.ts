@@ -1,0 +1,73 @@
+import { useEffect, useRef, useState } from 'react';
+import type { ShadingModel } from '../models/shadingModels';
+import type { ShadingState, ShadingStore } from '../store/createShadingStore';
+import { onFirstUse } from '../core/onFirstUse';
+import type { ViewFacts } from './describeView';
+import { shortViewName } from './figureName';
+
+// The sentences of the names, in a chunk of their own: loaded when the first viewport mounts.
+const viewNames = onFirstUse(() => import('./describeView'));
+
+/** How long the state must stay still before the name follows it (a screen reader is not told every arrow press). */
+export const NAME_DELAY_MS = 400;
+
+/** The facts of `slot`'s picture in a state of the store. */
+export function viewFactsOf(state: ShadingState, slot: number): ViewFacts {
+  const turn = state.rotations[slot];
+  return {
+    mode: state.mode,
+    debug: state.debug,
+    material: state.material,
+    light: state.light,
+    rotation: state.rotation,
+    zoom: state.zoom,
+    scale: state.scale,
+    normalMatrix: state.normalMatrix,
+    background: state.background,
+    turn: turn ? [turn.x, turn.y, turn.z, turn.w] : [0, 0, 0, 1],
+  };
+}
+
+/** The name of `slot`'s picture in `state`: in full once describeView has loaded. */
+function nameIn(state: ShadingState, slot: number, model: ShadingModel, mesh: string): string {
+  return viewNames.loaded?.describeView(model, mesh, viewFactsOf(state, slot)) ?? shortViewName(model, mesh);
+}
+
+/**
+ * The accessible name of viewport `slot`, following the store: a change shows in the name once the state has been
+ * still for NAME_DELAY_MS, and not while `busy()` (a drag in progress) says to wait.
+ */
+export function useViewName(
+  store: ShadingStore,
+  slot: number,
+  model: ShadingModel,
+  mesh: string,
+  busy: () => boolean,
+): string {
+  const [name, setName] = useState(() => nameIn(store.getState(), slot, model, mesh));
+  const busyRef = useRef(busy);
+  busyRef.current = busy;
+  useEffect(() => {
+    const now = () => nameIn(store.getState(), slot, model, mesh);
+    let mounted = true;
+    if (!viewNames.loaded)
+      viewNames.load().then(
+        () => mounted && setName(now()),
+        () => {},
+      );
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const follow = () => {
+      clearTimeout(timer);
+      timer = setTimeout(() => (busyRef.current() ? follow() : setName(now())), NAME_DELAY_MS);
+    };
+    // A new model or mesh is named at once; the store's changes after a pause.
+    setName(now());
+    const unsubscribe = store.subscribe(follow);
+    return () => {
+      mounted = false;
+      clearTimeout(timer);
+      unsubscribe();
+    };
+  }, [store, slot, model, mesh]);
+  return name;
+}
