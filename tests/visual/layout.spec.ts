@@ -211,8 +211,14 @@ test('narrow: the panel starts folded below the pictures and opens there, not ov
   await expect.poll(async () => (await panel.boundingBox())!.height).toBeGreaterThan(200);
   await expect(lightX).toBeVisible();
   const layout = await layoutOf(page, 'a');
-  const lowest = Math.max(...layout.canvases.map((c) => c.bottom));
-  expect((await lightX.boundingBox())!.y).toBeGreaterThan(lowest);
+  // Both measured at one scroll position (leva scrolls the page to the panel when it has opened).
+  const [inputTop, lowest] = await lightX.evaluate((input) => [
+    input.getBoundingClientRect().top,
+    Math.max(
+      ...[...document.querySelectorAll('#a [data-shading] canvas')].map((c) => c.getBoundingClientRect().bottom),
+    ),
+  ]);
+  expect(inputTop).toBeGreaterThan(lowest!);
   for (const c of layout.canvases) expect(c.uncovered, c.model).toBe(true);
   expect(layout.overflow).toBeLessThanOrEqual(0);
 });
