@@ -35,6 +35,11 @@ const CHANGED: Record<string, unknown> = {
   debug: { phong: { wireframe: true } },
 };
 
+/** Scene parts that only a model made by defineShadingModel takes: the facts are written as the store holds them. */
+const CHANGED_FACTS: Record<string, Partial<ViewFacts>> = {
+  uniforms: { uniforms: { phong: { uBands: 3, uTint: [1, 0.5, 0] } } },
+};
+
 describe('describeView', () => {
   it('says the issue example: model, mesh, material, light and turn, then how to turn and reset', () => {
     const facts = factsWith({ rotation: { phong: [0, Math.sin(half(30)), 0, Math.cos(half(30))] } });
@@ -48,8 +53,14 @@ describe('describeView', () => {
     const changed = [...SCENE_PROP_NAMES, 'mode', 'debug'];
     const plain = describeView('phong', 'the teapot', factsWith({}));
     for (const name of changed) {
-      expect(CHANGED, `no changed value for the scene prop ${name}: add one to this test`).toHaveProperty(name);
-      const other = describeView('phong', 'the teapot', factsWith({ [name]: CHANGED[name] }));
+      const facts = CHANGED_FACTS[name];
+      if (!facts)
+        expect(CHANGED, `no changed value for the scene prop ${name}: add one to this test`).toHaveProperty(name);
+      const other = describeView(
+        'phong',
+        'the teapot',
+        facts ? { ...factsWith({}), ...facts } : factsWith({ [name]: CHANGED[name] }),
+      );
       expect(other, `the name does not follow ${name}`).not.toBe(plain);
     }
   });
@@ -62,6 +73,9 @@ describe('describeView', () => {
     expect(say({ scale: [1.5, 0.5, 1] })).toContain('scaled (1.5, 0.5, 1)');
     expect(say({ normalMatrix: 'model-view' })).toContain('normals by the model-view matrix');
     expect(say({ background: '#ffffff' })).toContain('on #ffffff');
+    expect(describeView('phong', 'the teapot', { ...factsWith({}), ...CHANGED_FACTS.uniforms })).toContain(
+      'uBands 3, uTint (1, 0.5, 0)',
+    );
     expect(say({ mode: 'points' })).toContain('drawn as points');
     expect(say({ debug: { phong: { normals: true, light: true } } })).toContain(
       'showing normals as colours, the light as a marker',

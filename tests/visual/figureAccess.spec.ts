@@ -7,6 +7,7 @@ import {
   countDifferent,
   DEMO_URL,
   EMBED_URL,
+  HARNESS_URL,
   expect,
   openHarness,
   pixelsOf,
@@ -192,6 +193,8 @@ const CHANGES: Record<string, { value: unknown; says: string }> = {
   background: { value: '#ffffff', says: 'on #ffffff' },
   mode: { value: 'points', says: 'drawn as points' },
   debug: { value: { phong: { normals: true } }, says: 'showing normals as colours' },
+  // Own uniforms belong to a model made by defineShadingModel: checked on the toon model of harness/models.html.
+  uniforms: { value: { toon: { uBands: 2 } }, says: 'uBands 2' },
 };
 
 const KEYS = 'Drag or use the arrow keys to turn it; double-click, Home or 0 resets it.';
@@ -216,11 +219,22 @@ test('each viewport is an image named after what it shows, and the name follows 
   for (const name of ['mesh', ...SCENE_PROP_NAMES, 'mode', 'debug']) {
     const change = CHANGES[name];
     expect(change, `no change for the scene prop ${name}: add one to CHANGES`).toBeDefined();
+    if (name === 'uniforms') continue;
     await renderInstances(page, [{ id: 'a', width: 964, props: { ...base, [name]: change!.value } }]);
     await expect(phong, name).toHaveAccessibleName(new RegExp(escape(change!.says)));
     await renderInstances(page, [{ id: 'a', width: 964, props: base }]);
     await expect(phong, `${name} back`).not.toHaveAccessibleName(new RegExp(escape(change!.says)));
   }
+
+  const models = (props: Record<string, unknown>) =>
+    page.evaluate((p) => window.modelsPage.render([{ id: 'm', models: ['toon'], props: p }]), props);
+  await page.goto(`${HARNESS_URL}/models.html`);
+  await page.waitForFunction(() => typeof window.modelsPage?.render === 'function');
+  await models({ controls: false });
+  const toon = page.locator('#m [data-shading="toon"] canvas');
+  await expect(toon).toHaveAccessibleName(/^Toon shading of the mesh, gold, light at \(3, 4, 5\)\. /);
+  await models({ controls: false, uniforms: CHANGES.uniforms!.value });
+  await expect(toon).toHaveAccessibleName(new RegExp(escape(CHANGES.uniforms!.says)));
 });
 
 test('the name follows the arrow keys and the reset key after a pause, and not during a drag', async ({ page }) => {

@@ -63,6 +63,12 @@ const PHRASES: { readonly [K in ScenePropName | 'mode' | 'debug']: Phrase } = {
     const views = DEBUG_VIEW_NAMES.filter((view) => debug[model]?.[view]).map((view) => DEBUG_PHRASES[view]);
     return views.length === 0 ? '' : `showing ${views.join(', ')}`;
   },
+  uniforms: ({ uniforms }, model) => {
+    const given = Object.entries(uniforms[model] ?? {});
+    const value = (v: unknown) =>
+      Array.isArray(v) ? triple(v.map(Number)) : typeof v === 'number' ? say(v) : String(v);
+    return given.map(([name, v]) => `${name} ${value(v)}`).join(', ');
+  },
   background: ({ background }) => {
     const colour = toHex(background);
     return colour === toHex(PROP_TABLE.background.default) ? '' : `on ${colour}`;

@@ -24,6 +24,7 @@ export function viewFactsOf(state: ShadingState, slot: number): ViewFacts {
     scale: state.scale,
     normalMatrix: state.normalMatrix,
     background: state.background,
+    uniforms: state.uniforms,
     turn: turn ? [turn.x, turn.y, turn.z, turn.w] : [0, 0, 0, 1],
   };
 }
