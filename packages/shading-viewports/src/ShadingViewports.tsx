@@ -95,6 +95,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
   const layout = arrangementStyles(arrangement);
   const embedCode = useEmbedCode(store, resolved, rootRef);
   const mesh = useMemo(() => meshName(props.mesh), [props.mesh]);
+  const figureName = resolved.label ?? describeFigure(models, mesh);
 
   const modelsRef = useRef(models);
   modelsRef.current = models;
@@ -138,7 +139,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
       data-arrangement={arrangement.kind}
       data-renderer={webgl ? 'cpu' : 'gpu'}
       role="figure"
-      aria-label={resolved.label ?? describeFigure(models, mesh)}
+      aria-label={figureName}
       aria-description={resolved.description}
     >
       <div style={layout.viewports}>
@@ -187,6 +188,7 @@ export function ShadingViewports(props: ShadingViewportsProps) {
                   embedCode={embedCode}
                   collapsed={arrangement.kind === 'rows'}
                   models={models}
+                  label={resolved.label}
                 />
               </Suspense>
             )}
