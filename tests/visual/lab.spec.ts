@@ -4,7 +4,8 @@
 // that compiles, too) are marked where the student reads them; a source of no code is an error, not the built-in shaders; a share link restores the exact
 // state; a downloaded hand-in,
 // graded by the CLI, gives the lab's numbers to 3 decimals; lab.html in a sandboxed iframe on another origin posts ready
-// and verdicts; the 390 px phone layout has the pictures above the editor and no sideways scroll. The inspector's
+// and verdicts; the 390 px phone layout has the edited model's pictures just above the editor and no sideways scroll
+// (the layout at 1280 px, the keyboard's inspector and the 320 px reflow are in labLayout.spec.ts). The inspector's
 // values against an oracle are in labInspector.spec.ts.
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -401,20 +402,20 @@ test('a share link restores the exact state: sources, bindings, scene, turn, tab
   await page.getByLabel('light x').fill('-2.5');
   await page.locator('[data-lab-control="material"]').selectOption('ruby');
   // A drag on a picture turns the mesh.
-  const picture = (await page
-    .locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer')
-    .boundingBox())!;
+  const surface = page.locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer');
+  await surface.scrollIntoViewIfNeeded();
+  const picture = (await surface.boundingBox())!;
   await page.mouse.move(picture.x + 100, picture.y + 150);
   await page.mouse.down();
   await page.mouse.move(picture.x + 160, picture.y + 120, { steps: 5 });
   await page.mouse.up();
   await waitSettled(page);
-  // The arrow keys on a focused picture turn it too.
+  // Shift and the arrow keys on a focused picture turn it too (the arrows alone move the inspector's cursor).
   const rotationNow = () =>
     page.evaluate(() => (document.querySelector('shading-lab') as LabElement).getState().scene.rotation);
   const dragged = await rotationNow();
   await page.locator('[data-lab-model="flat"] [data-lab-picture="difference"] .sv-lab-pointer').focus();
-  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowRight');
   await expect.poll(rotationNow).not.toEqual(dragged);
   await waitSettled(page);
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
@@ -547,7 +548,7 @@ test('lab.html in a sandboxed iframe on another origin posts ready, compile and 
   expect(messages.filter((m) => m.data.type === 'error')).toEqual([]);
 });
 
-test('on a 390 px phone: the pictures above the editor, no sideways scroll, a tap inspects a pixel', async ({
+test('on a 390 px phone: the edited model’s pictures just above the editor, the others below it, no sideways scroll, a tap inspects a pixel', async ({
   browser,
 }) => {
   test.setTimeout(120_000);
@@ -564,10 +565,16 @@ test('on a 390 px phone: the pictures above the editor, no sideways scroll, a ta
     client: document.documentElement.clientWidth,
   }));
   expect(width.scroll, 'no sideways scroll').toBeLessThanOrEqual(width.client);
+  // The lab opens on Flat's fragment shader: Flat's pictures come first, then the editor, then Gouraud and Phong.
+  const edited = (await page.locator('[data-lab-model="flat"] [data-lab-picture="difference"]').boundingBox())!;
   const lastPicture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="difference"]').boundingBox())!;
   const editor = (await page.locator('[data-lab-editor]').boundingBox())!;
-  expect(editor.y, 'the editor is below the pictures').toBeGreaterThan(lastPicture.y + lastPicture.height);
-  for (const box of [lastPicture, editor]) expect(box.x + box.width).toBeLessThanOrEqual(390);
+  expect(editor.y, 'the editor is below the edited model’s pictures').toBeGreaterThan(edited.y + edited.height);
+  expect(lastPicture.y, 'the other models are below the editor').toBeGreaterThan(editor.y + editor.height);
+  // Each model's three pictures are a row that scrolls by itself, inside the page's width.
+  for (const row of await page.locator('.sv-lab-pictures').all())
+    expect((await row.boundingBox())!.x + (await row.boundingBox())!.width).toBeLessThanOrEqual(390);
+  expect(editor.x + editor.width).toBeLessThanOrEqual(390);
   const picture = (await page.locator('[data-lab-model="phong"] [data-lab-picture="reference"]').boundingBox())!;
   await page
     .locator('[data-lab-model="phong"] [data-lab-picture="reference"] .sv-lab-pointer')
@@ -578,6 +585,8 @@ test('on a 390 px phone: the pictures above the editor, no sideways scroll, a ta
   expect(Math.abs(Number(px) - 150)).toBeLessThanOrEqual(1);
   expect(Math.abs(Number(py) - 150)).toBeLessThanOrEqual(1);
   await expect(page.locator('[data-lab-inspector]')).toContainText('N·L');
+  // The tap pins the pixel, and a marker shows it on each of Phong's pictures.
+  await expect(page.locator('[data-lab-model="phong"] [data-lab-marker="pinned"]')).toHaveCount(3);
   await context.close();
 });
 

@@ -1,4 +1,15 @@
-import { lazy, Suspense, useCallback, useEffect, useMemo, useRef, useState, type CSSProperties, type Ref } from 'react';
+import {
+  lazy,
+  Suspense,
+  useCallback,
+  useEffect,
+  useMemo,
+  useRef,
+  useState,
+  type CSSProperties,
+  type KeyboardEvent,
+  type Ref,
+} from 'react';
 import { LabBindings } from './bindings/LabBindings';
 import { useEditorTabs } from './editor/useEditorTabs';
 import { LabHandIn } from './handIn/LabHandIn';
@@ -18,6 +29,9 @@ import type { LabVerdictEvent } from './run/verdictEvent';
 import { activeScene } from './scene/activeScene';
 import { LabSceneControls } from './scene/LabSceneControls';
 import { turnByKey, useLabPointer } from './scene/useLabPointer';
+import { LabSplitter, useEditorShare } from './layout/LabSplitter';
+import { ModelStrip } from './layout/ModelStrip';
+import type { ShadingModel } from '../models/shadingModels';
 import { withStarters } from './state/completeLabState';
 import { LabStarters } from './state/LabStarters';
 import type { LabState } from './state/LabState';
@@ -87,14 +101,32 @@ export function ShaderLab({
   const programs = usePrograms(state, config);
   const { runs, onRun } = useModelRuns(callbacks);
   const [moving, setMoving] = useState(false);
-  const { inspection, setInspected } = useInspection(runs, references);
+  const { inspection, pinned, point, onCursorKey, unpin } = useInspection(runs, references);
+  const [share, setShare] = useEditorShare();
   const { tabs, marks, onChange } = useEditorTabs(state, runs, setState);
   useLabHandle(ref, { state, setState, config, runs, references });
 
   const scene = useMemo(() => activeScene(state, config), [state, config]);
   const rotation = useCallback(() => state.scene.rotation, [state.scene.rotation]);
-  const onPointer = useLabPointer(rotation, setState, setMoving, setInspected);
-  const onKey = useCallback((key: string) => turnByKey(key, setState), [setState]);
+  const onPointer = useLabPointer(rotation, setState, setMoving, point);
+  // On a focused picture the arrow keys move the inspector's cursor; with Shift they turn the mesh.
+  const onKey = useCallback(
+    (model: ShadingModel, event: KeyboardEvent<HTMLElement>, size: { width: number; height: number }) =>
+      event.shiftKey ? turnByKey(event.key, setState) : onCursorKey(model, event, size),
+    [setState, onCursorKey],
+  );
+  // The model being edited is the open tab's; its pictures come first, beside the editor.
+  const tabModel = state.tab.split('.')[0] as ShadingModel;
+  const edited = state.models.includes(tabModel) ? tabModel : state.models[0];
+  const onEdit = useCallback(
+    (model: ShadingModel) =>
+      setState((old) => {
+        const stage = old.tab.split('.')[1] ?? 'fragment';
+        return { ...old, tab: `${model}.${stage}` };
+      }),
+    [setState],
+  );
+  const ordered = edited ? [edited, ...state.models.filter((m) => m !== edited)] : state.models;
   const onBindings = useCallback(
     (bindings: LabState['bindings']) => setState((old) => ({ ...old, bindings })),
     [setState],
@@ -102,16 +134,49 @@ export function ShaderLab({
   const failures = state.models.filter((model) => runs[model]?.status === 'error');
   const settled = state.models.every((m) => ['ok', 'error', 'unavailable'].includes(runs[m]?.status ?? ''));
 
+  const modelView = (model: ShadingModel) => {
+    const program = programs[model];
+    // Each model keeps its place in one list, keyed, so that a change of the edited model moves it without drawing it anew.
+    return program ? (
+      <div key={model} className={model === edited ? 'sv-lab-slot sv-lab-slot-edited' : 'sv-lab-slot'}>
+        <LabModel
+          model={model}
+          program={program}
+          scene={scene}
+          pixelRatio={config?.devicePixelRatio ?? 1}
+          references={references}
+          tolerances={config?.tolerances ?? DEFAULT_TOLERANCES}
+          moving={moving}
+          run={runs[model] ?? EMPTY_RUN}
+          onRun={onRun}
+          onPointer={onPointer}
+          onKey={onKey}
+          cursor={inspection?.model === model ? { x: inspection.x, y: inspection.y, pinned } : null}
+        >
+          {(inspection ? inspection.model === model : model === edited) && (
+            <LabInspector inspection={inspection} pinned={pinned} onUnpin={unpin} />
+          )}
+        </LabModel>
+      </div>
+    ) : null;
+  };
+
   return (
     <div
       className={['sv-lab', className].filter(Boolean).join(' ')}
-      style={style}
+      style={{ ...style, ['--sv-lab-editor-share' as string]: `${share}%` }}
       data-shading-lab=""
       data-lab-ready={settled && !configPending ? 'true' : 'false'}
     >
       <style>{LAB_CSS}</style>
+      <header className="sv-lab-head">
+        <h2>Shader lab</h2>
+        <p>
+          Write the lighting where each shader says TODO: when you stop typing, your picture is drawn beside the
+          reference’s and judged. Point at a pixel to see the values behind it.
+        </p>
+      </header>
       <div className="sv-lab-main">
-        <LabSceneControls state={state} config={config} onChange={setState} />
         {state.models.some((m) => runs[m]?.status === 'unavailable') && (
           <p role="alert" className="sv-lab-errors" data-lab-no-webgl="">
             {NO_WEBGL}
@@ -122,43 +187,18 @@ export function ShaderLab({
             {configError}
           </p>
         )}
+        {edited && <ModelStrip models={state.models} runs={runs} edited={edited} onEdit={onEdit} />}
         {configPending ? (
           <p role="status" data-lab-config-pending="">
             Loading the grading config…
           </p>
         ) : (
-          state.models.map((model) => {
-            const program = programs[model];
-            return program ? (
-              <LabModel
-                key={model}
-                model={model}
-                program={program}
-                scene={scene}
-                pixelRatio={config?.devicePixelRatio ?? 1}
-                references={references}
-                tolerances={config?.tolerances ?? DEFAULT_TOLERANCES}
-                moving={moving}
-                run={runs[model] ?? EMPTY_RUN}
-                onRun={onRun}
-                onPointer={onPointer}
-                onKey={onKey}
-              />
-            ) : null;
-          })
+          ordered.map(modelView)
         )}
-        <LabInspector inspection={inspection} />
+        <LabSceneControls state={state} config={config} onChange={setState} />
       </div>
+      <LabSplitter share={share} onShare={setShare} />
       <div className="sv-lab-side">
-        <LabHandIn
-          state={state}
-          files={config?.models ?? {}}
-          onOpen={(change) => setState((old) => ({ ...old, ...change }))}
-        />
-        <LabStarters
-          convention={state.convention}
-          onChoose={(convention) => setState((old) => withStarters(old, convention))}
-        />
         <Suspense fallback={<p role="status">Loading the editor…</p>}>
           <LabEditorView
             tabs={tabs}
@@ -168,12 +208,21 @@ export function ShaderLab({
             marks={marks}
           />
         </Suspense>
-        <LabBindings models={state.models} programs={programs} bindings={state.bindings} onChange={onBindings} />
         {failures.length > 0 && (
           <pre className="sv-lab-errors" data-lab-errors="">
             {failures.map((model) => runs[model]?.error?.message ?? '').join('\n\n')}
           </pre>
         )}
+        <LabHandIn
+          state={state}
+          files={config?.models ?? {}}
+          onOpen={(change) => setState((old) => ({ ...old, ...change }))}
+        />
+        <LabStarters
+          convention={state.convention}
+          onChoose={(convention) => setState((old) => withStarters(old, convention))}
+        />
+        <LabBindings models={state.models} programs={programs} bindings={state.bindings} onChange={onBindings} />
         <p className="sv-lab-visually-hidden" aria-live="polite" role="status" data-lab-announce="">
           {labAnnouncement(state.models, runs)}
         </p>

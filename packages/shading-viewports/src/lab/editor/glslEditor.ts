@@ -18,6 +18,7 @@ import {
   highlightActiveLineGutter,
   keymap,
   lineNumbers,
+  scrollPastEnd,
 } from '@codemirror/view';
 import { tags } from '@lezer/highlight';
 
@@ -95,6 +96,10 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
     syntaxHighlighting(highlight),
     keymap.of([...defaultKeymap, ...historyKeymap]),
     theme,
+    // A long line wraps at the editor's width instead of running out of view (a phone, a narrow editor).
+    EditorView.lineWrapping,
+    // The last lines can be scrolled up to the top: a starter's TODO near its end opens at the top of the editor.
+    scrollPastEnd(),
     EditorView.contentAttributes.of({ 'aria-label': `${label} (GLSL source)` }),
     EditorView.updateListener.of((update) => {
       if (update.docChanged) onChange(tab, update.state.doc.toString());
@@ -126,11 +131,25 @@ export function createGlslEditor(parent: HTMLElement, onChange: (tab: string, te
       if (current !== null) states.set(current, view.state);
       current = tab;
       let state = states.get(tab);
+      const first = !state;
       if (!state) {
         state = withMarks(tab, EditorState.create({ doc: text, extensions: extensions(tab, label) }));
         states.set(tab, state);
       }
       view.setState(state);
+      // A tab shown the first time opens at its TODO (a starter's), near the top of the editor: in view even where only
+      // the editor's first lines are on the screen (a phone). The editor's own scroller moves, never the page.
+      const todo = first ? text.indexOf('TODO') : -1;
+      // After the view has measured its lines (wrapped ones are taller than estimated).
+      if (todo >= 0)
+        requestAnimationFrame(() =>
+          view.requestMeasure({
+            read: () => view.lineBlockAt(todo).top,
+            write: (top) => {
+              if (current === tab) view.scrollDOM.scrollTop = Math.max(0, top - 40);
+            },
+          }),
+        );
     },
     setText(tab, text) {
       if (tab === current) {

@@ -25,22 +25,42 @@ function Row({ name, children }: { name: string; children: ReactNode }) {
   );
 }
 
+/** Where the three terms add up to more than 1 in some channel, the sum (the colour shown is clamped to 1 there). */
+function overOne(lighting: { ambient: Vec3; diffuse: Vec3; specular: Vec3 }) {
+  const sum = [0, 1, 2].map((c) => lighting.ambient[c]! + lighting.diffuse[c]! + lighting.specular[c]!);
+  return sum.some((c) => c > 1) ? sum : null;
+}
+
+export interface LabInspectorProps {
+  inspection: LabInspection | null;
+  /** The pixel stays where it is while the mouse moves (a tap, a click or Enter pinned it). */
+  pinned?: boolean;
+  onUnpin?: () => void;
+}
+
 /** The inspector's panel: what is behind the pixel pointed at, as the reference computed it, beside the student's colour. */
-export function LabInspector({ inspection }: { inspection: LabInspection | null }) {
+export function LabInspector({ inspection, pinned = false, onUnpin }: LabInspectorProps) {
   if (!inspection)
     return (
-      <p className="sv-lab-inspector" data-lab-inspector="">
-        Point at a pixel of any picture (or tap it) to see the values behind it.
+      <p className="sv-lab-inspector sv-lab-inspector-hint" data-lab-inspector="">
+        Point at a pixel of a picture (tap or click to pin it), or focus a picture and use the arrow keys (Enter pins),
+        to see the values behind it.
       </p>
     );
   const { model, x, y, student, reference, difference, pixel } = inspection;
   const lighting = pixel?.lighting ?? null;
   const weights = pixel?.weights;
   const corners = pixel?.vertices;
+  const sum = lighting ? overOne(lighting) : null;
   return (
-    <div className="sv-lab-inspector" data-lab-inspector="" aria-live="polite">
-      <div>
-        {SHADING_MODEL_LABELS[model]}, pixel ({x}, {y})
+    <div className="sv-lab-inspector" data-lab-inspector="" data-lab-pinned={pinned ? 'true' : 'false'}>
+      <div aria-live="polite">
+        {SHADING_MODEL_LABELS[model]}, pixel ({x}, {y}){pinned ? ' (pinned)' : ''}
+        {pinned && onUnpin && (
+          <button type="button" className="sv-lab-unpin" onClick={onUnpin}>
+            unpin
+          </button>
+        )}
       </div>
       <div>
         yours{' '}
@@ -77,7 +97,15 @@ export function LabInspector({ inspection }: { inspection: LabInspection | null 
                 <Row name="ambient">{colour(lighting.ambient)}</Row>
                 <Row name="diffuse">{colour(lighting.diffuse)}</Row>
                 <Row name="specular">{colour(lighting.specular)}</Row>
-                <Row name="colour">{colour(lighting.color)}</Row>
+                {sum && <Row name="sum">{vec(sum)}</Row>}
+                <Row name="colour">
+                  {colour(lighting.color)}
+                  {sum && (
+                    <div className="sv-lab-clamped" data-lab-clamped="">
+                      the terms add up to more than 1: the colour shown is clamped to 1
+                    </div>
+                  )}
+                </Row>
               </>
             )}
             {weights && corners && !lighting && (

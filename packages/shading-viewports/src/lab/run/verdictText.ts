@@ -19,6 +19,16 @@ export interface VerdictText {
 
 const pct = (fraction: number) => `${(100 * fraction).toFixed(2)} %`;
 
+/**
+ * The first limit a failing verdict missed, named without its number (the numbers stand before it: a verdict is one
+ * line that says each thing once).
+ */
+function firstMissed(v: NonNullable<ModelRun['verdict']>, tolerances: Tolerances): string | undefined {
+  if (v.meanError > tolerances.maxMeanError) return `missed: mean error above ${tolerances.maxMeanError}`;
+  if (v.offFraction > tolerances.maxOffFraction) return `missed: more than ${pct(tolerances.maxOffFraction)} off`;
+  return v.failures[0];
+}
+
 /** A model's verdict line from its run: the same verdict, numbers and sentences the grading CLI gives that picture. */
 export function verdictText(run: ModelRun, scene: ActiveScene, tolerances: Tolerances): VerdictText {
   const v = run.verdict;
@@ -36,7 +46,7 @@ export function verdictText(run: ModelRun, scene: ActiveScene, tolerances: Toler
               ? 'not judged here'
               : verdict;
   const numbers = v
-    ? `${scene.mode === 'colors' ? 'the GPU’s blend against the reference’s: ' : ''}${run.stale ? 'the last good picture: ' : ''}mean error ${v.meanError.toFixed(3)} levels (at most ${tolerances.maxMeanError}) · ${pct(v.offFraction)} of ${v.compared} pixels more than ${tolerances.tolerance} levels off (at most ${pct(tolerances.maxOffFraction)}) · worst ${v.worstError}`
+    ? `${scene.mode === 'colors' ? 'the GPU’s blend against the reference’s: ' : ''}${run.stale ? 'the last good picture: ' : ''}mean error ${v.meanError.toFixed(3)} levels · ${pct(v.offFraction)} of ${v.compared} pixels more than ${tolerances.tolerance} levels off · worst ${v.worstError}`
     : 'no verdict yet';
   const why = !v
     ? null
@@ -44,6 +54,6 @@ export function verdictText(run: ModelRun, scene: ActiveScene, tolerances: Toler
       ? v.notJudged
       : v.passed
         ? null
-        : [v.failures[0], run.difference].filter(Boolean).join('; ') || null;
+        : [firstMissed(v, tolerances), run.difference].filter(Boolean).join('; ') || null;
   return { verdict, word, numbers, why };
 }

@@ -11,13 +11,13 @@ export type InspectedPixel = { model: ShadingModel; x: number; y: number };
 
 /**
  * The pictures' pointer handler: a drag (mouse, pen or finger) turns the mesh in every picture at once, about the
- * axis perpendicular to the drag; a press without a drag, or a mouse hovering, inspects the pixel under it.
+ * axis perpendicular to the drag; a mouse hovering inspects the pixel under it, a press without a drag pins it there.
  */
 export function useLabPointer(
   rotation: () => LabState['scene']['rotation'],
   setState: Dispatch<SetStateAction<LabState>>,
   setMoving: (moving: boolean) => void,
-  setInspected: (pixel: InspectedPixel) => void,
+  setInspected: (pixel: InspectedPixel, by: 'hover' | 'tap') => void,
 ) {
   const drag = useRef<{
     id: number;
@@ -47,7 +47,7 @@ export function useLabPointer(
       }
       if (event.type === 'pointermove') {
         if (!current || current.id !== event.pointerId) {
-          if (event.pointerType === 'mouse') setInspected(pixel());
+          if (event.pointerType === 'mouse') setInspected(pixel(), 'hover');
           return;
         }
         const dx = event.clientX - current.x;
@@ -67,7 +67,7 @@ export function useLabPointer(
         return;
       }
       if (event.type === 'pointerup' || event.type === 'pointercancel') {
-        if (current && !current.moved && event.type === 'pointerup') setInspected(pixel());
+        if (current && !current.moved && event.type === 'pointerup') setInspected(pixel(), 'tap');
         if (current?.moved) setMoving(false);
         drag.current = null;
       }
@@ -84,7 +84,7 @@ const KEY_TURNS: Readonly<Record<string, [number, number]>> = {
 };
 
 /**
- * The keyboard's turn of a focused picture: each arrow key turns the mesh 5° about the screen's vertical (left, right)
+ * The keyboard's turn of a focused picture (Shift and an arrow key; the arrows alone move the inspector's cursor): each turns the mesh 5° about the screen's vertical (left, right)
  * or horizontal axis (up, down), in every picture at once. Returns whether the key was one of them.
  */
 export function turnByKey(key: string, setState: Dispatch<SetStateAction<LabState>>): boolean {

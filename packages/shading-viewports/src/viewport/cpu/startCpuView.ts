@@ -118,13 +118,15 @@ export function startCpuView({ target, store, model, slot, onDrawn }: CpuViewOpt
     if (state.mesh && !state.meshPending) onDrawn(slot, state.version);
   };
 
+  // A view inside [data-shading-draw-offscreen] (the shader lab) draws off screen too, as on the GPU (ViewportScene).
+  const drawsOffscreen = target.canvas.closest('[data-shading-draw-offscreen]') !== null;
   // One frame a task, as the GPU renderer does: every change of one event is drawn together.
   const request = () => {
     if (queued) return;
     queued = true;
     queueMicrotask(() => {
       queued = false;
-      if (!target.needsDraw) return;
+      if (!target.needsDraw && !(drawsOffscreen && target.stale && target.width > 0 && target.height > 0)) return;
       draw(coarse);
       if (coarse) {
         window.clearTimeout(stillTimer);
