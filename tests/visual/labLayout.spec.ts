@@ -7,6 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
 import { DEFAULT_LAB_STATE } from '../../packages/shading-viewports/src/lab/state/defaultLabState';
 import type { LabState } from '../../packages/shading-viewports/src/lab/state/LabState';
 import { encodeLabState } from '../../packages/shading-viewports/src/lab/handIn/share/labLink';
@@ -112,6 +113,9 @@ for (const screen of [
       const lab = (await page.locator('[data-shading-lab]').boundingBox())!;
       const editor = (await page.locator('[data-lab-editor]').boundingBox())!;
       expect(editor.width).toBeGreaterThanOrEqual((lab.width - 20 - 14) / 2 - 1);
+      // The starter's TODO comment fits the editor's default width: one line, not wrapped.
+      const lineHeight = await todo.evaluate((e) => parseFloat(getComputedStyle(e).lineHeight));
+      expect(todoBox.height, 'the TODO line is not wrapped').toBeLessThan(1.5 * lineHeight);
     }
 
     const before = {
@@ -276,4 +280,84 @@ test('the inspector says when the terms add up to more than 1 and the colour sho
   const inspector = page.locator('[data-lab-model="phong"] [data-lab-inspector]');
   await expect(inspector).toContainText(`Phong, pixel (${found!.x}, ${found!.y}) (pinned)`);
   await expect(inspector.locator('[data-lab-clamped]')).toContainText('clamped');
+});
+
+/** The WCAG contrast ratio of two sRGB colours (0–255). */
+function contrast(a: number[], b: number[]): number {
+  const lum = (c: number[]) =>
+    [0, 1, 2]
+      .map((i) => c[i]! / 255)
+      .map((v) => (v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4))
+      .reduce((sum, v, i) => sum + v * [0.2126, 0.7152, 0.0722][i]!, 0);
+  const [hi, lo] = [lum(a), lum(b)].sort((x, y) => y - x);
+  return (hi! + 0.05) / (lo! + 0.05);
+}
+
+test('the lab’s own controls show a focus ring of at least 3:1 against what they cover: a picture, the splitter, a model button', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await openLab(page, correctState());
+  for (const selector of [
+    '[data-lab-model="flat"] [data-lab-picture="student"] .sv-lab-pointer',
+    '[data-lab-splitter]',
+    '[data-lab-strip="gouraud"]',
+  ]) {
+    // Each is on the first screen at 1280 × 800.
+    const target = page.locator(selector);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const box = (await target.boundingBox())!;
+    const viewport = page.viewportSize()!;
+    // The element's box and 4 px round it, as far as it is on the screen (the splitter runs down the whole lab).
+    const x0 = Math.max(0, Math.floor(box.x - 4));
+    const y0 = Math.max(0, Math.floor(box.y - 4));
+    const clip = {
+      x: x0,
+      y: y0,
+      width: Math.min(viewport.width, Math.ceil(box.x + box.width + 4)) - x0,
+      height: Math.min(viewport.height, Math.ceil(box.y + box.height + 4)) - y0,
+    };
+    const shot = async () => PNG.sync.read(await page.screenshot({ clip, animations: 'disabled', caret: 'hide' }));
+    await page.locator('body').evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    const before = await shot();
+    // Focus from the keyboard (Shift+Tab back from the next stop), so that :focus-visible applies.
+    await target.focus();
+    await page.keyboard.press('Tab');
+    await page.keyboard.press('Shift+Tab');
+    expect(await target.evaluate((e) => e === document.activeElement), selector).toBe(true);
+    const after = await shot();
+    const ring = (x: number, y: number) => {
+      const i = 4 * (y * after.width + x);
+      const a = [after.data[i]!, after.data[i + 1]!, after.data[i + 2]!];
+      const b = [before.data[i]!, before.data[i + 1]!, before.data[i + 2]!];
+      return contrast(a, b) >= 3;
+    };
+    // Across the middle row, and down the middle column where the whole box is on the screen: at least 2 pixels of
+    // the ring on each side, each changed by 3:1 or more.
+    const row = Math.floor(after.height / 2);
+    const column = Math.floor(after.width / 2);
+    const count = (from: number, to: number, at: (k: number) => boolean) => {
+      let n = 0;
+      for (let k = from; k < to; k++) if (at(k)) n++;
+      return n;
+    };
+    expect(
+      count(0, column, (x) => ring(x, row)),
+      `${selector}: ring on the left`,
+    ).toBeGreaterThanOrEqual(2);
+    expect(
+      count(column, after.width, (x) => ring(x, row)),
+      `${selector}: ring on the right`,
+    ).toBeGreaterThanOrEqual(2);
+    if (box.y >= 0 && box.y + box.height <= viewport.height) {
+      expect(
+        count(0, row, (y) => ring(column, y)),
+        `${selector}: ring at the top`,
+      ).toBeGreaterThanOrEqual(2);
+      expect(
+        count(row, after.height, (y) => ring(column, y)),
+        `${selector}: ring at the bottom`,
+      ).toBeGreaterThanOrEqual(2);
+    }
+  }
 });

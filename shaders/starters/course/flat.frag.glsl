@@ -15,7 +15,8 @@ uniform float uShininess;
 out vec4 fragColor;
 
 void main() {
-  // TODO: the face normal N, L, V and R = normalize(-reflect(L, N)), then the three terms.
+  // TODO: the face normal N, L, V and R = normalize(-reflect(L, N)),
+  // then the three terms.
   vec3 color = uKa;
   fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
 }

@@ -19,7 +19,8 @@ out vec3 vColor;
 void main() {
   vec4 posEye = uVMatrix * uMMatrix * vec4(aPosition, 1.0);
   vec3 N = normalize(mat3(uNormalMatrix) * aNormal);
-  // TODO: L, V and R = normalize(-reflect(L, N)) at this vertex, then ambient + diffuse + specular.
+  // TODO: L, V and R = normalize(-reflect(L, N)) at this vertex, then
+  // ambient + diffuse + specular.
   vColor = uKa;
   gl_Position = uPMatrix * posEye;
 }

@@ -17,7 +17,8 @@ out vec4 fragColor;
 
 void main() {
   vec3 N = normalize(vNormalEye);
-  // TODO: L, V = normalize(-vPosEye) and R = normalize(-reflect(L, N)), then the three terms.
+  // TODO: L, V = normalize(-vPosEye) and R = normalize(-reflect(L, N)),
+  // then the three terms.
   vec3 color = uKa;
   fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
 }

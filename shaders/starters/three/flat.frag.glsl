@@ -12,7 +12,8 @@ uniform float uShininess;
 out vec4 fragColor;
 
 void main() {
-  // TODO: N = normalize(cross(dFdx(vPosEye), dFdy(vPosEye))), L, V, R = normalize(-reflect(L, N)), the three terms.
+  // TODO: N = normalize(cross(dFdx(vPosEye), dFdy(vPosEye))), L, V, R =
+  // normalize(-reflect(L, N)), the three terms.
   vec3 color = uAmbient;
   fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
 }

@@ -12,7 +12,8 @@ out vec3 vColor;
 void main() {
   vec4 posEye = modelViewMatrix * vec4(position, 1.0);
   vec3 N = normalize(normalMatrix * normal);
-  // TODO: L, V and R = normalize(-reflect(L, N)) at this vertex, then ambient + diffuse + specular.
+  // TODO: L, V and R = normalize(-reflect(L, N)) at this vertex, then
+  // ambient + diffuse + specular.
   vColor = uAmbient;
   gl_Position = projectionMatrix * posEye;
 }
