@@ -66,5 +66,10 @@ test('a failed verdict shows the first limit missed and the CLI’s describeDiff
   await expect(verdict).toHaveAttribute('data-lab-verdict', 'fail', { timeout: 90_000 });
   await expect(verdict).toHaveAttribute('data-lab-verdict-scene', scene);
   const numbers = page.locator('[data-lab-model="phong"] [data-lab-numbers]');
-  await expect(numbers).toContainText(`— ${cli.failures[0]}; ${sentence}`, { timeout: 60_000 });
+  // The first limit the CLI found missed, named once after the numbers (the line does not repeat its number).
+  const first = cli.failures[0]!;
+  const missed = /^mean error .* is above (\S+)$/.exec(first)?.[1];
+  const off = /\(at most (.*) allowed\)$/.exec(first)?.[1];
+  const limit = missed ? `missed: mean error above ${missed}` : `missed: more than ${off} off`;
+  await expect(numbers).toContainText(`— ${limit}; ${sentence}`, { timeout: 60_000 });
 });
