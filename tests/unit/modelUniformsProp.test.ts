@@ -66,7 +66,7 @@ describe('the uniforms prop', () => {
       uniforms: { nope: { uBands: 1 }, lights: { uBand: 1, uSteps: 1.5, uLights: [[1, 2, 3]], uBands: 2 } },
     });
     expect(errors).toEqual([
-      'uniforms: "nope" is not a model made by defineShadingModel and used or registered on this page',
+      'uniforms.nope must be { uniform: value } of a model made by defineShadingModel and used or registered on this page',
       'uniforms.lights.uBand: Lights declares no such uniform (it has uBands, uSteps, uOn, uLights)',
       'uniforms.lights.uSteps: an int takes a whole number, got 1.5',
       'uniforms.lights.uLights must be a list of 2 values (count is 2), got [[1,2,3]]',

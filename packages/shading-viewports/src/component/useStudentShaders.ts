@@ -1,7 +1,6 @@
 import { useCallback, useLayoutEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
-import type { ShadingModel } from '../models/shadingModels';
+import { customModel, type ShadingModel } from '../models/shadingModels';
 import { ShaderCompileError } from '../programs/ShaderCompileError';
-import { withModelPrograms } from '../programs/modelPrograms';
 import type { StudentProgram, StudentShaders } from '../props/shadersProp';
 import type { PreparedShader } from '../programs/studentShaders';
 import type { ShadingStore } from '../store/createShadingStore';
@@ -24,22 +23,25 @@ export function useStudentShaders(
   models: readonly ShadingModel[],
   onError: (error: Error) => void,
 ): Partial<Record<ShadingModel, ShaderCompileError>> {
-  // A model made by defineShadingModel is drawn from its own GLSL unless `shaders` gives a program for it.
-  const shaders = useMemo(() => withModelPrograms(given, models), [given, models]);
   const [loadedHere, setLoadedHere] = useState(preparation.loaded);
   const errorRef = useRef(onError);
   errorRef.current = onError;
   // Another instance of the page may have loaded it since; an instance without shaders does not depend on it.
-  const code = Object.keys(shaders).length > 0 ? (loadedHere ?? preparation.loaded) : null;
+  // A model made by defineShadingModel is drawn from its own GLSL (withModelPrograms, with the preparation's code).
+  const needed = Object.keys(given).length > 0 || models.some((model) => customModel(model));
+  const code = needed ? (loadedHere ?? preparation.loaded) : null;
   // `shaders` is the resolved prop, the same object until its contents change (the component keeps it so); null while
   // the code that prepares them loads.
   const prepared = useMemo(() => {
-    const entries = Object.entries(shaders) as [ShadingModel, StudentProgram][];
-    if (entries.length > 0 && !code) return null;
+    if (needed && !code) return null;
+    const entries = Object.entries(code ? code.withModelPrograms(given, models) : given) as [
+      ShadingModel,
+      StudentProgram,
+    ][];
     const result: Partial<Record<ShadingModel, PreparedShader | ShaderCompileError>> = {};
     for (const [model, pair] of entries) result[model] = (code as Preparation).prepareStudentShader(model, pair);
     return result;
-  }, [shaders, code]);
+  }, [given, models, needed, code]);
 
   // onError once per failure, outside three's render; subscribed before the first change below, which may hold one.
   useLayoutEffect(

@@ -3,7 +3,7 @@
 import type { AnyCustomShadingModel } from './ModelDefinition';
 
 const registered = new Map<string, AnyCustomShadingModel>();
-const listeners = new Set<(model: AnyCustomShadingModel) => void>();
+let listener: ((model: AnyCustomShadingModel) => void) | undefined;
 
 /** The registered model of `name`, if there is one. */
 export function customModel(name: string): AnyCustomShadingModel | undefined {
@@ -27,12 +27,11 @@ export function addCustomModel(model: AnyCustomShadingModel): boolean {
       `shading-viewports: a shading model named "${model.name}" is already registered; give this one another name`,
     );
   registered.set(model.name, model);
-  for (const listener of listeners) listener(model);
+  listener?.(model);
   return true;
 }
 
-/** Calls `listener` after each new registration; returns the unsubscribe. */
-export function onCustomModel(listener: (model: AnyCustomShadingModel) => void): () => void {
-  listeners.add(listener);
-  return () => listeners.delete(listener);
+/** Calls `follow` after each new registration (the registry's lists follow it; one follower a page). */
+export function onCustomModel(follow: (model: AnyCustomShadingModel) => void): void {
+  listener = follow;
 }

@@ -9,8 +9,6 @@ import { addCustomModel } from './customModels';
 import { OWN_TYPE_SIZES, isRecord, quote, valueProblems } from './ownUniforms';
 import { isBuiltInModel } from './shadingModels';
 
-// three writes these into every program itself; a model's own uniform of one of these names could never be set.
-const THREE_NAMES = /^(model|modelView|projection|view|normal)Matrix$|^cameraPosition$|^isOrthographic$/;
 const REFERENCE = '{ vertex(positionEye, normalEye, u), fragment(varyings, faceNormal, u) }';
 const isNumber = (x: unknown) => typeof x === 'number' && Number.isFinite(x);
 
@@ -23,7 +21,6 @@ function checkUniform(where: string, input: unknown, seen: Set<unknown>, need: N
   const glslName = typeof name === 'string' && /^[A-Za-z_]\w*$/.test(name) && !name.startsWith('gl_');
   need(glslName, `${where}.name`, 'a GLSL name such as "uBands"', name);
   if (glslName && seen.has(name)) problems.push(`${where}: the uniform "${name}" is declared twice`);
-  if (glslName && THREE_NAMES.test(name)) problems.push(`${where}: three writes "${name}" itself; name it otherwise`);
   seen.add(name);
   if (typeof type !== 'string' || !Object.prototype.hasOwnProperty.call(OWN_TYPE_SIZES, type))
     return void problems.push(`${where}.type is ${quote(type)}; use float, int, bool, vec2, vec3 or vec4`);
@@ -41,10 +38,8 @@ function checkUniform(where: string, input: unknown, seen: Set<unknown>, need: N
 const isReference = (x: unknown) => isRecord(x) && typeof x.vertex === 'function' && typeof x.fragment === 'function';
 
 function freezeUniform(u: UniformDeclaration): Readonly<UniformDeclaration> {
-  const value = Array.isArray(u.value)
-    ? Object.freeze(u.value.map((x) => (Array.isArray(x) ? Object.freeze([...x]) : x)))
-    : u.value;
-  return Object.freeze({ ...u, value });
+  const freeze = <T>(x: T): T => (Array.isArray(x) ? (Object.freeze(x.map(freeze)) as T) : x);
+  return Object.freeze({ ...u, value: freeze(u.value) });
 }
 
 /**
@@ -55,9 +50,8 @@ function freezeUniform(u: UniformDeclaration): Readonly<UniformDeclaration> {
 export function defineShadingModel<Own extends object = Record<never, never>>(
   definition: ShadingModelDefinition<Own>,
 ): CustomShadingModel<Own> {
-  const input: unknown = definition;
-  if (!isRecord(input))
-    throw new TypeError(`shading-viewports: defineShadingModel takes { name, label, vertexShader, fragmentShader, … }`);
+  // Not an object: every field is reported missing.
+  const input: Record<string, unknown> = isRecord(definition) ? definition : {};
   const problems: string[] = [];
   const need: Need = (ok, where, what, value) =>
     void (ok || problems.push(`${where} must be ${what}, got ${quote(value)}`));
@@ -66,7 +60,7 @@ export function defineShadingModel<Own extends object = Record<never, never>>(
   need(
     typeof name === 'string' && /^[a-z][a-z0-9-]*$/.test(name),
     'name',
-    'lower case letters, digits and "-", starting with a letter (such as "toon")',
+    'lower case letters, digits and "-" (such as "toon")',
     name,
   );
   if (isBuiltInModel(name)) problems.push(`name "${name}" is a built-in shading model's; choose another name`);

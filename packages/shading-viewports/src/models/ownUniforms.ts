@@ -25,15 +25,17 @@ export function isRecord(value: unknown): value is Record<string, unknown> {
 
 /** The problem of one value of `type` (or null): a number, a whole number, a boolean or `n` finite numbers. */
 export function scalarProblem(type: OwnUniformType, value: unknown): string | null {
-  if (type === 'bool') return typeof value === 'boolean' ? null : `a bool takes true or false, got ${quote(value)}`;
-  if (type === 'float' || type === 'int') {
-    if (typeof value !== 'number' || !Number.isFinite(value)) return `a ${type} takes a number, got ${quote(value)}`;
-    return type === 'int' && !Number.isInteger(value) ? `an int takes a whole number, got ${value}` : null;
-  }
   const size = OWN_TYPE_SIZES[type];
+  const number = (x: unknown) => typeof x === 'number' && Number.isFinite(x);
   const ok =
-    Array.isArray(value) && value.length === size && value.every((x) => typeof x === 'number' && Number.isFinite(x));
-  return ok ? null : `a ${type} takes ${size} numbers, got ${quote(value)}`;
+    type === 'bool'
+      ? typeof value === 'boolean'
+      : size === 1
+        ? number(value) && (type !== 'int' || Number.isInteger(value))
+        : Array.isArray(value) && value.length === size && value.every(number);
+  const takes =
+    type === 'bool' ? 'true or false' : type === 'int' ? 'a whole number' : size === 1 ? 'a number' : `${size} numbers`;
+  return ok ? null : `a${type === 'int' ? 'n' : ''} ${type} takes ${takes}, got ${quote(value)}`;
 }
 
 /** The problems of a value for `declaration` (its type, and its count for an array), each a sentence after `where`. */
@@ -51,11 +53,9 @@ export function valueProblems(declaration: UniformDeclaration, value: unknown, w
   });
 }
 
-/** A value as its numbers, in order (a bool as 1 or 0, an array's items one after the other). */
-export function valueNumbers(value: OwnUniformValue): number[] {
-  const one = (x: OwnUniformScalar | readonly OwnUniformScalar[]): number[] =>
-    typeof x === 'boolean' ? [x ? 1 : 0] : typeof x === 'number' ? [x] : x.flatMap(one);
-  return one(value);
+/** A value as its numbers and booleans, in order (an array's items one after the other). */
+export function valueNumbers(value: OwnUniformValue): (number | boolean)[] {
+  return [value].flat(2) as (number | boolean)[];
 }
 
 /** The value of `declaration` that `numbers` give (as `valueNumbers` writes them), or undefined when their count is wrong. */

@@ -4,6 +4,7 @@
 import type { UniformDeclaration } from '../models/ModelDefinition';
 import { problem, type Problem } from '../core/Problem';
 import type { ShaderPair } from '../props/shadersProp';
+import { PROVIDED_UNIFORMS } from './checkBindings';
 
 const DECLARATION = /\buniform\s+(?:(?:lowp|mediump|highp)\s+)?(\w+)\s+(\w+)\s*(?:\[\s*(\d+)\s*\])?\s*;/g;
 
@@ -24,7 +25,18 @@ export function checkOwnDeclarations(
   const problems: Problem[] = [];
   for (const declaration of declarations) {
     const glsl = found.get(declaration.name);
-    if (!glsl)
+    // three writes these into every program itself, after the material's uniforms: the model's value would be lost.
+    if (PROVIDED_UNIFORMS[declaration.name]?.by === 'three')
+      problems.push(
+        problem(
+          'binding',
+          `${label} declares the uniform ${declaration.name}, which three writes itself; name it otherwise`,
+          {
+            name: declaration.name,
+          },
+        ),
+      );
+    else if (!glsl)
       problems.push(
         problem(
           'binding',

@@ -6,6 +6,8 @@ import { expandIncludes, type IncludeOptions } from './expandIncludes';
 import { programForm } from './completeProgram';
 import { INCLUDE_NAMES, stageName, type PreparedShader, type StudentProgram } from './studentShaders';
 
+export { withModelPrograms } from './modelPrograms';
+
 /** Our include files, for `expandIncludes`: each between `#line` directives numbering it as its own source string. */
 function ourIncludes(stage?: 'vertex' | 'fragment'): IncludeOptions {
   return {

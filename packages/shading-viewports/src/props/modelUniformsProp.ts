@@ -5,7 +5,6 @@ import type { OwnUniformValue } from '../models/ModelDefinition';
 import { valueFromNumbers, valueNumbers, valueProblems } from '../models/ownUniforms';
 import { customModel } from '../models/shadingModels';
 import { describe, isRecord, sameData } from './describe';
-import { numberText } from './propKinds';
 import type { PropSpec } from './PropSpec';
 
 /** Own uniform values by model and GLSL name, e.g. `{ toon: { uBands: 3 } }`. */
@@ -22,14 +21,10 @@ function resolveModelUniforms(input: unknown, problems: string[]): ModelUniforms
   for (const [name, values] of Object.entries(input)) {
     if (values === undefined) continue;
     const model = customModel(name);
-    if (!model) {
+    if (!model || !isRecord(values)) {
       problems.push(
-        `uniforms: ${describe(name)} is not a model made by defineShadingModel and used or registered on this page`,
+        `uniforms.${name} must be { uniform: value } of a model made by defineShadingModel and used or registered on this page`,
       );
-      continue;
-    }
-    if (!isRecord(values)) {
-      problems.push(`uniforms.${name} must be an object of uniform name → value, got ${describe(values)}`);
       continue;
     }
     const own: Record<string, OwnUniformValue> = {};
@@ -84,11 +79,7 @@ export const modelUniformsProp: PropSpec<ModelUniforms, ModelUniforms> = {
     },
     write: (uniforms) => {
       const entries = Object.entries(uniforms).flatMap(([model, values]) =>
-        Object.entries(values).map(([name, value]) => {
-          const bool = customModel(model)?.uniforms.find((u) => u.name === name)?.type === 'bool';
-          const text = valueNumbers(value).map((x) => (bool ? String(x !== 0) : numberText(x)));
-          return `${model}.${name}=${text.join(',')}`;
-        }),
+        Object.entries(values).map(([name, value]) => `${model}.${name}=${valueNumbers(value).join(',')}`),
       );
       return entries.length === 0 ? [] : [['uniforms', entries.join(' ')]];
     },

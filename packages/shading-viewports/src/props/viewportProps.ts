@@ -22,7 +22,7 @@ function modelName(entry: unknown, problems: string[]): unknown {
   try {
     addCustomModel(entry as unknown as AnyCustomShadingModel);
   } catch (error) {
-    problems.push(`models: ${(error as Error).message.replace(/^shading-viewports: /, '')}`);
+    problems.push(`models: ${(error as Error).message}`);
   }
   return entry.name;
 }
