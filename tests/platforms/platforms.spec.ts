@@ -1,9 +1,10 @@
 // Proves the course-platform recipes of docs/embedding.md build and show their figures as written: each recipe's blocks,
 // read from the doc, go into a fresh site; the real generator builds it at the root and under /course/ (a GitHub Pages
-// project site); Chromium opens each page and every figure reaches data-ready="true", its fallback text gone, with no
-// console error (hydration errors included) and no second three.js. A generator that is not installed is skipped with a
-// line saying so (npm's are installed into a cache folder, SV_PLATFORMS_CACHE, on first use). It does not check pixels
-// beyond "something was drawn", nor Quarto or Jupyter Book (not installable here), nor Next.js (npm run test:nextjs).
+// project site); Chromium opens each page and every figure reaches data-ready="true", its fallback note gone and its
+// description the recipe's sentence, with no console error (hydration errors included) and no second three.js. A
+// generator that is not installed is skipped with a line saying so (npm's are installed into a cache folder,
+// SV_PLATFORMS_CACHE, on first use). It does not check pixels beyond "something was drawn", nor Quarto or Jupyter Book
+// (not installable here), nor Next.js (npm run test:nextjs).
 import { execFileSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -293,7 +294,13 @@ for (const [name, platform] of Object.entries(PLATFORMS)) {
           await expect(roots, `${path}: the built page shows its figures`).toHaveCount(count);
           for (let i = 0; i < count; i++) await expect(roots.nth(i)).toHaveAttribute('data-ready', 'true');
           // In the elements (reveal.js repeats a slide's text in a hidden live region for screen readers, as it loaded).
-          await expect(page.locator('shading-viewports').filter({ hasText: 'If this text stays' })).toHaveCount(0);
+          const elements = page.locator('shading-viewports');
+          await expect(elements.filter({ hasText: 'If this note stays' })).toHaveCount(0);
+          // The recipes' sentence inside the tag describes the figure; their no-script note does not.
+          for (let i = 0; i < (await elements.count()); i++)
+            await expect(elements.nth(i).getByRole('figure')).toHaveAccessibleDescription(
+              /^Flat, Gouraud and Phong shading of a (gold teapot|jade sphere)(, side by side)?\.$/,
+            );
           expectShaded(await pixelsOf(roots.first().locator('[data-shading="phong"] canvas')), `${name} ${path}`);
         }
         await platform.extra?.(page, server.url);

@@ -1,38 +1,46 @@
-// Proves what a course site needs beyond one plain page: the recipes' fallback text shows while the figure's script is
-// missing and goes once it runs; a server-rendered React page (Docusaurus, Next.js) that defines the element after
+// Proves what a course site needs beyond one plain page: the recipes' text inside the tag (what the figure shows, and a
+// `data-fallback` note) shows while the figure's script is missing, goes once it runs, and its sentence, never the
+// note, is then the figure's description; a server-rendered React page (Docusaurus, Next.js) that defines the element after
 // hydrating, as the recipes do, logs no recoverable error (and one that defines it first does: the check can fail);
 // the component and the element from one bundler share one three.js (no "Multiple instances" warning, which the
 // standalone bundle beside them does give). It does not run any site generator (npm run test:platforms does).
 import { EMBED_URL, HARNESS_URL, expect, expectShaded, pixelsOf, test } from './support';
 
-const FALLBACK = 'If this text stays, the figure’s script did not load: check its path.';
+// As fallback.html (and every recipe of docs/embedding.md) writes them inside the tag.
+const DESCRIPTION = 'Flat, Gouraud and Phong shading of a gold teapot, side by side.';
+const NOTE = 'If this note stays, the figure’s script did not load: check its path.';
 
-test('the fallback text stays when the script is missing', async ({ page, allowConsoleErrors }) => {
+test('the tag text and its fallback note stay when the script is missing', async ({ page, allowConsoleErrors }) => {
   allowConsoleErrors(/404|Failed to load|Failed to fetch/);
   await page.goto(`${EMBED_URL}/fallback.html?missing`);
   await page.waitForEvent('console', (message) => message.text().includes('did not load'));
-  await expect(page.locator('#figure')).toHaveText(FALLBACK);
-  await expect(page.locator('#figure')).toBeVisible();
+  await expect(page.locator('#figure')).toHaveText(`${DESCRIPTION} ${NOTE}`);
+  await expect(page.locator('#figure [data-fallback]')).toHaveText(NOTE);
+  await expect(page.locator('#figure [data-fallback]')).toBeVisible();
   expect(await page.evaluate(() => customElements.get('shading-viewports'))).toBeUndefined();
 });
 
-test('the fallback text goes when the figure shows, and comes back when the figure is removed', async ({ page }) => {
+test('the tag text goes when the figure shows, its sentence the description without the note, and comes back when the figure is removed', async ({
+  page,
+}) => {
   await page.goto(`${EMBED_URL}/fallback.html`);
   const figure = page.locator('#figure');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  await expect(figure).not.toContainText('If this text stays');
+  await expect(figure).not.toContainText('If this note stays');
+  await expect(figure.getByRole('figure')).toHaveAccessibleDescription(DESCRIPTION);
   expectShaded(await pixelsOf(figure.locator('[data-shading="phong"] canvas')), 'phong');
   const text = await figure.evaluate(async (element) => {
     const parent = element.parentElement!;
     element.remove();
     await new Promise((resolve) => setTimeout(resolve, 50));
-    const after = element.textContent;
+    const after = [element.textContent, element.querySelector('[data-fallback]')?.textContent];
     parent.appendChild(element);
     return after;
   });
-  expect(text).toBe(FALLBACK);
+  expect(text).toEqual([`${DESCRIPTION} ${NOTE}`, NOTE]);
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  await expect(figure).not.toContainText('If this text stays');
+  await expect(figure).not.toContainText('If this note stays');
+  await expect(figure.getByRole('figure')).toHaveAccessibleDescription(DESCRIPTION);
 });
 
 test('a server-rendered React page that defines the element after hydrating logs no recoverable error', async ({
@@ -41,7 +49,9 @@ test('a server-rendered React page that defines the element after hydrating logs
   await page.goto(`${HARNESS_URL}/ssr.html`);
   const figure = page.locator('#figure');
   await expect(figure.locator('[data-shading-viewports]')).toHaveAttribute('data-ready', 'true');
-  await expect(figure).not.toContainText('If this text stays');
+  await expect(figure).not.toContainText('If this note stays');
+  // React 19 rendered the tag's text and its note; the element reads the sentence only.
+  await expect(figure.getByRole('figure')).toHaveAccessibleDescription(DESCRIPTION);
   expectShaded(await pixelsOf(figure.locator('[data-shading="gouraud"] canvas')), 'gouraud');
   // The auto fixture fails the test on the console.error that onRecoverableError writes.
 });

@@ -284,7 +284,7 @@ test('label and description name and describe the figure', async ({ page }) => {
   await expect(page.locator('#a')).not.toContainText('highlight');
 });
 
-test('the element: label and description attributes, and the text inside its tag kept as the description', async ({
+test('the element: label and description attributes, and the text inside its tag, less its notes, kept as the description', async ({
   page,
 }) => {
   await page.goto(`${EMBED_URL}/element.html`);
@@ -296,7 +296,10 @@ test('the element: label and description attributes, and the text inside its tag
     withText.setAttribute('mesh', 'sphere-low');
     withText.setAttribute('controls', 'false');
     withText.setAttribute('label', 'Figure 1: the sphere');
-    withText.innerHTML = 'The sphere in <em>three</em> shadings.\n   Compare the highlights.';
+    // Notes marked data-fallback (for a page whose script did not load), at any depth, and comments are not read.
+    withText.innerHTML =
+      'The sphere in <em>three</em> shadings.<!-- figure 1 -->\n   <p>Compare the highlights.<small data-fallback>' +
+      ' (Script missing.)</small></p><span data-fallback>If this note stays, the script did not load.</span>';
     const withAttribute = document.createElement('shading-viewports');
     withAttribute.id = 'attribute';
     withAttribute.setAttribute('mesh', 'cube');

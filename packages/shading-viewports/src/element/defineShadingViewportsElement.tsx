@@ -33,6 +33,22 @@ function textAsProp(name: PropName, text: string): unknown {
   return value === undefined ? text : value;
 }
 
+/** Where the text inside the tag says what to do if the script does not load: not part of the description. */
+const FALLBACK_NOTE = '[data-fallback]';
+
+/** The text of what the page wrote inside the tag, its no-script notes (`[data-fallback]`) left out. */
+function descriptionOf(nodes: readonly Node[]): string {
+  return nodes
+    .map((node) => {
+      if (!(node instanceof Element)) return node.nodeType === Node.TEXT_NODE ? (node.textContent ?? '') : '';
+      if (node.matches(FALLBACK_NOTE)) return '';
+      const copy = node.cloneNode(true) as Element;
+      for (const note of copy.querySelectorAll(FALLBACK_NOTE)) note.remove();
+      return copy.textContent ?? '';
+    })
+    .join(' ');
+}
+
 function createElementClass() {
   /**
    * `<shading-viewports mesh="teapot" light="3,4,5">`: the component as a custom element for plain HTML pages.
@@ -40,7 +56,8 @@ function createElementClass() {
    * property of the same name as the prop (`element.shaders = {...}`), which wins over the attribute. It renders into
    * its own light DOM (leva's styles live in the document), fires `ready` and `error` events, and takes the size the
    * page gives it (`display: block`; squares from its width when no height is set). The text inside the tag is the
-   * figure's description (read after its `label`) unless a `description` is given.
+   * figure's description (read after its `label`) unless a `description` is given; a child marked `data-fallback` (the
+   * note for a page whose script did not load) is shown only until the element starts, and never read as description.
    */
   class ShadingViewportsElement extends HTMLElement {
     static readonly observedAttributes = [...ATTRIBUTE_NAMES];
@@ -130,7 +147,7 @@ function createElementClass() {
       if (warning && warning !== this.#warned) console.warn(`<${this.localName}>: ${warning}`);
       this.#warned = warning;
       const merged = { ...props, ...this.#properties } as ShadingViewportsProps;
-      const text = this.#fallback.map((node) => node.textContent ?? '').join(' ');
+      const text = descriptionOf(this.#fallback);
       if (merged.description === undefined && text.trim()) merged.description = text;
       const element = (
         <>

@@ -7,7 +7,9 @@ import { hydrateRoot } from 'react-dom/client';
 import { renderToString } from 'react-dom/server';
 
 const define = new URLSearchParams(location.search).get('define') ?? 'after-hydration';
-const FALLBACK = 'If this text stays, the figure’s script did not load: check its path.';
+// What the recipes write inside the tag: what the figure shows, then the note for a page whose script did not load.
+const DESCRIPTION = 'Flat, Gouraud and Phong shading of a gold teapot, side by side.';
+const NOTE = 'If this note stays, the figure’s script did not load: check its path.';
 
 function DefineShadingViewports() {
   useEffect(() => {
@@ -20,7 +22,12 @@ function Lecture() {
   return (
     <article>
       <h1>Lecture 12: shading</h1>
-      {createElement('shading-viewports', { id: 'figure', mesh: 'teapot', light: '3,4,5', material: 'gold' }, FALLBACK)}
+      {createElement(
+        'shading-viewports',
+        { id: 'figure', mesh: 'teapot', light: '3,4,5', material: 'gold' },
+        `${DESCRIPTION} `,
+        <span data-fallback="">{NOTE}</span>,
+      )}
       {define === 'after-hydration' && <DefineShadingViewports />}
     </article>
   );
