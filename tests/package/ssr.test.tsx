@@ -19,11 +19,14 @@ describe('the package in Node', () => {
     expect(html).toContain('data-shading-viewports');
     expect(html).toContain('data-ready="false"');
     expect(html).toMatch(/data-shading="flat"[\s\S]*data-shading="gouraud"[\s\S]*data-shading="phong"/);
-    // One plain canvas per viewport, focusable and labelled from the first paint; the shared WebGL renderer that
-    // fills them exists only in the browser.
-    expect(
-      html.match(/<canvas[^>]*tabindex="0"[^>]*aria-label="(Flat|Gouraud|Phong) shading viewport[^"]*"/g),
-    ).toHaveLength(3);
+    // One plain canvas per viewport, focusable, an image named after its model and mesh from the first paint; the
+    // shared WebGL renderer that fills them exists only in the browser.
+    const canvases = html.match(/<canvas[^>]*tabindex="0"[^>]*role="img"[^>]*aria-label="[^"]*"/g) ?? [];
+    expect(canvases.map((canvas) => /aria-label="(\w+) shading of the sphere\./.exec(canvas)?.[1])).toEqual([
+      'Flat',
+      'Gouraud',
+      'Phong',
+    ]);
   });
 
   it('marks the entry as a client component for React Server Components', () => {
