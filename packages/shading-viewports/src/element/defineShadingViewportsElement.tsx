@@ -64,8 +64,8 @@ function createElementClass() {
     #root: Root | null = null;
     #container: HTMLDivElement | null = null;
     // What the page wrote inside the tag, shown by the browser until the element is defined; taken out while the figure
-    // is on the page (its text is then the figure's description, unless a `description` is given) and put back when it
-    // goes.
+    // is on the page (its text less its `data-fallback` notes is then the figure's description, unless a `description`
+    // is given) and put back when it goes.
     #fallback: Node[] = [];
     #warned = '';
     #properties: Partial<Record<PropName, unknown>> = {};
