@@ -93,7 +93,7 @@ export function Viewport({
   const canvasRef = useRef<HTMLCanvasElement>(null);
   // The focus ring shows while the canvas has focus from the keyboard (`:focus-visible`), or once a key turned it.
   const [ringShown, setRingShown] = useState(false);
-  const name = useViewName(store, slot, model, meshName, () => pointers.current.size > 0);
+  const name = useViewName(store, slot, model, meshName, () => pointers.current.size > 0, canvasRef);
   const drawingFailed = useSharedView({ cellRef, canvasRef, antialias, pixelRatio, model, slot, store, onDrawn, cpu });
 
   /** The distance between the first two pointers down. */

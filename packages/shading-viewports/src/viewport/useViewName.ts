@@ -1,4 +1,4 @@
-import { useEffect, useRef, useState } from 'react';
+import { type RefObject, useEffect, useMemo, useRef } from 'react';
 import type { ShadingModel } from '../models/shadingModels';
 import type { ShadingState, ShadingStore } from '../store/createShadingStore';
 import { onFirstUse } from '../core/onFirstUse';
@@ -36,7 +36,9 @@ function nameIn(state: ShadingState, slot: number, model: ShadingModel, mesh: st
 
 /**
  * The accessible name of viewport `slot`, following the store: a change shows in the name once the state has been
- * still for NAME_DELAY_MS, and not while `busy()` (a drag in progress) says to wait.
+ * still for NAME_DELAY_MS, and not while `busy()` (a drag in progress) says to wait. Returns the name of the first
+ * render (a new model or mesh renders anew); later names are written on `canvasRef`'s element directly, so that a
+ * slider or a turn never renders the component tree again.
  */
 export function useViewName(
   store: ShadingStore,
@@ -44,31 +46,31 @@ export function useViewName(
   model: ShadingModel,
   mesh: string,
   busy: () => boolean,
+  canvasRef: RefObject<HTMLCanvasElement | null>,
 ): string {
-  const [name, setName] = useState(() => nameIn(store.getState(), slot, model, mesh));
   const busyRef = useRef(busy);
   busyRef.current = busy;
   useEffect(() => {
-    const now = () => nameIn(store.getState(), slot, model, mesh);
+    const show = () => canvasRef.current?.setAttribute('aria-label', nameIn(store.getState(), slot, model, mesh));
     let mounted = true;
     if (!viewNames.loaded)
       viewNames.load().then(
-        () => mounted && setName(now()),
+        () => mounted && show(),
         () => {},
       );
     let timer: ReturnType<typeof setTimeout> | undefined;
     const follow = () => {
       clearTimeout(timer);
-      timer = setTimeout(() => (busyRef.current() ? follow() : setName(now())), NAME_DELAY_MS);
+      timer = setTimeout(() => (busyRef.current() ? follow() : show()), NAME_DELAY_MS);
     };
     // A new model or mesh is named at once; the store's changes after a pause.
-    setName(now());
+    show();
     const unsubscribe = store.subscribe(follow);
     return () => {
       mounted = false;
       clearTimeout(timer);
       unsubscribe();
     };
-  }, [store, slot, model, mesh]);
-  return name;
+  }, [store, slot, model, mesh, canvasRef]);
+  return useMemo(() => nameIn(store.getState(), slot, model, mesh), [store, slot, model, mesh]);
 }
