@@ -36,6 +36,8 @@ export interface ViewportSceneProps {
   onDrawn: (slot: number, version: number) => void;
   /** The viewport's canvas, size and visibility. */
   target: ViewTarget;
+  /** Multisample antialiasing of its pictures (drawn and captured through a 4-sample render target). */
+  antialias: boolean;
 }
 
 /** A geometry with a mesh's attributes (never drawn nor uploaded), to compile a program for before the mesh is here. */
@@ -52,7 +54,7 @@ STAND_IN.setAttribute('normal', new BufferAttribute(new Float32Array(9), 3));
  * failed) is written after the frame. Nothing here outlives the viewport: what must survive a remount (debug views,
  * shader errors) is in the store.
  */
-export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportSceneProps) {
+export function ViewportScene({ model, slot, store, onDrawn, target, antialias }: ViewportSceneProps) {
   const uniforms = useMemo(() => uniformsOf(store), [store]);
   const gl = useThree((three) => three.gl);
   const scene = useThree((three) => three.scene);
@@ -155,10 +157,10 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
   useEffect(() => {
     const capture = (scale: number) => {
       gl.setClearColor(view.clearColor, 1);
-      return captureViewport(gl, scene, camera, uniforms, target, scale);
+      return captureViewport(gl, scene, camera, uniforms, target, scale, antialias);
     };
     return answerCaptures(target.canvas, store, slot, capture);
-  }, [store, slot, gl, scene, camera, uniforms, target, view]);
+  }, [store, slot, gl, scene, camera, uniforms, target, view, antialias]);
 
   // A view inside [data-shading-draw-offscreen] (the shader lab, which grades every model whether it is seen or not)
   // draws off screen too.
@@ -177,7 +179,7 @@ export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportS
     fitCamera(three.camera, target.width, target.height);
     checkStudentProgram(three.gl, three.camera);
     three.gl.setClearColor(view.clearColor, 1);
-    drawView(three.gl, three.scene, three.camera, target);
+    drawView(three.gl, three.scene, three.camera, target, antialias);
     checkShaderFailure(three.gl, view.drawables[store.getState().mode].material);
     if (!view.waiting) onDrawn(slot, version);
   }, 1);
