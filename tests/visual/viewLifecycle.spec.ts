@@ -1,7 +1,7 @@
 // Proves the lifecycle of views in the page's shared renderer, from outside: a change of devicePixelRatio alone redraws
-// every canvas at the new ratio; the shared drawing buffer shrinks when the large figure leaves; and views whose
-// antialias is toggled (drawn through a multisampled render target, then straight) keep drawing every change
-// afterwards (the old scene does not silence the new). It does not check the pictures against the reference (reference*.spec.ts do).
+// every canvas at the new ratio; the shared drawing buffer shrinks when the large figure leaves; and views moved to
+// the other context (antialias toggled) keep drawing every change afterwards (the old scene does not silence the
+// new). It does not check the pictures against the reference (reference*.spec.ts do).
 import type { Page } from '@playwright/test';
 import { readViewportPixels } from '../../packages/shading-viewports/src/testing';
 import { expect, openHarness, renderInstances, shownPictures, test, waitReady } from './support';
@@ -10,7 +10,7 @@ import { expect, openHarness, renderInstances, shownPictures, test, waitReady } 
 async function keepContexts(page: Page) {
   await page.addInitScript(() => {
     const contexts: WebGL2RenderingContext[] = [];
-    // On HTMLCanvasElement and OffscreenCanvas alike (the page's one context is on a canvas element).
+    // On HTMLCanvasElement and OffscreenCanvas alike: the shared renderer draws on an OffscreenCanvas where it can.
     for (const proto of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype]) {
       const original = proto.getContext as (this: EventTarget, ...args: unknown[]) => RenderingContext | null;
       (proto as unknown as { getContext: unknown }).getContext = function (this: EventTarget, ...args: unknown[]) {
@@ -59,7 +59,8 @@ test('a devicePixelRatio change alone redraws every canvas at the new ratio', as
 test('the shared drawing buffer shrinks when the large figure leaves', async ({ page }) => {
   await keepContexts(page);
   await openHarness(page);
-  // The large figure draws alone first, so that the buffer (which grows to the largest view) is its size.
+  // The large figure draws alone first, so that the buffer is its size whether the buffer grows to the largest view
+  // (frames copied) or is sized to each view as it draws (frames transferred).
   await renderInstances(page, [
     { id: 'big', geometry: 'sphere', width: 1900, props: { controls: false, antialias: false } },
   ]);
@@ -80,7 +81,7 @@ test('the shared drawing buffer shrinks when the large figure leaves', async ({ 
   await expect.poll(async () => (await sharedSizes(page))[0]).toEqual([small.width, small.height]);
 });
 
-test('views whose antialias is toggled keep drawing every change', async ({ page }) => {
+test('views moved to the other context by an antialias toggle keep drawing every change', async ({ page }) => {
   await openHarness(page);
   const props = { controls: false, antialias: true, light: { position: [3, 4, 5] } };
   await renderInstances(page, [{ id: 'a', geometry: 'sphere', width: 964, props }]);

@@ -18,7 +18,7 @@ export interface ViewportProps {
   store: ShadingStore;
   /** Called after each frame with the store version it showed. */
   onDrawn: (slot: number, version: number) => void;
-  /** Multisample antialiasing (through a multisampled render target of the page's one context). */
+  /** Multisample antialiasing (the page's shared renderer has a context with it and one without). */
   antialias: boolean;
   /** The most device pixels per CSS pixel the canvas draws at. */
   pixelRatio: number;

@@ -36,8 +36,6 @@ export interface ViewportSceneProps {
   onDrawn: (slot: number, version: number) => void;
   /** The viewport's canvas, size and visibility. */
   target: ViewTarget;
-  /** Multisample antialiasing of its pictures (drawn and captured through a 4-sample render target). */
-  antialias: boolean;
 }
 
 /** A geometry with a mesh's attributes (never drawn nor uploaded), to compile a program for before the mesh is here. */
@@ -54,7 +52,7 @@ STAND_IN.setAttribute('normal', new BufferAttribute(new Float32Array(9), 3));
  * failed) is written after the frame. Nothing here outlives the viewport: what must survive a remount (debug views,
  * shader errors) is in the store.
  */
-export function ViewportScene({ model, slot, store, onDrawn, target, antialias }: ViewportSceneProps) {
+export function ViewportScene({ model, slot, store, onDrawn, target }: ViewportSceneProps) {
   const uniforms = useMemo(() => uniformsOf(store), [store]);
   const gl = useThree((three) => three.gl);
   const scene = useThree((three) => three.scene);
@@ -157,10 +155,10 @@ export function ViewportScene({ model, slot, store, onDrawn, target, antialias }
   useEffect(() => {
     const capture = (scale: number) => {
       gl.setClearColor(view.clearColor, 1);
-      return captureViewport(gl, scene, camera, uniforms, target, scale, antialias);
+      return captureViewport(gl, scene, camera, uniforms, target, scale);
     };
     return answerCaptures(target.canvas, store, slot, capture);
-  }, [store, slot, gl, scene, camera, uniforms, target, view, antialias]);
+  }, [store, slot, gl, scene, camera, uniforms, target, view]);
 
   // A view inside [data-shading-draw-offscreen] (the shader lab, which grades every model whether it is seen or not)
   // draws off screen too.
@@ -179,7 +177,7 @@ export function ViewportScene({ model, slot, store, onDrawn, target, antialias }
     fitCamera(three.camera, target.width, target.height);
     checkStudentProgram(three.gl, three.camera);
     three.gl.setClearColor(view.clearColor, 1);
-    drawView(three.gl, three.scene, three.camera, target, antialias);
+    drawView(three.gl, three.scene, three.camera, target);
     checkShaderFailure(three.gl, view.drawables[store.getState().mode].material);
     if (!view.waiting) onDrawn(slot, version);
   }, 1);

@@ -25,7 +25,7 @@ export function fitCamera(camera: Camera, width: number, height: number): void {
 
 /**
  * Draws the viewport again into a render target of `scale` × its canvas resolution and reads it back at once, with
- * the view's antialiasing (4 samples, as the view draws).
+ * the antialiasing of the renderer's context.
  */
 export function captureViewport(
   gl: WebGLRenderer,
@@ -34,7 +34,6 @@ export function captureViewport(
   uniforms: ShadingUniforms,
   view: ViewTarget,
   scale: number,
-  antialias: boolean,
 ): CapturedImage {
   if (view.width <= 0 || view.height <= 0) throw new RangeError('The viewport has no size yet: it is not laid out');
   const width = Math.max(1, Math.round(view.width * scale));
@@ -45,7 +44,7 @@ export function captureViewport(
       `toPNG: a ${width} x ${height} picture is larger than this GPU draws (${limit} pixels a side); use a smaller scale`,
     );
   }
-  const samples = antialias ? 4 : 0;
+  const samples = gl.getContext().getContextAttributes()?.antialias ? 4 : 0;
   const target = new WebGLRenderTarget(width, height, { samples });
   const previousTarget = gl.getRenderTarget();
   // Sizes in pixels (points) scale with the picture.

@@ -3,17 +3,18 @@ import { Fragment, useSyncExternalStore, type ReactNode } from 'react';
 import { recordShaderFailure } from './shaderFailure';
 import { getConsoleFunction, setConsoleFunction, type Camera, type Scene, type WebGLRenderer } from 'three';
 import type { ViewTarget } from './ViewTarget';
-import { releaseMultisampled, type SharedCanvas } from './frameHandoff';
-import { pageContext } from './pageContext';
+import { stopTransfers, transfersFrames, type SharedCanvas } from './frameHandoff';
 import { reportWebGLFailure } from './webglSupport';
 import { WebGLUnavailableError, type WebGLUnavailableReason } from './WebGLUnavailableError';
 
 /**
- * One WebGL context per page (pageContext.ts) draws every viewport of every instance, antialiased or not: it is an r3f
- * root on a canvas that is never in the document; each viewport is a portal into it with its own scene and camera.
- * Each frame is copied into the viewport's 2D canvas (drawImage) in the same task as the draw; an antialiased view is
- * drawn through a multisampled render target (frameHandoff.ts). A mesh drawn by several viewports is uploaded once,
- * and a program is compiled once per page per shader text.
+ * One WebGL context per page (two at most: with and without antialiasing) draws every viewport of every instance.
+ * Each context is an r3f root on a canvas that is never in the document; each viewport is a portal into it with its
+ * own scene and camera. Where the browser can (an OffscreenCanvas's transferToImageBitmap), the context's canvas is an
+ * OffscreenCanvas of the view's size and each frame is handed whole, without a copy, to the canvas the viewport shows
+ * (a `bitmaprenderer` context); elsewhere the frame is copied into the viewport's 2D canvas (drawImage). Either way in
+ * the same task as the draw. A mesh drawn by several viewports is uploaded once, and a program is compiled once per
+ * page per shader text.
  */
 
 /** One viewport in the shared root: what it draws (a portal's contents) into which scene, seen by which camera. */
@@ -27,6 +28,7 @@ export interface SharedView {
 
 /** A page-wide context: its r3f root, its views, and who listens for changes of their list. */
 interface SharedContext {
+  antialias: boolean;
   canvas: SharedCanvas;
   root: ReconcilerRoot<SharedCanvas>;
   views: Map<number, SharedView>;
@@ -73,27 +75,29 @@ const RESTORE_AFTER_MS = 400;
 /** A context with no views left is released after this long (a remount in between keeps it). */
 const RELEASE_AFTER_MS = 1000;
 
-// The page's shared context, while it has views (and a little after).
-let page: SharedContext | null = null;
+const contexts = new Map<boolean, SharedContext>();
 let nextId = 1;
 
 /**
- * Adds a view to the page's shared context; the returned functions update its contents and remove it. The context is
- * made with the first view and released a little after its last one goes.
+ * Adds a view to the page's shared context for `antialias`; the returned functions update its contents and remove
+ * it. The context is made with the first view and released a little after its last one goes.
  */
-export function addSharedView(view: SharedView): { update(view: SharedView): void; remove(): void } {
+export function addSharedView(
+  antialias: boolean,
+  view: SharedView,
+): { update(view: SharedView): void; remove(): void } {
   const id = nextId++;
-  let context = contextFor('no-context', view.target);
+  let context = contextFor(antialias, 'no-context', view.target);
   context.views.set(id, view);
   changed(context);
   return {
     update(next) {
-      context = contextFor();
+      context = contextFor(antialias);
       context.views.set(id, next);
       changed(context);
     },
     remove() {
-      const current = page;
+      const current = contexts.get(antialias);
       if (!current?.views.delete(id)) return;
       changed(current);
       shrinkToViews(current);
@@ -113,6 +117,7 @@ function changed(context: SharedContext): void {
  */
 function shrinkToViews(context: SharedContext): void {
   const gl = context.gl;
+  // An OffscreenCanvas is sized to each view as it draws; it too gives back the pixels of a large view that left.
   if (!gl || context.views.size === 0) return;
   let width = 1;
   let height = 1;
@@ -121,31 +126,28 @@ function shrinkToViews(context: SharedContext): void {
     height = Math.max(height, view.target.height);
   }
   const shared = gl.domElement;
-  if (shared.width > width || shared.height > height) {
+  if (shared.width > width || shared.height > height)
     gl.setSize(Math.min(shared.width, width), Math.min(shared.height, height), false);
-    // The antialiased views' render target is made again at the size of the next one drawn.
-    releaseMultisampled(gl);
-  }
 }
 
 /**
- * The page's shared renderer, made on first use on the page's context (the one the lab's probe may have made first).
- * `first` is the view it is made for: its drawing buffer starts at that view's size, so the first frame does not
- * allocate it twice.
+ * The page's context for `antialias`, made on first use. `first` is the view it is made for: its drawing buffer starts
+ * at that view's size, so the first frame does not allocate it twice.
  */
-function contextFor(failure: WebGLUnavailableReason = 'no-context', first?: ViewTarget): SharedContext {
-  const existing = page;
+function contextFor(
+  antialias: boolean,
+  failure: WebGLUnavailableReason = 'no-context',
+  first?: ViewTarget,
+): SharedContext {
+  const existing = contexts.get(antialias);
   if (existing) {
     window.clearTimeout(existing.closeTimer);
     return existing;
   }
+  const transfers = transfersFrames();
   const width = Math.max(1, first?.width ?? 1);
   const height = Math.max(1, first?.height ?? 1);
-  const made = pageContext();
-  // Without the page's context (no WebGL2, or a page that may not use WebGL: Chromium's --disable-3d-apis blocks a
-  // canvas element's, not an OffscreenCanvas's), three is asked on a canvas of its own, and fails: the page draws on
-  // the CPU. No other context is made to learn this.
-  const canvas: SharedCanvas = made?.canvas ?? document.createElement('canvas');
+  const canvas: SharedCanvas = transfers ? new OffscreenCanvas(width, height) : document.createElement('canvas');
   // r3f makes a THREE.Clock for each root, which three reports as deprecated, and three reports a context it cannot
   // make, which the package reports itself (WEBGL_UNAVAILABLE): while the root is made, the package's roots say nothing.
   const previous = getConsoleFunction();
@@ -168,6 +170,7 @@ function contextFor(failure: WebGLUnavailableReason = 'no-context', first?: View
     throw error;
   }
   const context: SharedContext = {
+    antialias,
     canvas,
     root,
     views: new Map(),
@@ -176,18 +179,23 @@ function contextFor(failure: WebGLUnavailableReason = 'no-context', first?: View
     gl: null,
     closeTimer: 0,
   };
-  page = context;
-  // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU.
+  contexts.set(antialias, context);
+  // A context that cannot be made (no WebGL, or none left after a loss) turns every figure to drawing on the CPU;
+  // one that an OffscreenCanvas cannot make is tried once more on a canvas element, with the same views.
   const fail = (error: unknown) => {
-    if (page !== context) return;
-    page = null;
+    if (contexts.get(antialias) !== context) return;
+    contexts.delete(antialias);
+    if (transfers) {
+      stopTransfers();
+      moveViews(context, contextFor(antialias, failure, first));
+      return;
+    }
     reportWebGLFailure(new WebGLUnavailableError(failure, { cause: error }));
   };
   let configured: Promise<unknown>;
   try {
     configured = root.configure({
-      // The page's context, without antialiasing (antialiased views draw through a multisampled render target).
-      gl: made ? { context: made.gl, antialias: false } : { antialias: false },
+      gl: { antialias },
       dpr: 1,
       // Frames are run by requestFrame, not by r3f's animation-frame loop.
       frameloop: 'never',
@@ -218,9 +226,8 @@ function contextFor(failure: WebGLUnavailableReason = 'no-context', first?: View
 
 /** Releases a context that has no views: r3f's unmount frees the renderer and loses the context. */
 function close(context: SharedContext): void {
-  if (context.views.size > 0 || page !== context) return;
-  page = null;
-  if (context.gl) releaseMultisampled(context.gl);
+  if (context.views.size > 0 || contexts.get(context.antialias) !== context) return;
+  contexts.delete(context.antialias);
   context.root.unmount();
 }
 
@@ -235,11 +242,10 @@ function watchContextLoss(context: SharedContext, gl: WebGLRenderer): void {
     lost.add(gl);
     window.clearTimeout(timer);
     timer = window.setTimeout(() => {
-      if (page !== context || !gl.getContext().isContextLost()) return;
-      page = null;
-      releaseMultisampled(gl);
+      if (contexts.get(context.antialias) !== context || !gl.getContext().isContextLost()) return;
+      contexts.delete(context.antialias);
       context.root.unmount();
-      moveViews(context, contextFor('lost'));
+      moveViews(context, contextFor(context.antialias, 'lost'));
     }, RESTORE_AFTER_MS);
   });
   canvas.addEventListener('webglcontextrestored', () => {

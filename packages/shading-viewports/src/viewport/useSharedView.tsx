@@ -33,8 +33,8 @@ export interface SharedViewOptions {
 
 /**
  * Makes the viewport's canvas a view of the page's shared renderer: sizes it from its cell, says whether it is on
- * screen, loads the renderer's code (once a page) and registers the view's scene with the page's one context until
- * the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
+ * screen, loads the renderer's code (once a page) and registers the view's scene with the context of its
+ * antialiasing until the cell goes. Returns the sentence to show when the renderer's code could not be loaded.
  */
 export function useSharedView({
   cellRef,
@@ -172,21 +172,12 @@ export function useSharedView({
   const measureRef = useRef<(() => void) | null>(null);
   useLayoutEffect(() => measureRef.current?.(), [pixelRatio]);
 
-  // The view joins the shared renderer, and leaves it with the cell.
+  // The view joins the shared renderer with the context of its antialiasing, and leaves it with the cell.
   const content = useMemo(
     () =>
       drawing &&
-      target && (
-        <drawing.ViewportScene
-          model={model}
-          slot={slot}
-          store={store}
-          onDrawn={onDrawn}
-          target={target}
-          antialias={antialias}
-        />
-      ),
-    [drawing, model, slot, store, onDrawn, target, antialias],
+      target && <drawing.ViewportScene model={model} slot={slot} store={store} onDrawn={onDrawn} target={target} />,
+    [drawing, model, slot, store, onDrawn, target],
   );
   const shared = useRef<{ entry: ReturnType<Renderer['addSharedView']>; content: ReactNode } | null>(null);
   const contentRef = useRef(content);
@@ -194,7 +185,7 @@ export function useSharedView({
   useLayoutEffect(() => {
     if (!target || !drawing || cpu) return;
     const registered = {
-      entry: drawing.addSharedView({ ...view, target, content: contentRef.current }),
+      entry: drawing.addSharedView(antialias, { ...view, target, content: contentRef.current }),
       content: contentRef.current,
     };
     shared.current = registered;
@@ -202,7 +193,7 @@ export function useSharedView({
       shared.current = null;
       registered.entry.remove();
     };
-  }, [target, view, drawing, cpu]);
+  }, [antialias, target, view, drawing, cpu]);
   useLayoutEffect(() => {
     const registered = shared.current;
     if (!registered || !target || registered.content === content) return;

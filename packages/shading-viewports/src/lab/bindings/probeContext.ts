@@ -1,11 +1,10 @@
-import { pageContext } from '../../viewport/pageContext';
+// One small WebGL2 context per page compiles the students' programs as they are written: the bindings table lists
+// their active names with it, the lab's warnings come from it.
+let probe: WebGL2RenderingContext | null | undefined;
 
-/**
- * The context the lab compiles the students' programs in as they are written (the bindings table lists their active
- * names with it, the lab's warnings come from it): the page's one context, the shared renderer's. Only shaders and
- * programs are made in it, and deleted at once; no program is bound and no state three keeps is changed. Null without
- * WebGL2, or without a document.
- */
+/** The page's one probe context (null without WebGL2, or without a document). */
 export function probeContext(): WebGL2RenderingContext | null {
-  return pageContext()?.gl ?? null;
+  if (probe === undefined)
+    probe = typeof document === 'undefined' ? null : document.createElement('canvas').getContext('webgl2');
+  return probe;
 }
