@@ -6,5 +6,10 @@ import standalone from './vite.standalone.config';
 // A build of its own, so the main entry's files are untouched.
 export default mergeConfig(standalone, {
   publicDir: false,
-  build: { copyPublicDir: false, lib: { entry: 'src/anywidget/index.ts', fileName: () => 'anywidget.js' } },
+  build: {
+    copyPublicDir: false,
+    lib: { entry: 'src/anywidget/index.ts', fileName: () => 'anywidget.js' },
+    // One entry, so the packages' lazy modules (three's meshopt decoder and DRACOLoader) can be inlined, still lazy.
+    rollupOptions: { output: { codeSplitting: false } },
+  },
 });

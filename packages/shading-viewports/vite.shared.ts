@@ -23,7 +23,10 @@ export function withoutThreeDracoDefaults(): Plugin {
  * The package's own `import('…')` of a module it ships (a mesh format, the renderer, the lab's editor) becomes a static
  * import whose namespace the call resolves to, so that a build with two entries makes no chunk per lazy module: the
  * standalone build's two files stay two (vite.standalone.config.ts). Each module is then evaluated at start rather
- * than on first use; none of them does anything when evaluated. `import(/* @vite-ignore *\/ url)` of a URL stays.
+ * than on first use; none of ours does anything when evaluated. A package's module stays lazy (a chunk of its own):
+ * three's meshopt decoder instantiates WebAssembly as it is evaluated, which a page whose Content-Security-Policy has
+ * no 'wasm-unsafe-eval' refuses, and which no page without a meshopt glTF needs. `import(/* @vite-ignore *\/ url)` of
+ * a URL stays.
  */
 export function staticDynamicImports(): Plugin {
   return {
@@ -31,11 +34,15 @@ export function staticDynamicImports(): Plugin {
     transform(code, id) {
       if (id.includes('/node_modules/') || !/\/src\/.*\.tsx?$/.test(id)) return null;
       const hoisted: string[] = [];
-      const replaced = code.replace(/\bimport\((['"])([^'"]+)\1\)/g, (_, quote: string, specifier: string) => {
-        const name = `__svLazy${hoisted.length}`;
-        hoisted.push(`import * as ${name} from ${quote}${specifier}${quote};`);
-        return `Promise.resolve(${name})`;
-      });
+      const replaced = code.replace(
+        /\bimport\((['"])([^'"]+)\1\)/g,
+        (call: string, quote: string, specifier: string) => {
+          if (!/^[./]/.test(specifier)) return call;
+          const name = `__svLazy${hoisted.length}`;
+          hoisted.push(`import * as ${name} from ${quote}${specifier}${quote};`);
+          return `Promise.resolve(${name})`;
+        },
+      );
       return hoisted.length === 0 ? null : { code: `${hoisted.join('\n')}\n${replaced}`, map: null };
     },
   };
