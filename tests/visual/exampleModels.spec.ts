@@ -37,11 +37,15 @@ interface Uniform {
 }
 
 const modules = new Map<string, { uniforms: Uniform[] }>();
+/** The name an example's model has in this worker's registry, for its reference. */
+const inNode = (name: string) => `example-${name}`;
 /** The example's module, imported in Node as the CLI imports it, its model registered here for the reference. */
 async function example(name: string) {
   if (!modules.has(name)) {
     const definition = (await import(`../../examples/models/${name}.mjs`)).default as ShadingModelDefinition<object>;
-    registerShadingModel(defineShadingModel(definition));
+    // Registered in this worker under a name of its own: another spec run by the same worker may have registered a
+    // model of the example's name (tests/fixtures/models/toonModel.ts is "toon" too), and a name is taken once.
+    registerShadingModel(defineShadingModel({ ...definition, name: inNode(name) }));
     modules.set(name, definition as unknown as { uniforms: Uniform[] });
   }
   return modules.get(name)!;
@@ -149,12 +153,14 @@ test('each example model on the GPU equals its reference on seeded random scenes
     });
     const pixels = await readViewportPixels(page, c.name, '#figure');
     expect([pixels.width, pixels.height], `${c.name} ${c.index}: the canvas's pixels`).toEqual([c.width, c.height]);
+    const ownUniforms = (c.props.uniforms as Record<string, unknown> | undefined)?.[c.name];
     const frame = renderReferenceFrame({
       geometry: await geometryOf(c.mesh),
-      model: c.name,
+      model: inNode(c.name),
       width: pixels.width,
       height: pixels.height,
       ...c.props,
+      uniforms: ownUniforms === undefined ? undefined : { [inNode(c.name)]: ownUniforms },
     } as Parameters<typeof renderReferenceFrame>[0]);
     const result = compareWithReference(pixels, frame);
     rows.push(
